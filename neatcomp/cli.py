@@ -1,0 +1,182 @@
+"""``neatcomp`` command line: train WVF sets and evaluate operators outside DVC."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+
+import numpy as np
+
+from neatcomp.envs.fourrooms import LAYOUTS, REWARDS
+
+
+class CLIError(Exception):
+    """A user error: printed as one line, exit status 2."""
+
+
+def _positive_int(text: str) -> int:
+    try:
+        v = int(text)
+    except ValueError as err:
+        raise argparse.ArgumentTypeError(f"expected a positive integer, got {text!r}") from err
+    if v < 1:
+        raise argparse.ArgumentTypeError(f"expected a positive integer, got {text!r}")
+    return v
+
+
+def _optimality(text: str) -> float:
+    try:
+        v = float(text)
+    except ValueError as err:
+        raise argparse.ArgumentTypeError(f"expected a fraction in (0, 1], got {text!r}") from err
+    if not 0.0 < v <= 1.0:
+        raise argparse.ArgumentTypeError(f"expected a fraction in (0, 1], got {text!r}")
+    return v
+
+
+def _slip(text: str) -> float:
+    try:
+        v = float(text)
+    except ValueError as err:
+        raise argparse.ArgumentTypeError(f"expected a number in [0, 1), got {text!r}") from err
+    if not 0.0 <= v < 1.0:
+        raise argparse.ArgumentTypeError(f"slip must be in [0, 1), got {text!r}")
+    return v
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="neatcomp", description=__doc__)
+    sub = parser.add_subparsers(dest="command", required=True)
+
+    tw = sub.add_parser("train-wvf", help="train a tabular WVF set at an optimality level")
+    tw.add_argument("--env", choices=["fourrooms"], default="fourrooms")
+    tw.add_argument("--layout", choices=sorted(LAYOUTS), default="9x9")
+    tw.add_argument("--reward", choices=sorted(REWARDS), default="standard")
+    tw.add_argument("--slip", type=_slip, default=0.0)
+    tw.add_argument("--optimality", type=_optimality, default=1.0,
+                    help="fraction p of the convergence count N to train for (round(p*N))")
+    tw.add_argument("--seed", type=int, default=0)
+    tw.add_argument("--out", required=True, help="output .npz")
+    tw.add_argument("--convergence-episodes", type=_positive_int, default=None,
+                    help="use this N instead of measuring it")
+    tw.add_argument("--convergence-seed", type=int, default=0)
+    tw.add_argument("--max-episodes", type=_positive_int, default=None,
+                    help="budget of the convergence measurement (default 10000; 40000 on 13x13)")
+    tw.add_argument("--eval-every", type=_positive_int, default=None,
+                    help="checkpoint spacing of the convergence measurement (default 50; 500 "
+                         "on 13x13)")
+
+    ev = sub.add_parser("evaluate", help="test an operator on a WVF set")
+    ev.add_argument("--wvf", required=True)
+    ev.add_argument("--composition", choices=["and", "or", "not"], required=True)
+    ev.add_argument("--operator", default="fixed",
+                    help="'fixed' (the Boolean algebra)")
+    ev.add_argument("--episodes", type=_positive_int, default=10_000)
+    ev.add_argument("--seed", type=int, default=1)
+    ev.add_argument("--json", action="store_true", help="print one JSON object")
+    return parser
+
+
+def cmd_train_wvf(args) -> dict:
+    from neatcomp.envs import make_env
+    from neatcomp.mdp import tabular_model
+    from neatcomp.tasks import desired_matrix, pairwise_base_tasks
+    from neatcomp.wvf.defaults import qlearning_defaults, tolerance_default
+    from neatcomp.wvf.tabular import measure_convergence, train_wvf_set
+
+    env = make_env({"env": args.env, "layout": args.layout, "reward": args.reward,
+                    "slip": args.slip})
+    model = tabular_model(env)
+    base = desired_matrix(pairwise_base_tasks(model.n_goals), model.n_goals, bounds=False)
+    config = qlearning_defaults(args.slip)
+    big = args.layout == "13x13"
+    n = args.convergence_episodes
+    if n is None:
+        conv = measure_convergence(
+            model, base, args.max_episodes or (40_000 if big else 10_000),
+            args.eval_every or (500 if big else 50),
+            np.random.default_rng(np.random.SeedSequence([args.convergence_seed, 0xC0])),
+            config, tolerance_default(args.slip))
+        if conv.n < 0:
+            raise CLIError("convergence: some base task did not converge within the budget; "
+                           "raise --max-episodes")
+        n = conv.n
+    episodes = max(1, round(args.optimality * n))
+    wvf = train_wvf_set(model, base, episodes, args.seed, config,
+                        extra_meta={"env": env.unwrapped.config(), "optimality": args.optimality,
+                                    "convergence_episodes": int(n)})
+    wvf.save(args.out)
+    q = wvf.meta["quality"]
+    nb = len(base)
+    return {"out": args.out, "convergence_episodes": int(n), "episodes": episodes,
+            "mean_quality": float(np.mean(q["quality"][:nb]))}
+
+
+def load_wvf_and_model(path):
+    from neatcomp.envs import make_env
+    from neatcomp.mdp import tabular_model
+    from neatcomp.wvf import WVFSet
+
+    wvf = WVFSet.load(path)
+    if "env" not in wvf.meta:
+        raise CLIError(f"{path}: metadata has no 'env' config; cannot rebuild the environment")
+    model = tabular_model(make_env(wvf.meta["env"]))
+    wvf.check_matches(model)
+    return wvf, model
+
+
+def resolve_operator(spec: str, kind: str):
+    from neatcomp.operators import fixed_operator
+
+    if spec == "fixed":
+        return fixed_operator(kind)
+    raise CLIError(f"--operator: unknown operator {spec!r}; allowed: fixed")
+
+
+def cmd_evaluate(args) -> dict:
+    from neatcomp.evaluate import evaluate, optimal_episode_returns, sample_episodes
+    from neatcomp.stats import mean_ci
+
+    wvf, model = load_wvf_and_model(args.wvf)
+    comps = wvf.compositions(args.composition)
+    op = resolve_operator(args.operator, args.composition)
+    rng = np.random.default_rng(args.seed)
+    episodes = sample_episodes(rng, args.episodes, len(comps), model.start_states)
+    res = evaluate(model, wvf.q, comps, op, episodes, wvf.bounds, rng)
+    m, lo, hi = mean_ci(res.returns)
+    opt = optimal_episode_returns(model, comps, episodes)
+    return {"wvf": args.wvf, "composition": args.composition, "operator": args.operator,
+            "episodes": args.episodes, "seed": args.seed, "mean_return": m,
+            "ci95": [lo, hi], "success_rate": float(res.success.mean()),
+            "optimal_mean_return": float(opt.mean())}
+
+
+def main(argv=None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    try:
+        if args.command == "train-wvf":
+            out = cmd_train_wvf(args)
+        else:
+            out = cmd_evaluate(args)
+    except (CLIError, ValueError) as err:
+        print(f"neatcomp {args.command}: error: {err}", file=sys.stderr)
+        return 2
+    if getattr(args, "json", False):
+        print(json.dumps(out))
+    elif args.command == "evaluate":
+        print(f"{out['composition'].upper()} with {out['operator']} on {out['wvf']} "
+              f"({out['episodes']} episodes, seed {out['seed']}):")
+        print(f"  mean return   {out['mean_return']:.4f}  95% CI [{out['ci95'][0]:.4f}, "
+              f"{out['ci95'][1]:.4f}]")
+        print(f"  success rate  {out['success_rate']:.4f}")
+        print(f"  optimum       {out['optimal_mean_return']:.4f}")
+    else:
+        print(f"wrote {out['out']}: N = {out['convergence_episodes']}, trained "
+              f"{out['episodes']} episodes, mean base-task quality {out['mean_quality']:.3f}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,154 @@
+"""Composing world value functions with an operator and rolling out the greedy policy.
+
+One evaluator serves NEAT fitness, the testing phase, Four Rooms and Boxman: it knows an
+environment only through its :class:`~neatcomp.mdp.TabularModel` and a WVF set only through
+its arrays. An *operator* is any callable on numpy arrays, applied pointwise: ``op(q1, q2)``
+for AND / OR, ``op(q, qmin, qmax)`` for NOT.
+
+Greedy action: ``argmax_a max_g Q_composed(s, g, a)``, ties broken towards the lowest action
+index (up, right, down, left, stay/collect), as in :func:`neatcomp.mdp.greedy_actions`.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+
+from neatcomp.mdp import TabularModel, evaluate_policy, greedy_actions, optimal_returns
+from neatcomp.tasks import Compositions
+
+Operator = Callable[..., np.ndarray]
+
+
+@dataclass(frozen=True)
+class Episodes:
+    """A batch of evaluation episodes: composition index and start state, each (E,)."""
+
+    composition: np.ndarray
+    start: np.ndarray
+
+    def __len__(self) -> int:
+        return len(self.start)
+
+
+@dataclass(frozen=True)
+class EpisodeResults:
+    """Per-episode return and success (ended by terminating in a desired goal), each (E,)."""
+
+    returns: np.ndarray
+    success: np.ndarray
+
+
+def sample_episodes(rng: np.random.Generator, n: int, n_compositions: int,
+                    start_states: np.ndarray) -> Episodes:
+    """``n`` episodes with a uniform composition and a uniform start state each."""
+    comp = rng.integers(n_compositions, size=n)
+    start = np.asarray(start_states)[rng.integers(len(start_states), size=n)]
+    return Episodes(comp.astype(np.int64), start.astype(np.int64))
+
+
+def operator_inputs(q: np.ndarray, comps: Compositions, which: np.ndarray,
+                    bounds: tuple[int, int] | None = None) -> tuple[np.ndarray, ...]:
+    """Operator arguments for compositions ``which``: a tuple of (C', S, G, A) arrays."""
+    ops = comps.operands[which]
+    if comps.kind == "not":
+        if bounds is None:
+            raise ValueError("NOT needs the Qmin and Qmax rows")
+        lo, hi = bounds
+        return (q[ops[:, 0]], np.broadcast_to(q[lo], q[ops[:, 0]].shape),
+                np.broadcast_to(q[hi], q[ops[:, 0]].shape))
+    return (q[ops[:, 0]], q[ops[:, 1]])
+
+
+def compose(q: np.ndarray, comps: Compositions, operator: Operator, which: np.ndarray,
+            bounds: tuple[int, int] | None = None) -> np.ndarray:
+    """Composed WVFs (C', S, G, A) of compositions ``which`` under ``operator``."""
+    args = operator_inputs(q, comps, which, bounds)
+    out = np.asarray(operator(*args), dtype=np.float64)
+    if out.shape != args[0].shape:
+        out = np.broadcast_to(out, args[0].shape)
+    return out
+
+
+def rollout(model: TabularModel, policy: np.ndarray, target: np.ndarray, episodes: Episodes,
+            rng: np.random.Generator | None = None) -> EpisodeResults:
+    """Roll out deterministic policies for a batch of episodes in lockstep.
+
+    Args:
+        policy: (C, S) action of each composition's greedy policy in every state.
+        target: (C, G) desired goals of each composition.
+        episodes: composition indices into ``policy`` and start states.
+        rng: needed only when the dynamics are stochastic; one uniform per live episode
+            and step is drawn from it.
+    """
+    comp = np.asarray(episodes.composition)
+    s = np.asarray(episodes.start).copy()
+    E = len(s)
+    ret = np.zeros(E)
+    success = np.zeros(E, dtype=bool)
+    alive = np.ones(E, dtype=bool)
+    deterministic = model.deterministic
+    if not deterministic:
+        if rng is None:
+            raise ValueError("stochastic dynamics need an rng for the rollout")
+        cdf = np.cumsum(model.P, axis=2)
+        cdf[..., -1] = 1.0
+    else:
+        nxt = model.next_state
+    goal_r = np.where(target, model.desired_reward, model.undesired_reward)  # (C, G)
+    for _ in range(model.max_steps):
+        idx = np.flatnonzero(alive)
+        if len(idx) == 0:
+            break
+        si, ci = s[idx], comp[idx]
+        a = policy[ci, si]
+        tg = model.terminal_goal[si, a]
+        term = tg >= 0
+        safe = np.maximum(tg, 0)
+        ret[idx] += np.where(term, goal_r[ci, safe], model.step_reward)
+        success[idx] = term & target[ci, safe]
+        if deterministic:
+            s2 = nxt[si, a]
+        else:
+            u = rng.random(len(idx))
+            s2 = (cdf[si, a] < u[:, None]).sum(axis=1)
+        s[idx] = np.where(term, si, s2)
+        alive[idx[term]] = False
+    return EpisodeResults(ret, success)
+
+
+def evaluate(model: TabularModel, q: np.ndarray, comps: Compositions, operator: Operator,
+             episodes: Episodes, bounds: tuple[int, int] | None = None,
+             rng: np.random.Generator | None = None) -> EpisodeResults:
+    """Per-episode return and success of ``operator`` composing ``q`` (T, S, G, A).
+
+    The operator is applied to the compositions that occur in ``episodes`` only, over all
+    states, and the agent then acts greedily on the result.
+    """
+    used, inverse = np.unique(episodes.composition, return_inverse=True)
+    composed = compose(q, comps, operator, used, bounds)
+    policy = greedy_actions(composed)  # (C', S)
+    local = Episodes(inverse.reshape(-1), episodes.start)
+    return rollout(model, policy, comps.target[used], local, rng)
+
+
+def evaluate_exact(model: TabularModel, q: np.ndarray, comps: Compositions, operator: Operator,
+                   bounds: tuple[int, int] | None = None):
+    """Exact expected return and success of every (composition, start) pair.
+
+    Returns:
+        (returns, success): each (C, S0) over the model's start states.
+    """
+    which = np.arange(len(comps))
+    policy = greedy_actions(compose(q, comps, operator, which, bounds))
+    v, p = evaluate_policy(model, policy, comps.target)
+    return v[:, model.start_states], p[:, model.start_states]
+
+
+def optimal_episode_returns(model: TabularModel, comps: Compositions,
+                            episodes: Episodes) -> np.ndarray:
+    """Exact optimal step-limited return of each episode's composed task, (E,)."""
+    opt = optimal_returns(model, comps.target)  # (C, S)
+    return opt[episodes.composition, episodes.start]

@@ -1,0 +1,85 @@
+import json
+
+import numpy as np
+import pytest
+
+from neatcomp.cli import main
+
+
+def run(capsys, *argv):
+    code = main(list(argv))
+    out = capsys.readouterr()
+    return code, out.out, out.err
+
+
+def test_train_and_evaluate(tmp_path, capsys):
+    out = tmp_path / "w.npz"
+    code, text, _ = run(capsys, "train-wvf", "--layout", "9x9", "--optimality", "0.5",
+                        "--seed", "0", "--convergence-episodes", "2000", "--out", str(out))
+    assert code == 0 and "trained 1000 episodes" in text
+    code, text, _ = run(capsys, "evaluate", "--wvf", str(out), "--composition", "and",
+                        "--episodes", "500", "--seed", "3", "--json")
+    assert code == 0
+    res = json.loads(text)
+    assert res["episodes"] == 500 and res["ci95"][0] <= res["mean_return"] <= res["ci95"][1]
+    assert 0.0 <= res["success_rate"] <= 1.0
+    assert res["mean_return"] <= res["optimal_mean_return"] + 1e-9
+    code, text, _ = run(capsys, "evaluate", "--wvf", str(out), "--composition", "not",
+                        "--episodes", "200")
+    assert code == 0 and "95% CI" in text and "success rate" in text
+
+
+def test_train_measures_n(tmp_path, capsys):
+    out = tmp_path / "w.npz"
+    code, text, _ = run(capsys, "train-wvf", "--optimality", "1.0", "--seed", "1",
+                        "--out", str(out))
+    assert code == 0
+    from neatcomp.wvf import WVFSet
+
+    meta = WVFSet.load(out).meta
+    assert meta["episodes"] == meta["convergence_episodes"] > 100
+    assert np.allclose(meta["quality"]["quality"][:6], 1.0, atol=0.05)
+
+
+@pytest.mark.parametrize("argv,needle", [
+    (["train-wvf", "--layout", "7x7", "--out", "x.npz"], "--layout"),
+    (["train-wvf", "--slip", "1.2", "--out", "x.npz"], "slip"),
+    (["train-wvf", "--optimality", "0", "--out", "x.npz"], "--optimality"),
+    (["evaluate", "--wvf", "x.npz", "--composition", "xor"], "--composition"),
+    (["evaluate", "--wvf", "x.npz", "--composition", "and", "--episodes", "-4"], "--episodes"),
+])
+def test_bad_arguments_exit_nonzero(capsys, argv, needle):
+    with pytest.raises(SystemExit) as exc:
+        main(argv)
+    assert exc.value.code != 0
+    assert needle in capsys.readouterr().err
+
+
+def test_missing_or_corrupt_wvf(tmp_path, capsys):
+    code, _, err = run(capsys, "evaluate", "--wvf", str(tmp_path / "none.npz"),
+                       "--composition", "and")
+    assert code == 2 and "no such WVF file" in err
+    bad = tmp_path / "bad.npz"
+    bad.write_bytes(b"garbage")
+    code, _, err = run(capsys, "evaluate", "--wvf", str(bad), "--composition", "and")
+    assert code == 2 and "corrupt" in err
+
+
+def test_unknown_operator(vi9, tmp_path, capsys):
+    _, wvf = vi9
+    path = tmp_path / "vi.npz"
+    wvf.save(path)
+    code, _, err = run(capsys, "evaluate", "--wvf", str(path), "--composition", "and",
+                       "--operator", "median")
+    assert code == 2 and "--operator" in err and "fixed" in err
+
+
+def test_console_script_is_installed():
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    exe = Path(sys.executable).parent / "neatcomp"
+    assert exe.exists(), "console script not installed beside the interpreter"
+    proc = subprocess.run([exe, "evaluate", "--help"], capture_output=True, text=True)
+    assert proc.returncode == 0 and "--composition" in proc.stdout
