@@ -73,15 +73,18 @@ def compose(q: np.ndarray, comps: Compositions, operator: Operator, which: np.nd
 
 
 def rollout(model: TabularModel, policy: np.ndarray, target: np.ndarray, episodes: Episodes,
-            rng: np.random.Generator | None = None) -> EpisodeResults:
+            rng: np.random.Generator | None = None,
+            uniforms: np.ndarray | None = None) -> EpisodeResults:
     """Roll out deterministic policies for a batch of episodes in lockstep.
 
     Args:
         policy: (C, S) action of each composition's greedy policy in every state.
         target: (C, G) desired goals of each composition.
         episodes: composition indices into ``policy`` and start states.
-        rng: needed only when the dynamics are stochastic; one uniform per live episode
-            and step is drawn from it.
+        rng: needed only when the dynamics are stochastic (and ``uniforms`` is None); one
+            uniform per live episode and step is drawn from it.
+        uniforms: (E, max_steps) slip noise given per episode and step instead, so that an
+            episode's outcome does not depend on the other episodes of the batch.
     """
     comp = np.asarray(episodes.composition)
     s = np.asarray(episodes.start).copy()
@@ -91,14 +94,14 @@ def rollout(model: TabularModel, policy: np.ndarray, target: np.ndarray, episode
     alive = np.ones(E, dtype=bool)
     deterministic = model.deterministic
     if not deterministic:
-        if rng is None:
-            raise ValueError("stochastic dynamics need an rng for the rollout")
+        if rng is None and uniforms is None:
+            raise ValueError("stochastic dynamics need an rng or uniforms for the rollout")
         cdf = np.cumsum(model.P, axis=2)
         cdf[..., -1] = 1.0
     else:
         nxt = model.next_state
     goal_r = np.where(target, model.desired_reward, model.undesired_reward)  # (C, G)
-    for _ in range(model.max_steps):
+    for step in range(model.max_steps):
         idx = np.flatnonzero(alive)
         if len(idx) == 0:
             break
@@ -112,7 +115,7 @@ def rollout(model: TabularModel, policy: np.ndarray, target: np.ndarray, episode
         if deterministic:
             s2 = nxt[si, a]
         else:
-            u = rng.random(len(idx))
+            u = uniforms[idx, step] if uniforms is not None else rng.random(len(idx))
             s2 = (cdf[si, a] < u[:, None]).sum(axis=1)
         s[idx] = np.where(term, si, s2)
         alive[idx[term]] = False

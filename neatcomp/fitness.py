@@ -1,0 +1,183 @@
+"""Operator fitness for NEAT and the approximations (thesis Algorithm 2, spec S5).
+
+A :class:`OperatorProblem` is one composition type on one WVF set. Fitness of an operator is
+its total return (or number of successes) over ``episodes`` evaluation episodes, each a
+uniform composition of the type and a uniform start state, acting greedily on the composed
+WVF. Sampling modes:
+
+* ``independent`` - each genome draws its own episodes (the thesis);
+* ``shared`` - all genomes of a generation share one draw;
+* ``exact`` - the expectation over every (composition, start) pair, scaled to ``episodes``
+  (policy evaluation, exact under slip too).
+
+Draws come from ``SeedSequence([seed, generation, genome_key])`` (independent) or
+``SeedSequence([seed, generation])`` (shared), so a genome's fitness does not depend on which
+worker or batch computes it: a run gives the same result for any number of workers.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from neatcomp.evaluate import Episodes, operator_inputs, rollout, sample_episodes
+from neatcomp.mdp import TabularModel, evaluate_policy, greedy_actions
+from neatcomp.operators.genome import CompiledGenome, evaluate_structure
+from neatcomp.tasks import Compositions, check_composition
+
+SAMPLING_MODES = ("independent", "shared", "exact")
+FITNESS_KINDS = ("return", "success")
+
+# Genomes are evaluated in chunks of at most this many operator values at once (memory).
+_CHUNK_VALUES = 1 << 22
+
+
+@dataclass
+class OperatorProblem:
+    """What an operator is learned for: one composition type on one WVF set and model.
+
+    Attributes:
+        model: exact model of the environment.
+        q: (T, S, G, A) WVF set.
+        comps: compositions of ``kind`` with operands as rows of ``q``.
+        bounds: (Qmin row, Qmax row).
+        kind: "and", "or" or "not".
+        fitness: "return" or "success".
+        sampling: one of :data:`SAMPLING_MODES`.
+        episodes: evaluation episodes per fitness evaluation.
+        seed: the run's seed (draws of episodes and slip noise).
+    """
+
+    model: TabularModel
+    q: np.ndarray
+    comps: Compositions
+    bounds: tuple[int, int]
+    kind: str
+    fitness: str = "return"
+    sampling: str = "independent"
+    episodes: int = 25
+    seed: int = 0
+
+    def __post_init__(self):
+        check_composition(self.kind)
+        if self.fitness not in FITNESS_KINDS:
+            raise ValueError(f"fitness: unknown {self.fitness!r}; allowed: {list(FITNESS_KINDS)}")
+        if self.sampling not in SAMPLING_MODES:
+            raise ValueError(f"sampling: unknown {self.sampling!r}; allowed: "
+                             f"{list(SAMPLING_MODES)}")
+        if int(self.episodes) < 1:
+            raise ValueError(f"episodes: must be >= 1, got {self.episodes!r}")
+        # Flat operator inputs of every composition over all states: one (C*S*G*A,) array
+        # per operator argument, composition-major.
+        every = np.arange(len(self.comps))
+        self._inputs = [a.reshape(len(every), -1)
+                        for a in operator_inputs(self.q, self.comps, every, self.bounds)]
+        self._sga = self.q.shape[1:]
+
+    @property
+    def n_inputs(self) -> int:
+        return 3 if self.kind == "not" else 2
+
+    def draw(self, generation: int, key: int | None) -> tuple[Episodes, np.ndarray | None]:
+        """Episodes and slip uniforms (E, max_steps) for one genome (key None: shared)."""
+        parts = [int(self.seed), int(generation)] + ([] if key is None else [int(key)])
+        rng = np.random.default_rng(np.random.SeedSequence(parts))
+        eps = sample_episodes(rng, int(self.episodes), len(self.comps), self.model.start_states)
+        uniforms = None
+        if not self.model.deterministic:
+            uniforms = rng.random((int(self.episodes), self.model.max_steps))
+        return eps, uniforms
+
+    def policies(self, structure: tuple, params: np.ndarray, which: np.ndarray) -> np.ndarray:
+        """Greedy policies (P, C', S) of P genomes sharing ``structure`` on compositions
+        ``which``."""
+        inputs = [x[which].reshape(-1) for x in self._inputs]
+        cols = params.T[:, :, None]  # (K, P, 1): one column of parameters per genome
+        out = evaluate_structure(structure, cols, inputs)  # (P, C'*S*G*A)
+        out = out.reshape((len(params), len(which)) + self._sga)
+        return greedy_actions(out)
+
+    def fitness_of(self, compiled: Sequence[CompiledGenome], keys: Sequence[int],
+                   generation: int) -> np.ndarray:
+        """Fitness of each genome, (P,): total return or successes over the episodes."""
+        return self.fitness_of_operators(
+            [(c.structure, c.params) for c in compiled], keys, generation)
+
+    def fitness_of_operators(self, specs, keys, generation: int) -> np.ndarray:
+        """Like :meth:`fitness_of` for (structure, params) pairs."""
+        P = len(specs)
+        E = int(self.episodes)
+        S = self.model.n_states
+        C = len(self.comps)
+        if self.sampling == "exact":
+            draws = None
+        elif self.sampling == "shared":
+            shared = self.draw(generation, None)
+            draws = [shared] * P
+        else:
+            draws = [self.draw(generation, k) for k in keys]
+        # Which compositions each genome needs.
+        needed = [np.arange(C) if draws is None else np.unique(d[0].composition) for d in draws]
+        rows: list[np.ndarray] = [None] * P  # policy rows of each genome, (C_i, S)
+        groups: dict[tuple, list[int]] = {}
+        for i, (structure, _) in enumerate(specs):
+            groups.setdefault(structure, []).append(i)
+        per_value = int(np.prod(self._sga))
+        for structure, idx in groups.items():
+            start = 0
+            while start < len(idx):
+                # Grow the chunk while the union of needed compositions fits the budget.
+                stop = start + 1
+                union = needed[idx[start]]
+                while stop < len(idx):
+                    cand = np.union1d(union, needed[idx[stop]])
+                    if (stop - start + 1) * len(cand) * per_value > _CHUNK_VALUES:
+                        break
+                    union = cand
+                    stop += 1
+                chunk = idx[start:stop]
+                params = np.stack([specs[i][1] for i in chunk])
+                pol = self.policies(structure, params, union)  # (len(chunk), |union|, S)
+                for j, i in enumerate(chunk):
+                    rows[i] = pol[j, np.searchsorted(union, needed[i])]
+                start = stop
+        if draws is None:
+            policy = np.concatenate(rows)  # (P*C, S)
+            target = np.tile(self.comps.target, (P, 1))
+            v, p = evaluate_policy(self.model, policy, target)
+            vals = (v if self.fitness == "return" else p)[:, self.model.start_states]
+            return E * vals.reshape(P, -1).mean(axis=1)
+        # One lockstep rollout of every genome's episodes.
+        offsets = np.cumsum([0] + [len(r) for r in rows[:-1]])
+        policy = np.concatenate(rows)
+        target = self.comps.target[np.concatenate(needed)]
+        comp_rows = np.concatenate([
+            off + np.searchsorted(needed[i], draws[i][0].composition)
+            for i, off in enumerate(offsets)])
+        starts = np.concatenate([d[0].start for d in draws])
+        uniforms = None if draws[0][1] is None else np.concatenate([d[1] for d in draws])
+        res = rollout(self.model, policy, target, Episodes(comp_rows, starts),
+                      uniforms=uniforms)
+        vals = res.returns if self.fitness == "return" else res.success.astype(float)
+        return vals.reshape(P, E).sum(axis=1)
+
+    def fitness_of_callable(self, operator, generation: int = 0, key: int | None = None) -> float:
+        """Fitness of a plain array operator (fixed, approximations) under the same rules."""
+        from neatcomp.evaluate import compose
+
+        E = int(self.episodes)
+        if self.sampling == "exact":
+            which = np.arange(len(self.comps))
+            policy = greedy_actions(compose(self.q, self.comps, operator, which, self.bounds))
+            v, p = evaluate_policy(self.model, policy, self.comps.target)
+            vals = (v if self.fitness == "return" else p)[:, self.model.start_states]
+            return float(E * vals.mean())
+        eps, uniforms = self.draw(generation, None if self.sampling == "shared" else key)
+        used, inverse = np.unique(eps.composition, return_inverse=True)
+        policy = greedy_actions(compose(self.q, self.comps, operator, used, self.bounds))
+        res = rollout(self.model, policy, self.comps.target[used],
+                      Episodes(inverse.reshape(-1), eps.start), uniforms=uniforms)
+        vals = res.returns if self.fitness == "return" else res.success.astype(float)
+        return float(vals.sum())

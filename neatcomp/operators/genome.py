@@ -1,0 +1,287 @@
+"""NEAT genomes compiled to array code (spec S4), equal bit for bit to neat-python.
+
+:func:`compile_genome` reads the network exactly as ``neat.nn.FeedForwardNetwork.create``
+builds it (same node order, same link order, same pruning of nodes that cannot reach the
+output) and evaluates it over numpy arrays, reproducing each Python float operation of
+``FeedForwardNetwork.activate``: the clamps written with ``min``/``max`` (NaN included),
+summation order (and Python 3.12's compensated ``sum``), and the C library's ``exp``,
+``tanh``, ``sin`` and ``log`` (numpy's SIMD versions differ from it by an ulp).
+
+A compiled genome splits into a hashable :attr:`CompiledGenome.structure` and a parameter
+vector, so that all genomes of a generation that share a structure are evaluated together,
+one row of parameters each (:func:`evaluate_many`).
+"""
+
+from __future__ import annotations
+
+import math
+import sys
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+try:  # the C helper built with the package; the fallback is exact but slower
+    from neatcomp.operators import _libm
+except ImportError:  # pragma: no cover - exercised only where no compiler was available
+    _libm = None
+
+_NEUMAIER_SUM = sys.version_info >= (3, 12)  # builtin sum() of floats is compensated there
+
+SUPPORTED_ACTIVATIONS = ("sigmoid", "tanh", "sin", "relu", "softplus", "identity", "abs",
+                         "clamped", "hat", "lelu")
+SUPPORTED_AGGREGATIONS = ("sum", "product", "max", "min", "maxabs", "median", "mean")
+
+
+# --- exact element-wise libm -----------------------------------------------------------------
+def _libm_apply(name: str, x: np.ndarray) -> np.ndarray:
+    x = np.ascontiguousarray(x, dtype=np.float64)
+    out = np.empty_like(x)
+    if _libm is not None:
+        getattr(_libm, name)(x, out)
+        return out
+    fn = getattr(math, name)
+    out.reshape(-1)[:] = np.fromiter(map(fn, x.reshape(-1).tolist()), dtype=np.float64,
+                                     count=x.size)
+    return out
+
+
+def _clamp(z: np.ndarray, lo: float, hi: float) -> np.ndarray:
+    """Python's ``max(lo, min(hi, z))``: min keeps ``hi`` unless z < hi (so NaN -> hi)."""
+    z = np.where(z < hi, z, hi)
+    return np.where(z > lo, z, lo)
+
+
+def _sigmoid(z):
+    z = _clamp(5.0 * z, -60.0, 60.0)
+    return 1.0 / (1.0 + _libm_apply("exp", -z))
+
+
+def _tanh(z):
+    return _libm_apply("tanh", _clamp(2.5 * z, -60.0, 60.0))
+
+
+def _sin(z):
+    return _libm_apply("sin", _clamp(5.0 * z, -60.0, 60.0))
+
+
+def _relu(z):
+    return np.where(z > 0.0, z, 0.0)
+
+
+def _softplus(z):
+    z = _clamp(5.0 * z, -60.0, 60.0)
+    return 0.2 * _libm_apply("log", 1.0 + _libm_apply("exp", z))
+
+
+def _identity(z):
+    return z
+
+
+def _abs(z):
+    return np.abs(z)
+
+
+def _clamped(z):
+    return _clamp(z, -1.0, 1.0)
+
+
+def _hat(z):
+    v = 1.0 - np.abs(z)
+    return np.where(v > 0.0, v, 0.0)  # max(0.0, v) keeps 0.0 unless v > 0
+
+
+def _lelu(z):
+    return np.where(z > 0.0, z, 0.005 * z)
+
+
+ACTIVATIONS = {"sigmoid": _sigmoid, "tanh": _tanh, "sin": _sin, "relu": _relu,
+               "softplus": _softplus, "identity": _identity, "abs": _abs, "clamped": _clamped,
+               "hat": _hat, "lelu": _lelu}
+
+
+# --- aggregations, in the order Python's builtins visit the terms ------------------------------
+def _sum(terms: list[np.ndarray]) -> np.ndarray | float:
+    if not terms:
+        return 0.0
+    acc = 0.0 + terms[0]  # sum() starts from the int 0: 0 + (-0.0) is 0.0
+    if not _NEUMAIER_SUM:
+        for t in terms[1:]:
+            acc = acc + t
+        return acc
+    comp = np.zeros_like(acc)
+    for t in terms[1:]:
+        total = acc + t
+        comp = comp + np.where(np.abs(acc) >= np.abs(t), (acc - total) + t, (t - total) + acc)
+        acc = total
+    return np.where((comp != 0) & np.isfinite(comp), acc + comp, acc)
+
+
+def _product(terms):
+    acc = 1.0
+    for t in terms:
+        acc = acc * t
+    return acc
+
+
+def _max(terms):
+    if not terms:
+        return 0.0
+    acc = terms[0]
+    for t in terms[1:]:
+        acc = np.where(t > acc, t, acc)
+    return acc
+
+
+def _min(terms):
+    if not terms:
+        return 0.0
+    acc = terms[0]
+    for t in terms[1:]:
+        acc = np.where(t < acc, t, acc)
+    return acc
+
+
+def _maxabs(terms):
+    if not terms:
+        return 0.0
+    acc = terms[0]
+    for t in terms[1:]:
+        acc = np.where(np.abs(t) > np.abs(acc), t, acc)
+    return acc
+
+
+def _mean(terms):
+    if not terms:
+        return 0.0
+    return _sum(terms) / len(terms)
+
+
+def _median(terms):
+    if not terms:
+        return 0.0
+    if len(terms) <= 2:
+        return _mean(terms)
+    stacked = np.sort(np.stack(np.broadcast_arrays(*terms)), axis=0)
+    n = len(terms)
+    if n % 2 == 1:
+        return stacked[n // 2]
+    return (stacked[n // 2 - 1] + stacked[n // 2]) / 2.0
+
+
+AGGREGATIONS = {"sum": _sum, "product": _product, "max": _max, "min": _min, "maxabs": _maxabs,
+                "median": _median, "mean": _mean}
+
+
+# --- compilation ---------------------------------------------------------------------------------
+class GenomeCompileError(ValueError):
+    """A genome uses an activation or aggregation the compiler does not reproduce."""
+
+
+@dataclass(frozen=True)
+class CompiledGenome:
+    """A feed-forward NEAT network as array code.
+
+    Attributes:
+        structure: hashable description without parameters: (input keys, output key,
+            nodes), each node (key, activation, aggregation, source keys of its links).
+        params: (K,) float64: for each node in order its bias, response, link weights.
+    """
+
+    structure: tuple
+    params: np.ndarray
+
+    @property
+    def n_inputs(self) -> int:
+        return len(self.structure[0])
+
+    @property
+    def n_nodes(self) -> int:
+        return len(self.structure[2])
+
+    @property
+    def n_links(self) -> int:
+        return sum(len(node[3]) for node in self.structure[2])
+
+    def __call__(self, *inputs) -> np.ndarray:
+        """Network output for inputs broadcast together; returns their common shape."""
+        if len(inputs) != self.n_inputs:
+            raise ValueError(f"expected {self.n_inputs} inputs, got {len(inputs)}")
+        arrays = np.broadcast_arrays(*[np.asarray(x, dtype=np.float64) for x in inputs])
+        shape = arrays[0].shape
+        flat = [a.reshape(-1) for a in arrays]
+        out = evaluate_structure(self.structure, self.params, flat)
+        return np.broadcast_to(out, flat[0].shape).reshape(shape)
+
+
+def compile_genome(genome, config) -> CompiledGenome:
+    """Compile a ``neat.DefaultGenome`` to a :class:`CompiledGenome`.
+
+    The network is the one ``neat.nn.FeedForwardNetwork.create(genome, config)`` builds, so
+    its node evaluation order and link order are neat-python's own.
+    """
+    from neat.nn import FeedForwardNetwork
+
+    gc = config.genome_config
+    net = FeedForwardNetwork.create(genome, config)
+    act_names = {id(f): name for name, f in gc.activation_defs.functions.items()}
+    agg_names = {id(f): name for name, f in gc.aggregation_function_defs.functions.items()}
+    nodes = []
+    params: list[float] = []
+    for key, act, agg, bias, response, links in net.node_evals:
+        act_name = act_names.get(id(act))
+        agg_name = agg_names.get(id(agg))
+        if act_name not in ACTIVATIONS:
+            raise GenomeCompileError(f"activation {act_name!r} of node {key} is not supported; "
+                                     f"supported: {list(SUPPORTED_ACTIVATIONS)}")
+        if agg_name not in AGGREGATIONS:
+            raise GenomeCompileError(f"aggregation {agg_name!r} of node {key} is not supported;"
+                                     f" supported: {list(SUPPORTED_AGGREGATIONS)}")
+        nodes.append((int(key), act_name, agg_name, tuple(int(i) for i, _ in links)))
+        params.extend([float(bias), float(response)] + [float(w) for _, w in links])
+    if len(net.output_nodes) != 1:
+        raise GenomeCompileError("operators have exactly one output")
+    structure = (tuple(int(k) for k in net.input_nodes), int(net.output_nodes[0]), tuple(nodes))
+    return CompiledGenome(structure, np.array(params, dtype=np.float64))
+
+
+def evaluate_structure(structure: tuple, params: np.ndarray,
+                       inputs: Sequence[np.ndarray]) -> np.ndarray:
+    """Outputs of networks sharing ``structure``.
+
+    Args:
+        params: (K, ...) parameters; ``params[j]`` broadcasts against the inputs, e.g.
+            (K,) for one genome, (K, P, 1) for P genomes on shared (N,) inputs.
+        inputs: one array per network input, all of one shape.
+    Returns:
+        outputs, of the broadcast shape of inputs and parameters.
+    """
+    input_keys, output_key, nodes = structure
+    values: dict[int, np.ndarray] = {k: x for k, x in zip(input_keys, inputs, strict=True)}
+    col = 0
+    for key, act, agg, sources in nodes:
+        bias, response = params[col], params[col + 1]
+        terms = [values[src] * params[col + 2 + k] for k, src in enumerate(sources)]
+        col += 2 + len(sources)
+        s = AGGREGATIONS[agg](terms)
+        values[key] = ACTIVATIONS[act](bias + response * s)
+    out = values.get(output_key)
+    shape = np.broadcast_shapes(*(np.shape(x) for x in inputs), np.shape(params[0])) \
+        if len(params) else np.broadcast_shapes(*(np.shape(x) for x in inputs))
+    if out is None:  # output never evaluated: activate() reports its initial 0.0
+        return np.zeros(shape)
+    return np.broadcast_to(out, np.broadcast_shapes(np.shape(out), shape))
+
+
+def evaluate_many(compiled: Sequence[CompiledGenome], inputs: Sequence[np.ndarray]) -> np.ndarray:
+    """Outputs (len(compiled), N) of many genomes on (N,) inputs, one batched pass per
+    shared structure."""
+    N = len(inputs[0])
+    out = np.empty((len(compiled), N))
+    groups: dict[tuple, list[int]] = {}
+    for i, c in enumerate(compiled):
+        groups.setdefault(c.structure, []).append(i)
+    for structure, idx in groups.items():
+        params = np.stack([compiled[i].params for i in idx]).T[:, :, None]
+        out[idx] = evaluate_structure(structure, params, inputs)
+    return out
