@@ -67,11 +67,32 @@ def build_parser() -> argparse.ArgumentParser:
                     help="checkpoint spacing of the convergence measurement (default 50; 500 "
                          "on 13x13)")
 
+    lo = sub.add_parser("learn-operator", help="evolve a NEAT operator on a WVF set")
+    lo.add_argument("--wvf", required=True)
+    lo.add_argument("--composition", choices=["and", "or", "not"], required=True)
+    lo.add_argument("--fitness", choices=["return", "success"], default="return")
+    lo.add_argument("--sampling", choices=["independent", "shared", "exact"],
+                    default="independent")
+    lo.add_argument("--generations", type=_positive_int, required=True)
+    lo.add_argument("--population", type=int, required=True)
+    lo.add_argument("--episodes", type=_positive_int, required=True,
+                    help="evaluation episodes per fitness evaluation")
+    lo.add_argument("--seed", type=int, default=0)
+    lo.add_argument("--n-jobs", type=_positive_int, default=1)
+    lo.add_argument("--checkpoint-every", type=int, default=0,
+                    help="write a checkpoint every k generations (0: never); a rerun resumes")
+    lo.add_argument("--validation-episodes", type=_positive_int, default=1000)
+    lo.add_argument("--neat-params", default=None,
+                    help="JSON file of further NEAT params (keys of neatcomp.evolve.NEATParams)")
+    lo.add_argument("--no-progress", action="store_true")
+    lo.add_argument("--out", required=True, help="run folder")
+
     ev = sub.add_parser("evaluate", help="test an operator on a WVF set")
     ev.add_argument("--wvf", required=True)
     ev.add_argument("--composition", choices=["and", "or", "not"], required=True)
     ev.add_argument("--operator", default="fixed",
-                    help="'fixed' (the Boolean algebra)")
+                    help="fixed | boltzmann:ALPHA | logsumexp:ALPHA | mellowmax:ALPHA | a "
+                         "learn-operator run folder")
     ev.add_argument("--episodes", type=_positive_int, default=10_000)
     ev.add_argument("--seed", type=int, default=1)
     ev.add_argument("--json", action="store_true", help="print one JSON object")
@@ -127,11 +148,75 @@ def load_wvf_and_model(path):
 
 
 def resolve_operator(spec: str, kind: str):
-    from neatcomp.operators import fixed_operator
+    from neatcomp.operators.registry import parse_operator
 
-    if spec == "fixed":
-        return fixed_operator(kind)
-    raise CLIError(f"--operator: unknown operator {spec!r}; allowed: fixed")
+    return parse_operator(spec, kind)
+
+
+def cmd_learn_operator(args) -> dict:
+    from pathlib import Path
+
+    from neatcomp.evaluate import select_on_validation
+    from neatcomp.evolve import NEATParams, run_neat, save_run, write_atomic
+    from neatcomp.fitness import OperatorProblem
+    from neatcomp.operators.registry import learned_candidates
+
+    extra = {}
+    if args.neat_params:
+        try:
+            extra = json.loads(Path(args.neat_params).read_text())
+        except (OSError, json.JSONDecodeError) as err:
+            raise CLIError(f"--neat-params: cannot read {args.neat_params}: {err}") from err
+    params = NEATParams.from_dict({**extra, "population": args.population,
+                                   "generations": args.generations})
+    wvf, model = load_wvf_and_model(args.wvf)
+    problem = OperatorProblem(model, wvf.q, wvf.compositions(args.composition), wvf.bounds,
+                              args.composition, fitness=args.fitness, sampling=args.sampling,
+                              episodes=args.episodes, seed=args.seed)
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "summary.json").unlink(missing_ok=True)  # the folder is complete once it exists
+    meta = {"wvf": str(args.wvf), "composition": args.composition, "fitness": args.fitness,
+            "sampling": args.sampling, "episodes": args.episodes, "seed": args.seed,
+            "n_jobs": args.n_jobs, "neat": params.to_dict(), "env": wvf.meta.get("env")}
+    write_atomic(out / "run.json", json.dumps(meta, indent=2).encode())
+    live = _live(out / "dvclive")
+
+    def log(row):
+        if live is not None:
+            for k, v in row.items():
+                if k != "generation":
+                    live.log_metric(k, v)
+            live.next_step()
+
+    result = run_neat(problem, params, args.seed, config_path=out / "config.ini",
+                      n_jobs=args.n_jobs, checkpoint_dir=out / "checkpoints",
+                      checkpoint_every=args.checkpoint_every, on_generation=log,
+                      progress=not args.no_progress)
+    if live is not None:
+        live.end()
+    summary = save_run(out, result, meta)
+    chosen, scores = select_on_validation(model, wvf.q, problem.comps, wvf.bounds,
+                                          learned_candidates(out), args.validation_episodes,
+                                          args.seed, args.fitness)
+    write_atomic(out / "selection.json", json.dumps(
+        {"selected": chosen, "validation_episodes": args.validation_episodes,
+         "metric": args.fitness, "scores": scores}, indent=2).encode())
+    # summary.json last: its presence marks a complete run folder.
+    write_atomic(out / "summary.json", json.dumps({**summary, "selected": chosen},
+                                                   indent=2).encode())
+    return {"out": str(out), "best_fitness": summary["best_fitness"], "selected": chosen,
+            "wall_seconds": summary["wall_seconds"], "eval_seconds": summary["eval_seconds"],
+            "neat_seconds": summary["neat_seconds"]}
+
+
+def _live(path):
+    """A dvclive logger writing under ``path`` (no git or DVC experiment side effects)."""
+    try:
+        from dvclive import Live
+    except ImportError:  # pragma: no cover - dvclive is a declared dependency
+        return None
+    return Live(dir=str(path), save_dvc_exp=False, dvcyaml=None, report=None)
 
 
 def cmd_evaluate(args) -> dict:
@@ -158,6 +243,8 @@ def main(argv=None) -> int:
     try:
         if args.command == "train-wvf":
             out = cmd_train_wvf(args)
+        elif args.command == "learn-operator":
+            out = cmd_learn_operator(args)
         else:
             out = cmd_evaluate(args)
     except (CLIError, ValueError) as err:
@@ -172,6 +259,10 @@ def main(argv=None) -> int:
               f"{out['ci95'][1]:.4f}]")
         print(f"  success rate  {out['success_rate']:.4f}")
         print(f"  optimum       {out['optimal_mean_return']:.4f}")
+    elif args.command == "learn-operator":
+        print(f"wrote {out['out']}: best training fitness {out['best_fitness']:.2f}, selected "
+              f"{out['selected']} on validation; {out['wall_seconds']:.1f}s "
+              f"(evaluation {out['eval_seconds']:.1f}s, neat-python {out['neat_seconds']:.1f}s)")
     else:
         print(f"wrote {out['out']}: N = {out['convergence_episodes']}, trained "
               f"{out['episodes']} episodes, mean base-task quality {out['mean_quality']:.3f}")

@@ -155,3 +155,46 @@ def optimal_episode_returns(model: TabularModel, comps: Compositions,
     """Exact optimal step-limited return of each episode's composed task, (E,)."""
     opt = optimal_returns(model, comps.target)  # (C, S)
     return opt[episodes.composition, episodes.start]
+
+
+# --- the testing phase (spec S6) ----------------------------------------------------------------
+VALIDATION_STREAM = 1
+TEST_STREAM = 2
+
+
+def draw_episodes(model: TabularModel, n_compositions: int, n: int, seed: int,
+                  stream: int) -> tuple[Episodes, np.ndarray | None]:
+    """``n`` episodes and their slip noise (E, max_steps) from ``SeedSequence([seed, stream])``.
+
+    Stream 1 is validation, 2 is test; training draws use stream 0 (see
+    :mod:`neatcomp.fitness`), so the three never share episodes.
+    """
+    rng = np.random.default_rng(np.random.SeedSequence([int(seed), int(stream)]))
+    eps = sample_episodes(rng, n, n_compositions, model.start_states)
+    uniforms = None if model.deterministic else rng.random((n, model.max_steps))
+    return eps, uniforms
+
+
+def evaluate_on(model: TabularModel, q: np.ndarray, comps: Compositions, operator: Operator,
+                bounds, episodes: Episodes, uniforms: np.ndarray | None) -> EpisodeResults:
+    """:func:`evaluate` with fixed slip noise, so every operator meets the same episodes."""
+    used, inverse = np.unique(episodes.composition, return_inverse=True)
+    policy = greedy_actions(compose(q, comps, operator, used, bounds))
+    return rollout(model, policy, comps.target[used], Episodes(inverse.reshape(-1),
+                   episodes.start), uniforms=uniforms)
+
+
+def select_on_validation(model: TabularModel, q: np.ndarray, comps: Compositions, bounds,
+                         candidates: list[tuple[str, Operator]], n_episodes: int, seed: int,
+                         metric: str = "return") -> tuple[str, dict]:
+    """The candidate with the best mean ``metric`` on validation episodes (never test).
+
+    Ties go to the earlier candidate. Returns (name, {name: validation score}).
+    """
+    eps, uni = draw_episodes(model, len(comps), n_episodes, seed, VALIDATION_STREAM)
+    scores = {}
+    for name, op in candidates:
+        res = evaluate_on(model, q, comps, op, bounds, eps, uni)
+        scores[name] = float((res.returns if metric == "return" else res.success).mean())
+    best = max(scores, key=lambda k: (scores[k], -list(scores).index(k)))
+    return best, scores

@@ -45,12 +45,12 @@ class NEATParams:
     """Generations to run."""
     activations: tuple[str, ...] = S4_ACTIVATIONS
     """activation_options (spec S4)."""
-    activation_default: str = "identity"
+    activation_default: str = "random"
     activation_mutate_rate: float = 0.1
     aggregations: tuple[str, ...] = ("sum",)
     aggregation_mutate_rate: float = 0.0
     initial_connection: str = "full_direct"
-    num_hidden: int = 0
+    num_hidden: int = 1
     conn_add_prob: float = 0.3
     conn_delete_prob: float = 0.2
     node_add_prob: float = 0.2

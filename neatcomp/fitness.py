@@ -10,8 +10,9 @@ WVF. Sampling modes:
 * ``exact`` - the expectation over every (composition, start) pair, scaled to ``episodes``
   (policy evaluation, exact under slip too).
 
-Draws come from ``SeedSequence([seed, generation, genome_key])`` (independent) or
-``SeedSequence([seed, generation])`` (shared), so a genome's fitness does not depend on which
+Draws come from ``SeedSequence([seed, 0, generation, genome_key])`` (independent) or
+``SeedSequence([seed, 0, generation])`` (shared); validation and test episodes use the
+streams 1 and 2 of the same seed (:mod:`neatcomp.evaluate`), so they never overlap. Hence a genome's fitness does not depend on which
 worker or batch computes it: a run gives the same result for any number of workers.
 """
 
@@ -28,6 +29,7 @@ from neatcomp.operators.genome import CompiledGenome, evaluate_structure
 from neatcomp.tasks import Compositions, check_composition
 
 SAMPLING_MODES = ("independent", "shared", "exact")
+TRAINING_STREAM = 0
 FITNESS_KINDS = ("return", "success")
 
 # Genomes are evaluated in chunks of at most this many operator values at once (memory).
@@ -82,7 +84,9 @@ class OperatorProblem:
 
     def draw(self, generation: int, key: int | None) -> tuple[Episodes, np.ndarray | None]:
         """Episodes and slip uniforms (E, max_steps) for one genome (key None: shared)."""
-        parts = [int(self.seed), int(generation)] + ([] if key is None else [int(key)])
+        parts = [int(self.seed), TRAINING_STREAM, int(generation)]
+        if key is not None:
+            parts.append(int(key))
         rng = np.random.default_rng(np.random.SeedSequence(parts))
         eps = sample_episodes(rng, int(self.episodes), len(self.comps), self.model.start_states)
         uniforms = None
@@ -119,7 +123,10 @@ class OperatorProblem:
         else:
             draws = [self.draw(generation, k) for k in keys]
         # Which compositions each genome needs.
-        needed = [np.arange(C) if draws is None else np.unique(d[0].composition) for d in draws]
+        if draws is None:
+            needed = [np.arange(C)] * P
+        else:
+            needed = [np.unique(d[0].composition) for d in draws]
         rows: list[np.ndarray] = [None] * P  # policy rows of each genome, (C_i, S)
         groups: dict[tuple, list[int]] = {}
         for i, (structure, _) in enumerate(specs):

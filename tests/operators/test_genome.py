@@ -6,8 +6,12 @@ import numpy as np
 import pytest
 
 from neatcomp.evolve import NEATParams, load_neat_config, neat_config_text
-from neatcomp.operators.genome import (SUPPORTED_AGGREGATIONS, GenomeCompileError,
-                                       compile_genome, evaluate_many)
+from neatcomp.operators.genome import (
+    SUPPORTED_AGGREGATIONS,
+    GenomeCompileError,
+    compile_genome,
+    evaluate_many,
+)
 
 ALL_ACTS = ("sigmoid", "relu", "tanh", "sin", "softplus", "identity", "abs")
 

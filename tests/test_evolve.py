@@ -1,0 +1,197 @@
+import json
+
+import numpy as np
+import pytest
+
+from neatcomp.evaluate import (
+    Episodes,
+    draw_episodes,
+    evaluate_on,
+    optimal_episode_returns,
+    rollout,
+    select_on_validation,
+)
+from neatcomp.evolve import NEATParams, load_neat_config, run_neat
+from neatcomp.fitness import OperatorProblem
+from neatcomp.mdp import greedy_actions
+from neatcomp.operators import fixed_operator
+from neatcomp.operators.genome import compile_genome
+from tests.operators.test_genome import grown_genomes, make_config
+
+
+def problem(vi, kind="and", **kw):
+    model, wvf = vi
+    return OperatorProblem(model, wvf.q, wvf.compositions(kind), wvf.bounds, kind, **kw)
+
+
+def _genomes(tmp_path, n_inputs=2, n=12):
+    config = make_config(tmp_path, n_inputs, aggregations=("sum",))
+    return [compile_genome(g, config) for g in grown_genomes(config, n, 5, max_mutations=8)]
+
+
+def test_exact_fitness_is_mean_of_independent_over_all_pairs(vi9, tmp_path):
+    model, wvf = vi9
+    exact = problem(vi9, sampling="exact", episodes=25)
+    comps = exact.comps
+    compiled = _genomes(tmp_path)
+    f_exact = exact.fitness_of(compiled, list(range(len(compiled))), generation=0)
+    # Every (composition, start) pair as one episode, rolled out independently.
+    C, S0 = len(comps), len(model.start_states)
+    pairs = Episodes(np.repeat(np.arange(C), S0), np.tile(model.start_states, C))
+    for c, fe in zip(compiled, f_exact, strict=True):
+        policy = greedy_actions(np.stack([c(*[a[k] for a in exact._inputs]).reshape(
+            wvf.q.shape[1:]) for k in range(C)]))
+        res = rollout(model, policy, comps.target, pairs)
+        assert fe == pytest.approx(25 * res.returns.mean(), abs=1e-9)
+
+
+def test_exact_fitness_under_slip_is_expected_independent_fitness(tmp_path):
+    from tests.conftest import _vi_set
+
+    vi = _vi_set("9x9", slip=0.2)
+    compiled = _genomes(tmp_path, n=3)
+    exact = problem(vi, sampling="exact", episodes=25).fitness_of(compiled, [0, 1, 2], 0)
+    ind = problem(vi, sampling="independent", episodes=25)
+    draws = np.array([ind.fitness_of(compiled, [k, k, k], 0) for k in range(400)])
+    se = draws.std(axis=0) / np.sqrt(len(draws))
+    assert np.all(np.abs(draws.mean(axis=0) - exact) < 4 * se + 1e-9)
+
+
+def test_fixed_operator_fitness_matches_evaluator(vi9):
+    prob = problem(vi9, sampling="independent", episodes=25, seed=3)
+    eps, _ = prob.draw(generation=4, key=9)
+    model, wvf = vi9
+    from neatcomp.evaluate import evaluate
+
+    res = evaluate(model, wvf.q, prob.comps, fixed_operator("and"), eps, wvf.bounds)
+    assert prob.fitness_of_callable(fixed_operator("and"), 4, 9) == pytest.approx(
+        res.returns.sum())
+
+
+def test_sampling_modes_draws(vi9, tmp_path):
+    compiled = _genomes(tmp_path, n=2)
+    shared = problem(vi9, sampling="shared", episodes=10)
+    same = [compiled[0], compiled[0]]
+    f = shared.fitness_of(same, [1, 2], 0)
+    assert f[0] == f[1]  # shared draws: same genome, same fitness
+    ind = problem(vi9, sampling="independent", episodes=10)
+    g = ind.fitness_of(same, [1, 2], 0)
+    assert ind.fitness_of(same, [1, 2], 0).tolist() == g.tolist()  # keyed draws repeat
+    e1, _ = ind.draw(0, 1)
+    e2, _ = ind.draw(0, 2)
+    assert not np.array_equal(e1.start, e2.start)
+
+
+def _run(vi, tmp_path, name, **kw):
+    params = NEATParams(population=kw.pop("population", 30), generations=kw.pop("generations", 8))
+    prob = problem(vi, sampling=kw.pop("sampling", "independent"), episodes=10, seed=11)
+    return run_neat(prob, params, seed=11, config_path=tmp_path / f"{name}.ini", **kw)
+
+
+def _fingerprint(result):
+    return [(k, f, g, sorted((ck, c.weight, c.enabled) for ck, c in gen.connections.items()),
+             sorted((nk, n.bias, n.activation) for nk, n in gen.nodes.items()))
+            for k, f, g, gen in result.hall_of_fame + [result.final_best]]
+
+
+def test_same_seed_same_genomes_for_one_or_two_workers(vi9, tmp_path):
+    a = _run(vi9, tmp_path, "a", n_jobs=1)
+    b = _run(vi9, tmp_path, "b", n_jobs=2)
+    assert _fingerprint(a) == _fingerprint(b)
+    assert a.history == b.history
+    c = _run(vi9, tmp_path, "c", n_jobs=1)
+    assert _fingerprint(a) == _fingerprint(c)
+
+
+def test_killed_and_resumed_run_equals_uninterrupted(vi9, tmp_path):
+    full = _run(vi9, tmp_path, "full", generations=12)
+    ck = tmp_path / "ck"
+    assert _run(vi9, tmp_path, "part", generations=12, checkpoint_dir=ck, checkpoint_every=3,
+                stop_after=7) is None  # "killed" after the checkpoint at generation 6
+    assert (ck / "checkpoint.pkl").exists()
+    resumed = _run(vi9, tmp_path, "part", generations=12, checkpoint_dir=ck, checkpoint_every=3)
+    assert _fingerprint(resumed) == _fingerprint(full)
+    assert resumed.history == full.history
+
+
+def test_checkpoint_of_another_run_is_refused(vi9, tmp_path):
+    ck = tmp_path / "ck"
+    _run(vi9, tmp_path, "x", generations=6, checkpoint_dir=ck, checkpoint_every=2, stop_after=3)
+    with pytest.raises(ValueError, match="another run"):
+        _run(vi9, tmp_path, "x", generations=6, population=31, checkpoint_dir=ck,
+             checkpoint_every=2)
+
+
+def test_neat_finds_near_optimal_and_on_optimal_wvfs(vi9, tmp_path):
+    """min is expressible (relu + identity), so a modest run gets within 2% of optimum."""
+    model, wvf = vi9
+    prob = problem(vi9, sampling="exact", episodes=25, seed=0)
+    result = run_neat(prob, NEATParams(population=50, generations=30), seed=0,
+                      config_path=tmp_path / "c.ini")
+    cands = [(f"best_{i:02d}", compile_genome(g, result.config))
+             for i, (_, _, _, g) in enumerate(result.hall_of_fame)]
+    cands.append(("final_best", compile_genome(result.final_best[3], result.config)))
+    chosen, _ = select_on_validation(model, wvf.q, prob.comps, wvf.bounds, cands, 1000, 0)
+    eps, uni = draw_episodes(model, len(prob.comps), 10_000, 0, stream=2)
+    learned = evaluate_on(model, wvf.q, prob.comps, dict(cands)[chosen], wvf.bounds, eps, uni)
+    optimum = optimal_episode_returns(model, prob.comps, eps).mean()
+    assert learned.returns.mean() >= optimum - 0.02 * abs(optimum)
+
+
+@pytest.mark.parametrize("kwargs,match", [
+    ({"population": 1}, "neat.population"),
+    ({"population": -3}, "neat.population"),
+    ({"generations": 0}, "neat.generations"),
+    ({"activations": ("relu", "cube")}, "neat.activations"),
+    ({"survival_threshold": 1.5}, "neat.survival_threshold"),
+])
+def test_invalid_neat_params(kwargs, match):
+    with pytest.raises(ValueError, match=match):
+        NEATParams(**kwargs)
+
+
+def test_unknown_neat_key():
+    with pytest.raises(ValueError, match="unknown keys"):
+        NEATParams.from_dict({"populaton": 10})
+
+
+def test_config_ini_is_saved_and_loadable(vi9, tmp_path):
+    _run(vi9, tmp_path, "cfg", generations=2)
+    cfg = load_neat_config(tmp_path / "cfg.ini")
+    assert cfg.pop_size == 30 and cfg.genome_config.num_inputs == 2
+
+
+def test_cli_learn_operator_folder(vi9, tmp_path, capsys):
+    from neatcomp.cli import main
+
+    _, wvf = vi9
+    wvf.save(tmp_path / "vi.npz")
+    out = tmp_path / "run"
+    code = main(["learn-operator", "--wvf", str(tmp_path / "vi.npz"), "--composition", "not",
+                 "--generations", "4", "--population", "20", "--episodes", "10", "--seed", "2",
+                 "--out", str(out), "--no-progress", "--validation-episodes", "100"])
+    assert code == 0
+    summary = json.loads((out / "summary.json").read_text())
+    assert len(summary["genomes"]) == 11 and summary["selected"]
+    assert summary["eval_seconds"] > 0 and summary["neat_seconds"] > 0
+    for name in ("best_00", "best_09", "final_best"):
+        assert (out / "genomes" / f"{name}.pkl").exists()
+        assert json.loads((out / "genomes" / f"{name}.json").read_text())["metadata"]
+    assert (out / "config.ini").exists() and (out / "history.csv").exists()
+    assert (out / "dvclive" / "metrics.json").exists()
+    capsys.readouterr()
+    code = main(["evaluate", "--wvf", str(tmp_path / "vi.npz"), "--composition", "not",
+                 "--operator", str(out), "--episodes", "300", "--json"])
+    assert code == 0 and json.loads(capsys.readouterr().out)["episodes"] == 300
+
+
+def test_cli_invalid_neat_param_fails_before_work(vi9, tmp_path, capsys):
+    from neatcomp.cli import main
+
+    _, wvf = vi9
+    wvf.save(tmp_path / "vi.npz")
+    code = main(["learn-operator", "--wvf", str(tmp_path / "vi.npz"), "--composition", "and",
+                 "--generations", "4", "--population", "1", "--episodes", "10",
+                 "--out", str(tmp_path / "run")])
+    assert code == 2 and "neat.population" in capsys.readouterr().err
+    assert not (tmp_path / "run").exists()
