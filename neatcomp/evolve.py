@@ -417,7 +417,7 @@ def run_neat(problem: OperatorProblem, params: NEATParams, seed: int, *, config_
                 fit = problem.fitness_of_operators(specs, keys, gen)
             else:
                 fit = pool.fitness(specs, keys, gen)
-            for (k, g), f in zip(items, fit, strict=True):
+            for (_, g), f in zip(items, fit, strict=True):
                 g.fitness = float(f)
             t1 = time.perf_counter()
             eval_s += t1 - t0

@@ -12,8 +12,9 @@ WVF. Sampling modes:
 
 Draws come from ``SeedSequence([seed, 0, generation, genome_key])`` (independent) or
 ``SeedSequence([seed, 0, generation])`` (shared); validation and test episodes use the
-streams 1 and 2 of the same seed (:mod:`neatcomp.evaluate`), so they never overlap. Hence a genome's fitness does not depend on which
-worker or batch computes it: a run gives the same result for any number of workers.
+streams 1 and 2 of the same seed (:mod:`neatcomp.evaluate`), so they never overlap. Hence
+a genome's fitness does not depend on which worker or batch computes it: a run gives the
+same result for any number of workers.
 """
 
 from __future__ import annotations
@@ -113,7 +114,6 @@ class OperatorProblem:
         """Like :meth:`fitness_of` for (structure, params) pairs."""
         P = len(specs)
         E = int(self.episodes)
-        S = self.model.n_states
         C = len(self.comps)
         if self.sampling == "exact":
             draws = None
