@@ -35,6 +35,8 @@ FITNESS_KINDS = ("return", "success")
 
 # Genomes are evaluated in chunks of at most this many operator values at once (memory).
 _CHUNK_VALUES = 1 << 22
+# Up to this many values per genome, every composition is evaluated (and cached per genome).
+_FULL_TABLE_VALUES = 1 << 16
 
 
 @dataclass
@@ -72,12 +74,19 @@ class OperatorProblem:
                              f"{list(SAMPLING_MODES)}")
         if int(self.episodes) < 1:
             raise ValueError(f"episodes: must be >= 1, got {self.episodes!r}")
-        # Flat operator inputs of every composition over all states: one (C*S*G*A,) array
-        # per operator argument, composition-major.
+        # Operator inputs of every composition over all states, composition-major: one
+        # (C, S*G*A) array per operator argument. Identical input tuples are evaluated once:
+        # ``_unique`` holds the distinct tuples, ``_inverse`` (C, S*G*A) indexes them
+        # (optimal WVFs have only a few dozen distinct pairs).
         every = np.arange(len(self.comps))
         self._inputs = [a.reshape(len(every), -1)
                         for a in operator_inputs(self.q, self.comps, every, self.bounds)]
         self._sga = self.q.shape[1:]
+        table = np.stack([x.reshape(-1) for x in self._inputs], axis=1)
+        uniq, inverse = np.unique(table, axis=0, return_inverse=True)
+        self._unique = [np.ascontiguousarray(uniq[:, k]) for k in range(uniq.shape[1])]
+        self._inverse = inverse.reshape(len(every), -1)
+        self._policy_cache: dict[tuple, np.ndarray] = {}
 
     @property
     def n_inputs(self) -> int:
@@ -98,11 +107,24 @@ class OperatorProblem:
     def policies(self, structure: tuple, params: np.ndarray, which: np.ndarray) -> np.ndarray:
         """Greedy policies (P, C', S) of P genomes sharing ``structure`` on compositions
         ``which``."""
-        inputs = [x[which].reshape(-1) for x in self._inputs]
         cols = params.T[:, :, None]  # (K, P, 1): one column of parameters per genome
-        out = evaluate_structure(structure, cols, inputs)  # (P, C'*S*G*A)
+        if len(which) == len(self.comps):
+            idx = self._inverse
+            out = evaluate_structure(structure, cols, self._unique)  # (P, U)
+        else:
+            rows, local = np.unique(self._inverse[which], return_inverse=True)
+            out = evaluate_structure(structure, cols, [u[rows] for u in self._unique])
+            idx = local.reshape(len(which), -1)
+        out = np.broadcast_to(out, (len(params), out.shape[-1]))[:, idx]  # (P, C', S*G*A)
         out = out.reshape((len(params), len(which)) + self._sga)
         return greedy_actions(out)
+
+    def _remember(self, key, policy) -> None:
+        """Keep a genome's all-composition policy: an unchanged genome (an elite) has the
+        same policy in every generation."""
+        if len(self._policy_cache) >= 4096:
+            self._policy_cache.clear()
+        self._policy_cache[key] = policy
 
     def fitness_of(self, compiled: Sequence[CompiledGenome], keys: Sequence[int],
                    generation: int) -> np.ndarray:
@@ -123,13 +145,20 @@ class OperatorProblem:
         else:
             draws = [self.draw(generation, k) for k in keys]
         # Which compositions each genome needs.
-        if draws is None:
+        full = C * int(np.prod(self._sga)) <= _FULL_TABLE_VALUES
+        if draws is None or full:
+            # Small problems: every genome's policy over all compositions, cached by genome.
             needed = [np.arange(C)] * P
         else:
             needed = [np.unique(d[0].composition) for d in draws]
         rows: list[np.ndarray] = [None] * P  # policy rows of each genome, (C_i, S)
         groups: dict[tuple, list[int]] = {}
-        for i, (structure, _) in enumerate(specs):
+        for i, (structure, params) in enumerate(specs):
+            if full:
+                hit = self._policy_cache.get((structure, params.tobytes()))
+                if hit is not None:
+                    rows[i] = hit
+                    continue
             groups.setdefault(structure, []).append(i)
         per_value = int(np.prod(self._sga))
         for structure, idx in groups.items():
@@ -139,7 +168,7 @@ class OperatorProblem:
                 stop = start + 1
                 union = needed[idx[start]]
                 while stop < len(idx):
-                    cand = np.union1d(union, needed[idx[stop]])
+                    cand = union if full else np.union1d(union, needed[idx[stop]])
                     if (stop - start + 1) * len(cand) * per_value > _CHUNK_VALUES:
                         break
                     union = cand
@@ -149,6 +178,8 @@ class OperatorProblem:
                 pol = self.policies(structure, params, union)  # (len(chunk), |union|, S)
                 for j, i in enumerate(chunk):
                     rows[i] = pol[j, np.searchsorted(union, needed[i])]
+                    if full:
+                        self._remember((structure, specs[i][1].tobytes()), rows[i])
                 start = stop
         if draws is None:
             policy = np.concatenate(rows)  # (P*C, S)

@@ -47,9 +47,24 @@ def _libm_apply(name: str, x: np.ndarray) -> np.ndarray:
 
 
 def _clamp(z: np.ndarray, lo: float, hi: float) -> np.ndarray:
-    """Python's ``max(lo, min(hi, z))``: min keeps ``hi`` unless z < hi (so NaN -> hi)."""
-    z = np.where(z < hi, z, hi)
-    return np.where(z > lo, z, lo)
+    """Python's ``max(lo, min(hi, z))``: min keeps ``hi`` unless z < hi, so NaN -> hi, which
+    is what ``fmin`` does (it drops NaN); the result is then never NaN."""
+    return np.fmax(np.fmin(z, hi), lo)
+
+
+def _c_activation(name: str):
+    """The C helper's one-pass version of activation ``name``, or None."""
+    fn = getattr(_libm, f"{name}_activation", None) if _libm is not None else None
+    if fn is None:
+        return None
+
+    def act(z):
+        z = np.ascontiguousarray(z, dtype=np.float64)
+        out = np.empty_like(z)
+        fn(z, out)
+        return out
+
+    return act
 
 
 def _sigmoid(z):
@@ -63,6 +78,11 @@ def _tanh(z):
 
 def _sin(z):
     return _libm_apply("sin", _clamp(5.0 * z, -60.0, 60.0))
+
+
+def _softplus(z):
+    z = _clamp(5.0 * z, -60.0, 60.0)
+    return 0.2 * _libm_apply("log", 1.0 + _libm_apply("exp", z))
 
 
 def _relu(z):
@@ -95,9 +115,14 @@ def _lelu(z):
     return np.where(z > 0.0, z, 0.005 * z)
 
 
-ACTIVATIONS = {"sigmoid": _sigmoid, "tanh": _tanh, "sin": _sin, "relu": _relu,
-               "softplus": _softplus, "identity": _identity, "abs": _abs, "clamped": _clamped,
-               "hat": _hat, "lelu": _lelu}
+NUMPY_ACTIVATIONS = {"sigmoid": _sigmoid, "tanh": _tanh, "sin": _sin, "relu": _relu,
+                     "softplus": _softplus, "identity": _identity, "abs": _abs,
+                     "clamped": _clamped, "hat": _hat, "lelu": _lelu}
+# The C helper fuses scaling, clamping and the libm call into one pass where it is built;
+# both forms are exact (tests compare each with neat-python).
+ACTIVATIONS = dict(NUMPY_ACTIVATIONS)
+for _name in ("sigmoid", "tanh", "sin", "softplus"):
+    ACTIVATIONS[_name] = _c_activation(_name) or NUMPY_ACTIVATIONS[_name]
 
 
 # --- aggregations, in the order Python's builtins visit the terms ------------------------------
@@ -183,8 +208,10 @@ class CompiledGenome:
     """A feed-forward NEAT network as array code.
 
     Attributes:
-        structure: hashable description without parameters: (input keys, output key,
-            nodes), each node (key, activation, aggregation, source keys of its links).
+        structure: hashable description without parameters: (input keys, output node,
+            nodes), each node (position, activation, aggregation, sources of its links);
+            hidden and output nodes are named by their position in evaluation order,
+            inputs by their (negative) neat-python keys.
         params: (K,) float64: for each node in order its bias, response, link weights.
     """
 
@@ -217,31 +244,61 @@ class CompiledGenome:
 def compile_genome(genome, config) -> CompiledGenome:
     """Compile a ``neat.DefaultGenome`` to a :class:`CompiledGenome`.
 
-    The network is the one ``neat.nn.FeedForwardNetwork.create(genome, config)`` builds, so
-    its node evaluation order and link order are neat-python's own.
+    The network is the one ``neat.nn.FeedForwardNetwork.create(genome, config)`` builds:
+    the same expressed (enabled) connections, the same nodes (those neat-python's
+    ``required_for_output`` keeps), and each node's links in the genome's connection order,
+    which fixes the order of summation. Nodes are listed in a topological order; within
+    that, any order gives the same values.
     """
-    from neat.nn import FeedForwardNetwork
+    from neat.graphs import required_for_output
 
     gc = config.genome_config
-    net = FeedForwardNetwork.create(genome, config)
-    act_names = {id(f): name for name, f in gc.activation_defs.functions.items()}
-    agg_names = {id(f): name for name, f in gc.aggregation_function_defs.functions.items()}
+    inputs = list(gc.input_keys)
+    outputs = list(gc.output_keys)
+    if len(outputs) != 1:
+        raise GenomeCompileError("operators have exactly one output")
+    enabled = [key for key, cg in genome.connections.items() if cg.enabled]
+    required = required_for_output(inputs, outputs, enabled)
+    usable = required | set(inputs)
+    incoming: dict[int, list[tuple[int, float]]] = {n: [] for n in required}
+    for (i, o) in enabled:
+        if o in required and i in usable:
+            incoming[o].append((i, genome.connections[(i, o)].weight))
+    # Topological order (Kahn) over required nodes, ties by node key for determinism.
+    pending = {n: sum(1 for i, _ in incoming[n] if i in required) for n in required}
+    succ: dict[int, list[int]] = {n: [] for n in required}
+    for n in required:
+        for i, _ in incoming[n]:
+            if i in required:
+                succ[i].append(n)
+    ready = sorted(n for n, k in pending.items() if k == 0)
+    order = []
+    while ready:
+        n = ready.pop(0)
+        order.append(n)
+        for m in succ[n]:
+            pending[m] -= 1
+            if pending[m] == 0:
+                ready.append(m)
+        ready.sort()
+    # Canonical names: a node is known by its position in ``order``, so genomes that differ
+    # only in hidden-node ids share a structure (and are evaluated in one batch).
+    name = {k: pos for pos, k in enumerate(order)}
+    name.update({k: k for k in inputs})
     nodes = []
     params: list[float] = []
-    for key, act, agg, bias, response, links in net.node_evals:
-        act_name = act_names.get(id(act))
-        agg_name = agg_names.get(id(agg))
-        if act_name not in ACTIVATIONS:
-            raise GenomeCompileError(f"activation {act_name!r} of node {key} is not supported; "
-                                     f"supported: {list(SUPPORTED_ACTIVATIONS)}")
-        if agg_name not in AGGREGATIONS:
-            raise GenomeCompileError(f"aggregation {agg_name!r} of node {key} is not supported;"
-                                     f" supported: {list(SUPPORTED_AGGREGATIONS)}")
-        nodes.append((int(key), act_name, agg_name, tuple(int(i) for i, _ in links)))
-        params.extend([float(bias), float(response)] + [float(w) for _, w in links])
-    if len(net.output_nodes) != 1:
-        raise GenomeCompileError("operators have exactly one output")
-    structure = (tuple(int(k) for k in net.input_nodes), int(net.output_nodes[0]), tuple(nodes))
+    for key in order:
+        ng = genome.nodes[key]
+        if ng.activation not in ACTIVATIONS:
+            raise GenomeCompileError(f"activation {ng.activation!r} of node {key} is not "
+                                     f"supported; supported: {list(SUPPORTED_ACTIVATIONS)}")
+        if ng.aggregation not in AGGREGATIONS:
+            raise GenomeCompileError(f"aggregation {ng.aggregation!r} of node {key} is not "
+                                     f"supported; supported: {list(SUPPORTED_AGGREGATIONS)}")
+        links = incoming[key]
+        nodes.append((name[key], ng.activation, ng.aggregation, tuple(name[i] for i, _ in links)))
+        params.extend([float(ng.bias), float(ng.response)] + [float(w) for _, w in links])
+    structure = (tuple(int(k) for k in inputs), name[outputs[0]], tuple(nodes))
     return CompiledGenome(structure, np.array(params, dtype=np.float64))
 
 

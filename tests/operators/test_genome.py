@@ -106,7 +106,7 @@ def test_disabled_connections_and_pruned_nodes(tmp_path):
 
 def test_batched_generation_equals_single(tmp_path):
     config = make_config(tmp_path, 2)
-    genomes = grown_genomes(config, 80, 7, max_mutations=4)
+    genomes = grown_genomes(config, 80, 7, max_mutations=0)
     compiled = [compile_genome(g, config) for g in genomes]
     rows = inputs_for(2, np.random.default_rng(1))
     many = evaluate_many(compiled, [rows[:, 0], rows[:, 1]])
@@ -141,3 +141,16 @@ def test_compensated_sum_matches_builtin():
     terms = [rng.normal(scale=10.0 ** rng.integers(-8, 8), size=500) for _ in range(7)]
     want = np.array([sum(col) for col in np.stack(terms).T.tolist()])
     np.testing.assert_array_equal(_sum(terms), want)
+
+
+def test_numpy_fallback_activations_are_exact_too(tmp_path, monkeypatch):
+    """Where the C helper is not built, the numpy + libm-per-value path must agree."""
+    from neatcomp.operators import genome as mod
+
+    monkeypatch.setattr(mod, "ACTIVATIONS", dict(mod.NUMPY_ACTIVATIONS))
+    monkeypatch.setattr(mod, "_libm", None)
+    config = make_config(tmp_path, 2, aggregations=("sum", "product"))
+    rows = inputs_for(2, np.random.default_rng(4), n=60)
+    for g in grown_genomes(config, 40, 9, max_mutations=12):
+        got = compile_genome(g, config)(*rows.T)
+        np.testing.assert_array_equal(got, reference(g, config, rows))

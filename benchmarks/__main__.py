@@ -1,0 +1,243 @@
+"""Performance benchmarks (``make bench``): ratios against a baseline measured in the same run.
+
+1. compiled genome vs ``FeedForwardNetwork.activate`` on 10^4 and 10^6 values, genomes of
+   growing size;
+2. fitness of one genome (25 episodes, 9x9 AND): ours vs a literal Algorithm 2 that calls
+   ``activate`` for every (goal, action) value at each step;
+3. NEAT generations at population 300 on 9x9 AND: evaluation vs neat-python bookkeeping,
+   and the projected paper-scale run (3000 x 300 x 25).
+
+Prints a table and writes ``benchmarks/results.json`` (or ``--out``).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import platform
+import random
+import time
+from pathlib import Path
+
+import numpy as np
+
+
+def _timeit(fn, repeat=3):
+    best = float("inf")
+    for _ in range(repeat):
+        t = time.perf_counter()
+        fn()
+        best = min(best, time.perf_counter() - t)
+    return best
+
+
+def _vi9():
+    from neatcomp.envs.fourrooms import FourRoomsEnv
+    from neatcomp.mdp import tabular_model, value_iteration_wvf
+    from neatcomp.tasks import desired_matrix, pairwise_base_tasks
+    from neatcomp.wvf import WVFSet
+
+    model = tabular_model(FourRoomsEnv(layout="9x9"))
+    desired = desired_matrix(pairwise_base_tasks(4), 4)
+    return model, WVFSet(value_iteration_wvf(model, desired), desired, model.goals)
+
+
+def _learned9(optimality=0.6, seed=0):
+    """A Q-learned 9x9 WVF set at ``optimality`` (the F4 setting; N measured here)."""
+    from neatcomp.envs.fourrooms import FourRoomsEnv
+    from neatcomp.mdp import tabular_model
+    from neatcomp.tasks import desired_matrix, pairwise_base_tasks
+    from neatcomp.wvf.defaults import DETERMINISTIC
+    from neatcomp.wvf.tabular import measure_convergence, train_wvf_set
+
+    model = tabular_model(FourRoomsEnv(layout="9x9"))
+    base = desired_matrix(pairwise_base_tasks(4), 4, bounds=False)
+    n = measure_convergence(model, base, 10_000, 50, np.random.default_rng(0), DETERMINISTIC).n
+    return model, train_wvf_set(model, base, round(optimality * n), seed, DETERMINISTIC)
+
+
+def _config(tmp: Path):
+    from neatcomp.evolve import NEATParams, load_neat_config, neat_config_text
+
+    params = NEATParams(population=10, generations=1, node_add_prob=0.5, conn_add_prob=0.6)
+    path = tmp / "bench.ini"
+    path.write_text(neat_config_text(params, 2, seed=0))
+    return load_neat_config(path)
+
+
+def _genomes_by_size(config, sizes=(1, 4, 10)):
+    """One mutated genome per target node count (the nearest found)."""
+    from neat.innovation import InnovationTracker
+
+    from neatcomp.operators.genome import compile_genome
+
+    random.seed(0)
+    config.genome_config.innovation_tracker = InnovationTracker()
+    found = {}
+    for key in range(4000):
+        g = config.genome_type(key)
+        g.configure_new(config.genome_config)
+        for _ in range(random.randint(0, 60)):
+            g.mutate(config.genome_config)
+        n = compile_genome(g, config).n_nodes
+        for s in sizes:
+            if n == s and s not in found:
+                found[s] = g
+        if len(found) == len(sizes):
+            break
+    return [found[s] for s in sizes if s in found]
+
+
+def bench_compiler(config, n_values=(10_000, 1_000_000)):
+    import neat
+
+    from neatcomp.operators.genome import compile_genome
+
+    rows = []
+    rng = np.random.default_rng(0)
+    for g in _genomes_by_size(config):
+        comp = compile_genome(g, config)
+        net = neat.nn.FeedForwardNetwork.create(g, config)
+        for n in n_values:
+            x = rng.normal(-5, 8, size=(n, 2))
+            xs = x.tolist()
+            t_ref = _timeit(lambda: [net.activate(r) for r in xs], repeat=1)
+            t_ours = _timeit(lambda: comp(x[:, 0], x[:, 1]), repeat=3)
+            same = bool(np.array_equal(comp(x[:1000, 0], x[:1000, 1]),
+                                       np.array([net.activate(r)[0] for r in xs[:1000]])))
+            rows.append({"benchmark": "compiled vs activate", "nodes": comp.n_nodes,
+                         "links": comp.n_links, "values": n, "activate_s": t_ref,
+                         "compiled_s": t_ours, "ratio": t_ref / t_ours, "checked": same})
+    return rows
+
+
+def _literal_fitness(net, problem, eps):
+    """Thesis Algorithm 2 taken literally: activate() per (goal, action) value per step."""
+    model, comps, q = problem.model, problem.comps, problem.q
+    G, A = q.shape[2], q.shape[3]
+    goal_r = np.where(comps.target, model.desired_reward, model.undesired_reward)
+    total = 0.0
+    for c, s in zip(eps.composition.tolist(), eps.start.tolist(), strict=True):
+        i, j = comps.operands[c]
+        for _ in range(model.max_steps):
+            vals = [[net.activate([q[i, s, g, a], q[j, s, g, a]])[0] for a in range(A)]
+                    for g in range(G)]
+            a = int(np.argmax(np.max(np.array(vals), axis=0)))
+            goal = model.terminal_goal[s, a]
+            if goal >= 0:
+                total += goal_r[c, goal]
+                break
+            total += model.step_reward
+            s = int(model.next_state[s, a])
+    return total
+
+
+def bench_fitness(config, wvfs):
+    import neat
+
+    from neatcomp.fitness import OperatorProblem
+    from neatcomp.operators.genome import compile_genome
+
+    model, wvf = wvfs
+    prob = OperatorProblem(model, wvf.q, wvf.compositions("and"), wvf.bounds, "and",
+                           episodes=25, seed=0)
+    rows = []
+    for g in _genomes_by_size(config):
+        net = neat.nn.FeedForwardNetwork.create(g, config)
+        eps, _ = prob.draw(0, 1)
+        t_ref = _timeit(lambda: _literal_fitness(net, prob, eps), repeat=3)
+        ref = _literal_fitness(net, prob, eps)
+
+        def ours():
+            prob._policy_cache.clear()  # no help from earlier repeats
+            c = compile_genome(g, config)
+            return prob.fitness_of([c], [1], 0)[0]
+
+        t_ours = _timeit(ours, repeat=5)
+        rows.append({"benchmark": "fitness of one genome (25 episodes, 9x9 AND)",
+                     "nodes": compile_genome(g, config).n_nodes, "literal_s": t_ref,
+                     "ours_s": t_ours, "ratio": t_ref / t_ours,
+                     "same_fitness": bool(np.isclose(ref, ours()))})
+    return rows
+
+
+def bench_generations(tmp: Path, wvfs, label, generations=100):
+    import neat
+
+    from neatcomp.evolve import NEATParams, run_neat
+    from neatcomp.fitness import OperatorProblem
+    from neatcomp.operators.genome import compile_genome
+
+    model, wvf = wvfs
+    prob = OperatorProblem(model, wvf.q, wvf.compositions("and"), wvf.bounds, "and",
+                           episodes=25, seed=0)
+    t = time.perf_counter()
+    res = run_neat(prob, NEATParams(population=300, generations=generations), seed=0,
+                   config_path=tmp / "gen.ini")
+    wall = time.perf_counter() - t
+    ev, nb = res.eval_seconds / generations, res.neat_seconds / generations
+    # Literal baseline on ten genomes of the last generation, scaled to the population.
+    sample = [g for _, _, _, g in res.hall_of_fame[:10]]
+    eps, _ = prob.draw(0, 1)
+    t_lit = np.mean([_timeit(lambda g=g: _literal_fitness(
+        neat.nn.FeedForwardNetwork.create(g, res.config), prob, eps), repeat=1) for g in sample])
+    sizes = [compile_genome(g, res.config).n_nodes for g in sample]
+    paper = 3000 * (ev + nb)
+    return [{"benchmark": f"NEAT generation, population 300 (mean of {generations}), {label}",
+             "eval_s_per_gen": ev, "neat_s_per_gen": nb, "wall_s": wall,
+             "literal_eval_s_per_gen_projected": 300 * t_lit,
+             "ratio_eval": 300 * t_lit / ev, "mean_nodes_sampled": float(np.mean(sizes)),
+             "paper_scale_projection_s": paper,
+             "paper_scale_projection_eval_s": 3000 * ev,
+             "paper_scale_projection_neat_s": 3000 * nb}]
+
+
+def main(argv=None):
+    import tempfile
+
+    parser = argparse.ArgumentParser(prog="python -m benchmarks")
+    parser.add_argument("--out", default=str(Path(__file__).parent / "results.json"))
+    parser.add_argument("--generations", type=int, default=100)
+    parser.add_argument("--quick", action="store_true", help="10^4 values only, 20 generations")
+    args = parser.parse_args(argv)
+    with tempfile.TemporaryDirectory() as tmp:
+        tmp = Path(tmp)
+        config = _config(tmp)
+        n_values = (10_000,) if args.quick else (10_000, 1_000_000)
+        results = {"machine": {"platform": platform.platform(), "processor": platform.processor(),
+                               "python": platform.python_version(),
+                               "cpus": __import__("os").cpu_count()},
+                   "compiler": bench_compiler(config, n_values),
+                   }
+        learned = _learned9()
+        gens = 20 if args.quick else args.generations
+        results["fitness"] = bench_fitness(config, learned)
+        results["generation"] = (bench_generations(tmp, learned, "Q-learned 60% WVFs", gens)
+                                 + bench_generations(tmp, _vi9(), "exact WVFs", gens))
+    Path(args.out).write_text(json.dumps(results, indent=2))
+    print(f"machine: {results['machine']}")
+    print("\ncompiled genome vs activate")
+    print(f"{'nodes':>5} {'links':>5} {'values':>9} {'activate s':>11} {'compiled s':>11} "
+          f"{'ratio':>8}")
+    for r in results["compiler"]:
+        print(f"{r['nodes']:>5} {r['links']:>5} {r['values']:>9} {r['activate_s']:>11.4f} "
+              f"{r['compiled_s']:>11.5f} {r['ratio']:>8.0f}")
+    print("\nfitness of one genome, 25 episodes, 9x9 AND, Q-learned 60% WVFs")
+    print(f"{'nodes':>5} {'literal s':>10} {'ours s':>10} {'ratio':>8} same")
+    for r in results["fitness"]:
+        print(f"{r['nodes']:>5} {r['literal_s']:>10.4f} {r['ours_s']:>10.5f} {r['ratio']:>8.0f} "
+              f"{r['same_fitness']}")
+    for r in results["generation"]:
+        print(f"\n{r['benchmark']}: evaluation {r['eval_s_per_gen'] * 1e3:.1f} ms/gen, "
+              f"neat-python bookkeeping {r['neat_s_per_gen'] * 1e3:.1f} ms/gen; literal "
+              f"evaluation (projected from 10 genomes) "
+              f"{r['literal_eval_s_per_gen_projected']:.1f} s/gen, ratio {r['ratio_eval']:.0f}")
+        print(f"  paper-scale 9x9 run 3000 x 300 x 25, projected: "
+              f"{r['paper_scale_projection_s']:.0f} s (evaluation "
+              f"{r['paper_scale_projection_eval_s']:.0f} s, neat-python "
+              f"{r['paper_scale_projection_neat_s']:.0f} s)")
+    print(f"\nwrote {args.out}")
+
+
+if __name__ == "__main__":
+    main()
