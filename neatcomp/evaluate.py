@@ -98,9 +98,9 @@ def rollout(model: TabularModel, policy: np.ndarray, target: np.ndarray, episode
             raise ValueError("stochastic dynamics need an rng or uniforms for the rollout")
         cdf = np.cumsum(model.P, axis=2)
         cdf[..., -1] = 1.0
-    else:
-        nxt = model.next_state
     goal_r = np.where(target, model.desired_reward, model.undesired_reward)  # (C, G)
+    if deterministic:
+        return _rollout_deterministic(model, policy, target, goal_r, comp, s)
     for step in range(model.max_steps):
         idx = np.flatnonzero(alive)
         if len(idx) == 0:
@@ -112,13 +112,39 @@ def rollout(model: TabularModel, policy: np.ndarray, target: np.ndarray, episode
         safe = np.maximum(tg, 0)
         ret[idx] += np.where(term, goal_r[ci, safe], model.step_reward)
         success[idx] = term & target[ci, safe]
-        if deterministic:
-            s2 = nxt[si, a]
-        else:
-            u = uniforms[idx, step] if uniforms is not None else rng.random(len(idx))
-            s2 = (cdf[si, a] < u[:, None]).sum(axis=1)
+        u = uniforms[idx, step] if uniforms is not None else rng.random(len(idx))
+        s2 = (cdf[si, a] < u[:, None]).sum(axis=1)
         s[idx] = np.where(term, si, s2)
         alive[idx[term]] = False
+    return EpisodeResults(ret, success)
+
+
+def _rollout_deterministic(model, policy, target, goal_r, comp, s):
+    """Deterministic rollout: tabulate each (composition, state)'s reward, successor and
+    outcome under its policy once, then step all episodes by table lookups. Rewards are
+    accumulated in time order, as in the general loop."""
+    S = model.n_states
+    states = np.arange(S)[None, :]
+    tg = model.terminal_goal[states, policy]  # (C, S)
+    term = tg >= 0
+    safe = np.maximum(tg, 0)
+    reward = np.where(term, np.take_along_axis(goal_r, safe, axis=1), model.step_reward)
+    hit = (term & np.take_along_axis(target, safe, axis=1)).ravel()
+    nxt = np.where(term, states, model.next_state[states, policy]).ravel()
+    reward, term = reward.ravel(), term.ravel()
+    base = comp * S
+    pos = base + s
+    E = len(s)
+    ret = np.zeros(E)
+    success = np.zeros(E, dtype=bool)
+    alive = np.ones(E, dtype=bool)
+    for _ in range(model.max_steps):
+        np.add(ret, reward[pos], out=ret, where=alive)
+        success |= alive & hit[pos]
+        alive &= ~term[pos]
+        if not alive.any():
+            break
+        pos = base + nxt[pos]
     return EpisodeResults(ret, success)
 
 
