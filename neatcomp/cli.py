@@ -87,6 +87,19 @@ def build_parser() -> argparse.ArgumentParser:
     lo.add_argument("--no-progress", action="store_true")
     lo.add_argument("--out", required=True, help="run folder")
 
+    sa = sub.add_parser("select-alpha", help="choose an approximation's alpha on the grid "
+                        "[-20, 20] \\ {0} (step 0.5) by the NEAT training fitness")
+    sa.add_argument("--wvf", required=True)
+    sa.add_argument("--composition", choices=["and", "or"], required=True)
+    sa.add_argument("--approximation", choices=["boltzmann", "logsumexp", "mellowmax"],
+                    required=True)
+    sa.add_argument("--fitness", choices=["return", "success"], default="return")
+    sa.add_argument("--sampling", choices=["independent", "shared", "exact"],
+                    default="independent")
+    sa.add_argument("--episodes", type=_positive_int, default=25)
+    sa.add_argument("--seed", type=int, default=0)
+    sa.add_argument("--json", action="store_true")
+
     ev = sub.add_parser("evaluate", help="test an operator on a WVF set")
     ev.add_argument("--wvf", required=True)
     ev.add_argument("--composition", choices=["and", "or", "not"], required=True)
@@ -210,6 +223,20 @@ def cmd_learn_operator(args) -> dict:
             "neat_seconds": summary["neat_seconds"]}
 
 
+def cmd_select_alpha(args) -> dict:
+    from neatcomp.fitness import OperatorProblem
+    from neatcomp.operators.approx import alpha_grid, select_alpha
+
+    wvf, model = load_wvf_and_model(args.wvf)
+    problem = OperatorProblem(model, wvf.q, wvf.compositions(args.composition), wvf.bounds,
+                              args.composition, fitness=args.fitness, sampling=args.sampling,
+                              episodes=args.episodes, seed=args.seed)
+    best, scores = select_alpha(problem, args.approximation)
+    return {"approximation": args.approximation, "alpha": best,
+            "operator": f"{args.approximation}:{best:g}", "fitness": float(scores.max()),
+            "grid": alpha_grid().tolist(), "scores": scores.tolist()}
+
+
 def _live(path):
     """A dvclive logger writing under ``path`` (no git or DVC experiment side effects)."""
     try:
@@ -245,6 +272,8 @@ def main(argv=None) -> int:
             out = cmd_train_wvf(args)
         elif args.command == "learn-operator":
             out = cmd_learn_operator(args)
+        elif args.command == "select-alpha":
+            out = cmd_select_alpha(args)
         else:
             out = cmd_evaluate(args)
     except (CLIError, ValueError) as err:
@@ -259,6 +288,8 @@ def main(argv=None) -> int:
               f"{out['ci95'][1]:.4f}]")
         print(f"  success rate  {out['success_rate']:.4f}")
         print(f"  optimum       {out['optimal_mean_return']:.4f}")
+    elif args.command == "select-alpha":
+        print(f"{out['operator']} (training fitness {out['fitness']:.2f})")
     elif args.command == "learn-operator":
         print(f"wrote {out['out']}: best training fitness {out['best_fitness']:.2f}, selected "
               f"{out['selected']} on validation; {out['wall_seconds']:.1f}s "

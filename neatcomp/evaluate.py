@@ -224,3 +224,30 @@ def select_on_validation(model: TabularModel, q: np.ndarray, comps: Compositions
         scores[name] = float((res.returns if metric == "return" else res.success).mean())
     best = max(scores, key=lambda k: (scores[k], -list(scores).index(k)))
     return best, scores
+
+
+TIDY_COLUMNS = ("experiment", "setting", "operator", "composition", "run", "metric", "value")
+
+
+def run_testing_phase(model: TabularModel, q: np.ndarray, comps: Compositions, bounds,
+                      operators: dict[str, Operator], seed: int, n_episodes: int = 10_000,
+                      experiment: str = "", setting: str = "", run: int = 0) -> list[dict]:
+    """Test every operator of one run on the same ``n_episodes`` test episodes (spec S6).
+
+    Returns tidy rows (:data:`TIDY_COLUMNS`): per operator its ``mean_return`` and
+    ``success_rate``, plus the exact optimum (operator ``optimal``, the expected optimal
+    step-limited return of each test episode's composed task, averaged).
+    """
+    eps, uni = draw_episodes(model, len(comps), n_episodes, seed, TEST_STREAM)
+    base = {"experiment": experiment, "setting": setting, "composition": comps.kind, "run": run}
+    rows = []
+    for name, op in operators.items():
+        res = evaluate_on(model, q, comps, op, bounds, eps, uni)
+        rows.append({**base, "operator": name, "metric": "mean_return",
+                     "value": float(res.returns.mean())})
+        rows.append({**base, "operator": name, "metric": "success_rate",
+                     "value": float(res.success.mean())})
+    optimum = optimal_episode_returns(model, comps, eps)
+    rows.append({**base, "operator": "optimal", "metric": "mean_return",
+                 "value": float(optimum.mean())})
+    return [{k: r[k] for k in TIDY_COLUMNS} for r in rows]

@@ -83,3 +83,17 @@ def test_console_script_is_installed():
     assert exe.exists(), "console script not installed beside the interpreter"
     proc = subprocess.run([exe, "evaluate", "--help"], capture_output=True, text=True)
     assert proc.returncode == 0 and "--composition" in proc.stdout
+
+
+def test_select_alpha(vi9, tmp_path, capsys):
+    _, wvf = vi9
+    wvf.save(tmp_path / "vi.npz")
+    code, text, _ = run(capsys, "select-alpha", "--wvf", str(tmp_path / "vi.npz"),
+                        "--composition", "or", "--approximation", "mellowmax",
+                        "--sampling", "exact", "--json")
+    assert code == 0
+    res = json.loads(text)
+    assert len(res["scores"]) == 80 and res["alpha"] > 0  # OR wants the max side
+    code, text, _ = run(capsys, "evaluate", "--wvf", str(tmp_path / "vi.npz"), "--composition",
+                        "or", "--operator", res["operator"], "--episodes", "100", "--json")
+    assert code == 0

@@ -125,3 +125,23 @@ def test_exact_evaluation_is_policy_evaluation(vi9):
     v2, p2 = evaluate_policy(model, greedy_actions(qc), comps.target)
     np.testing.assert_array_equal(v, v2)
     np.testing.assert_array_equal(p, p2)
+
+
+def test_testing_phase_tidy_rows_share_episodes(vi9):
+    import pandas as pd
+
+    from neatcomp.evaluate import TIDY_COLUMNS, run_testing_phase
+
+    model, wvf = vi9
+    comps = wvf.compositions("and")
+    ops = {"fixed": fixed_operator("and"), "fixed_again": fixed_operator("and"),
+           "or_as_and": fixed_operator("or")}
+    rows = run_testing_phase(model, wvf.q, comps, wvf.bounds, ops, seed=3, n_episodes=2000,
+                             experiment="and_optimality", setting="1.0", run=3)
+    df = pd.DataFrame(rows)
+    assert tuple(df.columns) == TIDY_COLUMNS
+    ret = df[df.metric == "mean_return"].set_index("operator")["value"]
+    assert ret["fixed"] == ret["fixed_again"] == pytest.approx(ret["optimal"])  # same episodes
+    assert ret["or_as_and"] < ret["fixed"]
+    again = run_testing_phase(model, wvf.q, comps, wvf.bounds, ops, seed=3, n_episodes=2000)
+    assert [r["value"] for r in again] == df["value"].tolist()  # a seed fixes the test set
