@@ -65,8 +65,13 @@ def _config(tmp: Path):
     return load_neat_config(path)
 
 
-def _genomes_by_size(config, sizes=(1, 4, 10)):
-    """One mutated genome per target node count (the nearest found)."""
+def _genomes_by_size(config, sizes=(2, 4, 10)):
+    """One mutated genome per target node count whose output depends on its inputs.
+
+    Size 2 is the initial topology (one hidden node, fully connected); the activations
+    are whatever mutation produced, so transcendental ones (sigmoid, tanh, sin, softplus)
+    appear as in real runs.
+    """
     from neat.innovation import InnovationTracker
 
     from neatcomp.operators.genome import compile_genome
@@ -74,18 +79,24 @@ def _genomes_by_size(config, sizes=(1, 4, 10)):
     random.seed(0)
     config.genome_config.innovation_tracker = InnovationTracker()
     found = {}
-    for key in range(4000):
+    for key in range(20000):
         g = config.genome_type(key)
         g.configure_new(config.genome_config)
-        for _ in range(random.randint(0, 60)):
+        for _ in range(random.randint(0, 60) if key else 0):
             g.mutate(config.genome_config)
-        n = compile_genome(g, config).n_nodes
+        c = compile_genome(g, config)
+        if c.n_links < c.n_nodes + 1:  # outputs that ignore an input or are constant
+            continue
         for s in sizes:
-            if n == s and s not in found:
+            if c.n_nodes == s and s not in found:
                 found[s] = g
         if len(found) == len(sizes):
             break
     return [found[s] for s in sizes if s in found]
+
+
+def _activations(c) -> str:
+    return ",".join(sorted({node[1] for node in c.structure[2]}))
 
 
 def bench_compiler(config, n_values=(10_000, 1_000_000)):
@@ -106,9 +117,19 @@ def bench_compiler(config, n_values=(10_000, 1_000_000)):
             same = bool(np.array_equal(comp(x[:1000, 0], x[:1000, 1]),
                                        np.array([net.activate(r)[0] for r in xs[:1000]])))
             rows.append({"benchmark": "compiled vs activate", "nodes": comp.n_nodes,
-                         "links": comp.n_links, "values": n, "activate_s": t_ref,
+                         "links": comp.n_links, "activations": _activations(comp), "values": n, "activate_s": t_ref,
                          "compiled_s": t_ours, "ratio": t_ref / t_ours, "checked": same})
     return rows
+
+
+def bench_libm(n=1_000_000):
+    """Cost of the exact activations alone (the C helper), ns per value: the floor of any
+    bit-exact evaluation, since each such node needs one libm call per value."""
+    from neatcomp.operators.genome import ACTIVATIONS
+
+    x = np.random.default_rng(1).normal(-5, 8, n)
+    return {name: _timeit(lambda name=name: ACTIVATIONS[name](x)) / n * 1e9
+            for name in ("sigmoid", "tanh", "sin", "softplus", "relu", "identity")}
 
 
 def _literal_fitness(net, problem, eps):
@@ -204,7 +225,7 @@ def main(argv=None):
         tmp = Path(tmp)
         config = _config(tmp)
         n_values = (10_000,) if args.quick else (10_000, 1_000_000)
-        results = {"machine": {"platform": platform.platform(), "processor": platform.processor(),
+        results = {"libm_ns_per_value": bench_libm(), "machine": {"platform": platform.platform(), "processor": platform.processor(),
                                "python": platform.python_version(),
                                "cpus": __import__("os").cpu_count()},
                    "compiler": bench_compiler(config, n_values),
@@ -218,10 +239,12 @@ def main(argv=None):
     print(f"machine: {results['machine']}")
     print("\ncompiled genome vs activate")
     print(f"{'nodes':>5} {'links':>5} {'values':>9} {'activate s':>11} {'compiled s':>11} "
-          f"{'ratio':>8}")
+          f"{'ratio':>8}  activations")
     for r in results["compiler"]:
         print(f"{r['nodes']:>5} {r['links']:>5} {r['values']:>9} {r['activate_s']:>11.4f} "
-              f"{r['compiled_s']:>11.5f} {r['ratio']:>8.0f}")
+              f"{r['compiled_s']:>11.5f} {r['ratio']:>8.0f}  {r['activations']}")
+    print("libm floor (ns per value and node): " + ", ".join(
+        f"{k} {v:.1f}" for k, v in results["libm_ns_per_value"].items()))
     print("\nfitness of one genome, 25 episodes, 9x9 AND, Q-learned 60% WVFs")
     print(f"{'nodes':>5} {'literal s':>10} {'ours s':>10} {'ratio':>8} same")
     for r in results["fitness"]:

@@ -27,6 +27,7 @@ except ImportError:  # pragma: no cover - exercised only where no compiler was a
     _libm = None
 
 _NEUMAIER_SUM = sys.version_info >= (3, 12)  # builtin sum() of floats is compensated there
+_CHUNK = 16384  # values per piece when one genome is called on a large array
 
 SUPPORTED_ACTIVATIONS = ("sigmoid", "tanh", "sin", "relu", "softplus", "identity", "abs",
                          "clamped", "hat", "lelu")
@@ -237,8 +238,16 @@ class CompiledGenome:
         arrays = np.broadcast_arrays(*[np.asarray(x, dtype=np.float64) for x in inputs])
         shape = arrays[0].shape
         flat = [a.reshape(-1) for a in arrays]
-        out = evaluate_structure(self.structure, self.params, flat)
-        return np.broadcast_to(out, flat[0].shape).reshape(shape)
+        n = flat[0].size
+        if n <= _CHUNK:
+            out = evaluate_structure(self.structure, self.params, flat)
+            return np.broadcast_to(out, (n,)).reshape(shape)
+        # Large inputs in cache-sized pieces: the temporaries stay in cache.
+        out = np.empty(n)
+        for i in range(0, n, _CHUNK):
+            piece = [a[i:i + _CHUNK] for a in flat]
+            out[i:i + _CHUNK] = evaluate_structure(self.structure, self.params, piece)
+        return out.reshape(shape)
 
 
 def compile_genome(genome, config) -> CompiledGenome:

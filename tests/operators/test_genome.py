@@ -154,3 +154,16 @@ def test_numpy_fallback_activations_are_exact_too(tmp_path, monkeypatch):
     for g in grown_genomes(config, 40, 9, max_mutations=12):
         got = compile_genome(g, config)(*rows.T)
         np.testing.assert_array_equal(got, reference(g, config, rows))
+
+
+def test_large_inputs_are_evaluated_in_pieces_exactly(tmp_path):
+    from neatcomp.operators.genome import _CHUNK, evaluate_structure
+
+    config = make_config(tmp_path, 2)
+    g = grown_genomes(config, 1, 11, max_mutations=15)[0]
+    c = compile_genome(g, config)
+    x = np.random.default_rng(2).normal(-5, 8, size=(2, 3 * _CHUNK + 17))
+    whole = evaluate_structure(c.structure, c.params, [x[0], x[1]])
+    np.testing.assert_array_equal(c(x[0], x[1]), np.broadcast_to(whole, x[0].shape))
+    sub = slice(_CHUNK - 50, _CHUNK + 50)  # across a piece boundary
+    np.testing.assert_array_equal(c(x[0], x[1])[sub], reference(g, config, x[:, sub].T))
