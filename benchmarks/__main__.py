@@ -117,7 +117,8 @@ def bench_compiler(config, n_values=(10_000, 1_000_000)):
             same = bool(np.array_equal(comp(x[:1000, 0], x[:1000, 1]),
                                        np.array([net.activate(r)[0] for r in xs[:1000]])))
             rows.append({"benchmark": "compiled vs activate", "nodes": comp.n_nodes,
-                         "links": comp.n_links, "activations": _activations(comp), "values": n, "activate_s": t_ref,
+                         "links": comp.n_links, "activations": _activations(comp),
+                         "values": n, "activate_s": t_ref,
                          "compiled_s": t_ours, "ratio": t_ref / t_ours, "checked": same})
     return rows
 
@@ -225,7 +226,9 @@ def main(argv=None):
         tmp = Path(tmp)
         config = _config(tmp)
         n_values = (10_000,) if args.quick else (10_000, 1_000_000)
-        results = {"libm_ns_per_value": bench_libm(), "machine": {"platform": platform.platform(), "processor": platform.processor(),
+        results = {"libm_ns_per_value": bench_libm(),
+                   "machine": {"platform": platform.platform(),
+                               "processor": platform.processor(),
                                "python": platform.python_version(),
                                "cpus": __import__("os").cpu_count()},
                    "compiler": bench_compiler(config, n_values),
