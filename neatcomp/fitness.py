@@ -10,11 +10,11 @@ WVF. Sampling modes:
 * ``exact`` - the expectation over every (composition, start) pair, scaled to ``episodes``
   (policy evaluation, exact under slip too).
 
-Draws come from ``SeedSequence([seed, 0, generation, genome_key])`` (independent) or
-``SeedSequence([seed, 0, generation])`` (shared); validation and test episodes use the
-streams 1 and 2 of the same seed (:mod:`neatcomp.evaluate`), so they never overlap. Hence
-a genome's fitness does not depend on which worker or batch computes it: a run gives the
-same result for any number of workers.
+Training draws are a counter-based hash of (seed, stream 0, generation, genome key, draw
+index) (:func:`counter_uniforms`; shared draws use one reserved key), so a genome's fitness
+does not depend on which worker or batch computes it: a run gives the same result for any
+number of workers. Validation and test episodes come from numpy generators seeded with
+streams 1 and 2 of the same seed (:mod:`neatcomp.evaluate`).
 """
 
 from __future__ import annotations
@@ -31,6 +31,35 @@ from neatcomp.tasks import Compositions, check_composition
 
 SAMPLING_MODES = ("independent", "shared", "exact")
 TRAINING_STREAM = 0
+_SHARED_KEY = 1 << 63  # the "genome key" of draws shared by a whole generation
+
+_GOLDEN = np.uint64(0x9E3779B97F4A7C15)
+_M1 = np.uint64(0xBF58476D1CE4E5B9)
+_M2 = np.uint64(0x94D049BB133111EB)
+
+
+def _splitmix64(x: np.ndarray) -> np.ndarray:
+    """SplitMix64 finaliser (Steele, Lea & Flood 2014) on uint64 arrays, wrapping mod 2^64."""
+    z = x + _GOLDEN
+    z = (z ^ (z >> np.uint64(30))) * _M1
+    z = (z ^ (z >> np.uint64(27))) * _M2
+    return z ^ (z >> np.uint64(31))
+
+
+def counter_uniforms(prefix: tuple[int, ...], keys: np.ndarray, width: int) -> np.ndarray:
+    """(len(keys), width) uniforms in [0, 1), a pure function of (prefix, key, column).
+
+    A counter-based generator: each value hashes its coordinates, so one genome's draws
+    never depend on which other genomes are drawn with it (workers, batches).
+    """
+    with np.errstate(over="ignore"):
+        h = np.zeros(1, dtype=np.uint64)
+        for part in prefix:
+            h = _splitmix64(h ^ np.uint64(int(part) & 0xFFFFFFFFFFFFFFFF))
+        h = _splitmix64(h ^ keys.astype(np.uint64))  # (K,)
+        cols = np.arange(width, dtype=np.uint64)
+        v = _splitmix64(_splitmix64(h[:, None] ^ cols[None, :]))
+    return (v >> np.uint64(11)).astype(np.float64) * (1.0 / (1 << 53))
 FITNESS_KINDS = ("return", "success")
 
 # Genomes are evaluated in chunks of at most this many operator values at once (memory).
@@ -94,15 +123,23 @@ class OperatorProblem:
 
     def draw(self, generation: int, key: int | None) -> tuple[Episodes, np.ndarray | None]:
         """Episodes and slip uniforms (E, max_steps) for one genome (key None: shared)."""
-        parts = [int(self.seed), TRAINING_STREAM, int(generation)]
-        if key is not None:
-            parts.append(int(key))
-        rng = np.random.default_rng(np.random.SeedSequence(parts))
-        eps = sample_episodes(rng, int(self.episodes), len(self.comps), self.model.start_states)
-        uniforms = None
-        if not self.model.deterministic:
-            uniforms = rng.random((int(self.episodes), self.model.max_steps))
-        return eps, uniforms
+        return self.draw_many(generation, [key])[0]
+
+    def draw_many(self, generation: int, keys) -> list[tuple[Episodes, np.ndarray | None]]:
+        """:meth:`draw` for many genomes at once (one vectorised hash for all of them)."""
+        E, H = int(self.episodes), self.model.max_steps
+        stochastic = not self.model.deterministic
+        width = 2 * E + (E * H if stochastic else 0)
+        k = np.array([_SHARED_KEY if key is None else int(key) for key in keys], dtype=np.uint64)
+        u = counter_uniforms((int(self.seed), TRAINING_STREAM, int(generation)), k, width)
+        starts = self.model.start_states
+        comp = (u[:, :E] * len(self.comps)).astype(np.int64)
+        start = starts[(u[:, E:2 * E] * len(starts)).astype(np.int64)]
+        out = []
+        for i in range(len(k)):
+            uni = u[i, 2 * E:].reshape(E, H) if stochastic else None
+            out.append((Episodes(comp[i], start[i]), uni))
+        return out
 
     def policies(self, structure: tuple, params: np.ndarray, which: np.ndarray) -> np.ndarray:
         """Greedy policies (P, C', S) of P genomes sharing ``structure`` on compositions
@@ -143,7 +180,7 @@ class OperatorProblem:
             shared = self.draw(generation, None)
             draws = [shared] * P
         else:
-            draws = [self.draw(generation, k) for k in keys]
+            draws = self.draw_many(generation, keys)
         # Which compositions each genome needs.
         full = C * int(np.prod(self._sga)) <= _FULL_TABLE_VALUES
         if draws is None or full:

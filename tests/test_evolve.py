@@ -195,3 +195,28 @@ def test_cli_invalid_neat_param_fails_before_work(vi9, tmp_path, capsys):
                  "--out", str(tmp_path / "run")])
     assert code == 2 and "neat.population" in capsys.readouterr().err
     assert not (tmp_path / "run").exists()
+
+
+def test_counter_uniforms_are_uniform_and_batch_independent():
+    from scipy import stats
+
+    from neatcomp.fitness import counter_uniforms
+
+    keys = np.arange(2000, dtype=np.uint64)
+    u = counter_uniforms((7, 0, 3), keys, 50)
+    assert u.min() >= 0.0 and u.max() < 1.0
+    assert stats.kstest(u.ravel(), "uniform").pvalue > 1e-3
+    assert abs(np.corrcoef(u[:, 0], u[:, 1])[0, 1]) < 0.1
+    alone = counter_uniforms((7, 0, 3), keys[[5]], 50)
+    np.testing.assert_array_equal(alone[0], u[5])
+    assert not np.array_equal(counter_uniforms((7, 0, 4), keys[[5]], 50), alone)
+
+
+def test_draws_cover_compositions_and_starts(vi9):
+    prob = problem(vi9, sampling="independent", episodes=25, seed=1)
+    draws = prob.draw_many(0, list(range(400)))
+    comps = np.concatenate([d[0].composition for d in draws])
+    starts = np.concatenate([d[0].start for d in draws])
+    counts = np.bincount(comps, minlength=len(prob.comps))
+    assert counts.min() > 0.7 * counts.mean()
+    assert set(starts.tolist()) == set(vi9[0].start_states.tolist())
