@@ -24,7 +24,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from neatcomp.evaluate import Episodes, operator_inputs, rollout, sample_episodes
+from neatcomp.evaluate import Episodes, operator_inputs, rollout
 from neatcomp.mdp import TabularModel, evaluate_policy, greedy_actions
 from neatcomp.operators.genome import CompiledGenome, evaluate_structure
 from neatcomp.tasks import Compositions, check_composition
