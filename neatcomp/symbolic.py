@@ -1,0 +1,53 @@
+"""Symbolic regression of a learned operator with gplearn (thesis §4.5, spec S8)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+FUNCTION_SET = ("add", "sub", "mul", "min", "max")
+
+
+@dataclass(frozen=True)
+class SymbolicFit:
+    """A fitted expression in the operator's inputs X0, X1 (, X2) and its R^2 on the grid."""
+
+    expression: str
+    r2: float
+    grid: tuple[np.ndarray, ...]
+    target: np.ndarray
+    prediction: np.ndarray
+
+
+def operator_grid(q_values: np.ndarray, n_inputs: int, points: int = 30):
+    """A regular grid over [min, max] of the observed Q-values, one axis per input.
+
+    Returns the (points**n_inputs, n_inputs) inputs and the axes.
+    """
+    q = np.asarray(q_values, dtype=float)
+    axis = np.linspace(float(q.min()), float(q.max()), points)
+    mesh = np.meshgrid(*([axis] * n_inputs), indexing="ij")
+    return np.stack([m.ravel() for m in mesh], axis=1), axis
+
+
+def fit_operator(operator, q_values: np.ndarray, n_inputs: int = 2, points: int = 30,
+                 seed: int = 0, population: int = 1000, generations: int = 20,
+                 parsimony: float = 0.001) -> SymbolicFit:
+    """Fit ``operator`` (an array callable) on a grid spanning ``q_values``.
+
+    gplearn's SymbolicRegressor with the function set add, sub, mul, min, max.
+    """
+    from gplearn.genetic import SymbolicRegressor
+
+    X, axis = operator_grid(q_values, n_inputs, points)
+    y = np.asarray(operator(*X.T), dtype=float)
+    reg = SymbolicRegressor(population_size=population, generations=generations,
+                            function_set=FUNCTION_SET, parsimony_coefficient=parsimony,
+                            random_state=seed, n_jobs=1, verbose=0)
+    reg.fit(X, y)
+    pred = reg.predict(X)
+    ss_res = float(np.sum((y - pred) ** 2))
+    ss_tot = float(np.sum((y - y.mean()) ** 2))
+    r2 = 1.0 - ss_res / ss_tot if ss_tot > 0 else (1.0 if ss_res == 0 else 0.0)
+    return SymbolicFit(str(reg._program), r2, (axis,) * n_inputs, y, pred)
