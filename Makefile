@@ -25,7 +25,7 @@ bench: $(STAMP)
 	PATH="$(CURDIR)/$(VENV)/bin:$$PATH" $(PY) -m benchmarks
 
 lint: $(STAMP)
-	$(VENV)/bin/ruff check neatcomp stages tests benchmarks
+	$(VENV)/bin/ruff check neatcomp stages tests benchmarks scripts
 
 clean-venv:
 	rm -rf $(VENV)
