@@ -1,15 +1,82 @@
-# Default profile. The pipeline issue adds Hydra profiles (smoke / default / paper) on top.
+profile_name: default
 envs:
-  fr9:
-    layout: 9x9
-    reward: standard
-    slip: 0.0
+  fr9: {layout: 9x9, reward: standard, slip: 0.0}
+  fr13: {layout: 13x13, reward: standard, slip: 0.0}
+  fr9_slip05: {layout: 9x9, reward: standard, slip: 0.05}
+  fr9_slip10: {layout: 9x9, reward: standard, slip: 0.1}
+  fr9_slip15: {layout: 9x9, reward: standard, slip: 0.15}
+  fr9_slip20: {layout: 9x9, reward: standard, slip: 0.2}
+  fr9_slip25: {layout: 9x9, reward: standard, slip: 0.25}
+  fr9_nonviable: {layout: 9x9, reward: nonviable, slip: 0.0}
 convergence:
   seed: 0
-  max_episodes:
-    fr9: 10000
-  eval_every:
-    fr9: 50
+  max_episodes: {fr9: 10000, fr13: 40000}
+  eval_every: {fr9: 50, fr13: 500}
 wvf:
-  levels: [0.15, 0.3, 0.45, 0.6, 0.75, 0.9, 1.0]
-  seeds: [0, 1, 2, 3, 4]
+  fr9:
+    levels: [0.15, 0.3, 0.45, 0.6, 0.75, 0.9, 1.0]
+    seeds: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9]
+  fr13:
+    levels: [0.5]
+    seeds: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9]
+  exact: [fr9, fr9_slip05, fr9_slip10, fr9_slip15, fr9_slip20, fr9_slip25, fr9_nonviable]
+neat: {population: 60, generations: 60, episodes: 25, sampling: independent, n_jobs: 1}
+testing: {episodes: 10000, validation_episodes: 1000}
+experiments:
+  and_optimality:
+    axis: optimality
+    env: fr9
+    compositions: [and]
+    settings: [0.15, 0.3, 0.45, 0.6, 0.75, 0.9, 1.0]
+    runs: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9]
+    fitness: return
+    approximations: true
+  not_optimality:
+    axis: optimality
+    env: fr9
+    compositions: [not]
+    settings: [0.15, 0.3, 0.45, 0.6, 0.75, 0.9, 1.0]
+    runs: [0, 1, 2, 3, 4]
+    fitness: return
+    approximations: false
+  or_optimality:
+    axis: optimality
+    env: fr9
+    compositions: [or]
+    settings: [0.15, 0.3, 0.45, 0.6, 0.75, 0.9, 1.0]
+    runs: [0, 1, 2, 3, 4]
+    fitness: return
+    approximations: true
+  large:
+    axis: optimality
+    env: fr13
+    compositions: [and, or, not]
+    settings: [0.5]
+    runs: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9]
+    fitness: return
+    approximations: true
+  slip:
+    axis: env
+    env: fr9
+    compositions: [and]
+    settings: [fr9_slip05, fr9_slip10, fr9_slip15, fr9_slip20, fr9_slip25]
+    runs: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9]
+    fitness: return
+    approximations: true
+  nonviable:
+    axis: env
+    env: fr9
+    compositions: [and, or, not]
+    settings: [fr9_nonviable]
+    runs: [0, 1, 2, 3, 4]
+    fitness: success
+    approximations: true
+fitness_curve: {env: fr9, composition: and, population: 150, generations: 300, episodes: 15, seed: 0}
+policies:
+  experiment: and_optimality
+  setting: 0.6
+  run: 0
+  operands:
+  - [0, 1]
+  - [1, 3]
+symbolic: {population: 1000, generations: 20, points: 30, seed: 0}

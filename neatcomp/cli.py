@@ -169,10 +169,8 @@ def resolve_operator(spec: str, kind: str):
 def cmd_learn_operator(args) -> dict:
     from pathlib import Path
 
-    from neatcomp.evaluate import select_on_validation
-    from neatcomp.evolve import NEATParams, run_neat, save_run, write_atomic
+    from neatcomp.evolve import NEATParams, learn_and_save
     from neatcomp.fitness import OperatorProblem
-    from neatcomp.operators.registry import learned_candidates
 
     extra = {}
     if args.neat_params:
@@ -186,41 +184,14 @@ def cmd_learn_operator(args) -> dict:
     problem = OperatorProblem(model, wvf.q, wvf.compositions(args.composition), wvf.bounds,
                               args.composition, fitness=args.fitness, sampling=args.sampling,
                               episodes=args.episodes, seed=args.seed)
-    out = Path(args.out)
-    out.mkdir(parents=True, exist_ok=True)
-    (out / "summary.json").unlink(missing_ok=True)  # the folder is complete once it exists
-    meta = {"wvf": str(args.wvf), "composition": args.composition, "fitness": args.fitness,
-            "sampling": args.sampling, "episodes": args.episodes, "seed": args.seed,
-            "n_jobs": args.n_jobs, "neat": params.to_dict(), "env": wvf.meta.get("env")}
-    write_atomic(out / "run.json", json.dumps(meta, indent=2).encode())
-    live = _live(out / "dvclive")
-
-    def log(row):
-        if live is not None:
-            for k, v in row.items():
-                if k != "generation":
-                    live.log_metric(k, v)
-            live.next_step()
-
-    result = run_neat(problem, params, args.seed, config_path=out / "config.ini",
-                      n_jobs=args.n_jobs, checkpoint_dir=out / "checkpoints",
-                      checkpoint_every=args.checkpoint_every, on_generation=log,
-                      progress=not args.no_progress)
-    if live is not None:
-        live.end()
-    summary = save_run(out, result, meta)
-    chosen, scores = select_on_validation(model, wvf.q, problem.comps, wvf.bounds,
-                                          learned_candidates(out), args.validation_episodes,
-                                          args.seed, args.fitness)
-    write_atomic(out / "selection.json", json.dumps(
-        {"selected": chosen, "validation_episodes": args.validation_episodes,
-         "metric": args.fitness, "scores": scores}, indent=2).encode())
-    # summary.json last: its presence marks a complete run folder.
-    write_atomic(out / "summary.json", json.dumps({**summary, "selected": chosen},
-                                                   indent=2).encode())
-    return {"out": str(out), "best_fitness": summary["best_fitness"], "selected": chosen,
-            "wall_seconds": summary["wall_seconds"], "eval_seconds": summary["eval_seconds"],
-            "neat_seconds": summary["neat_seconds"]}
+    meta = {"wvf": str(args.wvf), "env": wvf.meta.get("env")}
+    summary = learn_and_save(problem, params, args.seed, Path(args.out), n_jobs=args.n_jobs,
+                             checkpoint_every=args.checkpoint_every,
+                             validation_episodes=args.validation_episodes,
+                             progress=not args.no_progress, meta=meta)
+    return {"out": str(args.out), "best_fitness": summary["best_fitness"],
+            "selected": summary["selected"], "wall_seconds": summary["wall_seconds"],
+            "eval_seconds": summary["eval_seconds"], "neat_seconds": summary["neat_seconds"]}
 
 
 def cmd_select_alpha(args) -> dict:
@@ -235,15 +206,6 @@ def cmd_select_alpha(args) -> dict:
     return {"approximation": args.approximation, "alpha": best,
             "operator": f"{args.approximation}:{best:g}", "fitness": float(scores.max()),
             "grid": alpha_grid().tolist(), "scores": scores.tolist()}
-
-
-def _live(path):
-    """A dvclive logger writing under ``path`` (no git or DVC experiment side effects)."""
-    try:
-        from dvclive import Live
-    except ImportError:  # pragma: no cover - dvclive is a declared dependency
-        return None
-    return Live(dir=str(path), save_dvc_exp=False, dvcyaml=None, report=None)
 
 
 def cmd_evaluate(args) -> dict:

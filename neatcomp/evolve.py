@@ -558,16 +558,72 @@ def save_run(run_dir: Path, result: RunResult, meta: dict) -> dict:
     return summary
 
 
-def load_run_genomes(run_dir: Path):
+def load_run_genomes(run_dir: Path, summary: dict | None = None):
     """(config, [(name, genome)]) of a run folder, best_00..best_09 then final_best."""
     run_dir = Path(run_dir)
-    if not (run_dir / "config.ini").exists() or not (run_dir / "summary.json").exists():
-        raise ValueError(f"{run_dir}: not a NEAT run folder (needs config.ini and summary.json)")
+    if summary is None:
+        if not (run_dir / "config.ini").exists() or not (run_dir / "summary.json").exists():
+            raise ValueError(f"{run_dir}: not a complete NEAT run folder (needs config.ini "
+                             "and summary.json)")
+        summary = json.loads((run_dir / "summary.json").read_text())
     config = load_neat_config(run_dir / "config.ini")
-    summary = json.loads((run_dir / "summary.json").read_text())
     out = []
     for entry in summary["genomes"]:
         with open(run_dir / "genomes" / f"{entry['name']}.pkl", "rb") as f:
             out.append((entry["name"], pickle.load(f)))
     return config, out
 
+
+
+def learn_and_save(problem: OperatorProblem, params: NEATParams, seed: int, out: Path, *,
+                   n_jobs: int = 1, checkpoint_every: int = 0, validation_episodes: int = 1000,
+                   progress: bool = False, meta: dict | None = None,
+                   initial_genomes: list | None = None) -> dict:
+    """Run NEAT and write a complete run folder ``out`` (spec S5, S6).
+
+    ``out`` gets config.ini, run.json, genomes/ (best_00..09, final_best; pickle and
+    neat-python JSON), history.csv, dvclive/ (per-generation curves), selection.json (the
+    genome chosen on ``validation_episodes`` validation episodes, never test episodes) and,
+    last, summary.json: a folder is complete once summary.json exists. A checkpoint in
+    ``out/checkpoints`` is resumed from.
+    """
+    from neatcomp.evaluate import select_on_validation
+    from neatcomp.operators.registry import learned_candidates
+
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "summary.json").unlink(missing_ok=True)
+    meta = {**(meta or {}), "composition": problem.kind, "fitness": problem.fitness,
+            "sampling": problem.sampling, "episodes": int(problem.episodes), "seed": int(seed),
+            "n_jobs": int(n_jobs), "neat": params.to_dict()}
+    write_atomic(out / "run.json", json.dumps(meta, indent=2).encode())
+    live = _live(out / "dvclive")
+
+    def log(row):
+        for k, v in row.items():
+            if k != "generation":
+                live.log_metric(k, v)
+        live.next_step()
+
+    result = run_neat(problem, params, seed, config_path=out / "config.ini", n_jobs=n_jobs,
+                      checkpoint_dir=out / "checkpoints", checkpoint_every=checkpoint_every,
+                      on_generation=log, progress=progress, initial_genomes=initial_genomes)
+    live.end()
+    summary = save_run(out, result, meta)
+    (out / "summary.json").unlink(missing_ok=True)
+    chosen, scores = select_on_validation(problem.model, problem.q, problem.comps,
+                                          problem.bounds, learned_candidates(out, summary),
+                                          validation_episodes, seed, problem.fitness)
+    write_atomic(out / "selection.json", json.dumps(
+        {"selected": chosen, "validation_episodes": validation_episodes,
+         "metric": problem.fitness, "scores": scores}, indent=2).encode())
+    summary["selected"] = chosen
+    write_atomic(out / "summary.json", json.dumps(summary, indent=2).encode())
+    return summary
+
+
+def _live(path: Path):
+    """A dvclive logger under ``path`` without git or DVC-experiment side effects."""
+    from dvclive import Live
+
+    return Live(dir=str(path), save_dvc_exp=False, dvcyaml=None, report=None)

@@ -12,11 +12,11 @@ from neatcomp.operators.genome import compile_genome
 OPERATOR_FORMS = "fixed, boltzmann:ALPHA, logsumexp:ALPHA, mellowmax:ALPHA or a NEAT run folder"
 
 
-def learned_candidates(run_dir) -> list[tuple[str, object]]:
+def learned_candidates(run_dir, summary: dict | None = None) -> list[tuple[str, object]]:
     """The stored genomes of a NEAT run folder, compiled: [(name, operator)]."""
     from neatcomp.evolve import load_run_genomes
 
-    config, genomes = load_run_genomes(run_dir)
+    config, genomes = load_run_genomes(run_dir, summary)
     return [(name, compile_genome(g, config)) for name, g in genomes]
 
 

@@ -1,0 +1,229 @@
+"""The experiment parameters (params.yaml / Hydra profiles) as typed, validated data.
+
+:func:`validate_params` is the one place params are checked: unknown keys, wrong types and
+out-of-range values raise :class:`ParamsError` naming the full key (``neat.population``)
+and what it allows, before any stage does work.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field, fields
+
+from neatcomp.envs.fourrooms import LAYOUTS, REWARDS
+from neatcomp.evolve import NEATParams
+from neatcomp.fitness import FITNESS_KINDS, SAMPLING_MODES
+from neatcomp.tasks import COMPOSITION_TYPES
+
+
+class ParamsError(ValueError):
+    """A parameter is missing, unknown, of the wrong type or out of range."""
+
+
+def _fail(key: str, value, allowed: str):
+    raise ParamsError(f"{key}: got {value!r}; allowed: {allowed}")
+
+
+def _keys(d, key: str, required: set, optional: set = frozenset()):
+    if not isinstance(d, dict):
+        _fail(key, d, "a mapping")
+    unknown = sorted(set(d) - required - set(optional))
+    if unknown:
+        raise ParamsError(f"{key}: unknown keys {unknown}; allowed: "
+                          f"{sorted(required | set(optional))}")
+    missing = sorted(required - set(d))
+    if missing:
+        raise ParamsError(f"{key}: missing keys {missing}")
+
+
+def _int(v, key, lo=None):
+    if isinstance(v, bool) or not isinstance(v, int) or (lo is not None and v < lo):
+        _fail(key, v, "an integer" + (f" >= {lo}" if lo is not None else ""))
+    return v
+
+
+def _float(v, key, lo=None, hi=None, lo_open=False, hi_open=False):
+    if isinstance(v, bool) or not isinstance(v, (int, float)):
+        _fail(key, v, "a number")
+    v = float(v)
+    bad = ((lo is not None and (v <= lo if lo_open else v < lo))
+           or (hi is not None and (v >= hi if hi_open else v > hi)))
+    if bad:
+        lb = "(" if lo_open else "["
+        rb = ")" if hi_open else "]"
+        _fail(key, v, f"a number in {lb}{lo}, {hi}{rb}")
+    return v
+
+
+def _choice(v, key, options):
+    if v not in options:
+        _fail(key, v, f"one of {list(options)}")
+    return v
+
+
+def _list(v, key, item, nonempty=True):
+    if not isinstance(v, list) or (nonempty and not v):
+        _fail(key, v, "a non-empty list")
+    return [item(x, f"{key}[{i}]") for i, x in enumerate(v)]
+
+
+@dataclass(frozen=True)
+class Experiment:
+    """One tabular experiment: operators of some compositions along one axis of settings.
+
+    ``axis`` "optimality": settings are WVF levels of ``env`` (Q-learned sets, one per run
+    seed); "env": settings are env keys, with exact value-iteration WVFs ("optimal WVFs").
+    """
+
+    name: str
+    axis: str
+    env: str
+    compositions: list[str]
+    settings: list
+    runs: list[int]
+    fitness: str
+    approximations: bool
+
+
+@dataclass(frozen=True)
+class Params:
+    profile_name: str
+    envs: dict
+    convergence: dict
+    wvf: dict
+    neat: NEATParams
+    neat_episodes: int
+    neat_sampling: str
+    neat_jobs: int
+    testing: dict
+    experiments: dict[str, Experiment]
+    fitness_curve: dict
+    policies: dict
+    symbolic: dict
+    raw: dict = field(repr=False, default_factory=dict)
+
+    def env_config(self, key: str) -> dict:
+        return {"env": "fourrooms", **self.envs[key]}
+
+
+TOP = {"profile_name", "envs", "convergence", "wvf", "neat", "testing", "experiments",
+       "fitness_curve", "policies", "symbolic"}
+
+
+def validate_params(p: dict) -> Params:
+    """Check every key of a params dict and return it typed."""
+    _keys(p, "params", TOP)
+    envs = p["envs"]
+    _keys(envs, "envs", set(envs))
+    for name, e in envs.items():
+        k = f"envs.{name}"
+        _keys(e, k, {"layout", "reward", "slip"})
+        _choice(e["layout"], f"{k}.layout", sorted(LAYOUTS))
+        if not isinstance(e["reward"], dict):
+            _choice(e["reward"], f"{k}.reward", sorted(REWARDS))
+        _float(e["slip"], f"{k}.slip", 0.0, 1.0, hi_open=True)
+
+    def env_key(v, key):
+        return _choice(v, key, sorted(envs))
+
+    conv = p["convergence"]
+    _keys(conv, "convergence", {"seed", "max_episodes", "eval_every"})
+    _int(conv["seed"], "convergence.seed", 0)
+    for part in ("max_episodes", "eval_every"):
+        _keys(conv[part], f"convergence.{part}", set(), set(envs))
+        for k, v in conv[part].items():
+            _int(v, f"convergence.{part}.{k}", 1)
+
+    wvf = p["wvf"]
+    _keys(wvf, "wvf", {"exact"}, set(envs))
+    _list(wvf["exact"], "wvf.exact", env_key)
+    for k, grid in wvf.items():
+        if k == "exact":
+            continue
+        _keys(grid, f"wvf.{k}", {"levels", "seeds"})
+        _list(grid["levels"], f"wvf.{k}.levels",
+              lambda v, kk: _float(v, kk, 0.0, 1.0, lo_open=True))
+        _list(grid["seeds"], f"wvf.{k}.seeds", lambda v, kk: _int(v, kk, 0))
+        if k not in conv["max_episodes"] or k not in conv["eval_every"]:
+            raise ParamsError(f"convergence.max_episodes.{k} / convergence.eval_every.{k}: "
+                              f"needed for the learned WVF sets of wvf.{k}")
+
+    neat = dict(p["neat"])
+    for k, lo in (("episodes", 1), ("n_jobs", 1)):
+        if k not in neat:
+            raise ParamsError(f"neat: missing key {k!r}")
+        _int(neat[k], f"neat.{k}", lo)
+    _choice(neat.get("sampling"), "neat.sampling", SAMPLING_MODES)
+    episodes, sampling, jobs = neat.pop("episodes"), neat.pop("sampling"), neat.pop("n_jobs")
+    known = {f.name for f in fields(NEATParams)}
+    unknown = sorted(set(neat) - known)
+    if unknown:
+        raise ParamsError(f"neat: unknown keys {unknown}; allowed: "
+                          f"{sorted(known | {'episodes', 'sampling', 'n_jobs'})}")
+    for k in ("population", "generations"):
+        if k in neat:
+            _int(neat[k], f"neat.{k}", 2 if k == "population" else 1)
+    try:
+        neat_params = NEATParams.from_dict(neat)
+    except ValueError as err:
+        raise ParamsError(str(err)) from err
+
+    testing = p["testing"]
+    _keys(testing, "testing", {"episodes", "validation_episodes"})
+    _int(testing["episodes"], "testing.episodes", 1)
+    _int(testing["validation_episodes"], "testing.validation_episodes", 1)
+
+    exps = {}
+    _keys(p["experiments"], "experiments", set(p["experiments"]))
+    for name, e in p["experiments"].items():
+        k = f"experiments.{name}"
+        _keys(e, k, {"axis", "env", "compositions", "settings", "runs", "fitness",
+                     "approximations"})
+        axis = _choice(e["axis"], f"{k}.axis", ["optimality", "env"])
+        env = env_key(e["env"], f"{k}.env")
+        comps = _list(e["compositions"], f"{k}.compositions",
+                      lambda v, kk: _choice(v, kk, COMPOSITION_TYPES))
+        if axis == "optimality":
+            if env not in wvf:
+                raise ParamsError(f"{k}.env: {env!r} has no learned WVF sets (wvf.{env})")
+            levels, seeds = wvf[env]["levels"], wvf[env]["seeds"]
+            settings = _list(e["settings"], f"{k}.settings",
+                             lambda v, kk, opts=levels: _choice(v, kk, opts))
+            runs = _list(e["runs"], f"{k}.runs", lambda v, kk, opts=seeds: _choice(v, kk, opts))
+        else:
+            settings = _list(e["settings"], f"{k}.settings",
+                             lambda v, kk: _choice(v, kk, wvf["exact"]))
+            runs = _list(e["runs"], f"{k}.runs", lambda v, kk: _int(v, kk, 0))
+        if len(runs) < 2:
+            _fail(f"{k}.runs", e["runs"], "at least two runs (statistics need them)")
+        fitness = _choice(e["fitness"], f"{k}.fitness", FITNESS_KINDS)
+        if not isinstance(e["approximations"], bool):
+            _fail(f"{k}.approximations", e["approximations"], "true or false")
+        exps[name] = Experiment(name, axis, env, comps, settings, runs, fitness,
+                                e["approximations"])
+
+    fc = p["fitness_curve"]
+    _keys(fc, "fitness_curve", {"env", "composition", "population", "generations", "episodes",
+                                "seed"})
+    env_key(fc["env"], "fitness_curve.env")
+    _choice(fc["composition"], "fitness_curve.composition", COMPOSITION_TYPES)
+    _int(fc["population"], "fitness_curve.population", 2)
+    _int(fc["generations"], "fitness_curve.generations", 1)
+    _int(fc["episodes"], "fitness_curve.episodes", 1)
+    _int(fc["seed"], "fitness_curve.seed", 0)
+
+    pol = p["policies"]
+    _keys(pol, "policies", {"experiment", "setting", "run", "operands"})
+    _choice(pol["experiment"], "policies.experiment", sorted(exps))
+    ex = exps[pol["experiment"]]
+    _choice(pol["setting"], "policies.setting", ex.settings)
+    _choice(pol["run"], "policies.run", ex.runs)
+
+    sym = p["symbolic"]
+    _keys(sym, "symbolic", {"population", "generations", "points", "seed"})
+    for k in ("population", "generations", "points"):
+        _int(sym[k], f"symbolic.{k}", 1)
+    _int(sym["seed"], "symbolic.seed", 0)
+    if not isinstance(p["profile_name"], str):
+        _fail("profile_name", p["profile_name"], "a string")
+    return Params(p["profile_name"], envs, conv, wvf, neat_params, episodes, sampling, jobs,
+                  testing, exps, fc, pol, sym, raw=p)
