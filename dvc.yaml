@@ -1,13 +1,14 @@
-# Tabular foundation of the pipeline: convergence counts and WVF sets per level and seed.
+# neatcomp pipeline. Params: params.yaml (= the default Hydra profile in conf/).
+# Stage names: KIND_EXPERIMENT@SETTING-... ; outputs under results/ and figures/.
 stages:
   convergence:
-    foreach: [fr9]
+    foreach: [fr9, fr13]
     do:
-      cmd: python -m stages.convergence --env ${item} --out results/convergence/${item}.json
+      cmd: python -m stages.convergence --env ${item}
       deps:
         - stages/convergence.py
-        - neatcomp/wvf/tabular.py
-        - neatcomp/wvf/defaults.py
+        - stages/common.py
+        - neatcomp/wvf
         - neatcomp/envs
         - neatcomp/mdp.py
       params:
@@ -18,21 +19,301 @@ stages:
       metrics:
         - results/convergence/${item}.json:
             cache: false
-  wvf:
+  wvf_fr9:
     matrix:
-      env: [fr9]
-      level: ${wvf.levels}
-      seed: ${wvf.seeds}
-    cmd: >-
-      python -m stages.wvf --env ${item.env} --level ${item.level} --seed ${item.seed}
-      --convergence results/convergence/${item.env}.json
-      --out results/wvf/${item.env}/p${item.level}_s${item.seed}.npz
+      level: ${wvf.fr9.levels}
+      seed: ${wvf.fr9.seeds}
+    cmd: python -m stages.wvf --env fr9 --level ${item.level} --seed ${item.seed}
     deps:
       - stages/wvf.py
-      - neatcomp/wvf/tabular.py
-      - neatcomp/wvf/defaults.py
-      - results/convergence/${item.env}.json
+      - neatcomp/wvf
+      - results/convergence/fr9.json
     params:
-      - envs.${item.env}
+      - envs.fr9
     outs:
-      - results/wvf/${item.env}/p${item.level}_s${item.seed}.npz
+      - results/wvf/fr9/p${item.level}_s${item.seed}.npz
+  wvf_fr13:
+    matrix:
+      level: ${wvf.fr13.levels}
+      seed: ${wvf.fr13.seeds}
+    cmd: python -m stages.wvf --env fr13 --level ${item.level} --seed ${item.seed}
+    deps:
+      - stages/wvf.py
+      - neatcomp/wvf
+      - results/convergence/fr13.json
+    params:
+      - envs.fr13
+    outs:
+      - results/wvf/fr13/p${item.level}_s${item.seed}.npz
+  wvf_exact:
+    foreach: ${wvf.exact}
+    do:
+      cmd: python -m stages.wvf_exact --env ${item}
+      deps:
+        - stages/wvf_exact.py
+        - neatcomp/mdp.py
+        - neatcomp/envs
+      params:
+        - envs.${item}
+      outs:
+        - results/wvf_exact/${item}.npz
+  operator_and_optimality:
+    matrix:
+      setting: ${experiments.and_optimality.settings}
+      composition: ${experiments.and_optimality.compositions}
+      run: ${experiments.and_optimality.runs}
+    cmd: >-
+      python -m stages.operator --experiment and_optimality --setting ${item.setting}
+      --composition ${item.composition} --run ${item.run}
+    deps:
+      - stages/operator.py
+      - neatcomp/evolve.py
+      - neatcomp/fitness.py
+      - neatcomp/evaluate.py
+      - neatcomp/operators
+      - neatcomp/mdp.py
+      - results/wvf/fr9/p${item.setting}_s${item.run}.npz
+    params:
+      - neat
+      - testing.validation_episodes
+      - experiments.and_optimality.fitness
+    outs:
+      - results/operators/and_optimality/${item.setting}/${item.composition}/run${item.run}
+  test_and_optimality:
+    matrix:
+      setting: ${experiments.and_optimality.settings}
+      run: ${experiments.and_optimality.runs}
+    cmd: python -m stages.test --experiment and_optimality --setting ${item.setting} --run ${item.run}
+    deps:
+      - stages/test.py
+      - neatcomp/evaluate.py
+      - neatcomp/operators
+      - results/wvf/fr9/p${item.setting}_s${item.run}.npz
+      - results/operators/and_optimality/${item.setting}/and/run${item.run}
+    params:
+      - testing
+      - neat.episodes
+      - neat.sampling
+      - experiments.and_optimality
+    outs:
+      - results/tests/and_optimality/${item.setting}/run${item.run}.csv
+  operator_not_optimality:
+    matrix:
+      setting: ${experiments.not_optimality.settings}
+      composition: ${experiments.not_optimality.compositions}
+      run: ${experiments.not_optimality.runs}
+    cmd: >-
+      python -m stages.operator --experiment not_optimality --setting ${item.setting}
+      --composition ${item.composition} --run ${item.run}
+    deps:
+      - stages/operator.py
+      - neatcomp/evolve.py
+      - neatcomp/fitness.py
+      - neatcomp/evaluate.py
+      - neatcomp/operators
+      - neatcomp/mdp.py
+      - results/wvf/fr9/p${item.setting}_s${item.run}.npz
+    params:
+      - neat
+      - testing.validation_episodes
+      - experiments.not_optimality.fitness
+    outs:
+      - results/operators/not_optimality/${item.setting}/${item.composition}/run${item.run}
+  test_not_optimality:
+    matrix:
+      setting: ${experiments.not_optimality.settings}
+      run: ${experiments.not_optimality.runs}
+    cmd: python -m stages.test --experiment not_optimality --setting ${item.setting} --run ${item.run}
+    deps:
+      - stages/test.py
+      - neatcomp/evaluate.py
+      - neatcomp/operators
+      - results/wvf/fr9/p${item.setting}_s${item.run}.npz
+      - results/operators/not_optimality/${item.setting}/not/run${item.run}
+    params:
+      - testing
+      - neat.episodes
+      - neat.sampling
+      - experiments.not_optimality
+    outs:
+      - results/tests/not_optimality/${item.setting}/run${item.run}.csv
+  operator_or_optimality:
+    matrix:
+      setting: ${experiments.or_optimality.settings}
+      composition: ${experiments.or_optimality.compositions}
+      run: ${experiments.or_optimality.runs}
+    cmd: >-
+      python -m stages.operator --experiment or_optimality --setting ${item.setting}
+      --composition ${item.composition} --run ${item.run}
+    deps:
+      - stages/operator.py
+      - neatcomp/evolve.py
+      - neatcomp/fitness.py
+      - neatcomp/evaluate.py
+      - neatcomp/operators
+      - neatcomp/mdp.py
+      - results/wvf/fr9/p${item.setting}_s${item.run}.npz
+    params:
+      - neat
+      - testing.validation_episodes
+      - experiments.or_optimality.fitness
+    outs:
+      - results/operators/or_optimality/${item.setting}/${item.composition}/run${item.run}
+  test_or_optimality:
+    matrix:
+      setting: ${experiments.or_optimality.settings}
+      run: ${experiments.or_optimality.runs}
+    cmd: python -m stages.test --experiment or_optimality --setting ${item.setting} --run ${item.run}
+    deps:
+      - stages/test.py
+      - neatcomp/evaluate.py
+      - neatcomp/operators
+      - results/wvf/fr9/p${item.setting}_s${item.run}.npz
+      - results/operators/or_optimality/${item.setting}/or/run${item.run}
+    params:
+      - testing
+      - neat.episodes
+      - neat.sampling
+      - experiments.or_optimality
+    outs:
+      - results/tests/or_optimality/${item.setting}/run${item.run}.csv
+  operator_large:
+    matrix:
+      setting: ${experiments.large.settings}
+      composition: ${experiments.large.compositions}
+      run: ${experiments.large.runs}
+    cmd: >-
+      python -m stages.operator --experiment large --setting ${item.setting}
+      --composition ${item.composition} --run ${item.run}
+    deps:
+      - stages/operator.py
+      - neatcomp/evolve.py
+      - neatcomp/fitness.py
+      - neatcomp/evaluate.py
+      - neatcomp/operators
+      - neatcomp/mdp.py
+      - results/wvf/fr13/p${item.setting}_s${item.run}.npz
+    params:
+      - neat
+      - testing.validation_episodes
+      - experiments.large.fitness
+    outs:
+      - results/operators/large/${item.setting}/${item.composition}/run${item.run}
+  test_large:
+    matrix:
+      setting: ${experiments.large.settings}
+      run: ${experiments.large.runs}
+    cmd: python -m stages.test --experiment large --setting ${item.setting} --run ${item.run}
+    deps:
+      - stages/test.py
+      - neatcomp/evaluate.py
+      - neatcomp/operators
+      - results/wvf/fr13/p${item.setting}_s${item.run}.npz
+      - results/operators/large/${item.setting}/and/run${item.run}
+      - results/operators/large/${item.setting}/or/run${item.run}
+      - results/operators/large/${item.setting}/not/run${item.run}
+    params:
+      - testing
+      - neat.episodes
+      - neat.sampling
+      - experiments.large
+    outs:
+      - results/tests/large/${item.setting}/run${item.run}.csv
+  operator_slip:
+    matrix:
+      setting: ${experiments.slip.settings}
+      composition: ${experiments.slip.compositions}
+      run: ${experiments.slip.runs}
+    cmd: >-
+      python -m stages.operator --experiment slip --setting ${item.setting}
+      --composition ${item.composition} --run ${item.run}
+    deps:
+      - stages/operator.py
+      - neatcomp/evolve.py
+      - neatcomp/fitness.py
+      - neatcomp/evaluate.py
+      - neatcomp/operators
+      - neatcomp/mdp.py
+      - results/wvf_exact/${item.setting}.npz
+    params:
+      - neat
+      - testing.validation_episodes
+      - experiments.slip.fitness
+    outs:
+      - results/operators/slip/${item.setting}/${item.composition}/run${item.run}
+  test_slip:
+    matrix:
+      setting: ${experiments.slip.settings}
+      run: ${experiments.slip.runs}
+    cmd: python -m stages.test --experiment slip --setting ${item.setting} --run ${item.run}
+    deps:
+      - stages/test.py
+      - neatcomp/evaluate.py
+      - neatcomp/operators
+      - results/wvf_exact/${item.setting}.npz
+      - results/operators/slip/${item.setting}/and/run${item.run}
+    params:
+      - testing
+      - neat.episodes
+      - neat.sampling
+      - experiments.slip
+    outs:
+      - results/tests/slip/${item.setting}/run${item.run}.csv
+  operator_nonviable:
+    matrix:
+      setting: ${experiments.nonviable.settings}
+      composition: ${experiments.nonviable.compositions}
+      run: ${experiments.nonviable.runs}
+    cmd: >-
+      python -m stages.operator --experiment nonviable --setting ${item.setting}
+      --composition ${item.composition} --run ${item.run}
+    deps:
+      - stages/operator.py
+      - neatcomp/evolve.py
+      - neatcomp/fitness.py
+      - neatcomp/evaluate.py
+      - neatcomp/operators
+      - neatcomp/mdp.py
+      - results/wvf_exact/${item.setting}.npz
+    params:
+      - neat
+      - testing.validation_episodes
+      - experiments.nonviable.fitness
+    outs:
+      - results/operators/nonviable/${item.setting}/${item.composition}/run${item.run}
+  test_nonviable:
+    matrix:
+      setting: ${experiments.nonviable.settings}
+      run: ${experiments.nonviable.runs}
+    cmd: python -m stages.test --experiment nonviable --setting ${item.setting} --run ${item.run}
+    deps:
+      - stages/test.py
+      - neatcomp/evaluate.py
+      - neatcomp/operators
+      - results/wvf_exact/${item.setting}.npz
+      - results/operators/nonviable/${item.setting}/and/run${item.run}
+      - results/operators/nonviable/${item.setting}/or/run${item.run}
+      - results/operators/nonviable/${item.setting}/not/run${item.run}
+    params:
+      - testing
+      - neat.episodes
+      - neat.sampling
+      - experiments.nonviable
+    outs:
+      - results/tests/nonviable/${item.setting}/run${item.run}.csv
+  stats:
+    foreach: [and_optimality, not_optimality, or_optimality, large, slip, nonviable]
+    do:
+      cmd: python -m stages.stats --experiment ${item}
+      deps:
+        - stages/stats.py
+        - neatcomp/stats.py
+        - results/tests/${item}
+      params:
+        - experiments.${item}
+      outs:
+        - results/stats/${item}.csv
+        - results/stats/${item}_tests.csv
+      metrics:
+        - results/metrics/${item}.json:
+            cache: false

@@ -1,27 +1,73 @@
-"""Helpers shared by the stage scripts: reading params.yaml and writing JSON atomically."""
+"""What the stage scripts share: validated params, the file layout of results, atomic writes.
+
+The library knows no paths; this module is the only place that does.
+"""
 
 from __future__ import annotations
 
 import json
 import os
+import sys
 import tempfile
 from pathlib import Path
 
 import yaml
 
+from neatcomp.config import Params, ParamsError, validate_params
 
-def load_params(path="params.yaml") -> dict:
+RESULTS = Path("results")
+FIGURES = Path("figures")
+
+
+def load_params(path="params.yaml") -> Params:
+    """Validated params; a bad key ends the stage with its message and exit status 2."""
     with open(path) as f:
-        return yaml.safe_load(f)
+        raw = yaml.safe_load(f)
+    try:
+        return validate_params(raw)
+    except ParamsError as err:
+        print(f"params error: {err}", file=sys.stderr)
+        raise SystemExit(2) from err
 
 
-def write_json(path, obj) -> None:
+def setting_name(setting) -> str:
+    return str(setting)
+
+
+def convergence_path(env: str) -> Path:
+    return RESULTS / "convergence" / f"{env}.json"
+
+
+def wvf_path(env: str, level, seed: int) -> Path:
+    return RESULTS / "wvf" / env / f"p{level}_s{seed}.npz"
+
+
+def exact_wvf_path(env: str) -> Path:
+    return RESULTS / "wvf_exact" / f"{env}.npz"
+
+
+def experiment_wvf_path(params: Params, experiment: str, setting, run: int) -> Path:
+    exp = params.experiments[experiment]
+    if exp.axis == "optimality":
+        return wvf_path(exp.env, setting, run)
+    return exact_wvf_path(setting)
+
+
+def operator_dir(experiment: str, setting, composition: str, run: int) -> Path:
+    return RESULTS / "operators" / experiment / setting_name(setting) / composition / f"run{run}"
+
+
+def test_csv(experiment: str, setting, run: int) -> Path:
+    return RESULTS / "tests" / experiment / setting_name(setting) / f"run{run}.csv"
+
+
+def write_text(path, text: str) -> None:
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
     try:
         with os.fdopen(fd, "w") as f:
-            json.dump(obj, f, indent=2)
+            f.write(text)
         os.replace(tmp, path)
     except BaseException:
         if os.path.exists(tmp):
@@ -29,7 +75,5 @@ def write_json(path, obj) -> None:
         raise
 
 
-def env_config(params: dict, env: str) -> dict:
-    if env not in params["envs"]:
-        raise SystemExit(f"envs: unknown env key {env!r}; allowed: {sorted(params['envs'])}")
-    return {"env": "fourrooms", **params["envs"][env]}
+def write_json(path, obj) -> None:
+    write_text(path, json.dumps(obj, indent=2))

@@ -1,4 +1,4 @@
-"""Stage: the convergence count N of one env config (spec S3)."""
+"""Stage convergence@ENV: the convergence count N of one env config (spec S3)."""
 
 from __future__ import annotations
 
@@ -11,14 +11,14 @@ from neatcomp.mdp import tabular_model
 from neatcomp.tasks import desired_matrix, pairwise_base_tasks
 from neatcomp.wvf.defaults import qlearning_defaults, tolerance_default
 from neatcomp.wvf.tabular import measure_convergence
-from stages.common import env_config, load_params, write_json
+from stages.common import convergence_path, load_params, write_json
 
 
-def run(params: dict, env: str, out: str) -> dict:
-    cfg = env_config(params, env)
+def run(params, env: str) -> dict:
+    cfg = params.env_config(env)
     model = tabular_model(make_env(cfg))
     base = desired_matrix(pairwise_base_tasks(model.n_goals), model.n_goals, bounds=False)
-    conv_p = params["convergence"]
+    conv_p = params.convergence
     rng = np.random.default_rng(np.random.SeedSequence([int(conv_p["seed"]), 0xC0]))
     conv = measure_convergence(model, base, int(conv_p["max_episodes"][env]),
                                int(conv_p["eval_every"][env]), rng,
@@ -27,16 +27,14 @@ def run(params: dict, env: str, out: str) -> dict:
         raise SystemExit(f"convergence.max_episodes.{env}: some base task did not converge "
                          "within the budget; raise it")
     result = {"env": cfg, **conv.to_dict()}
-    write_json(out, result)
+    write_json(convergence_path(env), result)
     return result
 
 
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--env", required=True)
-    parser.add_argument("--out", required=True)
-    args = parser.parse_args()
-    run(load_params(), args.env, args.out)
+    run(load_params(), parser.parse_args().env)
 
 
 if __name__ == "__main__":

@@ -1,0 +1,75 @@
+exps = {
+ "and_optimality": ("optimality", "fr9", ["and"]),
+ "not_optimality": ("optimality", "fr9", ["not"]),
+ "or_optimality": ("optimality", "fr9", ["or"]),
+ "large": ("optimality", "fr13", ["and", "or", "not"]),
+ "slip": ("env", "fr9", ["and"]),
+ "nonviable": ("env", "fr9", ["and", "or", "not"]),
+}
+LIB_OP = ["neatcomp/evolve.py", "neatcomp/fitness.py", "neatcomp/evaluate.py", "neatcomp/operators", "neatcomp/mdp.py"]
+def blist(items, indent):
+    pad = " " * indent
+    return "".join(f"\n{pad}- {i}" for i in items)
+out = ['''# neatcomp pipeline. Params: params.yaml (= the default Hydra profile in conf/).
+# Stage names: KIND_EXPERIMENT@SETTING-... ; outputs under results/ and figures/.
+stages:
+  convergence:
+    foreach: [fr9, fr13]
+    do:
+      cmd: python -m stages.convergence --env ${item}
+      deps:''' + blist(["stages/convergence.py", "stages/common.py", "neatcomp/wvf", "neatcomp/envs", "neatcomp/mdp.py"], 8) + '''
+      params:''' + blist(["envs.${item}", "convergence.seed", "convergence.max_episodes.${item}", "convergence.eval_every.${item}"], 8) + '''
+      metrics:
+        - results/convergence/${item}.json:
+            cache: false
+''']
+for env in ["fr9", "fr13"]:
+    out.append(f'''  wvf_{env}:
+    matrix:
+      level: ${{wvf.{env}.levels}}
+      seed: ${{wvf.{env}.seeds}}
+    cmd: python -m stages.wvf --env {env} --level ${{item.level}} --seed ${{item.seed}}
+    deps:''' + blist(["stages/wvf.py", "neatcomp/wvf", f"results/convergence/{env}.json"], 6) + f'''
+    params:''' + blist([f"envs.{env}"], 6) + f'''
+    outs:''' + blist([f"results/wvf/{env}/p${{item.level}}_s${{item.seed}}.npz"], 6) + "\n")
+out.append('''  wvf_exact:
+    foreach: ${wvf.exact}
+    do:
+      cmd: python -m stages.wvf_exact --env ${item}
+      deps:''' + blist(["stages/wvf_exact.py", "neatcomp/mdp.py", "neatcomp/envs"], 8) + '''
+      params:''' + blist(["envs.${item}"], 8) + '''
+      outs:''' + blist(["results/wvf_exact/${item}.npz"], 8) + "\n")
+for name, (axis, env, comps) in exps.items():
+    wvf = f"results/wvf/{env}/p${{item.setting}}_s${{item.run}}.npz" if axis == "optimality" else "results/wvf_exact/${item.setting}.npz"
+    out.append(f'''  operator_{name}:
+    matrix:
+      setting: ${{experiments.{name}.settings}}
+      composition: ${{experiments.{name}.compositions}}
+      run: ${{experiments.{name}.runs}}
+    cmd: >-
+      python -m stages.operator --experiment {name} --setting ${{item.setting}}
+      --composition ${{item.composition}} --run ${{item.run}}
+    deps:''' + blist(["stages/operator.py"] + LIB_OP + [wvf], 6) + f'''
+    params:''' + blist(["neat", "testing.validation_episodes", f"experiments.{name}.fitness"], 6) + f'''
+    outs:''' + blist([f"results/operators/{name}/${{item.setting}}/${{item.composition}}/run${{item.run}}"], 6) + "\n")
+    opdeps = [f"results/operators/{name}/${{item.setting}}/{c}/run${{item.run}}" for c in comps]
+    out.append(f'''  test_{name}:
+    matrix:
+      setting: ${{experiments.{name}.settings}}
+      run: ${{experiments.{name}.runs}}
+    cmd: python -m stages.test --experiment {name} --setting ${{item.setting}} --run ${{item.run}}
+    deps:''' + blist(["stages/test.py", "neatcomp/evaluate.py", "neatcomp/operators", wvf] + opdeps, 6) + f'''
+    params:''' + blist(["testing", "neat.episodes", "neat.sampling", f"experiments.{name}"], 6) + f'''
+    outs:''' + blist([f"results/tests/{name}/${{item.setting}}/run${{item.run}}.csv"], 6) + "\n")
+out.append('''  stats:
+    foreach: [and_optimality, not_optimality, or_optimality, large, slip, nonviable]
+    do:
+      cmd: python -m stages.stats --experiment ${item}
+      deps:''' + blist(["stages/stats.py", "neatcomp/stats.py", "results/tests/${item}"], 8) + '''
+      params:''' + blist(["experiments.${item}"], 8) + '''
+      outs:''' + blist(["results/stats/${item}.csv", "results/stats/${item}_tests.csv"], 8) + '''
+      metrics:
+        - results/metrics/${item}.json:
+            cache: false
+''')
+open("/work/main/dvc.yaml", "w").write("".join(out))

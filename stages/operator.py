@@ -1,0 +1,52 @@
+"""Stage operator_EXP@SETTING-COMPOSITION-RUN: one NEAT run (thesis Algorithm 2, spec S5).
+
+Run r learns on the WVF set of seed r (or the exact set) with NEAT seed r.
+"""
+
+from __future__ import annotations
+
+import argparse
+
+from neatcomp.cli import load_wvf_and_model
+from neatcomp.evolve import learn_and_save
+from neatcomp.fitness import OperatorProblem
+from stages.common import experiment_wvf_path, load_params, operator_dir
+
+
+def parse_setting(params, experiment: str, text: str):
+    exp = params.experiments[experiment]
+    for s in exp.settings:
+        if str(s) == text:
+            return s
+    raise SystemExit(f"experiments.{experiment}.settings: {text!r} is not one of {exp.settings}")
+
+
+def run(params, experiment: str, setting, composition: str, run_id: int) -> dict:
+    exp = params.experiments[experiment]
+    path = experiment_wvf_path(params, experiment, setting, run_id)
+    wvf, model = load_wvf_and_model(path)
+    problem = OperatorProblem(model, wvf.q, wvf.compositions(composition), wvf.bounds,
+                              composition, fitness=exp.fitness, sampling=params.neat_sampling,
+                              episodes=params.neat_episodes, seed=run_id)
+    meta = {"experiment": experiment, "setting": setting, "run": run_id, "wvf": str(path),
+            "env": wvf.meta.get("env")}
+    return learn_and_save(problem, params.neat, run_id,
+                          operator_dir(experiment, setting, composition, run_id),
+                          n_jobs=params.neat_jobs,
+                          validation_episodes=params.testing["validation_episodes"], meta=meta)
+
+
+def main():
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--experiment", required=True)
+    parser.add_argument("--setting", required=True)
+    parser.add_argument("--composition", required=True)
+    parser.add_argument("--run", type=int, required=True)
+    a = parser.parse_args()
+    params = load_params()
+    run(params, a.experiment, parse_setting(params, a.experiment, a.setting), a.composition,
+        a.run)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,67 @@
+"""Stage stats@EXP: significance of every alternative operator against the fixed one (S7).
+
+Per (setting, composition, operator): the thesis test over runs (Shapiro-Wilk, then t-test or
+Mann-Whitney, one-sided) with its marker, and beside it the Wilcoxon signed-rank test paired
+by run, Holm-Bonferroni across the experiment's comparisons, a bootstrap CI of the
+difference and the probability of improvement. Writes results/stats/EXP.csv and a metrics
+JSON of means per (setting, composition, operator).
+"""
+
+from __future__ import annotations
+
+import argparse
+
+import numpy as np
+import pandas as pd
+
+from neatcomp.stats import compare, holm, mean_ci
+from stages.common import RESULTS, load_params, test_csv, write_json, write_text
+
+
+def metric_of(exp) -> str:
+    return "success_rate" if exp.fitness == "success" else "mean_return"
+
+
+def run(params, experiment: str) -> pd.DataFrame:
+    exp = params.experiments[experiment]
+    tidy = pd.concat([pd.read_csv(test_csv(experiment, s, r), dtype={"setting": str})
+                      for s in exp.settings for r in exp.runs], ignore_index=True)
+    write_text(RESULTS / "stats" / f"{experiment}_tests.csv", tidy.to_csv(index=False))
+    metric = metric_of(exp)
+    data = tidy[tidy.metric == metric]
+    rows = []
+    for (setting, comp), group in data.groupby(["setting", "composition"], sort=False):
+        wide = group.pivot_table(index="run", columns="operator", values="value")
+        fixed = wide["fixed"].to_numpy()
+        for op in [c for c in wide.columns if c not in ("fixed", "optimal")]:
+            res = compare(wide[op].to_numpy(), fixed, paired=True)
+            rows.append({"experiment": experiment, "setting": setting, "composition": comp,
+                         "operator": op, "metric": metric, "n_runs": len(wide),
+                         "mean": res["mean_alt"], "ci_lo": res["ci_alt"][0],
+                         "ci_hi": res["ci_alt"][1], "mean_fixed": res["mean_fixed"],
+                         "fixed_ci_lo": res["ci_fixed"][0], "fixed_ci_hi": res["ci_fixed"][1],
+                         "test": res["test"], "p": res["p"], "marker": res["marker"],
+                         "wilcoxon_p": res.get("wilcoxon_p", np.nan), "diff": res["diff"],
+                         "diff_ci_lo": res["diff_ci"][0], "diff_ci_hi": res["diff_ci"][1],
+                         "prob_improvement": res["prob_improvement"]})
+    stats = pd.DataFrame(rows)
+    if len(stats):
+        stats["p_holm"] = holm(stats["p"].to_numpy())
+        stats["wilcoxon_p_holm"] = holm(stats["wilcoxon_p"].fillna(1.0).to_numpy())
+    write_text(RESULTS / "stats" / f"{experiment}.csv", stats.to_csv(index=False))
+    summary = {}
+    for (setting, comp, op), g in data.groupby(["setting", "composition", "operator"]):
+        m, lo, hi = mean_ci(g["value"].to_numpy())
+        summary.setdefault(f"{comp}@{setting}", {})[op] = {"mean": m, "ci": [lo, hi]}
+    write_json(RESULTS / "metrics" / f"{experiment}.json", {"metric": metric, **summary})
+    return stats
+
+
+def main():
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--experiment", required=True)
+    run(load_params(), parser.parse_args().experiment)
+
+
+if __name__ == "__main__":
+    main()

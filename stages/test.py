@@ -1,0 +1,63 @@
+"""Stage test_EXP@SETTING-RUN: every operator of one run on the same test episodes (S6).
+
+Operators: fixed; learned (the validation choice of the run's NEAT folder); and, for AND / OR
+where the experiment asks, each approximation at the alpha chosen by the NEAT training
+fitness. Writes one tidy CSV (plus the chosen alphas as rows of metric ``alpha``).
+"""
+
+from __future__ import annotations
+
+import argparse
+
+import pandas as pd
+
+from neatcomp.cli import load_wvf_and_model
+from neatcomp.evaluate import TIDY_COLUMNS, run_testing_phase
+from neatcomp.fitness import OperatorProblem
+from neatcomp.operators import fixed_operator
+from neatcomp.operators.approx import APPROXIMATIONS, approximation, select_alpha
+from neatcomp.operators.registry import parse_operator
+from stages.common import experiment_wvf_path, load_params, operator_dir, test_csv, write_text
+from stages.operator import parse_setting
+
+
+def run(params, experiment: str, setting, run_id: int) -> pd.DataFrame:
+    exp = params.experiments[experiment]
+    wvf, model = load_wvf_and_model(experiment_wvf_path(params, experiment, setting, run_id))
+    rows = []
+    for comp in exp.compositions:
+        comps = wvf.compositions(comp)
+        ops = {"fixed": fixed_operator(comp),
+               "learned": parse_operator(str(operator_dir(experiment, setting, comp, run_id)),
+                                         comp)}
+        alphas = {}
+        if exp.approximations and comp in ("and", "or"):
+            problem = OperatorProblem(model, wvf.q, comps, wvf.bounds, comp,
+                                      fitness=exp.fitness, sampling=params.neat_sampling,
+                                      episodes=params.neat_episodes, seed=run_id)
+            for name in APPROXIMATIONS:
+                alphas[name], _ = select_alpha(problem, name)
+                ops[name] = approximation(name, alphas[name])
+        rows += run_testing_phase(model, wvf.q, comps, wvf.bounds, ops, seed=run_id,
+                                  n_episodes=params.testing["episodes"], experiment=experiment,
+                                  setting=str(setting), run=run_id)
+        rows += [{"experiment": experiment, "setting": str(setting), "operator": name,
+                  "composition": comp, "run": run_id, "metric": "alpha", "value": a}
+                 for name, a in alphas.items()]
+    df = pd.DataFrame(rows, columns=list(TIDY_COLUMNS))
+    write_text(test_csv(experiment, setting, run_id), df.to_csv(index=False))
+    return df
+
+
+def main():
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--experiment", required=True)
+    parser.add_argument("--setting", required=True)
+    parser.add_argument("--run", type=int, required=True)
+    a = parser.parse_args()
+    params = load_params()
+    run(params, a.experiment, parse_setting(params, a.experiment, a.setting), a.run)
+
+
+if __name__ == "__main__":
+    main()
