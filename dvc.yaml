@@ -317,3 +317,180 @@ stages:
       metrics:
         - results/metrics/${item}.json:
             cache: false
+  fitness_curve:
+    cmd: python -m stages.fitness_curve
+    deps:
+      - stages/fitness_curve.py
+      - neatcomp/evolve.py
+      - neatcomp/fitness.py
+      - neatcomp/evaluate.py
+      - neatcomp/operators
+      - neatcomp/mdp.py
+      - results/wvf_exact/fr9.npz
+    params:
+      - fitness_curve
+      - neat
+      - testing.validation_episodes
+    outs:
+      - results/fitness_curve
+  symbolic:
+    cmd: python -m stages.symbolic
+    deps:
+      - stages/symbolic.py
+      - neatcomp/symbolic.py
+      - results/fitness_curve
+      - results/wvf_exact/fr9.npz
+    params:
+      - symbolic
+    metrics:
+      - results/symbolic.json:
+          cache: false
+  figure_F1:
+    cmd: python -m stages.figures --figure F1
+    deps:
+      - stages/figures.py
+      - neatcomp/figures
+      - results/convergence/fr9.json
+    params:
+      - fitness_curve
+    outs:
+      - figures/F1.pdf
+      - figures/F1.png
+      - figures/F1.csv
+  figure_F2:
+    cmd: python -m stages.figures --figure F2
+    deps:
+      - stages/figures.py
+      - neatcomp/figures
+      - results/fitness_curve
+    params:
+      - fitness_curve
+    outs:
+      - figures/F2.pdf
+      - figures/F2.png
+      - figures/F2.csv
+  figure_F3:
+    cmd: python -m stages.figures --figure F3
+    deps:
+      - stages/figures.py
+      - neatcomp/figures
+      - results/fitness_curve
+      - results/symbolic.json
+    params:
+      - fitness_curve
+    outs:
+      - figures/F3.pdf
+      - figures/F3.png
+      - figures/F3.csv
+  figure_F4:
+    cmd: python -m stages.figures --figure F4
+    deps:
+      - stages/figures.py
+      - neatcomp/figures
+      - results/stats/and_optimality.csv
+      - results/stats/and_optimality_tests.csv
+    params:
+      - experiments
+    outs:
+      - figures/F4.pdf
+      - figures/F4.png
+      - figures/F4.csv
+  figure_F5:
+    cmd: python -m stages.figures --figure F5
+    deps:
+      - stages/figures.py
+      - neatcomp/figures
+      - results/operators/and_optimality
+      - results/wvf/fr9
+      - results/wvf_exact/fr9.npz
+    params:
+      - experiments
+      - policies
+    outs:
+      - figures/F5.pdf
+      - figures/F5.png
+      - figures/F5.csv
+  figure_F6:
+    cmd: python -m stages.figures --figure F6
+    deps:
+      - stages/figures.py
+      - neatcomp/figures
+      - results/stats/not_optimality.csv
+      - results/stats/not_optimality_tests.csv
+    params:
+      - experiments
+    outs:
+      - figures/F6.pdf
+      - figures/F6.png
+      - figures/F6.csv
+  figure_F7:
+    cmd: python -m stages.figures --figure F7
+    deps:
+      - stages/figures.py
+      - neatcomp/figures
+      - results/stats/or_optimality.csv
+      - results/stats/or_optimality_tests.csv
+    params:
+      - experiments
+    outs:
+      - figures/F7.pdf
+      - figures/F7.png
+      - figures/F7.csv
+  figure_F8:
+    cmd: python -m stages.figures --figure F8
+    deps:
+      - stages/figures.py
+      - neatcomp/figures
+      - results/stats/large.csv
+      - results/stats/large_tests.csv
+    params:
+      - experiments
+    outs:
+      - figures/F8.pdf
+      - figures/F8.png
+      - figures/F8.csv
+  figure_F9:
+    cmd: python -m stages.figures --figure F9
+    deps:
+      - stages/figures.py
+      - neatcomp/figures
+      - results/stats/slip.csv
+      - results/stats/slip_tests.csv
+    params:
+      - experiments
+    outs:
+      - figures/F9.pdf
+      - figures/F9.png
+      - figures/F9.csv
+  figure_F10:
+    cmd: python -m stages.figures --figure F10
+    deps:
+      - stages/figures.py
+      - neatcomp/figures
+      - results/stats/nonviable.csv
+      - results/stats/nonviable_tests.csv
+    params:
+      - experiments
+    outs:
+      - figures/F10.pdf
+      - figures/F10.png
+      - figures/F10.csv
+  figure_F13:
+    cmd: python -m stages.figures --figure F13
+    deps:
+      - stages/figures.py
+      - neatcomp/figures
+      - results/fitness_curve
+    params:
+      - fitness_curve
+    outs:
+      - figures/F13.pdf
+      - figures/F13.png
+      - figures/F13.csv
+
+# NEAT fitness curves (dvclive logs and history) for `dvc plots show`.
+plots:
+  - results/fitness_curve/history.csv:
+      x: generation
+      y: [mean_fitness, max_fitness]
+      title: NEAT fitness per generation (F2 data)

@@ -1,3 +1,5 @@
+"""Writes dvc.yaml (run from the repository root: python scripts/gen_dvc_yaml.py); edit here,
+not in dvc.yaml, so the per-experiment stage blocks stay consistent."""
 exps = {
  "and_optimality": ("optimality", "fr9", ["and"]),
  "not_optimality": ("optimality", "fr9", ["not"]),
@@ -72,4 +74,45 @@ out.append('''  stats:
         - results/metrics/${item}.json:
             cache: false
 ''')
-open("/work/main/dvc.yaml", "w").write("".join(out))
+out.append('''  fitness_curve:
+    cmd: python -m stages.fitness_curve
+    deps:''' + blist(["stages/fitness_curve.py"] + LIB_OP + ["results/wvf_exact/fr9.npz"], 6) + '''
+    params:''' + blist(["fitness_curve", "neat", "testing.validation_episodes"], 6) + '''
+    outs:
+      - results/fitness_curve
+  symbolic:
+    cmd: python -m stages.symbolic
+    deps:''' + blist(["stages/symbolic.py", "neatcomp/symbolic.py", "results/fitness_curve", "results/wvf_exact/fr9.npz"], 6) + '''
+    params:''' + blist(["symbolic"], 6) + '''
+    metrics:
+      - results/symbolic.json:
+          cache: false
+''')
+FIG_DEPS = {
+  "F1": ["results/convergence/fr9.json"],
+  "F2": ["results/fitness_curve"],
+  "F3": ["results/fitness_curve", "results/symbolic.json"],
+  "F4": ["results/stats/and_optimality.csv", "results/stats/and_optimality_tests.csv"],
+  "F5": ["results/operators/and_optimality", "results/wvf/fr9", "results/wvf_exact/fr9.npz"],
+  "F6": ["results/stats/not_optimality.csv", "results/stats/not_optimality_tests.csv"],
+  "F7": ["results/stats/or_optimality.csv", "results/stats/or_optimality_tests.csv"],
+  "F8": ["results/stats/large.csv", "results/stats/large_tests.csv"],
+  "F9": ["results/stats/slip.csv", "results/stats/slip_tests.csv"],
+  "F10": ["results/stats/nonviable.csv", "results/stats/nonviable_tests.csv"],
+  "F13": ["results/fitness_curve"],
+}
+for fid, deps in FIG_DEPS.items():
+    out.append(f'''  figure_{fid}:
+    cmd: python -m stages.figures --figure {fid}
+    deps:''' + blist(["stages/figures.py", "neatcomp/figures"] + deps, 6) + f'''
+    params:''' + blist(["experiments", "policies"] if fid == "F5" else (["experiments"] if fid not in ("F1", "F2", "F3", "F13") else ["fitness_curve"]), 6) + f'''
+    outs:''' + blist([f"figures/{fid}.pdf", f"figures/{fid}.png", f"figures/{fid}.csv"], 6) + "\n")
+out.append('''
+# NEAT fitness curves (dvclive logs and history) for `dvc plots show`.
+plots:
+  - results/fitness_curve/history.csv:
+      x: generation
+      y: [mean_fitness, max_fitness]
+      title: NEAT fitness per generation (F2 data)
+''')
+open("dvc.yaml", "w").write("".join(out))

@@ -1,0 +1,287 @@
+"""One function per figure of spec S11: data in, matplotlib figure out.
+
+Each returns ``(figure, tidy DataFrame of exactly what is drawn)``. Colours and order of
+operators are fixed across figures.
+"""
+
+from __future__ import annotations
+
+import matplotlib
+
+matplotlib.use("Agg")
+
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import pandas as pd  # noqa: E402
+
+from neatcomp.stats import mean_ci  # noqa: E402
+
+OPERATOR_ORDER = ["fixed", "learned", "boltzmann", "logsumexp", "mellowmax"]
+OPERATOR_LABEL = {"fixed": "fixed (Boolean algebra)", "learned": "learned (NEAT)",
+                  "boltzmann": "Boltzmann", "logsumexp": "LogSumExp", "mellowmax": "MellowMax"}
+COLOURS = {"fixed": "#d62728", "learned": "#1f77b4", "boltzmann": "#2ca02c",
+           "logsumexp": "#9467bd", "mellowmax": "#ff7f0e", "optimal": "black"}
+
+
+def _summaries(tidy: pd.DataFrame, metric: str, by: list[str]) -> pd.DataFrame:
+    rows = []
+    for key, g in tidy[tidy.metric == metric].groupby(by, sort=False):
+        m, lo, hi = mean_ci(g["value"].to_numpy())
+        rows.append(dict(zip(by, key if isinstance(key, tuple) else (key,), strict=True),
+                         mean=m, ci_lo=lo, ci_hi=hi, n=len(g)))
+    return pd.DataFrame(rows)
+
+
+def _markers(stats: pd.DataFrame | None):
+    if stats is None or stats.empty:
+        return {}
+    return {(str(r.setting), r.composition, r.operator): r.marker for r in stats.itertuples()}
+
+
+def along_axis(tidy: pd.DataFrame, stats: pd.DataFrame | None, metric: str, x_values: dict,
+               xlabel: str, title: str, ylabel: str = "mean return per episode"):
+    """Operators' mean (95% CI over runs) against a setting axis, with the optimum dashed and
+    significance markers (vs fixed) above each alternative (F4, F6, F7, F9).
+
+    ``x_values`` maps setting strings to positions (e.g. "0.15" -> 15).
+    """
+    tidy = tidy.copy()
+    tidy["setting"] = tidy["setting"].astype(str)
+    summ = _summaries(tidy, metric, ["setting", "operator"])
+    summ["x"] = summ["setting"].map(x_values)
+    marks = _markers(stats)
+    comp = tidy["composition"].iloc[0]
+    ops = [o for o in OPERATOR_ORDER if o in set(summ["operator"])]
+    fig, ax = plt.subplots(figsize=(6.4, 4.0))
+    xs = sorted(set(summ["x"]))
+    width = (min(np.diff(xs)) if len(xs) > 1 else 1.0) * 0.8 / max(1, len(ops))
+    for k, op in enumerate(ops):
+        d = summ[summ.operator == op].sort_values("x")
+        off = (k - (len(ops) - 1) / 2) * width
+        ax.errorbar(d["x"] + off, d["mean"], yerr=[d["mean"] - d["ci_lo"], d["ci_hi"] - d["mean"]],
+                    fmt="o-", ms=4, capsize=3, lw=1.2, color=COLOURS[op], label=OPERATOR_LABEL[op])
+        if op != "fixed":
+            for r in d.itertuples():
+                mk = marks.get((r.setting, comp, op))
+                if mk:
+                    ax.annotate(mk, (r.x + off, r.ci_hi), textcoords="offset points",
+                                xytext=(0, 3), ha="center", fontsize=7, color=COLOURS[op])
+    opt = summ[summ.operator == "optimal"].sort_values("x")
+    if len(opt):
+        ax.plot(opt["x"], opt["mean"], "k--", lw=1, label="optimal")
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.set_title(title, fontsize=10)
+    ax.set_xticks(xs)
+    ax.legend(fontsize=7, loc="best")
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    return fig, summ
+
+
+def grouped_bars(tidy: pd.DataFrame, stats: pd.DataFrame | None, metric: str, title: str,
+                 ylabel: str, reference: float | None = None, reference_label: str = ""):
+    """Bars per composition and operator with 95% CIs and markers (F8, F10, F11)."""
+    summ = _summaries(tidy, metric, ["setting", "composition", "operator"])
+    marks = _markers(stats)
+    comps = [c for c in ("and", "or", "not") if c in set(summ["composition"])]
+    ops = [o for o in OPERATOR_ORDER if o in set(summ["operator"])]
+    fig, ax = plt.subplots(figsize=(6.4, 4.0))
+    width = 0.8 / max(1, len(ops))
+    for k, op in enumerate(ops):
+        for j, comp in enumerate(comps):
+            d = summ[(summ.operator == op) & (summ.composition == comp)]
+            if d.empty:
+                continue
+            r = d.iloc[0]
+            x = j + (k - (len(ops) - 1) / 2) * width
+            ax.bar(x, r["mean"], width * 0.95, color=COLOURS[op],
+                   label=OPERATOR_LABEL[op] if j == 0 else None)
+            ax.errorbar(x, r["mean"], yerr=[[r["mean"] - r["ci_lo"]], [r["ci_hi"] - r["mean"]]],
+                        color="black", capsize=3, lw=1)
+            mk = marks.get((str(r["setting"]), comp, op))
+            if mk and op != "fixed":
+                top = max(r["ci_hi"], 0) if r["mean"] >= 0 else r["ci_hi"]
+                ax.annotate(mk, (x, top), textcoords="offset points", xytext=(0, 3),
+                            ha="center", fontsize=7)
+    for j, comp in enumerate(comps):
+        d = summ[(summ.operator == "optimal") & (summ.composition == comp)]
+        if len(d):
+            ax.hlines(d["mean"].iloc[0], j - 0.45, j + 0.45, colors="black", linestyles="--",
+                      lw=1, label="optimal" if j == 0 else None)
+    if reference is not None:
+        ax.axhline(reference, color="black", ls=":", lw=1, label=reference_label)
+    ax.set_xticks(range(len(comps)))
+    ax.set_xticklabels([c.upper() for c in comps])
+    ax.set_ylabel(ylabel)
+    ax.set_title(title, fontsize=10)
+    ax.legend(fontsize=7, loc="best")
+    ax.grid(alpha=0.3, axis="y")
+    fig.tight_layout()
+    return fig, summ
+
+
+def convergence_curve(conv: dict, task: int = 0, task_label: str = "G1 OR G2"):
+    """F1: exact mean return of one base task's greedy policy against training episodes."""
+    cps = np.asarray(conv["checkpoints"])
+    ret = np.asarray(conv["returns"])[:, task]
+    opt = float(conv["optimal"][task])
+    n = int(conv["per_task"][task])
+    fig, ax = plt.subplots(figsize=(6.4, 3.6))
+    ax.plot(cps, ret, color=COLOURS["learned"], lw=1.2, label="greedy policy (exact)")
+    ax.axhline(opt, color="black", ls="--", lw=1, label=f"optimum {opt:.2f}")
+    ax.axvline(n, color="grey", ls=":", lw=1, label=f"N = {n} (this task)")
+    ax.axvline(conv["n"], color=COLOURS["fixed"], ls=":", lw=1,
+               label=f"N = {conv['n']} (all base tasks)")
+    ax.set_xlabel("Q-learning episodes")
+    ax.set_ylabel("mean return over start states")
+    ax.set_title(f"Q-learning of base task {task_label}, 9x9 Four Rooms", fontsize=10)
+    ax.legend(fontsize=7)
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    return fig, pd.DataFrame({"episodes": cps, "mean_return": ret, "optimal": opt, "n_task": n,
+                              "n_all": conv["n"]})
+
+
+def fitness_curve(history: pd.DataFrame, title: str):
+    """F2: mean and max fitness per generation of one NEAT run."""
+    fig, ax = plt.subplots(figsize=(6.4, 3.6))
+    ax.plot(history["generation"], history["mean_fitness"], color=COLOURS["learned"], lw=1,
+            label="population mean")
+    ax.plot(history["generation"], history["max_fitness"], color=COLOURS["fixed"], lw=1,
+            label="generation best")
+    ax.set_xlabel("generation")
+    ax.set_ylabel("fitness (total return over evaluation episodes)")
+    ax.set_title(title, fontsize=10)
+    ax.legend(fontsize=7)
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    return fig, history[["generation", "mean_fitness", "max_fitness", "std_fitness", "species"]]
+
+
+def operator_surface(axis: np.ndarray, learned: np.ndarray, reference: np.ndarray,
+                     fit_expr: str, r2: float, title: str):
+    """F3: a learned AND over (q1, q2) against min, with the symbolic fit in the caption."""
+    fig, axes = plt.subplots(1, 2, figsize=(8.4, 3.6), subplot_kw={"projection": "3d"})
+    X, Y = np.meshgrid(axis, axis, indexing="ij")
+    for ax, Z, name, c in ((axes[0], learned, "learned AND", COLOURS["learned"]),
+                           (axes[1], reference, "min", COLOURS["fixed"])):
+        ax.plot_surface(X, Y, Z, color=c, alpha=0.7, linewidth=0)
+        ax.set_xlabel("q1", fontsize=8)
+        ax.set_ylabel("q2", fontsize=8)
+        ax.set_title(name, fontsize=9)
+        ax.tick_params(labelsize=6)
+    fig.suptitle(f"{title}\nsymbolic fit: {fit_expr}  (R² = {r2:.4f})", fontsize=9)
+    fig.tight_layout()
+    df = pd.DataFrame({"q1": X.ravel(), "q2": Y.ravel(), "learned": learned.ravel(),
+                       "min": reference.ravel()})
+    return fig, df
+
+
+ARROWS = {0: (0, -1), 1: (1, 0), 2: (0, 1), 3: (-1, 0)}  # action -> (dx, dy) in image coords
+
+
+def policy_panels(world, goals, target_goal: int, panels: list[tuple[str, np.ndarray,
+                                                                       np.ndarray]],
+                  stuck: list[int], title: str):
+    """F5: greedy policies drawn over their value maps; circles mark stay actions.
+
+    ``panels``: (name, policy (S,), value (S,)); ``stuck`` counts per panel.
+    """
+    fig, axes = plt.subplots(1, len(panels), figsize=(3.4 * len(panels), 3.6))
+    rows = []
+    H, W = world.shape
+    for ax, (name, policy, value), n_stuck in zip(axes, panels, stuck, strict=True):
+        grid = np.full((H, W), np.nan)
+        for s, (r, c) in enumerate(world.cells):
+            grid[r, c] = value[s]
+        im = ax.imshow(grid, cmap="viridis")
+        ax.imshow(np.where(world.wall, 1.0, np.nan), cmap="Greys", vmin=0, vmax=1.2)
+        for s, (r, c) in enumerate(world.cells):
+            a = int(policy[s])
+            if a == 4:
+                ax.add_patch(plt.Circle((c, r), 0.25, fill=False, color="white", lw=1.2))
+            else:
+                dx, dy = ARROWS[a]
+                ax.arrow(c - 0.3 * dx, r - 0.3 * dy, 0.5 * dx, 0.5 * dy, head_width=0.2,
+                         color="white", length_includes_head=True)
+            rows.append({"panel": name, "state": s, "row": r, "col": c, "action": a,
+                         "value": value[s]})
+        gr, gc = world.cells[goals[target_goal]]
+        ax.add_patch(plt.Rectangle((gc - 0.5, gr - 0.5), 1, 1, fill=False, color="red", lw=2))
+        ax.set_title(f"{name}: {n_stuck} stuck states", fontsize=9)
+        ax.set_xticks([])
+        ax.set_yticks([])
+        fig.colorbar(im, ax=ax, fraction=0.046, pad=0.02)
+    fig.suptitle(title, fontsize=10)
+    fig.tight_layout()
+    return fig, pd.DataFrame(rows)
+
+
+def network_diagram(structure: tuple, params: np.ndarray, title: str,
+                    input_names=("q1", "q2", "q3")):
+    """F13: an evolved pointwise operator as a graph: inputs left, output right."""
+    input_keys, output, nodes = structure
+    depth = {k: 0 for k in input_keys}
+    for name, _, _, sources in nodes:
+        depth[name] = 1 + max((depth[s] for s in sources), default=0)
+    out_depth = max(depth.values()) if nodes else 1
+    depth[output] = max(depth[output], out_depth)
+    layers: dict[int, list] = {}
+    for k, d in depth.items():
+        layers.setdefault(d, []).append(k)
+    pos = {}
+    for d, keys in layers.items():
+        for i, k in enumerate(sorted(keys, key=lambda v: (isinstance(v, int) and v >= 0, v))):
+            pos[k] = (d, i - (len(keys) - 1) / 2)
+    fig, ax = plt.subplots(figsize=(6.4, 3.6))
+    rows = []
+    col = 0
+    for name, act, agg, sources in nodes:
+        bias, resp = params[col], params[col + 1]
+        weights = params[col + 2:col + 2 + len(sources)]
+        col += 2 + len(sources)
+        for s, w in zip(sources, weights, strict=True):
+            (x0, y0), (x1, y1) = pos[s], pos[name]
+            ax.annotate("", (x1 - 0.08, y1), (x0 + 0.08, y0),
+                        arrowprops={"arrowstyle": "->", "lw": 0.6 + min(2.5, abs(w)) * 0.6,
+                                    "color": "#1f77b4" if w >= 0 else "#d62728"})
+            ax.text((x0 + x1) / 2, (y0 + y1) / 2 + 0.06, f"{w:.2f}", fontsize=6, ha="center")
+            rows.append({"from": s, "to": name, "weight": float(w)})
+        x, y = pos[name]
+        label = "out" if name == output else f"h{name}"
+        ax.add_patch(plt.Circle((x, y), 0.08, color="#eeeeee", ec="black", zorder=3))
+        ax.text(x, y - 0.17, f"{label}\n{act}\nb={bias:.2f}", fontsize=6, ha="center",
+                va="top")
+        rows.append({"from": None, "to": name, "activation": act, "aggregation": agg,
+                     "bias": float(bias), "response": float(resp)})
+    for i, k in enumerate(input_keys):
+        x, y = pos[k]
+        ax.add_patch(plt.Circle((x, y), 0.08, color="#cde", ec="black", zorder=3))
+        ax.text(x - 0.12, y, input_names[i], fontsize=8, ha="right", va="center")
+    ax.set_xlim(-0.5, out_depth + 0.5)
+    ys = [p[1] for p in pos.values()]
+    ax.set_ylim(min(ys) - 0.6, max(ys) + 0.4)
+    ax.set_aspect("equal")
+    ax.axis("off")
+    ax.set_title(title, fontsize=10)
+    fig.tight_layout()
+    return fig, pd.DataFrame(rows)
+
+
+def save(fig, data: pd.DataFrame, stem, write_text) -> None:
+    """Write STEM.pdf, STEM.png and STEM.csv (``write_text`` writes atomically)."""
+    import io
+    import os
+    from pathlib import Path
+
+    stem = Path(stem)
+    stem.parent.mkdir(parents=True, exist_ok=True)
+    for ext in ("pdf", "png"):
+        tmp = stem.with_name(f".{stem.name}.{ext}.tmp")
+        fig.savefig(tmp, format=ext, dpi=150)
+        os.replace(tmp, stem.with_suffix(f".{ext}"))
+    buf = io.StringIO()
+    data.to_csv(buf, index=False)
+    write_text(stem.with_suffix(".csv"), buf.getvalue())
+    plt.close(fig)

@@ -1,0 +1,134 @@
+"""Stage figure@Fk: draw one figure of spec S11 into figures/Fk.{pdf,png,csv}."""
+
+from __future__ import annotations
+
+import argparse
+import json
+
+import numpy as np
+import pandas as pd
+
+from neatcomp import figures as F
+from neatcomp.cli import load_wvf_and_model
+from neatcomp.mdp import evaluate_policy, greedy_actions
+from neatcomp.operators import fixed_operator
+from neatcomp.operators.registry import learned_candidates, parse_operator
+from stages.common import (
+    FIGURES,
+    RESULTS,
+    exact_wvf_path,
+    experiment_wvf_path,
+    load_params,
+    operator_dir,
+    write_text,
+)
+
+FIGURE_IDS = ("F1", "F2", "F3", "F4", "F5", "F6", "F7", "F8", "F9", "F10", "F13")
+
+
+def _exp_data(name):
+    tidy = pd.read_csv(RESULTS / "stats" / f"{name}_tests.csv", dtype={"setting": str})
+    stats = pd.read_csv(RESULTS / "stats" / f"{name}.csv", dtype={"setting": str})
+    return tidy, stats
+
+
+def _levels(exp):
+    return {str(s): round(100 * float(s)) for s in exp.settings}
+
+
+def figure(params, fid: str):
+    E = params.experiments
+    if fid == "F1":
+        conv = json.loads((RESULTS / "convergence" / "fr9.json").read_text())
+        return F.convergence_curve(conv, 0, "G1 OR G2")
+    if fid == "F2":
+        hist = pd.read_csv(RESULTS / "fitness_curve" / "history.csv")
+        fc = params.fitness_curve
+        return F.fitness_curve(hist, f"NEAT, {fc['composition'].upper()} on exact 9x9 WVFs "
+                                     f"(population {fc['population']}, {fc['episodes']} "
+                                     "episodes per evaluation)")
+    if fid == "F3":
+        sym = json.loads((RESULTS / "symbolic.json").read_text())
+        op = parse_operator(str(RESULTS / "fitness_curve"), "and")
+        axis = np.linspace(sym["grid_min"], sym["grid_max"], 40)
+        X, Y = np.meshgrid(axis, axis, indexing="ij")
+        return F.operator_surface(axis, op(X, Y), np.minimum(X, Y), sym["expression"],
+                                  sym["r2"], "Learned AND vs min (exact 9x9 WVFs)")
+    if fid in ("F4", "F6", "F7"):
+        name = {"F4": "and_optimality", "F6": "not_optimality", "F7": "or_optimality"}[fid]
+        tidy, stats = _exp_data(name)
+        exp = E[name]
+        return F.along_axis(tidy, stats, "mean_return", _levels(exp),
+                            "WVF optimality (% of convergence episodes N)",
+                            f"{exp.compositions[0].upper()} in 9x9 Four Rooms, "
+                            f"{len(exp.runs)} runs, 95% CI")
+    if fid == "F9":
+        tidy, stats = _exp_data("slip")
+        exp = E["slip"]
+        xs = {s: round(100 * params.envs[s]["slip"]) for s in exp.settings}
+        return F.along_axis(tidy, stats, "mean_return", xs, "slip probability (%)",
+                            f"AND with exact WVFs under slip, {len(exp.runs)} runs, 95% CI")
+    if fid == "F8":
+        tidy, stats = _exp_data("large")
+        return F.grouped_bars(tidy, stats, "mean_return", "13x13 Four Rooms, 12 goals, WVFs at "
+                              f"{round(100 * float(E['large'].settings[0]))}%, "
+                              f"{len(E['large'].runs)} runs", "mean return per episode")
+    if fid == "F10":
+        tidy, stats = _exp_data("nonviable")
+        return F.grouped_bars(tidy, stats, "success_rate", "Non-viable reward, exact WVFs, "
+                              f"success fitness, {len(E['nonviable'].runs)} runs",
+                              "success rate", reference=1.0, reference_label="perfect")
+    if fid == "F5":
+        return _policies(params)
+    if fid == "F13":
+        cands = dict(learned_candidates(RESULTS / "fitness_curve"))
+        chosen = json.loads((RESULTS / "fitness_curve" / "selection.json").read_text())
+        c = cands[chosen["selected"]]
+        return F.network_diagram(c.structure, c.params, "Evolved AND operator (exact 9x9 "
+                                 f"WVFs, {chosen['selected']})")
+    raise SystemExit(f"figure: unknown id {fid!r}; allowed: {list(FIGURE_IDS)}")
+
+
+def _policies(params):
+    pol = params.policies
+    name, setting, run_id = pol["experiment"], pol["setting"], pol["run"]
+    wvf, model = load_wvf_and_model(experiment_wvf_path(params, name, setting, run_id))
+    exact, _ = load_wvf_and_model(exact_wvf_path(params.experiments[name].env))
+    comps = wvf.compositions("and")
+    base = [tuple(np.flatnonzero(wvf.desired[r])) for r in range(len(wvf.desired))]
+    want = tuple(base.index(tuple(o)) for o in pol["operands"])
+    k = [tuple(o) for o in comps.operands].index(want)
+    target = int(np.flatnonzero(comps.target[k])[0])
+    learned = parse_operator(str(operator_dir(name, setting, "and", run_id)), "and")
+    panels, stuck = [], []
+    for label, q, op in ((f"learned, {setting}", wvf.q, learned),
+                         (f"min, {setting}", wvf.q, fixed_operator("and")),
+                         ("min, exact WVFs", exact.q, fixed_operator("and"))):
+        i, j = comps.operands[k]
+        qc = op(q[i], q[j])
+        policy = greedy_actions(qc)
+        value = qc.max(axis=(1, 2))
+        # A state is stuck when its episode never terminates (stays put or loops).
+        _, p_end = evaluate_policy(model, policy, np.ones(model.n_goals, bool))
+        panels.append((label, policy, value))
+        stuck.append(int(np.sum(p_end < 0.5)))
+    from neatcomp.envs import make_env
+
+    world = make_env(wvf.meta["env"]).world
+    ops = " AND ".join("(" + " OR ".join(f"G{g + 1}" for g in o) + ")" for o in pol["operands"])
+    fig, df = F.policy_panels(world, model.goals, target, panels, stuck,
+                              f"{ops} = G{target + 1}: greedy policies (run {run_id})")
+    df["stuck_states"] = df["panel"].map(dict(zip([p[0] for p in panels], stuck, strict=True)))
+    return fig, df
+
+
+def main():
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--figure", required=True)
+    fid = parser.parse_args().figure
+    fig, data = figure(load_params(), fid)
+    F.save(fig, data, FIGURES / fid, write_text)
+
+
+if __name__ == "__main__":
+    main()

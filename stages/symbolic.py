@@ -1,0 +1,31 @@
+"""Stage symbolic: gplearn fit of the fitness-curve run's learned AND (thesis §4.5, S8)."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from neatcomp.cli import load_wvf_and_model
+from neatcomp.operators.registry import parse_operator
+from neatcomp.symbolic import fit_operator
+from stages.common import RESULTS, exact_wvf_path, load_params, write_json
+
+
+def run(params) -> dict:
+    fc, sym = params.fitness_curve, params.symbolic
+    wvf, _ = load_wvf_and_model(exact_wvf_path(fc["env"]))
+    op = parse_operator(str(RESULTS / "fitness_curve"), fc["composition"])
+    # The grid spans the Q-values the operator meets: those of the base tasks, without the
+    # extended-reward penalty rows, which dominate the range but never win an argmax.
+    q = wvf.q[wvf.base]
+    q = q[q > float(np.min(q))]
+    fit = fit_operator(op, q, n_inputs=2, points=sym["points"], seed=sym["seed"],
+                       population=sym["population"], generations=sym["generations"])
+    out = {"expression": fit.expression, "r2": fit.r2, "grid_min": float(fit.grid[0][0]),
+           "grid_max": float(fit.grid[0][-1]), "points": sym["points"],
+           "thesis_expression": "min(2.274*y, 2.771*x - 0.565*y)"}
+    write_json(RESULTS / "symbolic.json", out)
+    return out
+
+
+if __name__ == "__main__":
+    run(load_params())
