@@ -66,6 +66,8 @@ FITNESS_KINDS = ("return", "success")
 _CHUNK_VALUES = 1 << 22
 # Up to this many values per genome, every composition is evaluated (and cached per genome).
 _FULL_TABLE_VALUES = 1 << 16
+# Up to this many (composition, state, goal, action) values, inputs are deduplicated once.
+_DEDUPE_VALUES = 1 << 20
 
 
 @dataclass
@@ -103,18 +105,20 @@ class OperatorProblem:
                              f"{list(SAMPLING_MODES)}")
         if int(self.episodes) < 1:
             raise ValueError(f"episodes: must be >= 1, got {self.episodes!r}")
-        # Operator inputs of every composition over all states, composition-major: one
-        # (C, S*G*A) array per operator argument. Identical input tuples are evaluated once:
-        # ``_unique`` holds the distinct tuples, ``_inverse`` (C, S*G*A) indexes them
-        # (optimal WVFs have only a few dozen distinct pairs).
-        every = np.arange(len(self.comps))
-        self._inputs = [a.reshape(len(every), -1)
-                        for a in operator_inputs(self.q, self.comps, every, self.bounds)]
+        # Small problems (9x9, Boxman) keep the operator inputs of every composition over all
+        # states, and evaluate identical input tuples once: ``_unique`` holds the distinct
+        # tuples, ``_inverse`` (C, S*G*A) indexes them (optimal WVFs have only a few dozen
+        # distinct pairs). Large ones (13x13: up to 2145 compositions) gather per call.
         self._sga = self.q.shape[1:]
-        table = np.stack([x.reshape(-1) for x in self._inputs], axis=1)
-        uniq, inverse = np.unique(table, axis=0, return_inverse=True)
-        self._unique = [np.ascontiguousarray(uniq[:, k]) for k in range(uniq.shape[1])]
-        self._inverse = inverse.reshape(len(every), -1)
+        self._unique = self._inverse = None
+        n_values = len(self.comps) * int(np.prod(self._sga))
+        if n_values <= _DEDUPE_VALUES:
+            every = np.arange(len(self.comps))
+            inputs = operator_inputs(self.q, self.comps, every, self.bounds)
+            table = np.stack([x.reshape(-1) for x in inputs], axis=1)
+            uniq, inverse = np.unique(table, axis=0, return_inverse=True)
+            self._unique = [np.ascontiguousarray(uniq[:, k]) for k in range(uniq.shape[1])]
+            self._inverse = inverse.reshape(len(every), -1)
         self._policy_cache: dict[tuple, np.ndarray] = {}
 
     @property
@@ -145,14 +149,19 @@ class OperatorProblem:
         """Greedy policies (P, C', S) of P genomes sharing ``structure`` on compositions
         ``which``."""
         cols = params.T[:, :, None]  # (K, P, 1): one column of parameters per genome
-        if len(which) == len(self.comps):
-            idx = self._inverse
+        if self._unique is None:
+            inputs = [a.reshape(-1) for a in operator_inputs(self.q, self.comps, which,
+                                                             self.bounds)]
+            out = evaluate_structure(structure, cols, inputs)
+            out = np.broadcast_to(out, (len(params), out.shape[-1]))
+        elif len(which) == len(self.comps):
             out = evaluate_structure(structure, cols, self._unique)  # (P, U)
+            out = np.broadcast_to(out, (len(params), out.shape[-1]))[:, self._inverse]
         else:
             rows, local = np.unique(self._inverse[which], return_inverse=True)
             out = evaluate_structure(structure, cols, [u[rows] for u in self._unique])
-            idx = local.reshape(len(which), -1)
-        out = np.broadcast_to(out, (len(params), out.shape[-1]))[:, idx]  # (P, C', S*G*A)
+            out = np.broadcast_to(out, (len(params), out.shape[-1]))
+            out = out[:, local.reshape(len(which), -1)]
         out = out.reshape((len(params), len(which)) + self._sga)
         return greedy_actions(out)
 

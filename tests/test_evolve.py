@@ -38,9 +38,11 @@ def test_exact_fitness_is_mean_of_independent_over_all_pairs(vi9, tmp_path):
     # Every (composition, start) pair as one episode, rolled out independently.
     C, S0 = len(comps), len(model.start_states)
     pairs = Episodes(np.repeat(np.arange(C), S0), np.tile(model.start_states, C))
+    from neatcomp.evaluate import operator_inputs
+
+    args = operator_inputs(wvf.q, comps, np.arange(C), wvf.bounds)
     for c, fe in zip(compiled, f_exact, strict=True):
-        policy = greedy_actions(np.stack([c(*[a[k] for a in exact._inputs]).reshape(
-            wvf.q.shape[1:]) for k in range(C)]))
+        policy = greedy_actions(c(*args))
         res = rollout(model, policy, comps.target, pairs)
         assert fe == pytest.approx(25 * res.returns.mean(), abs=1e-9)
 
@@ -220,3 +222,18 @@ def test_draws_cover_compositions_and_starts(vi9):
     counts = np.bincount(comps, minlength=len(prob.comps))
     assert counts.min() > 0.7 * counts.mean()
     assert set(starts.tolist()) == set(vi9[0].start_states.tolist())
+
+
+def test_undeduplicated_path_gives_the_same_fitness(vi9, tmp_path, monkeypatch):
+    """Large problems skip the input deduplication; results must not change."""
+    import neatcomp.fitness as fit
+
+    compiled = _genomes(tmp_path, n=6)
+    keys = list(range(6))
+    for sampling in ("independent", "exact"):
+        a = problem(vi9, sampling=sampling, episodes=20, seed=4).fitness_of(compiled, keys, 3)
+        monkeypatch.setattr(fit, "_DEDUPE_VALUES", 0)
+        monkeypatch.setattr(fit, "_FULL_TABLE_VALUES", 0)
+        b = problem(vi9, sampling=sampling, episodes=20, seed=4).fitness_of(compiled, keys, 3)
+        monkeypatch.undo()
+        np.testing.assert_array_equal(a, b)
