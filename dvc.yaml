@@ -487,6 +487,19 @@ stages:
       - figures/F13.pdf
       - figures/F13.png
       - figures/F13.csv
+  claims:
+    cmd: python -m stages.claims
+    deps:
+      - stages/claims.py
+      - results/stats
+      - results/symbolic.json
+    params:
+      - experiments
+    outs:
+      - results/claims.csv
+    metrics:
+      - results/claims.json:
+          cache: false
 
 # NEAT fitness curves (dvclive logs and history) for `dvc plots show`.
 plots:

@@ -107,6 +107,17 @@ for fid, deps in FIG_DEPS.items():
     deps:''' + blist(["stages/figures.py", "neatcomp/figures"] + deps, 6) + f'''
     params:''' + blist(["experiments", "policies"] if fid == "F5" else (["experiments"] if fid not in ("F1", "F2", "F3", "F13") else ["fitness_curve"]), 6) + f'''
     outs:''' + blist([f"figures/{fid}.pdf", f"figures/{fid}.png", f"figures/{fid}.csv"], 6) + "\n")
+out.append('''  claims:
+    cmd: python -m stages.claims
+    deps:''' + blist(["stages/claims.py", "results/stats", "results/symbolic.json"], 6) + '''
+    params:
+      - experiments
+    outs:
+      - results/claims.csv
+    metrics:
+      - results/claims.json:
+          cache: false
+''')
 out.append('''
 # NEAT fitness curves (dvclive logs and history) for `dvc plots show`.
 plots:

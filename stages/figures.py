@@ -100,9 +100,11 @@ def _policies(params):
     k = [tuple(o) for o in comps.operands].index(want)
     target = int(np.flatnonzero(comps.target[k])[0])
     learned = parse_operator(str(operator_dir(name, setting, "and", run_id)), "and")
+    level = (f"{round(100 * float(setting))}% WVFs"
+             if params.experiments[name].axis == "optimality" else str(setting))
     panels, stuck = [], []
-    for label, q, op in ((f"learned, {setting}", wvf.q, learned),
-                         (f"min, {setting}", wvf.q, fixed_operator("and")),
+    for label, q, op in ((f"learned, {level}", wvf.q, learned),
+                         (f"min, {level}", wvf.q, fixed_operator("and")),
                          ("min, exact WVFs", exact.q, fixed_operator("and"))):
         i, j = comps.operands[k]
         qc = op(q[i], q[j])

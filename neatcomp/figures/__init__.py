@@ -54,7 +54,8 @@ def along_axis(tidy: pd.DataFrame, stats: pd.DataFrame | None, metric: str, x_va
     ops = [o for o in OPERATOR_ORDER if o in set(summ["operator"])]
     fig, ax = plt.subplots(figsize=(6.4, 4.0))
     xs = sorted(set(summ["x"]))
-    width = (min(np.diff(xs)) if len(xs) > 1 else 1.0) * 0.8 / max(1, len(ops))
+    span = (xs[-1] - xs[0]) if len(xs) > 1 else 10.0
+    width = 0.012 * span  # a small horizontal dodge so the error bars do not overlap
     for k, op in enumerate(ops):
         d = summ[summ.operator == op].sort_values("x")
         off = (k - (len(ops) - 1) / 2) * width
@@ -73,7 +74,8 @@ def along_axis(tidy: pd.DataFrame, stats: pd.DataFrame | None, metric: str, x_va
     ax.set_ylabel(ylabel)
     ax.set_title(title, fontsize=10)
     ax.set_xticks(xs)
-    ax.legend(fontsize=7, loc="best")
+    ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=3,
+              frameon=False)
     ax.grid(alpha=0.3)
     fig.tight_layout()
     return fig, summ
@@ -111,11 +113,14 @@ def grouped_bars(tidy: pd.DataFrame, stats: pd.DataFrame | None, metric: str, ti
                       lw=1, label="optimal" if j == 0 else None)
     if reference is not None:
         ax.axhline(reference, color="black", ls=":", lw=1, label=reference_label)
+    if metric == "success_rate":
+        ax.set_ylim(0.0, 1.15)
     ax.set_xticks(range(len(comps)))
     ax.set_xticklabels([c.upper() for c in comps])
     ax.set_ylabel(ylabel)
     ax.set_title(title, fontsize=10)
-    ax.legend(fontsize=7, loc="best")
+    ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.08), ncol=3,
+              frameon=False)
     ax.grid(alpha=0.3, axis="y")
     fig.tight_layout()
     return fig, summ
@@ -171,7 +176,10 @@ def operator_surface(axis: np.ndarray, learned: np.ndarray, reference: np.ndarra
         ax.set_ylabel("q2", fontsize=8)
         ax.set_title(name, fontsize=9)
         ax.tick_params(labelsize=6)
-    fig.suptitle(f"{title}\nsymbolic fit: {fit_expr}  (R² = {r2:.4f})", fontsize=9)
+    import textwrap
+
+    wrapped = "\n".join(textwrap.wrap(f"symbolic fit (R² = {r2:.4f}): {fit_expr}", 95))
+    fig.suptitle(f"{title}\n{wrapped}", fontsize=8)
     fig.tight_layout()
     df = pd.DataFrame({"q1": X.ravel(), "q2": Y.ravel(), "learned": learned.ravel(),
                        "min": reference.ravel()})
@@ -246,7 +254,8 @@ def network_diagram(structure: tuple, params: np.ndarray, title: str,
             ax.annotate("", (x1 - 0.08, y1), (x0 + 0.08, y0),
                         arrowprops={"arrowstyle": "->", "lw": 0.6 + min(2.5, abs(w)) * 0.6,
                                     "color": "#1f77b4" if w >= 0 else "#d62728"})
-            ax.text((x0 + x1) / 2, (y0 + y1) / 2 + 0.06, f"{w:.2f}", fontsize=6, ha="center")
+            ax.text(x0 + 0.35 * (x1 - x0), y0 + 0.35 * (y1 - y0) + 0.05, f"{w:.2f}", fontsize=6,
+                    ha="center", color="#444444")
             rows.append({"from": s, "to": name, "weight": float(w)})
         x, y = pos[name]
         label = "out" if name == output else f"h{name}"
