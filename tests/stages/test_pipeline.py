@@ -1,0 +1,135 @@
+"""End to end: the smoke profile through DVC in a temporary copy of the repository."""
+
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pandas as pd
+import pytest
+import yaml
+
+REPO = Path(__file__).resolve().parents[2]
+FIGURES = ("F1", "F2", "F3", "F4", "F5", "F6", "F7", "F8", "F9", "F10", "F13")
+
+
+def _env():
+    env = dict(os.environ)
+    env["PATH"] = f"{Path(sys.executable).parent}{os.pathsep}{env.get('PATH', '')}"
+    env["DVC_NO_ANALYTICS"] = "1"
+    env["GIT_AUTHOR_NAME"] = env["GIT_COMMITTER_NAME"] = "neatcomp-test"
+    env["GIT_AUTHOR_EMAIL"] = env["GIT_COMMITTER_EMAIL"] = "test@example.invalid"
+    return env
+
+
+def _sh(args, cwd, check=True, timeout=900):
+    proc = subprocess.run(args, cwd=cwd, env=_env(), capture_output=True, text=True,
+                          timeout=timeout)
+    if check and proc.returncode != 0:
+        raise AssertionError(f"{args} failed ({proc.returncode}):\n{proc.stdout[-4000:]}\n"
+                             f"{proc.stderr[-4000:]}")
+    return proc
+
+
+def _copy_repo(dst: Path) -> Path:
+    """The tracked files of the working tree (no results, no caches) in a fresh git repo."""
+    files = _sh(["git", "ls-files", "-z"], REPO).stdout.split("\0")
+    for f in filter(None, files):
+        src = REPO / f
+        if src.is_file() and not f.startswith(("results/", "figures/")):
+            (dst / f).parent.mkdir(parents=True, exist_ok=True)
+            shutil.copy2(src, dst / f)
+    for so in (REPO / "neatcomp" / "operators").glob("_libm*.so"):
+        shutil.copy2(so, dst / "neatcomp" / "operators" / so.name)
+    (dst / "dvc.lock").unlink(missing_ok=True)
+    _sh([sys.executable, "-m", "stages.compose", "profile=smoke"], dst)
+    _sh(["git", "init", "-q"], dst)
+    _sh(["git", "add", "-A"], dst)
+    _sh(["git", "commit", "-qm", "copy"], dst)
+    return dst
+
+
+def _dvc(*args):
+    return [sys.executable, "-m", "dvc", *args]
+
+
+@pytest.fixture(scope="module")
+def smoke_repo(tmp_path_factory):
+    repo = _copy_repo(tmp_path_factory.mktemp("repo"))
+    _sh(_dvc("repro"), repo)
+    return repo
+
+
+@pytest.mark.slow
+def test_smoke_profile_builds_every_figure_and_table(smoke_repo):
+    for fid in FIGURES:
+        for ext in ("pdf", "png", "csv"):
+            path = smoke_repo / "figures" / f"{fid}.{ext}"
+            assert path.exists() and path.stat().st_size > 500, path
+        data = pd.read_csv(smoke_repo / "figures" / f"{fid}.csv")
+        assert len(data) > 1, fid
+    for exp in ("and_optimality", "not_optimality", "or_optimality", "large", "slip",
+                "nonviable"):
+        stats = pd.read_csv(smoke_repo / "results" / "stats" / f"{exp}.csv")
+        assert len(stats) >= 1 and stats["p"].between(0, 1).all()
+        assert set(stats["marker"]) <= {"ns", "*", "**", "***", "****"}
+    claims = pd.read_csv(smoke_repo / "results" / "claims.csv")
+    assert {"C4.5", "C4.6a", "C4.7a", "C4.8a", "C4.9a"} <= set(claims["claim"])
+    assert set(claims["verdict"]) <= {"reproduced", "not reproduced", "not measured"}
+
+
+@pytest.mark.slow
+def test_second_repro_runs_nothing_and_status_is_clean(smoke_repo):
+    out = _sh(_dvc("repro"), smoke_repo).stdout
+    assert "Running stage" not in out
+    status = _sh(_dvc("status"), smoke_repo).stdout
+    assert "up to date" in status
+
+
+@pytest.mark.slow
+def test_exp_run_of_one_neat_param_reruns_only_what_it_reaches(smoke_repo):
+    _sh(["git", "add", "-A"], smoke_repo)
+    _sh(["git", "commit", "-qm", "smoke results"], smoke_repo)
+    out = _sh(_dvc("exp", "run", "-S", "profile=smoke", "-S", "neat.generations=4"),
+              smoke_repo).stdout
+    ran = {line.split("'")[1].split("@")[0] for line in out.splitlines()
+           if line.startswith("Running stage")}
+    assert ran, out
+    assert not ran & {"convergence", "wvf_fr9", "wvf_fr13", "wvf_exact"}
+    assert {"operator_and_optimality", "test_and_optimality", "stats", "figure_F4",
+            "fitness_curve"} <= ran
+    params = yaml.safe_load((smoke_repo / "params.yaml").read_text())
+    assert params["neat"]["generations"] == 4 and params["profile_name"] == "smoke"
+
+
+@pytest.mark.parametrize("change,needle", [
+    (lambda p: p["neat"].update(population=-3), "neat.population"),
+    (lambda p: p["neat"].update(populaton=10), "populaton"),
+    (lambda p: p["experiments"]["and_optimality"].update(fitness="speed"),
+     "experiments.and_optimality.fitness"),
+])
+def test_wrong_param_fails_naming_the_key_and_writes_nothing(tmp_path, change, needle):
+    params = yaml.safe_load((REPO / "conf" / "profile" / "smoke.yaml").read_text())
+    change(params)
+    (tmp_path / "params.yaml").write_text(yaml.safe_dump(params))
+    env = _env()
+    env["PYTHONPATH"] = str(REPO)
+    proc = subprocess.run([sys.executable, "-m", "stages.operator", "--experiment",
+                           "and_optimality", "--setting", "0.3", "--composition", "and",
+                           "--run", "0"], cwd=tmp_path, env=env, capture_output=True,
+                          text=True)
+    assert proc.returncode == 2
+    assert needle in proc.stderr
+    assert not (tmp_path / "results").exists()
+
+
+def test_params_yaml_is_the_default_profile():
+    from stages.compose import compose
+
+    composed = compose([], REPO / "conf")
+    assert yaml.safe_load((REPO / "params.yaml").read_text()) == composed
+    for profile in ("smoke", "default", "paper"):
+        from neatcomp.config import validate_params
+
+        validate_params(compose([f"profile={profile}"], REPO / "conf"))
