@@ -2,9 +2,10 @@
 
 import gymnasium as gym
 
+from neatcomp.envs.boxman import BoxmanEnv
 from neatcomp.envs.fourrooms import FourRoomsEnv
 
-__all__ = ["FourRoomsEnv", "register_envs", "make_env"]
+__all__ = ["FourRoomsEnv", "BoxmanEnv", "register_envs", "make_env"]
 
 
 def make_env(config: dict):
@@ -13,10 +14,14 @@ def make_env(config: dict):
     kind = config.pop("env", "fourrooms")
     if kind == "fourrooms":
         return FourRoomsEnv(**config)
-    raise ValueError(f"env: unknown environment {kind!r}; allowed: ['fourrooms']")
+    if kind == "boxman":
+        return BoxmanEnv(**config)
+    raise ValueError(f"env: unknown environment {kind!r}; allowed: ['fourrooms', 'boxman']")
 
 
 def register_envs() -> None:
-    """Register ``neatcomp/FourRooms-v0`` (idempotent)."""
+    """Register ``neatcomp/FourRooms-v0`` and ``neatcomp/Boxman-v0`` (idempotent)."""
     if "neatcomp/FourRooms-v0" not in gym.registry:
         gym.register(id="neatcomp/FourRooms-v0", entry_point="neatcomp.envs.fourrooms:FourRoomsEnv")
+    if "neatcomp/Boxman-v0" not in gym.registry:
+        gym.register(id="neatcomp/Boxman-v0", entry_point="neatcomp.envs.boxman:BoxmanEnv")
