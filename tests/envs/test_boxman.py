@@ -47,7 +47,7 @@ def test_rewards_and_collect():
 def test_step_limit_is_12():
     env = BoxmanEnv()
     env.reset(seed=1)
-    for k in range(12):
+    for _ in range(12):
         _, _, term, trunc, _ = env.step(COLLECT if env.state not in env.goals else 0)
         assert not term
     assert trunc
