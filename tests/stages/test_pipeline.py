@@ -64,9 +64,9 @@ def smoke_repo(tmp_path_factory):
 @pytest.mark.slow
 def test_smoke_profile_builds_every_figure_and_table(smoke_repo):
     for fid in FIGURES:
-        for ext in ("pdf", "png", "csv"):
+        for ext in ("pdf", "png"):
             path = smoke_repo / "figures" / f"{fid}.{ext}"
-            assert path.exists() and path.stat().st_size > 500, path
+            assert path.exists() and path.stat().st_size > 5000, path
         data = pd.read_csv(smoke_repo / "figures" / f"{fid}.csv")
         assert len(data) > 1, fid
     for exp in ("and_optimality", "not_optimality", "or_optimality", "large", "slip",
