@@ -125,5 +125,7 @@ plots:
       x: generation
       y: [mean_fitness, max_fitness]
       title: NEAT fitness per generation (F2 data)
+  - results/fitness_curve/dvclive/plots/metrics:
+      x: step
 ''')
 open("dvc.yaml", "w").write("".join(out))
