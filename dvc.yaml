@@ -7,9 +7,10 @@ stages:
       cmd: python -m stages.convergence --env ${item}
       deps:
         - stages/convergence.py
-        - stages/common.py
-        - neatcomp/wvf
-        - neatcomp/envs
+        - neatcomp/wvf/tabular.py
+        - neatcomp/wvf/defaults.py
+        - neatcomp/envs/fourrooms.py
+        - neatcomp/envs/grid.py
         - neatcomp/mdp.py
       params:
         - envs.${item}
@@ -26,7 +27,12 @@ stages:
     cmd: python -m stages.wvf --env fr9 --level ${item.level} --seed ${item.seed}
     deps:
       - stages/wvf.py
-      - neatcomp/wvf
+      - neatcomp/wvf/tabular.py
+      - neatcomp/wvf/defaults.py
+      - neatcomp/wvf/store.py
+      - neatcomp/envs/fourrooms.py
+      - neatcomp/envs/grid.py
+      - neatcomp/mdp.py
       - results/convergence/fr9.json
     params:
       - envs.fr9
@@ -39,7 +45,12 @@ stages:
     cmd: python -m stages.wvf --env fr13 --level ${item.level} --seed ${item.seed}
     deps:
       - stages/wvf.py
-      - neatcomp/wvf
+      - neatcomp/wvf/tabular.py
+      - neatcomp/wvf/defaults.py
+      - neatcomp/wvf/store.py
+      - neatcomp/envs/fourrooms.py
+      - neatcomp/envs/grid.py
+      - neatcomp/mdp.py
       - results/convergence/fr13.json
     params:
       - envs.fr13
@@ -51,8 +62,10 @@ stages:
       cmd: python -m stages.wvf_exact --env ${item}
       deps:
         - stages/wvf_exact.py
+        - neatcomp/wvf/store.py
+        - neatcomp/envs/fourrooms.py
+        - neatcomp/envs/grid.py
         - neatcomp/mdp.py
-        - neatcomp/envs
       params:
         - envs.${item}
       outs:

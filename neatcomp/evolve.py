@@ -534,8 +534,10 @@ def save_run(run_dir: Path, result: RunResult, meta: dict) -> dict:
     for name, (key, fitness, gen, genome) in named:
         write_atomic(gdir / f"{name}.pkl", pickle.dumps(genome, protocol=pickle.HIGHEST_PROTOCOL))
         net = FeedForwardNetwork.create(genome, result.config)
+        # A fixed timestamp keeps the export (and the run folder) reproducible byte for byte.
         text = export_network_json(net, metadata={"fitness": fitness, "generation": gen,
-                                                  "genome_id": key})
+                                                  "genome_id": key,
+                                                  "created_timestamp": "1970-01-01T00:00:00Z"})
         write_atomic(gdir / f"{name}.json", text.encode())
         stored.append({"name": name, "key": int(key), "fitness": float(fitness),
                        "generation": int(gen)})

@@ -8,6 +8,7 @@ exps = {
  "slip": ("env", "fr9", ["and"]),
  "nonviable": ("env", "fr9", ["and", "or", "not"]),
 }
+FR_ENV = ["neatcomp/envs/fourrooms.py", "neatcomp/envs/grid.py", "neatcomp/mdp.py"]
 LIB_OP = ["neatcomp/evolve.py", "neatcomp/fitness.py", "neatcomp/evaluate.py", "neatcomp/operators", "neatcomp/mdp.py"]
 def blist(items, indent):
     pad = " " * indent
@@ -19,7 +20,7 @@ stages:
     foreach: [fr9, fr13]
     do:
       cmd: python -m stages.convergence --env ${item}
-      deps:''' + blist(["stages/convergence.py", "stages/common.py", "neatcomp/wvf", "neatcomp/envs", "neatcomp/mdp.py"], 8) + '''
+      deps:''' + blist(["stages/convergence.py", "neatcomp/wvf/tabular.py", "neatcomp/wvf/defaults.py"] + FR_ENV, 8) + '''
       params:''' + blist(["envs.${item}", "convergence.seed", "convergence.max_episodes.${item}", "convergence.eval_every.${item}"], 8) + '''
       metrics:
         - results/convergence/${item}.json:
@@ -31,14 +32,14 @@ for env in ["fr9", "fr13"]:
       level: ${{wvf.{env}.levels}}
       seed: ${{wvf.{env}.seeds}}
     cmd: python -m stages.wvf --env {env} --level ${{item.level}} --seed ${{item.seed}}
-    deps:''' + blist(["stages/wvf.py", "neatcomp/wvf", f"results/convergence/{env}.json"], 6) + f'''
+    deps:''' + blist(["stages/wvf.py", "neatcomp/wvf/tabular.py", "neatcomp/wvf/defaults.py", "neatcomp/wvf/store.py"] + FR_ENV + [f"results/convergence/{env}.json"], 6) + f'''
     params:''' + blist([f"envs.{env}"], 6) + f'''
     outs:''' + blist([f"results/wvf/{env}/p${{item.level}}_s${{item.seed}}.npz"], 6) + "\n")
 out.append('''  wvf_exact:
     foreach: ${wvf.exact}
     do:
       cmd: python -m stages.wvf_exact --env ${item}
-      deps:''' + blist(["stages/wvf_exact.py", "neatcomp/mdp.py", "neatcomp/envs"], 8) + '''
+      deps:''' + blist(["stages/wvf_exact.py", "neatcomp/wvf/store.py"] + FR_ENV, 8) + '''
       params:''' + blist(["envs.${item}"], 8) + '''
       outs:''' + blist(["results/wvf_exact/${item}.npz"], 8) + "\n")
 for name, (axis, env, comps) in exps.items():

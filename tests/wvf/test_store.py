@@ -57,3 +57,15 @@ def test_mismatched_environment(vi9):
     _, wvf = vi9
     with pytest.raises(WVFFormatError, match="states"):
         wvf.check_matches(tabular_model(FourRoomsEnv(layout="13x13")))
+
+
+def test_save_is_byte_for_byte_reproducible(vi9, tmp_path):
+    import time
+
+    _, wvf = vi9
+    wvf.save(tmp_path / "a.npz")
+    time.sleep(1.1)  # a zip that stamped the time would differ now
+    wvf.save(tmp_path / "b.npz")
+    assert (tmp_path / "a.npz").read_bytes() == (tmp_path / "b.npz").read_bytes()
+    back = WVFSet.load(tmp_path / "b.npz")
+    assert np.array_equal(back.q, wvf.q)
