@@ -21,7 +21,6 @@ import json
 import os
 import pickle
 import random
-import tempfile
 import time
 from collections.abc import Callable
 from dataclasses import asdict, dataclass, field, fields
@@ -30,6 +29,7 @@ from pathlib import Path
 import numpy as np
 
 from neatcomp.fitness import OperatorProblem
+from neatcomp.io import write_atomic
 from neatcomp.operators.genome import SUPPORTED_AGGREGATIONS, compile_genome
 
 S4_ACTIVATIONS = ("sigmoid", "relu", "tanh", "sin", "softplus", "identity", "abs")
@@ -225,20 +225,6 @@ def load_neat_config(path):
 
     return neat.Config(neat.DefaultGenome, neat.DefaultReproduction, neat.DefaultSpeciesSet,
                        neat.DefaultStagnation, str(path))
-
-
-def write_atomic(path: Path, data: bytes) -> None:
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "wb") as f:
-            f.write(data)
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
 
 
 # --- counters that pickling would advance -------------------------------------------------------

@@ -6,14 +6,13 @@ The library knows no paths; this module is the only place that does.
 from __future__ import annotations
 
 import json
-import os
 import sys
-import tempfile
 from pathlib import Path
 
 import yaml
 
 from neatcomp.config import Params, ParamsError, validate_params
+from neatcomp.io import write_atomic
 
 RESULTS = Path("results")
 FIGURES = Path("figures")
@@ -62,17 +61,7 @@ def test_csv(experiment: str, setting, run: int) -> Path:
 
 
 def write_text(path, text: str) -> None:
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "w") as f:
-            f.write(text)
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
+    write_atomic(path, text.encode())
 
 
 def write_json(path, obj) -> None:

@@ -23,11 +23,11 @@ def compose(overrides: list[str], conf_dir: Path = Path("conf")) -> dict:
 
 
 def main():
+    from neatcomp.io import write_atomic
+
     params = compose(sys.argv[1:])
-    out = Path("params.yaml")
-    tmp = out.with_suffix(".yaml.tmp")
-    tmp.write_text(yaml.safe_dump(params, sort_keys=False, default_flow_style=None, width=100))
-    tmp.replace(out)
+    text = yaml.safe_dump(params, sort_keys=False, default_flow_style=None, width=100)
+    write_atomic(Path("params.yaml"), text.encode())
 
 
 if __name__ == "__main__":

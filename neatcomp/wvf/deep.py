@@ -144,7 +144,7 @@ def checkpoint_hash(net) -> str:
 
 def save_network(net, path) -> None:
     torch = _torch()
-    from neatcomp.evolve import write_atomic
+    from neatcomp.io import write_atomic
 
     buf = io.BytesIO()
     torch.save(net.state_dict(), buf)

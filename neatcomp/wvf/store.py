@@ -7,15 +7,15 @@ training episodes, seed and per-task quality.
 
 from __future__ import annotations
 
+import io
 import json
-import os
-import tempfile
 import zipfile
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 
+from neatcomp.io import write_atomic
 from neatcomp.tasks import Compositions, base_rows, bound_rows, compositions
 
 
@@ -64,24 +64,16 @@ class WVFSet:
     def save(self, path) -> None:
         """Write atomically (a temporary file, then a rename) and byte for byte
         reproducibly: numpy's own ``savez`` stamps the current time into the zip."""
-        path = Path(path)
-        path.parent.mkdir(parents=True, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
         arrays = {"q": self.q, "desired": self.desired, "goals": self.goals,
                   "meta": np.array(json.dumps(self.meta, sort_keys=True))}
-        try:
-            with os.fdopen(fd, "wb") as f, zipfile.ZipFile(f, "w", zipfile.ZIP_DEFLATED) as zf:
-                for name, arr in arrays.items():
-                    info = zipfile.ZipInfo(f"{name}.npy", date_time=(1980, 1, 1, 0, 0, 0))
-                    info.compress_type = zipfile.ZIP_DEFLATED
-                    with zf.open(info, "w", force_zip64=True) as member:
-                        np.lib.format.write_array(member, np.asanyarray(arr),
-                                                  allow_pickle=False)
-            os.replace(tmp, path)
-        except BaseException:
-            if os.path.exists(tmp):
-                os.unlink(tmp)
-            raise
+        buf = io.BytesIO()
+        with zipfile.ZipFile(buf, "w", zipfile.ZIP_DEFLATED) as zf:
+            for name, arr in arrays.items():
+                info = zipfile.ZipInfo(f"{name}.npy", date_time=(1980, 1, 1, 0, 0, 0))
+                info.compress_type = zipfile.ZIP_DEFLATED
+                with zf.open(info, "w", force_zip64=True) as member:
+                    np.lib.format.write_array(member, np.asanyarray(arr), allow_pickle=False)
+        write_atomic(path, buf.getvalue())
 
     @classmethod
     def load(cls, path) -> WVFSet:
