@@ -148,16 +148,9 @@ def cmd_train_wvf(args) -> dict:
 
 
 def load_wvf_and_model(path):
-    from neatcomp.envs import make_env
-    from neatcomp.mdp import tabular_model
-    from neatcomp.wvf import WVFSet
+    from neatcomp.wvf.store import load_with_model
 
-    wvf = WVFSet.load(path)
-    if "env" not in wvf.meta:
-        raise CLIError(f"{path}: metadata has no 'env' config; cannot rebuild the environment")
-    model = tabular_model(make_env(wvf.meta["env"]))
-    wvf.check_matches(model)
-    return wvf, model
+    return load_with_model(path)
 
 
 def resolve_operator(spec: str, kind: str):

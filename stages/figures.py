@@ -9,10 +9,10 @@ import numpy as np
 import pandas as pd
 
 from neatcomp import figures as F
-from neatcomp.cli import load_wvf_and_model
 from neatcomp.mdp import evaluate_policy, greedy_actions
 from neatcomp.operators import fixed_operator
 from neatcomp.operators.registry import learned_candidates, parse_operator
+from neatcomp.wvf.store import load_with_model
 from stages.common import (
     FIGURES,
     RESULTS,
@@ -92,8 +92,8 @@ def figure(params, fid: str):
 def _policies(params):
     pol = params.policies
     name, setting, run_id = pol["experiment"], pol["setting"], pol["run"]
-    wvf, model = load_wvf_and_model(experiment_wvf_path(params, name, setting, run_id))
-    exact, _ = load_wvf_and_model(exact_wvf_path(params.experiments[name].env))
+    wvf, model = load_with_model(experiment_wvf_path(params, name, setting, run_id))
+    exact, _ = load_with_model(exact_wvf_path(params.experiments[name].env))
     comps = wvf.compositions("and")
     base = [tuple(np.flatnonzero(wvf.desired[r])) for r in range(len(wvf.desired))]
     want = tuple(base.index(tuple(o)) for o in pol["operands"])

@@ -5,16 +5,16 @@ from __future__ import annotations
 
 from dataclasses import replace
 
-from neatcomp.cli import load_wvf_and_model
 from neatcomp.evolve import learn_and_save
 from neatcomp.fitness import OperatorProblem
+from neatcomp.wvf.store import load_with_model
 from stages.common import RESULTS, exact_wvf_path, load_params
 
 
 def run(params) -> dict:
     fc = params.fitness_curve
     path = exact_wvf_path(fc["env"])
-    wvf, model = load_wvf_and_model(path)
+    wvf, model = load_with_model(path)
     problem = OperatorProblem(model, wvf.q, wvf.compositions(fc["composition"]), wvf.bounds,
                               fc["composition"], fitness="return",
                               sampling=params.neat_sampling, episodes=fc["episodes"],

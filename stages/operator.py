@@ -7,9 +7,9 @@ from __future__ import annotations
 
 import argparse
 
-from neatcomp.cli import load_wvf_and_model
 from neatcomp.evolve import learn_and_save
 from neatcomp.fitness import OperatorProblem
+from neatcomp.wvf.store import load_with_model
 from stages.common import experiment_wvf_path, load_params, operator_dir
 
 
@@ -24,7 +24,7 @@ def parse_setting(params, experiment: str, text: str):
 def run(params, experiment: str, setting, composition: str, run_id: int) -> dict:
     exp = params.experiments[experiment]
     path = experiment_wvf_path(params, experiment, setting, run_id)
-    wvf, model = load_wvf_and_model(path)
+    wvf, model = load_with_model(path)
     problem = OperatorProblem(model, wvf.q, wvf.compositions(composition), wvf.bounds,
                               composition, fitness=exp.fitness, sampling=params.neat_sampling,
                               episodes=params.neat_episodes, seed=run_id)

@@ -4,15 +4,15 @@ from __future__ import annotations
 
 import numpy as np
 
-from neatcomp.cli import load_wvf_and_model
 from neatcomp.operators.registry import parse_operator
 from neatcomp.symbolic import fit_operator
+from neatcomp.wvf.store import load_with_model
 from stages.common import RESULTS, exact_wvf_path, load_params, write_json
 
 
 def run(params) -> dict:
     fc, sym = params.fitness_curve, params.symbolic
-    wvf, _ = load_wvf_and_model(exact_wvf_path(fc["env"]))
+    wvf, _ = load_with_model(exact_wvf_path(fc["env"]))
     op = parse_operator(str(RESULTS / "fitness_curve"), fc["composition"])
     # The grid spans the Q-values the operator meets: those of the base tasks, without the
     # extended-reward penalty rows, which dominate the range but never win an argmax.

@@ -11,19 +11,19 @@ import argparse
 
 import pandas as pd
 
-from neatcomp.cli import load_wvf_and_model
 from neatcomp.evaluate import TIDY_COLUMNS, run_testing_phase
 from neatcomp.fitness import OperatorProblem
 from neatcomp.operators import fixed_operator
 from neatcomp.operators.approx import APPROXIMATIONS, approximation, select_alpha
 from neatcomp.operators.registry import parse_operator
+from neatcomp.wvf.store import load_with_model
 from stages.common import experiment_wvf_path, load_params, operator_dir, test_csv, write_text
 from stages.operator import parse_setting
 
 
 def run(params, experiment: str, setting, run_id: int) -> pd.DataFrame:
     exp = params.experiments[experiment]
-    wvf, model = load_wvf_and_model(experiment_wvf_path(params, experiment, setting, run_id))
+    wvf, model = load_with_model(experiment_wvf_path(params, experiment, setting, run_id))
     rows = []
     for comp in exp.compositions:
         comps = wvf.compositions(comp)

@@ -123,3 +123,21 @@ def validate_arrays(q: np.ndarray, desired: np.ndarray, goals: np.ndarray) -> No
         bound_rows(desired)
     except ValueError as err:
         raise WVFFormatError(str(err)) from err
+
+
+def load_with_model(path):
+    """A stored WVF set and the exact model of the environment its metadata names.
+
+    Raises :class:`WVFFormatError` when the metadata has no env config or the set does not
+    fit the rebuilt environment.
+    """
+    from neatcomp.envs import make_env
+    from neatcomp.mdp import tabular_model
+
+    wvf = WVFSet.load(path)
+    if "env" not in wvf.meta:
+        raise WVFFormatError(f"{path}: metadata has no 'env' config; cannot rebuild the "
+                             "environment")
+    model = tabular_model(make_env(wvf.meta["env"]))
+    wvf.check_matches(model)
+    return wvf, model
