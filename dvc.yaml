@@ -23,8 +23,7 @@ stages:
   wvf_fr9:
     matrix:
       level: ${wvf.fr9.levels}
-      seed: ${wvf.fr9.seeds}
-    cmd: python -m stages.wvf --env fr9 --level ${item.level} --seed ${item.seed}
+    cmd: python -m stages.wvf --env fr9 --level ${item.level}
     deps:
       - stages/wvf.py
       - neatcomp/wvf/tabular.py
@@ -36,13 +35,13 @@ stages:
       - results/convergence/fr9.json
     params:
       - envs.fr9
+      - wvf.fr9.seeds
     outs:
-      - results/wvf/fr9/p${item.level}_s${item.seed}.npz
+      - results/wvf/fr9/p${item.level}
   wvf_fr13:
     matrix:
       level: ${wvf.fr13.levels}
-      seed: ${wvf.fr13.seeds}
-    cmd: python -m stages.wvf --env fr13 --level ${item.level} --seed ${item.seed}
+    cmd: python -m stages.wvf --env fr13 --level ${item.level}
     deps:
       - stages/wvf.py
       - neatcomp/wvf/tabular.py
@@ -54,8 +53,9 @@ stages:
       - results/convergence/fr13.json
     params:
       - envs.fr13
+      - wvf.fr13.seeds
     outs:
-      - results/wvf/fr13/p${item.level}_s${item.seed}.npz
+      - results/wvf/fr13/p${item.level}
   wvf_exact:
     foreach: ${wvf.exact}
     do:
@@ -85,7 +85,7 @@ stages:
       - neatcomp/evaluate.py
       - neatcomp/operators
       - neatcomp/mdp.py
-      - results/wvf/fr9/p${item.setting}_s${item.run}.npz
+      - results/wvf/fr9/p${item.setting}/s${item.run}.npz
     params:
       - neat
       - testing.validation_episodes
@@ -93,23 +93,22 @@ stages:
     outs:
       - results/operators/and_optimality/${item.setting}/${item.composition}/run${item.run}
   test_and_optimality:
-    matrix:
-      setting: ${experiments.and_optimality.settings}
-      run: ${experiments.and_optimality.runs}
-    cmd: python -m stages.test --experiment and_optimality --setting ${item.setting} --run ${item.run}
-    deps:
-      - stages/test.py
-      - neatcomp/evaluate.py
-      - neatcomp/operators
-      - results/wvf/fr9/p${item.setting}_s${item.run}.npz
-      - results/operators/and_optimality/${item.setting}/and/run${item.run}
-    params:
-      - testing
-      - neat.episodes
-      - neat.sampling
-      - experiments.and_optimality
-    outs:
-      - results/tests/and_optimality/${item.setting}/run${item.run}.csv
+    foreach: ${experiments.and_optimality.settings}
+    do:
+      cmd: python -m stages.test --experiment and_optimality --setting ${item}
+      deps:
+        - stages/test.py
+        - neatcomp/evaluate.py
+        - neatcomp/operators
+        - results/wvf/fr9/p${item}
+        - results/operators/and_optimality/${item}
+      params:
+        - testing
+        - neat.episodes
+        - neat.sampling
+        - experiments.and_optimality
+      outs:
+        - results/tests/and_optimality/${item}
   operator_not_optimality:
     matrix:
       setting: ${experiments.not_optimality.settings}
@@ -125,7 +124,7 @@ stages:
       - neatcomp/evaluate.py
       - neatcomp/operators
       - neatcomp/mdp.py
-      - results/wvf/fr9/p${item.setting}_s${item.run}.npz
+      - results/wvf/fr9/p${item.setting}/s${item.run}.npz
     params:
       - neat
       - testing.validation_episodes
@@ -133,23 +132,22 @@ stages:
     outs:
       - results/operators/not_optimality/${item.setting}/${item.composition}/run${item.run}
   test_not_optimality:
-    matrix:
-      setting: ${experiments.not_optimality.settings}
-      run: ${experiments.not_optimality.runs}
-    cmd: python -m stages.test --experiment not_optimality --setting ${item.setting} --run ${item.run}
-    deps:
-      - stages/test.py
-      - neatcomp/evaluate.py
-      - neatcomp/operators
-      - results/wvf/fr9/p${item.setting}_s${item.run}.npz
-      - results/operators/not_optimality/${item.setting}/not/run${item.run}
-    params:
-      - testing
-      - neat.episodes
-      - neat.sampling
-      - experiments.not_optimality
-    outs:
-      - results/tests/not_optimality/${item.setting}/run${item.run}.csv
+    foreach: ${experiments.not_optimality.settings}
+    do:
+      cmd: python -m stages.test --experiment not_optimality --setting ${item}
+      deps:
+        - stages/test.py
+        - neatcomp/evaluate.py
+        - neatcomp/operators
+        - results/wvf/fr9/p${item}
+        - results/operators/not_optimality/${item}
+      params:
+        - testing
+        - neat.episodes
+        - neat.sampling
+        - experiments.not_optimality
+      outs:
+        - results/tests/not_optimality/${item}
   operator_or_optimality:
     matrix:
       setting: ${experiments.or_optimality.settings}
@@ -165,7 +163,7 @@ stages:
       - neatcomp/evaluate.py
       - neatcomp/operators
       - neatcomp/mdp.py
-      - results/wvf/fr9/p${item.setting}_s${item.run}.npz
+      - results/wvf/fr9/p${item.setting}/s${item.run}.npz
     params:
       - neat
       - testing.validation_episodes
@@ -173,23 +171,22 @@ stages:
     outs:
       - results/operators/or_optimality/${item.setting}/${item.composition}/run${item.run}
   test_or_optimality:
-    matrix:
-      setting: ${experiments.or_optimality.settings}
-      run: ${experiments.or_optimality.runs}
-    cmd: python -m stages.test --experiment or_optimality --setting ${item.setting} --run ${item.run}
-    deps:
-      - stages/test.py
-      - neatcomp/evaluate.py
-      - neatcomp/operators
-      - results/wvf/fr9/p${item.setting}_s${item.run}.npz
-      - results/operators/or_optimality/${item.setting}/or/run${item.run}
-    params:
-      - testing
-      - neat.episodes
-      - neat.sampling
-      - experiments.or_optimality
-    outs:
-      - results/tests/or_optimality/${item.setting}/run${item.run}.csv
+    foreach: ${experiments.or_optimality.settings}
+    do:
+      cmd: python -m stages.test --experiment or_optimality --setting ${item}
+      deps:
+        - stages/test.py
+        - neatcomp/evaluate.py
+        - neatcomp/operators
+        - results/wvf/fr9/p${item}
+        - results/operators/or_optimality/${item}
+      params:
+        - testing
+        - neat.episodes
+        - neat.sampling
+        - experiments.or_optimality
+      outs:
+        - results/tests/or_optimality/${item}
   operator_large:
     matrix:
       setting: ${experiments.large.settings}
@@ -205,7 +202,7 @@ stages:
       - neatcomp/evaluate.py
       - neatcomp/operators
       - neatcomp/mdp.py
-      - results/wvf/fr13/p${item.setting}_s${item.run}.npz
+      - results/wvf/fr13/p${item.setting}/s${item.run}.npz
     params:
       - neat
       - testing.validation_episodes
@@ -213,25 +210,22 @@ stages:
     outs:
       - results/operators/large/${item.setting}/${item.composition}/run${item.run}
   test_large:
-    matrix:
-      setting: ${experiments.large.settings}
-      run: ${experiments.large.runs}
-    cmd: python -m stages.test --experiment large --setting ${item.setting} --run ${item.run}
-    deps:
-      - stages/test.py
-      - neatcomp/evaluate.py
-      - neatcomp/operators
-      - results/wvf/fr13/p${item.setting}_s${item.run}.npz
-      - results/operators/large/${item.setting}/and/run${item.run}
-      - results/operators/large/${item.setting}/or/run${item.run}
-      - results/operators/large/${item.setting}/not/run${item.run}
-    params:
-      - testing
-      - neat.episodes
-      - neat.sampling
-      - experiments.large
-    outs:
-      - results/tests/large/${item.setting}/run${item.run}.csv
+    foreach: ${experiments.large.settings}
+    do:
+      cmd: python -m stages.test --experiment large --setting ${item}
+      deps:
+        - stages/test.py
+        - neatcomp/evaluate.py
+        - neatcomp/operators
+        - results/wvf/fr13/p${item}
+        - results/operators/large/${item}
+      params:
+        - testing
+        - neat.episodes
+        - neat.sampling
+        - experiments.large
+      outs:
+        - results/tests/large/${item}
   operator_slip:
     matrix:
       setting: ${experiments.slip.settings}
@@ -255,23 +249,22 @@ stages:
     outs:
       - results/operators/slip/${item.setting}/${item.composition}/run${item.run}
   test_slip:
-    matrix:
-      setting: ${experiments.slip.settings}
-      run: ${experiments.slip.runs}
-    cmd: python -m stages.test --experiment slip --setting ${item.setting} --run ${item.run}
-    deps:
-      - stages/test.py
-      - neatcomp/evaluate.py
-      - neatcomp/operators
-      - results/wvf_exact/${item.setting}.npz
-      - results/operators/slip/${item.setting}/and/run${item.run}
-    params:
-      - testing
-      - neat.episodes
-      - neat.sampling
-      - experiments.slip
-    outs:
-      - results/tests/slip/${item.setting}/run${item.run}.csv
+    foreach: ${experiments.slip.settings}
+    do:
+      cmd: python -m stages.test --experiment slip --setting ${item}
+      deps:
+        - stages/test.py
+        - neatcomp/evaluate.py
+        - neatcomp/operators
+        - results/wvf_exact/${item}.npz
+        - results/operators/slip/${item}
+      params:
+        - testing
+        - neat.episodes
+        - neat.sampling
+        - experiments.slip
+      outs:
+        - results/tests/slip/${item}
   operator_nonviable:
     matrix:
       setting: ${experiments.nonviable.settings}
@@ -295,25 +288,22 @@ stages:
     outs:
       - results/operators/nonviable/${item.setting}/${item.composition}/run${item.run}
   test_nonviable:
-    matrix:
-      setting: ${experiments.nonviable.settings}
-      run: ${experiments.nonviable.runs}
-    cmd: python -m stages.test --experiment nonviable --setting ${item.setting} --run ${item.run}
-    deps:
-      - stages/test.py
-      - neatcomp/evaluate.py
-      - neatcomp/operators
-      - results/wvf_exact/${item.setting}.npz
-      - results/operators/nonviable/${item.setting}/and/run${item.run}
-      - results/operators/nonviable/${item.setting}/or/run${item.run}
-      - results/operators/nonviable/${item.setting}/not/run${item.run}
-    params:
-      - testing
-      - neat.episodes
-      - neat.sampling
-      - experiments.nonviable
-    outs:
-      - results/tests/nonviable/${item.setting}/run${item.run}.csv
+    foreach: ${experiments.nonviable.settings}
+    do:
+      cmd: python -m stages.test --experiment nonviable --setting ${item}
+      deps:
+        - stages/test.py
+        - neatcomp/evaluate.py
+        - neatcomp/operators
+        - results/wvf_exact/${item}.npz
+        - results/operators/nonviable/${item}
+      params:
+        - testing
+        - neat.episodes
+        - neat.sampling
+        - experiments.nonviable
+      outs:
+        - results/tests/nonviable/${item}
   stats:
     foreach: [and_optimality, not_optimality, or_optimality, large, slip, nonviable]
     do:

@@ -30,11 +30,10 @@ for env in ["fr9", "fr13"]:
     out.append(f'''  wvf_{env}:
     matrix:
       level: ${{wvf.{env}.levels}}
-      seed: ${{wvf.{env}.seeds}}
-    cmd: python -m stages.wvf --env {env} --level ${{item.level}} --seed ${{item.seed}}
+    cmd: python -m stages.wvf --env {env} --level ${{item.level}}
     deps:''' + blist(["stages/wvf.py", "neatcomp/wvf/tabular.py", "neatcomp/wvf/defaults.py", "neatcomp/wvf/store.py"] + FR_ENV + [f"results/convergence/{env}.json"], 6) + f'''
-    params:''' + blist([f"envs.{env}"], 6) + f'''
-    outs:''' + blist([f"results/wvf/{env}/p${{item.level}}_s${{item.seed}}.npz"], 6) + "\n")
+    params:''' + blist([f"envs.{env}", f"wvf.{env}.seeds"], 6) + f'''
+    outs:''' + blist([f"results/wvf/{env}/p${{item.level}}"], 6) + "\n")
 out.append('''  wvf_exact:
     foreach: ${wvf.exact}
     do:
@@ -42,8 +41,8 @@ out.append('''  wvf_exact:
       deps:''' + blist(["stages/wvf_exact.py", "neatcomp/wvf/store.py"] + FR_ENV, 8) + '''
       params:''' + blist(["envs.${item}"], 8) + '''
       outs:''' + blist(["results/wvf_exact/${item}.npz"], 8) + "\n")
-for name, (axis, env, comps) in exps.items():
-    wvf = f"results/wvf/{env}/p${{item.setting}}_s${{item.run}}.npz" if axis == "optimality" else "results/wvf_exact/${item.setting}.npz"
+for name, (axis, env, _comps) in exps.items():
+    wvf = f"results/wvf/{env}/p${{item.setting}}/s${{item.run}}.npz" if axis == "optimality" else "results/wvf_exact/${item.setting}.npz"
     out.append(f'''  operator_{name}:
     matrix:
       setting: ${{experiments.{name}.settings}}
@@ -55,15 +54,15 @@ for name, (axis, env, comps) in exps.items():
     deps:''' + blist(["stages/operator.py"] + LIB_OP + [wvf], 6) + f'''
     params:''' + blist(["neat", "testing.validation_episodes", f"experiments.{name}.fitness"], 6) + f'''
     outs:''' + blist([f"results/operators/{name}/${{item.setting}}/${{item.composition}}/run${{item.run}}"], 6) + "\n")
-    opdeps = [f"results/operators/{name}/${{item.setting}}/{c}/run${{item.run}}" for c in comps]
+    wvfs = f"results/wvf/{env}/p${{item}}" if axis == "optimality" else "results/wvf_exact/${item}.npz"
     out.append(f'''  test_{name}:
-    matrix:
-      setting: ${{experiments.{name}.settings}}
-      run: ${{experiments.{name}.runs}}
-    cmd: python -m stages.test --experiment {name} --setting ${{item.setting}} --run ${{item.run}}
-    deps:''' + blist(["stages/test.py", "neatcomp/evaluate.py", "neatcomp/operators", wvf] + opdeps, 6) + f'''
-    params:''' + blist(["testing", "neat.episodes", "neat.sampling", f"experiments.{name}"], 6) + f'''
-    outs:''' + blist([f"results/tests/{name}/${{item.setting}}/run${{item.run}}.csv"], 6) + "\n")
+    foreach: ${{experiments.{name}.settings}}
+    do:
+      cmd: python -m stages.test --experiment {name} --setting ${{item}}
+      deps:''' + blist(["stages/test.py", "neatcomp/evaluate.py", "neatcomp/operators", wvfs,
+                        f"results/operators/{name}/${{item}}"], 8) + f'''
+      params:''' + blist(["testing", "neat.episodes", "neat.sampling", f"experiments.{name}"], 8) + f'''
+      outs:''' + blist([f"results/tests/{name}/${{item}}"], 8) + "\n")
 out.append('''  stats:
     foreach: [and_optimality, not_optimality, or_optimality, large, slip, nonviable]
     do:

@@ -37,8 +37,12 @@ def convergence_path(env: str) -> Path:
     return RESULTS / "convergence" / f"{env}.json"
 
 
+def wvf_level_dir(env: str, level) -> Path:
+    return RESULTS / "wvf" / env / f"p{level}"
+
+
 def wvf_path(env: str, level, seed: int) -> Path:
-    return RESULTS / "wvf" / env / f"p{level}_s{seed}.npz"
+    return wvf_level_dir(env, level) / f"s{seed}.npz"
 
 
 def exact_wvf_path(env: str) -> Path:
@@ -56,8 +60,12 @@ def operator_dir(experiment: str, setting, composition: str, run: int) -> Path:
     return RESULTS / "operators" / experiment / setting_name(setting) / composition / f"run{run}"
 
 
+def test_dir(experiment: str, setting) -> Path:
+    return RESULTS / "tests" / experiment / setting_name(setting)
+
+
 def test_csv(experiment: str, setting, run: int) -> Path:
-    return RESULTS / "tests" / experiment / setting_name(setting) / f"run{run}.csv"
+    return test_dir(experiment, setting) / f"run{run}.csv"
 
 
 def write_text(path, text: str) -> None:

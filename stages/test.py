@@ -1,8 +1,8 @@
-"""Stage test_EXP@SETTING-RUN: every operator of one run on the same test episodes (S6).
+"""Stage test_EXP@SETTING: every operator of each run on the same test episodes (S6).
 
 Operators: fixed; learned (the validation choice of the run's NEAT folder); and, for AND / OR
 where the experiment asks, each approximation at the alpha chosen by the NEAT training
-fitness. Writes one tidy CSV (plus the chosen alphas as rows of metric ``alpha``).
+fitness. Writes one tidy CSV per run (plus the chosen alphas as rows of metric ``alpha``).
 """
 
 from __future__ import annotations
@@ -53,10 +53,11 @@ def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--experiment", required=True)
     parser.add_argument("--setting", required=True)
-    parser.add_argument("--run", type=int, required=True)
     a = parser.parse_args()
     params = load_params()
-    run(params, a.experiment, parse_setting(params, a.experiment, a.setting), a.run)
+    setting = parse_setting(params, a.experiment, a.setting)
+    for run_id in params.experiments[a.experiment].runs:
+        run(params, a.experiment, setting, run_id)
 
 
 if __name__ == "__main__":

@@ -1,4 +1,4 @@
-"""Stage wvf_ENV@LEVEL-SEED: one Q-learned WVF set at an optimality level (spec S3)."""
+"""Stage wvf_ENV@LEVEL: the Q-learned WVF sets of one optimality level, one per seed (spec S3)."""
 
 from __future__ import annotations
 
@@ -14,6 +14,7 @@ from stages.common import convergence_path, load_params, wvf_path
 
 
 def run(params, env: str, level: float, seed: int):
+    """One seed's WVF set at ``level`` of the env's convergence count N."""
     cfg = params.env_config(env)
     env_obj = make_env(cfg)
     model = tabular_model(env_obj)
@@ -31,9 +32,10 @@ def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--env", required=True)
     parser.add_argument("--level", type=float, required=True)
-    parser.add_argument("--seed", type=int, required=True)
     a = parser.parse_args()
-    run(load_params(), a.env, a.level, a.seed)
+    params = load_params()
+    for seed in params.wvf[a.env]["seeds"]:
+        run(params, a.env, a.level, seed)
 
 
 if __name__ == "__main__":
