@@ -70,6 +70,61 @@ stages:
         - envs.${item}
       outs:
         - results/wvf_exact/${item}.npz
+  boxman_convergence:
+    cmd: python -m stages.boxman_convergence
+    deps:
+      - stages/boxman_convergence.py
+      - neatcomp/envs/boxman.py
+      - neatcomp/envs/grid.py
+      - neatcomp/envs/fourrooms.py
+      - neatcomp/mdp.py
+      - neatcomp/wvf/deep.py
+      - neatcomp/wvf/tabular.py
+    params:
+      - boxman.dqn
+      - boxman.convergence
+    metrics:
+      - results/convergence/boxman.json:
+          cache: false
+  wvf_boxman:
+    foreach: ${boxman.levels}
+    do:
+      cmd: python -m stages.wvf_boxman --level ${item}
+      deps:
+        - stages/wvf_boxman.py
+        - neatcomp/envs/boxman.py
+        - neatcomp/envs/grid.py
+        - neatcomp/envs/fourrooms.py
+        - neatcomp/mdp.py
+        - neatcomp/wvf/deep.py
+        - neatcomp/wvf/tabular.py
+        - results/convergence/boxman.json
+      params:
+        - boxman.dqn
+        - boxman.seeds
+      outs:
+        - results/boxman/nets/p${item}
+  tabulate_boxman:
+    foreach: ${boxman.levels}
+    do:
+      cmd: python -m stages.tabulate_boxman --level ${item}
+      deps:
+        - stages/tabulate_boxman.py
+        - neatcomp/wvf/store.py
+        - neatcomp/envs/boxman.py
+        - neatcomp/envs/grid.py
+        - neatcomp/envs/fourrooms.py
+        - neatcomp/mdp.py
+        - neatcomp/wvf/deep.py
+        - neatcomp/wvf/tabular.py
+        - results/boxman/nets/p${item}
+      params:
+        - boxman.seeds
+      outs:
+        - results/wvf/boxman/p${item}
+      metrics:
+        - results/metrics/boxman_wvf_p${item}.json:
+            cache: false
   operator_and_optimality:
     matrix:
       setting: ${experiments.and_optimality.settings}

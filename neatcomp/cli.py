@@ -49,8 +49,9 @@ def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="neatcomp", description=__doc__)
     sub = parser.add_subparsers(dest="command", required=True)
 
-    tw = sub.add_parser("train-wvf", help="train a tabular WVF set at an optimality level")
-    tw.add_argument("--env", choices=["fourrooms"], default="fourrooms")
+    tw = sub.add_parser("train-wvf", help="train a WVF set at an optimality level (tabular "
+                        "Q-learning in Four Rooms, a DQN from pixels in Boxman)")
+    tw.add_argument("--env", choices=["fourrooms", "boxman"], default="fourrooms")
     tw.add_argument("--layout", choices=sorted(LAYOUTS), default="9x9")
     tw.add_argument("--reward", choices=sorted(REWARDS), default="standard")
     tw.add_argument("--slip", type=_slip, default=0.0)
@@ -65,7 +66,16 @@ def build_parser() -> argparse.ArgumentParser:
                     help="budget of the convergence measurement (default 10000; 40000 on 13x13)")
     tw.add_argument("--eval-every", type=_positive_int, default=None,
                     help="checkpoint spacing of the convergence measurement (default 50; 500 "
-                         "on 13x13)")
+                         "on 13x13; 1000 steps in Boxman)")
+    tw.add_argument("--convergence-steps", type=_positive_int, default=None,
+                    help="Boxman: use this N (environment steps) instead of measuring it")
+    tw.add_argument("--max-steps", type=_positive_int, default=40_000,
+                    help="Boxman: budget of the convergence measurement in steps")
+    tw.add_argument("--dqn-params", default=None,
+                    help="Boxman: JSON file of DQN hyperparameters (keys of DQNConfig)")
+    tw.add_argument("--checkpoint-dir", default=None,
+                    help="Boxman: folder for the network checkpoint (default: beside --out)")
+    tw.add_argument("--no-progress", action="store_true")
 
     lo = sub.add_parser("learn-operator", help="evolve a NEAT operator on a WVF set")
     lo.add_argument("--wvf", required=True)
@@ -113,6 +123,8 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def cmd_train_wvf(args) -> dict:
+    if args.env == "boxman":
+        return cmd_train_wvf_boxman(args)
     from neatcomp.envs import make_env
     from neatcomp.mdp import tabular_model
     from neatcomp.tasks import desired_matrix, pairwise_base_tasks
@@ -145,6 +157,46 @@ def cmd_train_wvf(args) -> dict:
     nb = len(base)
     return {"out": args.out, "convergence_episodes": int(n), "episodes": episodes,
             "mean_quality": float(np.mean(q["quality"][:nb]))}
+
+
+def cmd_train_wvf_boxman(args) -> dict:
+    from pathlib import Path
+
+    from neatcomp.envs.boxman import BoxmanEnv, base_desired
+    from neatcomp.mdp import tabular_model
+    from neatcomp.wvf import deep
+
+    try:
+        config = deep.DQNConfig.from_dict(
+            json.loads(Path(args.dqn_params).read_text()) if args.dqn_params else
+            {"multitask": True})
+    except (OSError, TypeError, ValueError) as err:
+        raise CLIError(f"--dqn-params: {err}") from err
+    env = BoxmanEnv()
+    model = tabular_model(env)
+    images = deep.render_table(env)
+    n = args.convergence_steps
+    if n is None:
+        conv = deep.measure_deep_convergence(model, images, base_desired(), args.max_steps,
+                                             args.eval_every or 1000, args.convergence_seed,
+                                             config, progress=not args.no_progress)
+        if conv.n < 0:
+            raise CLIError("convergence: some base task did not converge within the budget; "
+                           "raise --max-steps")
+        n = conv.n
+    steps = max(1, round(args.optimality * n))
+    ckpt, _ = deep.train_deep_networks(model, images, deep.set_desired(base_desired()), steps,
+                                       args.seed, config, progress=not args.no_progress)
+    ckpt["optimality"], ckpt["convergence_steps"] = args.optimality, int(n)
+    out = Path(args.out)
+    ckpt_path = Path(args.checkpoint_dir or out.parent) / f"{out.stem}.pt"
+    sha = deep.save_checkpoint(ckpt, ckpt_path)
+    wvf = deep.tabulate_checkpoint(model, images, ckpt, sha, extra_meta={
+        "env": env.config(), "optimality": args.optimality, "convergence_steps": int(n)})
+    wvf.save(out)
+    q = wvf.meta["quality"]["quality"]
+    return {"out": str(out), "checkpoint": str(ckpt_path), "convergence_steps": int(n),
+            "steps": steps, "mean_quality": float(np.mean(q[:5]))}
 
 
 def load_wvf_and_model(path):
@@ -249,6 +301,10 @@ def main(argv=None) -> int:
         print(f"wrote {out['out']}: best training fitness {out['best_fitness']:.2f}, selected "
               f"{out['selected']} on validation; {out['wall_seconds']:.1f}s "
               f"(evaluation {out['eval_seconds']:.1f}s, neat-python {out['neat_seconds']:.1f}s)")
+    elif "steps" in out:
+        print(f"wrote {out['out']} (networks: {out['checkpoint']}): N = "
+              f"{out['convergence_steps']} steps, trained {out['steps']} steps, mean base-task "
+              f"quality {out['mean_quality']:.3f}")
     else:
         print(f"wrote {out['out']}: N = {out['convergence_episodes']}, trained "
               f"{out['episodes']} episodes, mean base-task quality {out['mean_quality']:.3f}")

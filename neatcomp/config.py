@@ -99,6 +99,7 @@ class Params:
     fitness_curve: dict
     policies: dict
     symbolic: dict
+    boxman: dict
     raw: dict = field(repr=False, default_factory=dict)
 
     def env_config(self, key: str) -> dict:
@@ -106,7 +107,7 @@ class Params:
 
 
 TOP = {"profile_name", "envs", "convergence", "wvf", "neat", "testing", "experiments",
-       "fitness_curve", "policies", "symbolic"}
+       "fitness_curve", "policies", "symbolic", "boxman"}
 
 
 def validate_params(p: dict) -> Params:
@@ -225,5 +226,33 @@ def validate_params(p: dict) -> Params:
     _int(sym["seed"], "symbolic.seed", 0)
     if not isinstance(p["profile_name"], str):
         _fail("profile_name", p["profile_name"], "a string")
+    box = _boxman(p["boxman"])
     return Params(p["profile_name"], envs, conv, wvf, neat_params, episodes, sampling, jobs,
-                  testing, exps, fc, pol, sym, raw=p)
+                  testing, exps, fc, pol, sym, box, raw=p)
+
+
+def _boxman(b: dict) -> dict:
+    """The Boxman section: DQN hyperparameters, convergence budget, levels and seeds."""
+    from neatcomp.wvf.deep import DQNConfig
+
+    _keys(b, "boxman", {"dqn", "convergence", "levels", "seeds"})
+    try:
+        dqn = DQNConfig.from_dict(b["dqn"]) if isinstance(b["dqn"], dict) else None
+    except (TypeError, ValueError) as err:
+        raise ParamsError(f"boxman.{err}") from err
+    if dqn is None:
+        _fail("boxman.dqn", b["dqn"], "a mapping of DQN hyperparameters")
+    c = b["convergence"]
+    _keys(c, "boxman.convergence", {"max_steps", "eval_every", "seed", "tolerance",
+                                    "if_not_converged"})
+    _int(c["max_steps"], "boxman.convergence.max_steps", 1)
+    _int(c["eval_every"], "boxman.convergence.eval_every", 1)
+    if c["eval_every"] > c["max_steps"]:
+        _fail("boxman.convergence.eval_every", c["eval_every"], "at most max_steps")
+    _int(c["seed"], "boxman.convergence.seed", 0)
+    _float(c["tolerance"], "boxman.convergence.tolerance", 0.0, 1.0)
+    _choice(c["if_not_converged"], "boxman.convergence.if_not_converged", ["error", "budget"])
+    levels = _list(b["levels"], "boxman.levels",
+                   lambda v, kk: _float(v, kk, 0.0, 1.0, lo_open=True))
+    seeds = _list(b["seeds"], "boxman.seeds", lambda v, kk: _int(v, kk, 0))
+    return {"dqn": dqn, "convergence": dict(c), "levels": levels, "seeds": seeds}

@@ -29,7 +29,7 @@ from pathlib import Path
 import numpy as np
 
 from neatcomp.fitness import OperatorProblem
-from neatcomp.io import write_atomic
+from neatcomp.io import dvclive_logger, write_atomic
 from neatcomp.operators.genome import SUPPORTED_AGGREGATIONS, compile_genome
 
 S4_ACTIVATIONS = ("sigmoid", "relu", "tanh", "sin", "softplus", "identity", "abs")
@@ -585,7 +585,7 @@ def learn_and_save(problem: OperatorProblem, params: NEATParams, seed: int, out:
             "sampling": problem.sampling, "episodes": int(problem.episodes), "seed": int(seed),
             "n_jobs": int(n_jobs), "neat": params.to_dict()}
     write_atomic(out / "run.json", json.dumps(meta, indent=2).encode())
-    live = _live(out / "dvclive")
+    live = dvclive_logger(out / "dvclive")
 
     def log(row):
         for k, v in row.items():
@@ -609,9 +609,3 @@ def learn_and_save(problem: OperatorProblem, params: NEATParams, seed: int, out:
     write_atomic(out / "summary.json", json.dumps(summary, indent=2).encode())
     return summary
 
-
-def _live(path: Path):
-    """A dvclive logger under ``path`` without git or DVC-experiment side effects."""
-    from dvclive import Live
-
-    return Live(dir=str(path), save_dvc_exp=False, dvcyaml=None, report=None)

@@ -1,5 +1,5 @@
-"""Atomic file writes: a temporary file in the same folder, then a rename, so an interrupted
-writer never leaves a half-written file behind."""
+"""File output: atomic writes (a temporary file in the same folder, then a rename, so an
+interrupted writer never leaves a half-written file behind) and dvclive loggers."""
 
 from __future__ import annotations
 
@@ -20,3 +20,10 @@ def write_atomic(path, data: bytes) -> None:
         if os.path.exists(tmp):
             os.unlink(tmp)
         raise
+
+
+def dvclive_logger(path):
+    """A dvclive logger under ``path`` without git or DVC-experiment side effects."""
+    from dvclive import Live
+
+    return Live(dir=str(path), save_dvc_exp=False, dvcyaml=None, report=None)

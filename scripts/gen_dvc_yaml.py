@@ -41,6 +41,33 @@ out.append('''  wvf_exact:
       deps:''' + blist(["stages/wvf_exact.py", "neatcomp/wvf/store.py"] + FR_ENV, 8) + '''
       params:''' + blist(["envs.${item}"], 8) + '''
       outs:''' + blist(["results/wvf_exact/${item}.npz"], 8) + "\n")
+BOX_LIB = ["neatcomp/envs/boxman.py", "neatcomp/envs/grid.py", "neatcomp/envs/fourrooms.py",
+           "neatcomp/mdp.py", "neatcomp/wvf/deep.py", "neatcomp/wvf/tabular.py"]
+out.append('''  boxman_convergence:
+    cmd: python -m stages.boxman_convergence
+    deps:''' + blist(["stages/boxman_convergence.py"] + BOX_LIB, 6) + '''
+    params:''' + blist(["boxman.dqn", "boxman.convergence"], 6) + '''
+    metrics:
+      - results/convergence/boxman.json:
+          cache: false
+  wvf_boxman:
+    foreach: ${boxman.levels}
+    do:
+      cmd: python -m stages.wvf_boxman --level ${item}
+      deps:''' + blist(["stages/wvf_boxman.py"] + BOX_LIB + ["results/convergence/boxman.json"], 8) + '''
+      params:''' + blist(["boxman.dqn", "boxman.seeds"], 8) + '''
+      outs:''' + blist(["results/boxman/nets/p${item}"], 8) + '''
+  tabulate_boxman:
+    foreach: ${boxman.levels}
+    do:
+      cmd: python -m stages.tabulate_boxman --level ${item}
+      deps:''' + blist(["stages/tabulate_boxman.py", "neatcomp/wvf/store.py"] + BOX_LIB + ["results/boxman/nets/p${item}"], 8) + '''
+      params:''' + blist(["boxman.seeds"], 8) + '''
+      outs:''' + blist(["results/wvf/boxman/p${item}"], 8) + '''
+      metrics:
+        - results/metrics/boxman_wvf_p${item}.json:
+            cache: false
+''')
 for name, (axis, env, _comps) in exps.items():
     wvf = f"results/wvf/{env}/p${{item.setting}}/s${{item.run}}.npz" if axis == "optimality" else "results/wvf_exact/${item.setting}.npz"
     out.append(f'''  operator_{name}:

@@ -74,3 +74,15 @@ def write_text(path, text: str) -> None:
 
 def write_json(path, obj) -> None:
     write_text(path, json.dumps(obj, indent=2))
+
+
+def boxman_convergence_path() -> Path:
+    return RESULTS / "convergence" / "boxman.json"
+
+
+def boxman_nets_dir(level) -> Path:
+    return RESULTS / "boxman" / "nets" / f"p{level}"
+
+
+def boxman_checkpoint(level, seed: int) -> Path:
+    return boxman_nets_dir(level) / f"s{seed}.pt"

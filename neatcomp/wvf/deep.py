@@ -1,17 +1,30 @@
 """Deep world value functions: a goal-conditioned DQN from pixels (thesis §2.3 Algorithm 1,
 §5.2; spec S9), in torch.
 
-One network per task (base tasks and bounds, as in the thesis) maps an 84x84x3 image to
-Q-bar for every goal and action in one forward pass, shape (G, A). Every stored transition
-trains all goals at once, because the extended reward of each goal is known: terminating at
-goal g' pays the task reward for g = g' and r̄_min for every other goal; other transitions
-bootstrap from the target network. Replay stores tabular state indices and actions (the
-environment's observation is a pure function of the state, so images are looked up in a
-cached render table), which keeps the buffer tiny and exact.
+A network maps an 84x84x3 image to Q-bar for every goal and action in one forward pass,
+shape (G, A) per task. Every stored transition trains all goals at once, because the
+extended reward of each goal is known: terminating at goal g' pays the task reward for
+g = g' and r̄_min for every other goal; other transitions bootstrap from the target network.
 
-Optimality (S3 with steps): the greedy policy of a network is read off by tabulating it over
-every state and evaluated exactly with the tabular model, so N (steps until the task's
-greedy return is optimal within a tolerance) costs no Monte Carlo noise.
+Two layouts (``DQNConfig.multitask``): one network per task (base tasks and bounds, as in
+the thesis), each trained on its own experience; or one network with a head per task, all
+heads trained on the same experience (each environment follows one task's head per
+episode, in turn).
+
+What makes this fast on a CPU without changing the algorithm:
+
+* Observations are a pure function of the tabular state, so the replay buffer stores state
+  indices and the images come from a table rendered once. One forward pass over the
+  rendered states per gradient step serves the whole minibatch (the same outputs as a
+  batch of images, at a cost that does not grow with the batch size), and the target
+  network is read over all states once per target copy.
+* ``n_envs`` environments step in lockstep (vectorised numpy on the exact model, whose
+  dynamics the tests check against the environment's ``step``).
+* The first convolution (kernel 10, stride 8) lines up with the 8-pixel cells of the
+  picture, so its output is one feature vector per grid cell.
+
+Optimality (S3 with steps) is measured by tabulating the network over every state and
+evaluating its greedy policy exactly with the tabular model: no Monte Carlo noise.
 """
 
 from __future__ import annotations
@@ -19,7 +32,7 @@ from __future__ import annotations
 import hashlib
 import io
 import random
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, fields
 
 import numpy as np
 
@@ -28,30 +41,41 @@ from neatcomp.mdp import TabularModel, evaluate_policy, greedy_actions, optimal_
 
 @dataclass(frozen=True)
 class DQNConfig:
-    """Hyperparameters of the goal-conditioned DQN (thesis Algorithm 1)."""
+    """Hyperparameters of the goal-conditioned DQN (thesis Algorithm 1); steps are
+    environment steps unless named otherwise."""
 
-    lr: float = 5e-4
+    lr: float = 3e-4
     """Adam learning rate."""
-    batch_size: int = 64
-    """Minibatch of transitions per gradient step."""
-    train_every: int = 1
-    """Environment steps between gradient steps."""
+    batch_size: int = 1024
+    """Transitions per gradient step."""
+    n_envs: int = 8
+    """Environments stepped in lockstep."""
+    updates_per_step: float = 0.5
+    """Gradient steps per environment step."""
     buffer_size: int = 50_000
     """Replay capacity (transitions)."""
-    learning_starts: int = 500
-    """Steps of pure exploration before learning."""
-    target_update: int = 500
-    """Steps between target-network copies."""
+    learning_starts: int = 256
+    """Steps of experience before the first gradient step."""
+    target_update: int = 200
+    """Gradient steps between target-network copies."""
     epsilon_start: float = 1.0
     epsilon_end: float = 0.1
-    epsilon_decay_steps: int = 10_000
+    epsilon_decay_steps: int = 3000
     """Linear decay of epsilon from start to end over this many steps."""
     channels: tuple[int, int] = (16, 32)
-    """Conv channels: kernel 4 stride 4, then kernel 3 stride 2."""
-    hidden: int = 256
+    """Conv channels: kernel 10 stride 8 (one output per cell), then kernel 3 stride 2."""
+    hidden: int = 128
     """Width of the fully connected layer."""
     huber: bool = True
     """Smooth-L1 loss (else squared error)."""
+    double: bool = True
+    """Double DQN: the online network picks the bootstrap action, the target network
+    values it (curbs the max's over-estimation, which gamma = 1 never discounts away)."""
+    clip_bootstrap: bool = True
+    """Clip bootstrapped values at the largest terminal reward: with gamma = 1 and step
+    costs no return can exceed it, so larger estimates are known to be wrong."""
+    multitask: bool = False
+    """One network with a head per task on shared experience (else one network per task)."""
     rbar_min: float | None = None
     """Extended-reward penalty; None = the model's default (spec S3)."""
 
@@ -60,6 +84,46 @@ class DQNConfig:
         d["channels"] = list(self.channels)
         return d
 
+    @classmethod
+    def from_dict(cls, d: dict) -> DQNConfig:
+        """Build from params; unknown keys and bad values raise ValueError naming the key."""
+        names = {f.name for f in fields(cls)}
+        unknown = sorted(set(d) - names)
+        if unknown:
+            raise ValueError(f"dqn: unknown keys {unknown}; allowed: {sorted(names)}")
+        kw = dict(d)
+        if "channels" in kw:
+            kw["channels"] = tuple(kw["channels"])
+        cfg = cls(**kw)
+        cfg.validate()
+        return cfg
+
+    def validate(self) -> None:
+        def need(ok, key, allowed):
+            if not ok:
+                raise ValueError(f"dqn.{key}: {getattr(self, key)!r} not allowed; {allowed}")
+        for key in ("lr", "updates_per_step", "epsilon_start", "epsilon_end"):
+            v = getattr(self, key)
+            need(isinstance(v, (int, float)) and not isinstance(v, bool), key, "must be a number")
+        for key in ("huber", "double", "clip_bootstrap", "multitask"):
+            need(isinstance(getattr(self, key), bool), key, "must be true or false")
+        need(self.rbar_min is None or (isinstance(self.rbar_min, (int, float))
+                                       and not isinstance(self.rbar_min, bool)), "rbar_min",
+             "must be a number or null")
+        need(self.lr > 0, "lr", "must be > 0")
+        for key in ("batch_size", "n_envs", "buffer_size", "target_update", "hidden",
+                    "epsilon_decay_steps"):
+            need(isinstance(getattr(self, key), int) and getattr(self, key) >= 1, key,
+                 "must be an integer >= 1")
+        need(isinstance(self.learning_starts, int) and self.learning_starts >= 0,
+             "learning_starts", "must be an integer >= 0")
+        need(self.updates_per_step > 0, "updates_per_step", "must be > 0")
+        need(0 <= self.epsilon_end <= self.epsilon_start <= 1, "epsilon_end",
+             "need 0 <= epsilon_end <= epsilon_start <= 1")
+        need(len(self.channels) == 2 and all(isinstance(c, int) and c >= 1
+                                             for c in self.channels), "channels",
+             "must be two integers >= 1")
+
 
 def _torch():
     import torch
@@ -67,8 +131,14 @@ def _torch():
     return torch
 
 
-def make_network(n_goals: int, n_actions: int, config: DQNConfig):
-    """A small CNN for 84x84 flat-colour images; output (batch, G, A)."""
+def make_network(n_goals: int, n_actions: int, config: DQNConfig, n_heads: int = 1,
+                 mean_image: np.ndarray | None = None):
+    """A small CNN for the 84x84 flat-colour pictures; output (batch, n_heads, G, A).
+
+    ``mean_image`` (84, 84, 3), the mean picture over the states, is subtracted from every
+    input (stored with the weights): what is left is mostly the agent, which is what the
+    values depend on.
+    """
     torch = _torch()
     nn = torch.nn
     c1, c2 = config.channels
@@ -77,16 +147,19 @@ def make_network(n_goals: int, n_actions: int, config: DQNConfig):
         def __init__(self):
             super().__init__()
             self.features = nn.Sequential(
-                nn.Conv2d(3, c1, kernel_size=4, stride=4), nn.ReLU(),   # 84 -> 21
-                nn.Conv2d(c1, c2, kernel_size=3, stride=2), nn.ReLU(),  # 21 -> 10
+                nn.Conv2d(3, c1, kernel_size=10, stride=8), nn.ReLU(),          # 84 -> 10
+                nn.Conv2d(c1, c2, kernel_size=3, stride=2, padding=1), nn.ReLU(),  # -> 5
                 nn.Flatten())
-            self.head = nn.Sequential(nn.Linear(c2 * 10 * 10, config.hidden), nn.ReLU(),
-                                      nn.Linear(config.hidden, n_goals * n_actions))
-            self.n_goals, self.n_actions = n_goals, n_actions
+            self.head = nn.Sequential(nn.Linear(c2 * 5 * 5, config.hidden), nn.ReLU(),
+                                      nn.Linear(config.hidden, n_heads * n_goals * n_actions))
+            self.shape = (n_heads, n_goals, n_actions)
+            mean = np.zeros((84, 84, 3)) if mean_image is None else mean_image
+            self.register_buffer("mean", torch.tensor(
+                np.asarray(mean, np.float32).transpose(2, 0, 1) / 255.0))
 
         def forward(self, images):  # uint8 (B, 84, 84, 3)
-            x = images.permute(0, 3, 1, 2).float().div_(255.0)
-            return self.head(self.features(x)).view(-1, self.n_goals, self.n_actions)
+            x = images.permute(0, 3, 1, 2).float().div_(255.0) - self.mean
+            return self.head(self.features(x)).view(-1, *self.shape)
 
     return GoalQNet()
 
@@ -106,25 +179,28 @@ def render_table(env) -> np.ndarray:
     return np.stack([env.draw(s) for s in range(env.n_states)])
 
 
-def extended_targets(rewards, terminal_goal, next_max, n_goals: int, rbar_min: float):
-    """Per-goal targets (B, G) of a batch of transitions (torch tensors).
+def extended_targets(rewards, terminal_goal, next_values, n_goals: int, rbar_min: float):
+    """Per-goal targets of a batch of transitions (torch tensors), gamma = 1.
 
     Args:
-        rewards: (B,) task reward of each transition.
+        rewards: (B,) or (B, T) task reward of each transition (per task).
         terminal_goal: (B,) goal number a transition terminated at, -1 if none.
-        next_max: (B, G) max_a' Q_target(s', g, a').
+        next_values: (B, G) or (B, T, G) bootstrap value of s' for each goal.
+    Returns:
+        (B, G) or (B, T, G): the task reward for the goal terminated at, r̄_min for every
+        other goal of a terminating transition, reward + next value otherwise.
     """
     torch = _torch()
-    goals = torch.arange(n_goals)
-    term = terminal_goal >= 0
-    at_goal = terminal_goal[:, None] == goals[None, :]
-    r_term = torch.where(at_goal, rewards[:, None], torch.full_like(next_max, rbar_min))
-    boot = rewards[:, None] + next_max
-    return torch.where(term[:, None], r_term, boot)
+    lead = (1,) * (next_values.dim() - 1)
+    tg = terminal_goal.view(-1, *lead)
+    r = rewards.unsqueeze(-1)
+    at_goal = tg == torch.arange(n_goals)
+    r_term = torch.where(at_goal, r, torch.full_like(next_values, rbar_min))
+    return torch.where(tg >= 0, r_term, r + next_values)
 
 
 def tabulate(net, images: np.ndarray, batch: int = 256) -> np.ndarray:
-    """Q-bar (S, G, A) float64 of a network over every state's image."""
+    """Q-bar (S, heads, G, A) float64 of a network over every state's image."""
     torch = _torch()
     out = []
     with torch.no_grad():
@@ -151,94 +227,147 @@ def save_network(net, path) -> None:
     write_atomic(path, buf.getvalue())
 
 
+def load_network(path, n_goals: int, n_actions: int, config: DQNConfig, n_heads: int = 1):
+    torch = _torch()
+    net = make_network(n_goals, n_actions, config, n_heads)
+    net.load_state_dict(torch.load(path, weights_only=True))
+    return net
+
+
+def _epsilon(config: DQNConfig, step: int) -> float:
+    frac = min(1.0, step / config.epsilon_decay_steps)
+    return config.epsilon_start + (config.epsilon_end - config.epsilon_start) * frac
+
+
 def train_dqn(model: TabularModel, images: np.ndarray, desired: np.ndarray, steps: int,
               seed: int, config: DQNConfig = DQNConfig(), eval_every: int = 0,
               callback=None, progress: bool = False):
-    """Train one goal-conditioned DQN for the task ``desired`` (G,) for ``steps`` steps.
+    """Train one goal-conditioned DQN whose heads are the tasks ``desired`` (T, G).
 
-    Episodes start uniformly on the model's start states; the dynamics and rewards are the
-    model's (the same as the environment's ``step``, which the tests check), observations
-    the cached images. ``callback(step, net, info)`` runs every ``eval_every`` steps.
-    Returns (net, history) with history a list of per-episode dicts.
+    With T > 1 every environment follows one head's epsilon-greedy policy per episode, in
+    turn, and each transition trains every head with that head's task reward. Episodes
+    start uniformly on the model's start states. ``callback(step, table, info)`` runs every
+    ``eval_every`` environment steps with the tabulated (S, T, G, A) values.
+    Returns (net, history), history a list of per-episode dicts.
     """
     torch = _torch()
+    config.validate()
+    threads = torch.get_num_threads()
+    torch.set_num_threads(1)  # bit-for-bit results whatever the machine's core count
+    try:
+        return _train(torch, model, images, np.atleast_2d(np.asarray(desired, bool)),
+                      int(steps), int(seed), config, eval_every, callback, progress)
+    finally:
+        torch.set_num_threads(threads)
+
+
+def _train(torch, model, images, desired, steps, seed, config, eval_every, callback,
+           progress):
     seed_everything(seed)
-    rng = np.random.default_rng(np.random.SeedSequence([int(seed), 0xD9]))
-    G, A = model.n_goals, model.n_actions
+    rng = np.random.default_rng(np.random.SeedSequence([seed, 0xD9]))
+    T, G, A = desired.shape[0], model.n_goals, model.n_actions
     rbar_min = model.default_rbar_min() if config.rbar_min is None else config.rbar_min
-    net = make_network(G, A, config)
-    target = make_network(G, A, config)
+    r_cap = float(np.max(model.rewards(np.ones(G, bool)))) if config.clip_bootstrap else None
+    mean = images.mean(axis=0)
+    net = make_network(G, A, config, T, mean)
+    target = make_network(G, A, config, T, mean)
     target.load_state_dict(net.state_dict())
     opt = torch.optim.Adam(net.parameters(), lr=config.lr)
     imgs = torch.from_numpy(images)
-    task_r = model.rewards(desired)  # (S, A)
-    nxt = model.next_state
-    term_goal = model.terminal_goal
-    cap = int(config.buffer_size)
-    buf_s = np.zeros(cap, np.int64)
-    buf_a = np.zeros(cap, np.int64)
-    buf_r = np.zeros(cap, np.float32)
-    buf_s2 = np.zeros(cap, np.int64)
-    buf_tg = np.zeros(cap, np.int64)
+    task_r = torch.from_numpy(model.rewards(desired).astype(np.float32))  # (T, S, A)
+    nxt, term_goal = model.next_state, model.terminal_goal
+    cap, E, B = config.buffer_size, config.n_envs, config.batch_size
+    buf = {k: np.zeros(cap, np.int64) for k in ("s", "a", "s2", "tg")}
     size = ptr = 0
     history = []
     bar = None
     if progress:
         from tqdm import tqdm
 
-        bar = tqdm(total=steps, desc="DQN", unit="step", leave=False)
-    s = int(rng.choice(model.start_states))
-    t_ep, ret = 0, 0.0
+        bar = tqdm(total=steps, desc=f"DQN x{T}", unit="step", leave=False)
+    with torch.no_grad():
+        t_next = target(imgs)  # (S, T, G, A), refreshed at every target copy
+    s = rng.choice(model.start_states, E)
+    head = np.arange(E) % T
+    t_ep = np.zeros(E, np.int64)
+    ret = np.zeros(E)
+    episodes = E
+    step = updates = 0
+    owed = 0.0
     loss_val = float("nan")
-    for step in range(1, steps + 1):
-        eps = max(config.epsilon_end, config.epsilon_start - (config.epsilon_start
-                  - config.epsilon_end) * step / max(1, config.epsilon_decay_steps))
-        if rng.random() < eps:
-            a = int(rng.integers(A))
-        else:
-            with torch.no_grad():
-                q = net(imgs[s:s + 1])[0]
-            a = int(q.max(dim=0).values.argmax())
-        tg = int(term_goal[s, a])
-        r = float(task_r[s, a])
-        s2 = s if tg >= 0 else int(nxt[s, a])
-        buf_s[ptr], buf_a[ptr], buf_r[ptr], buf_s2[ptr], buf_tg[ptr] = s, a, r, s2, tg
-        ptr = (ptr + 1) % cap
-        size = min(size + 1, cap)
-        ret += r
-        t_ep += 1
-        if tg >= 0 or t_ep >= model.max_steps:
-            history.append({"step": step, "return": ret, "length": t_ep, "epsilon": eps,
-                            "loss": loss_val})
-            s = int(rng.choice(model.start_states))
-            t_ep, ret = 0, 0.0
-        else:
-            s = s2
-        if step >= config.learning_starts and step % config.train_every == 0:
-            idx = rng.integers(size, size=config.batch_size)
-            bs = torch.from_numpy(buf_s[idx])
-            ba = torch.from_numpy(buf_a[idx])
-            with torch.no_grad():
-                next_max = target(imgs[torch.from_numpy(buf_s2[idx])]).max(dim=2).values
-                y = extended_targets(torch.from_numpy(buf_r[idx]), torch.from_numpy(buf_tg[idx]),
-                                     next_max, G, rbar_min)
-            q_all = net(imgs[bs])  # (B, G, A)
-            q_sa = q_all.gather(2, ba.view(-1, 1, 1).expand(-1, G, 1)).squeeze(2)
-            loss = (torch.nn.functional.smooth_l1_loss(q_sa, y) if config.huber
-                    else torch.nn.functional.mse_loss(q_sa, y))
-            opt.zero_grad()
-            loss.backward()
-            opt.step()
-            loss_val = float(loss.detach())
-        if step % config.target_update == 0:
-            target.load_state_dict(net.state_dict())
-        if callback is not None and eval_every and step % eval_every == 0:
-            callback(step, net, {"epsilon": eps, "loss": loss_val})
+    env_idx = np.arange(E)
+    while step < steps:
+        n = min(E, steps - step)  # the last vector step may use fewer environments
+        eps = _epsilon(config, step)
+        with torch.no_grad():
+            q = net(imgs[torch.from_numpy(s[:n])])  # (n, T, G, A)
+        greedy = q[torch.arange(n), torch.from_numpy(head[:n])].max(dim=1).values.argmax(1)
+        explore = rng.random(n) < eps
+        a = np.where(explore, rng.integers(A, size=n), greedy.numpy())
+        sn = s[:n]
+        tg = term_goal[sn, a]
+        s2 = np.where(tg >= 0, sn, nxt[sn, a])
+        idx = (ptr + np.arange(n)) % cap
+        buf["s"][idx], buf["a"][idx], buf["s2"][idx], buf["tg"][idx] = sn, a, s2, tg
+        ptr, size = (ptr + n) % cap, min(size + n, cap)
+        ret[:n] += task_r[head[:n], sn, a].numpy()
+        t_ep[:n] += 1
+        done = (tg >= 0) | (t_ep[:n] >= model.max_steps)
+        for i in env_idx[:n][done]:
+            history.append({"step": step + int(i) + 1, "task": int(head[i]),
+                            "return": float(ret[i]), "length": int(t_ep[i]),
+                            "epsilon": eps, "loss": loss_val})
+            head[i] = episodes % T
+            episodes += 1
+        s[:n] = np.where(done, rng.choice(model.start_states, n), s2)
+        t_ep[:n][done] = 0
+        ret[:n][done] = 0.0
+        prev, step = step, step + n
+        if step >= config.learning_starts:
+            owed += n * config.updates_per_step
+            while owed >= 1.0:
+                owed -= 1.0
+                loss_val = _update(torch, net, opt, imgs, t_next, buf, size, B, rng, task_r,
+                                   G, rbar_min, r_cap, config)
+                updates += 1
+                if updates % config.target_update == 0:
+                    target.load_state_dict(net.state_dict())
+                    with torch.no_grad():
+                        t_next = target(imgs)
+        if callback is not None and eval_every and step // eval_every != prev // eval_every:
+            callback(step, tabulate(net, images), {"epsilon": eps, "loss": loss_val,
+                                                   "updates": updates})
         if bar is not None:
-            bar.update(1)
+            bar.update(n)
     if bar is not None:
         bar.close()
     return net, history
+
+
+def _update(torch, net, opt, imgs, t_next, buf, size, B, rng, task_r, G, rbar_min, r_cap,
+            config) -> float:
+    """One gradient step on a minibatch of the replay buffer."""
+    i = rng.integers(size, size=B)
+    bs, ba, bs2, btg = (torch.from_numpy(buf[k][i]) for k in ("s", "a", "s2", "tg"))
+    q_all = net(imgs)  # (S, T, G, A): every rendered state once serves the whole batch
+    with torch.no_grad():
+        if config.double:
+            pick = q_all.detach()[bs2].argmax(dim=3, keepdim=True)
+            nv = t_next[bs2].gather(3, pick).squeeze(3)  # (B, T, G)
+        else:
+            nv = t_next[bs2].max(dim=3).values
+        if r_cap is not None:
+            nv = nv.clamp(max=r_cap)
+        r = task_r[:, bs, ba].T  # (B, T)
+        y = extended_targets(r, btg, nv, G, rbar_min)
+    q_sa = q_all[bs].gather(3, ba.view(-1, 1, 1, 1).expand(-1, q_all.shape[1], G, 1))
+    q_sa = q_sa.squeeze(3)
+    f = torch.nn.functional
+    loss = f.smooth_l1_loss(q_sa, y) if config.huber else f.mse_loss(q_sa, y)
+    opt.zero_grad()
+    loss.backward()
+    opt.step()
+    return float(loss.detach())
 
 
 def greedy_return(model: TabularModel, q: np.ndarray, desired: np.ndarray) -> float:
@@ -249,3 +378,134 @@ def greedy_return(model: TabularModel, q: np.ndarray, desired: np.ndarray) -> fl
 
 def optimal_return(model: TabularModel, desired: np.ndarray) -> float:
     return float(optimal_returns(model, desired)[model.start_states].mean())
+
+
+# --- WVF sets: training, checkpoints, tabulation -------------------------------------------
+
+def set_desired(base_desired: np.ndarray) -> np.ndarray:
+    """(T+2, G): the base tasks followed by the two bounds (all-False, all-True)."""
+    from neatcomp.tasks import desired_matrix
+
+    base_desired = np.asarray(base_desired, dtype=bool)
+    return np.concatenate([base_desired, desired_matrix([], base_desired.shape[1], bounds=True)])
+
+
+def _task_seed(seed: int, task: int) -> int:
+    return int(np.random.SeedSequence([int(seed), int(task), 0x7A5]).generate_state(1)[0])
+
+
+def _jobs(desired: np.ndarray, seed: int, config: DQNConfig):
+    """(task rows, seed) of each network: one multi-head network, or one per task."""
+    if config.multitask:
+        return [(np.arange(len(desired)), int(seed))]
+    return [(np.array([t]), _task_seed(seed, t)) for t in range(len(desired))]
+
+
+def measure_deep_convergence(model: TabularModel, images: np.ndarray, base_desired,
+                             max_steps: int, eval_every: int, seed: int,
+                             config: DQNConfig = DQNConfig(), tolerance: float = 0.02,
+                             progress: bool = False):
+    """Convergence count N in environment steps (S3 with steps) of the base tasks.
+
+    Every ``eval_every`` steps each task's network is tabulated and its greedy policy
+    evaluated exactly; N per task is the first checkpoint from which that return stays
+    within ``tolerance * max(1, |optimum|)`` of the optimum to the end of ``max_steps``.
+    With ``config.multitask`` the heads of one network share the steps (and N counts the
+    shared steps); otherwise each task's network has its own ``max_steps``.
+    """
+    from neatcomp.wvf.tabular import convergence_from_checkpoints
+
+    desired = np.atleast_2d(np.asarray(base_desired, dtype=bool))
+    returns = np.zeros((max_steps // eval_every, len(desired)))
+    for rows, s in _jobs(desired, seed, config):
+        k = [0]
+
+        def record(step, table, info, rows=rows, k=k):
+            for h, t in enumerate(rows):
+                returns[k[0], t] = greedy_return(model, table[:, h], desired[t])
+            k[0] += 1
+
+        train_dqn(model, images, desired[rows], max_steps, s, config, eval_every, record,
+                  progress)
+    cps = eval_every * np.arange(1, len(returns) + 1)
+    return convergence_from_checkpoints(model, desired, cps, returns, tolerance)
+
+
+def train_deep_networks(model: TabularModel, images: np.ndarray, desired: np.ndarray,
+                        steps: int, seed: int, config: DQNConfig = DQNConfig(),
+                        progress: bool = False):
+    """Train the networks of a WVF set (rows of ``desired``) for ``steps`` steps each.
+
+    Returns (checkpoint, histories): the checkpoint is a dict holding every network's
+    state dict and the task rows it answers, ready for :func:`save_checkpoint`.
+    """
+    desired = np.atleast_2d(np.asarray(desired, dtype=bool))
+    nets, histories = [], []
+    for rows, s in _jobs(desired, seed, config):
+        net, hist = train_dqn(model, images, desired[rows], steps, s, config,
+                              progress=progress)
+        nets.append({"tasks": rows.tolist(), "seed": s, "state_dict": net.state_dict()})
+        histories.append(hist)
+    ckpt = {"format": "neatcomp-dqn-1", "config": config.to_dict(), "steps": int(steps),
+            "seed": int(seed), "desired": desired.tolist(), "goals": model.goals.tolist(),
+            "networks": nets}
+    return ckpt, histories
+
+
+def save_checkpoint(ckpt: dict, path) -> str:
+    """Write a checkpoint atomically; returns the SHA-256 of the file's bytes."""
+    torch = _torch()
+    from neatcomp.io import write_atomic
+
+    buf = io.BytesIO()
+    torch.save(ckpt, buf)
+    data = buf.getvalue()
+    write_atomic(path, data)
+    return hashlib.sha256(data).hexdigest()
+
+
+def load_checkpoint(path) -> tuple[dict, str]:
+    """(checkpoint, SHA-256 of the file); a file that is not a checkpoint raises ValueError."""
+    torch = _torch()
+    data = open(path, "rb").read()
+    try:
+        ckpt = torch.load(io.BytesIO(data), weights_only=True)
+    except Exception as err:  # torch raises several types for a damaged file
+        raise ValueError(f"{path}: not a readable DQN checkpoint ({err})") from err
+    if not isinstance(ckpt, dict) or ckpt.get("format") != "neatcomp-dqn-1":
+        raise ValueError(f"{path}: not a neatcomp DQN checkpoint")
+    return ckpt, hashlib.sha256(data).hexdigest()
+
+
+def checkpoint_networks(ckpt: dict, images: np.ndarray):
+    """[(task rows, network)] of a checkpoint, weights loaded."""
+    config = DQNConfig.from_dict(ckpt["config"])
+    G = len(ckpt["goals"])
+    out = []
+    for entry in ckpt["networks"]:
+        sd = entry["state_dict"]
+        last = [k for k in sd if k.endswith(".weight")][-1]
+        A = sd[last].shape[0] // (len(entry["tasks"]) * G)
+        net = make_network(G, A, config, len(entry["tasks"]), images.mean(axis=0))
+        net.load_state_dict(sd)
+        out.append((entry["tasks"], net))
+    return out
+
+
+def tabulate_checkpoint(model: TabularModel, images: np.ndarray, ckpt: dict, sha256: str,
+                        extra_meta: dict | None = None):
+    """The S13 WVF set of a checkpoint: every network read over every state in a batch."""
+    from neatcomp.wvf.store import WVFSet
+    from neatcomp.wvf.tabular import quality
+
+    desired = np.asarray(ckpt["desired"], dtype=bool)
+    q = np.zeros((len(desired), model.n_states, model.n_goals, model.n_actions))
+    for rows, net in checkpoint_networks(ckpt, images):
+        table = tabulate(net, images)  # (S, heads, G, A)
+        q[rows] = table.transpose(1, 0, 2, 3)
+    meta = {"source": "dqn", "steps": ckpt["steps"], "seed": ckpt["seed"],
+            "dqn": ckpt["config"], "checkpoint_sha256": sha256,
+            "network_seeds": [n["seed"] for n in ckpt["networks"]],
+            "quality": quality(model, q, desired)}
+    meta.update(extra_meta or {})
+    return WVFSet(q=q, desired=desired, goals=np.asarray(ckpt["goals"]), meta=meta)

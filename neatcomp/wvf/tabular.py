@@ -187,6 +187,14 @@ def measure_convergence(model: TabularModel, desired: np.ndarray, max_episodes: 
         returns.append(policy_returns(model, q, desired))
 
     q_learning(model, desired, max_episodes, rng, config, eval_every=eval_every, callback=record)
+    return convergence_from_checkpoints(model, desired, checkpoints, returns, tolerance)
+
+
+def convergence_from_checkpoints(model: TabularModel, desired: np.ndarray, checkpoints,
+                                 returns, tolerance: float) -> Convergence:
+    """N per task from greedy returns (K, T) at increasing checkpoints (K,): the first
+    checkpoint from which a task stays within ``tolerance * max(1, |optimum|)`` of its
+    optimum to the end of the budget (-1 where it never does)."""
     opt = optimal_task_returns(model, desired)
     rets = np.array(returns)
     ok = rets >= opt[None, :] - tolerance * np.maximum(1.0, np.abs(opt))[None, :]

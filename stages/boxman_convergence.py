@@ -1,0 +1,39 @@
+"""Stage boxman_convergence: the convergence count N of the Boxman DQN in steps (S3, S9)."""
+
+from __future__ import annotations
+
+import time
+
+from neatcomp.envs.boxman import BoxmanEnv, base_desired
+from neatcomp.mdp import tabular_model
+from neatcomp.wvf.deep import measure_deep_convergence, render_table
+from stages.common import boxman_convergence_path, load_params, write_json
+
+
+def run(params) -> dict:
+    box = params.boxman
+    c = box["convergence"]
+    env = BoxmanEnv()
+    model = tabular_model(env)
+    start = time.perf_counter()
+    conv = measure_deep_convergence(model, render_table(env), base_desired(),
+                                    int(c["max_steps"]), int(c["eval_every"]), int(c["seed"]),
+                                    box["dqn"], float(c["tolerance"]), progress=True)
+    converged = conv.n >= 0
+    if not converged and c["if_not_converged"] == "error":
+        raise SystemExit("boxman.convergence.max_steps: some base task did not converge "
+                         "within the budget; raise it")
+    result = {"env": env.config(), "converged": converged,
+              "n_steps": conv.n if converged else int(c["max_steps"]),
+              "seconds": time.perf_counter() - start, "tolerance": float(c["tolerance"]),
+              "dqn": box["dqn"].to_dict(), **conv.to_dict()}
+    write_json(boxman_convergence_path(), result)
+    return result
+
+
+def main():
+    run(load_params())
+
+
+if __name__ == "__main__":
+    main()

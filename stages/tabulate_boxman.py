@@ -1,0 +1,47 @@
+"""Stage tabulate_boxman@LEVEL: read each checkpoint's networks over every state and store
+the S13 WVF set, tagged with the checkpoint's hash (S9)."""
+
+from __future__ import annotations
+
+import argparse
+import time
+
+import numpy as np
+
+from neatcomp.envs.boxman import BoxmanEnv
+from neatcomp.mdp import tabular_model
+from neatcomp.wvf.deep import load_checkpoint, render_table, tabulate_checkpoint
+from stages.common import RESULTS, boxman_checkpoint, load_params, write_json, wvf_path
+
+
+def run(params, level: float) -> dict:
+    env = BoxmanEnv()
+    model = tabular_model(env)
+    images = render_table(env)
+    summary = {"level": float(level), "seeds": {}}
+    for seed in params.boxman["seeds"]:
+        ckpt, sha = load_checkpoint(boxman_checkpoint(level, seed))
+        start = time.perf_counter()
+        wvf = tabulate_checkpoint(model, images, ckpt, sha, extra_meta={
+            "env": env.config(), "optimality": float(level),
+            "convergence_steps": ckpt["convergence_steps"]})
+        seconds = time.perf_counter() - start
+        wvf.save(wvf_path("boxman", level, seed))
+        q = wvf.meta["quality"]["quality"]
+        summary["seeds"][str(seed)] = {"quality": q, "tabulate_seconds": seconds,
+                                       "checkpoint_sha256": sha}
+    base = np.array([[v["quality"][t] for t in range(5)] for v in summary["seeds"].values()])
+    summary["mean_base_quality"] = float(base.mean())
+    write_json(RESULTS / "metrics" / f"boxman_wvf_p{level}.json", summary)
+    return summary
+
+
+def main():
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--level", type=float, required=True)
+    a = parser.parse_args()
+    run(load_params(), a.level)
+
+
+if __name__ == "__main__":
+    main()

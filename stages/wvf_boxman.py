@@ -1,0 +1,66 @@
+"""Stage wvf_boxman@LEVEL: train the DQN world value functions of one optimality level, one
+checkpoint per seed (round(level * N) steps each; S3 with steps, S9)."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import time
+
+import numpy as np
+
+from neatcomp.envs.boxman import BoxmanEnv, base_desired
+from neatcomp.io import dvclive_logger
+from neatcomp.mdp import tabular_model
+from neatcomp.wvf.deep import render_table, save_checkpoint, set_desired, train_deep_networks
+from stages.common import boxman_checkpoint, boxman_convergence_path, load_params, write_json
+
+
+def log_curves(histories, path, bin_steps: int = 500) -> None:
+    """dvclive curves per ``bin_steps`` steps: mean episode return, epsilon and loss."""
+    live = dvclive_logger(path)
+    for h, hist in enumerate(histories):
+        steps = np.array([e["step"] for e in hist])
+        for b in range(int(steps.max()) // bin_steps + 1 if len(hist) else 0):
+            rows = [e for e, s in zip(hist, steps, strict=True)
+                    if b * bin_steps < s <= (b + 1) * bin_steps]
+            if not rows:
+                continue
+            live.log_metric(f"net{h}/return", float(np.mean([e["return"] for e in rows])))
+            live.log_metric(f"net{h}/epsilon", float(rows[-1]["epsilon"]))
+            loss = rows[-1]["loss"]
+            if loss == loss:  # NaN before learning starts
+                live.log_metric(f"net{h}/loss", float(loss))
+            live.next_step()
+    live.end()
+
+
+def run(params, level: float, seed: int) -> dict:
+    env = BoxmanEnv()
+    model = tabular_model(env)
+    conv = json.loads(boxman_convergence_path().read_text())
+    steps = max(1, round(float(level) * int(conv["n_steps"])))
+    start = time.perf_counter()
+    ckpt, histories = train_deep_networks(model, render_table(env), set_desired(base_desired()),
+                                          steps, seed, params.boxman["dqn"], progress=True)
+    ckpt["optimality"] = float(level)
+    ckpt["convergence_steps"] = int(conv["n_steps"])
+    path = boxman_checkpoint(level, seed)
+    sha = save_checkpoint(ckpt, path)
+    log_curves(histories, path.with_suffix(".dvclive"))
+    info = {"steps": steps, "seconds": time.perf_counter() - start, "sha256": sha}
+    write_json(path.with_suffix(".json"), info)
+    return info
+
+
+def main():
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--level", type=float, required=True)
+    a = parser.parse_args()
+    params = load_params()
+    for seed in params.boxman["seeds"]:
+        run(params, a.level, seed)
+
+
+if __name__ == "__main__":
+    main()
