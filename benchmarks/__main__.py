@@ -214,6 +214,108 @@ def bench_generations(tmp: Path, wvfs, label, generations=100):
              "paper_scale_projection_neat_s": 3000 * nb}]
 
 
+def _reference_dqn_steps_per_s(config, steps: int, warmup: int) -> float:
+    """A plain single-environment DQN loop: the gymnasium env renders every observation,
+    the replay stores uint8 frames, every update forwards the online and target networks
+    on the minibatch's images. Same network, batch size and update ratio as ours."""
+    import torch
+
+    from neatcomp.envs.boxman import BoxmanEnv, base_desired
+    from neatcomp.wvf.deep import extended_targets, make_network
+
+    torch.set_num_threads(1)
+    env = BoxmanEnv()
+    task = list(np.flatnonzero(base_desired()[0]))
+    G, A = 6, 5
+    mean = np.stack([env.draw(s) for s in range(env.n_states)]).mean(axis=0)
+    net, target = (make_network(G, A, config, 1, mean) for _ in range(2))
+    target.load_state_dict(net.state_dict())
+    opt = torch.optim.Adam(net.parameters(), lr=config.lr)
+    rng = np.random.default_rng(0)
+    obs_buf, next_buf = [], []
+    r_buf, a_buf, tg_buf = [], [], []
+    obs, _ = env.reset(seed=0, options={"task": task})
+    owed, t0 = 0.0, None
+    for step in range(warmup + steps):
+        if step == warmup:
+            t0 = time.perf_counter()
+        with torch.no_grad():
+            q = net(torch.from_numpy(obs[None]))[0, 0]
+        a = int(rng.integers(A)) if rng.random() < 0.1 else int(q.max(0).values.argmax())
+        state = env.unwrapped.state
+        goal = env.unwrapped.terminal_goal(state, a)
+        obs2, r, term, trunc, _ = env.step(a)
+        obs_buf.append(obs)
+        next_buf.append(obs2)
+        r_buf.append(r)
+        a_buf.append(a)
+        tg_buf.append(goal)
+        obs = env.reset(options={"task": task})[0] if term or trunc else obs2
+        owed += config.updates_per_step
+        while owed >= 1.0 and len(obs_buf) >= config.learning_starts:
+            owed -= 1.0
+            i = rng.integers(len(obs_buf), size=config.batch_size)
+            bo = torch.from_numpy(np.stack([obs_buf[k] for k in i]))
+            bn = torch.from_numpy(np.stack([next_buf[k] for k in i]))
+            with torch.no_grad():
+                nv = target(bn)[:, 0].max(2).values
+                y = extended_targets(torch.tensor([r_buf[k] for k in i], dtype=torch.float32),
+                                     torch.tensor([tg_buf[k] for k in i]), nv, G, -29.4)
+            ba = torch.tensor([a_buf[k] for k in i])
+            qa = net(bo)[:, 0].gather(2, ba.view(-1, 1, 1).expand(-1, G, 1)).squeeze(2)
+            loss = torch.nn.functional.smooth_l1_loss(qa, y)
+            opt.zero_grad()
+            loss.backward()
+            opt.step()
+    return steps / (time.perf_counter() - t0)
+
+
+def bench_dqn(ours_steps: int = 6000, ref_steps: int = 300) -> dict:
+    """Boxman DQN throughput (environment steps per second, learning included), ours vs a
+    plain loop; and the time to tabulate a checkpoint into a WVF set."""
+    from neatcomp.envs.boxman import BoxmanEnv, base_desired
+    from neatcomp.mdp import tabular_model
+    from neatcomp.wvf.deep import (
+        DQNConfig,
+        render_table,
+        save_checkpoint,
+        set_desired,
+        tabulate_checkpoint,
+        train_deep_networks,
+        train_dqn,
+    )
+
+    env = BoxmanEnv()
+    model = tabular_model(env)
+    images = render_table(env)
+    config = DQNConfig()
+    warm = config.learning_starts
+    t = time.perf_counter()
+    train_dqn(model, images, base_desired()[:1], warm, seed=0, config=config)
+    t_warm = time.perf_counter() - t
+    t = time.perf_counter()
+    train_dqn(model, images, base_desired()[:1], warm + ours_steps, seed=0, config=config)
+    ours = ours_steps / (time.perf_counter() - t - t_warm)
+    ref = _reference_dqn_steps_per_s(config, ref_steps, warm)
+    multi = DQNConfig(multitask=True)
+    t = time.perf_counter()
+    train_dqn(model, images, set_desired(base_desired()), warm + ours_steps, seed=0,
+              config=multi)
+    ours_multi = ours_steps / (time.perf_counter() - t - t_warm)
+    tab = {}
+    with __import__("tempfile").TemporaryDirectory() as tmp:
+        for name, cfg in (("one network per task", DQNConfig(learning_starts=10)),
+                          ("multi-head", DQNConfig(learning_starts=10, multitask=True))):
+            ckpt, _ = train_deep_networks(model, images, set_desired(base_desired()), 20, 0, cfg)
+            sha = save_checkpoint(ckpt, Path(tmp) / "c.pt")
+            tab[name] = _timeit(lambda ckpt=ckpt, sha=sha: tabulate_checkpoint(
+                model, images, ckpt, sha))
+    return {"ours_steps_per_s": ours, "reference_steps_per_s": ref, "ratio": ours / ref,
+            "ours_multihead_7_tasks_steps_per_s": ours_multi,
+            "batch_size": config.batch_size, "updates_per_step": config.updates_per_step,
+            "tabulate_s": tab}
+
+
 def main(argv=None):
     import tempfile
 
@@ -221,16 +323,20 @@ def main(argv=None):
     parser.add_argument("--out", default=str(Path(__file__).parent / "results.json"))
     parser.add_argument("--generations", type=int, default=100)
     parser.add_argument("--quick", action="store_true", help="10^4 values only, 20 generations")
+    parser.add_argument("--only", choices=["dqn"], default=None,
+                        help="run one benchmark group and update its entry in --out")
     args = parser.parse_args(argv)
+    if args.only == "dqn":
+        out = Path(args.out)
+        results = json.loads(out.read_text()) if out.exists() else {}
+        results.update({"dqn": bench_dqn(), "machine_dqn": _machine()})
+        return _print_dqn(out, results)
     with tempfile.TemporaryDirectory() as tmp:
         tmp = Path(tmp)
         config = _config(tmp)
         n_values = (10_000,) if args.quick else (10_000, 1_000_000)
         results = {"libm_ns_per_value": bench_libm(),
-                   "machine": {"platform": platform.platform(),
-                               "processor": platform.processor(),
-                               "python": platform.python_version(),
-                               "cpus": __import__("os").cpu_count()},
+                   "machine": _machine(),
                    "compiler": bench_compiler(config, n_values),
                    }
         learned = _learned9()
@@ -238,6 +344,7 @@ def main(argv=None):
         results["fitness"] = bench_fitness(config, learned)
         results["generation"] = (bench_generations(tmp, learned, "Q-learned 60% WVFs", gens)
                                  + bench_generations(tmp, _vi9(), "exact WVFs", gens))
+    results["dqn"] = bench_dqn()
     Path(args.out).write_text(json.dumps(results, indent=2))
     print(f"machine: {results['machine']}")
     print("\ncompiled genome vs activate")
@@ -262,7 +369,25 @@ def main(argv=None):
               f"{r['paper_scale_projection_s']:.0f} s (evaluation "
               f"{r['paper_scale_projection_eval_s']:.0f} s, neat-python "
               f"{r['paper_scale_projection_neat_s']:.0f} s)")
+    _print_dqn(None, results)
     print(f"\nwrote {args.out}")
+
+
+def _machine() -> dict:
+    return {"platform": platform.platform(), "processor": platform.processor(),
+            "python": platform.python_version(), "cpus": __import__("os").cpu_count()}
+
+
+def _print_dqn(out, results) -> None:
+    if out is not None:
+        Path(out).write_text(json.dumps(results, indent=2))
+    d = results["dqn"]
+    print(f"\nBoxman DQN, batch {d['batch_size']}, {d['updates_per_step']} updates per step: "
+          f"ours {d['ours_steps_per_s']:.0f} steps/s, plain loop "
+          f"{d['reference_steps_per_s']:.1f} steps/s, ratio {d['ratio']:.0f}; multi-head "
+          f"(7 tasks) {d['ours_multihead_7_tasks_steps_per_s']:.0f} steps/s")
+    print("tabulate a WVF set: " + ", ".join(f"{k} {v * 1e3:.1f} ms"
+                                             for k, v in d["tabulate_s"].items()))
 
 
 if __name__ == "__main__":

@@ -97,3 +97,22 @@ def test_select_alpha(vi9, tmp_path, capsys):
     code, text, _ = run(capsys, "evaluate", "--wvf", str(tmp_path / "vi.npz"), "--composition",
                         "or", "--operator", res["operator"], "--episodes", "100", "--json")
     assert code == 0
+
+
+def test_train_boxman_and_evaluate(tmp_path, capsys):
+    pytest.importorskip("torch")
+    out = tmp_path / "boxman.npz"
+    ckpts = tmp_path / "nets"
+    code, text, _ = run(capsys, "train-wvf", "--env", "boxman", "--optimality", "0.5",
+                        "--seed", "0", "--convergence-steps", "400", "--checkpoint-dir",
+                        str(ckpts), "--no-progress", "--out", str(out))
+    assert code == 0 and "trained 200 steps" in text
+    assert (ckpts / "boxman.pt").exists()
+    from neatcomp.wvf.store import WVFSet
+
+    wvf = WVFSet.load(out)
+    assert wvf.q.shape == (7, 58, 6, 5) and len(wvf.meta["checkpoint_sha256"]) == 64
+    code, text, _ = run(capsys, "evaluate", "--wvf", str(out), "--composition", "and",
+                        "--episodes", "300", "--seed", "1", "--json")
+    res = json.loads(text)
+    assert code == 0 and res["mean_return"] <= res["optimal_mean_return"] + 1e-9

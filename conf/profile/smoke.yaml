@@ -83,11 +83,11 @@ policies:
   - [1, 3]
 symbolic: {population: 200, generations: 3, points: 10, seed: 0}
 boxman:
-  dqn: {lr: 0.0003, batch_size: 1024, n_envs: 8, updates_per_step: 0.5, buffer_size: 50000,
+  dqn: {lr: 0.0003, batch_size: 256, n_envs: 8, updates_per_step: 0.5, buffer_size: 50000,
         learning_starts: 256, target_update: 200, epsilon_start: 1.0, epsilon_end: 0.1,
         epsilon_decay_steps: 3000, channels: [16, 32], hidden: 128, huber: true, double: true,
         clip_bootstrap: true, multitask: true}
   # A budget too small to converge: N falls back to the budget (recorded as not converged).
-  convergence: {max_steps: 2000, eval_every: 500, seed: 0, tolerance: 0.02, if_not_converged: budget}
+  convergence: {max_steps: 1000, eval_every: 500, seed: 0, tolerance: 0.02, if_not_converged: budget}
   levels: [0.5, 1.0]
   seeds: [0]

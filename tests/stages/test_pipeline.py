@@ -74,6 +74,13 @@ def test_smoke_profile_builds_every_figure_and_table(smoke_repo):
         stats = pd.read_csv(smoke_repo / "results" / "stats" / f"{exp}.csv")
         assert len(stats) >= 1 and stats["p"].between(0, 1).all()
         assert set(stats["marker"]) <= {"ns", "*", "**", "***", "****"}
+    for level in ("0.5", "1.0"):
+        wvf = smoke_repo / "results" / "wvf" / "boxman" / f"p{level}" / "s0.npz"
+        assert wvf.exists() and wvf.stat().st_size > 10_000, wvf
+        assert (smoke_repo / "results" / "boxman" / "nets" / f"p{level}" / "s0.pt").exists()
+        metrics = yaml.safe_load((smoke_repo / "results" / "metrics" /
+                                  f"boxman_wvf_p{level}.json").read_text())
+        assert len(metrics["seeds"]["0"]["checkpoint_sha256"]) == 64
     claims = pd.read_csv(smoke_repo / "results" / "claims.csv")
     assert {"C4.5", "C4.6a", "C4.7a", "C4.8a", "C4.9a"} <= set(claims["claim"])
     assert set(claims["verdict"]) <= {"reproduced", "not reproduced", "not measured"}
@@ -96,7 +103,8 @@ def test_exp_run_of_one_neat_param_reruns_only_what_it_reaches(smoke_repo):
     ran = {line.split("'")[1].split("@")[0] for line in out.splitlines()
            if line.startswith("Running stage")}
     assert ran, out
-    assert not ran & {"convergence", "wvf_fr9", "wvf_fr13", "wvf_exact"}
+    assert not ran & {"convergence", "wvf_fr9", "wvf_fr13", "wvf_exact", "boxman_convergence",
+                      "wvf_boxman", "tabulate_boxman"}
     assert {"operator_and_optimality", "test_and_optimality", "stats", "figure_F4",
             "fitness_curve"} <= ran
     params = yaml.safe_load((smoke_repo / "params.yaml").read_text())
