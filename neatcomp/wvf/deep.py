@@ -282,9 +282,13 @@ def _train(torch, model, images, desired, steps, seed, config, eval_every, callb
     history = []
     bar = None
     if progress:
+        import sys
+
         from tqdm import tqdm
 
-        bar = tqdm(total=steps, desc=f"DQN x{T}", unit="step", leave=False)
+        # In a log (no terminal) a line every 30 s, not a redraw per step.
+        bar = tqdm(total=steps, desc=f"DQN x{T}", unit="step", leave=False,
+                   mininterval=0.5 if sys.stderr.isatty() else 30.0)
     with torch.no_grad():
         t_next = target(imgs)  # (S, T, G, A), refreshed at every target copy
     s = rng.choice(model.start_states, E)
