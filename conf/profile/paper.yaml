@@ -83,11 +83,13 @@ policies:
   - [1, 3]
 symbolic: {population: 1000, generations: 20, points: 30, seed: 0}
 boxman:
-  # The thesis' layout: one network per base task and per bound, each on its own experience.
+  # Multi-head layout: measured to converge in 22k shared steps where one network per task
+  # (the thesis' layout, multitask: false) needs 8k-19k steps each and one of five collapsed
+  # again at 30k (docs/choices.md, README).
   dqn: {lr: 0.0003, batch_size: 1024, n_envs: 8, updates_per_step: 0.5, buffer_size: 50000,
         learning_starts: 256, target_update: 200, epsilon_start: 1.0, epsilon_end: 0.1,
         epsilon_decay_steps: 3000, channels: [16, 32], hidden: 128, huber: true, double: true,
-        clip_bootstrap: true, multitask: false}
+        clip_bootstrap: true, multitask: true}
   convergence: {max_steps: 60000, eval_every: 1000, seed: 0, tolerance: 0.02, if_not_converged: error}
   levels: [0.5, 1.0]
   seeds: [0, 1, 2]
