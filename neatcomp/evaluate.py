@@ -35,10 +35,12 @@ class Episodes:
 
 @dataclass(frozen=True)
 class EpisodeResults:
-    """Per-episode return and success (ended by terminating in a desired goal), each (E,)."""
+    """Per-episode return, success (ended by terminating in a desired goal) and length
+    (environment steps taken), each (E,)."""
 
     returns: np.ndarray
     success: np.ndarray
+    lengths: np.ndarray | None = None
 
 
 def sample_episodes(rng: np.random.Generator, n: int, n_compositions: int,
@@ -92,6 +94,7 @@ def rollout(model: TabularModel, policy: np.ndarray, target: np.ndarray, episode
     ret = np.zeros(E)
     success = np.zeros(E, dtype=bool)
     alive = np.ones(E, dtype=bool)
+    length = np.zeros(E, dtype=np.int64)
     deterministic = model.deterministic
     if not deterministic:
         if rng is None and uniforms is None:
@@ -111,12 +114,13 @@ def rollout(model: TabularModel, policy: np.ndarray, target: np.ndarray, episode
         term = tg >= 0
         safe = np.maximum(tg, 0)
         ret[idx] += np.where(term, goal_r[ci, safe], model.step_reward)
+        length[idx] += 1
         success[idx] = term & target[ci, safe]
         u = uniforms[idx, step] if uniforms is not None else rng.random(len(idx))
         s2 = (cdf[si, a] < u[:, None]).sum(axis=1)
         s[idx] = np.where(term, si, s2)
         alive[idx[term]] = False
-    return EpisodeResults(ret, success)
+    return EpisodeResults(ret, success, length)
 
 
 def _rollout_deterministic(model, policy, target, goal_r, comp, s):
@@ -138,14 +142,16 @@ def _rollout_deterministic(model, policy, target, goal_r, comp, s):
     ret = np.zeros(E)
     success = np.zeros(E, dtype=bool)
     alive = np.ones(E, dtype=bool)
+    length = np.zeros(E, dtype=np.int64)
     for _ in range(model.max_steps):
         np.add(ret, reward[pos], out=ret, where=alive)
+        length += alive
         success |= alive & hit[pos]
         alive &= ~term[pos]
         if not alive.any():
             break
         pos = base + nxt[pos]
-    return EpisodeResults(ret, success)
+    return EpisodeResults(ret, success, length)
 
 
 def evaluate(model: TabularModel, q: np.ndarray, comps: Compositions, operator: Operator,
@@ -212,16 +218,21 @@ def evaluate_on(model: TabularModel, q: np.ndarray, comps: Compositions, operato
 
 def select_on_validation(model: TabularModel, q: np.ndarray, comps: Compositions, bounds,
                          candidates: list[tuple[str, Operator]], n_episodes: int, seed: int,
-                         metric: str = "return") -> tuple[str, dict]:
+                         metric: str = "return", steps: list | None = None) -> tuple[str, dict]:
     """The candidate with the best mean ``metric`` on validation episodes (never test).
 
-    Ties go to the earlier candidate. Returns (name, {name: validation score}).
+    Ties go to the earlier candidate. Returns (name, {name: validation score}); the
+    environment steps the validation episodes took are appended to ``steps`` if given.
     """
     eps, uni = draw_episodes(model, len(comps), n_episodes, seed, VALIDATION_STREAM)
     scores = {}
+    total = 0
     for name, op in candidates:
         res = evaluate_on(model, q, comps, op, bounds, eps, uni)
         scores[name] = float((res.returns if metric == "return" else res.success).mean())
+        total += int(res.lengths.sum())
+    if steps is not None:
+        steps.append(total)
     best = max(scores, key=lambda k: (scores[k], -list(scores).index(k)))
     return best, scores
 

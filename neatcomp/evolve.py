@@ -312,7 +312,8 @@ class _WorkerPool:
         chunks = np.array_split(np.arange(len(specs)), self.n_jobs)
         jobs = [([specs[i] for i in c], [keys[i] for i in c], generation) for c in chunks
                 if len(c)]
-        return np.concatenate(self.pool.starmap(_worker_fitness, jobs))
+        parts = self.pool.starmap(_worker_fitness, jobs)
+        return np.concatenate([f for f, _ in parts]), sum(n for _, n in parts)
 
     def close(self):
         self.pool.close()
@@ -328,7 +329,8 @@ def _worker_init(problem):
 
 
 def _worker_fitness(specs, keys, generation):
-    return _WORKER_PROBLEM.fitness_of_operators(specs, keys, generation)
+    fit = _WORKER_PROBLEM.fitness_of_operators(specs, keys, generation)
+    return fit, _WORKER_PROBLEM.last_steps
 
 
 def run_neat(problem: OperatorProblem, params: NEATParams, seed: int, *, config_path: Path,
@@ -371,6 +373,7 @@ def run_neat(problem: OperatorProblem, params: NEATParams, seed: int, *, config_
         hof = HallOfFame()
         history: list[dict] = []
         eval_s = neat_s = 0.0
+        env_steps = 0
     else:
         pop = neat.Population(config, initial_state=(state["population"], state["species"],
                                                      state["generation"]))
@@ -383,6 +386,7 @@ def run_neat(problem: OperatorProblem, params: NEATParams, seed: int, *, config_
         random.setstate(state["random"])
         hof, history = state["hall_of_fame"], state["history"]
         eval_s, neat_s = state["eval_seconds"], state["neat_seconds"]
+        env_steps = history[-1]["env_steps"] if history else 0
 
     pool = _WorkerPool(problem, n_jobs) if n_jobs > 1 else None
     bar = _progress_bar(params.generations, pop.generation) if progress else None
@@ -401,8 +405,10 @@ def run_neat(problem: OperatorProblem, params: NEATParams, seed: int, *, config_
             keys = [k for k, _ in items]
             if pool is None:
                 fit = problem.fitness_of_operators(specs, keys, gen)
+                steps = problem.last_steps
             else:
-                fit = pool.fitness(specs, keys, gen)
+                fit, steps = pool.fitness(specs, keys, gen)
+            env_steps += steps
             for (_, g), f in zip(items, fit, strict=True):
                 g.fitness = float(f)
             t1 = time.perf_counter()
@@ -411,7 +417,8 @@ def run_neat(problem: OperatorProblem, params: NEATParams, seed: int, *, config_
             for k, g in items:
                 hof.offer(k, g.fitness, gen, g)
             sizes = np.array([_genome_size(g) for _, g in items])
-            row = {"generation": gen, "mean_fitness": float(np.mean(fit)),
+            row = {"generation": gen, "env_steps": int(env_steps),
+                   "mean_fitness": float(np.mean(fit)),
                    "max_fitness": float(np.max(fit)), "std_fitness": float(np.std(fit)),
                    "species": len(pop.species.species), "mean_nodes": float(sizes[:, 0].mean()),
                    "mean_connections": float(sizes[:, 1].mean()),
@@ -541,6 +548,7 @@ def save_run(run_dir: Path, result: RunResult, meta: dict) -> dict:
         "neat_seconds": result.neat_seconds,
         "eval_seconds_per_generation": result.eval_seconds / gens,
         "neat_seconds_per_generation": result.neat_seconds / gens,
+        "training_env_steps": int(result.history[-1]["env_steps"]) if result.history else 0,
     })
     write_atomic(run_dir / "summary.json", json.dumps(summary, indent=2).encode())
     return summary
@@ -599,13 +607,19 @@ def learn_and_save(problem: OperatorProblem, params: NEATParams, seed: int, out:
     live.end()
     summary = save_run(out, result, meta)
     (out / "summary.json").unlink(missing_ok=True)
+    val_steps: list[int] = []
     chosen, scores = select_on_validation(problem.model, problem.q, problem.comps,
                                           problem.bounds, learned_candidates(out, summary),
-                                          validation_episodes, seed, problem.fitness)
+                                          validation_episodes, seed, problem.fitness,
+                                          steps=val_steps)
     write_atomic(out / "selection.json", json.dumps(
         {"selected": chosen, "validation_episodes": validation_episodes,
          "metric": problem.fitness, "scores": scores}, indent=2).encode())
     summary["selected"] = chosen
+    # Samples of the environment the operator consumed: every step of the training
+    # rollouts and of the validation episodes (exact sampling draws none in training).
+    summary["validation_env_steps"] = int(val_steps[0])
+    summary["env_steps"] = summary["training_env_steps"] + int(val_steps[0])
     write_atomic(out / "summary.json", json.dumps(summary, indent=2).encode())
     return summary
 

@@ -183,6 +183,7 @@ class OperatorProblem:
         P = len(specs)
         E = int(self.episodes)
         C = len(self.comps)
+        self.last_steps = 0  # environment steps the sampled episodes took (none when exact)
         if self.sampling == "exact":
             draws = None
         elif self.sampling == "shared":
@@ -244,6 +245,7 @@ class OperatorProblem:
         uniforms = None if draws[0][1] is None else np.concatenate([d[1] for d in draws])
         res = rollout(self.model, policy, target, Episodes(comp_rows, starts),
                       uniforms=uniforms)
+        self.last_steps = int(res.lengths.sum())
         vals = res.returns if self.fitness == "return" else res.success.astype(float)
         return vals.reshape(P, E).sum(axis=1)
 

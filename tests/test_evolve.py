@@ -237,3 +237,60 @@ def test_undeduplicated_path_gives_the_same_fitness(vi9, tmp_path, monkeypatch):
         b = problem(vi9, sampling=sampling, episodes=20, seed=4).fitness_of(compiled, keys, 3)
         monkeypatch.undo()
         np.testing.assert_array_equal(a, b)
+
+
+@pytest.fixture(scope="module")
+def boxman_vi():
+    from neatcomp.envs.boxman import BoxmanEnv, base_desired
+    from neatcomp.mdp import tabular_model, value_iteration_wvf
+    from neatcomp.wvf.deep import set_desired
+    from neatcomp.wvf.store import WVFSet
+
+    env = BoxmanEnv()
+    model = tabular_model(env)
+    desired = set_desired(base_desired())
+    wvf = WVFSet(q=value_iteration_wvf(model, desired), desired=desired, goals=model.goals)
+    return env, model, wvf
+
+
+def test_env_steps_equal_an_independent_count_in_the_environment(boxman_vi, tmp_path):
+    """The steps a generation's rollouts report equal stepping the gymnasium env itself."""
+    env, model, wvf = boxman_vi
+    comps = wvf.compositions("and")
+    prob = OperatorProblem(model, wvf.q, comps, wvf.bounds, "and", episodes=15, seed=3)
+    compiled = _genomes(tmp_path, n=6)
+    keys = [11, 12, 13, 14, 15, 16]
+    prob.fitness_of(compiled, keys, generation=2)
+    total = 0
+    for c, key in zip(compiled, keys, strict=True):
+        episodes, _ = prob.draw(2, key)
+        policy = prob.policies(c.structure, c.params[None], np.arange(len(comps)))[0]
+        for comp, start in zip(episodes.composition, episodes.start, strict=True):
+            task = [int(g) for g in np.flatnonzero(comps.target[comp])]
+            _, info = env.reset(options={"start": int(start), "task": task})
+            while True:
+                _, _, term, trunc, info = env.step(int(policy[comp, info["state"]]))
+                total += 1
+                if term or trunc:
+                    break
+    assert prob.last_steps == total > 0
+
+
+def test_run_counts_training_steps_and_fine_tuning_starts_from_given_genomes(boxman_vi,
+                                                                            tmp_path):
+    _, model, wvf = boxman_vi
+    prob = OperatorProblem(model, wvf.q, wvf.compositions("and"), wvf.bounds, "and",
+                           episodes=5, seed=0)
+    first = run_neat(prob, NEATParams(population=12, generations=4), seed=0,
+                     config_path=tmp_path / "a.ini")
+    steps = [row["env_steps"] for row in first.history]
+    assert steps == sorted(steps) and steps[0] > 0
+    seeds = [g for _, _, _, g in first.hall_of_fame[:3]]
+    tuned = run_neat(prob, NEATParams(population=12, generations=1), seed=5,
+                     config_path=tmp_path / "b.ini", initial_genomes=seeds)
+    transplanted = {(compile_genome(g, first.config).structure,
+                     compile_genome(g, first.config).params.tobytes()) for g in seeds}
+    gen0 = {(compile_genome(g, tuned.config).structure,
+             compile_genome(g, tuned.config).params.tobytes())
+            for _, _, gen, g in tuned.hall_of_fame if gen == 0}
+    assert transplanted <= gen0
