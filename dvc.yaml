@@ -359,8 +359,49 @@ stages:
         - experiments.nonviable
       outs:
         - results/tests/nonviable/${item}
+  operator_boxman:
+    matrix:
+      setting: ${experiments.boxman.settings}
+      composition: ${experiments.boxman.compositions}
+      run: ${experiments.boxman.runs}
+    cmd: >-
+      python -m stages.operator --experiment boxman --setting ${item.setting}
+      --composition ${item.composition} --run ${item.run}
+    deps:
+      - stages/operator.py
+      - neatcomp/evolve.py
+      - neatcomp/fitness.py
+      - neatcomp/evaluate.py
+      - neatcomp/operators
+      - neatcomp/mdp.py
+      - results/wvf/boxman/p${item.setting}/s${item.run}.npz
+    params:
+      - neat
+      - testing.validation_episodes
+      - experiments.boxman.fitness
+      - experiments.boxman.neat
+    outs:
+      - results/operators/boxman/${item.setting}/${item.composition}/run${item.run}
+  test_boxman:
+    foreach: ${experiments.boxman.settings}
+    do:
+      cmd: python -m stages.test --experiment boxman --setting ${item}
+      deps:
+        - stages/test.py
+        - neatcomp/evaluate.py
+        - neatcomp/operators
+        - results/wvf/boxman/p${item}
+        - results/operators/boxman/${item}
+      params:
+        - testing
+        - neat.episodes
+        - neat.sampling
+        - experiments.boxman
+      outs:
+        - results/tests/boxman/${item}
   stats:
-    foreach: [and_optimality, not_optimality, or_optimality, large, slip, nonviable]
+    foreach: [and_optimality, not_optimality, or_optimality, large, slip, nonviable, boxman,
+              transfer]
     do:
       cmd: python -m stages.stats --experiment ${item}
       deps:
@@ -368,13 +409,50 @@ stages:
         - neatcomp/stats.py
         - results/tests/${item}
       params:
-        - experiments.${item}
+        - experiments
+        - transfer
       outs:
         - results/stats/${item}.csv
         - results/stats/${item}_tests.csv
       metrics:
         - results/metrics/${item}.json:
             cache: false
+  transfer_operator:
+    foreach: [boxman, finetune]
+    do:
+      cmd: python -m stages.transfer_operator --kind ${item}
+      deps:
+        - stages/transfer_operator.py
+        - neatcomp/evolve.py
+        - neatcomp/fitness.py
+        - neatcomp/evaluate.py
+        - neatcomp/operators
+        - neatcomp/mdp.py
+        - results/wvf/boxman/p${transfer.level}
+        - results/operators/${transfer.source.experiment}/${transfer.source.setting}/and
+      params:
+        - neat
+        - testing.validation_episodes
+        - transfer
+        - boxman.seeds
+      outs:
+        - results/transfer/${item}
+  transfer_test:
+    cmd: python -m stages.transfer_test
+    deps:
+      - stages/transfer_test.py
+      - neatcomp/evaluate.py
+      - neatcomp/operators
+      - neatcomp/transfer.py
+      - results/wvf/boxman/p${transfer.level}
+      - results/transfer
+      - results/operators/${transfer.source.experiment}/${transfer.source.setting}/and
+    params:
+      - testing
+      - transfer
+      - boxman.seeds
+    outs:
+      - results/tests/transfer
   fitness_curve:
     cmd: python -m stages.fitness_curve
     deps:
@@ -533,6 +611,34 @@ stages:
       - figures/F10.pdf
       - figures/F10.png
       - figures/F10.csv
+  figure_F11:
+    cmd: python -m stages.figures --figure F11
+    deps:
+      - stages/figures.py
+      - neatcomp/figures
+      - results/stats/boxman.csv
+      - results/stats/boxman_tests.csv
+    params:
+      - experiments
+      - neat
+    outs:
+      - figures/F11.pdf
+      - figures/F11.png
+      - figures/F11.csv
+  figure_F12:
+    cmd: python -m stages.figures --figure F12
+    deps:
+      - stages/figures.py
+      - neatcomp/figures
+      - results/stats/transfer.csv
+      - results/stats/transfer_tests.csv
+    params:
+      - experiments
+      - transfer
+    outs:
+      - figures/F12.pdf
+      - figures/F12.png
+      - figures/F12.csv
   figure_F13:
     cmd: python -m stages.figures --figure F13
     deps:

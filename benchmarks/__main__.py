@@ -316,6 +316,85 @@ def bench_dqn(ours_steps: int = 6000, ref_steps: int = 300) -> dict:
             "tabulate_s": tab}
 
 
+def _literal_boxman_fitness(net, problem, eps, dqn, env, images):
+    """Algorithm 2 with the DQNs in the loop: every step renders the observation, runs the
+    networks on it and activates the operator per (goal, action) value."""
+    import torch
+
+    comps = problem.comps
+    total = 0.0
+    for c, s in zip(eps.composition.tolist(), eps.start.tolist(), strict=True):
+        i, j = comps.operands[c]
+        task = [int(g) for g in np.flatnonzero(comps.target[c])]
+        obs, info = env.reset(options={"start": s, "task": task})
+        while True:
+            with torch.no_grad():
+                q = dqn(torch.from_numpy(obs[None]))[0].double().numpy()  # (heads, G, A)
+            G, A = q.shape[1], q.shape[2]
+            vals = [[net.activate([q[i, g, a], q[j, g, a]])[0] for a in range(A)]
+                    for g in range(G)]
+            a = int(np.argmax(np.max(np.array(vals), axis=0)))
+            obs, r, term, trunc, info = env.step(a)
+            total += r
+            if term or trunc:
+                break
+    return total
+
+
+def bench_boxman_generation(tmp: Path, generations: int = 20) -> dict:
+    """One Boxman NEAT generation (population 80, 15 episodes) on the tabulated WVFs vs the
+    literal loop that calls the DQNs at every step, on the same genomes and episodes; and
+    the projected paper-scale Boxman run (800 x 80 x 15)."""
+    import neat
+
+    from neatcomp.envs.boxman import BoxmanEnv, base_desired
+    from neatcomp.evolve import NEATParams, run_neat
+    from neatcomp.fitness import OperatorProblem
+    from neatcomp.mdp import tabular_model
+    from neatcomp.wvf.deep import (
+        DQNConfig,
+        checkpoint_networks,
+        render_table,
+        set_desired,
+        tabulate_checkpoint,
+        train_deep_networks,
+    )
+
+    env = BoxmanEnv()
+    model = tabular_model(env)
+    images = render_table(env)
+    ckpt, _ = train_deep_networks(model, images, set_desired(base_desired()), 2000, 0,
+                                  DQNConfig(multitask=True))
+    wvf = tabulate_checkpoint(model, images, ckpt, "benchmark")
+    [(rows, dqn)] = checkpoint_networks(ckpt, images)
+    prob = OperatorProblem(model, wvf.q, wvf.compositions("and"), wvf.bounds, "and",
+                           episodes=15, seed=0)
+    res = run_neat(prob, NEATParams(population=80, generations=generations), seed=0,
+                   config_path=tmp / "box.ini")
+    ev, nb = res.eval_seconds / generations, res.neat_seconds / generations
+    sample = [g for _, _, _, g in res.hall_of_fame[:5]]
+    eps, _ = prob.draw(0, 1)
+    lit, ours, same = [], [], []
+    from neatcomp.operators.genome import compile_genome
+
+    for g in sample:
+        net = neat.nn.FeedForwardNetwork.create(g, res.config)
+        t = time.perf_counter()
+        f_lit = _literal_boxman_fitness(net, prob, eps, dqn, env, images)
+        lit.append(time.perf_counter() - t)
+        c = compile_genome(g, res.config)
+        t = time.perf_counter()
+        f_ours = prob.fitness_of_operators([(c.structure, c.params)], [1], 0)[0]
+        ours.append(time.perf_counter() - t)
+        same.append(bool(abs(f_lit - f_ours) < 1e-6))
+    return {"population": 80, "episodes": 15, "eval_s_per_gen": ev, "neat_s_per_gen": nb,
+            "literal_eval_s_per_gen_projected": 80 * float(np.mean(lit)),
+            "ratio_eval": 80 * float(np.mean(lit)) / ev,
+            "same_fitness_literal_vs_table": same,
+            "paper_scale_projection_s": 800 * (ev + nb),
+            "literal_paper_scale_projection_s": 800 * (80 * float(np.mean(lit)) + nb)}
+
+
 def main(argv=None):
     import tempfile
 
@@ -323,13 +402,18 @@ def main(argv=None):
     parser.add_argument("--out", default=str(Path(__file__).parent / "results.json"))
     parser.add_argument("--generations", type=int, default=100)
     parser.add_argument("--quick", action="store_true", help="10^4 values only, 20 generations")
-    parser.add_argument("--only", choices=["dqn"], default=None,
+    parser.add_argument("--only", choices=["dqn", "boxman"], default=None,
                         help="run one benchmark group and update its entry in --out")
     args = parser.parse_args(argv)
-    if args.only == "dqn":
+    if args.only in ("dqn", "boxman"):
         out = Path(args.out)
         results = json.loads(out.read_text()) if out.exists() else {}
-        results.update({"dqn": bench_dqn(), "machine_dqn": _machine()})
+        if args.only == "dqn":
+            results.update({"dqn": bench_dqn(), "machine_dqn": _machine()})
+        else:
+            with tempfile.TemporaryDirectory() as tmp:
+                results.update({"boxman_generation": bench_boxman_generation(Path(tmp)),
+                                "machine_boxman": _machine()})
         return _print_dqn(out, results)
     with tempfile.TemporaryDirectory() as tmp:
         tmp = Path(tmp)
@@ -345,6 +429,8 @@ def main(argv=None):
         results["generation"] = (bench_generations(tmp, learned, "Q-learned 60% WVFs", gens)
                                  + bench_generations(tmp, _vi9(), "exact WVFs", gens))
     results["dqn"] = bench_dqn()
+    with tempfile.TemporaryDirectory() as tmp:
+        results["boxman_generation"] = bench_boxman_generation(Path(tmp))
     Path(args.out).write_text(json.dumps(results, indent=2))
     print(f"machine: {results['machine']}")
     print("\ncompiled genome vs activate")
@@ -381,6 +467,18 @@ def _machine() -> dict:
 def _print_dqn(out, results) -> None:
     if out is not None:
         Path(out).write_text(json.dumps(results, indent=2))
+    b = results.get("boxman_generation")
+    if b:
+        print(f"\nBoxman NEAT generation (population 80, 15 episodes) on tabulated WVFs: "
+              f"evaluation {b['eval_s_per_gen'] * 1e3:.1f} ms + neat-python "
+              f"{b['neat_s_per_gen'] * 1e3:.1f} ms; literal loop calling the DQNs "
+              f"{b['literal_eval_s_per_gen_projected']:.1f} s (projected), ratio "
+              f"{b['ratio_eval']:.0f}; same fitness {b['same_fitness_literal_vs_table']}")
+        print(f"  paper-scale Boxman run 800 x 80 x 15, projected: "
+              f"{b['paper_scale_projection_s']:.0f} s (literal "
+              f"{b['literal_paper_scale_projection_s'] / 3600:.1f} h)")
+    if "dqn" not in results:
+        return
     d = results["dqn"]
     print(f"\nBoxman DQN, batch {d['batch_size']}, {d['updates_per_step']} updates per step: "
           f"ours {d['ours_steps_per_s']:.0f} steps/s, plain loop "

@@ -82,6 +82,10 @@ class Experiment:
     runs: list[int]
     fitness: str
     approximations: bool
+    neat: NEATParams | None = None
+    """This experiment's NEAT sizes (population, generations), else the global ``neat``."""
+    episodes: int | None = None
+    """Its evaluation episodes per fitness evaluation, else ``neat.episodes``."""
 
 
 @dataclass(frozen=True)
@@ -102,12 +106,20 @@ class Params:
     boxman: dict
     raw: dict = field(repr=False, default_factory=dict)
 
+    transfer: dict = field(default_factory=dict)
+
     def env_config(self, key: str) -> dict:
         return {"env": "fourrooms", **self.envs[key]}
 
+    def neat_for(self, experiment: str) -> tuple[NEATParams, int]:
+        """(NEAT params, evaluation episodes) of an experiment: its own sizes where given."""
+        exp = self.experiments[experiment]
+        return (exp.neat or self.neat,
+                exp.episodes if exp.episodes is not None else self.neat_episodes)
+
 
 TOP = {"profile_name", "envs", "convergence", "wvf", "neat", "testing", "experiments",
-       "fitness_curve", "policies", "symbolic", "boxman"}
+       "fitness_curve", "policies", "symbolic", "boxman", "transfer"}
 
 
 def validate_params(p: dict) -> Params:
@@ -173,17 +185,25 @@ def validate_params(p: dict) -> Params:
     _int(testing["episodes"], "testing.episodes", 1)
     _int(testing["validation_episodes"], "testing.validation_episodes", 1)
 
+    box = _boxman(p["boxman"])
     exps = {}
     _keys(p["experiments"], "experiments", set(p["experiments"]))
     for name, e in p["experiments"].items():
         k = f"experiments.{name}"
         _keys(e, k, {"axis", "env", "compositions", "settings", "runs", "fitness",
-                     "approximations"})
+                     "approximations"}, {"neat"})
         axis = _choice(e["axis"], f"{k}.axis", ["optimality", "env"])
-        env = env_key(e["env"], f"{k}.env")
+        env = _choice(e["env"], f"{k}.env", sorted(envs) + ["boxman"])
         comps = _list(e["compositions"], f"{k}.compositions",
                       lambda v, kk: _choice(v, kk, COMPOSITION_TYPES))
-        if axis == "optimality":
+        if env == "boxman":
+            if axis != "optimality":
+                _fail(f"{k}.axis", axis, "'optimality' for Boxman (DQN WVF levels)")
+            settings = _list(e["settings"], f"{k}.settings",
+                             lambda v, kk, opts=box["levels"]: _choice(v, kk, opts))
+            runs = _list(e["runs"], f"{k}.runs",
+                         lambda v, kk, opts=box["seeds"]: _choice(v, kk, opts))
+        elif axis == "optimality":
             if env not in wvf:
                 raise ParamsError(f"{k}.env: {env!r} has no learned WVF sets (wvf.{env})")
             levels, seeds = wvf[env]["levels"], wvf[env]["seeds"]
@@ -199,8 +219,10 @@ def validate_params(p: dict) -> Params:
         fitness = _choice(e["fitness"], f"{k}.fitness", FITNESS_KINDS)
         if not isinstance(e["approximations"], bool):
             _fail(f"{k}.approximations", e["approximations"], "true or false")
+        own, own_episodes = (_neat_sizes(e["neat"], f"{k}.neat", neat_params)
+                             if "neat" in e else (None, None))
         exps[name] = Experiment(name, axis, env, comps, settings, runs, fitness,
-                                e["approximations"])
+                                e["approximations"], own, own_episodes)
 
     fc = p["fitness_curve"]
     _keys(fc, "fitness_curve", {"env", "composition", "population", "generations", "episodes",
@@ -226,9 +248,42 @@ def validate_params(p: dict) -> Params:
     _int(sym["seed"], "symbolic.seed", 0)
     if not isinstance(p["profile_name"], str):
         _fail("profile_name", p["profile_name"], "a string")
-    box = _boxman(p["boxman"])
+    transfer = _transfer(p["transfer"], exps, box, neat_params)
     return Params(p["profile_name"], envs, conv, wvf, neat_params, episodes, sampling, jobs,
-                  testing, exps, fc, pol, sym, box, raw=p)
+                  testing, exps, fc, pol, sym, box, raw=p, transfer=transfer)
+
+
+def _neat_sizes(d, key: str, base: NEATParams) -> tuple[NEATParams, int]:
+    """A run size {population, generations, episodes} on top of the global NEAT params."""
+    if not isinstance(d, dict):
+        _fail(key, d, "a mapping with population, generations, episodes")
+    _keys(d, key, {"population", "generations", "episodes"})
+    _int(d["population"], f"{key}.population", 2)
+    _int(d["generations"], f"{key}.generations", 1)
+    _int(d["episodes"], f"{key}.episodes", 1)
+    merged = {**base.to_dict(), "population": d["population"], "generations": d["generations"]}
+    return NEATParams.from_dict(merged), int(d["episodes"])
+
+
+def _transfer(t: dict, exps: dict, box: dict, base: NEATParams) -> dict:
+    """Transfer of AND from Four Rooms to Boxman (S10): sources, level, runs, run sizes."""
+    _keys(t, "transfer", {"source", "level", "runs", "boxman_neat", "finetune_neat"})
+    src = t["source"]
+    _keys(src, "transfer.source", {"experiment", "setting"})
+    _choice(src["experiment"], "transfer.source.experiment", sorted(exps))
+    ex = exps[src["experiment"]]
+    if ex.env == "boxman" or "and" not in ex.compositions:
+        _fail("transfer.source.experiment", src["experiment"],
+              "a Four Rooms experiment that learns AND")
+    _choice(src["setting"], "transfer.source.setting", ex.settings)
+    _choice(t["level"], "transfer.level", box["levels"])
+    runs = _list(t["runs"], "transfer.runs", lambda v, kk: _choice(v, kk, ex.runs))
+    if len(runs) < 2:
+        _fail("transfer.runs", t["runs"], "at least two runs (statistics need them)")
+    learn = _neat_sizes(t["boxman_neat"], "transfer.boxman_neat", base)
+    tune = _neat_sizes(t["finetune_neat"], "transfer.finetune_neat", base)
+    return {"source": dict(src), "level": t["level"], "runs": runs, "boxman_neat": learn,
+            "finetune_neat": tune}
 
 
 def _boxman(b: dict) -> dict:

@@ -7,6 +7,7 @@ exps = {
  "large": ("optimality", "fr13", ["and", "or", "not"]),
  "slip": ("env", "fr9", ["and"]),
  "nonviable": ("env", "fr9", ["and", "or", "not"]),
+ "boxman": ("optimality", "boxman", ["and", "or", "not"]),
 }
 FR_ENV = ["neatcomp/envs/fourrooms.py", "neatcomp/envs/grid.py", "neatcomp/mdp.py"]
 LIB_OP = ["neatcomp/evolve.py", "neatcomp/fitness.py", "neatcomp/evaluate.py", "neatcomp/operators", "neatcomp/mdp.py"]
@@ -79,7 +80,8 @@ for name, (axis, env, _comps) in exps.items():
       python -m stages.operator --experiment {name} --setting ${{item.setting}}
       --composition ${{item.composition}} --run ${{item.run}}
     deps:''' + blist(["stages/operator.py"] + LIB_OP + [wvf], 6) + f'''
-    params:''' + blist(["neat", "testing.validation_episodes", f"experiments.{name}.fitness"], 6) + f'''
+    params:''' + blist(["neat", "testing.validation_episodes", f"experiments.{name}.fitness"]
+                        + ([f"experiments.{name}.neat"] if env == "boxman" else []), 6) + f'''
     outs:''' + blist([f"results/operators/{name}/${{item.setting}}/${{item.composition}}/run${{item.run}}"], 6) + "\n")
     wvfs = f"results/wvf/{env}/p${{item}}" if axis == "optimality" else "results/wvf_exact/${item}.npz"
     out.append(f'''  test_{name}:
@@ -91,15 +93,34 @@ for name, (axis, env, _comps) in exps.items():
       params:''' + blist(["testing", "neat.episodes", "neat.sampling", f"experiments.{name}"], 8) + f'''
       outs:''' + blist([f"results/tests/{name}/${{item}}"], 8) + "\n")
 out.append('''  stats:
-    foreach: [and_optimality, not_optimality, or_optimality, large, slip, nonviable]
+    foreach: [and_optimality, not_optimality, or_optimality, large, slip, nonviable, boxman,
+              transfer]
     do:
       cmd: python -m stages.stats --experiment ${item}
       deps:''' + blist(["stages/stats.py", "neatcomp/stats.py", "results/tests/${item}"], 8) + '''
-      params:''' + blist(["experiments.${item}"], 8) + '''
+      params:''' + blist(["experiments", "transfer"], 8) + '''
       outs:''' + blist(["results/stats/${item}.csv", "results/stats/${item}_tests.csv"], 8) + '''
       metrics:
         - results/metrics/${item}.json:
             cache: false
+''')
+out.append('''  transfer_operator:
+    foreach: [boxman, finetune]
+    do:
+      cmd: python -m stages.transfer_operator --kind ${item}
+      deps:''' + blist(["stages/transfer_operator.py"] + LIB_OP + ["results/wvf/boxman/p${transfer.level}",
+                        "results/operators/${transfer.source.experiment}/${transfer.source.setting}/and"], 8) + '''
+      params:''' + blist(["neat", "testing.validation_episodes", "transfer", "boxman.seeds"], 8) + '''
+      outs:
+        - results/transfer/${item}
+  transfer_test:
+    cmd: python -m stages.transfer_test
+    deps:''' + blist(["stages/transfer_test.py", "neatcomp/evaluate.py", "neatcomp/operators",
+                        "neatcomp/transfer.py", "results/wvf/boxman/p${transfer.level}",
+                        "results/transfer", "results/operators/${transfer.source.experiment}/${transfer.source.setting}/and"], 6) + '''
+    params:''' + blist(["testing", "transfer", "boxman.seeds"], 6) + '''
+    outs:
+      - results/tests/transfer
 ''')
 out.append('''  fitness_curve:
     cmd: python -m stages.fitness_curve
@@ -126,13 +147,15 @@ FIG_DEPS = {
   "F8": ["results/stats/large.csv", "results/stats/large_tests.csv"],
   "F9": ["results/stats/slip.csv", "results/stats/slip_tests.csv"],
   "F10": ["results/stats/nonviable.csv", "results/stats/nonviable_tests.csv"],
+  "F11": ["results/stats/boxman.csv", "results/stats/boxman_tests.csv"],
+  "F12": ["results/stats/transfer.csv", "results/stats/transfer_tests.csv"],
   "F13": ["results/fitness_curve"],
 }
 for fid, deps in FIG_DEPS.items():
     out.append(f'''  figure_{fid}:
     cmd: python -m stages.figures --figure {fid}
     deps:''' + blist(["stages/figures.py", "neatcomp/figures"] + deps, 6) + f'''
-    params:''' + blist(["experiments", "policies"] if fid == "F5" else (["experiments"] if fid not in ("F1", "F2", "F3", "F13") else ["fitness_curve"]), 6) + f'''
+    params:''' + blist(["experiments", "policies"] if fid == "F5" else (["experiments", "transfer"] if fid == "F12" else (["experiments", "neat"] if fid == "F11" else (["experiments"] if fid not in ("F1", "F2", "F3", "F13") else ["fitness_curve"]))), 6) + f'''
     outs:''' + blist([f"figures/{fid}.pdf", f"figures/{fid}.png", f"figures/{fid}.csv"], 6) + "\n")
 out.append('''  claims:
     cmd: python -m stages.claims

@@ -1,4 +1,5 @@
-"""Stage claims: every chapter-4 claim of the thesis (§4.5-§4.9) against our measurement.
+"""Stage claims: every claim of the thesis' chapters 4 and 5 (§4.5-§4.9, §5.3, §5.4) against
+our measurement.
 
 A claim is one comparison of the statistics tables (or the symbolic fit): "better" claims
 are reproduced when the thesis test is significant (p <= 0.05, one-sided, alternative
@@ -12,6 +13,7 @@ import json
 
 import pandas as pd
 
+from neatcomp.stats import compare
 from stages.common import RESULTS, load_params, write_json, write_text
 
 # (id, thesis section, figure, experiment, composition, operator, settings or None = all,
@@ -47,6 +49,20 @@ CLAIMS = [
      "Non-viable reward: learned NOT succeeds more often than the fixed negation"),
     ("C4.9c", "4.9", "F10", "nonviable", "and", "boltzmann", None, "better",
      "Non-viable reward: the AND approximation beats min (Boltzmann)"),
+    ("C5.3a", "5.3", "F11", "boxman", "and", "learned", None, "better",
+     "Boxman at 50%: learned AND beats min"),
+    ("C5.3b", "5.3", "F11", "boxman", "or", "learned", None, "better",
+     "Boxman at 50%: learned OR beats max"),
+    ("C5.3c", "5.3", "F11", "boxman", "not", "learned", None, "better",
+     "Boxman at 50%: learned NOT beats the fixed negation"),
+    ("C5.4a", "5.4", "F12", "transfer", "and", "zero_shot", None, "better",
+     "Zero-shot AND from Four Rooms beats min in Boxman"),
+    ("C5.4b", "5.4", "F12", "transfer", "and", "boxman", None, "better",
+     "AND learned in Boxman beats min"),
+    ("C5.4c", "5.4", "F12", "transfer", "and", "finetune", None, "better",
+     "Fine-tuned AND beats min in Boxman"),
+    ("C5.4e", "5.4", "F12", "transfer", "and", "zero_shot_scaled", None, "better",
+     "(ours) Zero-shot AND rescaled to Boxman's value range beats min"),
 ]
 
 
@@ -61,7 +77,7 @@ def _verdict(kind: str, row) -> bool:
 def run(params) -> pd.DataFrame:
     rows = []
     for cid, sec, fig, exp, comp, op, settings, kind, text in CLAIMS:
-        if exp not in params.experiments:
+        if exp not in params.experiments and exp != "transfer":
             continue
         path = RESULTS / "stats" / f"{exp}.csv"
         stats = pd.read_csv(path, dtype={"setting": str})
@@ -94,11 +110,46 @@ def run(params) -> pd.DataFrame:
                      "metric": "r2", "mean_alt": sym["r2"], "test": sym["expression"],
                      "verdict": "reproduced" if sym["r2"] >= 0.95 and "min" in sym["expression"]
                      else "not reproduced"})
+    rows += _finetune_claims()
     df = pd.DataFrame(rows)
     write_text(RESULTS / "claims.csv", df.to_csv(index=False))
     write_json(RESULTS / "claims.json", {"profile": params.profile_name,
                                          "claims": json.loads(df.to_json(orient="records"))})
     return df
+
+
+def _finetune_claims() -> list[dict]:
+    """§5.4: fine-tuning returns about what a Boxman-only run does (bootstrap CI of the paired
+    difference contains 0) at about a quarter of its Boxman samples."""
+    path = RESULTS / "stats" / "transfer_tests.csv"
+    if not path.exists():
+        return []
+    tidy = pd.read_csv(path, dtype={"setting": str})
+    ret = tidy[tidy.metric == "mean_return"].pivot_table(index="run", columns="operator",
+                                                         values="value")
+    steps = tidy[tidy.metric == "env_steps"].pivot_table(index="run", columns="operator",
+                                                         values="value")
+    res = compare(ret["finetune"].to_numpy(), ret["boxman"].to_numpy(), paired=True)
+    base = {"section": "5.4", "figure": "F12", "experiment": "transfer",
+            "setting": str(tidy.setting.iloc[0]), "composition": "and", "operator": "finetune",
+            "n_runs": len(ret)}
+    equal = res["diff_ci"][0] <= 0.0 <= res["diff_ci"][1]
+    ratio = float(steps["finetune"].mean() / steps["boxman"].mean())
+    return [
+        {**base, "claim": "C5.4d", "kind": "equal", "metric": "mean_return",
+         "statement": "Fine-tuned AND returns about as much as AND learned in Boxman",
+         "mean_alt": res["mean_alt"], "mean_fixed": res["mean_fixed"], "diff": res["diff"],
+         "diff_ci_lo": res["diff_ci"][0], "diff_ci_hi": res["diff_ci"][1],
+         "test": f"bootstrap CI vs boxman ({res['test']})", "p": res["p"],
+         "marker": res["marker"], "wilcoxon_p": res.get("wilcoxon_p"),
+         "verdict": "reproduced" if equal else "not reproduced"},
+        {**base, "claim": "C5.4f", "kind": "ratio", "metric": "env_steps",
+         "statement": "Fine-tuning uses about a quarter of the Boxman samples of a Boxman-only "
+                      "run (the run sizes are params)",
+         "mean_alt": float(steps["finetune"].mean()), "mean_fixed": float(steps["boxman"].mean()),
+         "diff": ratio, "test": "ratio of mean samples",
+         "verdict": "reproduced" if 0.15 <= ratio <= 0.35 else "not reproduced"},
+    ]
 
 
 if __name__ == "__main__":

@@ -86,3 +86,19 @@ def boxman_nets_dir(level) -> Path:
 
 def boxman_checkpoint(level, seed: int) -> Path:
     return boxman_nets_dir(level) / f"s{seed}.pt"
+
+
+def transfer_wvf_path(params: Params, run: int) -> Path:
+    """The Boxman WVF set transfer run ``run`` works on."""
+    seeds = params.boxman["seeds"]
+    return wvf_path("boxman", params.transfer["level"], seeds[run % len(seeds)])
+
+
+def transfer_source_dir(params: Params, run: int) -> Path:
+    """The Four Rooms AND run folder transfer run ``run`` takes its operators from."""
+    src = params.transfer["source"]
+    return operator_dir(src["experiment"], src["setting"], "and", run)
+
+
+def transfer_dir(kind: str, run: int) -> Path:
+    return RESULTS / "transfer" / kind / f"run{run}"

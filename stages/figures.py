@@ -23,7 +23,8 @@ from stages.common import (
     write_text,
 )
 
-FIGURE_IDS = ("F1", "F2", "F3", "F4", "F5", "F6", "F7", "F8", "F9", "F10", "F13")
+FIGURE_IDS = ("F1", "F2", "F3", "F4", "F5", "F6", "F7", "F8", "F9", "F10", "F11", "F12",
+              "F13")
 
 
 def _exp_data(name):
@@ -78,6 +79,21 @@ def figure(params, fid: str):
         return F.grouped_bars(tidy, stats, "success_rate", "Non-viable reward, exact WVFs, "
                               f"success fitness, {len(E['nonviable'].runs)} runs",
                               "success rate", reference=1.0, reference_label="perfect")
+    if fid == "F11":
+        tidy, stats = _exp_data("boxman")
+        exp = E["boxman"]
+        neat, episodes = params.neat_for("boxman")
+        return F.grouped_bars(tidy, stats, "mean_return", "Boxman from pixels, DQN WVFs at "
+                              f"{round(100 * float(exp.settings[0]))}%, NEAT "
+                              f"{neat.generations} x {neat.population} x {episodes}, "
+                              f"{len(exp.runs)} runs", "mean return per episode")
+    if fid == "F12":
+        tidy, stats = _exp_data("transfer")
+        t = params.transfer
+        src = t["source"]
+        return F.source_bars(tidy, stats, f"AND in Boxman ({round(100 * float(t['level']))}% "
+                             f"WVFs) by source; Four Rooms operators from {src['experiment']} "
+                             f"at {src['setting']}, {len(t['runs'])} runs, 95% CI")
     if fid == "F5":
         return _policies(params)
     if fid == "F13":

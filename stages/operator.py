@@ -25,12 +25,13 @@ def run(params, experiment: str, setting, composition: str, run_id: int) -> dict
     exp = params.experiments[experiment]
     path = experiment_wvf_path(params, experiment, setting, run_id)
     wvf, model = load_with_model(path)
+    neat_params, episodes = params.neat_for(experiment)
     problem = OperatorProblem(model, wvf.q, wvf.compositions(composition), wvf.bounds,
                               composition, fitness=exp.fitness, sampling=params.neat_sampling,
-                              episodes=params.neat_episodes, seed=run_id)
+                              episodes=episodes, seed=run_id)
     meta = {"experiment": experiment, "setting": setting, "run": run_id, "wvf": str(path),
             "env": wvf.meta.get("env")}
-    return learn_and_save(problem, params.neat, run_id,
+    return learn_and_save(problem, neat_params, run_id,
                           operator_dir(experiment, setting, composition, run_id),
                           n_jobs=params.neat_jobs,
                           validation_episodes=params.testing["validation_episodes"], meta=meta)

@@ -1,5 +1,7 @@
 """Stage stats@EXP: significance of every alternative operator against the fixed one (S7).
 
+EXP is an experiment of params or ``transfer`` (S10; its fixed operator is min).
+
 Per (setting, composition, operator): the thesis test over runs (Shapiro-Wilk, then t-test or
 Mann-Whitney, one-sided) with its marker, and beside it the Wilcoxon signed-rank test paired
 by run, Holm-Bonferroni across the experiment's comparisons, a bootstrap CI of the
@@ -22,12 +24,20 @@ def metric_of(exp) -> str:
     return "success_rate" if exp.fitness == "success" else "mean_return"
 
 
-def run(params, experiment: str) -> pd.DataFrame:
+def design(params, experiment: str) -> tuple[list, list, str]:
+    """(settings, runs, metric) of an experiment; ``transfer`` is S10's AND in Boxman."""
+    if experiment == "transfer":
+        t = params.transfer
+        return [t["level"]], t["runs"], "mean_return"
     exp = params.experiments[experiment]
+    return exp.settings, exp.runs, metric_of(exp)
+
+
+def run(params, experiment: str) -> pd.DataFrame:
+    settings, runs, metric = design(params, experiment)
     tidy = pd.concat([pd.read_csv(test_csv(experiment, s, r), dtype={"setting": str})
-                      for s in exp.settings for r in exp.runs], ignore_index=True)
+                      for s in settings for r in runs], ignore_index=True)
     write_text(RESULTS / "stats" / f"{experiment}_tests.csv", tidy.to_csv(index=False))
-    metric = metric_of(exp)
     data = tidy[tidy.metric == metric]
     rows = []
     for (setting, comp), group in data.groupby(["setting", "composition"], sort=False):

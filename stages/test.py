@@ -34,7 +34,7 @@ def run(params, experiment: str, setting, run_id: int) -> pd.DataFrame:
         if exp.approximations and comp in ("and", "or"):
             problem = OperatorProblem(model, wvf.q, comps, wvf.bounds, comp,
                                       fitness=exp.fitness, sampling=params.neat_sampling,
-                                      episodes=params.neat_episodes, seed=run_id)
+                                      episodes=params.neat_for(experiment)[1], seed=run_id)
             for name in APPROXIMATIONS:
                 alphas[name], _ = select_alpha(problem, name)
                 ops[name] = approximation(name, alphas[name])

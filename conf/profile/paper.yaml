@@ -73,6 +73,15 @@ experiments:
     runs: [0, 1, 2, 3, 4]
     fitness: success
     approximations: true
+  boxman:
+    axis: optimality
+    env: boxman
+    compositions: [and, or, not]
+    settings: [0.5]
+    runs: [0, 1, 2]
+    fitness: return
+    approximations: false
+    neat: {population: 80, generations: 800, episodes: 15}
 fitness_curve: {env: fr9, composition: and, population: 150, generations: 1500, episodes: 15, seed: 0}
 policies:
   experiment: and_optimality
@@ -93,3 +102,9 @@ boxman:
   convergence: {max_steps: 60000, eval_every: 1000, seed: 0, tolerance: 0.02, if_not_converged: error}
   levels: [0.5, 1.0]
   seeds: [0, 1, 2]
+transfer:
+  source: {experiment: and_optimality, setting: 0.6}
+  level: 0.5
+  runs: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9]
+  boxman_neat: {population: 80, generations: 800, episodes: 15}
+  finetune_neat: {population: 40, generations: 400, episodes: 15}

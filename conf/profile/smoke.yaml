@@ -73,6 +73,15 @@ experiments:
     runs: [0, 1]
     fitness: success
     approximations: true
+  boxman:
+    axis: optimality
+    env: boxman
+    compositions: [and, or, not]
+    settings: [0.5]
+    runs: [0, 1]
+    fitness: return
+    approximations: false
+    neat: {population: 10, generations: 3, episodes: 5}
 fitness_curve: {env: fr9, composition: and, population: 10, generations: 5, episodes: 10, seed: 0}
 policies:
   experiment: and_optimality
@@ -90,4 +99,10 @@ boxman:
   # A budget too small to converge: N falls back to the budget (recorded as not converged).
   convergence: {max_steps: 1000, eval_every: 500, seed: 0, tolerance: 0.02, if_not_converged: budget}
   levels: [0.5, 1.0]
-  seeds: [0]
+  seeds: [0, 1]
+transfer:
+  source: {experiment: and_optimality, setting: 0.3}
+  level: 0.5
+  runs: [0, 1]
+  boxman_neat: {population: 10, generations: 4, episodes: 5}
+  finetune_neat: {population: 6, generations: 2, episodes: 5}

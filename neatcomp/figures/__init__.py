@@ -20,7 +20,13 @@ OPERATOR_ORDER = ["fixed", "learned", "boltzmann", "logsumexp", "mellowmax"]
 OPERATOR_LABEL = {"fixed": "fixed (Boolean algebra)", "learned": "learned (NEAT)",
                   "boltzmann": "Boltzmann", "logsumexp": "LogSumExp", "mellowmax": "MellowMax"}
 COLOURS = {"fixed": "#d62728", "learned": "#1f77b4", "boltzmann": "#2ca02c",
-           "logsumexp": "#9467bd", "mellowmax": "#ff7f0e", "optimal": "black"}
+           "logsumexp": "#9467bd", "mellowmax": "#ff7f0e", "optimal": "black",
+           "zero_shot": "#8c564b", "zero_shot_scaled": "#bcbd22", "boxman": "#1f77b4",
+           "finetune": "#17becf"}
+SOURCE_ORDER = ["zero_shot", "zero_shot_scaled", "boxman", "finetune", "fixed"]
+SOURCE_LABEL = {"zero_shot": "Four Rooms,\nzero-shot", "zero_shot_scaled":
+                "Four Rooms, zero-shot,\nrescaled (ours)", "boxman": "learned in\nBoxman",
+                "finetune": "Four Rooms,\nfine-tuned", "fixed": "min"}
 
 
 def _summaries(tidy: pd.DataFrame, metric: str, by: list[str]) -> pd.DataFrame:
@@ -294,3 +300,36 @@ def save(fig, data: pd.DataFrame, stem, write_text) -> None:
     data.to_csv(buf, index=False)
     write_text(stem.with_suffix(".csv"), buf.getvalue())
     plt.close(fig)
+
+
+def source_bars(tidy: pd.DataFrame, stats: pd.DataFrame | None, title: str):
+    """AND in Boxman by operator source (F12): mean return with 95% CI over runs, markers
+    vs min, the optimum dashed, and under each bar the Boxman environment steps it used."""
+    summ = _summaries(tidy, "mean_return", ["setting", "operator"])
+    steps = tidy[tidy.metric == "env_steps"].groupby("operator")["value"].mean()
+    marks = _markers(stats)
+    ops = [o for o in SOURCE_ORDER if o in set(summ["operator"])]
+    fig, ax = plt.subplots(figsize=(6.8, 4.2))
+    for x, op in enumerate(ops):
+        r = summ[summ.operator == op].iloc[0]
+        ax.bar(x, r["mean"], 0.7, color=COLOURS[op])
+        ax.errorbar(x, r["mean"], yerr=[[r["mean"] - r["ci_lo"]], [r["ci_hi"] - r["mean"]]],
+                    color="black", capsize=3, lw=1)
+        mk = marks.get((str(r["setting"]), "and", op))
+        if mk and op != "fixed":
+            ax.annotate(mk, (x, max(r["ci_hi"], 0)), textcoords="offset points",
+                        xytext=(0, 3), ha="center", fontsize=8)
+    opt = summ[summ.operator == "optimal"]
+    if len(opt):
+        ax.axhline(opt["mean"].iloc[0], color="black", ls="--", lw=1, label="optimal")
+        ax.legend(fontsize=7, loc="lower right")
+    ax.set_xticks(range(len(ops)))
+    ax.set_xticklabels([f"{SOURCE_LABEL[o]}\n{int(round(steps.get(o, 0))):,} steps"
+                        for o in ops], fontsize=7)
+    ax.set_ylabel("mean return per episode")
+    ax.set_title(title, fontsize=10)
+    ax.grid(alpha=0.3, axis="y")
+    fig.tight_layout()
+    data = summ.copy()
+    data["env_steps"] = data["operator"].map(steps).fillna(0)
+    return fig, data

@@ -1,0 +1,53 @@
+"""Stage transfer_operator@KIND: the NEAT runs for AND in Boxman (S10), one per transfer
+run: KIND ``boxman`` (learned in Boxman from scratch) or ``finetune`` (a smaller run whose
+first population holds the 11 stored genomes of Four Rooms run r). Run r learns on the
+Boxman WVF set of seed boxman.seeds[r % len(seeds)] with NEAT seed r."""
+
+from __future__ import annotations
+
+import argparse
+
+from neatcomp.evolve import learn_and_save, load_run_genomes
+from neatcomp.fitness import OperatorProblem
+from neatcomp.wvf.store import load_with_model
+from stages.common import load_params, transfer_dir, transfer_source_dir, transfer_wvf_path
+
+
+def run(params, kind: str, run_id: int) -> dict:
+    t = params.transfer
+    if kind not in ("boxman", "finetune"):
+        raise SystemExit(f"--kind: {kind!r} not one of ['boxman', 'finetune']")
+    path = transfer_wvf_path(params, run_id)
+    wvf, model = load_with_model(path)
+    neat_params, episodes = t["boxman_neat"] if kind == "boxman" else t["finetune_neat"]
+    problem = OperatorProblem(model, wvf.q, wvf.compositions("and"), wvf.bounds, "and",
+                              sampling=params.neat_sampling, episodes=episodes, seed=run_id)
+    seeds = None
+    meta = {"experiment": "transfer", "kind": kind, "run": run_id, "wvf": str(path),
+            "env": wvf.meta.get("env")}
+    if kind == "finetune":
+        src = transfer_source_dir(params, run_id)
+        _, named = load_run_genomes(src)
+        seeds = [g for _, g in named]
+        meta["initial_genomes_from"] = str(src)
+    return learn_and_save(problem, neat_params, run_id, transfer_dir(kind, run_id),
+                          n_jobs=params.neat_jobs,
+                          validation_episodes=params.testing["validation_episodes"], meta=meta,
+                          initial_genomes=seeds)
+
+
+def main():
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--kind", required=True)
+    parser.add_argument("--run", type=int, default=None, help="one run only (default: all)")
+    a = parser.parse_args()
+    params = load_params()
+    runs = params.transfer["runs"] if a.run is None else [a.run]
+    for r in runs:
+        if r not in params.transfer["runs"]:
+            raise SystemExit(f"transfer.runs: {r} is not one of {params.transfer['runs']}")
+        run(params, a.kind, r)
+
+
+if __name__ == "__main__":
+    main()
