@@ -401,7 +401,7 @@ stages:
         - results/tests/boxman/${item}
   stats:
     foreach: [and_optimality, not_optimality, or_optimality, large, slip, nonviable, boxman,
-              transfer]
+              boxman_pool, transfer]
     do:
       cmd: python -m stages.stats --experiment ${item}
       deps:
@@ -417,6 +417,21 @@ stages:
       metrics:
         - results/metrics/${item}.json:
             cache: false
+  pool_boxman:
+    foreach: ${experiments.boxman.settings}
+    do:
+      cmd: python -m stages.pool_boxman --setting ${item}
+      deps:
+        - stages/pool_boxman.py
+        - neatcomp/evaluate.py
+        - neatcomp/operators
+        - results/wvf/boxman/p${item}
+        - results/operators/boxman/${item}
+      params:
+        - testing
+        - experiments.boxman
+      outs:
+        - results/tests/boxman_pool/${item}
   transfer_operator:
     foreach: [boxman, finetune]
     do:
@@ -618,6 +633,8 @@ stages:
       - neatcomp/figures
       - results/stats/boxman.csv
       - results/stats/boxman_tests.csv
+      - results/stats/boxman_pool.csv
+      - results/stats/boxman_pool_tests.csv
     params:
       - experiments
       - neat

@@ -80,6 +80,7 @@ experiments:
     fitness: return
     approximations: false
     neat: {population: 80, generations: 300, episodes: 15}
+    pool: 10
 fitness_curve: {env: fr9, composition: and, population: 150, generations: 300, episodes: 15, seed: 0}
 policies:
   experiment: and_optimality

@@ -86,6 +86,8 @@ class Experiment:
     """This experiment's NEAT sizes (population, generations), else the global ``neat``."""
     episodes: int | None = None
     """Its evaluation episodes per fitness evaluation, else ``neat.episodes``."""
+    pool: int | None = None
+    """Boxman: how many stored genomes of all runs the pooled view tests (thesis: 10)."""
 
 
 @dataclass(frozen=True)
@@ -191,7 +193,7 @@ def validate_params(p: dict) -> Params:
     for name, e in p["experiments"].items():
         k = f"experiments.{name}"
         _keys(e, k, {"axis", "env", "compositions", "settings", "runs", "fitness",
-                     "approximations"}, {"neat"})
+                     "approximations"}, {"neat", "pool"})
         axis = _choice(e["axis"], f"{k}.axis", ["optimality", "env"])
         env = _choice(e["env"], f"{k}.env", sorted(envs) + ["boxman"])
         comps = _list(e["compositions"], f"{k}.compositions",
@@ -221,8 +223,15 @@ def validate_params(p: dict) -> Params:
             _fail(f"{k}.approximations", e["approximations"], "true or false")
         own, own_episodes = (_neat_sizes(e["neat"], f"{k}.neat", neat_params)
                              if "neat" in e else (None, None))
+        pool = None
+        if "pool" in e:
+            if env != "boxman":
+                _fail(f"{k}.pool", e["pool"], "only for the Boxman experiment")
+            pool = _int(e["pool"], f"{k}.pool", 1)
+            if pool > 11 * len(runs):
+                _fail(f"{k}.pool", pool, f"at most {11 * len(runs)} (11 stored genomes per run)")
         exps[name] = Experiment(name, axis, env, comps, settings, runs, fitness,
-                                e["approximations"], own, own_episodes)
+                                e["approximations"], own, own_episodes, pool)
 
     fc = p["fitness_curve"]
     _keys(fc, "fitness_curve", {"env", "composition", "population", "generations", "episodes",

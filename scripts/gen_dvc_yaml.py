@@ -94,7 +94,7 @@ for name, (axis, env, _comps) in exps.items():
       outs:''' + blist([f"results/tests/{name}/${{item}}"], 8) + "\n")
 out.append('''  stats:
     foreach: [and_optimality, not_optimality, or_optimality, large, slip, nonviable, boxman,
-              transfer]
+              boxman_pool, transfer]
     do:
       cmd: python -m stages.stats --experiment ${item}
       deps:''' + blist(["stages/stats.py", "neatcomp/stats.py", "results/tests/${item}"], 8) + '''
@@ -103,6 +103,16 @@ out.append('''  stats:
       metrics:
         - results/metrics/${item}.json:
             cache: false
+''')
+out.append('''  pool_boxman:
+    foreach: ${experiments.boxman.settings}
+    do:
+      cmd: python -m stages.pool_boxman --setting ${item}
+      deps:''' + blist(["stages/pool_boxman.py", "neatcomp/evaluate.py", "neatcomp/operators",
+                        "results/wvf/boxman/p${item}", "results/operators/boxman/${item}"], 8) + '''
+      params:''' + blist(["testing", "experiments.boxman"], 8) + '''
+      outs:
+        - results/tests/boxman_pool/${item}
 ''')
 out.append('''  transfer_operator:
     foreach: [boxman, finetune]
@@ -147,7 +157,8 @@ FIG_DEPS = {
   "F8": ["results/stats/large.csv", "results/stats/large_tests.csv"],
   "F9": ["results/stats/slip.csv", "results/stats/slip_tests.csv"],
   "F10": ["results/stats/nonviable.csv", "results/stats/nonviable_tests.csv"],
-  "F11": ["results/stats/boxman.csv", "results/stats/boxman_tests.csv"],
+  "F11": ["results/stats/boxman.csv", "results/stats/boxman_tests.csv",
+          "results/stats/boxman_pool.csv", "results/stats/boxman_pool_tests.csv"],
   "F12": ["results/stats/transfer.csv", "results/stats/transfer_tests.csv"],
   "F13": ["results/fitness_curve"],
 }

@@ -81,12 +81,19 @@ def figure(params, fid: str):
                               "success rate", reference=1.0, reference_label="perfect")
     if fid == "F11":
         tidy, stats = _exp_data("boxman")
+        pool, pool_stats = _exp_data("boxman_pool")
+        pool = pool[(pool.operator == "learned") & (pool.metric == "mean_return")].copy()
+        pool["operator"] = "learned_pool"
+        pool_stats = pool_stats.assign(operator="learned_pool")
+        tidy = pd.concat([tidy, pool], ignore_index=True)
+        stats = pd.concat([stats, pool_stats], ignore_index=True)
         exp = E["boxman"]
         neat, episodes = params.neat_for("boxman")
         return F.grouped_bars(tidy, stats, "mean_return", "Boxman from pixels, DQN WVFs at "
                               f"{round(100 * float(exp.settings[0]))}%, NEAT "
                               f"{neat.generations} x {neat.population} x {episodes}, "
-                              f"{len(exp.runs)} runs", "mean return per episode")
+                              f"{len(exp.runs)} runs (pooled: best {exp.pool or 10} by "
+                              "validation)", "mean return per episode")
     if fid == "F12":
         tidy, stats = _exp_data("transfer")
         t = params.transfer

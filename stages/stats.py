@@ -1,6 +1,8 @@
 """Stage stats@EXP: significance of every alternative operator against the fixed one (S7).
 
-EXP is an experiment of params or ``transfer`` (S10; its fixed operator is min).
+EXP is an experiment of params, ``transfer`` (S10; its fixed operator is min) or
+``boxman_pool`` (the thesis' pooled Boxman view; each pooled operator paired with its run's
+fixed operator).
 
 Per (setting, composition, operator): the thesis test over runs (Shapiro-Wilk, then t-test or
 Mann-Whitney, one-sided) with its marker, and beside it the Wilcoxon signed-rank test paired
@@ -29,6 +31,9 @@ def design(params, experiment: str) -> tuple[list, list, str]:
     if experiment == "transfer":
         t = params.transfer
         return [t["level"]], t["runs"], "mean_return"
+    if experiment == "boxman_pool":
+        exp = params.experiments["boxman"]
+        return exp.settings, list(range(exp.pool or 10)), "mean_return"
     exp = params.experiments[experiment]
     return exp.settings, exp.runs, metric_of(exp)
 

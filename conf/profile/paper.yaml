@@ -82,6 +82,7 @@ experiments:
     fitness: return
     approximations: false
     neat: {population: 80, generations: 800, episodes: 15}
+    pool: 10
 fitness_curve: {env: fr9, composition: and, population: 150, generations: 1500, episodes: 15, seed: 0}
 policies:
   experiment: and_optimality

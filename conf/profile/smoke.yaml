@@ -82,6 +82,7 @@ experiments:
     fitness: return
     approximations: false
     neat: {population: 10, generations: 3, episodes: 5}
+    pool: 4
 fitness_curve: {env: fr9, composition: and, population: 10, generations: 5, episodes: 10, seed: 0}
 policies:
   experiment: and_optimality

@@ -11,7 +11,8 @@ import pytest
 import yaml
 
 REPO = Path(__file__).resolve().parents[2]
-FIGURES = ("F1", "F2", "F3", "F4", "F5", "F6", "F7", "F8", "F9", "F10", "F13")
+FIGURES = ("F1", "F2", "F3", "F4", "F5", "F6", "F7", "F8", "F9", "F10", "F11", "F12",
+           "F13")
 
 
 def _env():
@@ -70,7 +71,7 @@ def test_smoke_profile_builds_every_figure_and_table(smoke_repo):
         data = pd.read_csv(smoke_repo / "figures" / f"{fid}.csv")
         assert len(data) > 1, fid
     for exp in ("and_optimality", "not_optimality", "or_optimality", "large", "slip",
-                "nonviable"):
+                "nonviable", "boxman", "boxman_pool", "transfer"):
         stats = pd.read_csv(smoke_repo / "results" / "stats" / f"{exp}.csv")
         assert len(stats) >= 1 and stats["p"].between(0, 1).all()
         assert set(stats["marker"]) <= {"ns", "*", "**", "***", "****"}
@@ -81,8 +82,17 @@ def test_smoke_profile_builds_every_figure_and_table(smoke_repo):
         metrics = yaml.safe_load((smoke_repo / "results" / "metrics" /
                                   f"boxman_wvf_p{level}.json").read_text())
         assert len(metrics["seeds"]["0"]["checkpoint_sha256"]) == 64
+    tests = pd.read_csv(smoke_repo / "results" / "stats" / "transfer_tests.csv")
+    steps = tests[tests.metric == "env_steps"].groupby("operator")["value"]
+    assert (steps.max()[["fixed", "zero_shot", "zero_shot_scaled"]] == 0).all()
+    assert (steps.min()[["boxman", "finetune"]] > 0).all()
+    tuned = yaml.safe_load((smoke_repo / "results" / "transfer" / "finetune" / "run0" /
+                            "summary.json").read_text())
+    assert tuned["initial_genomes_from"].endswith("and_optimality/0.3/and/run0")
+    assert tuned["env_steps"] == tuned["training_env_steps"] + tuned["validation_env_steps"]
     claims = pd.read_csv(smoke_repo / "results" / "claims.csv")
-    assert {"C4.5", "C4.6a", "C4.7a", "C4.8a", "C4.9a"} <= set(claims["claim"])
+    assert {"C4.5", "C4.6a", "C4.7a", "C4.8a", "C4.9a", "C5.3a", "C5.4a", "C5.4d",
+            "C5.4f"} <= set(claims["claim"])
     assert set(claims["verdict"]) <= {"reproduced", "not reproduced", "not measured"}
 
 

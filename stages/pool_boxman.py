@@ -1,0 +1,60 @@
+"""Stage pool_boxman@SETTING: the thesis' pooled view of Boxman (F11): "10 operators from 3
+NEAT runs". Per composition, the ``experiments.boxman.pool`` stored genomes with the best
+validation scores over all runs (never test scores) are each tested on their own run's WVF
+set and test episodes; the fixed operator's value of that run is its pair. Writes one tidy
+CSV per pooled operator k (run = k), experiment ``boxman_pool``."""
+
+from __future__ import annotations
+
+import argparse
+import json
+
+import pandas as pd
+
+from neatcomp.evaluate import TIDY_COLUMNS, run_testing_phase
+from neatcomp.operators import fixed_operator
+from neatcomp.operators.registry import learned_candidates
+from neatcomp.wvf.store import load_with_model
+from stages.common import experiment_wvf_path, load_params, operator_dir, test_csv, write_text
+from stages.operator import parse_setting
+
+
+def run(params, setting) -> list[pd.DataFrame]:
+    exp = params.experiments["boxman"]
+    size = exp.pool or 10
+    rows = {k: [] for k in range(size)}
+    for comp in exp.compositions:
+        ranked = []
+        for r in exp.runs:
+            sel = json.loads((operator_dir("boxman", setting, comp, r) / "selection.json")
+                             .read_text())
+            ranked += [(-score, r, name) for name, score in sel["scores"].items()]
+        ranked.sort()
+        for k, (_, r, name) in enumerate(ranked[:size]):
+            wvf, model = load_with_model(experiment_wvf_path(params, "boxman", setting, r))
+            op = dict(learned_candidates(operator_dir("boxman", setting, comp, r)))[name]
+            out = run_testing_phase(model, wvf.q, wvf.compositions(comp), wvf.bounds,
+                                    {"fixed": fixed_operator(comp), "learned": op}, seed=r,
+                                    n_episodes=params.testing["episodes"],
+                                    experiment="boxman_pool", setting=str(setting), run=k)
+            rows[k] += out + [{"experiment": "boxman_pool", "setting": str(setting),
+                               "operator": "learned", "composition": comp, "run": k,
+                               "metric": "source_run", "value": r}]
+    frames = []
+    for k, rs in rows.items():
+        df = pd.DataFrame(rs, columns=list(TIDY_COLUMNS))
+        write_text(test_csv("boxman_pool", setting, k), df.to_csv(index=False))
+        frames.append(df)
+    return frames
+
+
+def main():
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--setting", required=True)
+    a = parser.parse_args()
+    params = load_params()
+    run(params, parse_setting(params, "boxman", a.setting))
+
+
+if __name__ == "__main__":
+    main()
