@@ -82,8 +82,12 @@ def figure(params, fid: str):
     if fid == "F11":
         tidy, stats = _exp_data("boxman")
         pool, pool_stats = _exp_data("boxman_pool")
-        pool = pool[(pool.operator == "learned") & (pool.metric == "mean_return")].copy()
-        pool["operator"] = "learned_pool"
+        # The pooled genomes come mostly from the run whose WVFs validate best, so their
+        # fixed-operator pairs are drawn too: "fixed_pool" is min / max / negation on the
+        # same runs as the pooled operators.
+        pool = pool[pool.operator.isin(["learned", "fixed"])
+                    & (pool.metric == "mean_return")].copy()
+        pool["operator"] = pool["operator"] + "_pool"
         pool_stats = pool_stats.assign(operator="learned_pool")
         tidy = pd.concat([tidy, pool], ignore_index=True)
         stats = pd.concat([stats, pool_stats], ignore_index=True)
@@ -92,15 +96,17 @@ def figure(params, fid: str):
         return F.grouped_bars(tidy, stats, "mean_return", "Boxman from pixels, DQN WVFs at "
                               f"{round(100 * float(exp.settings[0]))}%, NEAT "
                               f"{neat.generations} x {neat.population} x {episodes}, "
-                              f"{len(exp.runs)} runs (pooled: best {exp.pool or 10} by "
-                              "validation)", "mean return per episode")
+                              f"{len(exp.runs)} runs;\npooled (light): the {exp.pool or 10} "
+                              "best stored genomes by validation over all runs",
+                              "mean return per episode")
     if fid == "F12":
         tidy, stats = _exp_data("transfer")
         t = params.transfer
         src = t["source"]
         return F.source_bars(tidy, stats, f"AND in Boxman ({round(100 * float(t['level']))}% "
-                             f"WVFs) by source; Four Rooms operators from {src['experiment']} "
-                             f"at {src['setting']}, {len(t['runs'])} runs, 95% CI")
+                             f"WVFs) by source, {len(t['runs'])} runs, 95% CI;\nFour Rooms "
+                             f"operators from {src['experiment']} at {src['setting']}; markers "
+                             "vs min")
     if fid == "F5":
         return _policies(params)
     if fid == "F13":

@@ -16,14 +16,17 @@ import pandas as pd  # noqa: E402
 
 from neatcomp.stats import mean_ci  # noqa: E402
 
-OPERATOR_ORDER = ["fixed", "learned", "learned_pool", "boltzmann", "logsumexp", "mellowmax"]
+OPERATOR_ORDER = ["fixed", "learned", "fixed_pool", "learned_pool", "boltzmann", "logsumexp",
+                  "mellowmax"]
 OPERATOR_LABEL = {"fixed": "fixed (Boolean algebra)", "learned": "learned (NEAT)",
+                  "fixed_pool": "fixed, on the pooled runs",
                   "learned_pool": "learned, pooled over runs",
                   "boltzmann": "Boltzmann", "logsumexp": "LogSumExp", "mellowmax": "MellowMax"}
 COLOURS = {"fixed": "#d62728", "learned": "#1f77b4", "boltzmann": "#2ca02c",
            "logsumexp": "#9467bd", "mellowmax": "#ff7f0e", "optimal": "black",
            "zero_shot": "#8c564b", "zero_shot_scaled": "#bcbd22", "boxman": "#1f77b4",
-           "finetune": "#17becf", "learned_pool": "#aec7e8"}
+           "finetune": "#17becf", "learned_pool": "#aec7e8",
+           "fixed_pool": "#ff9896"}
 SOURCE_ORDER = ["zero_shot", "zero_shot_scaled", "boxman", "finetune", "fixed"]
 SOURCE_LABEL = {"zero_shot": "Four Rooms,\nzero-shot", "zero_shot_scaled":
                 "Four Rooms, zero-shot,\nrescaled (ours)", "boxman": "learned in\nBoxman",
