@@ -20,7 +20,7 @@ wvf:
     levels: [0.5]
     seeds: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9]
   exact: [fr9, fr9_slip05, fr9_slip10, fr9_slip15, fr9_slip20, fr9_slip25, fr9_nonviable]
-neat: {population: 60, generations: 60, episodes: 25, sampling: independent, n_jobs: 1}
+neat: {population: 60, generations: 60, episodes: 25, sampling: independent, n_jobs: 2}
 testing: {episodes: 10000, validation_episodes: 1000}
 experiments:
   and_optimality:

@@ -27,7 +27,9 @@ neat:
   generations: 60
   episodes: 25
   sampling: independent
-  n_jobs: 1
+  # Both cores for the fitness of each generation: results are bit-identical for any n_jobs;
+  # measured 1.6x (9x9 AND) to 1.7x (13x13) faster per NEAT stage than n_jobs 1.
+  n_jobs: 2
 testing:
   episodes: 10000
   validation_episodes: 1000
