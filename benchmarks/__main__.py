@@ -366,7 +366,7 @@ def bench_boxman_generation(tmp: Path, generations: int = 20) -> dict:
     ckpt, _ = train_deep_networks(model, images, set_desired(base_desired()), 2000, 0,
                                   DQNConfig(multitask=True))
     wvf = tabulate_checkpoint(model, images, ckpt, "benchmark")
-    [(rows, dqn)] = checkpoint_networks(ckpt, images)
+    [(rows, dqn)] = checkpoint_networks(ckpt)
     prob = OperatorProblem(model, wvf.q, wvf.compositions("and"), wvf.bounds, "and",
                            episodes=15, seed=0)
     res = run_neat(prob, NEATParams(population=80, generations=generations), seed=0,

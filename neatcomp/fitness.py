@@ -120,6 +120,7 @@ class OperatorProblem:
             self._unique = [np.ascontiguousarray(uniq[:, k]) for k in range(uniq.shape[1])]
             self._inverse = inverse.reshape(len(every), -1)
         self._policy_cache: dict[tuple, np.ndarray] = {}
+        self.last_steps = 0  # environment steps of the last fitness call's sampled episodes
 
     @property
     def n_inputs(self) -> int:
@@ -183,7 +184,7 @@ class OperatorProblem:
         P = len(specs)
         E = int(self.episodes)
         C = len(self.comps)
-        self.last_steps = 0  # environment steps the sampled episodes took (none when exact)
+        self.last_steps = 0  # exact sampling draws no episodes
         if self.sampling == "exact":
             draws = None
         elif self.sampling == "shared":

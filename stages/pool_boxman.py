@@ -23,7 +23,11 @@ def run(params, setting) -> list[pd.DataFrame]:
     exp = params.experiments["boxman"]
     size = exp.pool or 10
     rows = {k: [] for k in range(size)}
+    sets = {r: load_with_model(experiment_wvf_path(params, "boxman", setting, r))
+            for r in exp.runs}
     for comp in exp.compositions:
+        genomes = {r: dict(learned_candidates(operator_dir("boxman", setting, comp, r)))
+                   for r in exp.runs}
         ranked = []
         for r in exp.runs:
             sel = json.loads((operator_dir("boxman", setting, comp, r) / "selection.json")
@@ -31,10 +35,10 @@ def run(params, setting) -> list[pd.DataFrame]:
             ranked += [(-score, r, name) for name, score in sel["scores"].items()]
         ranked.sort()
         for k, (_, r, name) in enumerate(ranked[:size]):
-            wvf, model = load_with_model(experiment_wvf_path(params, "boxman", setting, r))
-            op = dict(learned_candidates(operator_dir("boxman", setting, comp, r)))[name]
+            wvf, model = sets[r]
             out = run_testing_phase(model, wvf.q, wvf.compositions(comp), wvf.bounds,
-                                    {"fixed": fixed_operator(comp), "learned": op}, seed=r,
+                                    {"fixed": fixed_operator(comp), "learned": genomes[r][name]},
+                                    seed=r,
                                     n_episodes=params.testing["episodes"],
                                     experiment="boxman_pool", setting=str(setting), run=k)
             rows[k] += out + [{"experiment": "boxman_pool", "setting": str(setting),

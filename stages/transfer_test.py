@@ -14,13 +14,14 @@ import json
 
 import pandas as pd
 
+from neatcomp.envs import make_env
 from neatcomp.evaluate import TIDY_COLUMNS, run_testing_phase
+from neatcomp.mdp import tabular_model
 from neatcomp.operators import fixed_operator
 from neatcomp.operators.registry import parse_operator
 from neatcomp.transfer import rescaled, value_range
 from neatcomp.wvf.store import load_with_model
 from stages.common import (
-    experiment_wvf_path,
     load_params,
     test_csv,
     transfer_dir,
@@ -33,9 +34,8 @@ from stages.common import (
 def run(params, run_id: int) -> pd.DataFrame:
     t = params.transfer
     wvf, model = load_with_model(transfer_wvf_path(params, run_id))
-    src = t["source"]
-    _, fr_model = load_with_model(experiment_wvf_path(params, src["experiment"],
-                                                      src["setting"], run_id))
+    src_env = params.env_config(params.experiments[t["source"]["experiment"]].env)
+    fr_model = tabular_model(make_env(src_env))
     zero = parse_operator(str(transfer_source_dir(params, run_id)), "and")
     ops = {"fixed": fixed_operator("and"), "zero_shot": zero,
            "zero_shot_scaled": rescaled(zero, value_range(fr_model), value_range(model)),

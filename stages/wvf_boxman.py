@@ -7,7 +7,7 @@ import argparse
 import json
 import time
 
-import numpy as np
+import pandas as pd
 
 from neatcomp.envs.boxman import BoxmanEnv, base_desired
 from neatcomp.io import dvclive_logger
@@ -20,17 +20,16 @@ def log_curves(histories, path, bin_steps: int = 500) -> None:
     """dvclive curves per ``bin_steps`` steps: mean episode return, epsilon and loss."""
     live = dvclive_logger(path)
     for h, hist in enumerate(histories):
-        steps = np.array([e["step"] for e in hist])
-        for b in range(int(steps.max()) // bin_steps + 1 if len(hist) else 0):
-            rows = [e for e, s in zip(hist, steps, strict=True)
-                    if b * bin_steps < s <= (b + 1) * bin_steps]
-            if not rows:
-                continue
-            live.log_metric(f"net{h}/return", float(np.mean([e["return"] for e in rows])))
-            live.log_metric(f"net{h}/epsilon", float(rows[-1]["epsilon"]))
-            loss = rows[-1]["loss"]
-            if loss == loss:  # NaN before learning starts
-                live.log_metric(f"net{h}/loss", float(loss))
+        if not hist:
+            continue
+        df = pd.DataFrame(hist)
+        bins = df.groupby((df["step"] - 1) // bin_steps).agg(
+            ret=("return", "mean"), epsilon=("epsilon", "last"), loss=("loss", "last"))
+        for row in bins.itertuples():
+            live.log_metric(f"net{h}/return", float(row.ret))
+            live.log_metric(f"net{h}/epsilon", float(row.epsilon))
+            if row.loss == row.loss:  # NaN before learning starts
+                live.log_metric(f"net{h}/loss", float(row.loss))
             live.next_step()
     live.end()
 

@@ -218,22 +218,6 @@ def checkpoint_hash(net) -> str:
     return h.hexdigest()
 
 
-def save_network(net, path) -> None:
-    torch = _torch()
-    from neatcomp.io import write_atomic
-
-    buf = io.BytesIO()
-    torch.save(net.state_dict(), buf)
-    write_atomic(path, buf.getvalue())
-
-
-def load_network(path, n_goals: int, n_actions: int, config: DQNConfig, n_heads: int = 1):
-    torch = _torch()
-    net = make_network(n_goals, n_actions, config, n_heads)
-    net.load_state_dict(torch.load(path, weights_only=True))
-    return net
-
-
 def _epsilon(config: DQNConfig, step: int) -> float:
     frac = min(1.0, step / config.epsilon_decay_steps)
     return config.epsilon_start + (config.epsilon_end - config.epsilon_start) * frac
@@ -481,8 +465,8 @@ def load_checkpoint(path) -> tuple[dict, str]:
     return ckpt, hashlib.sha256(data).hexdigest()
 
 
-def checkpoint_networks(ckpt: dict, images: np.ndarray):
-    """[(task rows, network)] of a checkpoint, weights loaded."""
+def checkpoint_networks(ckpt: dict):
+    """[(task rows, network)] of a checkpoint, weights (and mean picture) loaded."""
     config = DQNConfig.from_dict(ckpt["config"])
     G = len(ckpt["goals"])
     out = []
@@ -490,7 +474,7 @@ def checkpoint_networks(ckpt: dict, images: np.ndarray):
         sd = entry["state_dict"]
         last = [k for k in sd if k.endswith(".weight")][-1]
         A = sd[last].shape[0] // (len(entry["tasks"]) * G)
-        net = make_network(G, A, config, len(entry["tasks"]), images.mean(axis=0))
+        net = make_network(G, A, config, len(entry["tasks"]))
         net.load_state_dict(sd)
         out.append((entry["tasks"], net))
     return out
@@ -504,7 +488,7 @@ def tabulate_checkpoint(model: TabularModel, images: np.ndarray, ckpt: dict, sha
 
     desired = np.asarray(ckpt["desired"], dtype=bool)
     q = np.zeros((len(desired), model.n_states, model.n_goals, model.n_actions))
-    for rows, net in checkpoint_networks(ckpt, images):
+    for rows, net in checkpoint_networks(ckpt):
         table = tabulate(net, images)  # (S, heads, G, A)
         q[rows] = table.transpose(1, 0, 2, 3)
     meta = {"source": "dqn", "steps": ckpt["steps"], "seed": ckpt["seed"],

@@ -97,7 +97,7 @@ def test_tabulated_wvf_set_equals_calling_the_networks(boxman, tmp_path, multita
     wvf.save(tmp_path / "w.npz")
     back = WVFSet.load(tmp_path / "w.npz")
     assert back.meta["checkpoint_sha256"] == sha and back.q.shape == (7, 58, 6, 5)
-    for rows, net in checkpoint_networks(loaded, images):
+    for rows, net in checkpoint_networks(loaded):
         with torch.no_grad():
             direct = net(torch.from_numpy(images)).double().numpy()
         for h, t in enumerate(rows):
