@@ -5,7 +5,13 @@ VENV := .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed
 
-.PHONY: test repro bench lint clean-venv
+# The paper stage needs LaTeX (latexmk, pdflatex, the packages below) and the tests read the
+# PDF with pdftotext; on Debian as root they are installed here, elsewhere a note says what to
+# install (the paper stage then stops with the same instructions).
+TEX_PACKAGES := latexmk texlive-latex-recommended texlive-latex-extra texlive-fonts-recommended \
+	texlive-science poppler-utils
+
+.PHONY: test repro bench lint clean-venv tex
 
 $(STAMP): pyproject.toml constraints.txt
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
@@ -15,10 +21,20 @@ $(STAMP): pyproject.toml constraints.txt
 	$(PY) -m pip install -q -c constraints.txt -e '.[dev]'
 	touch $(STAMP)
 
-test: $(STAMP)
+tex:
+	@if command -v latexmk >/dev/null && command -v pdftotext >/dev/null; then :; \
+	elif [ "$$(id -u)" = 0 ] && command -v apt-get >/dev/null; then \
+	  echo "installing LaTeX: apt-get install $(TEX_PACKAGES)"; \
+	  apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq \
+	    --no-install-recommends $(TEX_PACKAGES) >/dev/null; \
+	else \
+	  echo "note: latexmk/pdftotext not found; the paper needs: apt-get install $(TEX_PACKAGES)"; \
+	fi
+
+test: $(STAMP) tex
 	PATH="$(CURDIR)/$(VENV)/bin:$$PATH" $(PY) -m pytest
 
-repro: $(STAMP)
+repro: $(STAMP) tex
 	PATH="$(CURDIR)/$(VENV)/bin:$$PATH" $(VENV)/bin/dvc repro
 
 bench: $(STAMP)

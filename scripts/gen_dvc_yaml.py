@@ -1,5 +1,7 @@
 """Writes dvc.yaml (run from the repository root: python scripts/gen_dvc_yaml.py); edit here,
 not in dvc.yaml, so the per-experiment stage blocks stay consistent."""
+import yaml
+
 exps = {
  "and_optimality": ("optimality", "fr9", ["and"]),
  "not_optimality": ("optimality", "fr9", ["not"]),
@@ -189,4 +191,28 @@ plots:
   - results/fitness_curve/dvclive/plots/metrics:
       x: step
 ''')
-open("dvc.yaml", "w").write("".join(out))
+
+
+def timed(doc):
+    """Route every stage through ``stages.timed`` (its cost is recorded in
+    results/timings/NAME.json, NAME as DVC spells the stage) and declare that record."""
+    for stage, spec in doc["stages"].items():
+        body = spec.get("do", spec)
+        if "foreach" in spec:
+            name = f"{stage}@${{item}}"
+        elif "matrix" in spec:
+            name = f"{stage}@" + "-".join(f"${{item.{k}}}" for k in spec["matrix"])
+        else:
+            name = stage
+        assert body["cmd"].startswith("python -m stages."), body["cmd"]
+        body["cmd"] = body["cmd"].replace("python -m ", f"python -m stages.timed {name} ", 1)
+        body.setdefault("outs", []).append(f"results/timings/{name}.json")
+    return doc
+
+
+HEADER = """# neatcomp pipeline, written by scripts/gen_dvc_yaml.py (edit there). Params: params.yaml
+# (= the default Hydra profile in conf/). Stage names: KIND_EXPERIMENT@SETTING-... ; outputs
+# under results/, figures/ and paper/; every stage's cost under results/timings/.
+"""
+doc = timed(yaml.safe_load("".join(out)))
+open("dvc.yaml", "w").write(HEADER + yaml.safe_dump(doc, sort_keys=False, width=100))

@@ -68,6 +68,11 @@ def test_csv(experiment: str, setting, run: int) -> Path:
     return test_dir(experiment, setting) / f"run{run}.csv"
 
 
+def timing_path(stage: str) -> Path:
+    """Where ``stages.timed`` records the cost of one stage (its name as in dvc.lock)."""
+    return RESULTS / "timings" / f"{stage}.json"
+
+
 def write_text(path, text: str) -> None:
     write_atomic(path, text.encode())
 

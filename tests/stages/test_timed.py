@@ -1,0 +1,55 @@
+"""Every stage's cost is recorded by stages.timed, and dvc.yaml is what its generator writes."""
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def _timed(tmp_path, *args):
+    env = {"PYTHONPATH": str(ROOT), "PATH": "/usr/bin:/bin"}
+    return subprocess.run([sys.executable, "-m", "stages.timed", *args], cwd=tmp_path, env=env,
+                          capture_output=True, text=True)
+
+
+def test_success_writes_the_record(tmp_path):
+    # stages.compose with an override list is a real stage-side module that needs no results.
+    (tmp_path / "conf").symlink_to(ROOT / "conf")
+    proc = _timed(tmp_path, "compose_check", "stages.compose", "profile=smoke")
+    assert proc.returncode == 0, proc.stderr
+    record = json.loads((tmp_path / "results/timings/compose_check.json").read_text())
+    assert record["stage"] == "compose_check"
+    assert record["seconds"] > 0 and record["cpu_seconds"] > 0
+    assert "profile_name: smoke" in (tmp_path / "params.yaml").read_text()
+
+
+def test_failure_passes_the_status_and_writes_nothing(tmp_path):
+    (tmp_path / "params.yaml").symlink_to(ROOT / "params.yaml")
+    proc = _timed(tmp_path, "figure_F99", "stages.figures", "--figure", "F99")
+    assert proc.returncode != 0
+    assert "unknown id 'F99'" in proc.stderr
+    assert not (tmp_path / "results").exists()
+
+
+def test_bad_usage(tmp_path):
+    assert _timed(tmp_path, "only_a_name").returncode == 2
+    assert _timed(tmp_path, "name", "os.system", "true").returncode == 2
+
+
+def test_dvc_yaml_is_generated_and_every_stage_is_timed(tmp_path):
+    generated = subprocess.run([sys.executable, str(ROOT / "scripts/gen_dvc_yaml.py")],
+                               cwd=tmp_path, capture_output=True, text=True)
+    assert generated.returncode == 0, generated.stderr
+    assert (tmp_path / "dvc.yaml").read_text() == (ROOT / "dvc.yaml").read_text()
+
+    dvc_repo = pytest.importorskip("dvc.repo")
+    stages = dvc_repo.Repo(str(ROOT)).index.stages
+    assert len(stages) > 50
+    for stage in stages:
+        assert stage.cmd.startswith(f"python -m stages.timed {stage.addressing} stages."), stage.cmd
+        outs = [str(out.def_path) for out in stage.outs]
+        assert f"results/timings/{stage.addressing}.json" in outs
