@@ -738,6 +738,37 @@ stages:
     metrics:
     - results/claims.json:
         cache: false
+  paper:
+    cmd: python -m stages.paper
+    deps:
+    - stages/paper.py
+    - neatcomp/paper.py
+    - neatcomp/report.py
+    - paper/main.tex
+    - paper/refs.bib
+    - figures
+    - results/stats
+    - results/claims.json
+    - results/convergence
+    - results/symbolic.json
+    - results/metrics
+    - results/timings
+    params:
+    - profile_name
+    - envs
+    - convergence
+    - wvf
+    - neat
+    - testing
+    - experiments
+    - fitness_curve
+    - policies
+    - symbolic
+    - boxman
+    - transfer
+    outs:
+    - paper/generated
+    - paper/main.pdf
 plots:
 - results/fitness_curve/history.csv:
     x: generation

@@ -11,13 +11,16 @@ FUNCTION_SET = ("add", "sub", "mul", "min", "max")
 
 @dataclass(frozen=True)
 class SymbolicFit:
-    """A fitted expression in the operator's inputs X0, X1 (, X2) and its R^2 on the grid."""
+    """A fitted expression in the operator's inputs X0, X1 (, X2) and its R^2 on the grid,
+    beside the R^2 of the best affine function (how much a min or max adds to a plane)."""
 
     expression: str
     r2: float
     grid: tuple[np.ndarray, ...]
     target: np.ndarray
     prediction: np.ndarray
+    linear_r2: float
+    linear_coef: tuple[float, ...]
 
 
 def operator_grid(q_values: np.ndarray, n_inputs: int, points: int = 30):
@@ -47,7 +50,15 @@ def fit_operator(operator, q_values: np.ndarray, n_inputs: int = 2, points: int 
                             random_state=seed, n_jobs=1, verbose=0)
     reg.fit(X, y)
     pred = reg.predict(X)
-    ss_res = float(np.sum((y - pred) ** 2))
+    r2 = r_squared(y, pred)
+    design = np.column_stack([X, np.ones(len(X))])
+    coef, *_ = np.linalg.lstsq(design, y, rcond=None)
+    return SymbolicFit(str(reg._program), r2, (axis,) * n_inputs, y, pred,
+                       r_squared(y, design @ coef), tuple(float(c) for c in coef))
+
+
+def r_squared(y: np.ndarray, prediction: np.ndarray) -> float:
+    """Coefficient of determination; 1 for an exact fit of a constant target."""
+    ss_res = float(np.sum((y - prediction) ** 2))
     ss_tot = float(np.sum((y - y.mean()) ** 2))
-    r2 = 1.0 - ss_res / ss_tot if ss_tot > 0 else (1.0 if ss_res == 0 else 0.0)
-    return SymbolicFit(str(reg._program), r2, (axis,) * n_inputs, y, pred)
+    return 1.0 - ss_res / ss_tot if ss_tot > 0 else (1.0 if ss_res == 0 else 0.0)

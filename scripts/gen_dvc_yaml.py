@@ -181,6 +181,19 @@ out.append('''  claims:
       - results/claims.json:
           cache: false
 ''')
+PARAM_SECTIONS = ["profile_name", "envs", "convergence", "wvf", "neat", "testing", "experiments",
+                  "fitness_curve", "policies", "symbolic", "boxman", "transfer"]
+out.append('''  paper:
+    cmd: python -m stages.paper
+    deps:''' + blist(["stages/paper.py", "neatcomp/paper.py", "neatcomp/report.py", "paper/main.tex",
+                        "paper/refs.bib", "figures", "results/stats", "results/claims.json",
+                        "results/convergence", "results/symbolic.json", "results/metrics",
+                        "results/timings"], 6) + '''
+    params:''' + blist(PARAM_SECTIONS, 6) + '''
+    outs:
+      - paper/generated
+      - paper/main.pdf
+''')
 out.append('''
 # NEAT fitness curves (dvclive logs and history) for `dvc plots show`.
 plots:
@@ -197,6 +210,8 @@ def timed(doc):
     """Route every stage through ``stages.timed`` (its cost is recorded in
     results/timings/NAME.json, NAME as DVC spells the stage) and declare that record."""
     for stage, spec in doc["stages"].items():
+        if stage == "paper":  # its cost cannot be in itself; latexmk's time is printed
+            continue
         body = spec.get("do", spec)
         if "foreach" in spec:
             name = f"{stage}@${{item}}"

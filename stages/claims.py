@@ -74,6 +74,12 @@ def _verdict(kind: str, row) -> bool:
     return bool(row.diff_ci_lo <= 0.0 <= row.diff_ci_hi)
 
 
+def min_based(sym: dict) -> bool:
+    """C4.5 holds when the fit is accurate (R^2 >= 0.95), uses a min, and the min matters: the
+    best plane leaves at least 5% of the variance unexplained (linear R^2 < 0.95)."""
+    return sym["r2"] >= 0.95 and "min" in sym["expression"] and sym["linear_r2"] < 0.95
+
+
 def run(params) -> pd.DataFrame:
     rows = []
     for cid, sec, fig, exp, comp, op, settings, kind, text in CLAIMS:
@@ -108,8 +114,8 @@ def run(params) -> pd.DataFrame:
                                   "min-based expression", "experiment": "fitness_curve",
                      "composition": "and", "operator": "learned", "kind": "fit",
                      "metric": "r2", "mean_alt": sym["r2"], "test": sym["expression"],
-                     "verdict": "reproduced" if sym["r2"] >= 0.95 and "min" in sym["expression"]
-                     else "not reproduced"})
+                     "mean_fixed": sym["linear_r2"],
+                     "verdict": "reproduced" if min_based(sym) else "not reproduced"})
     rows += _finetune_claims()
     df = pd.DataFrame(rows)
     write_text(RESULTS / "claims.csv", df.to_csv(index=False))

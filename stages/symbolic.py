@@ -20,7 +20,8 @@ def run(params) -> dict:
     q = q[q > float(np.min(q))]
     fit = fit_operator(op, q, n_inputs=2, points=sym["points"], seed=sym["seed"],
                        population=sym["population"], generations=sym["generations"])
-    out = {"expression": fit.expression, "r2": fit.r2, "grid_min": float(fit.grid[0][0]),
+    out = {"expression": fit.expression, "r2": fit.r2, "linear_r2": fit.linear_r2,
+           "linear_coef": list(fit.linear_coef), "grid_min": float(fit.grid[0][0]),
            "grid_max": float(fit.grid[0][-1]), "points": sym["points"],
            "thesis_expression": "min(2.274*y, 2.771*x - 0.565*y)"}
     write_json(RESULTS / "symbolic.json", out)

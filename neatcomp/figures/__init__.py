@@ -252,36 +252,40 @@ def network_diagram(structure: tuple, params: np.ndarray, title: str,
     for d, keys in layers.items():
         for i, k in enumerate(sorted(keys, key=lambda v: (isinstance(v, int) and v >= 0, v))):
             pos[k] = (d, i - (len(keys) - 1) / 2)
-    fig, ax = plt.subplots(figsize=(6.4, 3.6))
+    fig, ax = plt.subplots(figsize=(6.4, 3.4))
     rows = []
     col = 0
+    # Nodes as scatter markers (sized in points, so they stay round and readable whatever the
+    # layout's extent); arrows stop at the marker's edge.
+    node_size = 900
     for name, act, agg, sources in nodes:
         bias, resp = params[col], params[col + 1]
         weights = params[col + 2:col + 2 + len(sources)]
         col += 2 + len(sources)
         for s, w in zip(sources, weights, strict=True):
             (x0, y0), (x1, y1) = pos[s], pos[name]
-            ax.annotate("", (x1 - 0.08, y1), (x0 + 0.08, y0),
-                        arrowprops={"arrowstyle": "->", "lw": 0.6 + min(2.5, abs(w)) * 0.6,
+            ax.annotate("", (x1, y1), (x0, y0), zorder=2,
+                        arrowprops={"arrowstyle": "-|>", "shrinkA": 17, "shrinkB": 17,
+                                    "lw": 0.8 + min(2.5, abs(w)) * 0.6,
                                     "color": "#1f77b4" if w >= 0 else "#d62728"})
-            ax.text(x0 + 0.35 * (x1 - x0), y0 + 0.35 * (y1 - y0) + 0.05, f"{w:.2f}", fontsize=6,
-                    ha="center", color="#444444")
+            ax.text(x0 + 0.3 * (x1 - x0), y0 + 0.3 * (y1 - y0), f"{w:.2f}", fontsize=8,
+                    ha="center", va="center", zorder=4,
+                    bbox={"boxstyle": "round,pad=0.15", "fc": "white", "ec": "none"})
             rows.append({"from": s, "to": name, "weight": float(w)})
         x, y = pos[name]
         label = "out" if name == output else f"h{name}"
-        ax.add_patch(plt.Circle((x, y), 0.08, color="#eeeeee", ec="black", zorder=3))
-        ax.text(x, y - 0.17, f"{label}\n{act}\nb={bias:.2f}", fontsize=6, ha="center",
-                va="top")
+        ax.scatter([x], [y], s=node_size, color="#eeeeee", edgecolors="black", zorder=3)
+        ax.text(x, y, label, fontsize=9, ha="center", va="center", zorder=5)
+        ax.text(x, y - 0.22, f"{act}\nb = {bias:.2f}", fontsize=8, ha="center", va="top")
         rows.append({"from": None, "to": name, "activation": act, "aggregation": agg,
                      "bias": float(bias), "response": float(resp)})
     for i, k in enumerate(input_keys):
         x, y = pos[k]
-        ax.add_patch(plt.Circle((x, y), 0.08, color="#cde", ec="black", zorder=3))
-        ax.text(x - 0.12, y, input_names[i], fontsize=8, ha="right", va="center")
-    ax.set_xlim(-0.5, out_depth + 0.5)
+        ax.scatter([x], [y], s=node_size, color="#cce0ee", edgecolors="black", zorder=3)
+        ax.text(x, y, input_names[i], fontsize=9, ha="center", va="center", zorder=5)
+    ax.set_xlim(-0.4, out_depth + 0.4)
     ys = [p[1] for p in pos.values()]
-    ax.set_ylim(min(ys) - 0.6, max(ys) + 0.4)
-    ax.set_aspect("equal")
+    ax.set_ylim(min(ys) - 0.75, max(ys) + 0.35)
     ax.axis("off")
     ax.set_title(title, fontsize=10)
     fig.tight_layout()
@@ -298,7 +302,9 @@ def save(fig, data: pd.DataFrame, stem, write_text) -> None:
     stem.parent.mkdir(parents=True, exist_ok=True)
     for ext in ("pdf", "png"):
         tmp = stem.with_name(f".{stem.name}.{ext}.tmp")
-        fig.savefig(tmp, format=ext, dpi=150)
+        # No creation date in the PDF: the same data give the same bytes.
+        fig.savefig(tmp, format=ext, dpi=150,
+                    metadata={"CreationDate": None} if ext == "pdf" else None)
         os.replace(tmp, stem.with_suffix(f".{ext}"))
     buf = io.StringIO()
     data.to_csv(buf, index=False)

@@ -96,6 +96,81 @@ def test_smoke_profile_builds_every_figure_and_table(smoke_repo):
     assert set(claims["verdict"]) <= {"reproduced", "not reproduced", "not measured"}
 
 
+def _pdf_text(pdf: Path) -> str:
+    """The PDF's words, one space apart, with siunitx's minus sign as '-'."""
+    if shutil.which("pdftotext") is None:
+        pytest.fail("pdftotext not found (poppler-utils; `make test` installs it as root)")
+    out = _sh(["pdftotext", str(pdf), "-"], pdf.parent).stdout
+    return " ".join(out.replace("\u2212", "-").split())
+
+
+def _headline_numbers(results: Path) -> list[str]:
+    """Means of the F4, F9 and F12 headline comparisons as the paper prints them."""
+    numbers = []
+    for exp, ops in (("and_optimality", ["learned"]), ("slip", ["learned"]),
+                     ("transfer", ["zero_shot", "zero_shot_scaled", "boxman", "finetune"])):
+        stats = pd.read_csv(results / "stats" / f"{exp}.csv")
+        for r in stats[stats.operator.isin(ops)].itertuples():
+            numbers += [f"{r.mean:.3f}", f"{r.mean_fixed:.3f}"]
+    return numbers
+
+
+@pytest.mark.slow
+def test_smoke_profile_builds_the_paper(smoke_repo):
+    pdf = smoke_repo / "paper" / "main.pdf"
+    assert pdf.exists() and pdf.read_bytes().startswith(b"%PDF")
+    log = (smoke_repo / "paper" / "build" / "main.log").read_text(errors="replace")
+    assert "undefined" not in log.lower(), [line for line in log.splitlines()
+                                            if "undefined" in line.lower()]
+    text = _pdf_text(pdf)
+    missing = [n for n in _headline_numbers(smoke_repo / "results") if n not in text]
+    assert not missing, missing
+    assert "smoke profile" in text and "C4.6a" in text and "C5.4f" in text
+    generated = {p.name for p in (smoke_repo / "paper" / "generated").iterdir()}
+    assert {"gen-results.tex", "gen-claims.tex", "gen-summary.tex", "gen-cost.tex",
+            "gen-params.tex"} <= generated
+    # every stage but the paper recorded its cost, and the paper's cost table adds them up
+    timings = list((smoke_repo / "results" / "timings").glob("*.json"))
+    stages = _sh(_dvc("stage", "list", "--name-only"), smoke_repo).stdout.split()
+    assert len(timings) == len(stages) - 1
+
+
+@pytest.mark.slow
+def test_changing_one_result_changes_the_paper(smoke_repo, tmp_path):
+    from stages.paper import run
+
+    params = yaml.safe_load((smoke_repo / "params.yaml").read_text())
+    source = smoke_repo / "paper"
+    # the same results give the same bytes
+    same = run(params, smoke_repo / "results", smoke_repo / "figures", source, tmp_path / "same")
+    assert same.read_bytes() == (source / "main.pdf").read_bytes()
+    # one changed result: its number and the sentence stating its direction follow it
+    results = tmp_path / "results"
+    shutil.copytree(smoke_repo / "results", results)
+    path = results / "stats" / "transfer.csv"
+    stats = pd.read_csv(path, dtype={"setting": str})
+    row = stats.index[stats.operator == "finetune"][0]
+    stats.loc[row, ["mean", "p", "marker", "diff"]] = [9.876, 0.001, "***", 9.0]
+    stats.to_csv(path, index=False)
+    changed = _pdf_text(run(params, results, smoke_repo / "figures", source, tmp_path / "new"))
+    original = _pdf_text(source / "main.pdf")
+    assert "9.876" in changed and "9.876" not in original
+    assert "The fine-tuned AND beats min" in changed
+
+
+def test_paper_without_tex_says_what_to_install(tmp_path):
+    (tmp_path / "params.yaml").symlink_to(REPO / "params.yaml")
+    (tmp_path / "bin").mkdir()
+    env = _env()
+    env["PATH"] = str(tmp_path / "bin")
+    env["PYTHONPATH"] = str(REPO)
+    proc = subprocess.run([sys.executable, "-m", "stages.paper"], cwd=tmp_path, env=env,
+                          capture_output=True, text=True)
+    assert proc.returncode == 1
+    assert "latexmk" in proc.stderr and "apt-get install" in proc.stderr
+    assert not (tmp_path / "paper").exists()
+
+
 @pytest.mark.slow
 def test_second_repro_runs_nothing_and_status_is_clean(smoke_repo):
     out = _sh(_dvc("repro"), smoke_repo).stdout
@@ -116,7 +191,7 @@ def test_exp_run_of_one_neat_param_reruns_only_what_it_reaches(smoke_repo):
     assert not ran & {"convergence", "wvf_fr9", "wvf_fr13", "wvf_exact", "boxman_convergence",
                       "wvf_boxman", "tabulate_boxman"}
     assert {"operator_and_optimality", "test_and_optimality", "stats", "figure_F4",
-            "fitness_curve"} <= ran
+            "fitness_curve", "paper"} <= ran
     params = yaml.safe_load((smoke_repo / "params.yaml").read_text())
     assert params["neat"]["generations"] == 4 and params["profile_name"] == "smoke"
 

@@ -50,6 +50,16 @@ def test_dvc_yaml_is_generated_and_every_stage_is_timed(tmp_path):
     stages = dvc_repo.Repo(str(ROOT)).index.stages
     assert len(stages) > 50
     for stage in stages:
+        if stage.addressing == "paper":  # cannot report its own cost; it prints its time
+            continue
         assert stage.cmd.startswith(f"python -m stages.timed {stage.addressing} stages."), stage.cmd
         outs = [str(out.def_path) for out in stage.outs]
         assert f"results/timings/{stage.addressing}.json" in outs
+
+
+def test_paper_stage_tracks_every_param_section():
+    import yaml
+
+    dvc = yaml.safe_load((ROOT / "dvc.yaml").read_text())
+    params = yaml.safe_load((ROOT / "params.yaml").read_text())
+    assert set(dvc["stages"]["paper"]["params"]) == set(params)

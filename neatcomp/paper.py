@@ -1,0 +1,422 @@
+"""The generated inputs of the paper: every number, comparison sentence and table it shows.
+
+``render(data)`` turns the pipeline's results (read by the paper stage into plain dicts and
+DataFrames) into LaTeX files: ``gen-results.tex`` defines ``\\res{key}`` values, the other
+files are tables. The text of ``paper/main.tex`` quotes only these, so the paper is rebuilt
+from the results and states no direction its tests do not support.
+"""
+
+from __future__ import annotations
+
+from collections import defaultdict
+
+import pandas as pd
+
+from neatcomp.report import (
+    FIXED_NAMES,
+    OPERATOR_NAMES,
+    Macros,
+    comparison,
+    direction,
+    flatten,
+    integer,
+    join_words,
+    num,
+    percent,
+    pvalue,
+    seconds,
+    summary,
+    table,
+    tex_escape,
+    value_text,
+)
+
+# Statistics tables in the order of the paper, with their figure.
+EXPERIMENTS = [
+    ("and_optimality", "F4"), ("not_optimality", "F6"), ("or_optimality", "F7"),
+    ("large", "F8"), ("slip", "F9"), ("nonviable", "F10"), ("boxman", "F11"),
+    ("boxman_pool", "F11"), ("transfer", "F12"),
+]
+TITLES = {
+    "and_optimality": "AND against WVF optimality (9x9)",
+    "not_optimality": "NOT against WVF optimality (9x9)",
+    "or_optimality": "OR against WVF optimality (9x9)",
+    "large": "13x13, 12 goals, 50\\% WVFs",
+    "slip": "AND under slip, exact WVFs (9x9)",
+    "nonviable": "non-viable reward, exact WVFs, success rate (9x9)",
+    "boxman": "Boxman, 50\\% DQN WVFs, one operator per run",
+    "boxman_pool": "Boxman, pooled: best stored genomes of all runs",
+    "transfer": "Boxman AND by source (transfer)",
+}
+# Order of operators in generated sentences.
+ORDER = ["learned", "zero_shot", "zero_shot_scaled", "boxman", "finetune", "boltzmann",
+         "logsumexp", "mellowmax"]
+TEST_NAMES = {"t-test": "t", "mann-whitney": "MW"}
+
+
+def _key(*parts) -> str:
+    return "/".join(str(p) for p in parts)
+
+
+def setting_label(params: dict, experiment: str, setting: str, short: bool = False) -> str:
+    """How the paper names a setting: "60\\%", "15\\% slip", "the non-viable reward"
+    (``short``: "non-viable", for tables)."""
+    if experiment in ("transfer", "boxman_pool"):
+        return percent(float(setting))
+    exp = params["experiments"][experiment]
+    if exp["axis"] == "optimality":
+        return percent(float(setting))
+    env = params["envs"][setting]
+    if env.get("slip", 0):
+        return percent(env["slip"]) + " slip"
+    if env.get("reward") == "nonviable":
+        return "non-viable" if short else "the non-viable reward"
+    return tex_escape(setting)
+
+
+def _operator(op: str) -> str:
+    return OPERATOR_NAMES.get(op, tex_escape(op))
+
+
+def _subject(experiment: str, composition: str, op: str) -> str:
+    pooled = "pooled " if experiment == "boxman_pool" else ""
+    return f"The {pooled}{_operator(op)} {composition.upper()}"
+
+
+def _fixed(composition: str) -> str:
+    return FIXED_NAMES[composition]
+
+
+def _ci(lo, hi) -> str:
+    return f"[{num(lo)}, {num(hi)}]"
+
+
+def stats_macros(m: Macros, params: dict, name: str, stats: pd.DataFrame,
+                 tidy: pd.DataFrame) -> None:
+    """Per comparison: means, CI, test, p, direction; per (composition, operator): a summary
+    sentence over settings; per (setting, composition): the optimum where it was measured."""
+    unit = {"slip": "slip level", "nonviable": "setting"}.get(name, "level")
+    prep = "under" if name == "nonviable" else "at"
+    for row in stats.itertuples():
+        k = _key(name, row.setting, row.composition, row.operator)
+        d = direction(row.p, row.diff_ci_hi)
+        m[k + "/mean"] = num(row.mean)
+        m[k + "/fixed"] = num(row.mean_fixed)
+        m[k + "/diff"] = num(row.diff)
+        m[k + "/diffci"] = _ci(row.diff_ci_lo, row.diff_ci_hi)
+        m[k + "/test"] = tex_escape(row.test)
+        m[k + "/p"] = pvalue(row.p)
+        m[k + "/dir"] = d
+        m[k + "/phrase"] = comparison(d, _fixed(row.composition))
+    for (comp, op), rows in stats.groupby(["composition", "operator"], sort=False):
+        pairs = [(setting_label(params, name, r.setting), direction(r.p, r.diff_ci_hi))
+                 for r in rows.itertuples()]
+        m[_key(name, comp, op, "summary")] = summary(_subject(name, comp, op), _fixed(comp),
+                                                     pairs, unit, prep)
+    # The paragraph of a figure: per composition, the learned operator first, then the others,
+    # operators with the same outcome at every setting in one sentence.
+    texts = []
+    for comp in dict.fromkeys(stats.composition):
+        rows = stats[stats.composition == comp]
+        ops = sorted(dict.fromkeys(rows.operator),
+                     key=lambda op: ORDER.index(op) if op in ORDER else len(ORDER))
+        pattern = {op: tuple(direction(r.p, r.diff_ci_hi)
+                             for r in rows[rows.operator == op].itertuples()) for op in ops}
+        labels = [setting_label(params, name, r.setting)
+                  for r in rows[rows.operator == ops[0]].itertuples()]
+        sentences, done = [], set()
+        for op in ops:
+            if op in done:
+                continue
+            same = [o for o in ops if o not in done and pattern[o] == pattern[op]
+                    and (o == op or op != "learned" and o != "learned")]
+            done.update(same)
+            if len(same) == 1:
+                sentences.append(m[_key(name, comp, op, "summary")])
+            else:
+                subject = ("The " + join_words([_operator(o) for o in same]) + " "
+                           + comp.upper() + "s")
+                pairs = zip(labels, pattern[op], strict=True)
+                sentences.append(summary(subject, _fixed(comp), pairs, unit, prep, plural=True))
+        m[_key(name, comp, "text")] = " ".join(sentences)
+        texts.append(m[_key(name, comp, "text")])
+    m[_key(name, "text")] = " ".join(texts)
+    opt = tidy[(tidy.operator == "optimal") & (tidy.metric == stats.metric.iloc[0])]
+    for (setting, comp), rows in opt.groupby(["setting", "composition"]):
+        m[_key(name, setting, comp, "optimal")] = num(rows.value.mean())
+
+
+def summary_table(params: dict, stats: dict[str, pd.DataFrame]) -> str:
+    """The headline comparisons of every figure: each learned (or transferred) operator
+    against the fixed one at every setting."""
+    rows = []
+    for name, fig in EXPERIMENTS:
+        df = stats[name]
+        ops = (["zero_shot", "zero_shot_scaled", "boxman", "finetune"] if name == "transfer"
+               else ["learned"])
+        for op in ops:
+            for r in df[df.operator == op].itertuples():
+                label = f"{'pooled ' if name == 'boxman_pool' else ''}{_operator(op)} " \
+                        f"{r.composition.upper()} vs {_fixed(r.composition)}"
+                d = direction(r.p, r.diff_ci_hi)
+                rows.append([fig, label, setting_label(params, name, r.setting, True), num(r.mean),
+                             num(r.mean_fixed), num(r.diff), _ci(r.diff_ci_lo, r.diff_ci_hi),
+                             TEST_NAMES.get(r.test, tex_escape(r.test)), pvalue(r.p),
+                             {"better": r"\textbf{better}", "worse": "worse",
+                              "none": "n.s."}[d]])
+    return table(["Fig.", "Comparison", "Setting", "Alt.", "Fixed", r"$\Delta$",
+                  r"95\% CI of $\Delta$", "Test", "$p$", "Outcome"], rows,
+                 "lllrrrrlrl", "Results summary: the headline comparison of each figure "
+                 "(mean over runs of the per-run mean return, or success rate for F10). "
+                 r"$\Delta$ = alternative $-$ fixed with its bootstrap 95\% CI; $p$ of the "
+                 "thesis' one-sided test (t: t-test, MW: Mann--Whitney U). Outcome: "
+                 r"\emph{better} when $p \le 0.05$, \emph{worse} when the CI lies below 0, "
+                 "n.s. otherwise.", "tab:summary", long=True, size=r"\footnotesize")
+
+
+def claims_table(params: dict, claims: list[dict]) -> str:
+    rows, last = [], None
+    for c in sorted(claims, key=lambda c: c["section"]):  # stable: thesis order within
+        first = c["claim"] != last
+        last = c["claim"]
+        verdict = c["verdict"]
+        verdict = r"\textbf{reproduced}" if verdict == "reproduced" else tex_escape(verdict)
+        kind = c.get("kind")
+        setting = ("" if c.get("setting") in (None, "") else
+                   setting_label(params, c["experiment"], c["setting"], short=True))
+        if kind == "fit":
+            ours = f"$R^2$ = {num(c['mean_alt'])} (a plane: {num(c['mean_fixed'])})"
+            test, p = "gplearn", "--"
+        elif kind == "ratio":
+            ours = f"{integer(c['mean_alt'])} vs {integer(c['mean_fixed'])} samples"
+            test, p = f"ratio {num(c['diff'], 2)}", "--"
+        elif verdict == "not measured":
+            ours, test, p = "--", "--", "--"
+        else:
+            ours = f"{num(c['mean_alt'])} vs {num(c['mean_fixed'])}"
+            test = "bootstrap CI" if kind == "equal" else TEST_NAMES.get(c["test"],
+                                                                         tex_escape(c["test"]))
+            p = pvalue(c["p"])
+        rows.append([tex_escape(c["claim"]) if first else "", c["figure"] if first else "",
+                     tex_escape(c["statement"]) if first else "", setting, ours, test, p,
+                     verdict])
+    return table(["Claim", "Fig.", "Thesis statement", "Setting", "Ours (alt.\\ vs fixed)",
+                  "Test", "$p$", "Verdict"], rows, "llp{4.6cm}lllrl",
+                 "Each claim of the thesis' chapters 4 and 5 against our measurement. A "
+                 "``beats'' claim is reproduced when the thesis test is significant "
+                 r"($p \le 0.05$, one-sided), a ``no advantage'' claim when it is not, a "
+                 r"``matches'' claim when the bootstrap 95\% CI of the difference contains 0; "
+                 "the symbolic claim when $R^2 \\ge 0.95$, the expression uses min and a plane "
+                 "fits worse ($R^2 < 0.95$).",
+                 "tab:claims", long=True, size=r"\footnotesize")
+
+
+def stats_table(params: dict, name: str, fig: str, stats: pd.DataFrame) -> str:
+    """Every comparison of one experiment, with the extra statistics (Holm, Wilcoxon,
+    probability of improvement)."""
+    rows = []
+    for (setting, comp), group in stats.groupby(["setting", "composition"], sort=False):
+        first = group.iloc[0]
+        rows.append([setting_label(params, name, setting), comp.upper(),
+                     f"fixed ({_fixed(comp)})", num(first.mean_fixed),
+                     _ci(first.fixed_ci_lo, first.fixed_ci_hi), "", "", "", "", ""])
+        for r in group.itertuples():
+            rows.append(["", "", _operator(r.operator), num(r.mean), _ci(r.ci_lo, r.ci_hi),
+                         num(r.diff), TEST_NAMES.get(r.test, tex_escape(r.test)), pvalue(r.p),
+                         pvalue(r.p_holm), pvalue(r.wilcoxon_p)])
+    return table(["Setting", "Comp.", "Operator", "Mean", r"95\% CI", r"$\Delta$", "Test",
+                  "$p$", "$p_\\text{Holm}$", "$p_\\text{W}$"], rows, "lllrrrlrrr",
+                 f"{fig}: {TITLES[name]}. Mean over {int(stats.n_runs.iloc[0])} "
+                 r"runs with its t-based 95\% CI; $p$: thesis test, $p_\text{Holm}$: "
+                 r"Holm--Bonferroni over the figure, $p_\text{W}$: Wilcoxon signed-rank paired by "
+                 "run.", f"tab:stats-{name}", long=True, size=r"\footnotesize")
+
+
+def stage_group(stage: str) -> str:
+    """The stage group of the cost table a DVC stage belongs to."""
+    base = stage.split("@")[0]
+    if base in ("convergence", "boxman_convergence"):
+        return "Convergence counts $N$ (Q-learning, DQN)"
+    if base in ("wvf_fr9", "wvf_fr13", "wvf_exact"):
+        return "Four Rooms WVF sets (Q-learning, value iteration)"
+    if base in ("wvf_boxman", "tabulate_boxman"):
+        return "Boxman WVF sets (DQN from pixels)"
+    if base in ("operator_boxman", "test_boxman", "pool_boxman", "transfer_operator",
+                "transfer_test"):
+        return "Boxman operators, pooled view and transfer"
+    if base == "operator_large":
+        return "NEAT runs, 13x13"
+    if base.startswith("operator_"):
+        return "NEAT runs, 9x9"
+    if base.startswith("test_"):
+        return "Testing phase, Four Rooms"
+    if base in ("fitness_curve", "symbolic"):
+        return "F2's NEAT run and the symbolic fit"
+    if base in ("stats", "claims"):
+        return "Statistics and claims"
+    if base.startswith("figure_"):
+        return "Figures"
+    return "Other"
+
+
+def cost(m: Macros, timings: list[dict]) -> str:
+    groups = defaultdict(lambda: [0, 0.0, 0.0])
+    for t in timings:
+        g = groups[stage_group(t["stage"])]
+        g[0] += 1
+        g[1] += t["seconds"]
+        g[2] += t["cpu_seconds"]
+    rows = [[name, str(n), seconds(wall), seconds(cpu)] for name, (n, wall, cpu) in
+            sorted(groups.items(), key=lambda kv: -kv[1][1])]
+    total = [sum(g[i] for g in groups.values()) for i in range(3)]
+    rows.append([r"\midrule Total", str(total[0]), seconds(total[1]), seconds(total[2])])
+    m["cost/stages"] = str(total[0])
+    m["cost/wall"] = seconds(total[1])
+    m["cost/cpu"] = seconds(total[2])
+    return table(["Stage group", "Stages", "Wall clock", "CPU"], rows, "lrrr",
+                 "Compute cost of the run that produced this paper, by stage group, as the "
+                 "pipeline recorded it (stages.timed: wall-clock and CPU seconds of each stage "
+                 "process, interpreter start and NEAT workers included). Stages restored from "
+                 "DVC's cache keep the time of the run that computed them.", "tab:cost")
+
+
+def params_table(params: dict) -> str:
+    rows = []
+    for section, value in params.items():
+        if isinstance(value, dict):
+            rows.append([rf"\multicolumn{{2}}{{l}}{{\textbf{{{tex_escape(section)}}}}}"])
+            for key, leaf in flatten(value):
+                rows.append([r"\quad\texttt{" + tex_escape(key) + "}",
+                             r"\texttt{" + tex_escape(value_text(leaf)) + "}"])
+        else:
+            rows.append([r"\texttt{" + tex_escape(section) + "}",
+                         r"\texttt{" + tex_escape(value_text(value)) + "}"])
+    return table(["Parameter", "Value"], rows, "lp{9.5cm}",
+                 "Every parameter of the profile that produced this paper (params.yaml, "
+                 "composed from conf/profile/).", "tab:params", long=True,
+                 size=r"\footnotesize")
+
+
+def boxman_table(m: Macros, boxman_wvf: dict) -> str:
+    rows = []
+    for level, info in sorted(boxman_wvf.items()):
+        for seed, s in info["seeds"].items():
+            q = s["quality"]
+            rows.append([percent(level), seed] + [num(x, 2) for x in q])
+        m[_key("boxman_wvf", level, "quality")] = num(info["mean_base_quality"], 2)
+    return table(["Level", "Seed", "beige", "blue", "purple", "circle", "square",
+                  r"$Q_{\min}$", r"$Q_{\max}$"], rows, "llrrrrrrr",
+                 "Boxman DQN WVFs: normalised quality of each task's greedy policy (1 = the "
+                 "step-limited optimum, 0 = never collects), base tasks then the two bounds.",
+                 "tab:boxman-wvf")
+
+
+def setup_macros(m: Macros, params: dict) -> None:
+    m["profile"] = tex_escape(params["profile_name"])
+    neat, testing = params["neat"], params["testing"]
+    for k in ("population", "generations", "episodes"):
+        m[_key("neat", k)] = integer(neat[k])
+    m["neat/sampling"] = tex_escape(neat["sampling"])
+    m["testing/episodes"] = integer(testing["episodes"])
+    m["testing/validation"] = integer(testing["validation_episodes"])
+    for name, exp in params["experiments"].items():
+        m[_key(name, "runs")] = str(len(exp["runs"]))
+        m[_key(name, "settings")] = str(len(exp["settings"]))
+        if "neat" in exp:
+            for k in ("population", "generations", "episodes"):
+                m[_key(name, "neat", k)] = integer(exp["neat"][k])
+    t = params["transfer"]
+    m["transfer/runs"] = str(len(t["runs"]))
+    m["transfer/source"] = setting_label(params, t["source"]["experiment"],
+                                         str(t["source"]["setting"]))
+    for kind in ("boxman_neat", "finetune_neat"):
+        for k in ("population", "generations", "episodes"):
+            m[_key("transfer", kind, k)] = integer(t[kind][k])
+    fr9 = params["wvf"]["fr9"]
+    m["wvf/fr9/levels"] = ", ".join(percent(x) for x in fr9["levels"])
+    m["wvf/fr9/seeds"] = str(len(fr9["seeds"]))
+    m["boxman/seeds"] = str(len(params["boxman"]["seeds"]))
+
+
+def figure_macros(m: Macros, data: dict) -> None:
+    for env, conv in data["convergence"].items():
+        if env == "boxman":
+            m["conv/boxman/n"] = integer(conv["n_steps"])
+            m["conv/boxman/converged"] = "converged" if conv["converged"] else \
+                "did not converge within the budget (N is the budget)"
+        else:
+            m[_key("conv", env, "n")] = integer(conv["n"])
+    f2 = data["figures"]["F2"]
+    m["F2/generations"] = integer(len(f2))
+    m["F2/max/first"] = num(f2.max_fitness.iloc[0], 1)
+    m["F2/max/best"] = num(f2.max_fitness.max(), 1)
+    m["F2/mean/first"] = num(f2.mean_fitness.iloc[0], 1)
+    m["F2/mean/last"] = num(f2.mean_fitness.iloc[-1], 1)
+    sym = data["symbolic"]
+    m["F3/r2"] = num(sym["r2"])
+    breakable = tex_escape(sym["expression"]).replace(",", r",\allowbreak{}").replace(
+        "(", r"(\allowbreak{}")
+    m["F3/expression"] = r"\texttt{" + breakable + "}"
+    m["F3/linear_r2"] = num(sym["linear_r2"])
+    a, b, c = sym["linear_coef"]
+    m["F3/linear"] = rf"${a:.3f}\,x_0 {'+' if b >= 0 else '-'} {abs(b):.3f}\,x_1 " \
+                     rf"{'+' if c >= 0 else '-'} {abs(c):.3f}$"
+    m["F3/shape"] = ("follows a plane as closely as the expression does, so the min in it does "
+                     "no work: this operator is a weighted sum of its inputs"
+                     if sym["linear_r2"] >= 0.95 else
+                     "leaves clearly more of the variance unexplained than the expression, so "
+                     "the operator's kink matters")
+    m["F3/thesis"] = r"\texttt{" + tex_escape(sym["thesis_expression"]) + "}"
+    f5 = data["figures"]["F5"].groupby("panel", sort=False).stuck_states.first()
+    for i, (panel, stuck) in enumerate(f5.items()):
+        m[_key("F5/panel", i)] = tex_escape(panel)
+        m[_key("F5/stuck", i)] = str(int(stuck))
+    f13 = data["figures"]["F13"]
+    m["F13/nodes"] = str(int(f13["from"].isna().sum()))
+    m["F13/connections"] = str(int(f13["from"].notna().sum()))
+    f12 = data["figures"]["F12"]
+    steps = dict(zip(f12.operator, f12.env_steps, strict=True))
+    for op, s in steps.items():
+        m[_key("F12/samples", op)] = integer(s)
+    if steps.get("boxman"):
+        m["F12/samples/ratio"] = num(steps["finetune"] / steps["boxman"], 2)
+
+
+def claim_macros(m: Macros, claims: list[dict]) -> None:
+    verdicts = [c["verdict"] for c in claims]
+    ids = defaultdict(list)
+    for c in claims:
+        ids[c["claim"]].append(c["verdict"])
+    m["claims/rows"] = str(len(verdicts))
+    m["claims/reproduced"] = str(verdicts.count("reproduced"))
+    m["claims/ids"] = str(len(ids))
+    m["claims/ids/all"] = str(sum(all(v == "reproduced" for v in vs) for vs in ids.values()))
+    m["claims/ids/some"] = str(sum(any(v == "reproduced" for v in vs)
+                                   and not all(v == "reproduced" for v in vs)
+                                   for vs in ids.values()))
+    m["claims/ids/none"] = str(sum(not any(v == "reproduced" for v in vs)
+                                   for vs in ids.values()))
+
+
+def render(data: dict) -> dict[str, str]:
+    """``data``: params (dict), stats and tidy ({experiment: DataFrame}), claims (list),
+    convergence ({env: dict}), symbolic (dict), boxman_wvf ({level: dict}), figures
+    ({Fk: DataFrame}), timings (list of dicts). Returns {file name: LaTeX}."""
+    params = data["params"]
+    m = Macros()
+    setup_macros(m, params)
+    figure_macros(m, data)
+    for name, _fig in EXPERIMENTS:
+        stats_macros(m, params, name, data["stats"][name], data["tidy"][name])
+    claim_macros(m, data["claims"])
+    files = {
+        "gen-summary.tex": summary_table(params, data["stats"]),
+        "gen-claims.tex": claims_table(params, data["claims"]),
+        "gen-stats.tex": "\n".join(stats_table(params, name, fig, data["stats"][name])
+                                   for name, fig in EXPERIMENTS),
+        "gen-params.tex": params_table(params),
+        "gen-boxman.tex": boxman_table(m, data["boxman_wvf"]),
+        "gen-cost.tex": cost(m, data["timings"]),
+    }
+    files["gen-results.tex"] = m.render()
+    return files

@@ -1,0 +1,143 @@
+"""Stage paper: write paper/generated/ from the results, then build paper/main.pdf with latexmk.
+
+The generated files (every number, comparison sentence and table the paper shows; see
+neatcomp.paper) are written and compiled in paper/build/; only when the PDF has built without
+an undefined reference or citation do paper/generated/ and paper/main.pdf replace the old ones.
+Figures are the pipeline's own figures/Fk.pdf. Without TeX the stage stops and says what to
+install.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import re
+import shutil
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pandas as pd
+import yaml
+
+from neatcomp.io import write_atomic
+from neatcomp.paper import EXPERIMENTS, render
+from stages.common import FIGURES, RESULTS, load_params
+
+PAPER = Path("paper")
+TOOLS = ("latexmk", "pdflatex", "bibtex")
+INSTALL_HINT = (
+    "the paper needs LaTeX: on Debian/Ubuntu run (as root; `make repro` does it for you)\n"
+    "  apt-get update && apt-get install -y --no-install-recommends latexmk "
+    "texlive-latex-recommended texlive-latex-extra texlive-fonts-recommended texlive-science\n"
+    "elsewhere install a TeX distribution with latexmk, pdflatex and bibtex "
+    "(TeX Live, MacTeX, MiKTeX).")
+# Fixed PDF dates and ID, so the same results give the same PDF bytes.
+SOURCE_DATE_EPOCH = "1798761600"  # 2027-01-01
+
+
+class PaperError(RuntimeError):
+    pass
+
+
+def read_data(params: dict, results: Path = RESULTS, figures: Path = FIGURES) -> dict:
+    """Everything neatcomp.paper.render needs, read from the results and figures folders."""
+    def csv(path):
+        return pd.read_csv(path, dtype={"setting": str})
+
+    def js(path):
+        return json.loads(Path(path).read_text())
+
+    stats = {name: csv(results / "stats" / f"{name}.csv") for name, _ in EXPERIMENTS}
+    tidy = {name: csv(results / "stats" / f"{name}_tests.csv") for name, _ in EXPERIMENTS}
+    timings = [js(p) for p in sorted((results / "timings").glob("*.json"))]
+    return {
+        "params": params, "stats": stats, "tidy": tidy,
+        "claims": js(results / "claims.json")["claims"],
+        "convergence": {env: js(results / "convergence" / f"{env}.json")
+                        for env in ("fr9", "fr13", "boxman")},
+        "symbolic": js(results / "symbolic.json"),
+        "boxman_wvf": {float(level): js(results / "metrics" / f"boxman_wvf_p{level}.json")
+                       for level in params["boxman"]["levels"]},
+        "figures": {fid: pd.read_csv(figures / f"{fid}.csv")
+                    for fid in ("F2", "F5", "F12", "F13")},
+        "timings": [t for t in timings if t["stage"] != "paper"],
+    }
+
+
+def check_log(log: str) -> None:
+    """Stop on anything a reader would see as ?? or [?]."""
+    bad = re.findall(r"^(?:LaTeX|Package natbib) Warning: (?:Reference|Citation) .*$", log,
+                     flags=re.M)
+    if bad or "There were undefined references" in log:
+        raise PaperError("undefined references or citations:\n  " + "\n  ".join(bad))
+
+
+def build(files: dict[str, str], source: Path, figures: Path, out: Path) -> Path:
+    """Compile source/main.tex with ``files`` as its generated inputs; on success they
+    replace out/generated and the PDF replaces out/main.pdf. Returns the PDF's path."""
+    check_tools()
+    source, figures, out = source.resolve(), figures.resolve(), out.resolve()
+    staging = out / "build"
+    generated = staging / "generated"
+    shutil.rmtree(generated, ignore_errors=True)
+    generated.mkdir(parents=True)
+    for name, text in files.items():
+        (generated / name).write_text(text)
+    env = {**os.environ, "SOURCE_DATE_EPOCH": SOURCE_DATE_EPOCH,
+           "TEXINPUTS": f"{generated}//:{figures}//:{source}//:",
+           "BIBINPUTS": f"{source}//:"}
+    cmd = ["latexmk", "-pdf", "-norc", "-interaction=nonstopmode", "-halt-on-error",
+           "-file-line-error", f"-outdir={staging}", "main.tex"]
+    proc = subprocess.run(cmd, cwd=source, env=env, capture_output=True, text=True)
+    log_path = staging / "main.log"
+    log = log_path.read_text(errors="replace") if log_path.exists() else ""
+    if proc.returncode != 0:
+        errors = [line for line in log.splitlines() if line.startswith(str(source)) or
+                  line.startswith("!")]
+        raise PaperError("latexmk failed (log: {}):\n{}".format(
+            log_path, "\n".join(errors[:20]) or proc.stdout[-3000:]))
+    check_log(log)
+    overfull = len(re.findall(r"^Overfull \\hbox", log, flags=re.M))
+    if overfull:
+        print(f"paper: {overfull} overfull boxes (see {log_path})", file=sys.stderr)
+    final = out / "generated"
+    old = out / ".generated.old"
+    shutil.rmtree(old, ignore_errors=True)
+    if final.exists():
+        final.rename(old)
+    generated.rename(final)
+    shutil.rmtree(old, ignore_errors=True)
+    pdf = out / "main.pdf"
+    write_atomic(pdf, (staging / "main.pdf").read_bytes())
+    return pdf
+
+
+def check_tools() -> None:
+    missing = [t for t in TOOLS if shutil.which(t) is None]
+    if missing:
+        raise PaperError(f"{', '.join(missing)} not found; {INSTALL_HINT}")
+
+
+def run(params: dict, results: Path = RESULTS, figures: Path = FIGURES, source: Path = PAPER,
+        out: Path = PAPER) -> Path:
+    check_tools()
+    return build(render(read_data(params, results, figures)), source, figures, out)
+
+
+def main():
+    load_params()  # validation: a bad key stops here with its name
+    with open("params.yaml") as f:
+        params = yaml.safe_load(f)
+    start = time.perf_counter()
+    try:
+        pdf = run(params)
+    except PaperError as err:
+        print(f"paper: {err}", file=sys.stderr)
+        raise SystemExit(1) from err
+    print(f"paper: wrote {pdf} in {time.perf_counter() - start:.1f} s")
+
+
+if __name__ == "__main__":
+    main()

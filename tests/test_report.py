@@ -1,0 +1,70 @@
+"""The LaTeX writers of the paper: numbers, directions and sentences follow the results."""
+
+import pytest
+
+from neatcomp.report import (
+    Macros,
+    comparison,
+    direction,
+    flatten,
+    num,
+    pvalue,
+    summary,
+    table,
+    tex_escape,
+    value_text,
+)
+
+
+def test_direction_follows_the_test_and_the_interval():
+    assert direction(0.01, 0.5) == "better"
+    assert direction(0.05, -1.0) == "better"  # the thesis test decides first
+    assert direction(0.9, -0.1) == "worse"
+    assert direction(0.9, 0.1) == "none"
+    assert direction(None, float("nan")) == "none"
+    assert comparison("worse", "min") == "is worse than min"
+    assert comparison("none", "max", plural=True) == "do not differ significantly from max"
+
+
+def test_numbers_and_pvalues():
+    assert num(-6.98516) == r"\num{-6.985}"
+    assert num(float("nan")) == "--"
+    assert pvalue(0.0004) == r"$<$\num{0.001}"
+    assert pvalue(0.0081) == r"\num{0.0081}"
+    assert pvalue(0.399) == r"\num{0.40}"
+    assert pvalue(None) == "--"
+
+
+def test_summary_sentences():
+    levels = [("15\\%", "worse"), ("30\\%", "none"), ("60\\%", "better")]
+    assert summary("The learned AND", "min", levels, "level") == (
+        "The learned AND beats min at 60\\%; is worse than min at 15\\%; does not differ "
+        "significantly from min at 30\\%.")
+    assert summary("The learned AND", "min", [("a", "worse"), ("b", "worse")], "level") == (
+        "The learned AND is worse than min at every level.")
+    assert summary("The two ANDs", "min", [("a", "none"), ("b", "none")], "level",
+                   plural=True) == "The two ANDs do not differ significantly from min at any level."
+    assert summary("The learned AND", "min", [("a", "none"), ("b", "worse")], "level") == (
+        "The learned AND beats min at no level; is worse than min at b; does not differ "
+        "significantly from min at a.")
+
+
+def test_macros_refuse_duplicates_and_tex_in_keys():
+    m = Macros()
+    m["and/0.6/mean"] = num(1.5)
+    with pytest.raises(KeyError):
+        m["and/0.6/mean"] = "2"
+    with pytest.raises(KeyError):
+        m["bad{key}"] = "1"
+    assert r"\resdef{and/0.6/mean}{\num{1.500}}" in m.render()
+
+
+def test_escape_flatten_and_tables():
+    assert tex_escape("fr9_slip05 50% #1") == r"fr9\_slip05 50\% \#1"
+    assert flatten({"a": {"b": 1, "c": {"d": [1, 2]}}, "e": {}}) == [
+        ("a.b", 1), ("a.c.d", [1, 2]), ("e", {})]
+    assert value_text([0.5, None, True]) == "[0.5, null, true]"
+    tex = table(["x", "y"], [["1", "2"]], "lr", "cap", "tab:x")
+    assert r"\toprule" in tex and r"1 & 2 \\" in tex and r"\label{tab:x}" in tex
+    long = table(["x"], [["1"]], "l", "cap", "tab:y", long=True)
+    assert r"\begin{longtable}{l}" in long and r"\endhead" in long
