@@ -54,7 +54,8 @@ def figure(params, fid: str):
         axis = np.linspace(sym["grid_min"], sym["grid_max"], 40)
         X, Y = np.meshgrid(axis, axis, indexing="ij")
         return F.operator_surface(axis, op(X, Y), np.minimum(X, Y), sym["expression"],
-                                  sym["r2"], "Learned AND vs min (exact 9x9 WVFs)")
+                                  sym["r2"], "Learned AND vs min (exact 9x9 WVFs); the best "
+                                  f"plane fits it with R² = {sym['linear_r2']:.4f}")
     if fid in ("F4", "F6", "F7"):
         name = {"F4": "and_optimality", "F6": "not_optimality", "F7": "or_optimality"}[fid]
         tidy, stats = _exp_data(name)

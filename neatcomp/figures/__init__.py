@@ -331,11 +331,14 @@ def source_bars(tidy: pd.DataFrame, stats: pd.DataFrame | None, title: str):
                         xytext=(0, 3), ha="center", fontsize=8)
     opt = summ[summ.operator == "optimal"]
     if len(opt):
-        ax.axhline(opt["mean"].iloc[0], color="black", ls="--", lw=1, label="optimal")
-        ax.legend(fontsize=7, loc="lower right")
+        top = opt["mean"].iloc[0]
+        ax.axhline(top, color="black", ls="--", lw=1, label="optimal")
+        # Head room above the optimum for the legend, clear of bars and error bars.
+        ax.set_ylim(top=max(top, float(summ["ci_hi"].max())) * 1.25)
+        ax.legend(fontsize=8, loc="upper right")
     ax.set_xticks(range(len(ops)))
     ax.set_xticklabels([f"{SOURCE_LABEL[o]}\n{int(round(steps.get(o, 0))):,} steps"
-                        for o in ops], fontsize=7)
+                        for o in ops], fontsize=8)
     ax.set_ylabel("mean return per episode")
     ax.set_title(title, fontsize=10)
     ax.grid(alpha=0.3, axis="y")
