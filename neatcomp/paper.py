@@ -359,8 +359,8 @@ def figure_macros(m: Macros, data: dict) -> None:
     m["F3/expression"] = r"\texttt{" + breakable + "}"
     m["F3/linear_r2"] = num(sym["linear_r2"])
     a, b, c = sym["linear_coef"]
-    m["F3/linear"] = rf"${a:.3f}\,x_0 {'+' if b >= 0 else '-'} {abs(b):.3f}\,x_1 " \
-                     rf"{'+' if c >= 0 else '-'} {abs(c):.3f}$"
+    m["F3/linear"] = rf"${a:.3f}\,\mathrm{{X0}} {'+' if b >= 0 else '-'} {abs(b):.3f}\," \
+                     rf"\mathrm{{X1}} {'+' if c >= 0 else '-'} {abs(c):.3f}$"
     m["F3/shape"] = ("follows a plane as closely as the expression does, so the min in it does "
                      "no work: this operator is a weighted sum of its inputs"
                      if sym["linear_r2"] >= 0.95 else
