@@ -194,21 +194,22 @@ def claims_table(params: dict, claims: list[dict]) -> str:
             ours, test, p = "--", "--", "--"
         else:
             ours = f"{num(c['mean_alt'])} vs {num(c['mean_fixed'])}"
-            test = "bootstrap CI" if kind == "equal" else TEST_NAMES.get(c["test"],
-                                                                         tex_escape(c["test"]))
-            p = pvalue(c["p"])
+            if kind == "equal":  # decided by the interval, not by a p-value
+                test, p = rf"$\Delta$ CI {_ci(c['diff_ci_lo'], c['diff_ci_hi'])}", "--"
+            else:
+                test, p = TEST_NAMES.get(c["test"], tex_escape(c["test"])), pvalue(c["p"])
         rows.append([tex_escape(c["claim"]) if first else "", c["figure"] if first else "",
                      tex_escape(c["statement"]) if first else "", setting, ours, test, p,
                      verdict])
     return table(["Claim", "Fig.", "Thesis statement", "Setting", "Ours (alt.\\ vs fixed)",
-                  "Test", "$p$", "Verdict"], rows, "llp{4.6cm}lllrl",
+                  "Test", "$p$", "Verdict"], rows, r"ll>{\raggedright\arraybackslash}p{3.9cm}lllrl",
                  "Each claim of the thesis' chapters 4 and 5 against our measurement. A "
                  "``beats'' claim is reproduced when the thesis test is significant "
                  r"($p \le 0.05$, one-sided), a ``no advantage'' claim when it is not, a "
                  r"``matches'' claim when the bootstrap 95\% CI of the difference contains 0; "
                  "the symbolic claim when $R^2 \\ge 0.95$, the expression uses min and a plane "
                  "fits worse ($R^2 < 0.95$).",
-                 "tab:claims", long=True, size=r"\footnotesize")
+                 "tab:claims", long=True, size=r"\footnotesize", colsep="3pt")
 
 
 def stats_table(params: dict, name: str, fig: str, stats: pd.DataFrame) -> str:
