@@ -728,6 +728,8 @@ stages:
     cmd: python -m stages.timed claims stages.claims
     deps:
     - stages/claims.py
+    - neatcomp/stats.py
+    - neatcomp/symbolic.py
     - results/stats
     - results/symbolic.json
     params:
@@ -744,6 +746,8 @@ stages:
     - stages/paper.py
     - neatcomp/paper.py
     - neatcomp/report.py
+    - neatcomp/stats.py
+    - neatcomp/symbolic.py
     - paper/main.tex
     - paper/refs.bib
     - figures

@@ -30,6 +30,7 @@ from neatcomp.report import (
     tex_escape,
     value_text,
 )
+from neatcomp.symbolic import ACCURATE_R2
 
 # Statistics tables in the order of the paper, with their figure.
 EXPERIMENTS = [
@@ -52,6 +53,7 @@ TITLES = {
 ORDER = ["learned", "zero_shot", "zero_shot_scaled", "boxman", "finetune", "boltzmann",
          "logsumexp", "mellowmax"]
 TEST_NAMES = {"t-test": "t", "mann-whitney": "MW"}
+OUTCOME = {"better": r"\textbf{better}", "worse": "worse", "none": "n.s."}
 
 
 def _key(*parts) -> str:
@@ -78,57 +80,63 @@ def _operator(op: str) -> str:
     return OPERATOR_NAMES.get(op, tex_escape(op))
 
 
-def _subject(experiment: str, composition: str, op: str) -> str:
+def _name(experiment: str, composition: str, op: str) -> str:
+    """"learned AND", "pooled learned NOT", "fine-tuned AND"."""
     pooled = "pooled " if experiment == "boxman_pool" else ""
-    return f"The {pooled}{_operator(op)} {composition.upper()}"
+    return f"{pooled}{_operator(op)} {composition.upper()}"
 
 
 def _fixed(composition: str) -> str:
     return FIXED_NAMES[composition]
 
 
+def _test(name: str) -> str:
+    return TEST_NAMES.get(name, tex_escape(name))
+
+
 def _ci(lo, hi) -> str:
     return f"[{num(lo)}, {num(hi)}]"
 
 
+def with_directions(stats: pd.DataFrame) -> pd.DataFrame:
+    """``stats`` with the ``direction`` of each comparison (report.direction)."""
+    return stats.assign(direction=[direction(p, hi) for p, hi in
+                                   zip(stats.p, stats.diff_ci_hi, strict=True)])
+
+
 def stats_macros(m: Macros, params: dict, name: str, stats: pd.DataFrame,
                  tidy: pd.DataFrame) -> None:
-    """Per comparison: means, CI, test, p, direction; per (composition, operator): a summary
-    sentence over settings; per (setting, composition): the optimum where it was measured."""
+    """Per comparison: means, CI, test, p, direction phrase; per (composition, operator): a
+    summary sentence over settings; per composition and per figure: the paragraph; per
+    (setting, composition): the optimum where it was measured. ``stats`` has directions."""
     unit = {"slip": "slip level", "nonviable": "setting"}.get(name, "level")
     prep = "under" if name == "nonviable" else "at"
     for row in stats.itertuples():
         k = _key(name, row.setting, row.composition, row.operator)
-        d = direction(row.p, row.diff_ci_hi)
         m[k + "/mean"] = num(row.mean)
         m[k + "/fixed"] = num(row.mean_fixed)
         m[k + "/diff"] = num(row.diff)
         m[k + "/diffci"] = _ci(row.diff_ci_lo, row.diff_ci_hi)
         m[k + "/test"] = tex_escape(row.test)
         m[k + "/p"] = pvalue(row.p)
-        m[k + "/dir"] = d
-        m[k + "/phrase"] = comparison(d, _fixed(row.composition))
-    for (comp, op), rows in stats.groupby(["composition", "operator"], sort=False):
-        pairs = [(setting_label(params, name, r.setting), direction(r.p, r.diff_ci_hi))
-                 for r in rows.itertuples()]
-        m[_key(name, comp, op, "summary")] = summary(_subject(name, comp, op), _fixed(comp),
-                                                     pairs, unit, prep)
+        m[k + "/dir"] = row.direction
+        m[k + "/phrase"] = comparison(row.direction, _fixed(row.composition))
     # The paragraph of a figure: per composition, the learned operator first, then the others,
     # operators with the same outcome at every setting in one sentence.
     texts = []
-    for comp in dict.fromkeys(stats.composition):
-        rows = stats[stats.composition == comp]
-        ops = sorted(dict.fromkeys(rows.operator),
-                     key=lambda op: ORDER.index(op) if op in ORDER else len(ORDER))
-        pattern = {op: tuple(direction(r.p, r.diff_ci_hi)
-                             for r in rows[rows.operator == op].itertuples()) for op in ops}
-        labels = [setting_label(params, name, r.setting)
-                  for r in rows[rows.operator == ops[0]].itertuples()]
+    for comp, rows in stats.groupby("composition", sort=False):
+        outcomes = {op: [(setting_label(params, name, r.setting), r.direction)
+                         for r in group.itertuples()]
+                    for op, group in rows.groupby("operator", sort=False)}
+        for op, pairs in outcomes.items():
+            m[_key(name, comp, op, "summary")] = summary("The " + _name(name, comp, op),
+                                                         _fixed(comp), pairs, unit, prep)
+        ops = sorted(outcomes, key=lambda op: ORDER.index(op) if op in ORDER else len(ORDER))
         sentences, done = [], set()
         for op in ops:
             if op in done:
                 continue
-            same = [o for o in ops if o not in done and pattern[o] == pattern[op]
+            same = [o for o in ops if o not in done and outcomes[o] == outcomes[op]
                     and (o == op or op != "learned" and o != "learned")]
             done.update(same)
             if len(same) == 1:
@@ -136,8 +144,8 @@ def stats_macros(m: Macros, params: dict, name: str, stats: pd.DataFrame,
             else:
                 subject = ("The " + join_words([_operator(o) for o in same]) + " "
                            + comp.upper() + "s")
-                pairs = zip(labels, pattern[op], strict=True)
-                sentences.append(summary(subject, _fixed(comp), pairs, unit, prep, plural=True))
+                sentences.append(summary(subject, _fixed(comp), outcomes[op], unit, prep,
+                                         plural=True))
         m[_key(name, comp, "text")] = " ".join(sentences)
         texts.append(m[_key(name, comp, "text")])
     m[_key(name, "text")] = " ".join(texts)
@@ -148,7 +156,7 @@ def stats_macros(m: Macros, params: dict, name: str, stats: pd.DataFrame,
 
 def summary_table(params: dict, stats: dict[str, pd.DataFrame]) -> str:
     """The headline comparisons of every figure: each learned (or transferred) operator
-    against the fixed one at every setting."""
+    against the fixed one at every setting (``stats`` with directions)."""
     rows = []
     for name, fig in EXPERIMENTS:
         df = stats[name]
@@ -156,14 +164,10 @@ def summary_table(params: dict, stats: dict[str, pd.DataFrame]) -> str:
                else ["learned"])
         for op in ops:
             for r in df[df.operator == op].itertuples():
-                label = f"{'pooled ' if name == 'boxman_pool' else ''}{_operator(op)} " \
-                        f"{r.composition.upper()} vs {_fixed(r.composition)}"
-                d = direction(r.p, r.diff_ci_hi)
+                label = f"{_name(name, r.composition, op)} vs {_fixed(r.composition)}"
                 rows.append([fig, label, setting_label(params, name, r.setting, True), num(r.mean),
                              num(r.mean_fixed), num(r.diff), _ci(r.diff_ci_lo, r.diff_ci_hi),
-                             TEST_NAMES.get(r.test, tex_escape(r.test)), pvalue(r.p),
-                             {"better": r"\textbf{better}", "worse": "worse",
-                              "none": "n.s."}[d]])
+                             _test(r.test), pvalue(r.p), OUTCOME[r.direction]])
     return table(["Fig.", "Comparison", "Setting", "Alt.", "Fixed", r"$\Delta$",
                   r"95\% CI of $\Delta$", "Test", "$p$", "Outcome"], rows,
                  "lllrrrrlrl", "Results summary: the headline comparison of each figure "
@@ -197,7 +201,7 @@ def claims_table(params: dict, claims: list[dict]) -> str:
             if kind == "equal":  # decided by the interval, not by a p-value
                 test, p = rf"$\Delta$ CI {_ci(c['diff_ci_lo'], c['diff_ci_hi'])}", "--"
             else:
-                test, p = TEST_NAMES.get(c["test"], tex_escape(c["test"])), pvalue(c["p"])
+                test, p = _test(c["test"]), pvalue(c["p"])
         rows.append([tex_escape(c["claim"]) if first else "", c["figure"] if first else "",
                      tex_escape(c["statement"]) if first else "", setting, ours, test, p,
                      verdict])
@@ -223,7 +227,7 @@ def stats_table(params: dict, name: str, fig: str, stats: pd.DataFrame) -> str:
                      _ci(first.fixed_ci_lo, first.fixed_ci_hi), "", "", "", "", ""])
         for r in group.itertuples():
             rows.append(["", "", _operator(r.operator), num(r.mean), _ci(r.ci_lo, r.ci_hi),
-                         num(r.diff), TEST_NAMES.get(r.test, tex_escape(r.test)), pvalue(r.p),
+                         num(r.diff), _test(r.test), pvalue(r.p),
                          pvalue(r.p_holm), pvalue(r.wilcoxon_p)])
     return table(["Setting", "Comp.", "Operator", "Mean", r"95\% CI", r"$\Delta$", "Test",
                   "$p$", "$p_\\text{Holm}$", "$p_\\text{W}$"], rows, "lllrrrlrrr",
@@ -364,7 +368,7 @@ def figure_macros(m: Macros, data: dict) -> None:
                      rf"\mathrm{{X1}} {'+' if c >= 0 else '-'} {abs(c):.3f}$"
     m["F3/shape"] = ("follows a plane as closely as the expression does, so the min in it does "
                      "no work: this operator is a weighted sum of its inputs"
-                     if sym["linear_r2"] >= 0.95 else
+                     if sym["linear_r2"] >= ACCURATE_R2 else
                      "leaves clearly more of the variance unexplained than the expression, so "
                      "the operator's kink matters")
     m["F3/thesis"] = r"\texttt{" + tex_escape(sym["thesis_expression"]) + "}"
@@ -404,14 +408,15 @@ def render(data: dict) -> dict[str, str]:
     convergence ({env: dict}), symbolic (dict), boxman_wvf ({level: dict}), figures
     ({Fk: DataFrame}), timings (list of dicts). Returns {file name: LaTeX}."""
     params = data["params"]
+    stats = {name: with_directions(df) for name, df in data["stats"].items()}
     m = Macros()
     setup_macros(m, params)
     figure_macros(m, data)
     for name, _fig in EXPERIMENTS:
-        stats_macros(m, params, name, data["stats"][name], data["tidy"][name])
+        stats_macros(m, params, name, stats[name], data["tidy"][name])
     claim_macros(m, data["claims"])
     files = {
-        "gen-summary.tex": summary_table(params, data["stats"]),
+        "gen-summary.tex": summary_table(params, stats),
         "gen-claims.tex": claims_table(params, data["claims"]),
         "gen-stats.tex": "\n".join(stats_table(params, name, fig, data["stats"][name])
                                    for name, fig in EXPERIMENTS),

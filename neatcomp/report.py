@@ -10,7 +10,7 @@ from __future__ import annotations
 import math
 from collections.abc import Iterable, Sequence
 
-ALPHA = 0.05
+from neatcomp.stats import ALPHA
 
 FIXED_NAMES = {"and": "min", "or": "max", "not": "the fixed negation"}
 OPERATOR_NAMES = {
@@ -81,11 +81,9 @@ def direction(p, diff_ci_hi, alpha: float = ALPHA) -> str:
 
 
 _PHRASES = {"better": "beats {}", "worse": "is worse than {}",
-            "none": "does not differ significantly from {}", "never": "beats {} at no {}",
-            "not": "does not beat {}"}
+            "none": "does not differ significantly from {}", "never": "beats {} at no {}"}
 _PLURAL = {"better": "beat {}", "worse": "are worse than {}",
-           "none": "do not differ significantly from {}", "never": "beat {} at no {}",
-           "not": "do not beat {}"}
+           "none": "do not differ significantly from {}", "never": "beat {} at no {}"}
 
 
 def comparison(direction_: str, fixed: str, plural: bool = False, unit: str = "") -> str:

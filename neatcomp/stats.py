@@ -22,6 +22,8 @@ import numpy as np
 from scipy import stats as sps
 
 ALPHA_NORMAL = 0.05
+ALPHA = 0.05
+"""Significance level of the thesis test: a comparison is significant when p <= ALPHA."""
 
 
 def mean_ci(x, confidence: float = 0.95) -> tuple[float, float, float]:
@@ -47,7 +49,7 @@ def marker(p: float) -> str:
         return "***"
     if p <= 0.01:
         return "**"
-    if p <= 0.05:
+    if p <= ALPHA:
         return "*"
     return "ns"
 

@@ -7,6 +7,8 @@ from dataclasses import dataclass
 import numpy as np
 
 FUNCTION_SET = ("add", "sub", "mul", "min", "max")
+ACCURATE_R2 = 0.95
+"""A fit explains the operator when R^2 >= this (the expression's, or a plane's)."""
 
 
 @dataclass(frozen=True)
@@ -55,6 +57,13 @@ def fit_operator(operator, q_values: np.ndarray, n_inputs: int = 2, points: int 
     coef, *_ = np.linalg.lstsq(design, y, rcond=None)
     return SymbolicFit(str(reg._program), r2, (axis,) * n_inputs, y, pred,
                        r_squared(y, design @ coef), tuple(float(c) for c in coef))
+
+
+def min_based(fit: dict) -> bool:
+    """Whether a fit summary (``r2``, ``expression``, ``linear_r2``) shows a min-based operator:
+    the expression is accurate, uses a min, and the min matters (a plane is not accurate)."""
+    return (fit["r2"] >= ACCURATE_R2 and "min" in fit["expression"]
+            and fit["linear_r2"] < ACCURATE_R2)
 
 
 def r_squared(y: np.ndarray, prediction: np.ndarray) -> float:

@@ -172,7 +172,8 @@ for fid, deps in FIG_DEPS.items():
     outs:''' + blist([f"figures/{fid}.pdf", f"figures/{fid}.png", f"figures/{fid}.csv"], 6) + "\n")
 out.append('''  claims:
     cmd: python -m stages.claims
-    deps:''' + blist(["stages/claims.py", "results/stats", "results/symbolic.json"], 6) + '''
+    deps:''' + blist(["stages/claims.py", "neatcomp/stats.py", "neatcomp/symbolic.py",
+                        "results/stats", "results/symbolic.json"], 6) + '''
     params:
       - experiments
     outs:
@@ -185,7 +186,8 @@ PARAM_SECTIONS = ["profile_name", "envs", "convergence", "wvf", "neat", "testing
                   "fitness_curve", "policies", "symbolic", "boxman", "transfer"]
 out.append('''  paper:
     cmd: python -m stages.paper
-    deps:''' + blist(["stages/paper.py", "neatcomp/paper.py", "neatcomp/report.py", "paper/main.tex",
+    deps:''' + blist(["stages/paper.py", "neatcomp/paper.py", "neatcomp/report.py",
+                        "neatcomp/stats.py", "neatcomp/symbolic.py", "paper/main.tex",
                         "paper/refs.bib", "figures", "results/stats", "results/claims.json",
                         "results/convergence", "results/symbolic.json", "results/metrics",
                         "results/timings"], 6) + '''

@@ -13,7 +13,8 @@ import json
 
 import pandas as pd
 
-from neatcomp.stats import compare
+from neatcomp.stats import ALPHA, compare
+from neatcomp.symbolic import min_based
 from stages.common import RESULTS, load_params, write_json, write_text
 
 # (id, thesis section, figure, experiment, composition, operator, settings or None = all,
@@ -68,16 +69,10 @@ CLAIMS = [
 
 def _verdict(kind: str, row) -> bool:
     if kind == "better":
-        return bool(row.p <= 0.05)
+        return bool(row.p <= ALPHA)
     if kind == "no_better":
-        return bool(row.p > 0.05)
+        return bool(row.p > ALPHA)
     return bool(row.diff_ci_lo <= 0.0 <= row.diff_ci_hi)
-
-
-def min_based(sym: dict) -> bool:
-    """C4.5 holds when the fit is accurate (R^2 >= 0.95), uses a min, and the min matters: the
-    best plane leaves at least 5% of the variance unexplained (linear R^2 < 0.95)."""
-    return sym["r2"] >= 0.95 and "min" in sym["expression"] and sym["linear_r2"] < 0.95
 
 
 def run(params) -> pd.DataFrame:

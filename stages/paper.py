@@ -19,7 +19,6 @@ import time
 from pathlib import Path
 
 import pandas as pd
-import yaml
 
 from neatcomp.io import write_atomic
 from neatcomp.paper import EXPERIMENTS, render
@@ -51,7 +50,6 @@ def read_data(params: dict, results: Path = RESULTS, figures: Path = FIGURES) ->
 
     stats = {name: csv(results / "stats" / f"{name}.csv") for name, _ in EXPERIMENTS}
     tidy = {name: csv(results / "stats" / f"{name}_tests.csv") for name, _ in EXPERIMENTS}
-    timings = [js(p) for p in sorted((results / "timings").glob("*.json"))]
     return {
         "params": params, "stats": stats, "tidy": tidy,
         "claims": js(results / "claims.json")["claims"],
@@ -62,7 +60,8 @@ def read_data(params: dict, results: Path = RESULTS, figures: Path = FIGURES) ->
                        for level in params["boxman"]["levels"]},
         "figures": {fid: pd.read_csv(figures / f"{fid}.csv")
                     for fid in ("F2", "F5", "F12", "F13")},
-        "timings": [t for t in timings if t["stage"] != "paper"],
+        # every stage but the paper, which is not timed
+        "timings": [js(p) for p in sorted((results / "timings").glob("*.json"))],
     }
 
 
@@ -76,8 +75,8 @@ def check_log(log: str) -> None:
 
 def build(files: dict[str, str], source: Path, figures: Path, out: Path) -> Path:
     """Compile source/main.tex with ``files`` as its generated inputs; on success they
-    replace out/generated and the PDF replaces out/main.pdf. Returns the PDF's path."""
-    check_tools()
+    replace out/generated and the PDF replaces out/main.pdf. Returns the PDF's path.
+    (``run`` has checked for the TeX tools before reading any result.)"""
     source, figures, out = source.resolve(), figures.resolve(), out.resolve()
     staging = out / "build"
     generated = staging / "generated"
@@ -127,9 +126,7 @@ def run(params: dict, results: Path = RESULTS, figures: Path = FIGURES, source: 
 
 
 def main():
-    load_params()  # validation: a bad key stops here with its name
-    with open("params.yaml") as f:
-        params = yaml.safe_load(f)
+    params = load_params().raw  # validated: a bad key stops here with its name
     start = time.perf_counter()
     try:
         pdf = run(params)
