@@ -30,6 +30,7 @@ import numpy as np
 
 from neatcomp.fitness import OperatorProblem
 from neatcomp.io import dvclive_logger, write_atomic
+from neatcomp.provenance import versions
 from neatcomp.operators.genome import SUPPORTED_AGGREGATIONS, compile_genome
 
 S4_ACTIVATIONS = ("sigmoid", "relu", "tanh", "sin", "softplus", "identity", "abs")
@@ -591,7 +592,7 @@ def learn_and_save(problem: OperatorProblem, params: NEATParams, seed: int, out:
     (out / "summary.json").unlink(missing_ok=True)
     meta = {**(meta or {}), "composition": problem.kind, "fitness": problem.fitness,
             "sampling": problem.sampling, "episodes": int(problem.episodes), "seed": int(seed),
-            "n_jobs": int(n_jobs), "neat": params.to_dict()}
+            "n_jobs": int(n_jobs), "neat": params.to_dict(), "versions": versions()}
     write_atomic(out / "run.json", json.dumps(meta, indent=2).encode())
     live = dvclive_logger(out / "dvclive")
 

@@ -16,6 +16,7 @@ from pathlib import Path
 import numpy as np
 
 from neatcomp.io import write_atomic
+from neatcomp.provenance import versions
 from neatcomp.tasks import Compositions, base_rows, bound_rows, compositions
 
 
@@ -63,9 +64,11 @@ class WVFSet:
 
     def save(self, path) -> None:
         """Write atomically (a temporary file, then a rename) and byte for byte
-        reproducibly: numpy's own ``savez`` stamps the current time into the zip."""
+        reproducibly: numpy's own ``savez`` stamps the current time into the zip. The
+        metadata gains the package versions that computed the set, unless it has them."""
+        meta = {"versions": versions(), **self.meta}
         arrays = {"q": self.q, "desired": self.desired, "goals": self.goals,
-                  "meta": np.array(json.dumps(self.meta, sort_keys=True))}
+                  "meta": np.array(json.dumps(meta, sort_keys=True))}
         buf = io.BytesIO()
         with zipfile.ZipFile(buf, "w", zipfile.ZIP_DEFLATED) as zf:
             for name, arr in arrays.items():
