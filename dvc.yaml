@@ -1,6 +1,7 @@
-# neatcomp pipeline, written by scripts/gen_dvc_yaml.py (edit there). Params: params.yaml
-# (= the default Hydra profile in conf/). Stage names: KIND_EXPERIMENT@SETTING-... ; outputs
-# under results/, figures/ and paper/; every stage's cost under results/timings/.
+# neatcomp pipeline, written by `python -m stages.dvcgen` from params.yaml's experiments,
+# stages/pipeline.py (figures, tables, claims) and stages/paths.py; edit those, not this file.
+# Stage names: KIND_EXPERIMENT@SETTING-...; outputs under results/, figures/ and paper/.
+# shape: {"envs": ["fr13", "fr9", "fr9_nonviable", "fr9_slip05", "fr9_slip10", "fr9_slip15", "fr9_slip20", "fr9_slip25"], "experiments": {"and_optimality": {"approximations": true, "axis": "optimality", "env": "fr9", "own_neat": false}, "boxman": {"approximations": false, "axis": "optimality", "env": "boxman", "own_neat": true}, "large": {"approximations": true, "axis": "optimality", "env": "fr13", "own_neat": false}, "nonviable": {"approximations": true, "axis": "env", "env": "fr9", "own_neat": false}, "not_optimality": {"approximations": false, "axis": "optimality", "env": "fr9", "own_neat": false}, "or_optimality": {"approximations": true, "axis": "optimality", "env": "fr9", "own_neat": false}, "slip": {"approximations": true, "axis": "env", "env": "fr9", "own_neat": false}}, "learned": ["fr13", "fr9"], "neat": ["activation_default", "activation_mutate_rate", "activations", "aggregation_mutate_rate", "aggregations", "bias_init_stdev", "bias_mutate_power", "bias_mutate_rate", "bias_replace_rate", "compatibility_disjoint_coefficient", "compatibility_threshold", "compatibility_weight_coefficient", "conn_add_prob", "conn_delete_prob", "elitism", "enabled_mutate_rate", "episodes", "generations", "initial_connection", "max_stagnation", "min_species_size", "node_add_prob", "node_delete_prob", "num_hidden", "population", "response_mutate_power", "response_mutate_rate", "sampling", "species_elitism", "survival_threshold", "value_limit", "weight_init_stdev", "weight_mutate_power", "weight_mutate_rate", "weight_replace_rate"]}
 stages:
   convergence:
     foreach:
@@ -9,12 +10,26 @@ stages:
     do:
       cmd: python -m stages.timed convergence@${item} stages.convergence --env ${item}
       deps:
-      - stages/convergence.py
-      - neatcomp/wvf/tabular.py
-      - neatcomp/wvf/defaults.py
+      - neatcomp/__init__.py
+      - neatcomp/config.py
+      - neatcomp/envs/__init__.py
+      - neatcomp/envs/boxman.py
       - neatcomp/envs/fourrooms.py
       - neatcomp/envs/grid.py
+      - neatcomp/hyper.py
+      - neatcomp/io.py
       - neatcomp/mdp.py
+      - neatcomp/provenance.py
+      - neatcomp/tasks.py
+      - neatcomp/wvf/__init__.py
+      - neatcomp/wvf/defaults.py
+      - neatcomp/wvf/store.py
+      - neatcomp/wvf/tabular.py
+      - stages/__init__.py
+      - stages/common.py
+      - stages/convergence.py
+      - stages/paths.py
+      - stages/shape.py
       params:
       - envs.${item}
       - convergence.seed
@@ -30,13 +45,26 @@ stages:
       level: ${wvf.fr9.levels}
     cmd: python -m stages.timed wvf_fr9@${item.level} stages.wvf --env fr9 --level ${item.level}
     deps:
-    - stages/wvf.py
-    - neatcomp/wvf/tabular.py
-    - neatcomp/wvf/defaults.py
-    - neatcomp/wvf/store.py
+    - neatcomp/__init__.py
+    - neatcomp/config.py
+    - neatcomp/envs/__init__.py
+    - neatcomp/envs/boxman.py
     - neatcomp/envs/fourrooms.py
     - neatcomp/envs/grid.py
+    - neatcomp/hyper.py
+    - neatcomp/io.py
     - neatcomp/mdp.py
+    - neatcomp/provenance.py
+    - neatcomp/tasks.py
+    - neatcomp/wvf/__init__.py
+    - neatcomp/wvf/defaults.py
+    - neatcomp/wvf/store.py
+    - neatcomp/wvf/tabular.py
+    - stages/__init__.py
+    - stages/common.py
+    - stages/paths.py
+    - stages/shape.py
+    - stages/wvf.py
     - results/convergence/fr9.json
     params:
     - envs.fr9
@@ -49,13 +77,26 @@ stages:
       level: ${wvf.fr13.levels}
     cmd: python -m stages.timed wvf_fr13@${item.level} stages.wvf --env fr13 --level ${item.level}
     deps:
-    - stages/wvf.py
-    - neatcomp/wvf/tabular.py
-    - neatcomp/wvf/defaults.py
-    - neatcomp/wvf/store.py
+    - neatcomp/__init__.py
+    - neatcomp/config.py
+    - neatcomp/envs/__init__.py
+    - neatcomp/envs/boxman.py
     - neatcomp/envs/fourrooms.py
     - neatcomp/envs/grid.py
+    - neatcomp/hyper.py
+    - neatcomp/io.py
     - neatcomp/mdp.py
+    - neatcomp/provenance.py
+    - neatcomp/tasks.py
+    - neatcomp/wvf/__init__.py
+    - neatcomp/wvf/defaults.py
+    - neatcomp/wvf/store.py
+    - neatcomp/wvf/tabular.py
+    - stages/__init__.py
+    - stages/common.py
+    - stages/paths.py
+    - stages/shape.py
+    - stages/wvf.py
     - results/convergence/fr13.json
     params:
     - envs.fr13
@@ -68,11 +109,25 @@ stages:
     do:
       cmd: python -m stages.timed wvf_exact@${item} stages.wvf_exact --env ${item}
       deps:
-      - stages/wvf_exact.py
-      - neatcomp/wvf/store.py
+      - neatcomp/__init__.py
+      - neatcomp/config.py
+      - neatcomp/envs/__init__.py
+      - neatcomp/envs/boxman.py
       - neatcomp/envs/fourrooms.py
       - neatcomp/envs/grid.py
+      - neatcomp/hyper.py
+      - neatcomp/io.py
       - neatcomp/mdp.py
+      - neatcomp/provenance.py
+      - neatcomp/tasks.py
+      - neatcomp/wvf/__init__.py
+      - neatcomp/wvf/store.py
+      - neatcomp/wvf/tabular.py
+      - stages/__init__.py
+      - stages/common.py
+      - stages/paths.py
+      - stages/shape.py
+      - stages/wvf_exact.py
       params:
       - envs.${item}
       outs:
@@ -81,13 +136,26 @@ stages:
   boxman_convergence:
     cmd: python -m stages.timed boxman_convergence stages.boxman_convergence
     deps:
-    - stages/boxman_convergence.py
+    - neatcomp/__init__.py
+    - neatcomp/config.py
+    - neatcomp/envs/__init__.py
     - neatcomp/envs/boxman.py
-    - neatcomp/envs/grid.py
     - neatcomp/envs/fourrooms.py
+    - neatcomp/envs/grid.py
+    - neatcomp/hyper.py
+    - neatcomp/io.py
     - neatcomp/mdp.py
+    - neatcomp/provenance.py
+    - neatcomp/tasks.py
+    - neatcomp/wvf/__init__.py
     - neatcomp/wvf/deep.py
+    - neatcomp/wvf/store.py
     - neatcomp/wvf/tabular.py
+    - stages/__init__.py
+    - stages/boxman_convergence.py
+    - stages/common.py
+    - stages/paths.py
+    - stages/shape.py
     params:
     - boxman.dqn
     - boxman.convergence
@@ -101,13 +169,26 @@ stages:
     do:
       cmd: python -m stages.timed wvf_boxman@${item} stages.wvf_boxman --level ${item}
       deps:
-      - stages/wvf_boxman.py
+      - neatcomp/__init__.py
+      - neatcomp/config.py
+      - neatcomp/envs/__init__.py
       - neatcomp/envs/boxman.py
-      - neatcomp/envs/grid.py
       - neatcomp/envs/fourrooms.py
+      - neatcomp/envs/grid.py
+      - neatcomp/hyper.py
+      - neatcomp/io.py
       - neatcomp/mdp.py
+      - neatcomp/provenance.py
+      - neatcomp/tasks.py
+      - neatcomp/wvf/__init__.py
       - neatcomp/wvf/deep.py
+      - neatcomp/wvf/store.py
       - neatcomp/wvf/tabular.py
+      - stages/__init__.py
+      - stages/common.py
+      - stages/paths.py
+      - stages/shape.py
+      - stages/wvf_boxman.py
       - results/convergence/boxman.json
       params:
       - boxman.dqn
@@ -120,14 +201,26 @@ stages:
     do:
       cmd: python -m stages.timed tabulate_boxman@${item} stages.tabulate_boxman --level ${item}
       deps:
-      - stages/tabulate_boxman.py
-      - neatcomp/wvf/store.py
+      - neatcomp/__init__.py
+      - neatcomp/config.py
+      - neatcomp/envs/__init__.py
       - neatcomp/envs/boxman.py
-      - neatcomp/envs/grid.py
       - neatcomp/envs/fourrooms.py
+      - neatcomp/envs/grid.py
+      - neatcomp/hyper.py
+      - neatcomp/io.py
       - neatcomp/mdp.py
+      - neatcomp/provenance.py
+      - neatcomp/tasks.py
+      - neatcomp/wvf/__init__.py
       - neatcomp/wvf/deep.py
+      - neatcomp/wvf/store.py
       - neatcomp/wvf/tabular.py
+      - stages/__init__.py
+      - stages/common.py
+      - stages/paths.py
+      - stages/shape.py
+      - stages/tabulate_boxman.py
       - results/boxman/nets/p${item}
       params:
       - boxman.seeds
@@ -146,17 +239,40 @@ stages:
       stages.operator --experiment and_optimality --setting ${item.setting} --composition ${item.composition}
       --run ${item.run}
     deps:
-    - stages/operator.py
+    - neatcomp/__init__.py
+    - neatcomp/config.py
+    - neatcomp/envs/__init__.py
+    - neatcomp/envs/boxman.py
+    - neatcomp/envs/fourrooms.py
+    - neatcomp/envs/grid.py
+    - neatcomp/evaluate.py
     - neatcomp/evolve.py
     - neatcomp/fitness.py
-    - neatcomp/evaluate.py
-    - neatcomp/operators
+    - neatcomp/hyper.py
+    - neatcomp/io.py
     - neatcomp/mdp.py
+    - neatcomp/operators/__init__.py
+    - neatcomp/operators/_libm.c
+    - neatcomp/operators/approx.py
+    - neatcomp/operators/fixed.py
+    - neatcomp/operators/genome.py
+    - neatcomp/operators/registry.py
+    - neatcomp/provenance.py
+    - neatcomp/tasks.py
+    - neatcomp/wvf/__init__.py
+    - neatcomp/wvf/store.py
+    - stages/__init__.py
+    - stages/common.py
+    - stages/operator.py
+    - stages/paths.py
+    - stages/shape.py
     - results/wvf/fr9/p${item.setting}/s${item.run}.npz
     params:
-    - neat
-    - testing.validation_episodes
+    - experiments.and_optimality.axis
+    - experiments.and_optimality.env
     - experiments.and_optimality.fitness
+    - testing.validation_episodes
+    - neat
     outs:
     - results/operators/and_optimality/${item.setting}/${item.composition}/run${item.run}
     - results/timings/operator_and_optimality@${item.setting}-${item.composition}-${item.run}.json
@@ -166,16 +282,45 @@ stages:
       cmd: python -m stages.timed test_and_optimality@${item} stages.test --experiment and_optimality
         --setting ${item}
       deps:
-      - stages/test.py
+      - neatcomp/__init__.py
+      - neatcomp/config.py
+      - neatcomp/envs/__init__.py
+      - neatcomp/envs/boxman.py
+      - neatcomp/envs/fourrooms.py
+      - neatcomp/envs/grid.py
       - neatcomp/evaluate.py
-      - neatcomp/operators
+      - neatcomp/evolve.py
+      - neatcomp/fitness.py
+      - neatcomp/hyper.py
+      - neatcomp/io.py
+      - neatcomp/mdp.py
+      - neatcomp/operators/__init__.py
+      - neatcomp/operators/_libm.c
+      - neatcomp/operators/approx.py
+      - neatcomp/operators/fixed.py
+      - neatcomp/operators/genome.py
+      - neatcomp/operators/registry.py
+      - neatcomp/provenance.py
+      - neatcomp/tasks.py
+      - neatcomp/wvf/__init__.py
+      - neatcomp/wvf/store.py
+      - stages/__init__.py
+      - stages/common.py
+      - stages/paths.py
+      - stages/shape.py
+      - stages/test.py
       - results/wvf/fr9/p${item}
       - results/operators/and_optimality/${item}
       params:
-      - testing
-      - neat.episodes
+      - experiments.and_optimality.axis
+      - experiments.and_optimality.env
+      - experiments.and_optimality.compositions
+      - experiments.and_optimality.runs
+      - experiments.and_optimality.approximations
+      - testing.episodes
+      - experiments.and_optimality.fitness
       - neat.sampling
-      - experiments.and_optimality
+      - neat.episodes
       outs:
       - results/tests/and_optimality/${item}
       - results/timings/test_and_optimality@${item}.json
@@ -188,17 +333,40 @@ stages:
       stages.operator --experiment not_optimality --setting ${item.setting} --composition ${item.composition}
       --run ${item.run}
     deps:
-    - stages/operator.py
+    - neatcomp/__init__.py
+    - neatcomp/config.py
+    - neatcomp/envs/__init__.py
+    - neatcomp/envs/boxman.py
+    - neatcomp/envs/fourrooms.py
+    - neatcomp/envs/grid.py
+    - neatcomp/evaluate.py
     - neatcomp/evolve.py
     - neatcomp/fitness.py
-    - neatcomp/evaluate.py
-    - neatcomp/operators
+    - neatcomp/hyper.py
+    - neatcomp/io.py
     - neatcomp/mdp.py
+    - neatcomp/operators/__init__.py
+    - neatcomp/operators/_libm.c
+    - neatcomp/operators/approx.py
+    - neatcomp/operators/fixed.py
+    - neatcomp/operators/genome.py
+    - neatcomp/operators/registry.py
+    - neatcomp/provenance.py
+    - neatcomp/tasks.py
+    - neatcomp/wvf/__init__.py
+    - neatcomp/wvf/store.py
+    - stages/__init__.py
+    - stages/common.py
+    - stages/operator.py
+    - stages/paths.py
+    - stages/shape.py
     - results/wvf/fr9/p${item.setting}/s${item.run}.npz
     params:
-    - neat
-    - testing.validation_episodes
+    - experiments.not_optimality.axis
+    - experiments.not_optimality.env
     - experiments.not_optimality.fitness
+    - testing.validation_episodes
+    - neat
     outs:
     - results/operators/not_optimality/${item.setting}/${item.composition}/run${item.run}
     - results/timings/operator_not_optimality@${item.setting}-${item.composition}-${item.run}.json
@@ -208,16 +376,42 @@ stages:
       cmd: python -m stages.timed test_not_optimality@${item} stages.test --experiment not_optimality
         --setting ${item}
       deps:
-      - stages/test.py
+      - neatcomp/__init__.py
+      - neatcomp/config.py
+      - neatcomp/envs/__init__.py
+      - neatcomp/envs/boxman.py
+      - neatcomp/envs/fourrooms.py
+      - neatcomp/envs/grid.py
       - neatcomp/evaluate.py
-      - neatcomp/operators
+      - neatcomp/evolve.py
+      - neatcomp/fitness.py
+      - neatcomp/hyper.py
+      - neatcomp/io.py
+      - neatcomp/mdp.py
+      - neatcomp/operators/__init__.py
+      - neatcomp/operators/_libm.c
+      - neatcomp/operators/approx.py
+      - neatcomp/operators/fixed.py
+      - neatcomp/operators/genome.py
+      - neatcomp/operators/registry.py
+      - neatcomp/provenance.py
+      - neatcomp/tasks.py
+      - neatcomp/wvf/__init__.py
+      - neatcomp/wvf/store.py
+      - stages/__init__.py
+      - stages/common.py
+      - stages/paths.py
+      - stages/shape.py
+      - stages/test.py
       - results/wvf/fr9/p${item}
       - results/operators/not_optimality/${item}
       params:
-      - testing
-      - neat.episodes
-      - neat.sampling
-      - experiments.not_optimality
+      - experiments.not_optimality.axis
+      - experiments.not_optimality.env
+      - experiments.not_optimality.compositions
+      - experiments.not_optimality.runs
+      - experiments.not_optimality.approximations
+      - testing.episodes
       outs:
       - results/tests/not_optimality/${item}
       - results/timings/test_not_optimality@${item}.json
@@ -230,17 +424,40 @@ stages:
       stages.operator --experiment or_optimality --setting ${item.setting} --composition ${item.composition}
       --run ${item.run}
     deps:
-    - stages/operator.py
+    - neatcomp/__init__.py
+    - neatcomp/config.py
+    - neatcomp/envs/__init__.py
+    - neatcomp/envs/boxman.py
+    - neatcomp/envs/fourrooms.py
+    - neatcomp/envs/grid.py
+    - neatcomp/evaluate.py
     - neatcomp/evolve.py
     - neatcomp/fitness.py
-    - neatcomp/evaluate.py
-    - neatcomp/operators
+    - neatcomp/hyper.py
+    - neatcomp/io.py
     - neatcomp/mdp.py
+    - neatcomp/operators/__init__.py
+    - neatcomp/operators/_libm.c
+    - neatcomp/operators/approx.py
+    - neatcomp/operators/fixed.py
+    - neatcomp/operators/genome.py
+    - neatcomp/operators/registry.py
+    - neatcomp/provenance.py
+    - neatcomp/tasks.py
+    - neatcomp/wvf/__init__.py
+    - neatcomp/wvf/store.py
+    - stages/__init__.py
+    - stages/common.py
+    - stages/operator.py
+    - stages/paths.py
+    - stages/shape.py
     - results/wvf/fr9/p${item.setting}/s${item.run}.npz
     params:
-    - neat
-    - testing.validation_episodes
+    - experiments.or_optimality.axis
+    - experiments.or_optimality.env
     - experiments.or_optimality.fitness
+    - testing.validation_episodes
+    - neat
     outs:
     - results/operators/or_optimality/${item.setting}/${item.composition}/run${item.run}
     - results/timings/operator_or_optimality@${item.setting}-${item.composition}-${item.run}.json
@@ -250,16 +467,45 @@ stages:
       cmd: python -m stages.timed test_or_optimality@${item} stages.test --experiment or_optimality --setting
         ${item}
       deps:
-      - stages/test.py
+      - neatcomp/__init__.py
+      - neatcomp/config.py
+      - neatcomp/envs/__init__.py
+      - neatcomp/envs/boxman.py
+      - neatcomp/envs/fourrooms.py
+      - neatcomp/envs/grid.py
       - neatcomp/evaluate.py
-      - neatcomp/operators
+      - neatcomp/evolve.py
+      - neatcomp/fitness.py
+      - neatcomp/hyper.py
+      - neatcomp/io.py
+      - neatcomp/mdp.py
+      - neatcomp/operators/__init__.py
+      - neatcomp/operators/_libm.c
+      - neatcomp/operators/approx.py
+      - neatcomp/operators/fixed.py
+      - neatcomp/operators/genome.py
+      - neatcomp/operators/registry.py
+      - neatcomp/provenance.py
+      - neatcomp/tasks.py
+      - neatcomp/wvf/__init__.py
+      - neatcomp/wvf/store.py
+      - stages/__init__.py
+      - stages/common.py
+      - stages/paths.py
+      - stages/shape.py
+      - stages/test.py
       - results/wvf/fr9/p${item}
       - results/operators/or_optimality/${item}
       params:
-      - testing
-      - neat.episodes
+      - experiments.or_optimality.axis
+      - experiments.or_optimality.env
+      - experiments.or_optimality.compositions
+      - experiments.or_optimality.runs
+      - experiments.or_optimality.approximations
+      - testing.episodes
+      - experiments.or_optimality.fitness
       - neat.sampling
-      - experiments.or_optimality
+      - neat.episodes
       outs:
       - results/tests/or_optimality/${item}
       - results/timings/test_or_optimality@${item}.json
@@ -271,17 +517,40 @@ stages:
     cmd: python -m stages.timed operator_large@${item.setting}-${item.composition}-${item.run} stages.operator
       --experiment large --setting ${item.setting} --composition ${item.composition} --run ${item.run}
     deps:
-    - stages/operator.py
+    - neatcomp/__init__.py
+    - neatcomp/config.py
+    - neatcomp/envs/__init__.py
+    - neatcomp/envs/boxman.py
+    - neatcomp/envs/fourrooms.py
+    - neatcomp/envs/grid.py
+    - neatcomp/evaluate.py
     - neatcomp/evolve.py
     - neatcomp/fitness.py
-    - neatcomp/evaluate.py
-    - neatcomp/operators
+    - neatcomp/hyper.py
+    - neatcomp/io.py
     - neatcomp/mdp.py
+    - neatcomp/operators/__init__.py
+    - neatcomp/operators/_libm.c
+    - neatcomp/operators/approx.py
+    - neatcomp/operators/fixed.py
+    - neatcomp/operators/genome.py
+    - neatcomp/operators/registry.py
+    - neatcomp/provenance.py
+    - neatcomp/tasks.py
+    - neatcomp/wvf/__init__.py
+    - neatcomp/wvf/store.py
+    - stages/__init__.py
+    - stages/common.py
+    - stages/operator.py
+    - stages/paths.py
+    - stages/shape.py
     - results/wvf/fr13/p${item.setting}/s${item.run}.npz
     params:
-    - neat
-    - testing.validation_episodes
+    - experiments.large.axis
+    - experiments.large.env
     - experiments.large.fitness
+    - testing.validation_episodes
+    - neat
     outs:
     - results/operators/large/${item.setting}/${item.composition}/run${item.run}
     - results/timings/operator_large@${item.setting}-${item.composition}-${item.run}.json
@@ -290,16 +559,45 @@ stages:
     do:
       cmd: python -m stages.timed test_large@${item} stages.test --experiment large --setting ${item}
       deps:
-      - stages/test.py
+      - neatcomp/__init__.py
+      - neatcomp/config.py
+      - neatcomp/envs/__init__.py
+      - neatcomp/envs/boxman.py
+      - neatcomp/envs/fourrooms.py
+      - neatcomp/envs/grid.py
       - neatcomp/evaluate.py
-      - neatcomp/operators
+      - neatcomp/evolve.py
+      - neatcomp/fitness.py
+      - neatcomp/hyper.py
+      - neatcomp/io.py
+      - neatcomp/mdp.py
+      - neatcomp/operators/__init__.py
+      - neatcomp/operators/_libm.c
+      - neatcomp/operators/approx.py
+      - neatcomp/operators/fixed.py
+      - neatcomp/operators/genome.py
+      - neatcomp/operators/registry.py
+      - neatcomp/provenance.py
+      - neatcomp/tasks.py
+      - neatcomp/wvf/__init__.py
+      - neatcomp/wvf/store.py
+      - stages/__init__.py
+      - stages/common.py
+      - stages/paths.py
+      - stages/shape.py
+      - stages/test.py
       - results/wvf/fr13/p${item}
       - results/operators/large/${item}
       params:
-      - testing
-      - neat.episodes
+      - experiments.large.axis
+      - experiments.large.env
+      - experiments.large.compositions
+      - experiments.large.runs
+      - experiments.large.approximations
+      - testing.episodes
+      - experiments.large.fitness
       - neat.sampling
-      - experiments.large
+      - neat.episodes
       outs:
       - results/tests/large/${item}
       - results/timings/test_large@${item}.json
@@ -311,17 +609,40 @@ stages:
     cmd: python -m stages.timed operator_slip@${item.setting}-${item.composition}-${item.run} stages.operator
       --experiment slip --setting ${item.setting} --composition ${item.composition} --run ${item.run}
     deps:
-    - stages/operator.py
+    - neatcomp/__init__.py
+    - neatcomp/config.py
+    - neatcomp/envs/__init__.py
+    - neatcomp/envs/boxman.py
+    - neatcomp/envs/fourrooms.py
+    - neatcomp/envs/grid.py
+    - neatcomp/evaluate.py
     - neatcomp/evolve.py
     - neatcomp/fitness.py
-    - neatcomp/evaluate.py
-    - neatcomp/operators
+    - neatcomp/hyper.py
+    - neatcomp/io.py
     - neatcomp/mdp.py
+    - neatcomp/operators/__init__.py
+    - neatcomp/operators/_libm.c
+    - neatcomp/operators/approx.py
+    - neatcomp/operators/fixed.py
+    - neatcomp/operators/genome.py
+    - neatcomp/operators/registry.py
+    - neatcomp/provenance.py
+    - neatcomp/tasks.py
+    - neatcomp/wvf/__init__.py
+    - neatcomp/wvf/store.py
+    - stages/__init__.py
+    - stages/common.py
+    - stages/operator.py
+    - stages/paths.py
+    - stages/shape.py
     - results/wvf_exact/${item.setting}.npz
     params:
-    - neat
-    - testing.validation_episodes
+    - experiments.slip.axis
+    - experiments.slip.env
     - experiments.slip.fitness
+    - testing.validation_episodes
+    - neat
     outs:
     - results/operators/slip/${item.setting}/${item.composition}/run${item.run}
     - results/timings/operator_slip@${item.setting}-${item.composition}-${item.run}.json
@@ -330,16 +651,45 @@ stages:
     do:
       cmd: python -m stages.timed test_slip@${item} stages.test --experiment slip --setting ${item}
       deps:
-      - stages/test.py
+      - neatcomp/__init__.py
+      - neatcomp/config.py
+      - neatcomp/envs/__init__.py
+      - neatcomp/envs/boxman.py
+      - neatcomp/envs/fourrooms.py
+      - neatcomp/envs/grid.py
       - neatcomp/evaluate.py
-      - neatcomp/operators
+      - neatcomp/evolve.py
+      - neatcomp/fitness.py
+      - neatcomp/hyper.py
+      - neatcomp/io.py
+      - neatcomp/mdp.py
+      - neatcomp/operators/__init__.py
+      - neatcomp/operators/_libm.c
+      - neatcomp/operators/approx.py
+      - neatcomp/operators/fixed.py
+      - neatcomp/operators/genome.py
+      - neatcomp/operators/registry.py
+      - neatcomp/provenance.py
+      - neatcomp/tasks.py
+      - neatcomp/wvf/__init__.py
+      - neatcomp/wvf/store.py
+      - stages/__init__.py
+      - stages/common.py
+      - stages/paths.py
+      - stages/shape.py
+      - stages/test.py
       - results/wvf_exact/${item}.npz
       - results/operators/slip/${item}
       params:
-      - testing
-      - neat.episodes
+      - experiments.slip.axis
+      - experiments.slip.env
+      - experiments.slip.compositions
+      - experiments.slip.runs
+      - experiments.slip.approximations
+      - testing.episodes
+      - experiments.slip.fitness
       - neat.sampling
-      - experiments.slip
+      - neat.episodes
       outs:
       - results/tests/slip/${item}
       - results/timings/test_slip@${item}.json
@@ -351,17 +701,40 @@ stages:
     cmd: python -m stages.timed operator_nonviable@${item.setting}-${item.composition}-${item.run} stages.operator
       --experiment nonviable --setting ${item.setting} --composition ${item.composition} --run ${item.run}
     deps:
-    - stages/operator.py
+    - neatcomp/__init__.py
+    - neatcomp/config.py
+    - neatcomp/envs/__init__.py
+    - neatcomp/envs/boxman.py
+    - neatcomp/envs/fourrooms.py
+    - neatcomp/envs/grid.py
+    - neatcomp/evaluate.py
     - neatcomp/evolve.py
     - neatcomp/fitness.py
-    - neatcomp/evaluate.py
-    - neatcomp/operators
+    - neatcomp/hyper.py
+    - neatcomp/io.py
     - neatcomp/mdp.py
+    - neatcomp/operators/__init__.py
+    - neatcomp/operators/_libm.c
+    - neatcomp/operators/approx.py
+    - neatcomp/operators/fixed.py
+    - neatcomp/operators/genome.py
+    - neatcomp/operators/registry.py
+    - neatcomp/provenance.py
+    - neatcomp/tasks.py
+    - neatcomp/wvf/__init__.py
+    - neatcomp/wvf/store.py
+    - stages/__init__.py
+    - stages/common.py
+    - stages/operator.py
+    - stages/paths.py
+    - stages/shape.py
     - results/wvf_exact/${item.setting}.npz
     params:
-    - neat
-    - testing.validation_episodes
+    - experiments.nonviable.axis
+    - experiments.nonviable.env
     - experiments.nonviable.fitness
+    - testing.validation_episodes
+    - neat
     outs:
     - results/operators/nonviable/${item.setting}/${item.composition}/run${item.run}
     - results/timings/operator_nonviable@${item.setting}-${item.composition}-${item.run}.json
@@ -371,16 +744,45 @@ stages:
       cmd: python -m stages.timed test_nonviable@${item} stages.test --experiment nonviable --setting
         ${item}
       deps:
-      - stages/test.py
+      - neatcomp/__init__.py
+      - neatcomp/config.py
+      - neatcomp/envs/__init__.py
+      - neatcomp/envs/boxman.py
+      - neatcomp/envs/fourrooms.py
+      - neatcomp/envs/grid.py
       - neatcomp/evaluate.py
-      - neatcomp/operators
+      - neatcomp/evolve.py
+      - neatcomp/fitness.py
+      - neatcomp/hyper.py
+      - neatcomp/io.py
+      - neatcomp/mdp.py
+      - neatcomp/operators/__init__.py
+      - neatcomp/operators/_libm.c
+      - neatcomp/operators/approx.py
+      - neatcomp/operators/fixed.py
+      - neatcomp/operators/genome.py
+      - neatcomp/operators/registry.py
+      - neatcomp/provenance.py
+      - neatcomp/tasks.py
+      - neatcomp/wvf/__init__.py
+      - neatcomp/wvf/store.py
+      - stages/__init__.py
+      - stages/common.py
+      - stages/paths.py
+      - stages/shape.py
+      - stages/test.py
       - results/wvf_exact/${item}.npz
       - results/operators/nonviable/${item}
       params:
-      - testing
-      - neat.episodes
+      - experiments.nonviable.axis
+      - experiments.nonviable.env
+      - experiments.nonviable.compositions
+      - experiments.nonviable.runs
+      - experiments.nonviable.approximations
+      - testing.episodes
+      - experiments.nonviable.fitness
       - neat.sampling
-      - experiments.nonviable
+      - neat.episodes
       outs:
       - results/tests/nonviable/${item}
       - results/timings/test_nonviable@${item}.json
@@ -392,17 +794,71 @@ stages:
     cmd: python -m stages.timed operator_boxman@${item.setting}-${item.composition}-${item.run} stages.operator
       --experiment boxman --setting ${item.setting} --composition ${item.composition} --run ${item.run}
     deps:
-    - stages/operator.py
+    - neatcomp/__init__.py
+    - neatcomp/config.py
+    - neatcomp/envs/__init__.py
+    - neatcomp/envs/boxman.py
+    - neatcomp/envs/fourrooms.py
+    - neatcomp/envs/grid.py
+    - neatcomp/evaluate.py
     - neatcomp/evolve.py
     - neatcomp/fitness.py
-    - neatcomp/evaluate.py
-    - neatcomp/operators
+    - neatcomp/hyper.py
+    - neatcomp/io.py
     - neatcomp/mdp.py
+    - neatcomp/operators/__init__.py
+    - neatcomp/operators/_libm.c
+    - neatcomp/operators/approx.py
+    - neatcomp/operators/fixed.py
+    - neatcomp/operators/genome.py
+    - neatcomp/operators/registry.py
+    - neatcomp/provenance.py
+    - neatcomp/tasks.py
+    - neatcomp/wvf/__init__.py
+    - neatcomp/wvf/store.py
+    - stages/__init__.py
+    - stages/common.py
+    - stages/operator.py
+    - stages/paths.py
+    - stages/shape.py
     - results/wvf/boxman/p${item.setting}/s${item.run}.npz
     params:
-    - neat
-    - testing.validation_episodes
+    - experiments.boxman.axis
+    - experiments.boxman.env
     - experiments.boxman.fitness
+    - testing.validation_episodes
+    - neat.sampling
+    - neat.activations
+    - neat.activation_default
+    - neat.activation_mutate_rate
+    - neat.aggregations
+    - neat.aggregation_mutate_rate
+    - neat.initial_connection
+    - neat.num_hidden
+    - neat.conn_add_prob
+    - neat.conn_delete_prob
+    - neat.node_add_prob
+    - neat.node_delete_prob
+    - neat.bias_init_stdev
+    - neat.bias_mutate_rate
+    - neat.bias_mutate_power
+    - neat.bias_replace_rate
+    - neat.response_mutate_rate
+    - neat.response_mutate_power
+    - neat.weight_init_stdev
+    - neat.weight_mutate_rate
+    - neat.weight_mutate_power
+    - neat.weight_replace_rate
+    - neat.value_limit
+    - neat.enabled_mutate_rate
+    - neat.compatibility_threshold
+    - neat.compatibility_disjoint_coefficient
+    - neat.compatibility_weight_coefficient
+    - neat.max_stagnation
+    - neat.species_elitism
+    - neat.elitism
+    - neat.survival_threshold
+    - neat.min_species_size
     - experiments.boxman.neat
     outs:
     - results/operators/boxman/${item.setting}/${item.composition}/run${item.run}
@@ -412,19 +868,281 @@ stages:
     do:
       cmd: python -m stages.timed test_boxman@${item} stages.test --experiment boxman --setting ${item}
       deps:
-      - stages/test.py
+      - neatcomp/__init__.py
+      - neatcomp/config.py
+      - neatcomp/envs/__init__.py
+      - neatcomp/envs/boxman.py
+      - neatcomp/envs/fourrooms.py
+      - neatcomp/envs/grid.py
       - neatcomp/evaluate.py
-      - neatcomp/operators
+      - neatcomp/evolve.py
+      - neatcomp/fitness.py
+      - neatcomp/hyper.py
+      - neatcomp/io.py
+      - neatcomp/mdp.py
+      - neatcomp/operators/__init__.py
+      - neatcomp/operators/_libm.c
+      - neatcomp/operators/approx.py
+      - neatcomp/operators/fixed.py
+      - neatcomp/operators/genome.py
+      - neatcomp/operators/registry.py
+      - neatcomp/provenance.py
+      - neatcomp/tasks.py
+      - neatcomp/wvf/__init__.py
+      - neatcomp/wvf/store.py
+      - stages/__init__.py
+      - stages/common.py
+      - stages/paths.py
+      - stages/shape.py
+      - stages/test.py
       - results/wvf/boxman/p${item}
       - results/operators/boxman/${item}
       params:
-      - testing
-      - neat.episodes
-      - neat.sampling
-      - experiments.boxman
+      - experiments.boxman.axis
+      - experiments.boxman.env
+      - experiments.boxman.compositions
+      - experiments.boxman.runs
+      - experiments.boxman.approximations
+      - testing.episodes
       outs:
       - results/tests/boxman/${item}
       - results/timings/test_boxman@${item}.json
+  pool_boxman:
+    foreach: ${experiments.boxman.settings}
+    do:
+      cmd: python -m stages.timed pool_boxman@${item} stages.pool_boxman --setting ${item}
+      deps:
+      - neatcomp/__init__.py
+      - neatcomp/config.py
+      - neatcomp/envs/__init__.py
+      - neatcomp/envs/boxman.py
+      - neatcomp/envs/fourrooms.py
+      - neatcomp/envs/grid.py
+      - neatcomp/evaluate.py
+      - neatcomp/evolve.py
+      - neatcomp/fitness.py
+      - neatcomp/hyper.py
+      - neatcomp/io.py
+      - neatcomp/mdp.py
+      - neatcomp/operators/__init__.py
+      - neatcomp/operators/_libm.c
+      - neatcomp/operators/approx.py
+      - neatcomp/operators/fixed.py
+      - neatcomp/operators/genome.py
+      - neatcomp/operators/registry.py
+      - neatcomp/provenance.py
+      - neatcomp/tasks.py
+      - neatcomp/wvf/__init__.py
+      - neatcomp/wvf/store.py
+      - stages/__init__.py
+      - stages/common.py
+      - stages/paths.py
+      - stages/pool_boxman.py
+      - stages/shape.py
+      - results/wvf/boxman/p${item}
+      - results/operators/boxman/${item}
+      params:
+      - testing.episodes
+      - experiments.boxman.axis
+      - experiments.boxman.env
+      - experiments.boxman.compositions
+      - experiments.boxman.runs
+      - experiments.boxman.pool
+      outs:
+      - results/tests/boxman_pool/${item}
+      - results/timings/pool_boxman@${item}.json
+  transfer_operator_boxman:
+    cmd: python -m stages.timed transfer_operator_boxman stages.transfer_operator --kind boxman
+    deps:
+    - neatcomp/__init__.py
+    - neatcomp/config.py
+    - neatcomp/envs/__init__.py
+    - neatcomp/envs/boxman.py
+    - neatcomp/envs/fourrooms.py
+    - neatcomp/envs/grid.py
+    - neatcomp/evaluate.py
+    - neatcomp/evolve.py
+    - neatcomp/fitness.py
+    - neatcomp/hyper.py
+    - neatcomp/io.py
+    - neatcomp/mdp.py
+    - neatcomp/operators/__init__.py
+    - neatcomp/operators/_libm.c
+    - neatcomp/operators/approx.py
+    - neatcomp/operators/fixed.py
+    - neatcomp/operators/genome.py
+    - neatcomp/operators/registry.py
+    - neatcomp/provenance.py
+    - neatcomp/tasks.py
+    - neatcomp/wvf/__init__.py
+    - neatcomp/wvf/store.py
+    - stages/__init__.py
+    - stages/common.py
+    - stages/paths.py
+    - stages/shape.py
+    - stages/transfer_operator.py
+    - results/wvf/boxman/p${transfer.level}
+    params:
+    - neat.sampling
+    - neat.activations
+    - neat.activation_default
+    - neat.activation_mutate_rate
+    - neat.aggregations
+    - neat.aggregation_mutate_rate
+    - neat.initial_connection
+    - neat.num_hidden
+    - neat.conn_add_prob
+    - neat.conn_delete_prob
+    - neat.node_add_prob
+    - neat.node_delete_prob
+    - neat.bias_init_stdev
+    - neat.bias_mutate_rate
+    - neat.bias_mutate_power
+    - neat.bias_replace_rate
+    - neat.response_mutate_rate
+    - neat.response_mutate_power
+    - neat.weight_init_stdev
+    - neat.weight_mutate_rate
+    - neat.weight_mutate_power
+    - neat.weight_replace_rate
+    - neat.value_limit
+    - neat.enabled_mutate_rate
+    - neat.compatibility_threshold
+    - neat.compatibility_disjoint_coefficient
+    - neat.compatibility_weight_coefficient
+    - neat.max_stagnation
+    - neat.species_elitism
+    - neat.elitism
+    - neat.survival_threshold
+    - neat.min_species_size
+    - transfer.boxman_neat
+    - testing.validation_episodes
+    - transfer.runs
+    - transfer.level
+    - boxman.seeds
+    outs:
+    - results/transfer/boxman
+    - results/timings/transfer_operator_boxman.json
+  transfer_operator_finetune:
+    cmd: python -m stages.timed transfer_operator_finetune stages.transfer_operator --kind finetune
+    deps:
+    - neatcomp/__init__.py
+    - neatcomp/config.py
+    - neatcomp/envs/__init__.py
+    - neatcomp/envs/boxman.py
+    - neatcomp/envs/fourrooms.py
+    - neatcomp/envs/grid.py
+    - neatcomp/evaluate.py
+    - neatcomp/evolve.py
+    - neatcomp/fitness.py
+    - neatcomp/hyper.py
+    - neatcomp/io.py
+    - neatcomp/mdp.py
+    - neatcomp/operators/__init__.py
+    - neatcomp/operators/_libm.c
+    - neatcomp/operators/approx.py
+    - neatcomp/operators/fixed.py
+    - neatcomp/operators/genome.py
+    - neatcomp/operators/registry.py
+    - neatcomp/provenance.py
+    - neatcomp/tasks.py
+    - neatcomp/wvf/__init__.py
+    - neatcomp/wvf/store.py
+    - stages/__init__.py
+    - stages/common.py
+    - stages/paths.py
+    - stages/shape.py
+    - stages/transfer_operator.py
+    - results/wvf/boxman/p${transfer.level}
+    - results/operators/${transfer.source.experiment}/${transfer.source.setting}/and
+    params:
+    - neat.sampling
+    - neat.activations
+    - neat.activation_default
+    - neat.activation_mutate_rate
+    - neat.aggregations
+    - neat.aggregation_mutate_rate
+    - neat.initial_connection
+    - neat.num_hidden
+    - neat.conn_add_prob
+    - neat.conn_delete_prob
+    - neat.node_add_prob
+    - neat.node_delete_prob
+    - neat.bias_init_stdev
+    - neat.bias_mutate_rate
+    - neat.bias_mutate_power
+    - neat.bias_replace_rate
+    - neat.response_mutate_rate
+    - neat.response_mutate_power
+    - neat.weight_init_stdev
+    - neat.weight_mutate_rate
+    - neat.weight_mutate_power
+    - neat.weight_replace_rate
+    - neat.value_limit
+    - neat.enabled_mutate_rate
+    - neat.compatibility_threshold
+    - neat.compatibility_disjoint_coefficient
+    - neat.compatibility_weight_coefficient
+    - neat.max_stagnation
+    - neat.species_elitism
+    - neat.elitism
+    - neat.survival_threshold
+    - neat.min_species_size
+    - transfer.finetune_neat
+    - testing.validation_episodes
+    - transfer.runs
+    - transfer.level
+    - boxman.seeds
+    - transfer.source
+    outs:
+    - results/transfer/finetune
+    - results/timings/transfer_operator_finetune.json
+  transfer_test:
+    cmd: python -m stages.timed transfer_test stages.transfer_test
+    deps:
+    - neatcomp/__init__.py
+    - neatcomp/config.py
+    - neatcomp/envs/__init__.py
+    - neatcomp/envs/boxman.py
+    - neatcomp/envs/fourrooms.py
+    - neatcomp/envs/grid.py
+    - neatcomp/evaluate.py
+    - neatcomp/evolve.py
+    - neatcomp/fitness.py
+    - neatcomp/hyper.py
+    - neatcomp/io.py
+    - neatcomp/mdp.py
+    - neatcomp/operators/__init__.py
+    - neatcomp/operators/_libm.c
+    - neatcomp/operators/approx.py
+    - neatcomp/operators/fixed.py
+    - neatcomp/operators/genome.py
+    - neatcomp/operators/registry.py
+    - neatcomp/provenance.py
+    - neatcomp/tasks.py
+    - neatcomp/transfer.py
+    - neatcomp/wvf/__init__.py
+    - neatcomp/wvf/store.py
+    - stages/__init__.py
+    - stages/common.py
+    - stages/paths.py
+    - stages/shape.py
+    - stages/transfer_test.py
+    - results/wvf/boxman/p${transfer.level}
+    - results/transfer/boxman
+    - results/transfer/finetune
+    - results/operators/${transfer.source.experiment}/${transfer.source.setting}/and
+    params:
+    - testing.episodes
+    - transfer.runs
+    - transfer.level
+    - transfer.source
+    - boxman.seeds
+    - experiments.${transfer.source.experiment}.env
+    - envs
+    outs:
+    - results/tests/transfer
+    - results/timings/transfer_test.json
   stats:
     foreach:
     - and_optimality
@@ -434,17 +1152,29 @@ stages:
     - slip
     - nonviable
     - boxman
-    - boxman_pool
-    - transfer
     do:
       cmd: python -m stages.timed stats@${item} stages.stats --experiment ${item}
       deps:
-      - stages/stats.py
+      - neatcomp/__init__.py
+      - neatcomp/config.py
+      - neatcomp/envs/__init__.py
+      - neatcomp/envs/boxman.py
+      - neatcomp/envs/fourrooms.py
+      - neatcomp/envs/grid.py
+      - neatcomp/hyper.py
+      - neatcomp/io.py
       - neatcomp/stats.py
-      - results/tests/${item}
+      - neatcomp/tasks.py
+      - stages/__init__.py
+      - stages/common.py
+      - stages/paths.py
+      - stages/shape.py
+      - stages/stats.py
+      - results/tests
       params:
-      - experiments
-      - transfer
+      - experiments.${item}.settings
+      - experiments.${item}.runs
+      - experiments.${item}.fitness
       outs:
       - results/stats/${item}.csv
       - results/stats/${item}_tests.csv
@@ -452,88 +1182,170 @@ stages:
       metrics:
       - results/metrics/${item}.json:
           cache: false
-  pool_boxman:
-    foreach: ${experiments.boxman.settings}
-    do:
-      cmd: python -m stages.timed pool_boxman@${item} stages.pool_boxman --setting ${item}
-      deps:
-      - stages/pool_boxman.py
-      - neatcomp/evaluate.py
-      - neatcomp/operators
-      - results/wvf/boxman/p${item}
-      - results/operators/boxman/${item}
-      params:
-      - testing
-      - experiments.boxman
-      outs:
-      - results/tests/boxman_pool/${item}
-      - results/timings/pool_boxman@${item}.json
-  transfer_operator:
-    foreach:
-    - boxman
-    - finetune
-    do:
-      cmd: python -m stages.timed transfer_operator@${item} stages.transfer_operator --kind ${item}
-      deps:
-      - stages/transfer_operator.py
-      - neatcomp/evolve.py
-      - neatcomp/fitness.py
-      - neatcomp/evaluate.py
-      - neatcomp/operators
-      - neatcomp/mdp.py
-      - results/wvf/boxman/p${transfer.level}
-      - results/operators/${transfer.source.experiment}/${transfer.source.setting}/and
-      params:
-      - neat
-      - testing.validation_episodes
-      - transfer
-      - boxman.seeds
-      outs:
-      - results/transfer/${item}
-      - results/timings/transfer_operator@${item}.json
-  transfer_test:
-    cmd: python -m stages.timed transfer_test stages.transfer_test
+  stats_boxman_pool:
+    cmd: python -m stages.timed stats_boxman_pool stages.stats --experiment boxman_pool
     deps:
-    - stages/transfer_test.py
-    - neatcomp/evaluate.py
-    - neatcomp/operators
-    - neatcomp/transfer.py
-    - results/wvf/boxman/p${transfer.level}
-    - results/transfer
-    - results/operators/${transfer.source.experiment}/${transfer.source.setting}/and
+    - neatcomp/__init__.py
+    - neatcomp/config.py
+    - neatcomp/envs/__init__.py
+    - neatcomp/envs/boxman.py
+    - neatcomp/envs/fourrooms.py
+    - neatcomp/envs/grid.py
+    - neatcomp/hyper.py
+    - neatcomp/io.py
+    - neatcomp/stats.py
+    - neatcomp/tasks.py
+    - stages/__init__.py
+    - stages/common.py
+    - stages/paths.py
+    - stages/shape.py
+    - stages/stats.py
+    - results/tests
     params:
-    - testing
-    - transfer
-    - boxman.seeds
+    - experiments.boxman.settings
+    - experiments.boxman.pool
     outs:
-    - results/tests/transfer
-    - results/timings/transfer_test.json
+    - results/stats/boxman_pool.csv
+    - results/stats/boxman_pool_tests.csv
+    - results/timings/stats_boxman_pool.json
+    metrics:
+    - results/metrics/boxman_pool.json:
+        cache: false
+  stats_transfer:
+    cmd: python -m stages.timed stats_transfer stages.stats --experiment transfer
+    deps:
+    - neatcomp/__init__.py
+    - neatcomp/config.py
+    - neatcomp/envs/__init__.py
+    - neatcomp/envs/boxman.py
+    - neatcomp/envs/fourrooms.py
+    - neatcomp/envs/grid.py
+    - neatcomp/hyper.py
+    - neatcomp/io.py
+    - neatcomp/stats.py
+    - neatcomp/tasks.py
+    - stages/__init__.py
+    - stages/common.py
+    - stages/paths.py
+    - stages/shape.py
+    - stages/stats.py
+    - results/tests
+    params:
+    - transfer.level
+    - transfer.runs
+    outs:
+    - results/stats/transfer.csv
+    - results/stats/transfer_tests.csv
+    - results/timings/stats_transfer.json
+    metrics:
+    - results/metrics/transfer.json:
+        cache: false
   fitness_curve:
     cmd: python -m stages.timed fitness_curve stages.fitness_curve
     deps:
-    - stages/fitness_curve.py
+    - neatcomp/__init__.py
+    - neatcomp/config.py
+    - neatcomp/envs/__init__.py
+    - neatcomp/envs/boxman.py
+    - neatcomp/envs/fourrooms.py
+    - neatcomp/envs/grid.py
+    - neatcomp/evaluate.py
     - neatcomp/evolve.py
     - neatcomp/fitness.py
-    - neatcomp/evaluate.py
-    - neatcomp/operators
+    - neatcomp/hyper.py
+    - neatcomp/io.py
     - neatcomp/mdp.py
-    - results/wvf_exact/fr9.npz
+    - neatcomp/operators/__init__.py
+    - neatcomp/operators/_libm.c
+    - neatcomp/operators/approx.py
+    - neatcomp/operators/fixed.py
+    - neatcomp/operators/genome.py
+    - neatcomp/operators/registry.py
+    - neatcomp/provenance.py
+    - neatcomp/tasks.py
+    - neatcomp/wvf/__init__.py
+    - neatcomp/wvf/store.py
+    - stages/__init__.py
+    - stages/common.py
+    - stages/fitness_curve.py
+    - stages/paths.py
+    - stages/shape.py
+    - results/wvf_exact/${fitness_curve.env}.npz
     params:
     - fitness_curve
-    - neat
+    - neat.sampling
     - testing.validation_episodes
+    - neat.activations
+    - neat.activation_default
+    - neat.activation_mutate_rate
+    - neat.aggregations
+    - neat.aggregation_mutate_rate
+    - neat.initial_connection
+    - neat.num_hidden
+    - neat.conn_add_prob
+    - neat.conn_delete_prob
+    - neat.node_add_prob
+    - neat.node_delete_prob
+    - neat.bias_init_stdev
+    - neat.bias_mutate_rate
+    - neat.bias_mutate_power
+    - neat.bias_replace_rate
+    - neat.response_mutate_rate
+    - neat.response_mutate_power
+    - neat.weight_init_stdev
+    - neat.weight_mutate_rate
+    - neat.weight_mutate_power
+    - neat.weight_replace_rate
+    - neat.value_limit
+    - neat.enabled_mutate_rate
+    - neat.compatibility_threshold
+    - neat.compatibility_disjoint_coefficient
+    - neat.compatibility_weight_coefficient
+    - neat.max_stagnation
+    - neat.species_elitism
+    - neat.elitism
+    - neat.survival_threshold
+    - neat.min_species_size
     outs:
     - results/fitness_curve
     - results/timings/fitness_curve.json
   symbolic:
     cmd: python -m stages.timed symbolic stages.symbolic
     deps:
-    - stages/symbolic.py
+    - neatcomp/__init__.py
+    - neatcomp/config.py
+    - neatcomp/envs/__init__.py
+    - neatcomp/envs/boxman.py
+    - neatcomp/envs/fourrooms.py
+    - neatcomp/envs/grid.py
+    - neatcomp/evaluate.py
+    - neatcomp/evolve.py
+    - neatcomp/fitness.py
+    - neatcomp/hyper.py
+    - neatcomp/io.py
+    - neatcomp/mdp.py
+    - neatcomp/operators/__init__.py
+    - neatcomp/operators/_libm.c
+    - neatcomp/operators/approx.py
+    - neatcomp/operators/fixed.py
+    - neatcomp/operators/genome.py
+    - neatcomp/operators/registry.py
+    - neatcomp/provenance.py
     - neatcomp/symbolic.py
+    - neatcomp/tasks.py
+    - neatcomp/wvf/__init__.py
+    - neatcomp/wvf/store.py
+    - stages/__init__.py
+    - stages/common.py
+    - stages/paths.py
+    - stages/shape.py
+    - stages/symbolic.py
     - results/fitness_curve
-    - results/wvf_exact/fr9.npz
+    - results/wvf_exact/${fitness_curve.env}.npz
     params:
     - symbolic
+    - fitness_curve.env
+    - fitness_curve.composition
     metrics:
     - results/symbolic.json:
         cache: false
@@ -542,11 +1354,37 @@ stages:
   figure_F1:
     cmd: python -m stages.timed figure_F1 stages.figures --figure F1
     deps:
+    - neatcomp/__init__.py
+    - neatcomp/config.py
+    - neatcomp/envs/__init__.py
+    - neatcomp/envs/boxman.py
+    - neatcomp/envs/fourrooms.py
+    - neatcomp/envs/grid.py
+    - neatcomp/evaluate.py
+    - neatcomp/evolve.py
+    - neatcomp/figures/__init__.py
+    - neatcomp/fitness.py
+    - neatcomp/hyper.py
+    - neatcomp/io.py
+    - neatcomp/mdp.py
+    - neatcomp/operators/__init__.py
+    - neatcomp/operators/_libm.c
+    - neatcomp/operators/approx.py
+    - neatcomp/operators/fixed.py
+    - neatcomp/operators/genome.py
+    - neatcomp/operators/registry.py
+    - neatcomp/provenance.py
+    - neatcomp/stats.py
+    - neatcomp/tasks.py
+    - neatcomp/wvf/__init__.py
+    - neatcomp/wvf/store.py
+    - stages/__init__.py
+    - stages/common.py
     - stages/figures.py
-    - neatcomp/figures
+    - stages/paths.py
+    - stages/pipeline.py
+    - stages/shape.py
     - results/convergence/fr9.json
-    params:
-    - fitness_curve
     outs:
     - figures/F1.pdf
     - figures/F1.png
@@ -555,11 +1393,41 @@ stages:
   figure_F2:
     cmd: python -m stages.timed figure_F2 stages.figures --figure F2
     deps:
+    - neatcomp/__init__.py
+    - neatcomp/config.py
+    - neatcomp/envs/__init__.py
+    - neatcomp/envs/boxman.py
+    - neatcomp/envs/fourrooms.py
+    - neatcomp/envs/grid.py
+    - neatcomp/evaluate.py
+    - neatcomp/evolve.py
+    - neatcomp/figures/__init__.py
+    - neatcomp/fitness.py
+    - neatcomp/hyper.py
+    - neatcomp/io.py
+    - neatcomp/mdp.py
+    - neatcomp/operators/__init__.py
+    - neatcomp/operators/_libm.c
+    - neatcomp/operators/approx.py
+    - neatcomp/operators/fixed.py
+    - neatcomp/operators/genome.py
+    - neatcomp/operators/registry.py
+    - neatcomp/provenance.py
+    - neatcomp/stats.py
+    - neatcomp/tasks.py
+    - neatcomp/wvf/__init__.py
+    - neatcomp/wvf/store.py
+    - stages/__init__.py
+    - stages/common.py
     - stages/figures.py
-    - neatcomp/figures
+    - stages/paths.py
+    - stages/pipeline.py
+    - stages/shape.py
     - results/fitness_curve
     params:
-    - fitness_curve
+    - fitness_curve.composition
+    - fitness_curve.population
+    - fitness_curve.episodes
     outs:
     - figures/F2.pdf
     - figures/F2.png
@@ -568,12 +1436,38 @@ stages:
   figure_F3:
     cmd: python -m stages.timed figure_F3 stages.figures --figure F3
     deps:
+    - neatcomp/__init__.py
+    - neatcomp/config.py
+    - neatcomp/envs/__init__.py
+    - neatcomp/envs/boxman.py
+    - neatcomp/envs/fourrooms.py
+    - neatcomp/envs/grid.py
+    - neatcomp/evaluate.py
+    - neatcomp/evolve.py
+    - neatcomp/figures/__init__.py
+    - neatcomp/fitness.py
+    - neatcomp/hyper.py
+    - neatcomp/io.py
+    - neatcomp/mdp.py
+    - neatcomp/operators/__init__.py
+    - neatcomp/operators/_libm.c
+    - neatcomp/operators/approx.py
+    - neatcomp/operators/fixed.py
+    - neatcomp/operators/genome.py
+    - neatcomp/operators/registry.py
+    - neatcomp/provenance.py
+    - neatcomp/stats.py
+    - neatcomp/tasks.py
+    - neatcomp/wvf/__init__.py
+    - neatcomp/wvf/store.py
+    - stages/__init__.py
+    - stages/common.py
     - stages/figures.py
-    - neatcomp/figures
+    - stages/paths.py
+    - stages/pipeline.py
+    - stages/shape.py
     - results/fitness_curve
     - results/symbolic.json
-    params:
-    - fitness_curve
     outs:
     - figures/F3.pdf
     - figures/F3.png
@@ -582,12 +1476,42 @@ stages:
   figure_F4:
     cmd: python -m stages.timed figure_F4 stages.figures --figure F4
     deps:
+    - neatcomp/__init__.py
+    - neatcomp/config.py
+    - neatcomp/envs/__init__.py
+    - neatcomp/envs/boxman.py
+    - neatcomp/envs/fourrooms.py
+    - neatcomp/envs/grid.py
+    - neatcomp/evaluate.py
+    - neatcomp/evolve.py
+    - neatcomp/figures/__init__.py
+    - neatcomp/fitness.py
+    - neatcomp/hyper.py
+    - neatcomp/io.py
+    - neatcomp/mdp.py
+    - neatcomp/operators/__init__.py
+    - neatcomp/operators/_libm.c
+    - neatcomp/operators/approx.py
+    - neatcomp/operators/fixed.py
+    - neatcomp/operators/genome.py
+    - neatcomp/operators/registry.py
+    - neatcomp/provenance.py
+    - neatcomp/stats.py
+    - neatcomp/tasks.py
+    - neatcomp/wvf/__init__.py
+    - neatcomp/wvf/store.py
+    - stages/__init__.py
+    - stages/common.py
     - stages/figures.py
-    - neatcomp/figures
+    - stages/paths.py
+    - stages/pipeline.py
+    - stages/shape.py
     - results/stats/and_optimality.csv
     - results/stats/and_optimality_tests.csv
     params:
-    - experiments
+    - experiments.and_optimality.settings
+    - experiments.and_optimality.compositions
+    - experiments.and_optimality.runs
     outs:
     - figures/F4.pdf
     - figures/F4.png
@@ -596,14 +1520,44 @@ stages:
   figure_F5:
     cmd: python -m stages.timed figure_F5 stages.figures --figure F5
     deps:
+    - neatcomp/__init__.py
+    - neatcomp/config.py
+    - neatcomp/envs/__init__.py
+    - neatcomp/envs/boxman.py
+    - neatcomp/envs/fourrooms.py
+    - neatcomp/envs/grid.py
+    - neatcomp/evaluate.py
+    - neatcomp/evolve.py
+    - neatcomp/figures/__init__.py
+    - neatcomp/fitness.py
+    - neatcomp/hyper.py
+    - neatcomp/io.py
+    - neatcomp/mdp.py
+    - neatcomp/operators/__init__.py
+    - neatcomp/operators/_libm.c
+    - neatcomp/operators/approx.py
+    - neatcomp/operators/fixed.py
+    - neatcomp/operators/genome.py
+    - neatcomp/operators/registry.py
+    - neatcomp/provenance.py
+    - neatcomp/stats.py
+    - neatcomp/tasks.py
+    - neatcomp/wvf/__init__.py
+    - neatcomp/wvf/store.py
+    - stages/__init__.py
+    - stages/common.py
     - stages/figures.py
-    - neatcomp/figures
+    - stages/paths.py
+    - stages/pipeline.py
+    - stages/shape.py
     - results/operators/and_optimality
     - results/wvf/fr9
     - results/wvf_exact/fr9.npz
     params:
-    - experiments
-    - policies
+    - policies.experiment
+    - policies.setting
+    - policies.run
+    - policies.operands
     outs:
     - figures/F5.pdf
     - figures/F5.png
@@ -612,12 +1566,42 @@ stages:
   figure_F6:
     cmd: python -m stages.timed figure_F6 stages.figures --figure F6
     deps:
+    - neatcomp/__init__.py
+    - neatcomp/config.py
+    - neatcomp/envs/__init__.py
+    - neatcomp/envs/boxman.py
+    - neatcomp/envs/fourrooms.py
+    - neatcomp/envs/grid.py
+    - neatcomp/evaluate.py
+    - neatcomp/evolve.py
+    - neatcomp/figures/__init__.py
+    - neatcomp/fitness.py
+    - neatcomp/hyper.py
+    - neatcomp/io.py
+    - neatcomp/mdp.py
+    - neatcomp/operators/__init__.py
+    - neatcomp/operators/_libm.c
+    - neatcomp/operators/approx.py
+    - neatcomp/operators/fixed.py
+    - neatcomp/operators/genome.py
+    - neatcomp/operators/registry.py
+    - neatcomp/provenance.py
+    - neatcomp/stats.py
+    - neatcomp/tasks.py
+    - neatcomp/wvf/__init__.py
+    - neatcomp/wvf/store.py
+    - stages/__init__.py
+    - stages/common.py
     - stages/figures.py
-    - neatcomp/figures
+    - stages/paths.py
+    - stages/pipeline.py
+    - stages/shape.py
     - results/stats/not_optimality.csv
     - results/stats/not_optimality_tests.csv
     params:
-    - experiments
+    - experiments.not_optimality.settings
+    - experiments.not_optimality.compositions
+    - experiments.not_optimality.runs
     outs:
     - figures/F6.pdf
     - figures/F6.png
@@ -626,12 +1610,42 @@ stages:
   figure_F7:
     cmd: python -m stages.timed figure_F7 stages.figures --figure F7
     deps:
+    - neatcomp/__init__.py
+    - neatcomp/config.py
+    - neatcomp/envs/__init__.py
+    - neatcomp/envs/boxman.py
+    - neatcomp/envs/fourrooms.py
+    - neatcomp/envs/grid.py
+    - neatcomp/evaluate.py
+    - neatcomp/evolve.py
+    - neatcomp/figures/__init__.py
+    - neatcomp/fitness.py
+    - neatcomp/hyper.py
+    - neatcomp/io.py
+    - neatcomp/mdp.py
+    - neatcomp/operators/__init__.py
+    - neatcomp/operators/_libm.c
+    - neatcomp/operators/approx.py
+    - neatcomp/operators/fixed.py
+    - neatcomp/operators/genome.py
+    - neatcomp/operators/registry.py
+    - neatcomp/provenance.py
+    - neatcomp/stats.py
+    - neatcomp/tasks.py
+    - neatcomp/wvf/__init__.py
+    - neatcomp/wvf/store.py
+    - stages/__init__.py
+    - stages/common.py
     - stages/figures.py
-    - neatcomp/figures
+    - stages/paths.py
+    - stages/pipeline.py
+    - stages/shape.py
     - results/stats/or_optimality.csv
     - results/stats/or_optimality_tests.csv
     params:
-    - experiments
+    - experiments.or_optimality.settings
+    - experiments.or_optimality.compositions
+    - experiments.or_optimality.runs
     outs:
     - figures/F7.pdf
     - figures/F7.png
@@ -640,12 +1654,41 @@ stages:
   figure_F8:
     cmd: python -m stages.timed figure_F8 stages.figures --figure F8
     deps:
+    - neatcomp/__init__.py
+    - neatcomp/config.py
+    - neatcomp/envs/__init__.py
+    - neatcomp/envs/boxman.py
+    - neatcomp/envs/fourrooms.py
+    - neatcomp/envs/grid.py
+    - neatcomp/evaluate.py
+    - neatcomp/evolve.py
+    - neatcomp/figures/__init__.py
+    - neatcomp/fitness.py
+    - neatcomp/hyper.py
+    - neatcomp/io.py
+    - neatcomp/mdp.py
+    - neatcomp/operators/__init__.py
+    - neatcomp/operators/_libm.c
+    - neatcomp/operators/approx.py
+    - neatcomp/operators/fixed.py
+    - neatcomp/operators/genome.py
+    - neatcomp/operators/registry.py
+    - neatcomp/provenance.py
+    - neatcomp/stats.py
+    - neatcomp/tasks.py
+    - neatcomp/wvf/__init__.py
+    - neatcomp/wvf/store.py
+    - stages/__init__.py
+    - stages/common.py
     - stages/figures.py
-    - neatcomp/figures
+    - stages/paths.py
+    - stages/pipeline.py
+    - stages/shape.py
     - results/stats/large.csv
     - results/stats/large_tests.csv
     params:
-    - experiments
+    - experiments.large.settings
+    - experiments.large.runs
     outs:
     - figures/F8.pdf
     - figures/F8.png
@@ -654,12 +1697,49 @@ stages:
   figure_F9:
     cmd: python -m stages.timed figure_F9 stages.figures --figure F9
     deps:
+    - neatcomp/__init__.py
+    - neatcomp/config.py
+    - neatcomp/envs/__init__.py
+    - neatcomp/envs/boxman.py
+    - neatcomp/envs/fourrooms.py
+    - neatcomp/envs/grid.py
+    - neatcomp/evaluate.py
+    - neatcomp/evolve.py
+    - neatcomp/figures/__init__.py
+    - neatcomp/fitness.py
+    - neatcomp/hyper.py
+    - neatcomp/io.py
+    - neatcomp/mdp.py
+    - neatcomp/operators/__init__.py
+    - neatcomp/operators/_libm.c
+    - neatcomp/operators/approx.py
+    - neatcomp/operators/fixed.py
+    - neatcomp/operators/genome.py
+    - neatcomp/operators/registry.py
+    - neatcomp/provenance.py
+    - neatcomp/stats.py
+    - neatcomp/tasks.py
+    - neatcomp/wvf/__init__.py
+    - neatcomp/wvf/store.py
+    - stages/__init__.py
+    - stages/common.py
     - stages/figures.py
-    - neatcomp/figures
+    - stages/paths.py
+    - stages/pipeline.py
+    - stages/shape.py
     - results/stats/slip.csv
     - results/stats/slip_tests.csv
     params:
-    - experiments
+    - experiments.slip.settings
+    - experiments.slip.runs
+    - envs.fr9.slip
+    - envs.fr13.slip
+    - envs.fr9_slip05.slip
+    - envs.fr9_slip10.slip
+    - envs.fr9_slip15.slip
+    - envs.fr9_slip20.slip
+    - envs.fr9_slip25.slip
+    - envs.fr9_nonviable.slip
     outs:
     - figures/F9.pdf
     - figures/F9.png
@@ -668,12 +1748,40 @@ stages:
   figure_F10:
     cmd: python -m stages.timed figure_F10 stages.figures --figure F10
     deps:
+    - neatcomp/__init__.py
+    - neatcomp/config.py
+    - neatcomp/envs/__init__.py
+    - neatcomp/envs/boxman.py
+    - neatcomp/envs/fourrooms.py
+    - neatcomp/envs/grid.py
+    - neatcomp/evaluate.py
+    - neatcomp/evolve.py
+    - neatcomp/figures/__init__.py
+    - neatcomp/fitness.py
+    - neatcomp/hyper.py
+    - neatcomp/io.py
+    - neatcomp/mdp.py
+    - neatcomp/operators/__init__.py
+    - neatcomp/operators/_libm.c
+    - neatcomp/operators/approx.py
+    - neatcomp/operators/fixed.py
+    - neatcomp/operators/genome.py
+    - neatcomp/operators/registry.py
+    - neatcomp/provenance.py
+    - neatcomp/stats.py
+    - neatcomp/tasks.py
+    - neatcomp/wvf/__init__.py
+    - neatcomp/wvf/store.py
+    - stages/__init__.py
+    - stages/common.py
     - stages/figures.py
-    - neatcomp/figures
+    - stages/paths.py
+    - stages/pipeline.py
+    - stages/shape.py
     - results/stats/nonviable.csv
     - results/stats/nonviable_tests.csv
     params:
-    - experiments
+    - experiments.nonviable.runs
     outs:
     - figures/F10.pdf
     - figures/F10.png
@@ -682,15 +1790,47 @@ stages:
   figure_F11:
     cmd: python -m stages.timed figure_F11 stages.figures --figure F11
     deps:
+    - neatcomp/__init__.py
+    - neatcomp/config.py
+    - neatcomp/envs/__init__.py
+    - neatcomp/envs/boxman.py
+    - neatcomp/envs/fourrooms.py
+    - neatcomp/envs/grid.py
+    - neatcomp/evaluate.py
+    - neatcomp/evolve.py
+    - neatcomp/figures/__init__.py
+    - neatcomp/fitness.py
+    - neatcomp/hyper.py
+    - neatcomp/io.py
+    - neatcomp/mdp.py
+    - neatcomp/operators/__init__.py
+    - neatcomp/operators/_libm.c
+    - neatcomp/operators/approx.py
+    - neatcomp/operators/fixed.py
+    - neatcomp/operators/genome.py
+    - neatcomp/operators/registry.py
+    - neatcomp/provenance.py
+    - neatcomp/stats.py
+    - neatcomp/tasks.py
+    - neatcomp/wvf/__init__.py
+    - neatcomp/wvf/store.py
+    - stages/__init__.py
+    - stages/common.py
     - stages/figures.py
-    - neatcomp/figures
+    - stages/paths.py
+    - stages/pipeline.py
+    - stages/shape.py
     - results/stats/boxman.csv
     - results/stats/boxman_tests.csv
     - results/stats/boxman_pool.csv
     - results/stats/boxman_pool_tests.csv
     params:
-    - experiments
-    - neat
+    - experiments.boxman.settings
+    - experiments.boxman.runs
+    - experiments.boxman.pool
+    - experiments.boxman.neat.population
+    - experiments.boxman.neat.generations
+    - experiments.boxman.neat.episodes
     outs:
     - figures/F11.pdf
     - figures/F11.png
@@ -699,13 +1839,43 @@ stages:
   figure_F12:
     cmd: python -m stages.timed figure_F12 stages.figures --figure F12
     deps:
+    - neatcomp/__init__.py
+    - neatcomp/config.py
+    - neatcomp/envs/__init__.py
+    - neatcomp/envs/boxman.py
+    - neatcomp/envs/fourrooms.py
+    - neatcomp/envs/grid.py
+    - neatcomp/evaluate.py
+    - neatcomp/evolve.py
+    - neatcomp/figures/__init__.py
+    - neatcomp/fitness.py
+    - neatcomp/hyper.py
+    - neatcomp/io.py
+    - neatcomp/mdp.py
+    - neatcomp/operators/__init__.py
+    - neatcomp/operators/_libm.c
+    - neatcomp/operators/approx.py
+    - neatcomp/operators/fixed.py
+    - neatcomp/operators/genome.py
+    - neatcomp/operators/registry.py
+    - neatcomp/provenance.py
+    - neatcomp/stats.py
+    - neatcomp/tasks.py
+    - neatcomp/wvf/__init__.py
+    - neatcomp/wvf/store.py
+    - stages/__init__.py
+    - stages/common.py
     - stages/figures.py
-    - neatcomp/figures
+    - stages/paths.py
+    - stages/pipeline.py
+    - stages/shape.py
     - results/stats/transfer.csv
     - results/stats/transfer_tests.csv
     params:
-    - experiments
-    - transfer
+    - transfer.level
+    - transfer.runs
+    - transfer.source.experiment
+    - transfer.source.setting
     outs:
     - figures/F12.pdf
     - figures/F12.png
@@ -714,11 +1884,37 @@ stages:
   figure_F13:
     cmd: python -m stages.timed figure_F13 stages.figures --figure F13
     deps:
+    - neatcomp/__init__.py
+    - neatcomp/config.py
+    - neatcomp/envs/__init__.py
+    - neatcomp/envs/boxman.py
+    - neatcomp/envs/fourrooms.py
+    - neatcomp/envs/grid.py
+    - neatcomp/evaluate.py
+    - neatcomp/evolve.py
+    - neatcomp/figures/__init__.py
+    - neatcomp/fitness.py
+    - neatcomp/hyper.py
+    - neatcomp/io.py
+    - neatcomp/mdp.py
+    - neatcomp/operators/__init__.py
+    - neatcomp/operators/_libm.c
+    - neatcomp/operators/approx.py
+    - neatcomp/operators/fixed.py
+    - neatcomp/operators/genome.py
+    - neatcomp/operators/registry.py
+    - neatcomp/provenance.py
+    - neatcomp/stats.py
+    - neatcomp/tasks.py
+    - neatcomp/wvf/__init__.py
+    - neatcomp/wvf/store.py
+    - stages/__init__.py
+    - stages/common.py
     - stages/figures.py
-    - neatcomp/figures
+    - stages/paths.py
+    - stages/pipeline.py
+    - stages/shape.py
     - results/fitness_curve
-    params:
-    - fitness_curve
     outs:
     - figures/F13.pdf
     - figures/F13.png
@@ -727,13 +1923,36 @@ stages:
   claims:
     cmd: python -m stages.timed claims stages.claims
     deps:
-    - stages/claims.py
+    - neatcomp/__init__.py
+    - neatcomp/config.py
+    - neatcomp/envs/__init__.py
+    - neatcomp/envs/boxman.py
+    - neatcomp/envs/fourrooms.py
+    - neatcomp/envs/grid.py
+    - neatcomp/hyper.py
+    - neatcomp/io.py
     - neatcomp/stats.py
     - neatcomp/symbolic.py
-    - results/stats
+    - neatcomp/tasks.py
+    - stages/__init__.py
+    - stages/claims.py
+    - stages/common.py
+    - stages/paths.py
+    - stages/pipeline.py
+    - stages/shape.py
+    - results/stats/and_optimality.csv
+    - results/stats/not_optimality.csv
+    - results/stats/or_optimality.csv
+    - results/stats/large.csv
+    - results/stats/slip.csv
+    - results/stats/nonviable.csv
+    - results/stats/boxman.csv
+    - results/stats/boxman_pool.csv
+    - results/stats/transfer.csv
+    - results/stats/transfer_tests.csv
     - results/symbolic.json
     params:
-    - experiments
+    - profile_name
     outs:
     - results/claims.csv
     - results/timings/claims.json
@@ -743,11 +1962,25 @@ stages:
   paper:
     cmd: python -m stages.paper
     deps:
-    - stages/paper.py
+    - neatcomp/__init__.py
+    - neatcomp/config.py
+    - neatcomp/envs/__init__.py
+    - neatcomp/envs/boxman.py
+    - neatcomp/envs/fourrooms.py
+    - neatcomp/envs/grid.py
+    - neatcomp/hyper.py
+    - neatcomp/io.py
     - neatcomp/paper.py
     - neatcomp/report.py
     - neatcomp/stats.py
     - neatcomp/symbolic.py
+    - neatcomp/tasks.py
+    - stages/__init__.py
+    - stages/common.py
+    - stages/paper.py
+    - stages/paths.py
+    - stages/pipeline.py
+    - stages/shape.py
     - paper/main.tex
     - paper/refs.bib
     - figures

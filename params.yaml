@@ -20,7 +20,42 @@ wvf:
     levels: [0.5]
     seeds: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9]
   exact: [fr9, fr9_slip05, fr9_slip10, fr9_slip15, fr9_slip20, fr9_slip25, fr9_nonviable]
-neat: {population: 60, generations: 60, episodes: 25, sampling: independent, n_jobs: 2}
+neat:
+  population: 60
+  generations: 60
+  episodes: 25
+  sampling: independent
+  activations: [sigmoid, relu, tanh, sin, softplus, identity, abs]
+  activation_default: random
+  activation_mutate_rate: 0.1
+  aggregations: [sum]
+  aggregation_mutate_rate: 0.0
+  initial_connection: full_direct
+  num_hidden: 1
+  conn_add_prob: 0.3
+  conn_delete_prob: 0.2
+  node_add_prob: 0.2
+  node_delete_prob: 0.1
+  bias_init_stdev: 1.0
+  bias_mutate_rate: 0.7
+  bias_mutate_power: 0.5
+  bias_replace_rate: 0.1
+  response_mutate_rate: 0.1
+  response_mutate_power: 0.1
+  weight_init_stdev: 1.0
+  weight_mutate_rate: 0.8
+  weight_mutate_power: 0.5
+  weight_replace_rate: 0.1
+  value_limit: 30.0
+  enabled_mutate_rate: 0.01
+  compatibility_threshold: 3.0
+  compatibility_disjoint_coefficient: 1.0
+  compatibility_weight_coefficient: 0.5
+  max_stagnation: 20
+  species_elitism: 2
+  elitism: 2
+  survival_threshold: 0.2
+  min_species_size: 2
 testing: {episodes: 10000, validation_episodes: 1000}
 experiments:
   and_optimality:
@@ -117,3 +152,4 @@ transfer:
   runs: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9]
   boxman_neat: {population: 80, generations: 300, episodes: 15}
   finetune_neat: {population: 40, generations: 150, episodes: 15}
+execution: {n_jobs: 2}

@@ -1,5 +1,7 @@
 # Hydra entry point for `dvc exp run -S profile=smoke|default|paper -S key=value`.
-# DVC composes this into params.yaml (params.yaml itself is the default profile).
+# base.yaml holds every param at its default; a profile states only what it changes;
+# DVC composes the result into params.yaml.
 defaults:
+  - base
   - profile: default
   - _self_

@@ -7,11 +7,13 @@ and what it allows, before any stage does work.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field, fields
+import os
+from collections.abc import Mapping
+from dataclasses import fields
+from types import SimpleNamespace
 
 from neatcomp.envs.fourrooms import LAYOUTS, REWARDS
-from neatcomp.evolve import NEATParams
-from neatcomp.fitness import FITNESS_KINDS, SAMPLING_MODES
+from neatcomp.hyper import FITNESS_KINDS, SAMPLING_MODES, DQNConfig, NEATParams
 from neatcomp.tasks import COMPOSITION_TYPES
 
 
@@ -66,49 +68,143 @@ def _list(v, key, item, nonempty=True):
     return [item(x, f"{key}[{i}]") for i, x in enumerate(v)]
 
 
-@dataclass(frozen=True)
+NEAT_SIZES = ("population", "generations")
+"""NEAT params an experiment or transfer run may set for itself (with ``episodes``)."""
+NEAT_RUN_KEYS = ("episodes", "sampling")
+"""Keys of the ``neat`` section that are not neat-python hyperparameters."""
+
+
+def neat_hyper_keys(neat: Mapping) -> list[str]:
+    """The neat-python hyperparameters of a ``neat`` section other than the run sizes: what
+    an experiment with its own sizes takes from the global section."""
+    return [k for k in neat if k not in NEAT_SIZES + NEAT_RUN_KEYS]
+
+
+def _own_neat(base: Mapping, own: Mapping) -> tuple[NEATParams, int]:
+    """(NEAT params, evaluation episodes) of a run with its own sizes ``own``
+    ({population, generations, episodes}) and the global hyperparameters of ``base``."""
+    hyper = {k: base[k] for k in neat_hyper_keys(base)}
+    merged = {**hyper, "population": own["population"], "generations": own["generations"]}
+    return NEATParams.from_dict(merged), int(own["episodes"])
+
+
 class Experiment:
     """One tabular experiment: operators of some compositions along one axis of settings.
 
     ``axis`` "optimality": settings are WVF levels of ``env`` (Q-learned sets, one per run
     seed); "env": settings are env keys, with exact value-iteration WVFs ("optimal WVFs").
+    A view over the experiment's params: each attribute reads its key when asked for, so a
+    stage reads exactly the keys it uses (see :class:`Params`).
     """
 
-    name: str
-    axis: str
-    env: str
-    compositions: list[str]
-    settings: list
-    runs: list[int]
-    fitness: str
-    approximations: bool
-    neat: NEATParams | None = None
-    """This experiment's NEAT sizes (population, generations), else the global ``neat``."""
-    episodes: int | None = None
-    """Its evaluation episodes per fitness evaluation, else ``neat.episodes``."""
-    pool: int | None = None
-    """Boxman: how many stored genomes of all runs the pooled view tests (thesis: 10)."""
+    def __init__(self, name: str, raw: Mapping, neat: Mapping):
+        self.name, self._raw, self._neat = name, raw, neat
+
+    axis = property(lambda self: self._raw["axis"])
+    env = property(lambda self: self._raw["env"])
+    compositions = property(lambda self: list(self._raw["compositions"]))
+    settings = property(lambda self: list(self._raw["settings"]))
+    runs = property(lambda self: list(self._raw["runs"]))
+    fitness = property(lambda self: self._raw["fitness"])
+    approximations = property(lambda self: self._raw["approximations"])
+
+    @property
+    def has_own_neat(self) -> bool:
+        return "neat" in self._raw
+
+    @property
+    def neat(self) -> NEATParams | None:
+        """This experiment's NEAT sizes (population, generations) on the global
+        hyperparameters, else None (the global ``neat`` applies)."""
+        return _own_neat(self._neat, self._raw["neat"])[0] if self.has_own_neat else None
+
+    @property
+    def episodes(self) -> int | None:
+        """Its evaluation episodes per fitness evaluation, else None (``neat.episodes``)."""
+        return int(self._raw["neat"]["episodes"]) if self.has_own_neat else None
+
+    @property
+    def pool(self) -> int | None:
+        """Boxman: how many stored genomes of all runs the pooled view tests (thesis: 10)."""
+        return self._raw["pool"] if "pool" in self._raw else None
 
 
-@dataclass(frozen=True)
+class _Lazy(Mapping):
+    """A read-only mapping whose values are computed when read."""
+
+    def __init__(self, thunks: dict):
+        self._thunks = thunks
+
+    def __getitem__(self, key):
+        return self._thunks[key]()
+
+    def __iter__(self):
+        return iter(self._thunks)
+
+    def __len__(self):
+        return len(self._thunks)
+
+
 class Params:
-    profile_name: str
-    envs: dict
-    convergence: dict
-    wvf: dict
-    neat: NEATParams
-    neat_episodes: int
-    neat_sampling: str
-    neat_jobs: int
-    testing: dict
-    experiments: dict[str, Experiment]
-    fitness_curve: dict
-    policies: dict
-    symbolic: dict
-    boxman: dict
-    raw: dict = field(repr=False, default_factory=dict)
+    """The validated params (see :func:`validate_params`), typed.
 
-    transfer: dict = field(default_factory=dict)
+    Every attribute reads the params it needs when it is asked for, never before: so the
+    keys a stage reads are exactly the keys its code uses, which the pipeline's tracking
+    test records (``raw`` may be a recording mapping) and compares with what dvc.yaml
+    declares for the stage.
+    """
+
+    def __init__(self, raw: Mapping):
+        self._raw = raw
+
+    profile_name = property(lambda self: self._raw["profile_name"])
+    envs = property(lambda self: self._raw["envs"])
+    convergence = property(lambda self: self._raw["convergence"])
+    wvf = property(lambda self: self._raw["wvf"])
+    testing = property(lambda self: self._raw["testing"])
+    fitness_curve = property(lambda self: self._raw["fitness_curve"])
+    policies = property(lambda self: self._raw["policies"])
+    symbolic = property(lambda self: self._raw["symbolic"])
+    neat_episodes = property(lambda self: int(self._raw["neat"]["episodes"]))
+    neat_sampling = property(lambda self: self._raw["neat"]["sampling"])
+
+    @property
+    def raw(self) -> dict:
+        """Every param as a plain dict (reads them all)."""
+        return _plain(self._raw)
+
+    @property
+    def neat(self) -> NEATParams:
+        neat = self._raw["neat"]
+        return NEATParams.from_dict({k: neat[k] for k in neat if k not in NEAT_RUN_KEYS})
+
+    @property
+    def n_jobs(self) -> int:
+        """Worker processes for NEAT fitness (``execution.n_jobs``), at most the machine's
+        cores. An execution setting: no stage tracks it, results do not depend on it."""
+        return min(int(self._raw["execution"]["n_jobs"]), os.cpu_count() or 1)
+
+    @property
+    def experiments(self) -> Mapping[str, Experiment]:
+        exps, neat = self._raw["experiments"], self._raw["neat"]
+        return _Lazy({name: (lambda n=name: Experiment(n, exps[n], neat)) for name in exps})
+
+    @property
+    def boxman(self) -> Mapping:
+        """dqn (a DQNConfig), convergence, levels, seeds."""
+        b = self._raw["boxman"]
+        return _Lazy({"dqn": lambda: DQNConfig.from_dict(dict(b["dqn"])),
+                      "convergence": lambda: b["convergence"], "levels": lambda: b["levels"],
+                      "seeds": lambda: b["seeds"]})
+
+    @property
+    def transfer(self) -> Mapping:
+        """source, level, runs, and boxman_neat / finetune_neat as (NEATParams, episodes)."""
+        t, neat = self._raw["transfer"], self._raw["neat"]
+        return _Lazy({"source": lambda: t["source"], "level": lambda: t["level"],
+                      "runs": lambda: t["runs"],
+                      "boxman_neat": lambda: _own_neat(neat, t["boxman_neat"]),
+                      "finetune_neat": lambda: _own_neat(neat, t["finetune_neat"])})
 
     def env_config(self, key: str) -> dict:
         return {"env": "fourrooms", **self.envs[key]}
@@ -116,12 +212,37 @@ class Params:
     def neat_for(self, experiment: str) -> tuple[NEATParams, int]:
         """(NEAT params, evaluation episodes) of an experiment: its own sizes where given."""
         exp = self.experiments[experiment]
-        return (exp.neat or self.neat,
-                exp.episodes if exp.episodes is not None else self.neat_episodes)
+        if exp.has_own_neat:
+            return exp.neat, exp.episodes
+        return self.neat, self.neat_episodes
+
+    def episodes_for(self, experiment: str) -> int:
+        """An experiment's evaluation episodes per fitness evaluation (reads only that)."""
+        exp = self.experiments[experiment]
+        return exp.episodes if exp.has_own_neat else self.neat_episodes
+
+    def sizes_for(self, experiment: str) -> tuple[int, int, int]:
+        """(generations, population, episodes) of an experiment's NEAT runs."""
+        exp = self.experiments[experiment]
+        neat = self._raw["experiments"][experiment]["neat"] if exp.has_own_neat else \
+            self._raw["neat"]
+        return int(neat["generations"]), int(neat["population"]), int(neat["episodes"])
+
+    def fitness_curve_neat(self) -> tuple[NEATParams, int]:
+        """(NEAT params, episodes) of the fitness-curve run: its own sizes on the global
+        hyperparameters."""
+        return _own_neat(self._raw["neat"], self._raw["fitness_curve"])
+
+
+def _plain(value):
+    """A plain-dict copy of a (possibly recording) mapping, reading every key."""
+    if isinstance(value, Mapping):
+        return {k: _plain(value[k]) for k in value}
+    return value
 
 
 TOP = {"profile_name", "envs", "convergence", "wvf", "neat", "testing", "experiments",
-       "fitness_curve", "policies", "symbolic", "boxman", "transfer"}
+       "fitness_curve", "policies", "symbolic", "boxman", "transfer", "execution"}
 
 
 def validate_params(p: dict) -> Params:
@@ -163,24 +284,22 @@ def validate_params(p: dict) -> Params:
                               f"needed for the learned WVF sets of wvf.{k}")
 
     neat = dict(p["neat"])
-    for k, lo in (("episodes", 1), ("n_jobs", 1)):
-        if k not in neat:
-            raise ParamsError(f"neat: missing key {k!r}")
-        _int(neat[k], f"neat.{k}", lo)
-    _choice(neat.get("sampling"), "neat.sampling", SAMPLING_MODES)
-    episodes, sampling, jobs = neat.pop("episodes"), neat.pop("sampling"), neat.pop("n_jobs")
-    known = {f.name for f in fields(NEATParams)}
-    unknown = sorted(set(neat) - known)
-    if unknown:
-        raise ParamsError(f"neat: unknown keys {unknown}; allowed: "
-                          f"{sorted(known | {'episodes', 'sampling', 'n_jobs'})}")
-    for k in ("population", "generations"):
-        if k in neat:
-            _int(neat[k], f"neat.{k}", 2 if k == "population" else 1)
+    known = {f.name for f in fields(NEATParams)} | set(NEAT_RUN_KEYS)
+    # Every key present, so that dvc.yaml can track each one where it is read.
+    _keys(neat, "neat", known)
+    _int(neat["episodes"], "neat.episodes", 1)
+    _choice(neat["sampling"], "neat.sampling", SAMPLING_MODES)
+    _int(neat["population"], "neat.population", 2)
+    _int(neat["generations"], "neat.generations", 1)
     try:
-        neat_params = NEATParams.from_dict(neat)
+        neat_params = NEATParams.from_dict({k: v for k, v in neat.items()
+                                            if k not in NEAT_RUN_KEYS})
     except ValueError as err:
         raise ParamsError(str(err)) from err
+
+    execution = p["execution"]
+    _keys(execution, "execution", {"n_jobs"})
+    _int(execution["n_jobs"], "execution.n_jobs", 1)
 
     testing = p["testing"]
     _keys(testing, "testing", {"episodes", "validation_episodes"})
@@ -218,20 +337,18 @@ def validate_params(p: dict) -> Params:
             runs = _list(e["runs"], f"{k}.runs", lambda v, kk: _int(v, kk, 0))
         if len(runs) < 2:
             _fail(f"{k}.runs", e["runs"], "at least two runs (statistics need them)")
-        fitness = _choice(e["fitness"], f"{k}.fitness", FITNESS_KINDS)
+        _choice(e["fitness"], f"{k}.fitness", FITNESS_KINDS)
         if not isinstance(e["approximations"], bool):
             _fail(f"{k}.approximations", e["approximations"], "true or false")
-        own, own_episodes = (_neat_sizes(e["neat"], f"{k}.neat", neat_params)
-                             if "neat" in e else (None, None))
-        pool = None
+        if "neat" in e:
+            _neat_sizes(e["neat"], f"{k}.neat", neat_params)
         if "pool" in e:
             if env != "boxman":
                 _fail(f"{k}.pool", e["pool"], "only for the Boxman experiment")
             pool = _int(e["pool"], f"{k}.pool", 1)
             if pool > 11 * len(runs):
                 _fail(f"{k}.pool", pool, f"at most {11 * len(runs)} (11 stored genomes per run)")
-        exps[name] = Experiment(name, axis, env, comps, settings, runs, fitness,
-                                e["approximations"], own, own_episodes, pool)
+        exps[name] = SimpleNamespace(env=env, compositions=comps, settings=settings, runs=runs)
 
     fc = p["fitness_curve"]
     _keys(fc, "fitness_curve", {"env", "composition", "population", "generations", "episodes",
@@ -257,9 +374,8 @@ def validate_params(p: dict) -> Params:
     _int(sym["seed"], "symbolic.seed", 0)
     if not isinstance(p["profile_name"], str):
         _fail("profile_name", p["profile_name"], "a string")
-    transfer = _transfer(p["transfer"], exps, box, neat_params)
-    return Params(p["profile_name"], envs, conv, wvf, neat_params, episodes, sampling, jobs,
-                  testing, exps, fc, pol, sym, box, raw=p, transfer=transfer)
+    _transfer(p["transfer"], exps, box, neat_params)
+    return Params(p)
 
 
 def _neat_sizes(d, key: str, base: NEATParams) -> tuple[NEATParams, int]:
@@ -297,8 +413,6 @@ def _transfer(t: dict, exps: dict, box: dict, base: NEATParams) -> dict:
 
 def _boxman(b: dict) -> dict:
     """The Boxman section: DQN hyperparameters, convergence budget, levels and seeds."""
-    from neatcomp.wvf.deep import DQNConfig
-
     _keys(b, "boxman", {"dqn", "convergence", "levels", "seeds"})
     try:
         dqn = DQNConfig.from_dict(b["dqn"]) if isinstance(b["dqn"], dict) else None

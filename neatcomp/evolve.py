@@ -23,119 +23,16 @@ import pickle
 import random
 import time
 from collections.abc import Callable
-from dataclasses import asdict, dataclass, field, fields
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 
 from neatcomp.fitness import OperatorProblem
+from neatcomp.hyper import S4_ACTIVATIONS, NEATParams, validate_neat_params  # noqa: F401
 from neatcomp.io import dvclive_logger, write_atomic
+from neatcomp.operators.genome import compile_genome
 from neatcomp.provenance import versions
-from neatcomp.operators.genome import SUPPORTED_AGGREGATIONS, compile_genome
-
-S4_ACTIVATIONS = ("sigmoid", "relu", "tanh", "sin", "softplus", "identity", "abs")
-
-
-@dataclass(frozen=True)
-class NEATParams:
-    """NEAT hyperparameters; each maps to one neat-python config item (thesis §3.3)."""
-
-    population: int = 150
-    """pop_size: genomes per generation."""
-    generations: int = 100
-    """Generations to run."""
-    activations: tuple[str, ...] = S4_ACTIVATIONS
-    """activation_options (spec S4)."""
-    activation_default: str = "random"
-    activation_mutate_rate: float = 0.1
-    aggregations: tuple[str, ...] = ("sum",)
-    aggregation_mutate_rate: float = 0.0
-    initial_connection: str = "full_direct"
-    num_hidden: int = 1
-    conn_add_prob: float = 0.3
-    conn_delete_prob: float = 0.2
-    node_add_prob: float = 0.2
-    node_delete_prob: float = 0.1
-    bias_init_stdev: float = 1.0
-    bias_mutate_rate: float = 0.7
-    bias_mutate_power: float = 0.5
-    bias_replace_rate: float = 0.1
-    response_mutate_rate: float = 0.1
-    response_mutate_power: float = 0.1
-    weight_init_stdev: float = 1.0
-    weight_mutate_rate: float = 0.8
-    weight_mutate_power: float = 0.5
-    weight_replace_rate: float = 0.1
-    value_limit: float = 30.0
-    """min/max of biases, responses and weights."""
-    enabled_mutate_rate: float = 0.01
-    compatibility_threshold: float = 3.0
-    compatibility_disjoint_coefficient: float = 1.0
-    compatibility_weight_coefficient: float = 0.5
-    max_stagnation: int = 20
-    species_elitism: int = 2
-    elitism: int = 2
-    survival_threshold: float = 0.2
-    min_species_size: int = 2
-
-    def __post_init__(self):
-        validate_neat_params(self)
-
-    def to_dict(self) -> dict:
-        d = asdict(self)
-        d["activations"] = list(self.activations)
-        d["aggregations"] = list(self.aggregations)
-        return d
-
-    @classmethod
-    def from_dict(cls, d: dict) -> NEATParams:
-        known = {f.name for f in fields(cls)}
-        unknown = sorted(set(d) - known)
-        if unknown:
-            raise ValueError(f"neat: unknown keys {unknown}; allowed: {sorted(known)}")
-        d = dict(d)
-        for k in ("activations", "aggregations"):
-            if k in d:
-                d[k] = tuple(d[k])
-        return cls(**d)
-
-
-def validate_neat_params(p: NEATParams) -> None:
-    """Raise ValueError naming the offending key and what it allows."""
-    def need(cond, key, allowed):
-        if not cond:
-            raise ValueError(f"neat.{key}: got {getattr(p, key)!r}; allowed: {allowed}")
-
-    need(isinstance(p.population, int) and p.population >= 2, "population", "an integer >= 2")
-    need(isinstance(p.generations, int) and p.generations >= 1, "generations", "an integer >= 1")
-    need(len(p.activations) >= 1 and set(p.activations) <= set(S4_ACTIVATIONS), "activations",
-         f"a non-empty subset of {list(S4_ACTIVATIONS)}")
-    need(p.activation_default in p.activations or p.activation_default == "random",
-         "activation_default", "one of the activations or 'random'")
-    need(len(p.aggregations) >= 1 and set(p.aggregations) <= set(SUPPORTED_AGGREGATIONS),
-         "aggregations", f"a non-empty subset of {list(SUPPORTED_AGGREGATIONS)}")
-    need(p.initial_connection in ("unconnected", "full_direct", "full_nodirect", "full",
-                                  "fs_neat_nohidden", "fs_neat_hidden"),
-         "initial_connection", "unconnected, full_direct, full_nodirect, fs_neat_nohidden, "
-         "fs_neat_hidden")
-    for key in ("activation_mutate_rate", "aggregation_mutate_rate", "conn_add_prob",
-                "conn_delete_prob", "node_add_prob", "node_delete_prob", "bias_mutate_rate",
-                "bias_replace_rate", "response_mutate_rate", "weight_mutate_rate",
-                "weight_replace_rate", "enabled_mutate_rate", "survival_threshold"):
-        v = getattr(p, key)
-        need(isinstance(v, (int, float)) and 0.0 <= v <= 1.0, key, "a number in [0, 1]")
-    for key in ("bias_init_stdev", "bias_mutate_power", "response_mutate_power",
-                "weight_init_stdev", "weight_mutate_power", "compatibility_disjoint_coefficient",
-                "compatibility_weight_coefficient"):
-        v = getattr(p, key)
-        need(isinstance(v, (int, float)) and v >= 0.0, key, "a number >= 0")
-    need(p.value_limit > 0, "value_limit", "a number > 0")
-    need(p.compatibility_threshold > 0, "compatibility_threshold", "a number > 0")
-    for key in ("num_hidden", "max_stagnation", "species_elitism", "elitism"):
-        v = getattr(p, key)
-        need(isinstance(v, int) and v >= 0, key, "an integer >= 0")
-    need(isinstance(p.min_species_size, int) and p.min_species_size >= 1, "min_species_size",
-         "an integer >= 1")
 
 
 def neat_config_text(p: NEATParams, n_inputs: int, seed: int) -> str:
@@ -592,7 +489,7 @@ def learn_and_save(problem: OperatorProblem, params: NEATParams, seed: int, out:
     (out / "summary.json").unlink(missing_ok=True)
     meta = {**(meta or {}), "composition": problem.kind, "fitness": problem.fitness,
             "sampling": problem.sampling, "episodes": int(problem.episodes), "seed": int(seed),
-            "n_jobs": int(n_jobs), "neat": params.to_dict(), "versions": versions()}
+            "neat": params.to_dict(), "versions": versions()}
     write_atomic(out / "run.json", json.dumps(meta, indent=2).encode())
     live = dvclive_logger(out / "dvclive")
 

@@ -25,11 +25,11 @@ from dataclasses import dataclass
 import numpy as np
 
 from neatcomp.evaluate import Episodes, operator_inputs, rollout
+from neatcomp.hyper import FITNESS_KINDS, SAMPLING_MODES
 from neatcomp.mdp import TabularModel, evaluate_policy, greedy_actions
 from neatcomp.operators.genome import CompiledGenome, evaluate_structure
 from neatcomp.tasks import Compositions, check_composition
 
-SAMPLING_MODES = ("independent", "shared", "exact")
 TRAINING_STREAM = 0
 _SHARED_KEY = 1 << 63  # the "genome key" of draws shared by a whole generation
 
@@ -60,7 +60,6 @@ def counter_uniforms(prefix: tuple[int, ...], keys: np.ndarray, width: int) -> n
         cols = np.arange(width, dtype=np.uint64)
         v = _splitmix64(_splitmix64(h[:, None] ^ cols[None, :]))
     return (v >> np.uint64(11)).astype(np.float64) * (1.0 / (1 << 53))
-FITNESS_KINDS = ("return", "success")
 
 # Genomes are evaluated in chunks of at most this many operator values at once (memory).
 _CHUNK_VALUES = 1 << 22

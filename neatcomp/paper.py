@@ -32,23 +32,6 @@ from neatcomp.report import (
 )
 from neatcomp.symbolic import ACCURATE_R2
 
-# Statistics tables in the order of the paper, with their figure.
-EXPERIMENTS = [
-    ("and_optimality", "F4"), ("not_optimality", "F6"), ("or_optimality", "F7"),
-    ("large", "F8"), ("slip", "F9"), ("nonviable", "F10"), ("boxman", "F11"),
-    ("boxman_pool", "F11"), ("transfer", "F12"),
-]
-TITLES = {
-    "and_optimality": "AND against WVF optimality (9x9)",
-    "not_optimality": "NOT against WVF optimality (9x9)",
-    "or_optimality": "OR against WVF optimality (9x9)",
-    "large": "13x13, 12 goals, 50\\% WVFs",
-    "slip": "AND under slip, exact WVFs (9x9)",
-    "nonviable": "non-viable reward, exact WVFs, success rate (9x9)",
-    "boxman": "Boxman, 50\\% DQN WVFs, one operator per run",
-    "boxman_pool": "Boxman, pooled: best stored genomes of all runs",
-    "transfer": "Boxman AND by source (transfer)",
-}
 # Order of operators in generated sentences.
 ORDER = ["learned", "zero_shot", "zero_shot_scaled", "boxman", "finetune", "boltzmann",
          "logsumexp", "mellowmax"]
@@ -154,11 +137,11 @@ def stats_macros(m: Macros, params: dict, name: str, stats: pd.DataFrame,
         m[_key(name, setting, comp, "optimal")] = num(rows.value.mean())
 
 
-def summary_table(params: dict, stats: dict[str, pd.DataFrame]) -> str:
+def summary_table(params: dict, stats: dict[str, pd.DataFrame], tables: list) -> str:
     """The headline comparisons of every figure: each learned (or transferred) operator
     against the fixed one at every setting (``stats`` with directions)."""
     rows = []
-    for name, fig in EXPERIMENTS:
+    for name, fig, _title in tables:
         df = stats[name]
         ops = (["zero_shot", "zero_shot_scaled", "boxman", "finetune"] if name == "transfer"
                else ["learned"])
@@ -216,7 +199,7 @@ def claims_table(params: dict, claims: list[dict]) -> str:
                  "tab:claims", long=True, size=r"\footnotesize", colsep="3pt")
 
 
-def stats_table(params: dict, name: str, fig: str, stats: pd.DataFrame) -> str:
+def stats_table(params: dict, name: str, fig: str, title: str, stats: pd.DataFrame) -> str:
     """Every comparison of one experiment, with the extra statistics (Holm, Wilcoxon,
     probability of improvement)."""
     rows = []
@@ -231,7 +214,7 @@ def stats_table(params: dict, name: str, fig: str, stats: pd.DataFrame) -> str:
                          pvalue(r.p_holm), pvalue(r.wilcoxon_p)])
     return table(["Setting", "Comp.", "Operator", "Mean", r"95\% CI", r"$\Delta$", "Test",
                   "$p$", "$p_\\text{Holm}$", "$p_\\text{W}$"], rows, "lllrrrlrrr",
-                 f"{fig}: {TITLES[name]}. Mean over {int(stats.n_runs.iloc[0])} "
+                 f"{fig}: {title}. Mean over {int(stats.n_runs.iloc[0])} "
                  r"runs with its t-based 95\% CI; $p$: thesis test, $p_\text{Holm}$: "
                  r"Holm--Bonferroni over the figure, $p_\text{W}$: Wilcoxon signed-rank paired by "
                  "run.", f"tab:stats-{name}", long=True, size=r"\footnotesize")
@@ -246,8 +229,7 @@ def stage_group(stage: str) -> str:
         return "Four Rooms WVF sets (Q-learning, value iteration)"
     if base in ("wvf_boxman", "tabulate_boxman"):
         return "Boxman WVF sets (DQN from pixels)"
-    if base in ("operator_boxman", "test_boxman", "pool_boxman", "transfer_operator",
-                "transfer_test"):
+    if base in ("operator_boxman", "test_boxman", "pool_boxman") or base.startswith("transfer"):
         return "Boxman operators, pooled view and transfer"
     if base == "operator_large":
         return "NEAT runs, 13x13"
@@ -404,7 +386,8 @@ def claim_macros(m: Macros, claims: list[dict]) -> None:
 
 
 def render(data: dict) -> dict[str, str]:
-    """``data``: params (dict), stats and tidy ({experiment: DataFrame}), claims (list),
+    """``data``: params (dict), tables ([(name, figure, title)] of the statistics tables in
+    the paper's order), stats and tidy ({table: DataFrame}), claims (list),
     convergence ({env: dict}), symbolic (dict), boxman_wvf ({level: dict}), figures
     ({Fk: DataFrame}), timings (list of dicts). Returns {file name: LaTeX}."""
     params = data["params"]
@@ -412,14 +395,15 @@ def render(data: dict) -> dict[str, str]:
     m = Macros()
     setup_macros(m, params)
     figure_macros(m, data)
-    for name, _fig in EXPERIMENTS:
+    tables = data["tables"]
+    for name, _fig, _title in tables:
         stats_macros(m, params, name, stats[name], data["tidy"][name])
     claim_macros(m, data["claims"])
     files = {
-        "gen-summary.tex": summary_table(params, stats),
+        "gen-summary.tex": summary_table(params, stats, tables),
         "gen-claims.tex": claims_table(params, data["claims"]),
-        "gen-stats.tex": "\n".join(stats_table(params, name, fig, data["stats"][name])
-                                   for name, fig in EXPERIMENTS),
+        "gen-stats.tex": "\n".join(stats_table(params, name, fig, title, data["stats"][name])
+                                   for name, fig, title in tables),
         "gen-params.tex": params_table(params),
         "gen-boxman.tex": boxman_table(m, data["boxman_wvf"]),
         "gen-cost.tex": cost(m, data["timings"]),

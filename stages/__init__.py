@@ -1,0 +1,1 @@
+"""Thin DVC stage scripts: read params, call neatcomp, write outputs (see stages.paths)."""

@@ -7,7 +7,8 @@ import time
 from neatcomp.envs.boxman import BoxmanEnv, base_desired
 from neatcomp.mdp import tabular_model
 from neatcomp.wvf.deep import measure_deep_convergence, render_table
-from stages.common import boxman_convergence_path, load_params, write_json
+from stages.common import load_params, write_json
+from stages.paths import convergence_path
 
 
 def run(params) -> dict:
@@ -27,7 +28,7 @@ def run(params) -> dict:
               "n_steps": conv.n if converged else int(c["max_steps"]),
               "seconds": time.perf_counter() - start, "tolerance": float(c["tolerance"]),
               "dqn": box["dqn"].to_dict(), **conv.to_dict()}
-    write_json(boxman_convergence_path(), result)
+    write_json(convergence_path("boxman"), result)
     return result
 
 

@@ -15,56 +15,9 @@ import pandas as pd
 
 from neatcomp.stats import ALPHA, compare
 from neatcomp.symbolic import min_based
-from stages.common import RESULTS, load_params, write_json, write_text
-
-# (id, thesis section, figure, experiment, composition, operator, settings or None = all,
-#  kind, statement)
-CLAIMS = [
-    ("C4.6a", "4.6", "F4", "and_optimality", "and", "learned", [0.45, 0.6, 0.75, 0.9],
-     "better", "Learned AND beats min for WVFs of 45-90% optimality"),
-    ("C4.6b", "4.6", "F4", "and_optimality", "and", "learned", [1.0], "equal",
-     "Learned AND matches min with optimal (100%) WVFs"),
-    ("C4.6c", "4.6", "F4", "and_optimality", "and", "boltzmann", [0.15, 0.3], "better",
-     "Approximations beat min at 15% and 30% optimality (Boltzmann)"),
-    ("C4.6d", "4.6", "F4", "and_optimality", "and", "logsumexp", [0.15, 0.3], "better",
-     "Approximations beat min at 15% and 30% optimality (LogSumExp)"),
-    ("C4.6e", "4.6", "F4", "and_optimality", "and", "mellowmax", [0.15, 0.3], "better",
-     "Approximations beat min at 15% and 30% optimality (MellowMax)"),
-    ("C4.6f", "4.6", "F6", "not_optimality", "not", "learned", None, "better",
-     "Learned NOT beats the fixed negation across optimality levels"),
-    ("C4.6g", "4.6", "F7", "or_optimality", "or", "learned", None, "no_better",
-     "No significant OR advantage over max for learned operators"),
-    ("C4.6h", "4.6", "F7", "or_optimality", "or", "boltzmann", None, "no_better",
-     "No significant OR advantage over max for the approximations (Boltzmann)"),
-    ("C4.7a", "4.7", "F8", "large", "and", "learned", None, "better",
-     "13x13 at 50%: learned AND beats min"),
-    ("C4.7b", "4.7", "F8", "large", "or", "learned", None, "better",
-     "13x13 at 50%: learned OR beats max"),
-    ("C4.7c", "4.7", "F8", "large", "not", "learned", None, "better",
-     "13x13 at 50%: learned NOT beats the fixed negation"),
-    ("C4.8a", "4.8", "F9", "slip", "and", "learned", None, "better",
-     "Under slip 5-25%, learned AND beats min at every level"),
-    ("C4.9a", "4.9", "F10", "nonviable", "and", "learned", None, "better",
-     "Non-viable reward: learned AND succeeds more often than min"),
-    ("C4.9b", "4.9", "F10", "nonviable", "not", "learned", None, "better",
-     "Non-viable reward: learned NOT succeeds more often than the fixed negation"),
-    ("C4.9c", "4.9", "F10", "nonviable", "and", "boltzmann", None, "better",
-     "Non-viable reward: the AND approximation beats min (Boltzmann)"),
-    ("C5.3a", "5.3", "F11", "boxman", "and", "learned", None, "better",
-     "Boxman at 50%: learned AND beats min"),
-    ("C5.3b", "5.3", "F11", "boxman", "or", "learned", None, "better",
-     "Boxman at 50%: learned OR beats max"),
-    ("C5.3c", "5.3", "F11", "boxman", "not", "learned", None, "better",
-     "Boxman at 50%: learned NOT beats the fixed negation"),
-    ("C5.4a", "5.4", "F12", "transfer", "and", "zero_shot", None, "better",
-     "Zero-shot AND from Four Rooms beats min in Boxman"),
-    ("C5.4b", "5.4", "F12", "transfer", "and", "boxman", None, "better",
-     "AND learned in Boxman beats min"),
-    ("C5.4c", "5.4", "F12", "transfer", "and", "finetune", None, "better",
-     "Fine-tuned AND beats min in Boxman"),
-    ("C5.4e", "5.4", "F12", "transfer", "and", "zero_shot_scaled", None, "better",
-     "(ours) Zero-shot AND rescaled to Boxman's value range beats min"),
-]
+from stages import paths
+from stages.common import load_params, write_json, write_text
+from stages.pipeline import CLAIMS, TRANSFER
 
 
 def _verdict(kind: str, row) -> bool:
@@ -77,31 +30,27 @@ def _verdict(kind: str, row) -> bool:
 
 def run(params) -> pd.DataFrame:
     rows = []
-    for cid, sec, fig, exp, comp, op, settings, kind, text in CLAIMS:
-        if exp not in params.experiments and exp != "transfer":
-            continue
-        path = RESULTS / "stats" / f"{exp}.csv"
-        stats = pd.read_csv(path, dtype={"setting": str})
-        sel = stats[(stats.composition == comp) & (stats.operator == op)]
-        wanted = [str(s) for s in settings] if settings else sorted(set(sel.setting))
+    for c in CLAIMS:
+        stats = pd.read_csv(paths.stats_csv(c.table), dtype={"setting": str})
+        sel = stats[(stats.composition == c.composition) & (stats.operator == c.operator)]
+        wanted = [str(s) for s in c.settings] if c.settings else sorted(set(sel.setting))
         for s in wanted:
+            base = {"claim": c.id, "section": c.section, "figure": c.figure,
+                    "statement": c.statement, "experiment": c.table, "setting": s,
+                    "composition": c.composition, "operator": c.operator, "kind": c.kind}
             r = sel[sel.setting == s]
             if r.empty:
-                rows.append({"claim": cid, "section": sec, "figure": fig, "statement": text,
-                             "experiment": exp, "setting": s, "composition": comp,
-                             "operator": op, "kind": kind, "verdict": "not measured"})
+                rows.append({**base, "verdict": "not measured"})
                 continue
             r = next(r.itertuples())
-            ok = _verdict(kind, r)
-            rows.append({"claim": cid, "section": sec, "figure": fig, "statement": text,
-                         "experiment": exp, "setting": s, "composition": comp, "operator": op,
-                         "kind": kind, "metric": r.metric, "mean_alt": r.mean,
+            ok = _verdict(c.kind, r)
+            rows.append({**base, "metric": r.metric, "mean_alt": r.mean,
                          "mean_fixed": r.mean_fixed, "diff": r.diff, "diff_ci_lo": r.diff_ci_lo,
                          "diff_ci_hi": r.diff_ci_hi, "test": r.test, "p": r.p,
                          "marker": r.marker, "p_holm": r.p_holm, "wilcoxon_p": r.wilcoxon_p,
                          "n_runs": r.n_runs,
                          "verdict": "reproduced" if ok else "not reproduced"})
-    sym_path = RESULTS / "symbolic.json"
+    sym_path = paths.symbolic_json()
     if sym_path.exists():
         sym = json.loads(sym_path.read_text())
         rows.append({"claim": "C4.5", "section": "4.5", "figure": "F3",
@@ -113,16 +62,16 @@ def run(params) -> pd.DataFrame:
                      "verdict": "reproduced" if min_based(sym) else "not reproduced"})
     rows += _finetune_claims()
     df = pd.DataFrame(rows)
-    write_text(RESULTS / "claims.csv", df.to_csv(index=False))
-    write_json(RESULTS / "claims.json", {"profile": params.profile_name,
-                                         "claims": json.loads(df.to_json(orient="records"))})
+    write_text(paths.claims_csv(), df.to_csv(index=False))
+    write_json(paths.claims_json(), {"profile": params.profile_name,
+                                     "claims": json.loads(df.to_json(orient="records"))})
     return df
 
 
 def _finetune_claims() -> list[dict]:
     """§5.4: fine-tuning returns about what a Boxman-only run does (bootstrap CI of the paired
     difference contains 0) at about a quarter of its Boxman samples."""
-    path = RESULTS / "stats" / "transfer_tests.csv"
+    path = paths.stats_tests_csv(TRANSFER)
     if not path.exists():
         return []
     tidy = pd.read_csv(path, dtype={"setting": str})

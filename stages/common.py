@@ -1,76 +1,77 @@
-"""What the stage scripts share: validated params, the file layout of results, atomic writes.
-
-The library knows no paths; this module is the only place that does.
+"""What the stage scripts share: validated params (recording what each stage reads), the
+params-dependent parts of the layout, atomic writes. Paths themselves live in stages.paths.
 """
 
 from __future__ import annotations
 
+import atexit
 import json
+import os
 import sys
+from collections.abc import Mapping
 from pathlib import Path
 
 import yaml
 
 from neatcomp.config import Params, ParamsError, validate_params
 from neatcomp.io import write_atomic
+from stages import paths
+from stages.shape import shape_changes
 
-RESULTS = Path("results")
-FIGURES = Path("figures")
+# When set, each stage process writes the params keys it read to $READS_DIR/<stage>.json
+# (the stage named by $STAGE_ENV, which stages.timed sets): the pipeline's tracking test
+# compares them with what dvc.yaml declares for the stage.
+READS_DIR = "NEATCOMP_PARAMS_READS"
+STAGE_ENV = "NEATCOMP_STAGE"
 
 
-def load_params(path="params.yaml") -> Params:
+class RecordingMapping(Mapping):
+    """A read-only view of nested params that notes the dotted key of every value read
+    (a list counts as one value). Listing keys or testing membership reads nothing."""
+
+    def __init__(self, data: Mapping, log: set, prefix: str = ""):
+        self._data, self._log, self._prefix = data, log, prefix
+
+    def __getitem__(self, key):
+        value = self._data[key]
+        name = f"{self._prefix}{key}"
+        if isinstance(value, Mapping):
+            return RecordingMapping(value, self._log, name + ".")
+        self._log.add(name)
+        return value
+
+    def __iter__(self):
+        return iter(self._data)
+
+    def __len__(self):
+        return len(self._data)
+
+    def __contains__(self, key):
+        return key in self._data
+
+
+def load_params(path=paths.PARAMS) -> Params:
     """Validated params; a bad key ends the stage with its message and exit status 2."""
     with open(path) as f:
         raw = yaml.safe_load(f)
     try:
-        return validate_params(raw)
+        validate_params(raw)
     except ParamsError as err:
         print(f"params error: {err}", file=sys.stderr)
         raise SystemExit(2) from err
-
-
-def setting_name(setting) -> str:
-    return str(setting)
-
-
-def convergence_path(env: str) -> Path:
-    return RESULTS / "convergence" / f"{env}.json"
-
-
-def wvf_level_dir(env: str, level) -> Path:
-    return RESULTS / "wvf" / env / f"p{level}"
-
-
-def wvf_path(env: str, level, seed: int) -> Path:
-    return wvf_level_dir(env, level) / f"s{seed}.npz"
-
-
-def exact_wvf_path(env: str) -> Path:
-    return RESULTS / "wvf_exact" / f"{env}.npz"
-
-
-def experiment_wvf_path(params: Params, experiment: str, setting, run: int) -> Path:
-    exp = params.experiments[experiment]
-    if exp.axis == "optimality":
-        return wvf_path(exp.env, setting, run)
-    return exact_wvf_path(setting)
-
-
-def operator_dir(experiment: str, setting, composition: str, run: int) -> Path:
-    return RESULTS / "operators" / experiment / setting_name(setting) / composition / f"run{run}"
-
-
-def test_dir(experiment: str, setting) -> Path:
-    return RESULTS / "tests" / experiment / setting_name(setting)
-
-
-def test_csv(experiment: str, setting, run: int) -> Path:
-    return test_dir(experiment, setting) / f"run{run}.csv"
-
-
-def timing_path(stage: str) -> Path:
-    """Where ``stages.timed`` records the cost of one stage (its name as in dvc.lock)."""
-    return RESULTS / "timings" / f"{stage}.json"
+    dvc_yaml = Path(path).with_name("dvc.yaml")
+    changed = shape_changes(raw, dvc_yaml.read_text()) if dvc_yaml.exists() else []
+    if changed:
+        print(f"params error: {', '.join(changed)}: these change the pipeline's shape, which "
+              "dvc.yaml was written for; run `python -m stages.dvcgen` first", file=sys.stderr)
+        raise SystemExit(2)
+    reads_dir = os.environ.get(READS_DIR)
+    if not reads_dir:
+        return Params(raw)
+    log: set[str] = set()
+    stage = os.environ.get(STAGE_ENV, Path(sys.argv[0]).stem)
+    atexit.register(lambda: write_json(Path(reads_dir) / f"{stage}.json", sorted(log)))
+    return Params(RecordingMapping(raw, log))
 
 
 def write_text(path, text: str) -> None:
@@ -81,29 +82,30 @@ def write_json(path, obj) -> None:
     write_text(path, json.dumps(obj, indent=2))
 
 
-def boxman_convergence_path() -> Path:
-    return RESULTS / "convergence" / "boxman.json"
+def parse_setting(params: Params, experiment: str, text: str):
+    """A setting from the command line: a WVF level (a number) on the optimality axis, an
+    env key on the env axis. Whether it is one of the experiment's settings is for dvc.yaml
+    to say: a stage reads only its own setting."""
+    if params.experiments[experiment].axis != "optimality":
+        return text
+    try:
+        return float(text)
+    except ValueError as err:
+        raise SystemExit(f"--setting: {text!r} is not an optimality level (a number)") from err
 
 
-def boxman_nets_dir(level) -> Path:
-    return RESULTS / "boxman" / "nets" / f"p{level}"
-
-
-def boxman_checkpoint(level, seed: int) -> Path:
-    return boxman_nets_dir(level) / f"s{seed}.pt"
+def experiment_wvf_path(params: Params, experiment: str, setting, run: int) -> Path:
+    exp = params.experiments[experiment]
+    return paths.experiment_wvf(exp.axis, exp.env, setting, run)
 
 
 def transfer_wvf_path(params: Params, run: int) -> Path:
     """The Boxman WVF set transfer run ``run`` works on."""
     seeds = params.boxman["seeds"]
-    return wvf_path("boxman", params.transfer["level"], seeds[run % len(seeds)])
+    return paths.wvf_path("boxman", params.transfer["level"], seeds[run % len(seeds)])
 
 
 def transfer_source_dir(params: Params, run: int) -> Path:
     """The Four Rooms AND run folder transfer run ``run`` takes its operators from."""
     src = params.transfer["source"]
-    return operator_dir(src["experiment"], src["setting"], "and", run)
-
-
-def transfer_dir(kind: str, run: int) -> Path:
-    return RESULTS / "transfer" / kind / f"run{run}"
+    return paths.operator_dir(src["experiment"], src["setting"], "and", run)

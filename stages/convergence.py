@@ -11,7 +11,8 @@ from neatcomp.mdp import tabular_model
 from neatcomp.tasks import desired_matrix, pairwise_base_tasks
 from neatcomp.wvf.defaults import qlearning_defaults, tolerance_default
 from neatcomp.wvf.tabular import measure_convergence
-from stages.common import convergence_path, load_params, write_json
+from stages.common import load_params, write_json
+from stages.paths import convergence_path
 
 
 def run(params, env: str) -> dict:

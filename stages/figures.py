@@ -1,4 +1,8 @@
-"""Stage figure@Fk: draw one figure of spec S11 into figures/Fk.{pdf,png,csv}."""
+"""Stage figure_Fk: draw one figure of spec S11 into figures/Fk.{pdf,png,csv}.
+
+Which figures exist, what each draws and reads is declared in stages.pipeline.FIGURES;
+each is drawn by the ``draw_<name>`` function here that its entry names.
+"""
 
 from __future__ import annotations
 
@@ -13,23 +17,14 @@ from neatcomp.mdp import evaluate_policy, greedy_actions
 from neatcomp.operators import fixed_operator
 from neatcomp.operators.registry import learned_candidates, parse_operator
 from neatcomp.wvf.store import load_with_model
-from stages.common import (
-    FIGURES,
-    RESULTS,
-    exact_wvf_path,
-    experiment_wvf_path,
-    load_params,
-    operator_dir,
-    write_text,
-)
-
-FIGURE_IDS = ("F1", "F2", "F3", "F4", "F5", "F6", "F7", "F8", "F9", "F10", "F11", "F12",
-              "F13")
+from stages import paths
+from stages.common import experiment_wvf_path, load_params, write_text
+from stages.pipeline import figure as declared
 
 
-def _exp_data(name):
-    tidy = pd.read_csv(RESULTS / "stats" / f"{name}_tests.csv", dtype={"setting": str})
-    stats = pd.read_csv(RESULTS / "stats" / f"{name}.csv", dtype={"setting": str})
+def _table(name):
+    tidy = pd.read_csv(paths.stats_tests_csv(name), dtype={"setting": str})
+    stats = pd.read_csv(paths.stats_csv(name), dtype={"setting": str})
     return tidy, stats
 
 
@@ -37,99 +32,124 @@ def _levels(exp):
     return {str(s): round(100 * float(s)) for s in exp.settings}
 
 
+def draw_F1(params, fig):
+    conv = json.loads(paths.convergence_path("fr9").read_text())
+    return F.convergence_curve(conv, 0, "G1 OR G2")
+
+
+def draw_F2(params, fig):
+    hist = pd.read_csv(paths.fitness_curve_dir() / "history.csv")
+    fc = params.fitness_curve
+    return F.fitness_curve(hist, f"NEAT, {fc['composition'].upper()} on exact 9x9 WVFs "
+                                 f"(population {fc['population']}, {fc['episodes']} "
+                                 "episodes per evaluation)")
+
+
+def draw_F3(params, fig):
+    sym = json.loads(paths.symbolic_json().read_text())
+    op = parse_operator(str(paths.fitness_curve_dir()), "and")
+    axis = np.linspace(sym["grid_min"], sym["grid_max"], 40)
+    X, Y = np.meshgrid(axis, axis, indexing="ij")
+    return F.operator_surface(axis, op(X, Y), np.minimum(X, Y), sym["expression"],
+                              sym["r2"], "Learned AND vs min (exact 9x9 WVFs); the best "
+                              f"plane fits it with R² = {sym['linear_r2']:.4f}")
+
+
+def draw_along_optimality(params, fig):
+    name = fig.tables[0].name
+    tidy, stats = _table(name)
+    exp = params.experiments[name]
+    return F.along_axis(tidy, stats, "mean_return", _levels(exp),
+                        "WVF optimality (% of convergence episodes N)",
+                        f"{exp.compositions[0].upper()} in 9x9 Four Rooms, "
+                        f"{len(exp.runs)} runs, 95% CI")
+
+
+def draw_F9(params, fig):
+    tidy, stats = _table("slip")
+    exp = params.experiments["slip"]
+    slip = {name: env["slip"] for name, env in params.envs.items()}
+    xs = {s: round(100 * slip[s]) for s in exp.settings}
+    return F.along_axis(tidy, stats, "mean_return", xs, "slip probability (%)",
+                        f"AND with exact WVFs under slip, {len(exp.runs)} runs, 95% CI")
+
+
+def draw_F8(params, fig):
+    tidy, stats = _table("large")
+    exp = params.experiments["large"]
+    return F.grouped_bars(tidy, stats, "mean_return", "13x13 Four Rooms, 12 goals, WVFs at "
+                          f"{round(100 * float(exp.settings[0]))}%, {len(exp.runs)} runs",
+                          "mean return per episode")
+
+
+def draw_F10(params, fig):
+    tidy, stats = _table("nonviable")
+    return F.grouped_bars(tidy, stats, "success_rate", "Non-viable reward, exact WVFs, "
+                          f"success fitness, {len(params.experiments['nonviable'].runs)} runs",
+                          "success rate", reference=1.0, reference_label="perfect")
+
+
+def draw_F11(params, fig):
+    tidy, stats = _table("boxman")
+    pool, pool_stats = _table("boxman_pool")
+    # The pooled genomes come mostly from the run whose WVFs validate best, so their
+    # fixed-operator pairs are drawn too: "fixed_pool" is min / max / negation on the
+    # same runs as the pooled operators.
+    pool = pool[pool.operator.isin(["learned", "fixed"])
+                & (pool.metric == "mean_return")].copy()
+    pool["operator"] = pool["operator"] + "_pool"
+    pool_stats = pool_stats.assign(operator="learned_pool")
+    tidy = pd.concat([tidy, pool], ignore_index=True)
+    stats = pd.concat([stats, pool_stats], ignore_index=True)
+    exp = params.experiments["boxman"]
+    generations, population, episodes = params.sizes_for("boxman")
+    return F.grouped_bars(tidy, stats, "mean_return", "Boxman from pixels, DQN WVFs at "
+                          f"{round(100 * float(exp.settings[0]))}%, NEAT "
+                          f"{generations} x {population} x {episodes}, "
+                          f"{len(exp.runs)} runs;\npooled (light): the {exp.pool or 10} "
+                          "best stored genomes by validation over all runs",
+                          "mean return per episode")
+
+
+def draw_F12(params, fig):
+    tidy, stats = _table("transfer")
+    t = params.transfer
+    src = t["source"]
+    return F.source_bars(tidy, stats, f"AND in Boxman ({round(100 * float(t['level']))}% "
+                         f"WVFs) by source, {len(t['runs'])} runs, 95% CI;\nFour Rooms "
+                         f"operators from {src['experiment']} at {src['setting']}; markers "
+                         "vs min")
+
+
+def draw_F13(params, fig):
+    run_dir = paths.fitness_curve_dir()
+    cands = dict(learned_candidates(run_dir))
+    chosen = json.loads((run_dir / "selection.json").read_text())
+    c = cands[chosen["selected"]]
+    return F.network_diagram(c.structure, c.params, "Evolved AND operator (exact 9x9 "
+                             f"WVFs, {chosen['selected']})")
+
+
 def figure(params, fid: str):
-    E = params.experiments
-    if fid == "F1":
-        conv = json.loads((RESULTS / "convergence" / "fr9.json").read_text())
-        return F.convergence_curve(conv, 0, "G1 OR G2")
-    if fid == "F2":
-        hist = pd.read_csv(RESULTS / "fitness_curve" / "history.csv")
-        fc = params.fitness_curve
-        return F.fitness_curve(hist, f"NEAT, {fc['composition'].upper()} on exact 9x9 WVFs "
-                                     f"(population {fc['population']}, {fc['episodes']} "
-                                     "episodes per evaluation)")
-    if fid == "F3":
-        sym = json.loads((RESULTS / "symbolic.json").read_text())
-        op = parse_operator(str(RESULTS / "fitness_curve"), "and")
-        axis = np.linspace(sym["grid_min"], sym["grid_max"], 40)
-        X, Y = np.meshgrid(axis, axis, indexing="ij")
-        return F.operator_surface(axis, op(X, Y), np.minimum(X, Y), sym["expression"],
-                                  sym["r2"], "Learned AND vs min (exact 9x9 WVFs); the best "
-                                  f"plane fits it with R² = {sym['linear_r2']:.4f}")
-    if fid in ("F4", "F6", "F7"):
-        name = {"F4": "and_optimality", "F6": "not_optimality", "F7": "or_optimality"}[fid]
-        tidy, stats = _exp_data(name)
-        exp = E[name]
-        return F.along_axis(tidy, stats, "mean_return", _levels(exp),
-                            "WVF optimality (% of convergence episodes N)",
-                            f"{exp.compositions[0].upper()} in 9x9 Four Rooms, "
-                            f"{len(exp.runs)} runs, 95% CI")
-    if fid == "F9":
-        tidy, stats = _exp_data("slip")
-        exp = E["slip"]
-        xs = {s: round(100 * params.envs[s]["slip"]) for s in exp.settings}
-        return F.along_axis(tidy, stats, "mean_return", xs, "slip probability (%)",
-                            f"AND with exact WVFs under slip, {len(exp.runs)} runs, 95% CI")
-    if fid == "F8":
-        tidy, stats = _exp_data("large")
-        return F.grouped_bars(tidy, stats, "mean_return", "13x13 Four Rooms, 12 goals, WVFs at "
-                              f"{round(100 * float(E['large'].settings[0]))}%, "
-                              f"{len(E['large'].runs)} runs", "mean return per episode")
-    if fid == "F10":
-        tidy, stats = _exp_data("nonviable")
-        return F.grouped_bars(tidy, stats, "success_rate", "Non-viable reward, exact WVFs, "
-                              f"success fitness, {len(E['nonviable'].runs)} runs",
-                              "success rate", reference=1.0, reference_label="perfect")
-    if fid == "F11":
-        tidy, stats = _exp_data("boxman")
-        pool, pool_stats = _exp_data("boxman_pool")
-        # The pooled genomes come mostly from the run whose WVFs validate best, so their
-        # fixed-operator pairs are drawn too: "fixed_pool" is min / max / negation on the
-        # same runs as the pooled operators.
-        pool = pool[pool.operator.isin(["learned", "fixed"])
-                    & (pool.metric == "mean_return")].copy()
-        pool["operator"] = pool["operator"] + "_pool"
-        pool_stats = pool_stats.assign(operator="learned_pool")
-        tidy = pd.concat([tidy, pool], ignore_index=True)
-        stats = pd.concat([stats, pool_stats], ignore_index=True)
-        exp = E["boxman"]
-        neat, episodes = params.neat_for("boxman")
-        return F.grouped_bars(tidy, stats, "mean_return", "Boxman from pixels, DQN WVFs at "
-                              f"{round(100 * float(exp.settings[0]))}%, NEAT "
-                              f"{neat.generations} x {neat.population} x {episodes}, "
-                              f"{len(exp.runs)} runs;\npooled (light): the {exp.pool or 10} "
-                              "best stored genomes by validation over all runs",
-                              "mean return per episode")
-    if fid == "F12":
-        tidy, stats = _exp_data("transfer")
-        t = params.transfer
-        src = t["source"]
-        return F.source_bars(tidy, stats, f"AND in Boxman ({round(100 * float(t['level']))}% "
-                             f"WVFs) by source, {len(t['runs'])} runs, 95% CI;\nFour Rooms "
-                             f"operators from {src['experiment']} at {src['setting']}; markers "
-                             "vs min")
-    if fid == "F5":
-        return _policies(params)
-    if fid == "F13":
-        cands = dict(learned_candidates(RESULTS / "fitness_curve"))
-        chosen = json.loads((RESULTS / "fitness_curve" / "selection.json").read_text())
-        c = cands[chosen["selected"]]
-        return F.network_diagram(c.structure, c.params, "Evolved AND operator (exact 9x9 "
-                                 f"WVFs, {chosen['selected']})")
-    raise SystemExit(f"figure: unknown id {fid!r}; allowed: {list(FIGURE_IDS)}")
+    """(matplotlib figure, tidy DataFrame) of figure ``fid``."""
+    try:
+        fig = declared(fid)
+    except KeyError as err:
+        raise SystemExit(str(err.args[0])) from err
+    return globals()[f"draw_{fig.draw}"](params, fig)
 
 
-def _policies(params):
+def draw_F5(params, fig):
     pol = params.policies
     name, setting, run_id = pol["experiment"], pol["setting"], pol["run"]
     wvf, model = load_with_model(experiment_wvf_path(params, name, setting, run_id))
-    exact, _ = load_with_model(exact_wvf_path(params.experiments[name].env))
+    exact, _ = load_with_model(paths.exact_wvf_path(params.experiments[name].env))
     comps = wvf.compositions("and")
     base = [tuple(np.flatnonzero(wvf.desired[r])) for r in range(len(wvf.desired))]
     want = tuple(base.index(tuple(o)) for o in pol["operands"])
     k = [tuple(o) for o in comps.operands].index(want)
     target = int(np.flatnonzero(comps.target[k])[0])
-    learned = parse_operator(str(operator_dir(name, setting, "and", run_id)), "and")
+    learned = parse_operator(str(paths.operator_dir(name, setting, "and", run_id)), "and")
     level = (f"{round(100 * float(setting))}% WVFs"
              if params.experiments[name].axis == "optimality" else str(setting))
     panels, stuck = [], []
@@ -159,7 +179,7 @@ def main():
     parser.add_argument("--figure", required=True)
     fid = parser.parse_args().figure
     fig, data = figure(load_params(), fid)
-    F.save(fig, data, FIGURES / fid, write_text)
+    F.save(fig, data, paths.figure_base(fid), write_text)
 
 
 if __name__ == "__main__":

@@ -3,12 +3,11 @@ Fig 4.3) and whose operator feeds F3 (symbolic fit) and F13 (network diagram).""
 
 from __future__ import annotations
 
-from dataclasses import replace
-
 from neatcomp.evolve import learn_and_save
 from neatcomp.fitness import OperatorProblem
 from neatcomp.wvf.store import load_with_model
-from stages.common import RESULTS, exact_wvf_path, load_params
+from stages.common import load_params
+from stages.paths import exact_wvf_path, fitness_curve_dir
 
 
 def run(params) -> dict:
@@ -19,9 +18,9 @@ def run(params) -> dict:
                               fc["composition"], fitness="return",
                               sampling=params.neat_sampling, episodes=fc["episodes"],
                               seed=fc["seed"])
-    neat = replace(params.neat, population=fc["population"], generations=fc["generations"])
-    return learn_and_save(problem, neat, fc["seed"], RESULTS / "fitness_curve",
-                          n_jobs=params.neat_jobs,
+    neat, _ = params.fitness_curve_neat()
+    return learn_and_save(problem, neat, fc["seed"], fitness_curve_dir(),
+                          n_jobs=params.n_jobs,
                           validation_episodes=params.testing["validation_episodes"],
                           meta={"wvf": str(path), "env": wvf.meta.get("env")})
 

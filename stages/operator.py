@@ -10,15 +10,8 @@ import argparse
 from neatcomp.evolve import learn_and_save
 from neatcomp.fitness import OperatorProblem
 from neatcomp.wvf.store import load_with_model
-from stages.common import experiment_wvf_path, load_params, operator_dir
-
-
-def parse_setting(params, experiment: str, text: str):
-    exp = params.experiments[experiment]
-    for s in exp.settings:
-        if str(s) == text:
-            return s
-    raise SystemExit(f"experiments.{experiment}.settings: {text!r} is not one of {exp.settings}")
+from stages.common import experiment_wvf_path, load_params, parse_setting
+from stages.paths import operator_dir
 
 
 def run(params, experiment: str, setting, composition: str, run_id: int) -> dict:
@@ -33,7 +26,7 @@ def run(params, experiment: str, setting, composition: str, run_id: int) -> dict
             "env": wvf.meta.get("env")}
     return learn_and_save(problem, neat_params, run_id,
                           operator_dir(experiment, setting, composition, run_id),
-                          n_jobs=params.neat_jobs,
+                          n_jobs=params.n_jobs,
                           validation_episodes=params.testing["validation_episodes"], meta=meta)
 
 

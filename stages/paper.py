@@ -21,10 +21,12 @@ from pathlib import Path
 import pandas as pd
 
 from neatcomp.io import write_atomic
-from neatcomp.paper import EXPERIMENTS, render
-from stages.common import FIGURES, RESULTS, load_params
+from neatcomp.paper import render
+from stages import paths
+from stages.common import load_params
+from stages.paths import FIGURES, PAPER, RESULTS
+from stages.pipeline import TABLES
 
-PAPER = Path("paper")
 TOOLS = ("latexmk", "pdflatex", "bibtex")
 INSTALL_HINT = (
     "the paper needs LaTeX: on Debian/Ubuntu run (as root; `make repro` does it for you)\n"
@@ -48,20 +50,21 @@ def read_data(params: dict, results: Path = RESULTS, figures: Path = FIGURES) ->
     def js(path):
         return json.loads(Path(path).read_text())
 
-    stats = {name: csv(results / "stats" / f"{name}.csv") for name, _ in EXPERIMENTS}
-    tidy = {name: csv(results / "stats" / f"{name}_tests.csv") for name, _ in EXPERIMENTS}
+    names = [t.name for t, _ in TABLES]
     return {
-        "params": params, "stats": stats, "tidy": tidy,
-        "claims": js(results / "claims.json")["claims"],
-        "convergence": {env: js(results / "convergence" / f"{env}.json")
+        "params": params, "tables": [(t.name, fid, t.title) for t, fid in TABLES],
+        "stats": {name: csv(paths.stats_csv(name, results)) for name in names},
+        "tidy": {name: csv(paths.stats_tests_csv(name, results)) for name in names},
+        "claims": js(paths.claims_json(results))["claims"],
+        "convergence": {env: js(paths.convergence_path(env, results))
                         for env in ("fr9", "fr13", "boxman")},
-        "symbolic": js(results / "symbolic.json"),
-        "boxman_wvf": {float(level): js(results / "metrics" / f"boxman_wvf_p{level}.json")
+        "symbolic": js(paths.symbolic_json(results)),
+        "boxman_wvf": {float(level): js(paths.boxman_wvf_metrics(level, results))
                        for level in params["boxman"]["levels"]},
-        "figures": {fid: pd.read_csv(figures / f"{fid}.csv")
+        "figures": {fid: pd.read_csv(paths.figure_base(fid, figures).with_suffix(".csv"))
                     for fid in ("F2", "F5", "F12", "F13")},
         # every stage but the paper, which is not timed
-        "timings": [js(p) for p in sorted((results / "timings").glob("*.json"))],
+        "timings": [js(p) for p in sorted(paths.timings_dir(results).glob("*.json"))],
     }
 
 

@@ -15,8 +15,8 @@ from neatcomp.evaluate import TIDY_COLUMNS, run_testing_phase
 from neatcomp.operators import fixed_operator
 from neatcomp.operators.registry import learned_candidates
 from neatcomp.wvf.store import load_with_model
-from stages.common import experiment_wvf_path, load_params, operator_dir, test_csv, write_text
-from stages.operator import parse_setting
+from stages.common import experiment_wvf_path, load_params, parse_setting, write_text
+from stages.paths import operator_dir, test_csv
 
 
 def run(params, setting) -> list[pd.DataFrame]:

@@ -19,7 +19,8 @@ import numpy as np
 import pandas as pd
 
 from neatcomp.stats import compare, holm, mean_ci
-from stages.common import RESULTS, load_params, test_csv, write_json, write_text
+from stages.common import load_params, write_json, write_text
+from stages.paths import metrics_json, stats_csv, stats_tests_csv, test_csv
 
 
 def metric_of(exp) -> str:
@@ -42,7 +43,7 @@ def run(params, experiment: str) -> pd.DataFrame:
     settings, runs, metric = design(params, experiment)
     tidy = pd.concat([pd.read_csv(test_csv(experiment, s, r), dtype={"setting": str})
                       for s in settings for r in runs], ignore_index=True)
-    write_text(RESULTS / "stats" / f"{experiment}_tests.csv", tidy.to_csv(index=False))
+    write_text(stats_tests_csv(experiment), tidy.to_csv(index=False))
     data = tidy[tidy.metric == metric]
     rows = []
     for (setting, comp), group in data.groupby(["setting", "composition"], sort=False):
@@ -63,12 +64,12 @@ def run(params, experiment: str) -> pd.DataFrame:
     if len(stats):
         stats["p_holm"] = holm(stats["p"].to_numpy())
         stats["wilcoxon_p_holm"] = holm(stats["wilcoxon_p"].fillna(1.0).to_numpy())
-    write_text(RESULTS / "stats" / f"{experiment}.csv", stats.to_csv(index=False))
+    write_text(stats_csv(experiment), stats.to_csv(index=False))
     summary = {}
     for (setting, comp, op), g in data.groupby(["setting", "composition", "operator"]):
         m, lo, hi = mean_ci(g["value"].to_numpy())
         summary.setdefault(f"{comp}@{setting}", {})[op] = {"mean": m, "ci": [lo, hi]}
-    write_json(RESULTS / "metrics" / f"{experiment}.json", {"metric": metric, **summary})
+    write_json(metrics_json(experiment), {"metric": metric, **summary})
     return stats
 
 

@@ -7,13 +7,14 @@ import numpy as np
 from neatcomp.operators.registry import parse_operator
 from neatcomp.symbolic import fit_operator
 from neatcomp.wvf.store import load_with_model
-from stages.common import RESULTS, exact_wvf_path, load_params, write_json
+from stages.common import load_params, write_json
+from stages.paths import exact_wvf_path, fitness_curve_dir, symbolic_json
 
 
 def run(params) -> dict:
     fc, sym = params.fitness_curve, params.symbolic
     wvf, _ = load_with_model(exact_wvf_path(fc["env"]))
-    op = parse_operator(str(RESULTS / "fitness_curve"), fc["composition"])
+    op = parse_operator(str(fitness_curve_dir()), fc["composition"])
     # The grid spans the Q-values the operator meets: those of the base tasks, without the
     # extended-reward penalty rows, which dominate the range but never win an argmax.
     q = wvf.q[wvf.base]
@@ -24,7 +25,7 @@ def run(params) -> dict:
            "linear_coef": list(fit.linear_coef), "grid_min": float(fit.grid[0][0]),
            "grid_max": float(fit.grid[0][-1]), "points": sym["points"],
            "thesis_expression": "min(2.274*y, 2.771*x - 0.565*y)"}
-    write_json(RESULTS / "symbolic.json", out)
+    write_json(symbolic_json(), out)
     return out
 
 

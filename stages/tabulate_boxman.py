@@ -11,7 +11,8 @@ import numpy as np
 from neatcomp.envs.boxman import BoxmanEnv
 from neatcomp.mdp import tabular_model
 from neatcomp.wvf.deep import load_checkpoint, render_table, tabulate_checkpoint
-from stages.common import RESULTS, boxman_checkpoint, load_params, write_json, wvf_path
+from stages.common import load_params, write_json
+from stages.paths import boxman_checkpoint, boxman_wvf_metrics, wvf_path
 
 
 def run(params, level: float) -> dict:
@@ -32,7 +33,7 @@ def run(params, level: float) -> dict:
                                        "checkpoint_sha256": sha}
     base = np.array([[v["quality"][t] for t in range(5)] for v in summary["seeds"].values()])
     summary["mean_base_quality"] = float(base.mean())
-    write_json(RESULTS / "metrics" / f"boxman_wvf_p{level}.json", summary)
+    write_json(boxman_wvf_metrics(level), summary)
     return summary
 
 

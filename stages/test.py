@@ -17,8 +17,8 @@ from neatcomp.operators import fixed_operator
 from neatcomp.operators.approx import APPROXIMATIONS, approximation, select_alpha
 from neatcomp.operators.registry import parse_operator
 from neatcomp.wvf.store import load_with_model
-from stages.common import experiment_wvf_path, load_params, operator_dir, test_csv, write_text
-from stages.operator import parse_setting
+from stages.common import experiment_wvf_path, load_params, parse_setting, write_text
+from stages.paths import operator_dir, test_csv
 
 
 def run(params, experiment: str, setting, run_id: int) -> pd.DataFrame:
@@ -34,7 +34,7 @@ def run(params, experiment: str, setting, run_id: int) -> pd.DataFrame:
         if exp.approximations and comp in ("and", "or"):
             problem = OperatorProblem(model, wvf.q, comps, wvf.bounds, comp,
                                       fitness=exp.fitness, sampling=params.neat_sampling,
-                                      episodes=params.neat_for(experiment)[1], seed=run_id)
+                                      episodes=params.episodes_for(experiment), seed=run_id)
             for name in APPROXIMATIONS:
                 alphas[name], _ = select_alpha(problem, name)
                 ops[name] = approximation(name, alphas[name])

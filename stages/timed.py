@@ -9,12 +9,14 @@ status is passed on.
 
 from __future__ import annotations
 
+import os
 import resource
 import subprocess
 import sys
 import time
 
-from stages.common import timing_path, write_json
+from stages.common import STAGE_ENV, write_json
+from stages.paths import timing_path
 
 
 def _cpu_seconds() -> float:
@@ -29,7 +31,8 @@ def main(argv=None) -> int:
         return 2
     name, module, args = argv[0], argv[1], argv[2:]
     cpu0, start = _cpu_seconds(), time.perf_counter()
-    status = subprocess.run([sys.executable, "-m", module, *args]).returncode
+    env = {**os.environ, STAGE_ENV: name}
+    status = subprocess.run([sys.executable, "-m", module, *args], env=env).returncode
     seconds, cpu = time.perf_counter() - start, _cpu_seconds() - cpu0
     if status == 0:
         write_json(timing_path(name), {"stage": name, "seconds": round(seconds, 3),

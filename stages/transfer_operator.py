@@ -10,7 +10,8 @@ import argparse
 from neatcomp.evolve import learn_and_save, load_run_genomes
 from neatcomp.fitness import OperatorProblem
 from neatcomp.wvf.store import load_with_model
-from stages.common import load_params, transfer_dir, transfer_source_dir, transfer_wvf_path
+from stages.common import load_params, transfer_source_dir, transfer_wvf_path
+from stages.paths import transfer_dir
 
 
 def run(params, kind: str, run_id: int) -> dict:
@@ -31,7 +32,7 @@ def run(params, kind: str, run_id: int) -> dict:
         seeds = [g for _, g in named]
         meta["initial_genomes_from"] = str(src)
     return learn_and_save(problem, neat_params, run_id, transfer_dir(kind, run_id),
-                          n_jobs=params.neat_jobs,
+                          n_jobs=params.n_jobs,
                           validation_episodes=params.testing["validation_episodes"], meta=meta,
                           initial_genomes=seeds)
 

@@ -21,14 +21,8 @@ from neatcomp.operators import fixed_operator
 from neatcomp.operators.registry import parse_operator
 from neatcomp.transfer import rescaled, value_range
 from neatcomp.wvf.store import load_with_model
-from stages.common import (
-    load_params,
-    test_csv,
-    transfer_dir,
-    transfer_source_dir,
-    transfer_wvf_path,
-    write_text,
-)
+from stages.common import load_params, transfer_source_dir, transfer_wvf_path, write_text
+from stages.paths import test_csv, transfer_dir
 
 
 def run(params, run_id: int) -> pd.DataFrame:

@@ -10,7 +10,8 @@ from neatcomp.mdp import tabular_model
 from neatcomp.tasks import desired_matrix, pairwise_base_tasks
 from neatcomp.wvf.defaults import qlearning_defaults
 from neatcomp.wvf.tabular import train_wvf_set
-from stages.common import convergence_path, load_params, wvf_path
+from stages.common import load_params
+from stages.paths import convergence_path, wvf_path
 
 
 def run(params, env: str, level: float, seed: int):

@@ -13,7 +13,8 @@ from neatcomp.envs.boxman import BoxmanEnv, base_desired
 from neatcomp.io import dvclive_logger
 from neatcomp.mdp import tabular_model
 from neatcomp.wvf.deep import render_table, save_checkpoint, set_desired, train_deep_networks
-from stages.common import boxman_checkpoint, boxman_convergence_path, load_params, write_json
+from stages.common import load_params, write_json
+from stages.paths import boxman_checkpoint, convergence_path
 
 
 def log_curves(histories, path, bin_steps: int = 500) -> None:
@@ -37,7 +38,7 @@ def log_curves(histories, path, bin_steps: int = 500) -> None:
 def run(params, level: float, seed: int) -> dict:
     env = BoxmanEnv()
     model = tabular_model(env)
-    conv = json.loads(boxman_convergence_path().read_text())
+    conv = json.loads(convergence_path("boxman").read_text())
     steps = max(1, round(float(level) * int(conv["n_steps"])))
     start = time.perf_counter()
     ckpt, histories = train_deep_networks(model, render_table(env), set_desired(base_desired()),

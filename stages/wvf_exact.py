@@ -9,7 +9,8 @@ from neatcomp.mdp import tabular_model, value_iteration_wvf
 from neatcomp.tasks import desired_matrix, pairwise_base_tasks
 from neatcomp.wvf import WVFSet
 from neatcomp.wvf.tabular import quality
-from stages.common import exact_wvf_path, load_params
+from stages.common import load_params
+from stages.paths import exact_wvf_path
 
 
 def run(params, env: str) -> WVFSet:

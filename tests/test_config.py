@@ -1,20 +1,39 @@
 """Params validation of the Boxman section (the tabular sections are covered end to end in
 tests/stages/test_pipeline.py)."""
 
+import os
 from pathlib import Path
 
 import pytest
-import yaml
-
 from neatcomp.config import ParamsError, validate_params
+from stages.compose import compose
 
-PROFILES = Path(__file__).resolve().parents[1] / "conf" / "profile"
+CONF = Path(__file__).resolve().parents[1] / "conf"
+
+
+def _profile(name: str) -> dict:
+    return compose([f"profile={name}"], CONF)
 
 
 @pytest.mark.parametrize("profile", ["smoke", "default", "paper"])
 def test_profiles_validate(profile):
-    p = validate_params(yaml.safe_load((PROFILES / f"{profile}.yaml").read_text()))
+    p = validate_params(_profile(profile))
     assert p.boxman["levels"] and p.boxman["dqn"].batch_size >= 1
+    assert p.neat_for("boxman")[0].population == _profile(profile)["experiments"]["boxman"][
+        "neat"]["population"]
+
+
+def test_n_jobs_is_capped_at_the_cores():
+    p = _profile("default")
+    p["execution"]["n_jobs"] = 1000
+    assert validate_params(p).n_jobs == (os.cpu_count() or 1)
+
+
+def test_neat_section_must_name_every_hyperparameter():
+    p = _profile("default")
+    del p["neat"]["conn_add_prob"]
+    with pytest.raises(ParamsError, match=r"neat: missing keys \['conn_add_prob'\]"):
+        validate_params(p)
 
 
 @pytest.mark.parametrize("change,needle", [
@@ -28,7 +47,7 @@ def test_profiles_validate(profile):
     (lambda b: b.update(seeds=[]), "boxman.seeds"),
 ])
 def test_bad_boxman_params_name_the_key(change, needle):
-    p = yaml.safe_load((PROFILES / "smoke.yaml").read_text())
+    p = _profile("smoke")
     change(p["boxman"])
     with pytest.raises(ParamsError, match=needle.replace("[", r"\[").replace("]", r"\]")):
         validate_params(p)

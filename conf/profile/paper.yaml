@@ -1,111 +1,17 @@
 # @package _global_
-# Paper profile: the thesis' sizes (NEAT 3000 x 300 x 25; fitness curve 1500 x 150 x 15).
+# Paper profile: the thesis' sizes (NEAT 3000 x 300 x 25 in Four Rooms, 800 x 80 x 15 in
+# Boxman; fitness curve 1500 x 150 x 15). Only what differs from base.yaml.
 profile_name: paper
-envs:
-  fr9: {layout: 9x9, reward: standard, slip: 0.0}
-  fr13: {layout: 13x13, reward: standard, slip: 0.0}
-  fr9_slip05: {layout: 9x9, reward: standard, slip: 0.05}
-  fr9_slip10: {layout: 9x9, reward: standard, slip: 0.1}
-  fr9_slip15: {layout: 9x9, reward: standard, slip: 0.15}
-  fr9_slip20: {layout: 9x9, reward: standard, slip: 0.2}
-  fr9_slip25: {layout: 9x9, reward: standard, slip: 0.25}
-  fr9_nonviable: {layout: 9x9, reward: nonviable, slip: 0.0}
-convergence:
-  seed: 0
-  max_episodes: {fr9: 10000, fr13: 40000}
-  eval_every: {fr9: 50, fr13: 500}
-wvf:
-  fr9:
-    levels: [0.15, 0.3, 0.45, 0.6, 0.75, 0.9, 1.0]
-    seeds: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9]
-  fr13:
-    levels: [0.5]
-    seeds: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9]
-  exact: [fr9, fr9_slip05, fr9_slip10, fr9_slip15, fr9_slip20, fr9_slip25, fr9_nonviable]
-neat: {population: 300, generations: 3000, episodes: 25, sampling: independent, n_jobs: 2}
-testing: {episodes: 10000, validation_episodes: 1000}
+neat: {population: 300, generations: 3000}
 experiments:
-  and_optimality:
-    axis: optimality
-    env: fr9
-    compositions: [and]
-    settings: [0.15, 0.3, 0.45, 0.6, 0.75, 0.9, 1.0]
-    runs: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9]
-    fitness: return
-    approximations: true
-  not_optimality:
-    axis: optimality
-    env: fr9
-    compositions: [not]
-    settings: [0.15, 0.3, 0.45, 0.6, 0.75, 0.9, 1.0]
-    runs: [0, 1, 2, 3, 4]
-    fitness: return
-    approximations: false
-  or_optimality:
-    axis: optimality
-    env: fr9
-    compositions: [or]
-    settings: [0.15, 0.3, 0.45, 0.6, 0.75, 0.9, 1.0]
-    runs: [0, 1, 2, 3, 4]
-    fitness: return
-    approximations: true
-  large:
-    axis: optimality
-    env: fr13
-    compositions: [and, or, not]
-    settings: [0.5]
-    runs: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9]
-    fitness: return
-    approximations: true
-  slip:
-    axis: env
-    env: fr9
-    compositions: [and]
-    settings: [fr9_slip05, fr9_slip10, fr9_slip15, fr9_slip20, fr9_slip25]
-    runs: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9]
-    fitness: return
-    approximations: true
-  nonviable:
-    axis: env
-    env: fr9
-    compositions: [and, or, not]
-    settings: [fr9_nonviable]
-    runs: [0, 1, 2, 3, 4]
-    fitness: success
-    approximations: true
   boxman:
-    axis: optimality
-    env: boxman
-    compositions: [and, or, not]
-    settings: [0.5]
-    runs: [0, 1, 2]
-    fitness: return
-    approximations: false
-    neat: {population: 80, generations: 800, episodes: 15}
-    pool: 10
-fitness_curve: {env: fr9, composition: and, population: 150, generations: 1500, episodes: 15, seed: 0}
-policies:
-  experiment: and_optimality
-  setting: 0.6
-  run: 0
-  operands:
-  - [0, 1]
-  - [1, 3]
-symbolic: {population: 1000, generations: 20, points: 30, seed: 0}
+    neat: {generations: 800}
+fitness_curve: {generations: 1500}
 boxman:
-  # Multi-head layout: measured to converge in 22k shared steps where one network per task
-  # (the thesis' layout, multitask: false) needs 8k-19k steps each and one of five collapsed
-  # again at 30k (docs/choices.md, README).
-  dqn: {lr: 0.0003, batch_size: 1024, n_envs: 8, updates_per_step: 0.5, buffer_size: 50000,
-        learning_starts: 256, target_update: 200, epsilon_start: 1.0, epsilon_end: 0.1,
-        epsilon_decay_steps: 3000, channels: [16, 32], hidden: 128, huber: true, double: true,
-        clip_bootstrap: true, multitask: true}
-  convergence: {max_steps: 60000, eval_every: 1000, seed: 0, tolerance: 0.02, if_not_converged: error}
-  levels: [0.5, 1.0]
-  seeds: [0, 1, 2]
+  # Multi-head layout (base.yaml): measured to converge in 22k shared steps where one network
+  # per task (the thesis' layout, multitask: false) needs 8k-19k steps each and one of five
+  # collapsed again at 30k (docs/choices.md, README).
+  convergence: {max_steps: 60000}
 transfer:
-  source: {experiment: and_optimality, setting: 0.6}
-  level: 0.5
-  runs: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9]
-  boxman_neat: {population: 80, generations: 800, episodes: 15}
-  finetune_neat: {population: 40, generations: 400, episodes: 15}
+  boxman_neat: {generations: 800}
+  finetune_neat: {generations: 400}

@@ -21,6 +21,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from neatcomp.hyper import SUPPORTED_AGGREGATIONS
+
 try:  # the C helper built with the package; the fallback is exact but slower
     from neatcomp.operators import _libm
 except ImportError:  # pragma: no cover - exercised only where no compiler was available
@@ -31,7 +33,6 @@ _CHUNK = 16384  # values per piece when one genome is called on a large array
 
 SUPPORTED_ACTIVATIONS = ("sigmoid", "tanh", "sin", "relu", "softplus", "identity", "abs",
                          "clamped", "hat", "lelu")
-SUPPORTED_AGGREGATIONS = ("sum", "product", "max", "min", "maxabs", "median", "mean")
 
 
 # --- exact element-wise libm -----------------------------------------------------------------

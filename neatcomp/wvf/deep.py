@@ -32,97 +32,11 @@ from __future__ import annotations
 import hashlib
 import io
 import random
-from dataclasses import asdict, dataclass, fields
 
 import numpy as np
 
+from neatcomp.hyper import DQNConfig
 from neatcomp.mdp import TabularModel, evaluate_policy, greedy_actions, optimal_returns
-
-
-@dataclass(frozen=True)
-class DQNConfig:
-    """Hyperparameters of the goal-conditioned DQN (thesis Algorithm 1); steps are
-    environment steps unless named otherwise."""
-
-    lr: float = 3e-4
-    """Adam learning rate."""
-    batch_size: int = 1024
-    """Transitions per gradient step."""
-    n_envs: int = 8
-    """Environments stepped in lockstep."""
-    updates_per_step: float = 0.5
-    """Gradient steps per environment step."""
-    buffer_size: int = 50_000
-    """Replay capacity (transitions)."""
-    learning_starts: int = 256
-    """Steps of experience before the first gradient step."""
-    target_update: int = 200
-    """Gradient steps between target-network copies."""
-    epsilon_start: float = 1.0
-    epsilon_end: float = 0.1
-    epsilon_decay_steps: int = 3000
-    """Linear decay of epsilon from start to end over this many steps."""
-    channels: tuple[int, int] = (16, 32)
-    """Conv channels: kernel 10 stride 8 (one output per cell), then kernel 3 stride 2."""
-    hidden: int = 128
-    """Width of the fully connected layer."""
-    huber: bool = True
-    """Smooth-L1 loss (else squared error)."""
-    double: bool = True
-    """Double DQN: the online network picks the bootstrap action, the target network
-    values it (curbs the max's over-estimation, which gamma = 1 never discounts away)."""
-    clip_bootstrap: bool = True
-    """Clip bootstrapped values at the largest terminal reward: with gamma = 1 and step
-    costs no return can exceed it, so larger estimates are known to be wrong."""
-    multitask: bool = False
-    """One network with a head per task on shared experience (else one network per task)."""
-    rbar_min: float | None = None
-    """Extended-reward penalty; None = the model's default (spec S3)."""
-
-    def to_dict(self) -> dict:
-        d = asdict(self)
-        d["channels"] = list(self.channels)
-        return d
-
-    @classmethod
-    def from_dict(cls, d: dict) -> DQNConfig:
-        """Build from params; unknown keys and bad values raise ValueError naming the key."""
-        names = {f.name for f in fields(cls)}
-        unknown = sorted(set(d) - names)
-        if unknown:
-            raise ValueError(f"dqn: unknown keys {unknown}; allowed: {sorted(names)}")
-        kw = dict(d)
-        if "channels" in kw:
-            kw["channels"] = tuple(kw["channels"])
-        cfg = cls(**kw)
-        cfg.validate()
-        return cfg
-
-    def validate(self) -> None:
-        def need(ok, key, allowed):
-            if not ok:
-                raise ValueError(f"dqn.{key}: {getattr(self, key)!r} not allowed; {allowed}")
-        for key in ("lr", "updates_per_step", "epsilon_start", "epsilon_end"):
-            v = getattr(self, key)
-            need(isinstance(v, (int, float)) and not isinstance(v, bool), key, "must be a number")
-        for key in ("huber", "double", "clip_bootstrap", "multitask"):
-            need(isinstance(getattr(self, key), bool), key, "must be true or false")
-        need(self.rbar_min is None or (isinstance(self.rbar_min, (int, float))
-                                       and not isinstance(self.rbar_min, bool)), "rbar_min",
-             "must be a number or null")
-        need(self.lr > 0, "lr", "must be > 0")
-        for key in ("batch_size", "n_envs", "buffer_size", "target_update", "hidden",
-                    "epsilon_decay_steps"):
-            need(isinstance(getattr(self, key), int) and getattr(self, key) >= 1, key,
-                 "must be an integer >= 1")
-        need(isinstance(self.learning_starts, int) and self.learning_starts >= 0,
-             "learning_starts", "must be an integer >= 0")
-        need(self.updates_per_step > 0, "updates_per_step", "must be > 0")
-        need(0 <= self.epsilon_end <= self.epsilon_start <= 1, "epsilon_end",
-             "need 0 <= epsilon_end <= epsilon_start <= 1")
-        need(len(self.channels) == 2 and all(isinstance(c, int) and c >= 1
-                                             for c in self.channels), "channels",
-             "must be two integers >= 1")
 
 
 def _torch():

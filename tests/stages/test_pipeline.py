@@ -1,5 +1,6 @@
 """End to end: the smoke profile through DVC in a temporary copy of the repository."""
 
+import json
 import os
 import shutil
 import subprocess
@@ -10,13 +11,14 @@ import pandas as pd
 import pytest
 import yaml
 
+from stages.pipeline import FIGURE_IDS, TABLES
+
 REPO = Path(__file__).resolve().parents[2]
-FIGURES = ("F1", "F2", "F3", "F4", "F5", "F6", "F7", "F8", "F9", "F10", "F11", "F12",
-           "F13")
+READS = "reads"  # where each stage of the smoke run records the params keys it read
 
 
-def _env():
-    env = dict(os.environ)
+def _env(**extra):
+    env = dict(os.environ, **extra)
     env["PATH"] = f"{Path(sys.executable).parent}{os.pathsep}{env.get('PATH', '')}"
     env["DVC_NO_ANALYTICS"] = "1"
     env["GIT_AUTHOR_NAME"] = env["GIT_COMMITTER_NAME"] = "neatcomp-test"
@@ -24,8 +26,8 @@ def _env():
     return env
 
 
-def _sh(args, cwd, check=True, timeout=900):
-    proc = subprocess.run(args, cwd=cwd, env=_env(), capture_output=True, text=True,
+def _sh(args, cwd, check=True, timeout=900, **env):
+    proc = subprocess.run(args, cwd=cwd, env=_env(**env), capture_output=True, text=True,
                           timeout=timeout)
     if check and proc.returncode != 0:
         raise AssertionError(f"{args} failed ({proc.returncode}):\n{proc.stdout[-4000:]}\n"
@@ -58,20 +60,20 @@ def _dvc(*args):
 @pytest.fixture(scope="module")
 def smoke_repo(tmp_path_factory):
     repo = _copy_repo(tmp_path_factory.mktemp("repo"))
-    _sh(_dvc("repro"), repo)
+    _sh(_dvc("repro"), repo, NEATCOMP_PARAMS_READS=str(repo.parent / READS))
     return repo
 
 
 @pytest.mark.slow
 def test_smoke_profile_builds_every_figure_and_table(smoke_repo):
-    for fid in FIGURES:
+    for fid in FIGURE_IDS:
         for ext in ("pdf", "png"):
             path = smoke_repo / "figures" / f"{fid}.{ext}"
             assert path.exists() and path.stat().st_size > 5000, path
         data = pd.read_csv(smoke_repo / "figures" / f"{fid}.csv")
         assert len(data) > 1, fid
-    for exp in ("and_optimality", "not_optimality", "or_optimality", "large", "slip",
-                "nonviable", "boxman", "boxman_pool", "transfer"):
+    assert len(FIGURE_IDS) == 13
+    for exp in [t.name for t, _ in TABLES]:
         stats = pd.read_csv(smoke_repo / "results" / "stats" / f"{exp}.csv")
         assert len(stats) >= 1 and stats["p"].between(0, 1).all()
         assert set(stats["marker"]) <= {"ns", "*", "**", "***", "****"}
@@ -179,6 +181,100 @@ def test_second_repro_runs_nothing_and_status_is_clean(smoke_repo):
     assert "up to date" in status
 
 
+def _leaves(value, prefix: str) -> set[str]:
+    """Dotted keys of the values under ``prefix`` (a list is one value)."""
+    if isinstance(value, dict):
+        return set().union(*(_leaves(v, f"{prefix}.{k}") for k, v in value.items())) \
+            if value else set()
+    return {prefix}
+
+
+def _tracked(repo: Path) -> dict[str, set[str]]:
+    """Per stage of dvc.lock, the params leaves DVC hashes for it."""
+    lock = yaml.safe_load((repo / "dvc.lock").read_text())["stages"]
+    return {name: set().union(set(), *(_leaves(v, k) for k, v in
+                                       spec.get("params", {}).get("params.yaml", {}).items()))
+            for name, spec in lock.items()}
+
+
+def _stale(repo: Path) -> set[str]:
+    out = _sh(_dvc("status", "--json"), repo).stdout
+    return set(json.loads(out or "{}"))
+
+
+@pytest.mark.slow
+def test_every_stage_tracks_exactly_the_params_it_reads(smoke_repo):
+    tracked = _tracked(smoke_repo)
+    reads_dir = smoke_repo.parent / READS
+    wrong = {}
+    for stage, keys in tracked.items():
+        if stage == "paper":  # not timed, so not recorded: it reads every section
+            assert {k.split(".")[0] for k in keys} == set(yaml.safe_load(
+                (smoke_repo / "params.yaml").read_text())) - {"execution"}
+            continue
+        read = set(json.loads((reads_dir / f"{stage}.json").read_text()))
+        read = set().union(*(_leaves(_get(smoke_repo, k), k) for k in read)) if read else set()
+        if read != keys:
+            wrong[stage] = {"read, not tracked": sorted(read - keys),
+                            "tracked, not read": sorted(keys - read)}
+    assert not wrong, json.dumps(wrong, indent=1)
+
+
+def _get(repo: Path, key: str):
+    value = yaml.safe_load((repo / "params.yaml").read_text())
+    for part in key.split("."):
+        value = value[part]
+    return value
+
+
+def _changed(value):
+    """Another value of the same kind (DVC compares values; validity does not matter)."""
+    if isinstance(value, bool):
+        return not value
+    if isinstance(value, (int, float)):
+        return value + 1
+    if isinstance(value, list):
+        return value + value[-1:] if value else [0]
+    return f"{value}_changed"
+
+
+@pytest.mark.slow
+def test_changing_each_param_stales_exactly_the_stages_that_track_it(smoke_repo):
+    """Through dvc status: every leaf key of the smoke params, changed alone, makes stale
+    exactly the stages whose dvc.lock params include it; execution settings none."""
+    assert _stale(smoke_repo) == set()
+    path = smoke_repo / "params.yaml"
+    original = path.read_text()
+    params = yaml.safe_load(original)
+    tracked = _tracked(smoke_repo)
+    keys = sorted(k[1:] for k in _leaves(params, ""))  # without the leading dot
+    wrong, checked = {}, 0
+    try:
+        for key in keys:
+            changed = yaml.safe_load(original)
+            node = changed
+            *parents, last = key.split(".")
+            for part in parents:
+                node = node[part]
+            node[last] = _changed(node[last])
+            path.write_text(yaml.safe_dump(changed, sort_keys=False))
+            want = {s for s, ks in tracked.items() if key in ks}
+            got = _stale(smoke_repo)
+            checked += 1
+            if key.startswith("execution."):
+                want = set()
+            elif not want:
+                wrong[key] = "no stage reads it"
+            if got != want:
+                wrong[key] = {"stale, not tracking": sorted(got - want),
+                              "tracking, not stale": sorted(want - got)}
+    finally:
+        path.write_text(original)
+    assert not wrong, json.dumps(wrong, indent=1)
+    assert checked == len(keys) > 150
+    print(f"param tracking: {checked} keys checked")
+
+
 @pytest.mark.slow
 def test_exp_run_of_one_neat_param_reruns_only_what_it_reaches(smoke_repo):
     _sh(["git", "add", "-A"], smoke_repo)
@@ -191,7 +287,10 @@ def test_exp_run_of_one_neat_param_reruns_only_what_it_reaches(smoke_repo):
     assert not ran & {"convergence", "wvf_fr9", "wvf_fr13", "wvf_exact", "boxman_convergence",
                       "wvf_boxman", "tabulate_boxman"}
     assert {"operator_and_optimality", "test_and_optimality", "stats", "figure_F4",
-            "fitness_curve", "paper"} <= ran
+            "paper"} <= ran
+    # runs with their own sizes do not read neat.generations
+    assert not ran & {"operator_boxman", "transfer_operator_boxman",
+                      "transfer_operator_finetune", "fitness_curve"}
     params = yaml.safe_load((smoke_repo / "params.yaml").read_text())
     assert params["neat"]["generations"] == 4 and params["profile_name"] == "smoke"
 
@@ -203,7 +302,9 @@ def test_exp_run_of_one_neat_param_reruns_only_what_it_reaches(smoke_repo):
      "experiments.and_optimality.fitness"),
 ])
 def test_wrong_param_fails_naming_the_key_and_writes_nothing(tmp_path, change, needle):
-    params = yaml.safe_load((REPO / "conf" / "profile" / "smoke.yaml").read_text())
+    from stages.compose import compose
+
+    params = compose(["profile=smoke"], REPO / "conf")
     change(params)
     (tmp_path / "params.yaml").write_text(yaml.safe_dump(params))
     env = _env()
@@ -214,6 +315,60 @@ def test_wrong_param_fails_naming_the_key_and_writes_nothing(tmp_path, change, n
                           text=True)
     assert proc.returncode == 2
     assert needle in proc.stderr
+    assert not (tmp_path / "results").exists()
+
+
+def _overrides(profile: str) -> dict:
+    raw = yaml.safe_load((REPO / "conf" / "profile" / f"{profile}.yaml").read_text())
+    return raw or {}
+
+
+def _merge(base: dict, over: dict) -> dict:
+    out = dict(base)
+    for k, v in over.items():
+        out[k] = _merge(base[k], v) if isinstance(v, dict) and isinstance(base.get(k), dict) \
+            else v
+    return out
+
+
+@pytest.mark.parametrize("profile", ["default", "smoke", "paper"])
+def test_profiles_state_only_what_differs_from_the_base(profile):
+    from stages.compose import compose
+
+    base = yaml.safe_load((REPO / "conf" / "base.yaml").read_text())
+    over = _overrides(profile)
+    # composing a profile is the base with the profile's keys replaced, nothing else
+    assert compose([f"profile={profile}"], REPO / "conf") == _merge(base, over)
+    # and the profile restates no value of the base
+    for key in (k[1:] for k in _leaves(over, "")):
+        value, known = base, True
+        for part in key.split("."):
+            known = known and isinstance(value, dict) and part in value
+            value = value[part] if known else None
+        assert known, f"{profile}.yaml: {key} is not a param of base.yaml"
+        assert value != _get_from(over, key), f"{profile}.yaml restates {key}"
+
+
+def _get_from(d: dict, key: str):
+    for part in key.split("."):
+        d = d[part]
+    return d
+
+
+def test_dvc_yaml_is_what_the_generator_writes():
+    proc = _sh([sys.executable, "-m", "stages.dvcgen", "--check"], REPO, check=False)
+    assert proc.returncode == 0, proc.stderr
+
+
+def test_a_param_that_changes_the_pipelines_shape_is_refused(tmp_path):
+    params = yaml.safe_load((REPO / "params.yaml").read_text())
+    params["experiments"]["boxman"]["approximations"] = True
+    (tmp_path / "params.yaml").write_text(yaml.safe_dump(params))
+    shutil.copy(REPO / "dvc.yaml", tmp_path / "dvc.yaml")
+    proc = subprocess.run([sys.executable, "-m", "stages.claims"], cwd=tmp_path,
+                          env=_env(PYTHONPATH=str(REPO)), capture_output=True, text=True)
+    assert proc.returncode == 2
+    assert "experiments.boxman" in proc.stderr and "stages.dvcgen" in proc.stderr
     assert not (tmp_path / "results").exists()
 
 

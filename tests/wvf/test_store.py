@@ -5,6 +5,7 @@ import pytest
 
 from neatcomp.envs.fourrooms import FourRoomsEnv
 from neatcomp.mdp import tabular_model
+from neatcomp.provenance import versions
 from neatcomp.wvf import WVFFormatError, WVFSet
 
 
@@ -18,7 +19,7 @@ def test_roundtrip_s13_format(vi9, tmp_path):
         assert raw["goals"].dtype.kind == "i" and raw["goals"].tolist() == [0, 34, 5, 39]
         assert json.loads(str(raw["meta"]))["env"]["layout"] == "9x9"
     back = WVFSet.load(path)
-    assert np.array_equal(back.q, wvf.q) and back.meta == wvf.meta
+    assert np.array_equal(back.q, wvf.q) and back.meta == {"versions": versions(), **wvf.meta}
     assert back.bounds == (6, 7)
     assert list(tmp_path.iterdir()) == [path]  # no temporary left behind
 

@@ -1,0 +1,295 @@
+"""Write dvc.yaml: ``python -m stages.dvcgen`` (``--check``: exit 1 if it is out of date).
+
+dvc.yaml follows from three sources and nothing else: the experiments and env configs of
+params.yaml, the registry of figures and tables (stages.pipeline) and the layout
+(stages.paths). DVC's own templating expands what varies with the profile: ``foreach`` over
+levels, env configs and figures, ``matrix`` over (setting, composition, run). The generator
+writes what templating cannot: one block per experiment (its axis decides its inputs), each
+stage's code dependencies (every repository module its script imports, found from the
+imports, so they cannot drift) and the exact params each stage reads.
+
+Which params a stage reads may depend on an experiment's shape (its axis, env, own NEAT
+sizes, whether it tests approximations) and on which experiments and env configs exist; a
+profile may not change these (:func:`shape`), which stages check against the shape
+recorded in dvc.yaml's header.
+"""
+
+from __future__ import annotations
+
+import ast
+import json
+import sys
+from pathlib import Path
+
+import yaml
+
+from neatcomp.config import neat_hyper_keys
+from stages import paths
+from stages.pipeline import FIGURES, POOL, TRANSFER
+from stages.shape import SHAPE_TAG, shape
+
+DVC_YAML = Path("dvc.yaml")
+ROOT = Path(__file__).resolve().parents[1]
+PACKAGES = ("neatcomp", "stages")
+
+
+# --- code dependencies ---------------------------------------------------------------------
+def _module_file(name: str) -> Path | None:
+    base = ROOT.joinpath(*name.split("."))
+    for candidate in (base.with_suffix(".py"), base / "__init__.py", base.with_suffix(".c")):
+        if candidate.is_file():
+            return candidate
+    return None
+
+
+def _imports(path: Path) -> set[str]:
+    """Repository modules a file imports, lazily imported ones included; a C extension's
+    source stands for the compiled module."""
+    if path.suffix != ".py":
+        return set()
+    tree = ast.parse(path.read_text())
+    package = ".".join(path.relative_to(ROOT).with_suffix("").parts)
+    if path.name == "__init__.py":
+        package += ".__init__"
+    names = set()
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Import):
+            names |= {a.name for a in node.names}
+        elif isinstance(node, ast.ImportFrom):
+            base = node.module or ""
+            if node.level:
+                parent = package.rsplit(".", node.level)[0]
+                base = f"{parent}.{base}" if base else parent
+            names.add(base)
+            names |= {f"{base}.{a.name}" for a in node.names}
+    out = set()
+    for n in names:
+        if n.split(".")[0] in PACKAGES:
+            # the packages above a module run their __init__ when it is imported
+            parts = n.split(".")
+            out |= {".".join(parts[:i]) for i in range(1, len(parts) + 1)}
+    return out
+
+
+def code_deps(module: str) -> list[str]:
+    """Every repository file the stage script ``module`` runs, as repository paths."""
+    seen, todo = set(), [module]
+    while todo:
+        name = todo.pop()
+        path = _module_file(name)
+        if path is None or path in seen:
+            continue
+        seen.add(path)
+        todo += sorted(_imports(path))
+        if path.name == "_libm.c":
+            continue
+        if path.stem == "genome":  # the optional C helper it loads, by its source
+            todo.append(f"{name.rsplit('.', 1)[0]}._libm")
+    return sorted(str(p.relative_to(ROOT)) for p in seen)
+
+
+# --- stages ----------------------------------------------------------------------------------
+def _stage(module: str, args: str, deps=(), params=(), outs=(), metrics=(), extra_code=()):
+    body = {"cmd": f"python -m stages.{module} {args}".strip(),
+            "deps": code_deps(f"stages.{module}") + [str(d) for d in (*extra_code, *deps)]}
+    if params:
+        body["params"] = list(params)
+    if outs:
+        body["outs"] = [str(o) for o in outs]
+    if metrics:
+        body["metrics"] = [{str(m): {"cache": False}} for m in metrics]
+    return body
+
+
+def _foreach(items, body):
+    return {"foreach": items, "do": body}
+
+
+def _matrix(axes: dict, body):
+    return {"matrix": axes, **body}
+
+
+def _neat_params(params: dict, own: str | None) -> list[str]:
+    """The ``neat`` keys a NEAT run reads: all of them, or, for a run with its own sizes
+    (the params key ``own``), the hyperparameters and sampling plus those sizes."""
+    if own is None:
+        return ["neat"]
+    return ["neat.sampling"] + [f"neat.{k}" for k in neat_hyper_keys(params["neat"])] + [own]
+
+
+def stages(params: dict) -> dict:
+    out = {}
+    learned = [k for k in params["wvf"] if k != "exact"]
+    out["convergence"] = _foreach(learned, _stage(
+        "convergence", "--env ${item}",
+        params=["envs.${item}", "convergence.seed", "convergence.max_episodes.${item}",
+                "convergence.eval_every.${item}"],
+        metrics=[paths.convergence_path("${item}")]))
+    for env in learned:
+        out[f"wvf_{env}"] = _matrix({"level": f"${{wvf.{env}.levels}}"}, _stage(
+            "wvf", f"--env {env} --level ${{item.level}}",
+            deps=[paths.convergence_path(env)], params=[f"envs.{env}", f"wvf.{env}.seeds"],
+            outs=[paths.wvf_level_dir(env, "${item.level}")]))
+    out["wvf_exact"] = _foreach("${wvf.exact}", _stage(
+        "wvf_exact", "--env ${item}", params=["envs.${item}"],
+        outs=[paths.exact_wvf_path("${item}")]))
+    out["boxman_convergence"] = _stage(
+        "boxman_convergence", "", params=["boxman.dqn", "boxman.convergence"],
+        metrics=[paths.convergence_path("boxman")])
+    out["wvf_boxman"] = _foreach("${boxman.levels}", _stage(
+        "wvf_boxman", "--level ${item}", deps=[paths.convergence_path("boxman")],
+        params=["boxman.dqn", "boxman.seeds"], outs=[paths.boxman_nets_dir("${item}")]))
+    out["tabulate_boxman"] = _foreach("${boxman.levels}", _stage(
+        "tabulate_boxman", "--level ${item}", deps=[paths.boxman_nets_dir("${item}")],
+        params=["boxman.seeds"], outs=[paths.wvf_level_dir("boxman", "${item}")],
+        metrics=[paths.boxman_wvf_metrics("${item}")]))
+    for name, e in params["experiments"].items():
+        out.update(_experiment(params, name, e))
+    box = "experiments.boxman"
+    out["pool_boxman"] = _foreach(f"${{{box}.settings}}", _stage(
+        "pool_boxman", "--setting ${item}",
+        deps=[paths.experiment_wvfs("optimality", "boxman", "${item}"),
+              paths.operator_setting_dir("boxman", "${item}")],
+        params=["testing.episodes", f"{box}.axis", f"{box}.env", f"{box}.compositions",
+                f"{box}.runs", f"{box}.pool"],
+        outs=[paths.test_dir(POOL, "${item}")]))
+    src = paths.operator_dir("${transfer.source.experiment}", "${transfer.source.setting}",
+                             "and", "").parent
+    transfer_wvfs = paths.wvf_level_dir("boxman", "${transfer.level}")
+    for kind in ("boxman", "finetune"):
+        out[f"transfer_operator_{kind}"] = _stage(
+            "transfer_operator", f"--kind {kind}",
+            deps=[transfer_wvfs] + ([src] if kind == "finetune" else []),
+            params=_neat_params(params, f"transfer.{kind}_neat")
+            + ["testing.validation_episodes", "transfer.runs", "transfer.level", "boxman.seeds"]
+            + (["transfer.source"] if kind == "finetune" else []),
+            outs=[paths.transfer_root(kind)])
+    out["transfer_test"] = _stage(
+        "transfer_test", "",
+        deps=[transfer_wvfs, paths.transfer_root("boxman"), paths.transfer_root("finetune"), src],
+        params=["testing.episodes", "transfer.runs", "transfer.level", "transfer.source",
+                "boxman.seeds", "experiments.${transfer.source.experiment}.env", "envs"],
+        outs=[paths.test_dir(TRANSFER, "${transfer.level}").parent])
+    out["stats"] = _foreach(list(params["experiments"]), _stage(
+        "stats", "--experiment ${item}", deps=[paths.test_dir("${item}", "").parent],
+        params=["experiments.${item}.settings", "experiments.${item}.runs",
+                "experiments.${item}.fitness"],
+        outs=[paths.stats_csv("${item}"), paths.stats_tests_csv("${item}")],
+        metrics=[paths.metrics_json("${item}")]))
+    for view, keys in ((POOL, [f"{box}.settings", f"{box}.pool"]),
+                       (TRANSFER, ["transfer.level", "transfer.runs"])):
+        out[f"stats_{view}"] = _stage(
+            "stats", f"--experiment {view}", deps=[paths.test_dir(view, "").parent],
+            params=keys, outs=[paths.stats_csv(view), paths.stats_tests_csv(view)],
+            metrics=[paths.metrics_json(view)])
+    fc = paths.fitness_curve_dir()
+    out["fitness_curve"] = _stage(
+        "fitness_curve", "", deps=[paths.exact_wvf_path("${fitness_curve.env}")],
+        params=["fitness_curve", "neat.sampling", "testing.validation_episodes"]
+        + [f"neat.{k}" for k in neat_hyper_keys(params["neat"])], outs=[fc])
+    out["symbolic"] = _stage(
+        "symbolic", "", deps=[fc, paths.exact_wvf_path("${fitness_curve.env}")],
+        params=["symbolic", "fitness_curve.env", "fitness_curve.composition"],
+        metrics=[paths.symbolic_json()])
+    for fig in FIGURES:
+        deps = [p for t in fig.tables for p in (paths.stats_csv(t.name),
+                                                 paths.stats_tests_csv(t.name))]
+        keys = [k.replace("*", env) for k in fig.params
+                for env in (params["envs"] if "*" in k else [""])]
+        out[f"figure_{fig.id}"] = _stage(
+            "figures", f"--figure {fig.id}", deps=deps + list(fig.inputs), params=keys,
+            outs=paths.figure_files(fig.id))
+    out["claims"] = _stage(
+        "claims", "", deps=[paths.stats_csv(t.name) for f in FIGURES for t in f.tables]
+        + [paths.stats_tests_csv(TRANSFER), paths.symbolic_json()],
+        params=["profile_name"], outs=[paths.claims_csv()], metrics=[paths.claims_json()])
+    sections = [k for k in params if k != "execution"]
+    out["paper"] = _stage(
+        "paper", "", extra_code=[paths.PAPER / "main.tex", paths.PAPER / "refs.bib"],
+        deps=[paths.FIGURES, paths.RESULTS / "stats", paths.claims_json(),
+              paths.RESULTS / "convergence", paths.symbolic_json(), paths.RESULTS / "metrics",
+              paths.timings_dir()],
+        params=sections, outs=[paths.PAPER / "generated", paths.PAPER / "main.pdf"])
+    return out
+
+
+def _experiment(params: dict, name: str, e: dict) -> dict:
+    """The operator and test stages of one experiment."""
+    key = f"experiments.{name}"
+    own = f"{key}.neat" if "neat" in e else None
+    axis, env = e["axis"], e["env"]
+    operator = _matrix(
+        {"setting": f"${{{key}.settings}}", "composition": f"${{{key}.compositions}}",
+         "run": f"${{{key}.runs}}"},
+        _stage("operator", f"--experiment {name} --setting ${{item.setting}} "
+               "--composition ${item.composition} --run ${item.run}",
+               deps=[paths.experiment_wvf(axis, env, "${item.setting}", "${item.run}")],
+               params=[f"{key}.axis", f"{key}.env", f"{key}.fitness",
+                       "testing.validation_episodes"] + _neat_params(params, own),
+               outs=[paths.operator_dir(name, "${item.setting}", "${item.composition}",
+                                        "${item.run}")]))
+    reads = [f"{key}.{k}" for k in ("axis", "env", "compositions", "runs", "approximations")]
+    reads.append("testing.episodes")
+    if e["approximations"]:  # alphas are chosen by the NEAT training fitness
+        reads += [f"{key}.fitness", "neat.sampling", f"{own}.episodes" if own else "neat.episodes"]
+    test = _foreach(f"${{{key}.settings}}", _stage(
+        "test", f"--experiment {name} --setting ${{item}}",
+        deps=[paths.experiment_wvfs(axis, env, "${item}"),
+              paths.operator_setting_dir(name, "${item}")],
+        params=reads, outs=[paths.test_dir(name, "${item}")]))
+    return {f"operator_{name}": operator, f"test_{name}": test}
+
+
+def timed(doc: dict) -> dict:
+    """Route every stage but the paper through ``stages.timed``, which records its cost in
+    results/timings/NAME.json (NAME as DVC spells the stage), and declare that record."""
+    for stage, spec in doc.items():
+        if stage == "paper":  # its cost cannot be in itself; latexmk's time is printed
+            continue
+        body = spec.get("do", spec)
+        if "foreach" in spec:
+            name = f"{stage}@${{item}}"
+        elif "matrix" in spec:
+            name = f"{stage}@" + "-".join(f"${{item.{k}}}" for k in spec["matrix"])
+        else:
+            name = stage
+        body["cmd"] = body["cmd"].replace("python -m ", f"python -m stages.timed {name} ", 1)
+        body.setdefault("outs", []).append(str(paths.timing_path(name)))
+    return doc
+
+
+PLOTS = [
+    {str(paths.fitness_curve_dir() / "history.csv"): {
+        "x": "generation", "y": ["mean_fitness", "max_fitness"],
+        "title": "NEAT fitness per generation (F2 data)"}},
+    {str(paths.fitness_curve_dir() / "dvclive" / "plots" / "metrics"): {"x": "step"}},
+]
+
+
+def render(params: dict) -> str:
+    header = ("# neatcomp pipeline, written by `python -m stages.dvcgen` from params.yaml's "
+              "experiments,\n# stages/pipeline.py (figures, tables, claims) and "
+              "stages/paths.py; edit those, not this file.\n# Stage names: "
+              "KIND_EXPERIMENT@SETTING-...; outputs under results/, figures/ and paper/.\n"
+              f"{SHAPE_TAG}{json.dumps(shape(params), sort_keys=True)}\n")
+    doc = {"stages": timed(stages(params)), "plots": PLOTS}
+    return header + yaml.safe_dump(doc, sort_keys=False, width=100)
+
+
+def main(argv=None) -> int:
+    argv = sys.argv[1:] if argv is None else argv
+    params = yaml.safe_load(paths.PARAMS.read_text())
+    text = render(params)
+    if "--check" in argv:
+        if DVC_YAML.read_text() != text:
+            print("dvc.yaml is out of date: run python -m stages.dvcgen", file=sys.stderr)
+            return 1
+        return 0
+    from neatcomp.io import write_atomic
+
+    write_atomic(DVC_YAML, text.encode())
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,180 @@
+"""The one declaration of the pipeline's figures, statistics tables and thesis claims.
+
+Experiments (env, axis, settings, runs, sizes) live in params; this registry says what is
+drawn, tested and claimed from them. ``dvc.yaml`` (stages.dvcgen), the figure stage, the
+claims, the paper's per-figure tables and the pipeline tests all follow from it. Adding a
+figure: an entry in FIGURES and its draw function in stages/figures.py.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+from stages import paths
+
+# Statistics views that are not experiments of params: each has its own stage.
+POOL = "boxman_pool"
+"""The thesis' pooled Boxman view: best stored genomes of all runs (F11)."""
+TRANSFER = "transfer"
+"""AND in Boxman by source (S10, F12)."""
+
+
+@dataclass(frozen=True)
+class Table:
+    """A statistics table (results/stats/NAME.csv): an experiment of params or a view."""
+
+    name: str
+    title: str
+    """How the paper's appendix names it (LaTeX)."""
+
+
+@dataclass(frozen=True)
+class Figure:
+    """One figure of spec S11, drawn by ``stages.figures.draw_<draw>``.
+
+    ``tables``: the statistics tables it draws (their CSVs are its inputs); ``inputs``:
+    other result paths it reads; ``params``: the params keys its draw function reads
+    (``envs.*.slip``: that key of every env); the tracking test checks them against its reads.
+    """
+
+    id: str
+    thesis: str
+    content: str
+    draw: str
+    tables: tuple[Table, ...] = ()
+    inputs: tuple[Path, ...] = ()
+    params: tuple[str, ...] = ()
+
+
+def _exp_params(name: str, *keys: str) -> tuple[str, ...]:
+    return tuple(f"experiments.{name}.{k}" for k in keys)
+
+
+FIGURES = (
+    Figure("F1", "Fig 4.2", "Q-learning episodes vs mean return, one base task, 9x9", "F1",
+           inputs=(paths.convergence_path("fr9"),)),
+    Figure("F2", "Fig 4.3", "NEAT mean and max fitness per generation (AND, optimal WVFs)",
+           "F2", inputs=(paths.fitness_curve_dir(),),
+           params=("fitness_curve.composition", "fitness_curve.population",
+                   "fitness_curve.episodes")),
+    Figure("F3", "Fig 4.4", "learned AND vs min over (q1, q2), with the symbolic fit", "F3",
+           inputs=(paths.fitness_curve_dir(), paths.symbolic_json())),
+    Figure("F4", "Fig 4.5", "AND vs optimality", "along_optimality",
+           (Table("and_optimality", "AND against WVF optimality (9x9)"),),
+           params=_exp_params("and_optimality", "settings", "compositions", "runs")),
+    Figure("F5", "Fig 4.6", "policies for (G1 OR G2) AND (G2 OR G4) at 60%", "F5",
+           inputs=(paths.RESULTS / "operators" / "and_optimality", paths.RESULTS / "wvf" / "fr9",
+                   paths.exact_wvf_path("fr9")),
+           params=("policies.experiment", "policies.setting", "policies.run",
+                   "policies.operands")),
+    Figure("F6", "Fig 4.7", "NOT vs optimality", "along_optimality",
+           (Table("not_optimality", "NOT against WVF optimality (9x9)"),),
+           params=_exp_params("not_optimality", "settings", "compositions", "runs")),
+    Figure("F7", "Fig 4.8", "OR vs optimality", "along_optimality",
+           (Table("or_optimality", "OR against WVF optimality (9x9)"),),
+           params=_exp_params("or_optimality", "settings", "compositions", "runs")),
+    Figure("F8", "Fig 4.9", "13x13, 12 goals, AND / OR / NOT at 50%", "F8",
+           (Table("large", "13x13, 12 goals, 50\\% WVFs"),),
+           params=_exp_params("large", "settings", "runs")),
+    Figure("F9", "Fig 4.10", "AND, optimal WVFs, slip 5-25%", "F9",
+           (Table("slip", "AND under slip, exact WVFs (9x9)"),),
+           params=_exp_params("slip", "settings", "runs") + ("envs.*.slip",)),
+    Figure("F10", "Fig 4.11", "non-viable reward, success-rate fitness, AND / OR / NOT",
+           "F10", (Table("nonviable", "non-viable reward, exact WVFs, success rate (9x9)"),),
+           params=_exp_params("nonviable", "runs")),
+    Figure("F11", "Fig 5.2", "Boxman AND / OR / NOT at 50%, fixed vs learned", "F11",
+           (Table("boxman", "Boxman, 50\\% DQN WVFs, one operator per run"),
+            Table(POOL, "Boxman, pooled: best stored genomes of all runs")),
+           params=_exp_params("boxman", "settings", "runs", "pool", "neat.population",
+                              "neat.generations", "neat.episodes")),
+    Figure("F12", "Fig 5.3", "Boxman AND by source, with sample counts", "F12",
+           (Table(TRANSFER, "Boxman AND by source (transfer)"),),
+           params=("transfer.level", "transfer.runs", "transfer.source.experiment",
+                   "transfer.source.setting")),
+    Figure("F13", "Fig 3.3", "diagram of an evolved pointwise operator network", "F13",
+           inputs=(paths.fitness_curve_dir(),)),
+)
+FIGURE_IDS = tuple(f.id for f in FIGURES)
+TABLES = tuple((t, f.id) for f in FIGURES for t in f.tables)
+"""Every statistics table with the figure that draws it, in the paper's order."""
+
+
+def figure(fid: str) -> Figure:
+    for f in FIGURES:
+        if f.id == fid:
+            return f
+    raise KeyError(f"figure: unknown id {fid!r}; allowed: {list(FIGURE_IDS)}")
+
+
+def figure_of(table: str) -> str:
+    return next(fid for t, fid in TABLES if t.name == table)
+
+
+@dataclass(frozen=True)
+class Claim:
+    """A claim of the thesis: one comparison of a statistics table at some settings
+    (None: all). ``kind`` "better": reproduced when the thesis test is significant;
+    "no_better": when it is not; "equal": when the bootstrap 95% CI of the difference
+    contains 0."""
+
+    id: str
+    section: str
+    table: str
+    composition: str
+    operator: str
+    settings: tuple | None
+    kind: str
+    statement: str
+
+    @property
+    def figure(self) -> str:
+        return figure_of(self.table)
+
+
+CLAIMS = (
+    Claim("C4.6a", "4.6", "and_optimality", "and", "learned", (0.45, 0.6, 0.75, 0.9),
+          "better", "Learned AND beats min for WVFs of 45-90% optimality"),
+    Claim("C4.6b", "4.6", "and_optimality", "and", "learned", (1.0,), "equal",
+          "Learned AND matches min with optimal (100%) WVFs"),
+    Claim("C4.6c", "4.6", "and_optimality", "and", "boltzmann", (0.15, 0.3), "better",
+          "Approximations beat min at 15% and 30% optimality (Boltzmann)"),
+    Claim("C4.6d", "4.6", "and_optimality", "and", "logsumexp", (0.15, 0.3), "better",
+          "Approximations beat min at 15% and 30% optimality (LogSumExp)"),
+    Claim("C4.6e", "4.6", "and_optimality", "and", "mellowmax", (0.15, 0.3), "better",
+          "Approximations beat min at 15% and 30% optimality (MellowMax)"),
+    Claim("C4.6f", "4.6", "not_optimality", "not", "learned", None, "better",
+          "Learned NOT beats the fixed negation across optimality levels"),
+    Claim("C4.6g", "4.6", "or_optimality", "or", "learned", None, "no_better",
+          "No significant OR advantage over max for learned operators"),
+    Claim("C4.6h", "4.6", "or_optimality", "or", "boltzmann", None, "no_better",
+          "No significant OR advantage over max for the approximations (Boltzmann)"),
+    Claim("C4.7a", "4.7", "large", "and", "learned", None, "better",
+          "13x13 at 50%: learned AND beats min"),
+    Claim("C4.7b", "4.7", "large", "or", "learned", None, "better",
+          "13x13 at 50%: learned OR beats max"),
+    Claim("C4.7c", "4.7", "large", "not", "learned", None, "better",
+          "13x13 at 50%: learned NOT beats the fixed negation"),
+    Claim("C4.8a", "4.8", "slip", "and", "learned", None, "better",
+          "Under slip 5-25%, learned AND beats min at every level"),
+    Claim("C4.9a", "4.9", "nonviable", "and", "learned", None, "better",
+          "Non-viable reward: learned AND succeeds more often than min"),
+    Claim("C4.9b", "4.9", "nonviable", "not", "learned", None, "better",
+          "Non-viable reward: learned NOT succeeds more often than the fixed negation"),
+    Claim("C4.9c", "4.9", "nonviable", "and", "boltzmann", None, "better",
+          "Non-viable reward: the AND approximation beats min (Boltzmann)"),
+    Claim("C5.3a", "5.3", "boxman", "and", "learned", None, "better",
+          "Boxman at 50%: learned AND beats min"),
+    Claim("C5.3b", "5.3", "boxman", "or", "learned", None, "better",
+          "Boxman at 50%: learned OR beats max"),
+    Claim("C5.3c", "5.3", "boxman", "not", "learned", None, "better",
+          "Boxman at 50%: learned NOT beats the fixed negation"),
+    Claim("C5.4a", "5.4", TRANSFER, "and", "zero_shot", None, "better",
+          "Zero-shot AND from Four Rooms beats min in Boxman"),
+    Claim("C5.4b", "5.4", TRANSFER, "and", "boxman", None, "better",
+          "AND learned in Boxman beats min"),
+    Claim("C5.4c", "5.4", TRANSFER, "and", "finetune", None, "better",
+          "Fine-tuned AND beats min in Boxman"),
+    Claim("C5.4e", "5.4", TRANSFER, "and", "zero_shot_scaled", None, "better",
+          "(ours) Zero-shot AND rescaled to Boxman's value range beats min"),
+)
