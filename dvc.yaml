@@ -1,7 +1,7 @@
 # neatcomp pipeline, written by `python -m stages.dvcgen` from params.yaml's experiments,
 # stages/pipeline.py (figures, tables, claims) and stages/paths.py; edit those, not this file.
 # Stage names: KIND_EXPERIMENT@SETTING-...; outputs under results/, figures/ and paper/.
-# shape: {"envs": ["fr13", "fr9", "fr9_nonviable", "fr9_slip05", "fr9_slip10", "fr9_slip15", "fr9_slip20", "fr9_slip25"], "experiments": {"and_optimality": {"approximations": true, "axis": "optimality", "env": "fr9", "own_neat": false}, "boxman": {"approximations": false, "axis": "optimality", "env": "boxman", "own_neat": true}, "large": {"approximations": true, "axis": "optimality", "env": "fr13", "own_neat": false}, "nonviable": {"approximations": true, "axis": "env", "env": "fr9", "own_neat": false}, "not_optimality": {"approximations": false, "axis": "optimality", "env": "fr9", "own_neat": false}, "or_optimality": {"approximations": true, "axis": "optimality", "env": "fr9", "own_neat": false}, "slip": {"approximations": true, "axis": "env", "env": "fr9", "own_neat": false}}, "learned": ["fr13", "fr9"], "neat": ["activation_default", "activation_mutate_rate", "activations", "aggregation_mutate_rate", "aggregations", "bias_init_stdev", "bias_mutate_power", "bias_mutate_rate", "bias_replace_rate", "compatibility_disjoint_coefficient", "compatibility_threshold", "compatibility_weight_coefficient", "conn_add_prob", "conn_delete_prob", "elitism", "enabled_mutate_rate", "episodes", "generations", "initial_connection", "max_stagnation", "min_species_size", "node_add_prob", "node_delete_prob", "num_hidden", "population", "response_mutate_power", "response_mutate_rate", "sampling", "species_elitism", "survival_threshold", "value_limit", "weight_init_stdev", "weight_mutate_power", "weight_mutate_rate", "weight_replace_rate"]}
+# shape: {"experiments": {"and_optimality": {"approximations": true, "axis": "optimality", "env": "fr9", "own_neat": false}, "boxman": {"approximations": false, "axis": "optimality", "env": "boxman", "own_neat": true}, "large": {"approximations": true, "axis": "optimality", "env": "fr13", "own_neat": false}, "nonviable": {"approximations": true, "axis": "env", "env": "fr9", "own_neat": false}, "not_optimality": {"approximations": false, "axis": "optimality", "env": "fr9", "own_neat": false}, "or_optimality": {"approximations": true, "axis": "optimality", "env": "fr9", "own_neat": false}, "slip": {"approximations": true, "axis": "env", "env": "fr9", "own_neat": false}}, "learned": ["fr13", "fr9"], "neat": ["activation_default", "activation_mutate_rate", "activations", "aggregation_mutate_rate", "aggregations", "bias_init_stdev", "bias_mutate_power", "bias_mutate_rate", "bias_replace_rate", "compatibility_disjoint_coefficient", "compatibility_threshold", "compatibility_weight_coefficient", "conn_add_prob", "conn_delete_prob", "elitism", "enabled_mutate_rate", "episodes", "generations", "initial_connection", "max_stagnation", "min_species_size", "node_add_prob", "node_delete_prob", "num_hidden", "population", "response_mutate_power", "response_mutate_rate", "sampling", "species_elitism", "survival_threshold", "value_limit", "weight_init_stdev", "weight_mutate_power", "weight_mutate_rate", "weight_replace_rate"]}
 stages:
   convergence:
     foreach:
@@ -1138,8 +1138,6 @@ stages:
     - transfer.level
     - transfer.source
     - boxman.seeds
-    - experiments.${transfer.source.experiment}.env
-    - envs
     outs:
     - results/tests/transfer
     - results/timings/transfer_test.json
@@ -1729,17 +1727,10 @@ stages:
     - stages/shape.py
     - results/stats/slip.csv
     - results/stats/slip_tests.csv
+    - results/wvf_exact
     params:
     - experiments.slip.settings
     - experiments.slip.runs
-    - envs.fr9.slip
-    - envs.fr13.slip
-    - envs.fr9_slip05.slip
-    - envs.fr9_slip10.slip
-    - envs.fr9_slip15.slip
-    - envs.fr9_slip20.slip
-    - envs.fr9_slip25.slip
-    - envs.fr9_nonviable.slip
     outs:
     - figures/F9.pdf
     - figures/F9.png

@@ -168,7 +168,7 @@ def stages(params: dict) -> dict:
         "transfer_test", "",
         deps=[transfer_wvfs, paths.transfer_root("boxman"), paths.transfer_root("finetune"), src],
         params=["testing.episodes", "transfer.runs", "transfer.level", "transfer.source",
-                "boxman.seeds", "experiments.${transfer.source.experiment}.env", "envs"],
+                "boxman.seeds"],
         outs=[paths.test_dir(TRANSFER, "${transfer.level}").parent])
     out["stats"] = _foreach(list(params["experiments"]), _stage(
         "stats", "--experiment ${item}", deps=[paths.test_dir("${item}", "").parent],
@@ -194,10 +194,8 @@ def stages(params: dict) -> dict:
     for fig in FIGURES:
         deps = [p for t in fig.tables for p in (paths.stats_csv(t.name),
                                                  paths.stats_tests_csv(t.name))]
-        keys = [k.replace("*", env) for k in fig.params
-                for env in (params["envs"] if "*" in k else [""])]
         out[f"figure_{fig.id}"] = _stage(
-            "figures", f"--figure {fig.id}", deps=deps + list(fig.inputs), params=keys,
+            "figures", f"--figure {fig.id}", deps=deps + list(fig.inputs), params=list(fig.params),
             outs=paths.figure_files(fig.id))
     out["claims"] = _stage(
         "claims", "", deps=[paths.stats_csv(t.name) for f in FIGURES for t in f.tables]

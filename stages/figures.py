@@ -16,7 +16,7 @@ from neatcomp import figures as F
 from neatcomp.mdp import evaluate_policy, greedy_actions
 from neatcomp.operators import fixed_operator
 from neatcomp.operators.registry import learned_candidates, parse_operator
-from neatcomp.wvf.store import load_with_model
+from neatcomp.wvf.store import WVFSet, load_with_model
 from stages import paths
 from stages.common import experiment_wvf_path, load_params, write_text
 from stages.pipeline import figure as declared
@@ -68,8 +68,9 @@ def draw_along_optimality(params, fig):
 def draw_F9(params, fig):
     tidy, stats = _table("slip")
     exp = params.experiments["slip"]
-    slip = {name: env["slip"] for name, env in params.envs.items()}
-    xs = {s: round(100 * slip[s]) for s in exp.settings}
+    # each setting's slip as its exact WVF set records it
+    xs = {s: round(100 * WVFSet.load(paths.exact_wvf_path(s)).meta["env"]["slip"])
+          for s in exp.settings}
     return F.along_axis(tidy, stats, "mean_return", xs, "slip probability (%)",
                         f"AND with exact WVFs under slip, {len(exp.runs)} runs, 95% CI")
 

@@ -35,7 +35,7 @@ class Figure:
 
     ``tables``: the statistics tables it draws (their CSVs are its inputs); ``inputs``:
     other result paths it reads; ``params``: the params keys its draw function reads
-    (``envs.*.slip``: that key of every env); the tracking test checks them against its reads.
+    (the tracking test checks them against its reads).
     """
 
     id: str
@@ -79,7 +79,7 @@ FIGURES = (
            params=_exp_params("large", "settings", "runs")),
     Figure("F9", "Fig 4.10", "AND, optimal WVFs, slip 5-25%", "F9",
            (Table("slip", "AND under slip, exact WVFs (9x9)"),),
-           params=_exp_params("slip", "settings", "runs") + ("envs.*.slip",)),
+           inputs=(paths.RESULTS / "wvf_exact",), params=_exp_params("slip", "settings", "runs")),
     Figure("F10", "Fig 4.11", "non-viable reward, success-rate fitness, AND / OR / NOT",
            "F10", (Table("nonviable", "non-viable reward, exact WVFs, success rate (9x9)"),),
            params=_exp_params("nonviable", "runs")),
@@ -96,8 +96,9 @@ FIGURES = (
            inputs=(paths.fitness_curve_dir(),)),
 )
 FIGURE_IDS = tuple(f.id for f in FIGURES)
-TABLES = tuple((t, f.id) for f in FIGURES for t in f.tables)
-"""Every statistics table with the figure that draws it, in the paper's order."""
+TABLES = tuple({t.name: (t, f.id) for f in reversed(FIGURES) for t in f.tables}[name]
+               for name in dict.fromkeys(t.name for f in FIGURES for t in f.tables))
+"""Every statistics table once, with the first figure that draws it, in the paper's order."""
 
 
 def figure(fid: str) -> Figure:

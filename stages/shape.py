@@ -12,12 +12,11 @@ SHAPE_TAG = "# shape: "
 
 def shape(params: dict) -> dict:
     """What dvc.yaml is generated from: the experiments with their axis, env, own NEAT
-    sizes and approximations; the env configs; the learned WVF grids; the NEAT keys."""
+    sizes and approximations; the learned WVF grids; the NEAT keys."""
     return {
         "experiments": {name: {"axis": e["axis"], "env": e["env"], "own_neat": "neat" in e,
                                "approximations": e["approximations"]}
                         for name, e in params["experiments"].items()},
-        "envs": sorted(params["envs"]),
         "learned": sorted(k for k in params["wvf"] if k != "exact"),
         "neat": sorted(params["neat"]),
     }

@@ -28,9 +28,11 @@ from stages.paths import test_csv, transfer_dir
 def run(params, run_id: int) -> pd.DataFrame:
     t = params.transfer
     wvf, model = load_with_model(transfer_wvf_path(params, run_id))
-    src_env = params.env_config(params.experiments[t["source"]["experiment"]].env)
+    src = transfer_source_dir(params, run_id)
+    # the Four Rooms env the source operators learned in, as their run folder records it
+    src_env = json.loads((src / "summary.json").read_text())["env"]
     fr_model = tabular_model(make_env(src_env))
-    zero = parse_operator(str(transfer_source_dir(params, run_id)), "and")
+    zero = parse_operator(str(src), "and")
     ops = {"fixed": fixed_operator("and"), "zero_shot": zero,
            "zero_shot_scaled": rescaled(zero, value_range(fr_model), value_range(model)),
            "boxman": parse_operator(str(transfer_dir("boxman", run_id)), "and"),
