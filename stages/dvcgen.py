@@ -191,11 +191,14 @@ def stages(params: dict) -> dict:
         "symbolic", "", deps=[fc, paths.exact_wvf_path("${fitness_curve.env}")],
         params=["symbolic", "fitness_curve.env", "fitness_curve.composition"],
         metrics=[paths.symbolic_json()])
+    policy = params["policies"]["experiment"]
+    names = {"policy_experiment": policy, "policy_env": params["experiments"][policy]["env"]}
     for fig in FIGURES:
         deps = [p for t in fig.tables for p in (paths.stats_csv(t.name),
                                                  paths.stats_tests_csv(t.name))]
+        deps += [str(p).format(**names) for p in fig.inputs]
         out[f"figure_{fig.id}"] = _stage(
-            "figures", f"--figure {fig.id}", deps=deps + list(fig.inputs), params=list(fig.params),
+            "figures", f"--figure {fig.id}", deps=deps, params=[k.format(**names) for k in fig.params],
             outs=paths.figure_files(fig.id))
     out["claims"] = _stage(
         "claims", "", deps=[paths.stats_csv(t.name) for f in FIGURES for t in f.tables]

@@ -35,7 +35,8 @@ class Figure:
 
     ``tables``: the statistics tables it draws (their CSVs are its inputs); ``inputs``:
     other result paths it reads; ``params``: the params keys its draw function reads
-    (the tracking test checks them against its reads).
+    (the tracking test checks them against its reads). ``{policy_experiment}`` and
+    ``{policy_env}`` in either stand for F5's experiment (``policies.experiment``) and its env.
     """
 
     id: str
@@ -64,10 +65,11 @@ FIGURES = (
            (Table("and_optimality", "AND against WVF optimality (9x9)"),),
            params=_exp_params("and_optimality", "settings", "compositions", "runs")),
     Figure("F5", "Fig 4.6", "policies for (G1 OR G2) AND (G2 OR G4) at 60%", "F5",
-           inputs=(paths.RESULTS / "operators" / "and_optimality", paths.RESULTS / "wvf" / "fr9",
-                   paths.exact_wvf_path("fr9")),
+           inputs=(paths.RESULTS / "operators" / "{policy_experiment}",
+                   paths.RESULTS / "wvf" / "{policy_env}", paths.exact_wvf_path("{policy_env}")),
            params=("policies.experiment", "policies.setting", "policies.run",
-                   "policies.operands")),
+                   "policies.operands", "experiments.{policy_experiment}.axis",
+                   "experiments.{policy_experiment}.env")),
     Figure("F6", "Fig 4.7", "NOT vs optimality", "along_optimality",
            (Table("not_optimality", "NOT against WVF optimality (9x9)"),),
            params=_exp_params("not_optimality", "settings", "compositions", "runs")),

@@ -12,13 +12,14 @@ SHAPE_TAG = "# shape: "
 
 def shape(params: dict) -> dict:
     """What dvc.yaml is generated from: the experiments with their axis, env, own NEAT
-    sizes and approximations; the learned WVF grids; the NEAT keys."""
+    sizes and approximations; the learned WVF grids; the NEAT keys; F5's experiment."""
     return {
         "experiments": {name: {"axis": e["axis"], "env": e["env"], "own_neat": "neat" in e,
                                "approximations": e["approximations"]}
                         for name, e in params["experiments"].items()},
         "learned": sorted(k for k in params["wvf"] if k != "exact"),
         "neat": sorted(params["neat"]),
+        "policies": params["policies"]["experiment"],
     }
 
 

@@ -5,6 +5,7 @@ import os
 from pathlib import Path
 
 import pytest
+
 from neatcomp.config import ParamsError, validate_params
 from stages.compose import compose
 

@@ -212,7 +212,9 @@ def test_every_stage_tracks_exactly_the_params_it_reads(smoke_repo):
             assert {k.split(".")[0] for k in keys} == set(yaml.safe_load(
                 (smoke_repo / "params.yaml").read_text())) - {"execution"}
             continue
-        read = set(json.loads((reads_dir / f"{stage}.json").read_text()))
+        # execution settings are read but deliberately not tracked
+        read = {k for k in json.loads((reads_dir / f"{stage}.json").read_text())
+                if not k.startswith("execution.")}
         read = set().union(*(_leaves(_get(smoke_repo, k), k) for k in read)) if read else set()
         if read != keys:
             wrong[stage] = {"read, not tracked": sorted(read - keys),
