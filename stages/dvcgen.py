@@ -198,7 +198,8 @@ def stages(params: dict) -> dict:
                                                  paths.stats_tests_csv(t.name))]
         deps += [str(p).format(**names) for p in fig.inputs]
         out[f"figure_{fig.id}"] = _stage(
-            "figures", f"--figure {fig.id}", deps=deps, params=[k.format(**names) for k in fig.params],
+            "figures", f"--figure {fig.id}", deps=deps,
+            params=[k.format(**names) for k in fig.params],
             outs=paths.figure_files(fig.id))
     out["claims"] = _stage(
         "claims", "", deps=[paths.stats_csv(t.name) for f in FIGURES for t in f.tables]
