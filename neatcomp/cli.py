@@ -9,6 +9,8 @@ import sys
 import numpy as np
 
 from neatcomp.envs.fourrooms import LAYOUTS, REWARDS
+from neatcomp.operators.registry import parse_operator
+from neatcomp.wvf.store import load_with_model
 
 
 class CLIError(Exception):
@@ -129,7 +131,7 @@ def cmd_train_wvf(args) -> dict:
     from neatcomp.mdp import tabular_model
     from neatcomp.tasks import desired_matrix, pairwise_base_tasks
     from neatcomp.wvf.defaults import qlearning_defaults, tolerance_default
-    from neatcomp.wvf.tabular import measure_convergence, train_wvf_set
+    from neatcomp.wvf.tabular import convergence_rng, measure_convergence, train_wvf_set
 
     env = make_env({"env": args.env, "layout": args.layout, "reward": args.reward,
                     "slip": args.slip})
@@ -142,7 +144,7 @@ def cmd_train_wvf(args) -> dict:
         conv = measure_convergence(
             model, base, args.max_episodes or (40_000 if big else 10_000),
             args.eval_every or (500 if big else 50),
-            np.random.default_rng(np.random.SeedSequence([args.convergence_seed, 0xC0])),
+            convergence_rng(args.convergence_seed),
             config, tolerance_default(args.slip))
         if conv.n < 0:
             raise CLIError("convergence: some base task did not converge within the budget; "
@@ -199,18 +201,6 @@ def cmd_train_wvf_boxman(args) -> dict:
             "steps": steps, "mean_quality": float(np.mean(q[:5]))}
 
 
-def load_wvf_and_model(path):
-    from neatcomp.wvf.store import load_with_model
-
-    return load_with_model(path)
-
-
-def resolve_operator(spec: str, kind: str):
-    from neatcomp.operators.registry import parse_operator
-
-    return parse_operator(spec, kind)
-
-
 def cmd_learn_operator(args) -> dict:
     from pathlib import Path
 
@@ -225,7 +215,7 @@ def cmd_learn_operator(args) -> dict:
             raise CLIError(f"--neat-params: cannot read {args.neat_params}: {err}") from err
     params = NEATParams.from_dict({**extra, "population": args.population,
                                    "generations": args.generations})
-    wvf, model = load_wvf_and_model(args.wvf)
+    wvf, model = load_with_model(args.wvf)
     problem = OperatorProblem(model, wvf.q, wvf.compositions(args.composition), wvf.bounds,
                               args.composition, fitness=args.fitness, sampling=args.sampling,
                               episodes=args.episodes, seed=args.seed)
@@ -243,7 +233,7 @@ def cmd_select_alpha(args) -> dict:
     from neatcomp.fitness import OperatorProblem
     from neatcomp.operators.approx import alpha_grid, select_alpha
 
-    wvf, model = load_wvf_and_model(args.wvf)
+    wvf, model = load_with_model(args.wvf)
     problem = OperatorProblem(model, wvf.q, wvf.compositions(args.composition), wvf.bounds,
                               args.composition, fitness=args.fitness, sampling=args.sampling,
                               episodes=args.episodes, seed=args.seed)
@@ -257,9 +247,9 @@ def cmd_evaluate(args) -> dict:
     from neatcomp.evaluate import evaluate, optimal_episode_returns, sample_episodes
     from neatcomp.stats import mean_ci
 
-    wvf, model = load_wvf_and_model(args.wvf)
+    wvf, model = load_with_model(args.wvf)
     comps = wvf.compositions(args.composition)
-    op = resolve_operator(args.operator, args.composition)
+    op = parse_operator(args.operator, args.composition)
     rng = np.random.default_rng(args.seed)
     episodes = sample_episodes(rng, args.episodes, len(comps), model.start_states)
     res = evaluate(model, wvf.q, comps, op, episodes, wvf.bounds, rng)

@@ -23,12 +23,12 @@ from neatcomp.operators.genome import compile_genome
 from neatcomp.stats import mean_ci
 from neatcomp.tasks import desired_matrix, pairwise_base_tasks
 from neatcomp.wvf.defaults import DETERMINISTIC
-from neatcomp.wvf.tabular import measure_convergence, train_wvf_set
+from neatcomp.wvf.tabular import convergence_rng, measure_convergence, train_wvf_set
 
 m = tabular_model(FourRoomsEnv(layout="9x9"))
 base = desired_matrix(pairwise_base_tasks(4), 4, bounds=False)
 N = measure_convergence(
-    m, base, 10000, 50, np.random.default_rng(np.random.SeedSequence([0, 0xC0])), DETERMINISTIC
+    m, base, 10000, 50, convergence_rng(0), DETERMINISTIC
 ).n
 print("N", N, flush=True)
 rows = []

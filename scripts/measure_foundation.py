@@ -9,7 +9,7 @@ from neatcomp.envs.fourrooms import FourRoomsEnv
 from neatcomp.mdp import tabular_model
 from neatcomp.tasks import desired_matrix, pairwise_base_tasks
 from neatcomp.wvf.defaults import qlearning_defaults, tolerance_default
-from neatcomp.wvf.tabular import measure_convergence, train_wvf_set
+from neatcomp.wvf.tabular import convergence_rng, measure_convergence, train_wvf_set
 
 out = {}
 
@@ -23,7 +23,7 @@ def N(layout, slip, budget, every):
         base,
         budget,
         every,
-        np.random.default_rng(np.random.SeedSequence([0, 0xC0])),
+        convergence_rng(0),
         qlearning_defaults(slip),
         tolerance_default(slip),
     )

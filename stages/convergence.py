@@ -4,13 +4,11 @@ from __future__ import annotations
 
 import argparse
 
-import numpy as np
-
 from neatcomp.envs import make_env
 from neatcomp.mdp import tabular_model
 from neatcomp.tasks import desired_matrix, pairwise_base_tasks
 from neatcomp.wvf.defaults import qlearning_defaults, tolerance_default
-from neatcomp.wvf.tabular import measure_convergence
+from neatcomp.wvf.tabular import convergence_rng, measure_convergence
 from stages.common import load_params, write_json
 from stages.paths import convergence_path
 
@@ -20,7 +18,7 @@ def run(params, env: str) -> dict:
     model = tabular_model(make_env(cfg))
     base = desired_matrix(pairwise_base_tasks(model.n_goals), model.n_goals, bounds=False)
     conv_p = params.convergence
-    rng = np.random.default_rng(np.random.SeedSequence([int(conv_p["seed"]), 0xC0]))
+    rng = convergence_rng(conv_p["seed"])
     conv = measure_convergence(model, base, int(conv_p["max_episodes"][env]),
                                int(conv_p["eval_every"][env]), rng,
                                qlearning_defaults(cfg["slip"]), tolerance_default(cfg["slip"]))

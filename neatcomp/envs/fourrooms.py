@@ -10,7 +10,6 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
 
@@ -171,5 +170,3 @@ class FourRoomsEnv(GridTaskEnv):
         return self.world.rgb(self.state, self.goals, self.task)
 
 
-def make(**kwargs) -> gym.Env:
-    return FourRoomsEnv(**kwargs)

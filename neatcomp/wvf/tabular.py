@@ -168,6 +168,16 @@ class Convergence:
                 "optimal": self.optimal.tolist()}
 
 
+CONVERGENCE_SALT = 0xC0
+"""Mixed into a convergence measurement's seed so that its stream never equals the stream of
+a WVF set trained with the same seed."""
+
+
+def convergence_rng(seed: int) -> np.random.Generator:
+    """The random stream of the convergence measurement with seed ``seed``."""
+    return np.random.default_rng(np.random.SeedSequence([int(seed), CONVERGENCE_SALT]))
+
+
 def measure_convergence(model: TabularModel, desired: np.ndarray, max_episodes: int,
                         eval_every: int, rng: np.random.Generator,
                         config: QLearningConfig = QLearningConfig(),
