@@ -7,8 +7,9 @@ from __future__ import annotations
 
 import argparse
 
-from neatcomp.evolve import learn_and_save, load_run_genomes
+from neatcomp.evolve import learn_and_save
 from neatcomp.fitness import OperatorProblem
+from neatcomp.runfolder import load_run_genomes
 from neatcomp.wvf.store import load_with_model
 from stages.common import load_params, transfer_source_dir, transfer_wvf_path
 from stages.paths import transfer_dir

@@ -8,14 +8,13 @@ from pathlib import Path
 from neatcomp.operators.approx import APPROXIMATIONS, approximation
 from neatcomp.operators.fixed import fixed_operator
 from neatcomp.operators.genome import compile_genome
+from neatcomp.runfolder import load_run_genomes
 
 OPERATOR_FORMS = "fixed, boltzmann:ALPHA, logsumexp:ALPHA, mellowmax:ALPHA or a NEAT run folder"
 
 
 def learned_candidates(run_dir, summary: dict | None = None) -> list[tuple[str, object]]:
     """The stored genomes of a NEAT run folder, compiled: [(name, operator)]."""
-    from neatcomp.evolve import load_run_genomes
-
     config, genomes = load_run_genomes(run_dir, summary)
     return [(name, compile_genome(g, config)) for name, g in genomes]
 
