@@ -294,3 +294,33 @@ def test_run_counts_training_steps_and_fine_tuning_starts_from_given_genomes(box
              compile_genome(g, tuned.config).params.tobytes())
             for _, _, gen, g in tuned.hall_of_fame if gen == 0}
     assert transplanted <= gen0
+
+
+def test_a_resumed_run_folder_equals_an_uninterrupted_one(vi9, tmp_path):
+    """learn_and_save killed after a checkpoint and started again: the same genomes, history,
+    selection and dvclive curves as a run that was never stopped (timestamps aside)."""
+    from neatcomp.evolve import learn_and_save
+    from neatcomp.io import dvclive_logger
+    from neatcomp.reporters import DvcliveReporter
+
+    params = NEATParams(population=20, generations=9)
+    prob = problem(vi9, sampling="shared", episodes=5, seed=4)
+    learn_and_save(prob, params, 4, tmp_path / "full", validation_episodes=50)
+    part = tmp_path / "part"
+    live = dvclive_logger(part / "dvclive")
+    assert run_neat(prob, params, 4, config_path=part / "config.ini",
+                    checkpoint_dir=part / "checkpoints", checkpoint_every=2,
+                    listeners=[DvcliveReporter(live)], stop_after=5) is None
+    learn_and_save(prob, params, 4, part, checkpoint_every=2, validation_episodes=50)
+
+    def curves(run):
+        tsv = sorted((run / "dvclive" / "plots" / "metrics").glob("*.tsv"))
+        # columns: timestamp, step, value
+        return {p.name: [line.split("\t")[1:] for line in p.read_text().splitlines()]
+                for p in tsv}
+
+    full, resumed = curves(tmp_path / "full"), curves(part)
+    assert full == resumed and len(full["max_fitness.tsv"]) == 1 + 9
+    for name in ("history.csv", "selection.json", "genomes/best_00.json",
+                 "genomes/final_best.json", "config.ini"):
+        assert (part / name).read_bytes() == (tmp_path / "full" / name).read_bytes(), name
