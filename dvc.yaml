@@ -258,6 +258,8 @@ stages:
     - neatcomp/operators/genome.py
     - neatcomp/operators/registry.py
     - neatcomp/provenance.py
+    - neatcomp/reporters.py
+    - neatcomp/runfolder.py
     - neatcomp/tasks.py
     - neatcomp/wvf/__init__.py
     - neatcomp/wvf/store.py
@@ -289,7 +291,6 @@ stages:
       - neatcomp/envs/fourrooms.py
       - neatcomp/envs/grid.py
       - neatcomp/evaluate.py
-      - neatcomp/evolve.py
       - neatcomp/fitness.py
       - neatcomp/hyper.py
       - neatcomp/io.py
@@ -301,6 +302,7 @@ stages:
       - neatcomp/operators/genome.py
       - neatcomp/operators/registry.py
       - neatcomp/provenance.py
+      - neatcomp/runfolder.py
       - neatcomp/tasks.py
       - neatcomp/wvf/__init__.py
       - neatcomp/wvf/store.py
@@ -352,6 +354,8 @@ stages:
     - neatcomp/operators/genome.py
     - neatcomp/operators/registry.py
     - neatcomp/provenance.py
+    - neatcomp/reporters.py
+    - neatcomp/runfolder.py
     - neatcomp/tasks.py
     - neatcomp/wvf/__init__.py
     - neatcomp/wvf/store.py
@@ -383,7 +387,6 @@ stages:
       - neatcomp/envs/fourrooms.py
       - neatcomp/envs/grid.py
       - neatcomp/evaluate.py
-      - neatcomp/evolve.py
       - neatcomp/fitness.py
       - neatcomp/hyper.py
       - neatcomp/io.py
@@ -395,6 +398,7 @@ stages:
       - neatcomp/operators/genome.py
       - neatcomp/operators/registry.py
       - neatcomp/provenance.py
+      - neatcomp/runfolder.py
       - neatcomp/tasks.py
       - neatcomp/wvf/__init__.py
       - neatcomp/wvf/store.py
@@ -443,6 +447,8 @@ stages:
     - neatcomp/operators/genome.py
     - neatcomp/operators/registry.py
     - neatcomp/provenance.py
+    - neatcomp/reporters.py
+    - neatcomp/runfolder.py
     - neatcomp/tasks.py
     - neatcomp/wvf/__init__.py
     - neatcomp/wvf/store.py
@@ -474,7 +480,6 @@ stages:
       - neatcomp/envs/fourrooms.py
       - neatcomp/envs/grid.py
       - neatcomp/evaluate.py
-      - neatcomp/evolve.py
       - neatcomp/fitness.py
       - neatcomp/hyper.py
       - neatcomp/io.py
@@ -486,6 +491,7 @@ stages:
       - neatcomp/operators/genome.py
       - neatcomp/operators/registry.py
       - neatcomp/provenance.py
+      - neatcomp/runfolder.py
       - neatcomp/tasks.py
       - neatcomp/wvf/__init__.py
       - neatcomp/wvf/store.py
@@ -536,6 +542,8 @@ stages:
     - neatcomp/operators/genome.py
     - neatcomp/operators/registry.py
     - neatcomp/provenance.py
+    - neatcomp/reporters.py
+    - neatcomp/runfolder.py
     - neatcomp/tasks.py
     - neatcomp/wvf/__init__.py
     - neatcomp/wvf/store.py
@@ -566,7 +574,6 @@ stages:
       - neatcomp/envs/fourrooms.py
       - neatcomp/envs/grid.py
       - neatcomp/evaluate.py
-      - neatcomp/evolve.py
       - neatcomp/fitness.py
       - neatcomp/hyper.py
       - neatcomp/io.py
@@ -578,6 +585,7 @@ stages:
       - neatcomp/operators/genome.py
       - neatcomp/operators/registry.py
       - neatcomp/provenance.py
+      - neatcomp/runfolder.py
       - neatcomp/tasks.py
       - neatcomp/wvf/__init__.py
       - neatcomp/wvf/store.py
@@ -628,6 +636,8 @@ stages:
     - neatcomp/operators/genome.py
     - neatcomp/operators/registry.py
     - neatcomp/provenance.py
+    - neatcomp/reporters.py
+    - neatcomp/runfolder.py
     - neatcomp/tasks.py
     - neatcomp/wvf/__init__.py
     - neatcomp/wvf/store.py
@@ -658,7 +668,6 @@ stages:
       - neatcomp/envs/fourrooms.py
       - neatcomp/envs/grid.py
       - neatcomp/evaluate.py
-      - neatcomp/evolve.py
       - neatcomp/fitness.py
       - neatcomp/hyper.py
       - neatcomp/io.py
@@ -670,6 +679,7 @@ stages:
       - neatcomp/operators/genome.py
       - neatcomp/operators/registry.py
       - neatcomp/provenance.py
+      - neatcomp/runfolder.py
       - neatcomp/tasks.py
       - neatcomp/wvf/__init__.py
       - neatcomp/wvf/store.py
@@ -720,6 +730,8 @@ stages:
     - neatcomp/operators/genome.py
     - neatcomp/operators/registry.py
     - neatcomp/provenance.py
+    - neatcomp/reporters.py
+    - neatcomp/runfolder.py
     - neatcomp/tasks.py
     - neatcomp/wvf/__init__.py
     - neatcomp/wvf/store.py
@@ -751,7 +763,6 @@ stages:
       - neatcomp/envs/fourrooms.py
       - neatcomp/envs/grid.py
       - neatcomp/evaluate.py
-      - neatcomp/evolve.py
       - neatcomp/fitness.py
       - neatcomp/hyper.py
       - neatcomp/io.py
@@ -763,6 +774,7 @@ stages:
       - neatcomp/operators/genome.py
       - neatcomp/operators/registry.py
       - neatcomp/provenance.py
+      - neatcomp/runfolder.py
       - neatcomp/tasks.py
       - neatcomp/wvf/__init__.py
       - neatcomp/wvf/store.py
@@ -813,6 +825,8 @@ stages:
     - neatcomp/operators/genome.py
     - neatcomp/operators/registry.py
     - neatcomp/provenance.py
+    - neatcomp/reporters.py
+    - neatcomp/runfolder.py
     - neatcomp/tasks.py
     - neatcomp/wvf/__init__.py
     - neatcomp/wvf/store.py
@@ -875,7 +889,6 @@ stages:
       - neatcomp/envs/fourrooms.py
       - neatcomp/envs/grid.py
       - neatcomp/evaluate.py
-      - neatcomp/evolve.py
       - neatcomp/fitness.py
       - neatcomp/hyper.py
       - neatcomp/io.py
@@ -887,6 +900,7 @@ stages:
       - neatcomp/operators/genome.py
       - neatcomp/operators/registry.py
       - neatcomp/provenance.py
+      - neatcomp/runfolder.py
       - neatcomp/tasks.py
       - neatcomp/wvf/__init__.py
       - neatcomp/wvf/store.py
@@ -919,8 +933,6 @@ stages:
       - neatcomp/envs/fourrooms.py
       - neatcomp/envs/grid.py
       - neatcomp/evaluate.py
-      - neatcomp/evolve.py
-      - neatcomp/fitness.py
       - neatcomp/hyper.py
       - neatcomp/io.py
       - neatcomp/mdp.py
@@ -931,6 +943,7 @@ stages:
       - neatcomp/operators/genome.py
       - neatcomp/operators/registry.py
       - neatcomp/provenance.py
+      - neatcomp/runfolder.py
       - neatcomp/tasks.py
       - neatcomp/wvf/__init__.py
       - neatcomp/wvf/store.py
@@ -973,6 +986,8 @@ stages:
     - neatcomp/operators/genome.py
     - neatcomp/operators/registry.py
     - neatcomp/provenance.py
+    - neatcomp/reporters.py
+    - neatcomp/runfolder.py
     - neatcomp/tasks.py
     - neatcomp/wvf/__init__.py
     - neatcomp/wvf/store.py
@@ -1045,6 +1060,8 @@ stages:
     - neatcomp/operators/genome.py
     - neatcomp/operators/registry.py
     - neatcomp/provenance.py
+    - neatcomp/reporters.py
+    - neatcomp/runfolder.py
     - neatcomp/tasks.py
     - neatcomp/wvf/__init__.py
     - neatcomp/wvf/store.py
@@ -1107,8 +1124,6 @@ stages:
     - neatcomp/envs/fourrooms.py
     - neatcomp/envs/grid.py
     - neatcomp/evaluate.py
-    - neatcomp/evolve.py
-    - neatcomp/fitness.py
     - neatcomp/hyper.py
     - neatcomp/io.py
     - neatcomp/mdp.py
@@ -1119,6 +1134,7 @@ stages:
     - neatcomp/operators/genome.py
     - neatcomp/operators/registry.py
     - neatcomp/provenance.py
+    - neatcomp/runfolder.py
     - neatcomp/tasks.py
     - neatcomp/transfer.py
     - neatcomp/wvf/__init__.py
@@ -1260,6 +1276,8 @@ stages:
     - neatcomp/operators/genome.py
     - neatcomp/operators/registry.py
     - neatcomp/provenance.py
+    - neatcomp/reporters.py
+    - neatcomp/runfolder.py
     - neatcomp/tasks.py
     - neatcomp/wvf/__init__.py
     - neatcomp/wvf/store.py
@@ -1316,9 +1334,6 @@ stages:
     - neatcomp/envs/boxman.py
     - neatcomp/envs/fourrooms.py
     - neatcomp/envs/grid.py
-    - neatcomp/evaluate.py
-    - neatcomp/evolve.py
-    - neatcomp/fitness.py
     - neatcomp/hyper.py
     - neatcomp/io.py
     - neatcomp/mdp.py
@@ -1329,6 +1344,7 @@ stages:
     - neatcomp/operators/genome.py
     - neatcomp/operators/registry.py
     - neatcomp/provenance.py
+    - neatcomp/runfolder.py
     - neatcomp/symbolic.py
     - neatcomp/tasks.py
     - neatcomp/wvf/__init__.py
@@ -1358,10 +1374,7 @@ stages:
     - neatcomp/envs/boxman.py
     - neatcomp/envs/fourrooms.py
     - neatcomp/envs/grid.py
-    - neatcomp/evaluate.py
-    - neatcomp/evolve.py
     - neatcomp/figures/__init__.py
-    - neatcomp/fitness.py
     - neatcomp/hyper.py
     - neatcomp/io.py
     - neatcomp/mdp.py
@@ -1372,6 +1385,7 @@ stages:
     - neatcomp/operators/genome.py
     - neatcomp/operators/registry.py
     - neatcomp/provenance.py
+    - neatcomp/runfolder.py
     - neatcomp/stats.py
     - neatcomp/tasks.py
     - neatcomp/wvf/__init__.py
@@ -1397,10 +1411,7 @@ stages:
     - neatcomp/envs/boxman.py
     - neatcomp/envs/fourrooms.py
     - neatcomp/envs/grid.py
-    - neatcomp/evaluate.py
-    - neatcomp/evolve.py
     - neatcomp/figures/__init__.py
-    - neatcomp/fitness.py
     - neatcomp/hyper.py
     - neatcomp/io.py
     - neatcomp/mdp.py
@@ -1411,6 +1422,7 @@ stages:
     - neatcomp/operators/genome.py
     - neatcomp/operators/registry.py
     - neatcomp/provenance.py
+    - neatcomp/runfolder.py
     - neatcomp/stats.py
     - neatcomp/tasks.py
     - neatcomp/wvf/__init__.py
@@ -1440,10 +1452,7 @@ stages:
     - neatcomp/envs/boxman.py
     - neatcomp/envs/fourrooms.py
     - neatcomp/envs/grid.py
-    - neatcomp/evaluate.py
-    - neatcomp/evolve.py
     - neatcomp/figures/__init__.py
-    - neatcomp/fitness.py
     - neatcomp/hyper.py
     - neatcomp/io.py
     - neatcomp/mdp.py
@@ -1454,6 +1463,7 @@ stages:
     - neatcomp/operators/genome.py
     - neatcomp/operators/registry.py
     - neatcomp/provenance.py
+    - neatcomp/runfolder.py
     - neatcomp/stats.py
     - neatcomp/tasks.py
     - neatcomp/wvf/__init__.py
@@ -1480,10 +1490,7 @@ stages:
     - neatcomp/envs/boxman.py
     - neatcomp/envs/fourrooms.py
     - neatcomp/envs/grid.py
-    - neatcomp/evaluate.py
-    - neatcomp/evolve.py
     - neatcomp/figures/__init__.py
-    - neatcomp/fitness.py
     - neatcomp/hyper.py
     - neatcomp/io.py
     - neatcomp/mdp.py
@@ -1494,6 +1501,7 @@ stages:
     - neatcomp/operators/genome.py
     - neatcomp/operators/registry.py
     - neatcomp/provenance.py
+    - neatcomp/runfolder.py
     - neatcomp/stats.py
     - neatcomp/tasks.py
     - neatcomp/wvf/__init__.py
@@ -1524,10 +1532,7 @@ stages:
     - neatcomp/envs/boxman.py
     - neatcomp/envs/fourrooms.py
     - neatcomp/envs/grid.py
-    - neatcomp/evaluate.py
-    - neatcomp/evolve.py
     - neatcomp/figures/__init__.py
-    - neatcomp/fitness.py
     - neatcomp/hyper.py
     - neatcomp/io.py
     - neatcomp/mdp.py
@@ -1538,6 +1543,7 @@ stages:
     - neatcomp/operators/genome.py
     - neatcomp/operators/registry.py
     - neatcomp/provenance.py
+    - neatcomp/runfolder.py
     - neatcomp/stats.py
     - neatcomp/tasks.py
     - neatcomp/wvf/__init__.py
@@ -1572,10 +1578,7 @@ stages:
     - neatcomp/envs/boxman.py
     - neatcomp/envs/fourrooms.py
     - neatcomp/envs/grid.py
-    - neatcomp/evaluate.py
-    - neatcomp/evolve.py
     - neatcomp/figures/__init__.py
-    - neatcomp/fitness.py
     - neatcomp/hyper.py
     - neatcomp/io.py
     - neatcomp/mdp.py
@@ -1586,6 +1589,7 @@ stages:
     - neatcomp/operators/genome.py
     - neatcomp/operators/registry.py
     - neatcomp/provenance.py
+    - neatcomp/runfolder.py
     - neatcomp/stats.py
     - neatcomp/tasks.py
     - neatcomp/wvf/__init__.py
@@ -1616,10 +1620,7 @@ stages:
     - neatcomp/envs/boxman.py
     - neatcomp/envs/fourrooms.py
     - neatcomp/envs/grid.py
-    - neatcomp/evaluate.py
-    - neatcomp/evolve.py
     - neatcomp/figures/__init__.py
-    - neatcomp/fitness.py
     - neatcomp/hyper.py
     - neatcomp/io.py
     - neatcomp/mdp.py
@@ -1630,6 +1631,7 @@ stages:
     - neatcomp/operators/genome.py
     - neatcomp/operators/registry.py
     - neatcomp/provenance.py
+    - neatcomp/runfolder.py
     - neatcomp/stats.py
     - neatcomp/tasks.py
     - neatcomp/wvf/__init__.py
@@ -1660,10 +1662,7 @@ stages:
     - neatcomp/envs/boxman.py
     - neatcomp/envs/fourrooms.py
     - neatcomp/envs/grid.py
-    - neatcomp/evaluate.py
-    - neatcomp/evolve.py
     - neatcomp/figures/__init__.py
-    - neatcomp/fitness.py
     - neatcomp/hyper.py
     - neatcomp/io.py
     - neatcomp/mdp.py
@@ -1674,6 +1673,7 @@ stages:
     - neatcomp/operators/genome.py
     - neatcomp/operators/registry.py
     - neatcomp/provenance.py
+    - neatcomp/runfolder.py
     - neatcomp/stats.py
     - neatcomp/tasks.py
     - neatcomp/wvf/__init__.py
@@ -1703,10 +1703,7 @@ stages:
     - neatcomp/envs/boxman.py
     - neatcomp/envs/fourrooms.py
     - neatcomp/envs/grid.py
-    - neatcomp/evaluate.py
-    - neatcomp/evolve.py
     - neatcomp/figures/__init__.py
-    - neatcomp/fitness.py
     - neatcomp/hyper.py
     - neatcomp/io.py
     - neatcomp/mdp.py
@@ -1717,6 +1714,7 @@ stages:
     - neatcomp/operators/genome.py
     - neatcomp/operators/registry.py
     - neatcomp/provenance.py
+    - neatcomp/runfolder.py
     - neatcomp/stats.py
     - neatcomp/tasks.py
     - neatcomp/wvf/__init__.py
@@ -1747,10 +1745,7 @@ stages:
     - neatcomp/envs/boxman.py
     - neatcomp/envs/fourrooms.py
     - neatcomp/envs/grid.py
-    - neatcomp/evaluate.py
-    - neatcomp/evolve.py
     - neatcomp/figures/__init__.py
-    - neatcomp/fitness.py
     - neatcomp/hyper.py
     - neatcomp/io.py
     - neatcomp/mdp.py
@@ -1761,6 +1756,7 @@ stages:
     - neatcomp/operators/genome.py
     - neatcomp/operators/registry.py
     - neatcomp/provenance.py
+    - neatcomp/runfolder.py
     - neatcomp/stats.py
     - neatcomp/tasks.py
     - neatcomp/wvf/__init__.py
@@ -1789,10 +1785,7 @@ stages:
     - neatcomp/envs/boxman.py
     - neatcomp/envs/fourrooms.py
     - neatcomp/envs/grid.py
-    - neatcomp/evaluate.py
-    - neatcomp/evolve.py
     - neatcomp/figures/__init__.py
-    - neatcomp/fitness.py
     - neatcomp/hyper.py
     - neatcomp/io.py
     - neatcomp/mdp.py
@@ -1803,6 +1796,7 @@ stages:
     - neatcomp/operators/genome.py
     - neatcomp/operators/registry.py
     - neatcomp/provenance.py
+    - neatcomp/runfolder.py
     - neatcomp/stats.py
     - neatcomp/tasks.py
     - neatcomp/wvf/__init__.py
@@ -1838,10 +1832,7 @@ stages:
     - neatcomp/envs/boxman.py
     - neatcomp/envs/fourrooms.py
     - neatcomp/envs/grid.py
-    - neatcomp/evaluate.py
-    - neatcomp/evolve.py
     - neatcomp/figures/__init__.py
-    - neatcomp/fitness.py
     - neatcomp/hyper.py
     - neatcomp/io.py
     - neatcomp/mdp.py
@@ -1852,6 +1843,7 @@ stages:
     - neatcomp/operators/genome.py
     - neatcomp/operators/registry.py
     - neatcomp/provenance.py
+    - neatcomp/runfolder.py
     - neatcomp/stats.py
     - neatcomp/tasks.py
     - neatcomp/wvf/__init__.py
@@ -1883,10 +1875,7 @@ stages:
     - neatcomp/envs/boxman.py
     - neatcomp/envs/fourrooms.py
     - neatcomp/envs/grid.py
-    - neatcomp/evaluate.py
-    - neatcomp/evolve.py
     - neatcomp/figures/__init__.py
-    - neatcomp/fitness.py
     - neatcomp/hyper.py
     - neatcomp/io.py
     - neatcomp/mdp.py
@@ -1897,6 +1886,7 @@ stages:
     - neatcomp/operators/genome.py
     - neatcomp/operators/registry.py
     - neatcomp/provenance.py
+    - neatcomp/runfolder.py
     - neatcomp/stats.py
     - neatcomp/tasks.py
     - neatcomp/wvf/__init__.py

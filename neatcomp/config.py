@@ -13,60 +13,21 @@ from dataclasses import fields
 from types import SimpleNamespace
 
 from neatcomp.envs.fourrooms import LAYOUTS, REWARDS
-from neatcomp.hyper import FITNESS_KINDS, SAMPLING_MODES, DQNConfig, NEATParams
+from neatcomp.hyper import (  # noqa: F401  (ParamsError: the error every check raises)
+    FITNESS_KINDS,
+    SAMPLING_MODES,
+    DQNConfig,
+    NEATParams,
+    ParamsError,
+    check_bool,
+    check_choice,
+    check_float,
+    check_int,
+    check_keys,
+    check_list,
+    fail,
+)
 from neatcomp.tasks import COMPOSITION_TYPES
-
-
-class ParamsError(ValueError):
-    """A parameter is missing, unknown, of the wrong type or out of range."""
-
-
-def _fail(key: str, value, allowed: str):
-    raise ParamsError(f"{key}: got {value!r}; allowed: {allowed}")
-
-
-def _keys(d, key: str, required: set, optional: set = frozenset()):
-    if not isinstance(d, dict):
-        _fail(key, d, "a mapping")
-    unknown = sorted(set(d) - required - set(optional))
-    if unknown:
-        raise ParamsError(f"{key}: unknown keys {unknown}; allowed: "
-                          f"{sorted(required | set(optional))}")
-    missing = sorted(required - set(d))
-    if missing:
-        raise ParamsError(f"{key}: missing keys {missing}")
-
-
-def _int(v, key, lo=None):
-    if isinstance(v, bool) or not isinstance(v, int) or (lo is not None and v < lo):
-        _fail(key, v, "an integer" + (f" >= {lo}" if lo is not None else ""))
-    return v
-
-
-def _float(v, key, lo=None, hi=None, lo_open=False, hi_open=False):
-    if isinstance(v, bool) or not isinstance(v, (int, float)):
-        _fail(key, v, "a number")
-    v = float(v)
-    bad = ((lo is not None and (v <= lo if lo_open else v < lo))
-           or (hi is not None and (v >= hi if hi_open else v > hi)))
-    if bad:
-        lb = "(" if lo_open else "["
-        rb = ")" if hi_open else "]"
-        _fail(key, v, f"a number in {lb}{lo}, {hi}{rb}")
-    return v
-
-
-def _choice(v, key, options):
-    if v not in options:
-        _fail(key, v, f"one of {list(options)}")
-    return v
-
-
-def _list(v, key, item, nonempty=True):
-    if not isinstance(v, list) or (nonempty and not v):
-        _fail(key, v, "a non-empty list")
-    return [item(x, f"{key}[{i}]") for i, x in enumerate(v)]
-
 
 NEAT_SIZES = ("population", "generations")
 """NEAT params an experiment or transfer run may set for itself (with ``episodes``)."""
@@ -247,38 +208,39 @@ TOP = {"profile_name", "envs", "convergence", "wvf", "neat", "testing", "experim
 
 def validate_params(p: dict) -> Params:
     """Check every key of a params dict and return it typed."""
-    _keys(p, "params", TOP)
+    check_keys(p, "params", TOP)
     envs = p["envs"]
-    _keys(envs, "envs", set(envs))
+    check_keys(envs, "envs", set(envs))
     for name, e in envs.items():
         k = f"envs.{name}"
-        _keys(e, k, {"layout", "reward", "slip"})
-        _choice(e["layout"], f"{k}.layout", sorted(LAYOUTS))
+        check_keys(e, k, {"layout", "reward", "slip"})
+        check_choice(e["layout"], f"{k}.layout", sorted(LAYOUTS))
         if not isinstance(e["reward"], dict):
-            _choice(e["reward"], f"{k}.reward", sorted(REWARDS))
-        _float(e["slip"], f"{k}.slip", 0.0, 1.0, hi_open=True)
+            check_choice(e["reward"], f"{k}.reward", sorted(REWARDS))
+        check_float(e["slip"], f"{k}.slip", 0.0, 1.0, hi_open=True)
 
     def env_key(v, key):
-        return _choice(v, key, sorted(envs))
+        return check_choice(v, key, sorted(envs))
 
     conv = p["convergence"]
-    _keys(conv, "convergence", {"seed", "max_episodes", "eval_every"})
-    _int(conv["seed"], "convergence.seed", 0)
+    check_keys(conv, "convergence", {"seed", "max_episodes", "eval_every"})
+    check_int(conv["seed"], "convergence.seed", 0)
     for part in ("max_episodes", "eval_every"):
-        _keys(conv[part], f"convergence.{part}", set(), set(envs))
+        check_keys(conv[part], f"convergence.{part}", set(), set(envs))
         for k, v in conv[part].items():
-            _int(v, f"convergence.{part}.{k}", 1)
+            check_int(v, f"convergence.{part}.{k}", 1)
 
     wvf = p["wvf"]
-    _keys(wvf, "wvf", {"exact"}, set(envs))
-    _list(wvf["exact"], "wvf.exact", env_key)
+    check_keys(wvf, "wvf", {"exact"}, set(envs))
+    check_list(wvf["exact"], "wvf.exact", env_key, unique=True)
     for k, grid in wvf.items():
         if k == "exact":
             continue
-        _keys(grid, f"wvf.{k}", {"levels", "seeds"})
-        _list(grid["levels"], f"wvf.{k}.levels",
-              lambda v, kk: _float(v, kk, 0.0, 1.0, lo_open=True))
-        _list(grid["seeds"], f"wvf.{k}.seeds", lambda v, kk: _int(v, kk, 0))
+        check_keys(grid, f"wvf.{k}", {"levels", "seeds"})
+        check_list(grid["levels"], f"wvf.{k}.levels",
+                   lambda v, kk: check_float(v, kk, 0.0, 1.0, lo_open=True), unique=True)
+        check_list(grid["seeds"], f"wvf.{k}.seeds", lambda v, kk: check_int(v, kk, 0),
+                   unique=True)
         if k not in conv["max_episodes"] or k not in conv["eval_every"]:
             raise ParamsError(f"convergence.max_episodes.{k} / convergence.eval_every.{k}: "
                               f"needed for the learned WVF sets of wvf.{k}")
@@ -286,11 +248,11 @@ def validate_params(p: dict) -> Params:
     neat = dict(p["neat"])
     known = {f.name for f in fields(NEATParams)} | set(NEAT_RUN_KEYS)
     # Every key present, so that dvc.yaml can track each one where it is read.
-    _keys(neat, "neat", known)
-    _int(neat["episodes"], "neat.episodes", 1)
-    _choice(neat["sampling"], "neat.sampling", SAMPLING_MODES)
-    _int(neat["population"], "neat.population", 2)
-    _int(neat["generations"], "neat.generations", 1)
+    check_keys(neat, "neat", known)
+    check_int(neat["episodes"], "neat.episodes", 1)
+    check_choice(neat["sampling"], "neat.sampling", SAMPLING_MODES)
+    check_int(neat["population"], "neat.population", 2)
+    check_int(neat["generations"], "neat.generations", 1)
     try:
         neat_params = NEATParams.from_dict({k: v for k, v in neat.items()
                                             if k not in NEAT_RUN_KEYS})
@@ -298,82 +260,78 @@ def validate_params(p: dict) -> Params:
         raise ParamsError(str(err)) from err
 
     execution = p["execution"]
-    _keys(execution, "execution", {"n_jobs"})
-    _int(execution["n_jobs"], "execution.n_jobs", 1)
+    check_keys(execution, "execution", {"n_jobs"})
+    check_int(execution["n_jobs"], "execution.n_jobs", 1)
 
     testing = p["testing"]
-    _keys(testing, "testing", {"episodes", "validation_episodes"})
-    _int(testing["episodes"], "testing.episodes", 1)
-    _int(testing["validation_episodes"], "testing.validation_episodes", 1)
+    check_keys(testing, "testing", {"episodes", "validation_episodes"})
+    check_int(testing["episodes"], "testing.episodes", 1)
+    check_int(testing["validation_episodes"], "testing.validation_episodes", 1)
 
     box = _boxman(p["boxman"])
     exps = {}
-    _keys(p["experiments"], "experiments", set(p["experiments"]))
+    check_keys(p["experiments"], "experiments", set(p["experiments"]))
     for name, e in p["experiments"].items():
         k = f"experiments.{name}"
-        _keys(e, k, {"axis", "env", "compositions", "settings", "runs", "fitness",
-                     "approximations"}, {"neat", "pool"})
-        axis = _choice(e["axis"], f"{k}.axis", ["optimality", "env"])
-        env = _choice(e["env"], f"{k}.env", sorted(envs) + ["boxman"])
-        comps = _list(e["compositions"], f"{k}.compositions",
-                      lambda v, kk: _choice(v, kk, COMPOSITION_TYPES))
+        check_keys(e, k, {"axis", "env", "compositions", "settings", "runs", "fitness",
+                          "approximations"}, {"neat", "pool"})
+        axis = check_choice(e["axis"], f"{k}.axis", ["optimality", "env"])
+        env = check_choice(e["env"], f"{k}.env", sorted(envs) + ["boxman"])
+        comps = check_list(e["compositions"], f"{k}.compositions",
+                           lambda v, kk: check_choice(v, kk, COMPOSITION_TYPES), unique=True)
         if env == "boxman":
             if axis != "optimality":
-                _fail(f"{k}.axis", axis, "'optimality' for Boxman (DQN WVF levels)")
-            settings = _list(e["settings"], f"{k}.settings",
-                             lambda v, kk, opts=box["levels"]: _choice(v, kk, opts))
-            runs = _list(e["runs"], f"{k}.runs",
-                         lambda v, kk, opts=box["seeds"]: _choice(v, kk, opts))
+                fail(f"{k}.axis", axis, "'optimality' for Boxman (DQN WVF levels)")
+            levels, seeds = box["levels"], box["seeds"]
         elif axis == "optimality":
             if env not in wvf:
                 raise ParamsError(f"{k}.env: {env!r} has no learned WVF sets (wvf.{env})")
             levels, seeds = wvf[env]["levels"], wvf[env]["seeds"]
-            settings = _list(e["settings"], f"{k}.settings",
-                             lambda v, kk, opts=levels: _choice(v, kk, opts))
-            runs = _list(e["runs"], f"{k}.runs", lambda v, kk, opts=seeds: _choice(v, kk, opts))
         else:
-            settings = _list(e["settings"], f"{k}.settings",
-                             lambda v, kk: _choice(v, kk, wvf["exact"]))
-            runs = _list(e["runs"], f"{k}.runs", lambda v, kk: _int(v, kk, 0))
+            levels, seeds = wvf["exact"], None
+        settings = check_list(e["settings"], f"{k}.settings",
+                              lambda v, kk, opts=levels: check_choice(v, kk, opts), unique=True)
+        runs = check_list(e["runs"], f"{k}.runs",
+                          (lambda v, kk: check_int(v, kk, 0)) if seeds is None else
+                          (lambda v, kk, opts=seeds: check_choice(v, kk, opts)), unique=True)
         if len(runs) < 2:
-            _fail(f"{k}.runs", e["runs"], "at least two runs (statistics need them)")
-        _choice(e["fitness"], f"{k}.fitness", FITNESS_KINDS)
-        if not isinstance(e["approximations"], bool):
-            _fail(f"{k}.approximations", e["approximations"], "true or false")
+            fail(f"{k}.runs", e["runs"], "at least two runs (statistics need them)")
+        check_choice(e["fitness"], f"{k}.fitness", FITNESS_KINDS)
+        check_bool(e["approximations"], f"{k}.approximations")
         if "neat" in e:
             _neat_sizes(e["neat"], f"{k}.neat", neat_params)
         if "pool" in e:
             if env != "boxman":
-                _fail(f"{k}.pool", e["pool"], "only for the Boxman experiment")
-            pool = _int(e["pool"], f"{k}.pool", 1)
+                fail(f"{k}.pool", e["pool"], "only for the Boxman experiment")
+            pool = check_int(e["pool"], f"{k}.pool", 1)
             if pool > 11 * len(runs):
-                _fail(f"{k}.pool", pool, f"at most {11 * len(runs)} (11 stored genomes per run)")
+                fail(f"{k}.pool", pool, f"at most {11 * len(runs)} (11 stored genomes per run)")
         exps[name] = SimpleNamespace(env=env, compositions=comps, settings=settings, runs=runs)
 
     fc = p["fitness_curve"]
-    _keys(fc, "fitness_curve", {"env", "composition", "population", "generations", "episodes",
-                                "seed"})
+    check_keys(fc, "fitness_curve", {"env", "composition", "population", "generations",
+                                     "episodes", "seed"})
     env_key(fc["env"], "fitness_curve.env")
-    _choice(fc["composition"], "fitness_curve.composition", COMPOSITION_TYPES)
-    _int(fc["population"], "fitness_curve.population", 2)
-    _int(fc["generations"], "fitness_curve.generations", 1)
-    _int(fc["episodes"], "fitness_curve.episodes", 1)
-    _int(fc["seed"], "fitness_curve.seed", 0)
+    check_choice(fc["composition"], "fitness_curve.composition", COMPOSITION_TYPES)
+    check_int(fc["population"], "fitness_curve.population", 2)
+    check_int(fc["generations"], "fitness_curve.generations", 1)
+    check_int(fc["episodes"], "fitness_curve.episodes", 1)
+    check_int(fc["seed"], "fitness_curve.seed", 0)
 
     pol = p["policies"]
-    _keys(pol, "policies", {"experiment", "setting", "run", "operands"})
-    _choice(pol["experiment"], "policies.experiment", sorted(exps))
+    check_keys(pol, "policies", {"experiment", "setting", "run", "operands"})
+    check_choice(pol["experiment"], "policies.experiment", sorted(exps))
     ex = exps[pol["experiment"]]
-    _choice(pol["setting"], "policies.setting", ex.settings)
-    _choice(pol["run"], "policies.run", ex.runs)
+    check_choice(pol["setting"], "policies.setting", ex.settings)
+    check_choice(pol["run"], "policies.run", ex.runs)
 
     sym = p["symbolic"]
-    _keys(sym, "symbolic", {"population", "generations", "points", "seed"})
+    check_keys(sym, "symbolic", {"population", "generations", "points", "seed"})
     for k in ("population", "generations", "points"):
-        _int(sym[k], f"symbolic.{k}", 1)
-    _int(sym["seed"], "symbolic.seed", 0)
+        check_int(sym[k], f"symbolic.{k}", 1)
+    check_int(sym["seed"], "symbolic.seed", 0)
     if not isinstance(p["profile_name"], str):
-        _fail("profile_name", p["profile_name"], "a string")
+        fail("profile_name", p["profile_name"], "a string")
     _transfer(p["transfer"], exps, box, neat_params)
     return Params(p)
 
@@ -381,30 +339,31 @@ def validate_params(p: dict) -> Params:
 def _neat_sizes(d, key: str, base: NEATParams) -> tuple[NEATParams, int]:
     """A run size {population, generations, episodes} on top of the global NEAT params."""
     if not isinstance(d, dict):
-        _fail(key, d, "a mapping with population, generations, episodes")
-    _keys(d, key, {"population", "generations", "episodes"})
-    _int(d["population"], f"{key}.population", 2)
-    _int(d["generations"], f"{key}.generations", 1)
-    _int(d["episodes"], f"{key}.episodes", 1)
+        fail(key, d, "a mapping with population, generations, episodes")
+    check_keys(d, key, {"population", "generations", "episodes"})
+    check_int(d["population"], f"{key}.population", 2)
+    check_int(d["generations"], f"{key}.generations", 1)
+    check_int(d["episodes"], f"{key}.episodes", 1)
     merged = {**base.to_dict(), "population": d["population"], "generations": d["generations"]}
     return NEATParams.from_dict(merged), int(d["episodes"])
 
 
 def _transfer(t: dict, exps: dict, box: dict, base: NEATParams) -> dict:
     """Transfer of AND from Four Rooms to Boxman (S10): sources, level, runs, run sizes."""
-    _keys(t, "transfer", {"source", "level", "runs", "boxman_neat", "finetune_neat"})
+    check_keys(t, "transfer", {"source", "level", "runs", "boxman_neat", "finetune_neat"})
     src = t["source"]
-    _keys(src, "transfer.source", {"experiment", "setting"})
-    _choice(src["experiment"], "transfer.source.experiment", sorted(exps))
+    check_keys(src, "transfer.source", {"experiment", "setting"})
+    check_choice(src["experiment"], "transfer.source.experiment", sorted(exps))
     ex = exps[src["experiment"]]
     if ex.env == "boxman" or "and" not in ex.compositions:
-        _fail("transfer.source.experiment", src["experiment"],
-              "a Four Rooms experiment that learns AND")
-    _choice(src["setting"], "transfer.source.setting", ex.settings)
-    _choice(t["level"], "transfer.level", box["levels"])
-    runs = _list(t["runs"], "transfer.runs", lambda v, kk: _choice(v, kk, ex.runs))
+        fail("transfer.source.experiment", src["experiment"],
+             "a Four Rooms experiment that learns AND")
+    check_choice(src["setting"], "transfer.source.setting", ex.settings)
+    check_choice(t["level"], "transfer.level", box["levels"])
+    runs = check_list(t["runs"], "transfer.runs", lambda v, kk: check_choice(v, kk, ex.runs),
+                      unique=True)
     if len(runs) < 2:
-        _fail("transfer.runs", t["runs"], "at least two runs (statistics need them)")
+        fail("transfer.runs", t["runs"], "at least two runs (statistics need them)")
     learn = _neat_sizes(t["boxman_neat"], "transfer.boxman_neat", base)
     tune = _neat_sizes(t["finetune_neat"], "transfer.finetune_neat", base)
     return {"source": dict(src), "level": t["level"], "runs": runs, "boxman_neat": learn,
@@ -413,24 +372,26 @@ def _transfer(t: dict, exps: dict, box: dict, base: NEATParams) -> dict:
 
 def _boxman(b: dict) -> dict:
     """The Boxman section: DQN hyperparameters, convergence budget, levels and seeds."""
-    _keys(b, "boxman", {"dqn", "convergence", "levels", "seeds"})
+    check_keys(b, "boxman", {"dqn", "convergence", "levels", "seeds"})
     try:
         dqn = DQNConfig.from_dict(b["dqn"]) if isinstance(b["dqn"], dict) else None
-    except (TypeError, ValueError) as err:
+    except (TypeError, ValueError) as err:  # DQNConfig names the key as dqn.KEY
         raise ParamsError(f"boxman.{err}") from err
     if dqn is None:
-        _fail("boxman.dqn", b["dqn"], "a mapping of DQN hyperparameters")
+        fail("boxman.dqn", b["dqn"], "a mapping of DQN hyperparameters")
     c = b["convergence"]
-    _keys(c, "boxman.convergence", {"max_steps", "eval_every", "seed", "tolerance",
-                                    "if_not_converged"})
-    _int(c["max_steps"], "boxman.convergence.max_steps", 1)
-    _int(c["eval_every"], "boxman.convergence.eval_every", 1)
+    check_keys(c, "boxman.convergence", {"max_steps", "eval_every", "seed", "tolerance",
+                                         "if_not_converged"})
+    check_int(c["max_steps"], "boxman.convergence.max_steps", 1)
+    check_int(c["eval_every"], "boxman.convergence.eval_every", 1)
     if c["eval_every"] > c["max_steps"]:
-        _fail("boxman.convergence.eval_every", c["eval_every"], "at most max_steps")
-    _int(c["seed"], "boxman.convergence.seed", 0)
-    _float(c["tolerance"], "boxman.convergence.tolerance", 0.0, 1.0)
-    _choice(c["if_not_converged"], "boxman.convergence.if_not_converged", ["error", "budget"])
-    levels = _list(b["levels"], "boxman.levels",
-                   lambda v, kk: _float(v, kk, 0.0, 1.0, lo_open=True))
-    seeds = _list(b["seeds"], "boxman.seeds", lambda v, kk: _int(v, kk, 0))
+        fail("boxman.convergence.eval_every", c["eval_every"], "at most max_steps")
+    check_int(c["seed"], "boxman.convergence.seed", 0)
+    check_float(c["tolerance"], "boxman.convergence.tolerance", 0.0, 1.0)
+    check_choice(c["if_not_converged"], "boxman.convergence.if_not_converged",
+                 ["error", "budget"])
+    levels = check_list(b["levels"], "boxman.levels",
+                        lambda v, kk: check_float(v, kk, 0.0, 1.0, lo_open=True), unique=True)
+    seeds = check_list(b["seeds"], "boxman.seeds", lambda v, kk: check_int(v, kk, 0),
+                       unique=True)
     return {"dqn": dqn, "convergence": dict(c), "levels": levels, "seeds": seeds}

@@ -5,6 +5,7 @@ so that the params know no engine.
 
 from __future__ import annotations
 
+import math
 from dataclasses import asdict, dataclass, fields
 
 SUPPORTED_AGGREGATIONS = ("sum", "product", "max", "min", "maxabs", "median", "mean")
@@ -13,6 +14,69 @@ SAMPLING_MODES = ("independent", "shared", "exact")
 """How a NEAT generation draws its evaluation episodes (spec S5)."""
 FITNESS_KINDS = ("return", "success")
 """Total return over the episodes, or the number that end in a desired goal (spec S5)."""
+
+
+# --- the one validation style of every param ------------------------------------------------
+class ParamsError(ValueError):
+    """A parameter is missing, unknown, of the wrong type or out of range."""
+
+
+def fail(key: str, value, allowed: str):
+    raise ParamsError(f"{key}: got {value!r}; allowed: {allowed}")
+
+
+def check_keys(d, key: str, required: set, optional: set = frozenset()):
+    if not isinstance(d, dict):
+        fail(key, d, "a mapping")
+    unknown = sorted(set(d) - set(required) - set(optional))
+    if unknown:
+        raise ParamsError(f"{key}: unknown keys {unknown}; allowed: "
+                          f"{sorted(set(required) | set(optional))}")
+    missing = sorted(set(required) - set(d))
+    if missing:
+        raise ParamsError(f"{key}: missing keys {missing}")
+
+
+def check_int(v, key, lo=None):
+    if isinstance(v, bool) or not isinstance(v, int) or (lo is not None and v < lo):
+        fail(key, v, "an integer" + (f" >= {lo}" if lo is not None else ""))
+    return v
+
+
+def check_float(v, key, lo=None, hi=None, lo_open=False, hi_open=False):
+    """A finite number in the given range."""
+    if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
+        fail(key, v, "a finite number")
+    v = float(v)
+    bad = ((lo is not None and (v <= lo if lo_open else v < lo))
+           or (hi is not None and (v >= hi if hi_open else v > hi)))
+    if bad:
+        lb = "(" if lo_open else "["
+        rb = ")" if hi_open else "]"
+        fail(key, v, f"a number in {lb}{lo}, {hi}{rb}")
+    return v
+
+
+def check_bool(v, key):
+    if not isinstance(v, bool):
+        fail(key, v, "true or false")
+    return v
+
+
+def check_choice(v, key, options):
+    if v not in options:
+        fail(key, v, f"one of {list(options)}")
+    return v
+
+
+def check_list(v, key, item, nonempty=True, unique=False):
+    if not isinstance(v, (list, tuple)) or (nonempty and not v):
+        fail(key, v, "a non-empty list")
+    out = [item(x, f"{key}[{i}]") for i, x in enumerate(v)]
+    if unique and len(set(out)) != len(out):
+        fail(key, list(v), "a list without repeated values")
+    return out
+
 
 S4_ACTIVATIONS = ("sigmoid", "relu", "tanh", "sin", "softplus", "identity", "abs")
 
@@ -81,43 +145,40 @@ class NEATParams:
         return cls(**d)
 
 
+RATES = ("activation_mutate_rate", "aggregation_mutate_rate", "conn_add_prob",
+         "conn_delete_prob", "node_add_prob", "node_delete_prob", "bias_mutate_rate",
+         "bias_replace_rate", "response_mutate_rate", "weight_mutate_rate",
+         "weight_replace_rate", "enabled_mutate_rate", "survival_threshold")
+SCALES = ("bias_init_stdev", "bias_mutate_power", "response_mutate_power", "weight_init_stdev",
+          "weight_mutate_power", "compatibility_disjoint_coefficient",
+          "compatibility_weight_coefficient")
+INITIAL_CONNECTIONS = ("unconnected", "full_direct", "full_nodirect", "full",
+                       "fs_neat_nohidden", "fs_neat_hidden")
+
+
 def validate_neat_params(p: NEATParams) -> None:
-    """Raise ValueError naming the offending key and what it allows."""
-    def need(cond, key, allowed):
-        if not cond:
-            raise ValueError(f"neat.{key}: got {getattr(p, key)!r}; allowed: {allowed}")
+    """Raise ParamsError naming the offending key (``neat.KEY``) and what it allows."""
+    def key(name):
+        return f"neat.{name}"
 
-    need(isinstance(p.population, int) and p.population >= 2, "population", "an integer >= 2")
-    need(isinstance(p.generations, int) and p.generations >= 1, "generations", "an integer >= 1")
-    need(len(p.activations) >= 1 and set(p.activations) <= set(S4_ACTIVATIONS), "activations",
-         f"a non-empty subset of {list(S4_ACTIVATIONS)}")
-    need(p.activation_default in p.activations or p.activation_default == "random",
-         "activation_default", "one of the activations or 'random'")
-    need(len(p.aggregations) >= 1 and set(p.aggregations) <= set(SUPPORTED_AGGREGATIONS),
-         "aggregations", f"a non-empty subset of {list(SUPPORTED_AGGREGATIONS)}")
-    need(p.initial_connection in ("unconnected", "full_direct", "full_nodirect", "full",
-                                  "fs_neat_nohidden", "fs_neat_hidden"),
-         "initial_connection", "unconnected, full_direct, full_nodirect, fs_neat_nohidden, "
-         "fs_neat_hidden")
-    for key in ("activation_mutate_rate", "aggregation_mutate_rate", "conn_add_prob",
-                "conn_delete_prob", "node_add_prob", "node_delete_prob", "bias_mutate_rate",
-                "bias_replace_rate", "response_mutate_rate", "weight_mutate_rate",
-                "weight_replace_rate", "enabled_mutate_rate", "survival_threshold"):
-        v = getattr(p, key)
-        need(isinstance(v, (int, float)) and 0.0 <= v <= 1.0, key, "a number in [0, 1]")
-    for key in ("bias_init_stdev", "bias_mutate_power", "response_mutate_power",
-                "weight_init_stdev", "weight_mutate_power", "compatibility_disjoint_coefficient",
-                "compatibility_weight_coefficient"):
-        v = getattr(p, key)
-        need(isinstance(v, (int, float)) and v >= 0.0, key, "a number >= 0")
-    need(p.value_limit > 0, "value_limit", "a number > 0")
-    need(p.compatibility_threshold > 0, "compatibility_threshold", "a number > 0")
-    for key in ("num_hidden", "max_stagnation", "species_elitism", "elitism"):
-        v = getattr(p, key)
-        need(isinstance(v, int) and v >= 0, key, "an integer >= 0")
-    need(isinstance(p.min_species_size, int) and p.min_species_size >= 1, "min_species_size",
-         "an integer >= 1")
-
+    check_int(p.population, key("population"), 2)
+    check_int(p.generations, key("generations"), 1)
+    check_list(p.activations, key("activations"),
+               lambda v, k: check_choice(v, k, S4_ACTIVATIONS), unique=True)
+    check_choice(p.activation_default, key("activation_default"),
+                 ("random",) + tuple(p.activations))
+    check_list(p.aggregations, key("aggregations"),
+               lambda v, k: check_choice(v, k, SUPPORTED_AGGREGATIONS), unique=True)
+    check_choice(p.initial_connection, key("initial_connection"), INITIAL_CONNECTIONS)
+    for name in RATES:
+        check_float(getattr(p, name), key(name), 0.0, 1.0)
+    for name in SCALES:
+        check_float(getattr(p, name), key(name), 0.0)
+    check_float(p.value_limit, key("value_limit"), 0.0, lo_open=True)
+    check_float(p.compatibility_threshold, key("compatibility_threshold"), 0.0, lo_open=True)
+    for name in ("num_hidden", "max_stagnation", "species_elitism", "elitism"):
+        check_int(getattr(p, name), key(name), 0)
+    check_int(p.min_species_size, key("min_species_size"), 1)
 
 
 @dataclass(frozen=True)
@@ -180,27 +241,22 @@ class DQNConfig:
         return cfg
 
     def validate(self) -> None:
-        def need(ok, key, allowed):
-            if not ok:
-                raise ValueError(f"dqn.{key}: {getattr(self, key)!r} not allowed; {allowed}")
-        for key in ("lr", "updates_per_step", "epsilon_start", "epsilon_end"):
-            v = getattr(self, key)
-            need(isinstance(v, (int, float)) and not isinstance(v, bool), key, "must be a number")
-        for key in ("huber", "double", "clip_bootstrap", "multitask"):
-            need(isinstance(getattr(self, key), bool), key, "must be true or false")
-        need(self.rbar_min is None or (isinstance(self.rbar_min, (int, float))
-                                       and not isinstance(self.rbar_min, bool)), "rbar_min",
-             "must be a number or null")
-        need(self.lr > 0, "lr", "must be > 0")
-        for key in ("batch_size", "n_envs", "buffer_size", "target_update", "hidden",
-                    "epsilon_decay_steps"):
-            need(isinstance(getattr(self, key), int) and getattr(self, key) >= 1, key,
-                 "must be an integer >= 1")
-        need(isinstance(self.learning_starts, int) and self.learning_starts >= 0,
-             "learning_starts", "must be an integer >= 0")
-        need(self.updates_per_step > 0, "updates_per_step", "must be > 0")
-        need(0 <= self.epsilon_end <= self.epsilon_start <= 1, "epsilon_end",
-             "need 0 <= epsilon_end <= epsilon_start <= 1")
-        need(len(self.channels) == 2 and all(isinstance(c, int) and c >= 1
-                                             for c in self.channels), "channels",
-             "must be two integers >= 1")
+        """Raise ParamsError naming the offending key (``dqn.KEY``) and what it allows."""
+        def key(name):
+            return f"dqn.{name}"
+
+        check_float(self.lr, key("lr"), 0.0, lo_open=True)
+        check_float(self.updates_per_step, key("updates_per_step"), 0.0, lo_open=True)
+        check_float(self.epsilon_start, key("epsilon_start"), 0.0, 1.0)
+        check_float(self.epsilon_end, key("epsilon_end"), 0.0, self.epsilon_start)
+        for name in ("huber", "double", "clip_bootstrap", "multitask"):
+            check_bool(getattr(self, name), key(name))
+        if self.rbar_min is not None:
+            check_float(self.rbar_min, key("rbar_min"))
+        for name in ("batch_size", "n_envs", "buffer_size", "target_update", "hidden",
+                     "epsilon_decay_steps"):
+            check_int(getattr(self, name), key(name), 1)
+        check_int(self.learning_starts, key("learning_starts"), 0)
+        if len(self.channels) != 2:
+            fail(key("channels"), list(self.channels), "two integers >= 1")
+        check_list(list(self.channels), key("channels"), lambda v, k: check_int(v, k, 1))

@@ -52,3 +52,23 @@ def test_bad_boxman_params_name_the_key(change, needle):
     change(p["boxman"])
     with pytest.raises(ParamsError, match=needle.replace("[", r"\[").replace("]", r"\]")):
         validate_params(p)
+
+
+@pytest.mark.parametrize("change,needle", [
+    (lambda p: p["envs"]["fr9_slip05"].update(slip=float("nan")), "envs.fr9_slip05.slip"),
+    (lambda p: p["wvf"]["fr9"].update(levels=[0.3, 1.0, float("nan")]), r"wvf.fr9.levels\[2\]"),
+    (lambda p: p["wvf"]["fr9"].update(levels=[float("nan")]), r"wvf.fr9.levels\[0\]"),
+    (lambda p: p["neat"].update(conn_add_prob=float("inf")), "neat.conn_add_prob"),
+    (lambda p: p["boxman"]["dqn"].update(lr=float("nan")), "boxman.dqn.lr"),
+    (lambda p: p["experiments"]["and_optimality"].update(runs=[0, 0, 1]),
+     "experiments.and_optimality.runs"),
+    (lambda p: p["wvf"]["fr9"].update(seeds=[0, 1, 1]), "wvf.fr9.seeds"),
+    (lambda p: p["experiments"]["large"].update(compositions=["and", "and"]),
+     "experiments.large.compositions"),
+])
+def test_non_finite_numbers_and_repeated_list_values_name_the_key(change, needle):
+    p = _profile("smoke")
+    change(p)
+    with pytest.raises(ParamsError, match=needle) as err:
+        validate_params(p)
+    assert "finite" in str(err.value) or "repeated" in str(err.value)
