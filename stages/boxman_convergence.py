@@ -7,7 +7,7 @@ import time
 from neatcomp.envs.boxman import BoxmanEnv, base_desired
 from neatcomp.mdp import tabular_model
 from neatcomp.wvf.deep import measure_deep_convergence, render_table
-from stages.common import load_params, write_json
+from stages.common import main, write_json
 from stages.paths import convergence_path
 
 
@@ -32,9 +32,5 @@ def run(params) -> dict:
     return result
 
 
-def main():
-    run(load_params())
-
-
 if __name__ == "__main__":
-    main()
+    main(run)

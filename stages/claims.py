@@ -16,7 +16,7 @@ import pandas as pd
 from neatcomp.stats import ALPHA, compare
 from neatcomp.symbolic import min_based
 from stages import paths
-from stages.common import load_params, write_json, write_text
+from stages.common import main, write_json, write_text
 from stages.pipeline import CLAIMS, TRANSFER
 
 
@@ -103,4 +103,4 @@ def _finetune_claims() -> list[dict]:
 
 
 if __name__ == "__main__":
-    run(load_params())
+    main(run)

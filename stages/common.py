@@ -4,6 +4,7 @@ params-dependent parts of the layout, atomic writes. Paths themselves live in st
 
 from __future__ import annotations
 
+import argparse
 import atexit
 import json
 import os
@@ -72,6 +73,17 @@ def load_params(path=paths.PARAMS) -> Params:
     stage = os.environ.get(STAGE_ENV, Path(sys.argv[0]).stem)
     atexit.register(lambda: write_json(Path(reads_dir) / f"{stage}.json", sorted(log)))
     return Params(RecordingMapping(raw, log))
+
+
+def main(stage, **options) -> None:
+    """The entry point of every stage script: ``main(stage, env=str, level=float)`` parses
+    ``--env E --level L`` (all required), loads and validates params.yaml and calls
+    ``stage(params, env=E, level=L)``."""
+    parser = argparse.ArgumentParser()
+    for name, kind in options.items():
+        parser.add_argument(f"--{name}", type=kind, required=True)
+    args = vars(parser.parse_args())
+    stage(load_params(), **args)
 
 
 def write_text(path, text: str) -> None:

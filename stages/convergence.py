@@ -2,14 +2,12 @@
 
 from __future__ import annotations
 
-import argparse
-
 from neatcomp.envs import make_env
 from neatcomp.mdp import tabular_model
 from neatcomp.tasks import desired_matrix, pairwise_base_tasks
 from neatcomp.wvf.defaults import qlearning_defaults, tolerance_default
 from neatcomp.wvf.tabular import convergence_rng, measure_convergence
-from stages.common import load_params, write_json
+from stages.common import main, write_json
 from stages.paths import convergence_path
 
 
@@ -30,11 +28,5 @@ def run(params, env: str) -> dict:
     return result
 
 
-def main():
-    parser = argparse.ArgumentParser()
-    parser.add_argument("--env", required=True)
-    run(load_params(), parser.parse_args().env)
-
-
 if __name__ == "__main__":
-    main()
+    main(run, env=str)

@@ -6,7 +6,6 @@ each is drawn by the ``draw_<name>`` function here that its entry names.
 
 from __future__ import annotations
 
-import argparse
 import json
 
 import numpy as np
@@ -18,7 +17,7 @@ from neatcomp.operators import fixed_operator
 from neatcomp.operators.registry import learned_candidates, parse_operator
 from neatcomp.wvf.store import WVFSet, load_with_model
 from stages import paths
-from stages.common import experiment_wvf_path, load_params, write_text
+from stages.common import experiment_wvf_path, main, write_text
 from stages.pipeline import figure as declared
 
 
@@ -131,7 +130,7 @@ def draw_F13(params, fig):
                              f"WVFs, {chosen['selected']})")
 
 
-def figure(params, fid: str):
+def draw(params, fid: str):
     """(matplotlib figure, tidy DataFrame) of figure ``fid``."""
     try:
         fig = declared(fid)
@@ -175,13 +174,10 @@ def draw_F5(params, fig):
     return fig, df
 
 
-def main():
-    parser = argparse.ArgumentParser()
-    parser.add_argument("--figure", required=True)
-    fid = parser.parse_args().figure
-    fig, data = figure(load_params(), fid)
-    F.save(fig, data, paths.figure_base(fid), write_text)
+def stage(params, figure: str) -> None:
+    fig, data = draw(params, figure)
+    F.save(fig, data, paths.figure_base(figure), write_text)
 
 
 if __name__ == "__main__":
-    main()
+    main(stage, figure=str)

@@ -6,7 +6,7 @@ from __future__ import annotations
 from neatcomp.evolve import learn_and_save
 from neatcomp.fitness import OperatorProblem
 from neatcomp.wvf.store import load_with_model
-from stages.common import load_params
+from stages.common import main
 from stages.paths import exact_wvf_path, fitness_curve_dir
 
 
@@ -26,4 +26,4 @@ def run(params) -> dict:
 
 
 if __name__ == "__main__":
-    run(load_params())
+    main(run)

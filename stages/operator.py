@@ -5,16 +5,14 @@ Run r learns on the WVF set of seed r (or the exact set) with NEAT seed r.
 
 from __future__ import annotations
 
-import argparse
-
 from neatcomp.evolve import learn_and_save
 from neatcomp.fitness import OperatorProblem
 from neatcomp.wvf.store import load_with_model
-from stages.common import experiment_wvf_path, load_params, parse_setting
+from stages.common import experiment_wvf_path, main, parse_setting
 from stages.paths import operator_dir
 
 
-def run(params, experiment: str, setting, composition: str, run_id: int) -> dict:
+def learn(params, experiment: str, setting, composition: str, run_id: int) -> dict:
     exp = params.experiments[experiment]
     path = experiment_wvf_path(params, experiment, setting, run_id)
     wvf, model = load_with_model(path)
@@ -30,17 +28,10 @@ def run(params, experiment: str, setting, composition: str, run_id: int) -> dict
                           validation_episodes=params.testing["validation_episodes"], meta=meta)
 
 
-def main():
-    parser = argparse.ArgumentParser()
-    parser.add_argument("--experiment", required=True)
-    parser.add_argument("--setting", required=True)
-    parser.add_argument("--composition", required=True)
-    parser.add_argument("--run", type=int, required=True)
-    a = parser.parse_args()
-    params = load_params()
-    run(params, a.experiment, parse_setting(params, a.experiment, a.setting), a.composition,
-        a.run)
+def stage(params, experiment: str, setting: str, composition: str, run: int) -> dict:
+    return learn(params, experiment, parse_setting(params, experiment, setting), composition,
+                 run)
 
 
 if __name__ == "__main__":
-    main()
+    main(stage, experiment=str, setting=str, composition=str, run=int)

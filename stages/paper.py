@@ -23,7 +23,7 @@ import pandas as pd
 from neatcomp.io import write_atomic
 from neatcomp.paper import render
 from stages import paths
-from stages.common import load_params
+from stages.common import main
 from stages.paths import FIGURES, PAPER, RESULTS
 from stages.pipeline import TABLES
 
@@ -128,11 +128,10 @@ def run(params: dict, results: Path = RESULTS, figures: Path = FIGURES, source: 
     return build(render(read_data(params, results, figures)), source, figures, out)
 
 
-def main():
-    params = load_params().raw  # validated: a bad key stops here with its name
+def stage(params) -> None:
     start = time.perf_counter()
     try:
-        pdf = run(params)
+        pdf = run(params.raw)
     except PaperError as err:
         print(f"paper: {err}", file=sys.stderr)
         raise SystemExit(1) from err
@@ -140,4 +139,4 @@ def main():
 
 
 if __name__ == "__main__":
-    main()
+    main(stage)

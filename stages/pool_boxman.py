@@ -6,7 +6,6 @@ CSV per pooled operator k (run = k), experiment ``boxman_pool``."""
 
 from __future__ import annotations
 
-import argparse
 import json
 
 import pandas as pd
@@ -15,7 +14,7 @@ from neatcomp.evaluate import TIDY_COLUMNS, run_testing_phase
 from neatcomp.operators import fixed_operator
 from neatcomp.operators.registry import learned_candidates
 from neatcomp.wvf.store import load_with_model
-from stages.common import experiment_wvf_path, load_params, parse_setting, write_text
+from stages.common import experiment_wvf_path, main, parse_setting, write_text
 from stages.paths import operator_dir, test_csv
 
 
@@ -52,13 +51,9 @@ def run(params, setting) -> list[pd.DataFrame]:
     return frames
 
 
-def main():
-    parser = argparse.ArgumentParser()
-    parser.add_argument("--setting", required=True)
-    a = parser.parse_args()
-    params = load_params()
-    run(params, parse_setting(params, "boxman", a.setting))
+def stage(params, setting: str) -> None:
+    run(params, parse_setting(params, "boxman", setting))
 
 
 if __name__ == "__main__":
-    main()
+    main(stage, setting=str)

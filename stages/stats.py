@@ -13,13 +13,11 @@ JSON of means per (setting, composition, operator).
 
 from __future__ import annotations
 
-import argparse
-
 import numpy as np
 import pandas as pd
 
 from neatcomp.stats import compare, holm, mean_ci
-from stages.common import load_params, write_json, write_text
+from stages.common import main, write_json, write_text
 from stages.paths import metrics_json, stats_csv, stats_tests_csv, test_csv
 
 
@@ -73,11 +71,5 @@ def run(params, experiment: str) -> pd.DataFrame:
     return stats
 
 
-def main():
-    parser = argparse.ArgumentParser()
-    parser.add_argument("--experiment", required=True)
-    run(load_params(), parser.parse_args().experiment)
-
-
 if __name__ == "__main__":
-    main()
+    main(run, experiment=str)

@@ -7,7 +7,7 @@ import numpy as np
 from neatcomp.operators.registry import parse_operator
 from neatcomp.symbolic import fit_operator
 from neatcomp.wvf.store import load_with_model
-from stages.common import load_params, write_json
+from stages.common import main, write_json
 from stages.paths import exact_wvf_path, fitness_curve_dir, symbolic_json
 
 
@@ -30,4 +30,4 @@ def run(params) -> dict:
 
 
 if __name__ == "__main__":
-    run(load_params())
+    main(run)

@@ -3,7 +3,6 @@ the S13 WVF set, tagged with the checkpoint's hash (S9)."""
 
 from __future__ import annotations
 
-import argparse
 import time
 
 import numpy as np
@@ -11,7 +10,7 @@ import numpy as np
 from neatcomp.envs.boxman import BoxmanEnv
 from neatcomp.mdp import tabular_model
 from neatcomp.wvf.deep import load_checkpoint, render_table, tabulate_checkpoint
-from stages.common import load_params, write_json
+from stages.common import main, write_json
 from stages.paths import boxman_checkpoint, boxman_wvf_metrics, wvf_path
 
 
@@ -37,12 +36,5 @@ def run(params, level: float) -> dict:
     return summary
 
 
-def main():
-    parser = argparse.ArgumentParser()
-    parser.add_argument("--level", type=float, required=True)
-    a = parser.parse_args()
-    run(load_params(), a.level)
-
-
 if __name__ == "__main__":
-    main()
+    main(run, level=float)

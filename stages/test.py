@@ -7,8 +7,6 @@ fitness. Writes one tidy CSV per run (plus the chosen alphas as rows of metric `
 
 from __future__ import annotations
 
-import argparse
-
 import pandas as pd
 
 from neatcomp.evaluate import TIDY_COLUMNS, run_testing_phase
@@ -17,7 +15,7 @@ from neatcomp.operators import fixed_operator
 from neatcomp.operators.approx import APPROXIMATIONS, approximation, select_alpha
 from neatcomp.operators.registry import parse_operator
 from neatcomp.wvf.store import load_with_model
-from stages.common import experiment_wvf_path, load_params, parse_setting, write_text
+from stages.common import experiment_wvf_path, main, parse_setting, write_text
 from stages.paths import operator_dir, test_csv
 
 
@@ -49,16 +47,11 @@ def run(params, experiment: str, setting, run_id: int) -> pd.DataFrame:
     return df
 
 
-def main():
-    parser = argparse.ArgumentParser()
-    parser.add_argument("--experiment", required=True)
-    parser.add_argument("--setting", required=True)
-    a = parser.parse_args()
-    params = load_params()
-    setting = parse_setting(params, a.experiment, a.setting)
-    for run_id in params.experiments[a.experiment].runs:
-        run(params, a.experiment, setting, run_id)
+def stage(params, experiment: str, setting: str) -> None:
+    value = parse_setting(params, experiment, setting)
+    for run_id in params.experiments[experiment].runs:
+        run(params, experiment, value, run_id)
 
 
 if __name__ == "__main__":
-    main()
+    main(stage, experiment=str, setting=str)

@@ -5,13 +5,11 @@ Boxman WVF set of seed boxman.seeds[r % len(seeds)] with NEAT seed r."""
 
 from __future__ import annotations
 
-import argparse
-
 from neatcomp.evolve import learn_and_save
 from neatcomp.fitness import OperatorProblem
 from neatcomp.runfolder import load_run_genomes
 from neatcomp.wvf.store import load_with_model
-from stages.common import load_params, transfer_source_dir, transfer_wvf_path
+from stages.common import main, transfer_source_dir, transfer_wvf_path
 from stages.paths import transfer_dir
 
 
@@ -38,18 +36,10 @@ def run(params, kind: str, run_id: int) -> dict:
                           initial_genomes=seeds)
 
 
-def main():
-    parser = argparse.ArgumentParser()
-    parser.add_argument("--kind", required=True)
-    parser.add_argument("--run", type=int, default=None, help="one run only (default: all)")
-    a = parser.parse_args()
-    params = load_params()
-    runs = params.transfer["runs"] if a.run is None else [a.run]
-    for r in runs:
-        if r not in params.transfer["runs"]:
-            raise SystemExit(f"transfer.runs: {r} is not one of {params.transfer['runs']}")
-        run(params, a.kind, r)
+def stage(params, kind: str) -> None:
+    for run_id in params.transfer["runs"]:
+        run(params, kind, run_id)
 
 
 if __name__ == "__main__":
-    main()
+    main(stage, kind=str)

@@ -21,7 +21,7 @@ from neatcomp.operators import fixed_operator
 from neatcomp.operators.registry import parse_operator
 from neatcomp.transfer import rescaled, value_range
 from neatcomp.wvf.store import load_with_model
-from stages.common import load_params, transfer_source_dir, transfer_wvf_path, write_text
+from stages.common import main, transfer_source_dir, transfer_wvf_path, write_text
 from stages.paths import test_csv, transfer_dir
 
 
@@ -54,11 +54,10 @@ def run(params, run_id: int) -> pd.DataFrame:
     return df
 
 
-def main():
-    params = load_params()
+def stage(params) -> None:
     for run_id in params.transfer["runs"]:
         run(params, run_id)
 
 
 if __name__ == "__main__":
-    main()
+    main(stage)

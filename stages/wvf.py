@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import argparse
 import json
 
 from neatcomp.envs import make_env
@@ -10,7 +9,7 @@ from neatcomp.mdp import tabular_model
 from neatcomp.tasks import desired_matrix, pairwise_base_tasks
 from neatcomp.wvf.defaults import qlearning_defaults
 from neatcomp.wvf.tabular import train_wvf_set
-from stages.common import load_params
+from stages.common import main
 from stages.paths import convergence_path, wvf_path
 
 
@@ -29,15 +28,10 @@ def run(params, env: str, level: float, seed: int):
     return wvf
 
 
-def main():
-    parser = argparse.ArgumentParser()
-    parser.add_argument("--env", required=True)
-    parser.add_argument("--level", type=float, required=True)
-    a = parser.parse_args()
-    params = load_params()
-    for seed in params.wvf[a.env]["seeds"]:
-        run(params, a.env, a.level, seed)
+def stage(params, env: str, level: float) -> None:
+    for seed in params.wvf[env]["seeds"]:
+        run(params, env, level, seed)
 
 
 if __name__ == "__main__":
-    main()
+    main(stage, env=str, level=float)

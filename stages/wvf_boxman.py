@@ -3,7 +3,6 @@ checkpoint per seed (round(level * N) steps each; S3 with steps, S9)."""
 
 from __future__ import annotations
 
-import argparse
 import json
 import time
 
@@ -13,7 +12,7 @@ from neatcomp.envs.boxman import BoxmanEnv, base_desired
 from neatcomp.io import dvclive_logger
 from neatcomp.mdp import tabular_model
 from neatcomp.wvf.deep import render_table, save_checkpoint, set_desired, train_deep_networks
-from stages.common import load_params, write_json
+from stages.common import main, write_json
 from stages.paths import boxman_checkpoint, convergence_path
 
 
@@ -53,14 +52,10 @@ def run(params, level: float, seed: int) -> dict:
     return info
 
 
-def main():
-    parser = argparse.ArgumentParser()
-    parser.add_argument("--level", type=float, required=True)
-    a = parser.parse_args()
-    params = load_params()
+def stage(params, level: float) -> None:
     for seed in params.boxman["seeds"]:
-        run(params, a.level, seed)
+        run(params, level, seed)
 
 
 if __name__ == "__main__":
-    main()
+    main(stage, level=float)

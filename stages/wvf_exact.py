@@ -2,14 +2,12 @@
 
 from __future__ import annotations
 
-import argparse
-
 from neatcomp.envs import make_env
 from neatcomp.mdp import tabular_model, value_iteration_wvf
 from neatcomp.tasks import desired_matrix, pairwise_base_tasks
 from neatcomp.wvf import WVFSet
 from neatcomp.wvf.tabular import quality
-from stages.common import load_params
+from stages.common import main
 from stages.paths import exact_wvf_path
 
 
@@ -25,11 +23,5 @@ def run(params, env: str) -> WVFSet:
     return wvf
 
 
-def main():
-    parser = argparse.ArgumentParser()
-    parser.add_argument("--env", required=True)
-    run(load_params(), parser.parse_args().env)
-
-
 if __name__ == "__main__":
-    main()
+    main(run, env=str)
