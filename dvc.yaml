@@ -23,6 +23,7 @@ stages:
       - neatcomp/tasks.py
       - neatcomp/wvf/__init__.py
       - neatcomp/wvf/defaults.py
+      - neatcomp/wvf/protocol.py
       - neatcomp/wvf/store.py
       - neatcomp/wvf/tabular.py
       - stages/__init__.py
@@ -58,6 +59,7 @@ stages:
     - neatcomp/tasks.py
     - neatcomp/wvf/__init__.py
     - neatcomp/wvf/defaults.py
+    - neatcomp/wvf/protocol.py
     - neatcomp/wvf/store.py
     - neatcomp/wvf/tabular.py
     - stages/__init__.py
@@ -90,6 +92,7 @@ stages:
     - neatcomp/tasks.py
     - neatcomp/wvf/__init__.py
     - neatcomp/wvf/defaults.py
+    - neatcomp/wvf/protocol.py
     - neatcomp/wvf/store.py
     - neatcomp/wvf/tabular.py
     - stages/__init__.py

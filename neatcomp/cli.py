@@ -128,36 +128,24 @@ def cmd_train_wvf(args) -> dict:
     if args.env == "boxman":
         return cmd_train_wvf_boxman(args)
     from neatcomp.envs import make_env
-    from neatcomp.mdp import tabular_model
-    from neatcomp.tasks import desired_matrix, pairwise_base_tasks
-    from neatcomp.wvf.defaults import qlearning_defaults, tolerance_default
-    from neatcomp.wvf.tabular import convergence_rng, measure_convergence, train_wvf_set
+    from neatcomp.wvf.protocol import convergence_count, train_at_optimality
 
     env = make_env({"env": args.env, "layout": args.layout, "reward": args.reward,
                     "slip": args.slip})
-    model = tabular_model(env)
-    base = desired_matrix(pairwise_base_tasks(model.n_goals), model.n_goals, bounds=False)
-    config = qlearning_defaults(args.slip)
     big = args.layout == "13x13"
     n = args.convergence_episodes
     if n is None:
-        conv = measure_convergence(
-            model, base, args.max_episodes or (40_000 if big else 10_000),
-            args.eval_every or (500 if big else 50),
-            convergence_rng(args.convergence_seed),
-            config, tolerance_default(args.slip))
+        conv = convergence_count(env, args.max_episodes or (40_000 if big else 10_000),
+                                 args.eval_every or (500 if big else 50), args.convergence_seed)
         if conv.n < 0:
             raise CLIError("convergence: some base task did not converge within the budget; "
                            "raise --max-episodes")
         n = conv.n
-    episodes = max(1, round(args.optimality * n))
-    wvf = train_wvf_set(model, base, episodes, args.seed, config,
-                        extra_meta={"env": env.unwrapped.config(), "optimality": args.optimality,
-                                    "convergence_episodes": int(n)})
+    wvf = train_at_optimality(env, args.optimality, n, args.seed)
     wvf.save(args.out)
     q = wvf.meta["quality"]
-    nb = len(base)
-    return {"out": args.out, "convergence_episodes": int(n), "episodes": episodes,
+    nb = len(wvf.base)
+    return {"out": args.out, "convergence_episodes": int(n), "episodes": wvf.meta["episodes"],
             "mean_quality": float(np.mean(q["quality"][:nb]))}
 
 
@@ -204,8 +192,7 @@ def cmd_train_wvf_boxman(args) -> dict:
 def cmd_learn_operator(args) -> dict:
     from pathlib import Path
 
-    from neatcomp.evolve import NEATParams, learn_and_save
-    from neatcomp.fitness import OperatorProblem
+    from neatcomp.evolve import NEATParams, learn_operator
 
     extra = {}
     if args.neat_params:
@@ -216,11 +203,10 @@ def cmd_learn_operator(args) -> dict:
     params = NEATParams.from_dict({**extra, "population": args.population,
                                    "generations": args.generations})
     wvf, model = load_with_model(args.wvf)
-    problem = OperatorProblem(model, wvf.q, wvf.compositions(args.composition), wvf.bounds,
-                              args.composition, fitness=args.fitness, sampling=args.sampling,
-                              episodes=args.episodes, seed=args.seed)
     meta = {"wvf": str(args.wvf), "env": wvf.meta.get("env")}
-    summary = learn_and_save(problem, params, args.seed, Path(args.out), n_jobs=args.n_jobs,
+    summary = learn_operator(wvf, model, args.composition, params, args.seed, Path(args.out),
+                             episodes=args.episodes, fitness=args.fitness,
+                             sampling=args.sampling, n_jobs=args.n_jobs,
                              checkpoint_every=args.checkpoint_every,
                              validation_episodes=args.validation_episodes,
                              progress=not args.no_progress, meta=meta)

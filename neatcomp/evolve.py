@@ -303,3 +303,15 @@ def learn_and_save(problem: OperatorProblem, params: NEATParams, seed: int, out:
     write_atomic(out / "summary.json", json.dumps(summary, indent=2).encode())
     return summary
 
+
+
+def learn_operator(wvf, model, composition: str, params: NEATParams, seed: int, out: Path, *,
+                   episodes: int, fitness: str = "return", sampling: str = "independent",
+                   **options) -> dict:
+    """Learn a ``composition`` operator on the WVF set ``wvf`` of ``model`` with NEAT seed
+    ``seed`` and write its run folder ``out``: the one job behind the operator stages and
+    ``neatcomp learn-operator``. ``options`` are those of :func:`learn_and_save`."""
+    problem = OperatorProblem(model, wvf.q, wvf.compositions(composition), wvf.bounds,
+                              composition, fitness=fitness, sampling=sampling,
+                              episodes=episodes, seed=seed)
+    return learn_and_save(problem, params, seed, out, **options)

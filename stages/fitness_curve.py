@@ -3,8 +3,7 @@ Fig 4.3) and whose operator feeds F3 (symbolic fit) and F13 (network diagram).""
 
 from __future__ import annotations
 
-from neatcomp.evolve import learn_and_save
-from neatcomp.fitness import OperatorProblem
+from neatcomp.evolve import learn_operator
 from neatcomp.wvf.store import load_with_model
 from stages.common import main
 from stages.paths import exact_wvf_path, fitness_curve_dir
@@ -14,12 +13,9 @@ def run(params) -> dict:
     fc = params.fitness_curve
     path = exact_wvf_path(fc["env"])
     wvf, model = load_with_model(path)
-    problem = OperatorProblem(model, wvf.q, wvf.compositions(fc["composition"]), wvf.bounds,
-                              fc["composition"], fitness="return",
-                              sampling=params.neat_sampling, episodes=fc["episodes"],
-                              seed=fc["seed"])
-    neat, _ = params.fitness_curve_neat()
-    return learn_and_save(problem, neat, fc["seed"], fitness_curve_dir(),
+    neat, episodes = params.fitness_curve_neat()
+    return learn_operator(wvf, model, fc["composition"], neat, fc["seed"], fitness_curve_dir(),
+                          episodes=episodes, sampling=params.neat_sampling,
                           n_jobs=params.n_jobs,
                           validation_episodes=params.testing["validation_episodes"],
                           meta={"wvf": str(path), "env": wvf.meta.get("env")})

@@ -5,8 +5,7 @@ Run r learns on the WVF set of seed r (or the exact set) with NEAT seed r.
 
 from __future__ import annotations
 
-from neatcomp.evolve import learn_and_save
-from neatcomp.fitness import OperatorProblem
+from neatcomp.evolve import learn_operator
 from neatcomp.wvf.store import load_with_model
 from stages.common import experiment_wvf_path, main, parse_setting
 from stages.paths import operator_dir
@@ -17,13 +16,11 @@ def learn(params, experiment: str, setting, composition: str, run_id: int) -> di
     path = experiment_wvf_path(params, experiment, setting, run_id)
     wvf, model = load_with_model(path)
     neat_params, episodes = params.neat_for(experiment)
-    problem = OperatorProblem(model, wvf.q, wvf.compositions(composition), wvf.bounds,
-                              composition, fitness=exp.fitness, sampling=params.neat_sampling,
-                              episodes=episodes, seed=run_id)
     meta = {"experiment": experiment, "setting": setting, "run": run_id, "wvf": str(path),
             "env": wvf.meta.get("env")}
-    return learn_and_save(problem, neat_params, run_id,
+    return learn_operator(wvf, model, composition, neat_params, run_id,
                           operator_dir(experiment, setting, composition, run_id),
+                          episodes=episodes, fitness=exp.fitness, sampling=params.neat_sampling,
                           n_jobs=params.n_jobs,
                           validation_episodes=params.testing["validation_episodes"], meta=meta)
 

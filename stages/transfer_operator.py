@@ -5,8 +5,7 @@ Boxman WVF set of seed boxman.seeds[r % len(seeds)] with NEAT seed r."""
 
 from __future__ import annotations
 
-from neatcomp.evolve import learn_and_save
-from neatcomp.fitness import OperatorProblem
+from neatcomp.evolve import learn_operator
 from neatcomp.runfolder import load_run_genomes
 from neatcomp.wvf.store import load_with_model
 from stages.common import main, transfer_source_dir, transfer_wvf_path
@@ -20,8 +19,6 @@ def run(params, kind: str, run_id: int) -> dict:
     path = transfer_wvf_path(params, run_id)
     wvf, model = load_with_model(path)
     neat_params, episodes = t["boxman_neat"] if kind == "boxman" else t["finetune_neat"]
-    problem = OperatorProblem(model, wvf.q, wvf.compositions("and"), wvf.bounds, "and",
-                              sampling=params.neat_sampling, episodes=episodes, seed=run_id)
     seeds = None
     meta = {"experiment": "transfer", "kind": kind, "run": run_id, "wvf": str(path),
             "env": wvf.meta.get("env")}
@@ -30,7 +27,8 @@ def run(params, kind: str, run_id: int) -> dict:
         _, named = load_run_genomes(src)
         seeds = [g for _, g in named]
         meta["initial_genomes_from"] = str(src)
-    return learn_and_save(problem, neat_params, run_id, transfer_dir(kind, run_id),
+    return learn_operator(wvf, model, "and", neat_params, run_id, transfer_dir(kind, run_id),
+                          episodes=episodes, sampling=params.neat_sampling,
                           n_jobs=params.n_jobs,
                           validation_episodes=params.testing["validation_episodes"], meta=meta,
                           initial_genomes=seeds)

@@ -5,25 +5,15 @@ from __future__ import annotations
 import json
 
 from neatcomp.envs import make_env
-from neatcomp.mdp import tabular_model
-from neatcomp.tasks import desired_matrix, pairwise_base_tasks
-from neatcomp.wvf.defaults import qlearning_defaults
-from neatcomp.wvf.tabular import train_wvf_set
+from neatcomp.wvf.protocol import train_at_optimality
 from stages.common import main
 from stages.paths import convergence_path, wvf_path
 
 
 def run(params, env: str, level: float, seed: int):
     """One seed's WVF set at ``level`` of the env's convergence count N."""
-    cfg = params.env_config(env)
-    env_obj = make_env(cfg)
-    model = tabular_model(env_obj)
-    base = desired_matrix(pairwise_base_tasks(model.n_goals), model.n_goals, bounds=False)
     n = int(json.loads(convergence_path(env).read_text())["n"])
-    episodes = max(1, round(float(level) * n))
-    wvf = train_wvf_set(model, base, episodes, int(seed), qlearning_defaults(cfg["slip"]),
-                        extra_meta={"env": env_obj.config(), "optimality": float(level),
-                                    "convergence_episodes": n, "source": "q-learning"})
+    wvf = train_at_optimality(make_env(params.env_config(env)), level, n, seed)
     wvf.save(wvf_path(env, level, seed))
     return wvf
 
