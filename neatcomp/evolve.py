@@ -29,7 +29,7 @@ import numpy as np
 from neatcomp.evaluate import select_on_validation
 from neatcomp.fitness import OperatorProblem
 from neatcomp.hyper import S4_ACTIVATIONS, NEATParams, validate_neat_params  # noqa: F401
-from neatcomp.io import dvclive_logger, write_atomic
+from neatcomp.io import die_with_parent, dvclive_logger, write_atomic
 from neatcomp.operators.genome import compile_genome
 from neatcomp.operators.registry import learned_candidates
 from neatcomp.provenance import versions
@@ -71,7 +71,7 @@ class _WorkerPool:
         import multiprocessing as mp
 
         ctx = mp.get_context("fork") if hasattr(os, "fork") else mp.get_context("spawn")
-        self.pool = ctx.Pool(n_jobs, initializer=_worker_init, initargs=(problem,))
+        self.pool = ctx.Pool(n_jobs, initializer=_worker_init, initargs=(problem, os.getpid()))
         self.n_jobs = n_jobs
 
     def fitness(self, specs, keys, generation):
@@ -89,8 +89,9 @@ class _WorkerPool:
 _WORKER_PROBLEM: OperatorProblem | None = None
 
 
-def _worker_init(problem):
+def _worker_init(problem, parent_pid):
     global _WORKER_PROBLEM
+    die_with_parent(parent_pid)
     _WORKER_PROBLEM = problem
 
 

@@ -8,6 +8,12 @@ import tempfile
 from pathlib import Path
 
 
+def current_umask() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
+
+
 def write_atomic(path, data: bytes) -> None:
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
@@ -15,6 +21,7 @@ def write_atomic(path, data: bytes) -> None:
     try:
         with os.fdopen(fd, "wb") as f:
             f.write(data)
+        os.chmod(tmp, 0o666 & ~current_umask())  # mkstemp's 0600, made what open() would give
         os.replace(tmp, path)
     except BaseException:
         if os.path.exists(tmp):
@@ -27,3 +34,24 @@ def dvclive_logger(path):
     from dvclive import Live
 
     return Live(dir=str(path), save_dvc_exp=False, dvcyaml=None, report=None)
+
+
+def die_with_parent(parent_pid: int | None = None) -> None:
+    """Ask the kernel to kill this process when its parent dies (Linux; elsewhere a no-op):
+    for worker processes, so that killing a stage leaves no process writing behind it.
+    ``parent_pid``: the parent's pid as the parent saw it, to catch a parent that died before
+    the request took effect."""
+    import ctypes
+    import signal
+    import sys
+
+    if not sys.platform.startswith("linux"):
+        return
+    try:
+        libc = ctypes.CDLL(None, use_errno=True)
+    except OSError:
+        return
+    PR_SET_PDEATHSIG = 1
+    libc.prctl(PR_SET_PDEATHSIG, signal.SIGKILL)
+    if parent_pid is not None and os.getppid() != parent_pid:
+        os._exit(1)

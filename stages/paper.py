@@ -1,10 +1,10 @@
 """Stage paper: write paper/generated/ from the results, then build paper/main.pdf with latexmk.
 
 The generated files (every number, comparison sentence and table the paper shows; see
-neatcomp.paper) are written and compiled in paper/build/; only when the PDF has built without
-an undefined reference or citation do paper/generated/ and paper/main.pdf replace the old ones.
-Figures are the pipeline's own figures/Fk.pdf. Without TeX the stage stops and says what to
-install.
+neatcomp.paper) are written and compiled in a fresh folder, kept afterwards as paper/build/;
+only when the PDF has built without an undefined reference or citation do paper/generated/
+and paper/main.pdf replace the old ones. Figures are the pipeline's own figures/Fk.pdf.
+Without TeX the stage stops and says what to install.
 """
 
 from __future__ import annotations
@@ -15,12 +15,13 @@ import re
 import shutil
 import subprocess
 import sys
+import tempfile
 import time
 from pathlib import Path
 
 import pandas as pd
 
-from neatcomp.io import write_atomic
+from neatcomp.io import current_umask, die_with_parent, write_atomic
 from neatcomp.paper import render
 from stages import paths
 from stages.common import main
@@ -81,10 +82,14 @@ def build(files: dict[str, str], source: Path, figures: Path, out: Path) -> Path
     replace out/generated and the PDF replaces out/main.pdf. Returns the PDF's path.
     (``run`` has checked for the TeX tools before reading any result.)"""
     source, figures, out = source.resolve(), figures.resolve(), out.resolve()
-    staging = out / "build"
+    out.mkdir(parents=True, exist_ok=True)
+    # A fresh build folder every time: a killed build (or a TeX process that outlived it)
+    # leaves nothing a rerun reads. It becomes out/build once latexmk has finished.
+    for stale in out.glob(".build-*"):
+        shutil.rmtree(stale, ignore_errors=True)
+    staging = Path(tempfile.mkdtemp(dir=out, prefix=".build-"))
     generated = staging / "generated"
-    shutil.rmtree(generated, ignore_errors=True)
-    generated.mkdir(parents=True)
+    generated.mkdir()
     for name, text in files.items():
         (generated / name).write_text(text)
     env = {**os.environ, "SOURCE_DATE_EPOCH": SOURCE_DATE_EPOCH,
@@ -92,7 +97,13 @@ def build(files: dict[str, str], source: Path, figures: Path, out: Path) -> Path
            "BIBINPUTS": f"{source}//:"}
     cmd = ["latexmk", "-pdf", "-norc", "-interaction=nonstopmode", "-halt-on-error",
            "-file-line-error", f"-outdir={staging}", "main.tex"]
-    proc = subprocess.run(cmd, cwd=source, env=env, capture_output=True, text=True)
+    parent = os.getpid()
+    proc = subprocess.run(cmd, cwd=source, env=env, capture_output=True, text=True,
+                          preexec_fn=lambda: die_with_parent(parent))
+    os.chmod(staging, 0o777 & ~current_umask())  # mkdtemp makes it private
+    shutil.rmtree(out / "build", ignore_errors=True)
+    staging = staging.rename(out / "build")
+    generated = staging / "generated"
     log_path = staging / "main.log"
     log = log_path.read_text(errors="replace") if log_path.exists() else ""
     if proc.returncode != 0:

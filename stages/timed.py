@@ -1,27 +1,49 @@
 """Run one stage and record what it cost: ``python -m stages.timed NAME stages.MODULE ARGS...``.
 
 Every command in dvc.yaml goes through here, so the paper's compute-cost table is measured by
-the pipeline itself: wall-clock seconds of the whole stage process (interpreter start and
-imports included) and the CPU seconds of it and every process it waited for (NEAT workers
-included). The record is written, atomically, only when the stage succeeds; the stage's exit
-status is passed on.
+the pipeline itself: wall-clock seconds of the stage (its imports included) and the CPU
+seconds of it and every process it waited for (NEAT workers included). The stage runs in
+this same process, so a kill of the process DVC started ends the stage with it; the stage's
+own child processes die with their parent (neatcomp.io.die_with_parent). The record is
+written, atomically, only when the stage succeeds; the stage's exit status is passed on.
 """
 
 from __future__ import annotations
 
 import os
 import resource
-import subprocess
+import runpy
 import sys
 import time
+import traceback
 
 from stages.common import STAGE_ENV, write_json
 from stages.paths import timing_path
 
 
 def _cpu_seconds() -> float:
-    usage = resource.getrusage(resource.RUSAGE_CHILDREN)
-    return usage.ru_utime + usage.ru_stime
+    total = 0.0
+    for who in (resource.RUSAGE_SELF, resource.RUSAGE_CHILDREN):
+        usage = resource.getrusage(who)
+        total += usage.ru_utime + usage.ru_stime
+    return total
+
+
+def _run_module(module: str, args: list[str]) -> int:
+    """Run ``python -m module args`` here; its exit status."""
+    sys.argv = [module, *args]
+    try:
+        runpy.run_module(module, run_name="__main__", alter_sys=True)
+    except SystemExit as exit_:
+        code = exit_.code
+        if code is None or isinstance(code, int):
+            return code or 0
+        print(code, file=sys.stderr)
+        return 1
+    except BaseException:  # what the interpreter would print for python -m
+        traceback.print_exc()
+        return 1
+    return 0
 
 
 def main(argv=None) -> int:
@@ -30,9 +52,9 @@ def main(argv=None) -> int:
         print("usage: python -m stages.timed NAME stages.MODULE [ARGS...]", file=sys.stderr)
         return 2
     name, module, args = argv[0], argv[1], argv[2:]
+    os.environ[STAGE_ENV] = name
     cpu0, start = _cpu_seconds(), time.perf_counter()
-    env = {**os.environ, STAGE_ENV: name}
-    status = subprocess.run([sys.executable, "-m", module, *args], env=env).returncode
+    status = _run_module(module, args)
     seconds, cpu = time.perf_counter() - start, _cpu_seconds() - cpu0
     if status == 0:
         write_json(timing_path(name), {"stage": name, "seconds": round(seconds, 3),
