@@ -210,7 +210,8 @@ def cmd_learn_operator(args) -> dict:
                              checkpoint_every=args.checkpoint_every,
                              validation_episodes=args.validation_episodes,
                              progress=not args.no_progress, meta=meta)
-    return {"out": str(args.out), "best_fitness": summary["best_fitness"],
+    return {"out": str(args.out), "already_complete": summary.get("already_complete", False),
+            "best_fitness": summary["best_fitness"],
             "selected": summary["selected"], "wall_seconds": summary["wall_seconds"],
             "eval_seconds": summary["eval_seconds"], "neat_seconds": summary["neat_seconds"]}
 
@@ -273,6 +274,8 @@ def main(argv=None) -> int:
         print(f"  optimum       {out['optimal_mean_return']:.4f}")
     elif args.command == "select-alpha":
         print(f"{out['operator']} (training fitness {out['fitness']:.2f})")
+    elif args.command == "learn-operator" and out["already_complete"]:
+        print(f"{out['out']} is complete (a finished run with these arguments); nothing to do")
     elif args.command == "learn-operator":
         print(f"wrote {out['out']}: best training fitness {out['best_fitness']:.2f}, selected "
               f"{out['selected']} on validation; {out['wall_seconds']:.1f}s "

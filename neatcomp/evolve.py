@@ -21,6 +21,7 @@ import json
 import os
 import pickle
 import random
+import shutil
 import time
 from pathlib import Path
 
@@ -271,15 +272,23 @@ def learn_and_save(problem: OperatorProblem, params: NEATParams, seed: int, out:
     neat-python JSON), history.csv, dvclive/ (per-generation curves), selection.json (the
     genome chosen on ``validation_episodes`` validation episodes, never test episodes) and,
     last, summary.json: a folder is complete once summary.json exists. A checkpoint in
-    ``out/checkpoints`` is resumed from.
+    ``out/checkpoints`` is resumed from (and removed once the run is complete). A complete
+    folder of the same run (the same run.json) is left as it is, and its summary returned
+    with ``already_complete``.
     """
     out = Path(out)
-    out.mkdir(parents=True, exist_ok=True)
-    (out / "summary.json").unlink(missing_ok=True)
     meta = {**(meta or {}), "composition": problem.kind, "fitness": problem.fitness,
             "sampling": problem.sampling, "episodes": int(problem.episodes), "seed": int(seed),
             "neat": params.to_dict(), "versions": versions()}
-    write_atomic(out / "run.json", json.dumps(meta, indent=2).encode())
+    run_json = json.dumps(meta, indent=2)
+    done = out / "summary.json"
+    if done.exists() and (out / "run.json").exists() \
+            and (out / "run.json").read_text() == run_json:
+        # the same run, finished: nothing to do, nothing rewritten
+        return {**json.loads(done.read_text()), "already_complete": True}
+    out.mkdir(parents=True, exist_ok=True)
+    done.unlink(missing_ok=True)
+    write_atomic(out / "run.json", run_json.encode())
     live = dvclive_logger(out / "dvclive")
     result = run_neat(problem, params, seed, config_path=out / "config.ini", n_jobs=n_jobs,
                       checkpoint_dir=out / "checkpoints", checkpoint_every=checkpoint_every,
@@ -302,6 +311,7 @@ def learn_and_save(problem: OperatorProblem, params: NEATParams, seed: int, out:
     summary["validation_env_steps"] = int(val_steps[0])
     summary["env_steps"] = summary["training_env_steps"] + int(val_steps[0])
     write_atomic(out / "summary.json", json.dumps(summary, indent=2).encode())
+    shutil.rmtree(out / "checkpoints", ignore_errors=True)  # a finished run resumes nothing
     return summary
 
 

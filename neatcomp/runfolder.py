@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import json
 import pickle
+import sys
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -117,6 +118,17 @@ def load_neat_config(path):
                        neat.DefaultStagnation, str(path))
 
 
+def genome_pickle(genome) -> bytes:
+    """A genome's pickle, the same bytes for equal genomes: pickle writes a string shared by
+    several genes once, so a resumed run (whose genes hold strings of a checkpoint and of a
+    fresh config) would otherwise pickle equal genomes differently. Interning the gene
+    strings makes every equal string one object."""
+    for node in genome.nodes.values():
+        node.activation = sys.intern(node.activation)
+        node.aggregation = sys.intern(node.aggregation)
+    return pickle.dumps(genome, protocol=pickle.HIGHEST_PROTOCOL)
+
+
 def save_run(run_dir: Path, result: RunResult, meta: dict) -> dict:
     """Write the genomes (pickle + neat-python JSON), history CSV and summary JSON."""
     from neat.export import export_network_json
@@ -129,7 +141,7 @@ def save_run(run_dir: Path, result: RunResult, meta: dict) -> dict:
     named = [(f"best_{i:02d}", e) for i, e in enumerate(result.hall_of_fame)]
     named.append(("final_best", result.final_best))
     for name, (key, fitness, gen, genome) in named:
-        write_atomic(gdir / f"{name}.pkl", pickle.dumps(genome, protocol=pickle.HIGHEST_PROTOCOL))
+        write_atomic(gdir / f"{name}.pkl", genome_pickle(genome))
         net = FeedForwardNetwork.create(genome, result.config)
         # A fixed timestamp keeps the export (and the run folder) reproducible byte for byte.
         text = export_network_json(net, metadata={"fitness": fitness, "generation": gen,

@@ -116,3 +116,53 @@ def test_train_boxman_and_evaluate(tmp_path, capsys):
                         "--episodes", "300", "--seed", "1", "--json")
     res = json.loads(text)
     assert code == 0 and res["mean_return"] <= res["optimal_mean_return"] + 1e-9
+
+
+def _files(folder):
+    """Every file of a run folder but what measures time (summary timings, dvclive
+    timestamps)."""
+    out = {}
+    for f in sorted(folder.rglob("*")):
+        if not f.is_file():
+            continue
+        data = f.read_bytes()
+        if f.name == "summary.json":
+            data = json.dumps({k: v for k, v in json.loads(data).items() if "seconds" not in k})
+        elif f.suffix == ".tsv":
+            data = [line.split(b"\t")[1:] for line in data.splitlines()]
+        out[str(f.relative_to(folder))] = data
+    return out
+
+
+def test_a_killed_learn_operator_resumes_to_the_same_folder(vi9, tmp_path, capsys):
+    """Killed (SIGKILL, a real process) after a checkpoint and run again with the same
+    arguments: every file as in a run never stopped; run once more, nothing changes."""
+    import os
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    _, wvf = vi9
+    wvf.save(tmp_path / "w.npz")
+    args = ["learn-operator", "--wvf", str(tmp_path / "w.npz"), "--composition", "and",
+            "--generations", "150", "--population", "50", "--episodes", "10", "--seed", "5",
+            "--checkpoint-every", "5", "--no-progress"]
+    assert main(args + ["--out", str(tmp_path / "full")]) == 0
+    part = tmp_path / "part"
+    proc = subprocess.Popen([sys.executable, "-m", "neatcomp.cli", *args, "--out", str(part)])
+    ckpt = part / "checkpoints" / "checkpoint.pkl"
+    deadline = time.time() + 60
+    while not ckpt.exists() and time.time() < deadline:
+        time.sleep(0.05)
+    time.sleep(0.5)
+    os.kill(proc.pid, signal.SIGKILL)
+    proc.wait()
+    assert not (part / "summary.json").exists(), "the run finished before it was killed"
+    assert main(args + ["--out", str(part)]) == 0
+    assert _files(part) == _files(tmp_path / "full")
+    before = _files(part)
+    capsys.readouterr()
+    assert main(args + ["--out", str(part)]) == 0
+    assert "is complete" in capsys.readouterr().out
+    assert _files(part) == before

@@ -3,8 +3,10 @@
 import json
 import os
 import shutil
+import signal
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 import pandas as pd
@@ -275,6 +277,103 @@ def test_changing_each_param_stales_exactly_the_stages_that_track_it(smoke_repo)
     assert not wrong, json.dumps(wrong, indent=1)
     assert checked == len(keys) > 150
     print(f"param tracking: {checked} keys checked")
+
+
+def _processes(needle: str) -> list[int]:
+    """Live (not zombie) processes whose command line contains ``needle``."""
+    found = []
+    for proc in Path("/proc").iterdir():
+        if not proc.name.isdigit():
+            continue
+        try:
+            cmd = (proc / "cmdline").read_bytes().replace(b"\0", b" ").decode()
+            state = (proc / "stat").read_text().rsplit(")", 1)[1].split()[0]
+        except OSError:
+            continue
+        if needle in cmd and state != "Z" and int(proc.name) != os.getpid():
+            found.append(int(proc.name))
+    return found
+
+
+def _kill_stage_after(repo: Path, stage: str, seconds: float):
+    """Start ``dvc repro -s STAGE``, kill -9 the stage process DVC started after
+    ``seconds``, and return DVC's exit status once it has given up."""
+    dvc = subprocess.Popen(_dvc("repro", "-s", stage), cwd=repo, env=_env(),
+                           stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    needle = f"stages.timed {stage}"
+    deadline = time.time() + 60
+    while not _processes(needle) and time.time() < deadline:
+        time.sleep(0.1)
+    time.sleep(seconds)
+    victims = _processes(needle)
+    assert victims, f"{stage} did not start"
+    os.kill(min(victims), signal.SIGKILL)  # the first one: the process DVC started
+    return dvc.wait(timeout=60), needle
+
+
+def _run_files(folder: Path) -> dict[str, bytes]:
+    """A NEAT run folder's files, without what measures time (summary timings, dvclive
+    timestamps)."""
+    out = {}
+    for f in sorted(folder.rglob("*")):
+        if not f.is_file() or "checkpoints" in f.parts:
+            continue
+        data = f.read_bytes()
+        if f.name == "summary.json":
+            summary = json.loads(data)
+            data = json.dumps({k: v for k, v in summary.items()
+                               if "seconds" not in k}).encode()
+        elif f.suffix == ".tsv":
+            data = b"\n".join(b"\t".join(line.split(b"\t")[1:])
+                               for line in data.splitlines())
+        out[str(f.relative_to(folder))] = data
+    return out
+
+
+@pytest.mark.slow
+def test_a_killed_operator_stage_leaves_no_process_and_reruns_identically(smoke_repo):
+    path = smoke_repo / "params.yaml"
+    original = path.read_text()
+    params = yaml.safe_load(original)
+    params["neat"].update(generations=400, population=40)
+    params["execution"]["n_jobs"] = 2
+    stage = "operator_slip@fr9_slip05-and-0"
+    out = smoke_repo / "results" / "operators" / "slip" / "fr9_slip05" / "and" / "run0"
+    try:
+        path.write_text(yaml.safe_dump(params, sort_keys=False))
+        _sh(_dvc("repro", "-s", stage), smoke_repo)
+        uninterrupted = _run_files(out)
+        _sh(_dvc("repro", "-s", "--force", stage), smoke_repo)  # the same again, for timing
+        status, needle = _kill_stage_after(smoke_repo, stage, 3.0)
+        assert status != 0
+        time.sleep(0.5)
+        assert not _processes(needle), "a process of the killed stage survived"
+        _sh(_dvc("repro", "-s", stage), smoke_repo)
+        assert _run_files(out) == uninterrupted
+    finally:
+        path.write_text(original)
+    _sh(_dvc("repro"), smoke_repo)  # back to the smoke results, from DVC's run-cache
+    assert _stale(smoke_repo) == set()
+
+
+@pytest.mark.slow
+def test_a_killed_paper_stage_does_not_block_the_rerun(smoke_repo):
+    dvc = subprocess.Popen(_dvc("repro", "-s", "--force", "paper"), cwd=smoke_repo, env=_env(),
+                           stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    deadline = time.time() + 60
+    while not _processes("latexmk") and time.time() < deadline:
+        time.sleep(0.05)
+    time.sleep(1.0)
+    stage = [p for p in _processes("stages.paper") if p != dvc.pid]
+    assert stage, "the paper stage did not start latexmk"
+    for pid in stage:
+        os.kill(pid, signal.SIGKILL)
+    assert dvc.wait(timeout=60) != 0
+    time.sleep(1.0)
+    assert not _processes("latexmk"), "latexmk outlived the killed paper stage"
+    _sh(_dvc("repro"), smoke_repo)
+    assert (smoke_repo / "paper" / "main.pdf").read_bytes().startswith(b"%PDF")
+    assert _stale(smoke_repo) == set()
 
 
 @pytest.mark.slow
