@@ -20,6 +20,7 @@ stages:
       - neatcomp/io.py
       - neatcomp/mdp.py
       - neatcomp/provenance.py
+      - neatcomp/runfolder.py
       - neatcomp/tasks.py
       - neatcomp/wvf/__init__.py
       - neatcomp/wvf/defaults.py
@@ -56,6 +57,7 @@ stages:
     - neatcomp/io.py
     - neatcomp/mdp.py
     - neatcomp/provenance.py
+    - neatcomp/runfolder.py
     - neatcomp/tasks.py
     - neatcomp/wvf/__init__.py
     - neatcomp/wvf/defaults.py
@@ -89,6 +91,7 @@ stages:
     - neatcomp/io.py
     - neatcomp/mdp.py
     - neatcomp/provenance.py
+    - neatcomp/runfolder.py
     - neatcomp/tasks.py
     - neatcomp/wvf/__init__.py
     - neatcomp/wvf/defaults.py
@@ -122,6 +125,7 @@ stages:
       - neatcomp/io.py
       - neatcomp/mdp.py
       - neatcomp/provenance.py
+      - neatcomp/runfolder.py
       - neatcomp/tasks.py
       - neatcomp/wvf/__init__.py
       - neatcomp/wvf/store.py
@@ -149,6 +153,7 @@ stages:
     - neatcomp/io.py
     - neatcomp/mdp.py
     - neatcomp/provenance.py
+    - neatcomp/runfolder.py
     - neatcomp/tasks.py
     - neatcomp/wvf/__init__.py
     - neatcomp/wvf/deep.py
@@ -182,6 +187,7 @@ stages:
       - neatcomp/io.py
       - neatcomp/mdp.py
       - neatcomp/provenance.py
+      - neatcomp/runfolder.py
       - neatcomp/tasks.py
       - neatcomp/wvf/__init__.py
       - neatcomp/wvf/deep.py
@@ -214,6 +220,7 @@ stages:
       - neatcomp/io.py
       - neatcomp/mdp.py
       - neatcomp/provenance.py
+      - neatcomp/runfolder.py
       - neatcomp/tasks.py
       - neatcomp/wvf/__init__.py
       - neatcomp/wvf/deep.py
@@ -1180,8 +1187,13 @@ stages:
       - neatcomp/envs/grid.py
       - neatcomp/hyper.py
       - neatcomp/io.py
+      - neatcomp/mdp.py
+      - neatcomp/provenance.py
+      - neatcomp/runfolder.py
       - neatcomp/stats.py
       - neatcomp/tasks.py
+      - neatcomp/wvf/__init__.py
+      - neatcomp/wvf/store.py
       - stages/__init__.py
       - stages/common.py
       - stages/paths.py
@@ -1210,8 +1222,13 @@ stages:
     - neatcomp/envs/grid.py
     - neatcomp/hyper.py
     - neatcomp/io.py
+    - neatcomp/mdp.py
+    - neatcomp/provenance.py
+    - neatcomp/runfolder.py
     - neatcomp/stats.py
     - neatcomp/tasks.py
+    - neatcomp/wvf/__init__.py
+    - neatcomp/wvf/store.py
     - stages/__init__.py
     - stages/common.py
     - stages/paths.py
@@ -1239,8 +1256,13 @@ stages:
     - neatcomp/envs/grid.py
     - neatcomp/hyper.py
     - neatcomp/io.py
+    - neatcomp/mdp.py
+    - neatcomp/provenance.py
+    - neatcomp/runfolder.py
     - neatcomp/stats.py
     - neatcomp/tasks.py
+    - neatcomp/wvf/__init__.py
+    - neatcomp/wvf/store.py
     - stages/__init__.py
     - stages/common.py
     - stages/paths.py
@@ -1917,9 +1939,14 @@ stages:
     - neatcomp/envs/grid.py
     - neatcomp/hyper.py
     - neatcomp/io.py
+    - neatcomp/mdp.py
+    - neatcomp/provenance.py
+    - neatcomp/runfolder.py
     - neatcomp/stats.py
     - neatcomp/symbolic.py
     - neatcomp/tasks.py
+    - neatcomp/wvf/__init__.py
+    - neatcomp/wvf/store.py
     - stages/__init__.py
     - stages/claims.py
     - stages/common.py
@@ -1956,11 +1983,16 @@ stages:
     - neatcomp/envs/grid.py
     - neatcomp/hyper.py
     - neatcomp/io.py
+    - neatcomp/mdp.py
     - neatcomp/paper.py
+    - neatcomp/provenance.py
     - neatcomp/report.py
+    - neatcomp/runfolder.py
     - neatcomp/stats.py
     - neatcomp/symbolic.py
     - neatcomp/tasks.py
+    - neatcomp/wvf/__init__.py
+    - neatcomp/wvf/store.py
     - stages/__init__.py
     - stages/common.py
     - stages/paper.py

@@ -41,7 +41,14 @@ from neatcomp.reporters import (
     HistoryReporter,
     ProgressReporter,
 )
-from neatcomp.runfolder import RunResult, load_neat_config, neat_config_text, save_run
+from neatcomp.runfolder import (
+    RunFolderError,
+    RunResult,
+    load_neat_config,
+    load_pickle,
+    neat_config_text,
+    save_run,
+)
 
 
 # --- counters that pickling would advance -------------------------------------------------------
@@ -130,8 +137,9 @@ def run_neat(problem: OperatorProblem, params: NEATParams, seed: int, *, config_
 
     state = None
     if ckpt is not None and resume and ckpt.exists():
-        with open(ckpt, "rb") as f:
-            state = pickle.load(f)
+        state = load_pickle(ckpt, "checkpoint")
+        if not isinstance(state, dict) or not {"seed", "params", "population"} <= set(state):
+            raise RunFolderError(f"{ckpt}: not a checkpoint of neatcomp.evolve")
         if state["seed"] != seed or state["params"] != params.to_dict():
             raise ValueError(f"{ckpt}: checkpoint belongs to another run (seed or params differ)")
     if state is None:

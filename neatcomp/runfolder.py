@@ -170,20 +170,55 @@ def save_run(run_dir: Path, result: RunResult, meta: dict) -> dict:
     return summary
 
 
+class RunFolderError(ValueError):
+    """A run folder, or a file in it, is missing, incomplete or corrupt."""
+
+
+_UNPICKLING = (OSError, EOFError, pickle.UnpicklingError, ValueError, TypeError, IndexError,
+               AttributeError, ImportError, KeyError)
+
+
+def load_pickle(path: Path, what: str):
+    """The object pickled in ``path``; a missing or unreadable file raises RunFolderError
+    naming the file and what it should hold."""
+    path = Path(path)
+    if not path.is_file():
+        raise RunFolderError(f"{path}: no such {what} file")
+    try:
+        with open(path, "rb") as f:
+            return pickle.load(f)
+    except _UNPICKLING as err:
+        raise RunFolderError(f"{path}: not a readable {what} (corrupt or truncated: "
+                             f"{type(err).__name__})") from err
+
+
 def load_run_genomes(run_dir: Path, summary: dict | None = None):
     """(config, [(name, genome)]) of a run folder, best_00..best_09 then final_best."""
+    import neat
+
     run_dir = Path(run_dir)
     if summary is None:
         if not (run_dir / "config.ini").exists() or not (run_dir / "summary.json").exists():
-            raise ValueError(f"{run_dir}: not a complete NEAT run folder (needs config.ini "
-                             "and summary.json)")
-        summary = json.loads((run_dir / "summary.json").read_text())
-    config = load_neat_config(run_dir / "config.ini")
+            raise RunFolderError(f"{run_dir}: not a complete NEAT run folder (needs config.ini "
+                                 "and summary.json)")
+        try:
+            summary = json.loads((run_dir / "summary.json").read_text())
+            names = [e["name"] for e in summary["genomes"]]
+        except (ValueError, KeyError, TypeError) as err:
+            raise RunFolderError(f"{run_dir / 'summary.json'}: not a run summary "
+                                 f"({type(err).__name__})") from err
+    else:
+        names = [e["name"] for e in summary["genomes"]]
+    try:
+        config = load_neat_config(run_dir / "config.ini")
+    except Exception as err:  # neat-python raises many kinds on a bad INI
+        raise RunFolderError(f"{run_dir / 'config.ini'}: not a neat-python config "
+                             f"({type(err).__name__}: {err})") from err
     out = []
-    for entry in summary["genomes"]:
-        with open(run_dir / "genomes" / f"{entry['name']}.pkl", "rb") as f:
-            out.append((entry["name"], pickle.load(f)))
+    for name in names:
+        path = run_dir / "genomes" / f"{name}.pkl"
+        genome = load_pickle(path, "genome")
+        if not isinstance(genome, neat.DefaultGenome):
+            raise RunFolderError(f"{path}: holds a {type(genome).__name__}, not a genome")
+        out.append((name, genome))
     return config, out
-
-
-

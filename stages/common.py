@@ -16,6 +16,8 @@ import yaml
 
 from neatcomp.config import Params, ParamsError, validate_params
 from neatcomp.io import write_atomic
+from neatcomp.runfolder import RunFolderError
+from neatcomp.wvf.store import WVFFormatError
 from stages import paths
 from stages.shape import shape_changes
 
@@ -83,7 +85,12 @@ def main(stage, **options) -> None:
     for name, kind in options.items():
         parser.add_argument(f"--{name}", type=kind, required=True)
     args = vars(parser.parse_args())
-    stage(load_params(), **args)
+    params = load_params()
+    try:
+        stage(params, **args)
+    except (WVFFormatError, RunFolderError) as err:  # a bad input file: one line, exit 2
+        print(f"error: {err}", file=sys.stderr)
+        raise SystemExit(2) from err
 
 
 def write_text(path, text: str) -> None:

@@ -166,3 +166,44 @@ def test_a_killed_learn_operator_resumes_to_the_same_folder(vi9, tmp_path, capsy
     assert main(args + ["--out", str(part)]) == 0
     assert "is complete" in capsys.readouterr().out
     assert _files(part) == before
+
+
+@pytest.fixture
+def run_folder(vi9, tmp_path):
+    _, wvf = vi9
+    wvf.save(tmp_path / "w.npz")
+    assert main(["learn-operator", "--wvf", str(tmp_path / "w.npz"), "--composition", "and",
+                 "--generations", "6", "--population", "10", "--episodes", "5",
+                 "--checkpoint-every", "2", "--no-progress", "--out",
+                 str(tmp_path / "run")]) == 0
+    return tmp_path
+
+
+@pytest.mark.parametrize("damage,needle", [
+    (lambda d: (d / "run/genomes/best_03.pkl").write_bytes(b"garbage"),
+     "run/genomes/best_03.pkl: not a readable genome"),
+    (lambda d: (d / "run/genomes/best_01.pkl").unlink(), "run/genomes/best_01.pkl: no such"),
+    (lambda d: (d / "run/genomes/best_02.pkl").write_bytes(
+        (d / "run/genomes/best_02.pkl").read_bytes()[:40]), "best_02.pkl: not a readable"),
+    (lambda d: (d / "run/summary.json").write_text("{"), "run/summary.json: not a run summary"),
+    (lambda d: (d / "w.npz").write_bytes(bytes(range(256)) * 8), "w.npz: not a WVF set"),
+])
+def test_a_damaged_file_gives_one_line_naming_it(run_folder, capsys, damage, needle):
+    damage(run_folder)
+    capsys.readouterr()
+    code = main(["evaluate", "--wvf", str(run_folder / "w.npz"), "--composition", "and",
+                 "--operator", str(run_folder / "run"), "--episodes", "10"])
+    err = capsys.readouterr().err
+    assert code == 2 and needle in err and len(err.strip().splitlines()) == 1, err
+
+
+def test_a_truncated_checkpoint_gives_one_line_naming_it(run_folder, capsys):
+    ckpt = run_folder / "part" / "checkpoints" / "checkpoint.pkl"
+    ckpt.parent.mkdir(parents=True)
+    ckpt.write_bytes(b"\x80\x05garbage")
+    capsys.readouterr()
+    code = main(["learn-operator", "--wvf", str(run_folder / "w.npz"), "--composition", "and",
+                 "--generations", "6", "--population", "10", "--episodes", "5",
+                 "--checkpoint-every", "2", "--no-progress", "--out", str(run_folder / "part")])
+    err = capsys.readouterr().err
+    assert code == 2 and "checkpoint.pkl: not a readable checkpoint" in err, err

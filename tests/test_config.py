@@ -72,3 +72,22 @@ def test_non_finite_numbers_and_repeated_list_values_name_the_key(change, needle
     with pytest.raises(ParamsError, match=needle) as err:
         validate_params(p)
     assert "finite" in str(err.value) or "repeated" in str(err.value)
+
+
+@pytest.mark.parametrize("override,needle", [
+    ("neat.population=abc", "neat.population"),
+    ("profile=nope", "allowed: one of ['default', 'paper', 'smoke']"),
+    ("neat.populaton=3", "neat.populaton"),
+])
+def test_compose_validates_before_it_writes(tmp_path, override, needle):
+    import subprocess
+    import sys
+
+    (tmp_path / "conf").symlink_to(CONF)
+    root = CONF.parent
+    proc = subprocess.run([sys.executable, "-m", "stages.compose", override], cwd=tmp_path,
+                          env={"PYTHONPATH": str(root), "PATH": "/usr/bin:/bin"},
+                          capture_output=True, text=True)
+    assert proc.returncode == 2 and needle in proc.stderr, proc.stderr
+    assert len(proc.stderr.strip().splitlines()) == 1
+    assert not (tmp_path / "params.yaml").exists()

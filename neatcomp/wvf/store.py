@@ -83,6 +83,9 @@ class WVFSet:
         path = Path(path)
         if not path.is_file():
             raise WVFFormatError(f"{path}: no such WVF file")
+        with open(path, "rb") as f:
+            if f.read(4) != b"PK\x03\x04":
+                raise WVFFormatError(f"{path}: not a WVF set (not an .npz archive of arrays)")
         try:
             with np.load(path, allow_pickle=False) as data:
                 missing = {"q", "desired", "goals"} - set(data.files)
