@@ -2007,7 +2007,6 @@ stages:
     - results/convergence
     - results/symbolic.json
     - results/metrics
-    - results/timings
     params:
     - profile_name
     - envs

@@ -42,6 +42,7 @@ from neatcomp.reporters import (
     ProgressReporter,
 )
 from neatcomp.runfolder import (
+    TIMING,
     RunFolderError,
     RunResult,
     load_neat_config,
@@ -293,7 +294,8 @@ def learn_and_save(problem: OperatorProblem, params: NEATParams, seed: int, out:
     if done.exists() and (out / "run.json").exists() \
             and (out / "run.json").read_text() == run_json:
         # the same run, finished: nothing to do, nothing rewritten
-        return {**json.loads(done.read_text()), "already_complete": True}
+        return {**json.loads(done.read_text()), **json.loads((out / TIMING).read_text()),
+                "already_complete": True}
     out.mkdir(parents=True, exist_ok=True)
     done.unlink(missing_ok=True)
     write_atomic(out / "run.json", run_json.encode())
@@ -320,7 +322,7 @@ def learn_and_save(problem: OperatorProblem, params: NEATParams, seed: int, out:
     summary["env_steps"] = summary["training_env_steps"] + int(val_steps[0])
     write_atomic(out / "summary.json", json.dumps(summary, indent=2).encode())
     shutil.rmtree(out / "checkpoints", ignore_errors=True)  # a finished run resumes nothing
-    return summary
+    return {**summary, **json.loads((out / TIMING).read_text())}
 
 
 

@@ -129,6 +129,10 @@ def genome_pickle(genome) -> bytes:
     return pickle.dumps(genome, protocol=pickle.HIGHEST_PROTOCOL)
 
 
+TIMING = "timing.json"
+"""A run folder's cost in seconds: wall, evaluation, neat-python bookkeeping."""
+
+
 def save_run(run_dir: Path, result: RunResult, meta: dict) -> dict:
     """Write the genomes (pickle + neat-python JSON), history CSV and summary JSON."""
     from neat.export import export_network_json
@@ -155,15 +159,17 @@ def save_run(run_dir: Path, result: RunResult, meta: dict) -> dict:
     hist = pd.DataFrame(result.history)
     write_atomic(run_dir / "history.csv", hist.to_csv(index=False).encode())
     gens = max(1, len(result.history))
+    # What the run cost goes to timing.json, apart from the results, so that a rerun of the
+    # same run gives the same summary (and DVC, which ignores timing.json, the same hash).
+    timing = {"wall_seconds": result.wall_seconds, "eval_seconds": result.eval_seconds,
+              "neat_seconds": result.neat_seconds,
+              "eval_seconds_per_generation": result.eval_seconds / gens,
+              "neat_seconds_per_generation": result.neat_seconds / gens}
+    write_atomic(run_dir / TIMING, json.dumps(timing, indent=2).encode())
     summary = dict(meta)
     summary.update({
         "genomes": stored,
         "best_fitness": float(result.hall_of_fame[0][1]),
-        "wall_seconds": result.wall_seconds,
-        "eval_seconds": result.eval_seconds,
-        "neat_seconds": result.neat_seconds,
-        "eval_seconds_per_generation": result.eval_seconds / gens,
-        "neat_seconds_per_generation": result.neat_seconds / gens,
         "training_env_steps": int(result.history[-1]["env_steps"]) if result.history else 0,
     })
     write_atomic(run_dir / "summary.json", json.dumps(summary, indent=2).encode())

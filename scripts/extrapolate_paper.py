@@ -21,7 +21,8 @@ root = Path(sys.argv[1]) if len(sys.argv) > 1 else Path(".")
 groups = defaultdict(lambda: [0, 0.0, 0.0])
 for summary in sorted(root.glob("results/operators/*/*/*/run*/summary.json")) + \
         sorted(root.glob("results/fitness_curve/summary.json")):
-    s = json.loads(summary.read_text())
+    s = {**json.loads(summary.read_text()),
+         **json.loads(summary.with_name("timing.json").read_text())}
     neat = s["neat"]
     exp = summary.parts[-5] if "operators" in summary.parts else "fitness_curve"
     if exp == "fitness_curve":

@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-import time
-
 from neatcomp.envs.boxman import BoxmanEnv, base_desired
 from neatcomp.mdp import tabular_model
 from neatcomp.wvf.deep import measure_deep_convergence, render_table
@@ -16,7 +14,6 @@ def run(params) -> dict:
     c = box["convergence"]
     env = BoxmanEnv()
     model = tabular_model(env)
-    start = time.perf_counter()
     conv = measure_deep_convergence(model, render_table(env), base_desired(),
                                     int(c["max_steps"]), int(c["eval_every"]), int(c["seed"]),
                                     box["dqn"], float(c["tolerance"]), progress=True)
@@ -26,7 +23,7 @@ def run(params) -> dict:
                          "within the budget; raise it")
     result = {"env": env.config(), "converged": converged,
               "n_steps": conv.n if converged else int(c["max_steps"]),
-              "seconds": time.perf_counter() - start, "tolerance": float(c["tolerance"]),
+"tolerance": float(c["tolerance"]),
               "dqn": box["dqn"].to_dict(), **conv.to_dict()}
     write_json(convergence_path("boxman"), result)
     return result

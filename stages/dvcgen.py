@@ -209,8 +209,7 @@ def stages(params: dict) -> dict:
     out["paper"] = _stage(
         "paper", "", extra_code=[paths.PAPER / "main.tex", paths.PAPER / "refs.bib"],
         deps=[paths.FIGURES, paths.RESULTS / "stats", paths.claims_json(),
-              paths.RESULTS / "convergence", paths.symbolic_json(), paths.RESULTS / "metrics",
-              paths.timings_dir()],
+              paths.RESULTS / "convergence", paths.symbolic_json(), paths.RESULTS / "metrics"],
         params=sections, outs=[paths.PAPER / "generated", paths.PAPER / "main.pdf"])
     return out
 

@@ -3,8 +3,6 @@ the S13 WVF set, tagged with the checkpoint's hash (S9)."""
 
 from __future__ import annotations
 
-import time
-
 import numpy as np
 
 from neatcomp.envs.boxman import BoxmanEnv
@@ -21,14 +19,12 @@ def run(params, level: float) -> dict:
     summary = {"level": float(level), "seeds": {}}
     for seed in params.boxman["seeds"]:
         ckpt, sha = load_checkpoint(boxman_checkpoint(level, seed))
-        start = time.perf_counter()
         wvf = tabulate_checkpoint(model, images, ckpt, sha, extra_meta={
             "env": env.config(), "optimality": float(level),
             "convergence_steps": ckpt["convergence_steps"]})
-        seconds = time.perf_counter() - start
         wvf.save(wvf_path("boxman", level, seed))
         q = wvf.meta["quality"]["quality"]
-        summary["seeds"][str(seed)] = {"quality": q, "tabulate_seconds": seconds,
+        summary["seeds"][str(seed)] = {"quality": q,
                                        "checkpoint_sha256": sha}
     base = np.array([[v["quality"][t] for t in range(5)] for v in summary["seeds"].values()])
     summary["mean_base_quality"] = float(base.mean())

@@ -4,7 +4,6 @@ checkpoint per seed (round(level * N) steps each; S3 with steps, S9)."""
 from __future__ import annotations
 
 import json
-import time
 
 import pandas as pd
 
@@ -39,7 +38,6 @@ def run(params, level: float, seed: int) -> dict:
     model = tabular_model(env)
     conv = json.loads(convergence_path("boxman").read_text())
     steps = max(1, round(float(level) * int(conv["n_steps"])))
-    start = time.perf_counter()
     ckpt, histories = train_deep_networks(model, render_table(env), set_desired(base_desired()),
                                           steps, seed, params.boxman["dqn"], progress=True)
     ckpt["optimality"] = float(level)
@@ -47,7 +45,7 @@ def run(params, level: float, seed: int) -> dict:
     path = boxman_checkpoint(level, seed)
     sha = save_checkpoint(ckpt, path)
     log_curves(histories, path.with_suffix(".dvclive"))
-    info = {"steps": steps, "seconds": time.perf_counter() - start, "sha256": sha}
+    info = {"steps": steps, "sha256": sha}
     write_json(path.with_suffix(".json"), info)
     return info
 

@@ -119,19 +119,9 @@ def test_train_boxman_and_evaluate(tmp_path, capsys):
 
 
 def _files(folder):
-    """Every file of a run folder but what measures time (summary timings, dvclive
-    timestamps)."""
-    out = {}
-    for f in sorted(folder.rglob("*")):
-        if not f.is_file():
-            continue
-        data = f.read_bytes()
-        if f.name == "summary.json":
-            data = json.dumps({k: v for k, v in json.loads(data).items() if "seconds" not in k})
-        elif f.suffix == ".tsv":
-            data = [line.split(b"\t")[1:] for line in data.splitlines()]
-        out[str(f.relative_to(folder))] = data
-    return out
+    """Every file of a run folder but its cost (timing.json), as bytes."""
+    return {str(f.relative_to(folder)): f.read_bytes() for f in sorted(folder.rglob("*"))
+            if f.is_file() and f.name != "timing.json"}
 
 
 def test_a_killed_learn_operator_resumes_to_the_same_folder(vi9, tmp_path, capsys):

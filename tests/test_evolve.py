@@ -175,7 +175,9 @@ def test_cli_learn_operator_folder(vi9, tmp_path, capsys):
     assert code == 0
     summary = json.loads((out / "summary.json").read_text())
     assert len(summary["genomes"]) == 11 and summary["selected"]
-    assert summary["eval_seconds"] > 0 and summary["neat_seconds"] > 0
+    assert not any("seconds" in k for k in summary)  # the cost is apart from the results
+    timing = json.loads((out / "timing.json").read_text())
+    assert timing["eval_seconds"] > 0 and timing["neat_seconds"] > 0
     for name in ("best_00", "best_09", "final_best"):
         assert (out / "genomes" / f"{name}.pkl").exists()
         assert json.loads((out / "genomes" / f"{name}.json").read_text())["metadata"]
@@ -298,7 +300,7 @@ def test_run_counts_training_steps_and_fine_tuning_starts_from_given_genomes(box
 
 def test_a_resumed_run_folder_equals_an_uninterrupted_one(vi9, tmp_path):
     """learn_and_save killed after a checkpoint and started again: the same genomes, history,
-    selection and dvclive curves as a run that was never stopped (timestamps aside)."""
+    selection and dvclive curves as a run that was never stopped."""
     from neatcomp.evolve import learn_and_save
     from neatcomp.io import dvclive_logger
     from neatcomp.reporters import DvcliveReporter
@@ -315,9 +317,7 @@ def test_a_resumed_run_folder_equals_an_uninterrupted_one(vi9, tmp_path):
 
     def curves(run):
         tsv = sorted((run / "dvclive" / "plots" / "metrics").glob("*.tsv"))
-        # columns: timestamp, step, value
-        return {p.name: [line.split("\t")[1:] for line in p.read_text().splitlines()]
-                for p in tsv}
+        return {p.name: p.read_text().splitlines() for p in tsv}
 
     full, resumed = curves(tmp_path / "full"), curves(part)
     assert full == resumed and len(full["max_fitness.tsv"]) == 1 + 9

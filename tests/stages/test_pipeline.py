@@ -312,22 +312,9 @@ def _kill_stage_after(repo: Path, stage: str, seconds: float):
 
 
 def _run_files(folder: Path) -> dict[str, bytes]:
-    """A NEAT run folder's files, without what measures time (summary timings, dvclive
-    timestamps)."""
-    out = {}
-    for f in sorted(folder.rglob("*")):
-        if not f.is_file() or "checkpoints" in f.parts:
-            continue
-        data = f.read_bytes()
-        if f.name == "summary.json":
-            summary = json.loads(data)
-            data = json.dumps({k: v for k, v in summary.items()
-                               if "seconds" not in k}).encode()
-        elif f.suffix == ".tsv":
-            data = b"\n".join(b"\t".join(line.split(b"\t")[1:])
-                               for line in data.splitlines())
-        out[str(f.relative_to(folder))] = data
-    return out
+    """A NEAT run folder's files but its cost (timing.json), as bytes."""
+    return {str(f.relative_to(folder)): f.read_bytes() for f in sorted(folder.rglob("*"))
+            if f.is_file() and f.name != "timing.json"}
 
 
 @pytest.mark.slow
