@@ -9,6 +9,7 @@ import sys
 import numpy as np
 
 from neatcomp.envs.fourrooms import LAYOUTS, REWARDS
+from neatcomp.hyper import capped_jobs
 from neatcomp.operators.registry import parse_operator
 from neatcomp.wvf.store import load_with_model
 
@@ -24,6 +25,16 @@ def _positive_int(text: str) -> int:
         raise argparse.ArgumentTypeError(f"expected a positive integer, got {text!r}") from err
     if v < 1:
         raise argparse.ArgumentTypeError(f"expected a positive integer, got {text!r}")
+    return v
+
+
+def _nonnegative_int(text: str) -> int:
+    try:
+        v = int(text)
+    except ValueError as err:
+        raise argparse.ArgumentTypeError(f"expected an integer >= 0, got {text!r}") from err
+    if v < 0:
+        raise argparse.ArgumentTypeError(f"expected an integer >= 0, got {text!r}")
     return v
 
 
@@ -90,8 +101,9 @@ def build_parser() -> argparse.ArgumentParser:
     lo.add_argument("--episodes", type=_positive_int, required=True,
                     help="evaluation episodes per fitness evaluation")
     lo.add_argument("--seed", type=int, default=0)
-    lo.add_argument("--n-jobs", type=_positive_int, default=1)
-    lo.add_argument("--checkpoint-every", type=int, default=0,
+    lo.add_argument("--n-jobs", type=_positive_int, default=1,
+                    help="worker processes for fitness (at most the machine's cores)")
+    lo.add_argument("--checkpoint-every", type=_nonnegative_int, default=0,
                     help="write a checkpoint every k generations (0: never); a rerun resumes")
     lo.add_argument("--validation-episodes", type=_positive_int, default=1000)
     lo.add_argument("--neat-params", default=None,
@@ -206,7 +218,7 @@ def cmd_learn_operator(args) -> dict:
     meta = {"wvf": str(args.wvf), "env": wvf.meta.get("env")}
     summary = learn_operator(wvf, model, args.composition, params, args.seed, Path(args.out),
                              episodes=args.episodes, fitness=args.fitness,
-                             sampling=args.sampling, n_jobs=args.n_jobs,
+                             sampling=args.sampling, n_jobs=capped_jobs(args.n_jobs, "--n-jobs"),
                              checkpoint_every=args.checkpoint_every,
                              validation_episodes=args.validation_episodes,
                              progress=not args.no_progress, meta=meta)

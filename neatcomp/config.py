@@ -7,7 +7,6 @@ and what it allows, before any stage does work.
 
 from __future__ import annotations
 
-import os
 from collections.abc import Mapping
 from dataclasses import fields
 from types import SimpleNamespace
@@ -19,12 +18,14 @@ from neatcomp.hyper import (  # noqa: F401  (ParamsError: the error every check 
     DQNConfig,
     NEATParams,
     ParamsError,
+    capped_jobs,
     check_bool,
     check_choice,
     check_float,
     check_int,
     check_keys,
     check_list,
+    check_population,
     fail,
 )
 from neatcomp.tasks import COMPOSITION_TYPES
@@ -143,7 +144,7 @@ class Params:
     def n_jobs(self) -> int:
         """Worker processes for NEAT fitness (``execution.n_jobs``), at most the machine's
         cores. An execution setting: no stage tracks it, results do not depend on it."""
-        return min(int(self._raw["execution"]["n_jobs"]), os.cpu_count() or 1)
+        return capped_jobs(int(self._raw["execution"]["n_jobs"]), "execution.n_jobs")
 
     @property
     def experiments(self) -> Mapping[str, Experiment]:
@@ -251,7 +252,7 @@ def validate_params(p: dict) -> Params:
     check_keys(neat, "neat", known)
     check_int(neat["episodes"], "neat.episodes", 1)
     check_choice(neat["sampling"], "neat.sampling", SAMPLING_MODES)
-    check_int(neat["population"], "neat.population", 2)
+    check_population(neat["population"], "neat.population")
     check_int(neat["generations"], "neat.generations", 1)
     try:
         neat_params = NEATParams.from_dict({k: v for k, v in neat.items()
@@ -313,7 +314,7 @@ def validate_params(p: dict) -> Params:
                                      "episodes", "seed"})
     env_key(fc["env"], "fitness_curve.env")
     check_choice(fc["composition"], "fitness_curve.composition", COMPOSITION_TYPES)
-    check_int(fc["population"], "fitness_curve.population", 2)
+    check_population(fc["population"], "fitness_curve.population")
     check_int(fc["generations"], "fitness_curve.generations", 1)
     check_int(fc["episodes"], "fitness_curve.episodes", 1)
     check_int(fc["seed"], "fitness_curve.seed", 0)
@@ -341,7 +342,7 @@ def _neat_sizes(d, key: str, base: NEATParams) -> tuple[NEATParams, int]:
     if not isinstance(d, dict):
         fail(key, d, "a mapping with population, generations, episodes")
     check_keys(d, key, {"population", "generations", "episodes"})
-    check_int(d["population"], f"{key}.population", 2)
+    check_population(d["population"], f"{key}.population")
     check_int(d["generations"], f"{key}.generations", 1)
     check_int(d["episodes"], f"{key}.episodes", 1)
     merged = {**base.to_dict(), "population": d["population"], "generations": d["generations"]}

@@ -6,7 +6,9 @@ so that the params know no engine.
 from __future__ import annotations
 
 import math
+import os
 from dataclasses import asdict, dataclass, fields
+from pathlib import Path
 
 SUPPORTED_AGGREGATIONS = ("sum", "product", "max", "min", "maxabs", "median", "mean")
 """neat-python aggregations that compiled genomes evaluate (neatcomp.operators.genome)."""
@@ -55,6 +57,45 @@ def check_float(v, key, lo=None, hi=None, lo_open=False, hi_open=False):
         rb = ")" if hi_open else "]"
         fail(key, v, f"a number in {lb}{lo}, {hi}{rb}")
     return v
+
+
+GENOME_BYTES = 20 * 1024
+"""Memory per NEAT genome, as estimated for refusing sizes up front: a fresh genome of ours
+takes about 2.5 KiB (5 KiB at its peak), grown genomes several times that, and a generation
+and its offspring are alive together."""
+
+
+def available_memory() -> int:
+    """Bytes of memory available to new work (MemAvailable; free pages elsewhere)."""
+    try:
+        for line in Path("/proc/meminfo").read_text().splitlines():
+            if line.startswith("MemAvailable:"):
+                return int(line.split()[1]) * 1024
+    except OSError:
+        pass
+    return os.sysconf("SC_AVPHYS_PAGES") * os.sysconf("SC_PAGE_SIZE")
+
+
+def check_population(v, key):
+    """A NEAT population size >= 2 whose estimated memory fits the memory available now."""
+    check_int(v, key, 2)
+    limit = available_memory() // GENOME_BYTES
+    if v > limit:
+        fail(key, v, f"at most {limit} on this machine (an estimated {GENOME_BYTES // 1024} "
+                     f"KiB per genome against {available_memory() / 2**30:.1f} GiB available)")
+    return v
+
+
+def capped_jobs(n_jobs: int, key: str) -> int:
+    """Worker processes: at most the machine's cores (more would only compete for them);
+    says so on stderr when it caps."""
+    import sys
+
+    cores = os.cpu_count() or 1
+    if n_jobs > cores:
+        print(f"note: {key} {n_jobs} capped at this machine's {cores} cores", file=sys.stderr)
+        return cores
+    return n_jobs
 
 
 def check_bool(v, key):
@@ -161,7 +202,7 @@ def validate_neat_params(p: NEATParams) -> None:
     def key(name):
         return f"neat.{name}"
 
-    check_int(p.population, key("population"), 2)
+    check_population(p.population, key("population"))
     check_int(p.generations, key("generations"), 1)
     check_list(p.activations, key("activations"),
                lambda v, k: check_choice(v, k, S4_ACTIVATIONS), unique=True)

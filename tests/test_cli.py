@@ -197,3 +197,33 @@ def test_a_truncated_checkpoint_gives_one_line_naming_it(run_folder, capsys):
                  "--checkpoint-every", "2", "--no-progress", "--out", str(run_folder / "part")])
     err = capsys.readouterr().err
     assert code == 2 and "checkpoint.pkl: not a readable checkpoint" in err, err
+
+
+@pytest.mark.parametrize("argv,needle", [
+    (["--population", "1000000000"], "neat.population: got 1000000000; allowed: at most"),
+    (["--checkpoint-every", "-1"], "--checkpoint-every"),
+])
+def test_learn_operator_refuses_impossible_sizes_before_any_work(vi9, tmp_path, capsys, argv,
+                                                                  needle):
+    _, wvf = vi9
+    wvf.save(tmp_path / "w.npz")
+    args = {"--population": "10", "--checkpoint-every": "0"}
+    args.update(dict(zip(argv[::2], argv[1::2], strict=True)))
+    flat = [x for kv in args.items() for x in kv]
+    try:
+        code = main(["learn-operator", "--wvf", str(tmp_path / "w.npz"), "--composition",
+                     "and", "--generations", "2", "--episodes", "5", "--no-progress",
+                     "--out", str(tmp_path / "run"), *flat])
+    except SystemExit as exit_:  # argparse
+        code = exit_.code
+    assert code == 2 and needle in capsys.readouterr().err
+    assert not (tmp_path / "run").exists()
+
+
+def test_n_jobs_beyond_the_cores_is_capped_with_a_note(vi9, tmp_path, capsys):
+    _, wvf = vi9
+    wvf.save(tmp_path / "w.npz")
+    assert main(["learn-operator", "--wvf", str(tmp_path / "w.npz"), "--composition", "and",
+                 "--generations", "2", "--population", "10", "--episodes", "5", "--n-jobs",
+                 "1000", "--no-progress", "--out", str(tmp_path / "run")]) == 0
+    assert "--n-jobs 1000 capped at this machine's" in capsys.readouterr().err

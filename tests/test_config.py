@@ -91,3 +91,11 @@ def test_compose_validates_before_it_writes(tmp_path, override, needle):
     assert proc.returncode == 2 and needle in proc.stderr, proc.stderr
     assert len(proc.stderr.strip().splitlines()) == 1
     assert not (tmp_path / "params.yaml").exists()
+
+
+def test_a_population_beyond_the_memory_is_refused_naming_the_limit():
+    p = _profile("smoke")
+    p["neat"]["population"] = 1_000_000_000
+    with pytest.raises(ParamsError, match=r"neat.population: got 1000000000; allowed: at most "
+                                          r"\d+ on this machine"):
+        validate_params(p)
