@@ -8,6 +8,7 @@ import argparse
 import atexit
 import json
 import os
+import shutil
 import sys
 from collections.abc import Mapping
 from pathlib import Path
@@ -91,6 +92,14 @@ def main(stage, **options) -> None:
     except (WVFFormatError, RunFolderError) as err:  # a bad input file: one line, exit 2
         print(f"error: {err}", file=sys.stderr)
         raise SystemExit(2) from err
+
+
+def fresh_dir(path: Path) -> Path:
+    """Empty ``path`` before a stage writes its folder output there, so that what a killed
+    earlier attempt left (one seed's network, half a run folder) never mixes with the new
+    output, whoever starts the stage (DVC empties outputs itself)."""
+    shutil.rmtree(path, ignore_errors=True)
+    return path
 
 
 def write_text(path, text: str) -> None:

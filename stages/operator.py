@@ -7,7 +7,7 @@ from __future__ import annotations
 
 from neatcomp.evolve import learn_operator
 from neatcomp.wvf.store import load_with_model
-from stages.common import experiment_wvf_path, main, parse_setting
+from stages.common import experiment_wvf_path, fresh_dir, main, parse_setting
 from stages.paths import operator_dir
 
 
@@ -26,8 +26,9 @@ def learn(params, experiment: str, setting, composition: str, run_id: int) -> di
 
 
 def stage(params, experiment: str, setting: str, composition: str, run: int) -> dict:
-    return learn(params, experiment, parse_setting(params, experiment, setting), composition,
-                 run)
+    value = parse_setting(params, experiment, setting)
+    fresh_dir(operator_dir(experiment, value, composition, run))
+    return learn(params, experiment, value, composition, run)
 
 
 if __name__ == "__main__":

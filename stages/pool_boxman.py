@@ -14,8 +14,8 @@ from neatcomp.evaluate import TIDY_COLUMNS, run_testing_phase
 from neatcomp.operators import fixed_operator
 from neatcomp.operators.registry import learned_candidates
 from neatcomp.wvf.store import load_with_model
-from stages.common import experiment_wvf_path, main, parse_setting, write_text
-from stages.paths import operator_dir, test_csv
+from stages.common import experiment_wvf_path, fresh_dir, main, parse_setting, write_text
+from stages.paths import operator_dir, test_csv, test_dir
 
 
 def run(params, setting) -> list[pd.DataFrame]:
@@ -52,7 +52,9 @@ def run(params, setting) -> list[pd.DataFrame]:
 
 
 def stage(params, setting: str) -> None:
-    run(params, parse_setting(params, "boxman", setting))
+    value = parse_setting(params, "boxman", setting)
+    fresh_dir(test_dir("boxman_pool", value))
+    run(params, value)
 
 
 if __name__ == "__main__":

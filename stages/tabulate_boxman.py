@@ -8,8 +8,8 @@ import numpy as np
 from neatcomp.envs.boxman import BoxmanEnv
 from neatcomp.mdp import tabular_model
 from neatcomp.wvf.deep import load_checkpoint, render_table, tabulate_checkpoint
-from stages.common import main, write_json
-from stages.paths import boxman_checkpoint, boxman_wvf_metrics, wvf_path
+from stages.common import fresh_dir, main, write_json
+from stages.paths import boxman_checkpoint, boxman_wvf_metrics, wvf_level_dir, wvf_path
 
 
 def run(params, level: float) -> dict:
@@ -17,6 +17,7 @@ def run(params, level: float) -> dict:
     model = tabular_model(env)
     images = render_table(env)
     summary = {"level": float(level), "seeds": {}}
+    fresh_dir(wvf_level_dir("boxman", level))
     for seed in params.boxman["seeds"]:
         ckpt, sha = load_checkpoint(boxman_checkpoint(level, seed))
         wvf = tabulate_checkpoint(model, images, ckpt, sha, extra_meta={

@@ -15,8 +15,8 @@ from neatcomp.operators import fixed_operator
 from neatcomp.operators.approx import APPROXIMATIONS, approximation, select_alpha
 from neatcomp.operators.registry import parse_operator
 from neatcomp.wvf.store import load_with_model
-from stages.common import experiment_wvf_path, main, parse_setting, write_text
-from stages.paths import operator_dir, test_csv
+from stages.common import experiment_wvf_path, fresh_dir, main, parse_setting, write_text
+from stages.paths import operator_dir, test_csv, test_dir
 
 
 def run(params, experiment: str, setting, run_id: int) -> pd.DataFrame:
@@ -49,6 +49,7 @@ def run(params, experiment: str, setting, run_id: int) -> pd.DataFrame:
 
 def stage(params, experiment: str, setting: str) -> None:
     value = parse_setting(params, experiment, setting)
+    fresh_dir(test_dir(experiment, value))
     for run_id in params.experiments[experiment].runs:
         run(params, experiment, value, run_id)
 

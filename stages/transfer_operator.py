@@ -8,8 +8,8 @@ from __future__ import annotations
 from neatcomp.evolve import learn_operator
 from neatcomp.runfolder import load_run_genomes
 from neatcomp.wvf.store import load_with_model
-from stages.common import main, transfer_source_dir, transfer_wvf_path
-from stages.paths import transfer_dir
+from stages.common import fresh_dir, main, transfer_source_dir, transfer_wvf_path
+from stages.paths import transfer_dir, transfer_root
 
 
 def run(params, kind: str, run_id: int) -> dict:
@@ -35,6 +35,7 @@ def run(params, kind: str, run_id: int) -> dict:
 
 
 def stage(params, kind: str) -> None:
+    fresh_dir(transfer_root(kind))
     for run_id in params.transfer["runs"]:
         run(params, kind, run_id)
 

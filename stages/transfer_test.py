@@ -21,8 +21,9 @@ from neatcomp.operators import fixed_operator
 from neatcomp.operators.registry import parse_operator
 from neatcomp.transfer import rescaled, value_range
 from neatcomp.wvf.store import load_with_model
-from stages.common import main, transfer_source_dir, transfer_wvf_path, write_text
-from stages.paths import test_csv, transfer_dir
+from stages.common import fresh_dir, main, transfer_source_dir, transfer_wvf_path, write_text
+from stages.paths import test_csv, test_dir, transfer_dir
+from stages.pipeline import TRANSFER
 
 
 def run(params, run_id: int) -> pd.DataFrame:
@@ -55,6 +56,7 @@ def run(params, run_id: int) -> pd.DataFrame:
 
 
 def stage(params) -> None:
+    fresh_dir(test_dir(TRANSFER, params.transfer["level"]))
     for run_id in params.transfer["runs"]:
         run(params, run_id)
 

@@ -6,8 +6,8 @@ import json
 
 from neatcomp.envs import make_env
 from neatcomp.wvf.protocol import train_at_optimality
-from stages.common import main
-from stages.paths import convergence_path, wvf_path
+from stages.common import fresh_dir, main
+from stages.paths import convergence_path, wvf_level_dir, wvf_path
 
 
 def run(params, env: str, level: float, seed: int):
@@ -19,6 +19,7 @@ def run(params, env: str, level: float, seed: int):
 
 
 def stage(params, env: str, level: float) -> None:
+    fresh_dir(wvf_level_dir(env, level))
     for seed in params.wvf[env]["seeds"]:
         run(params, env, level, seed)
 

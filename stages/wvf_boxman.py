@@ -11,8 +11,8 @@ from neatcomp.envs.boxman import BoxmanEnv, base_desired
 from neatcomp.io import dvclive_logger
 from neatcomp.mdp import tabular_model
 from neatcomp.wvf.deep import render_table, save_checkpoint, set_desired, train_deep_networks
-from stages.common import main, write_json
-from stages.paths import boxman_checkpoint, convergence_path
+from stages.common import fresh_dir, main, write_json
+from stages.paths import boxman_checkpoint, boxman_nets_dir, convergence_path
 
 
 def log_curves(histories, path, bin_steps: int = 500) -> None:
@@ -51,6 +51,7 @@ def run(params, level: float, seed: int) -> dict:
 
 
 def stage(params, level: float) -> None:
+    fresh_dir(boxman_nets_dir(level))
     for seed in params.boxman["seeds"]:
         run(params, level, seed)
 

@@ -318,6 +318,15 @@ def _run_files(folder: Path) -> dict[str, bytes]:
 
 
 @pytest.mark.slow
+def test_a_forced_rerun_with_the_same_results_leaves_everything_up_to_date(smoke_repo):
+    """A stage's cost is no result: rerunning stages (their timing records change) makes
+    nothing after them stale, the paper included."""
+    for stage in ("operator_and_optimality@0.3-and-0", "wvf_boxman@0.5", "convergence@fr9"):
+        _sh(_dvc("repro", "-f", "-s", stage), smoke_repo)
+    assert _stale(smoke_repo) == set()
+
+
+@pytest.mark.slow
 def test_a_killed_operator_stage_leaves_no_process_and_reruns_identically(smoke_repo):
     path = smoke_repo / "params.yaml"
     original = path.read_text()
