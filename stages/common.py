@@ -56,10 +56,19 @@ class RecordingMapping(Mapping):
 
 def load_params(path=paths.PARAMS) -> Params:
     """Validated params; a bad key ends the stage with its message and exit status 2."""
-    with open(path) as f:
-        raw = yaml.safe_load(f)
     try:
+        with open(path) as f:
+            raw = yaml.safe_load(f)
         validate_params(raw)
+    except OSError as err:
+        print(f"params error: {path}: cannot read it ({err.strerror}); write it with "
+              "`python -m stages.compose`", file=sys.stderr)
+        raise SystemExit(2) from err
+    except yaml.YAMLError as err:
+        where = getattr(err, "problem_mark", None)
+        line = f" (line {where.line + 1})" if where else ""
+        print(f"params error: {path}: not valid YAML{line}", file=sys.stderr)
+        raise SystemExit(2) from err
     except ParamsError as err:
         print(f"params error: {err}", file=sys.stderr)
         raise SystemExit(2) from err
@@ -119,7 +128,9 @@ def parse_setting(params: Params, experiment: str, text: str):
     try:
         return float(text)
     except ValueError as err:
-        raise SystemExit(f"--setting: {text!r} is not an optimality level (a number)") from err
+        print(f"--setting: got {text!r}; allowed: an optimality level (a number)",
+              file=sys.stderr)
+        raise SystemExit(2) from err
 
 
 def experiment_wvf_path(params: Params, experiment: str, setting, run: int) -> Path:

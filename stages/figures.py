@@ -7,6 +7,7 @@ each is drawn by the ``draw_<name>`` function here that its entry names.
 from __future__ import annotations
 
 import json
+import sys
 
 import numpy as np
 import pandas as pd
@@ -135,7 +136,8 @@ def draw(params, fid: str):
     try:
         fig = declared(fid)
     except KeyError as err:
-        raise SystemExit(str(err.args[0])) from err
+        print(err.args[0], file=sys.stderr)
+        raise SystemExit(2) from err
     return globals()[f"draw_{fig.draw}"](params, fig)
 
 

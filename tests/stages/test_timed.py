@@ -30,7 +30,7 @@ def test_success_writes_the_record(tmp_path):
 def test_failure_passes_the_status_and_writes_nothing(tmp_path):
     (tmp_path / "params.yaml").symlink_to(ROOT / "params.yaml")
     proc = _timed(tmp_path, "figure_F99", "stages.figures", "--figure", "F99")
-    assert proc.returncode != 0
+    assert proc.returncode == 2
     assert "unknown id 'F99'" in proc.stderr
     assert not (tmp_path / "results").exists()
 
