@@ -200,8 +200,11 @@ def _tracked(repo: Path) -> dict[str, set[str]]:
 
 
 def _stale(repo: Path) -> set[str]:
-    out = _sh(_dvc("status", "--json"), repo).stdout
-    return set(json.loads(out or "{}"))
+    """The stages ``dvc status`` lists (in this process: DVC's own API, as the command)."""
+    from dvc.repo import Repo
+
+    with Repo(str(repo)) as dvc_repo:
+        return set(dvc_repo.status())
 
 
 @pytest.mark.slow
@@ -385,9 +388,10 @@ def test_exp_run_of_one_neat_param_reruns_only_what_it_reaches(smoke_repo):
                       "wvf_boxman", "tabulate_boxman"}
     assert {"operator_and_optimality", "test_and_optimality", "stats", "figure_F4",
             "paper"} <= ran
-    # runs with their own sizes do not read neat.generations
-    assert not ran & {"operator_boxman", "transfer_operator_boxman",
-                      "transfer_operator_finetune", "fitness_curve"}
+    # runs with their own sizes do not read neat.generations; fine-tuning starts from the
+    # changed Four Rooms genomes
+    assert not ran & {"operator_boxman", "transfer_operator_boxman", "fitness_curve"}
+    assert "transfer_operator_finetune" in ran
     params = yaml.safe_load((smoke_repo / "params.yaml").read_text())
     assert params["neat"]["generations"] == 4 and params["profile_name"] == "smoke"
 
