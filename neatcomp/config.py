@@ -107,6 +107,137 @@ class _Lazy(Mapping):
         return len(self._thunks)
 
 
+def _key(name: str, convert=None, doc: str = ""):
+    """A typed field of a params view: reads key ``name`` when read."""
+    def get(self):
+        value = self._raw[name]
+        return value if convert is None else convert(value)
+    return property(get, doc=doc)
+
+
+def _list(value) -> list:
+    return list(value)
+
+
+class _View:
+    """A typed, read-only view of one section of the params."""
+
+    def __init__(self, raw: Mapping):
+        self._raw = raw
+
+
+class EnvConfig(_View):
+    """A Four Rooms env config (spec S1)."""
+
+    layout = _key("layout", str, "9x9 or 13x13")
+    reward = _key("reward", lambda v: _plain(v) if isinstance(v, Mapping) else v,
+                  "a reward profile name or {desired, undesired, step}")
+    slip = _key("slip", float, "probability that a move slips")
+
+    def as_config(self) -> dict:
+        """The env's constructor config (neatcomp.envs.make_env); reads every key."""
+        return {"env": "fourrooms", "layout": self.layout, "reward": self.reward,
+                "slip": self.slip}
+
+
+class Convergence(_View):
+    """How N is measured for each learned env config (spec S3)."""
+
+    seed = _key("seed", int)
+    max_episodes = _key("max_episodes", doc="{env: episode budget}")
+    eval_every = _key("eval_every", doc="{env: episodes between checkpoints}")
+
+
+class WVFGrid(_View):
+    """The Q-learned WVF sets of one env config: optimality levels x seeds."""
+
+    levels = _key("levels", _list)
+    seeds = _key("seeds", _list)
+
+
+class Testing(_View):
+    """The testing phase (spec S6)."""
+
+    episodes = _key("episodes", int, "test episodes per run")
+    validation_episodes = _key("validation_episodes", int,
+                               "episodes that choose a run's operator among its genomes")
+
+
+class FitnessCurve(_View):
+    """F2's NEAT run on exact WVFs."""
+
+    env = _key("env", str)
+    composition = _key("composition", str)
+    population = _key("population", int)
+    generations = _key("generations", int)
+    episodes = _key("episodes", int)
+    seed = _key("seed", int)
+
+
+class Policies(_View):
+    """F5: the composition and run whose greedy policies are drawn."""
+
+    experiment = _key("experiment", str)
+    setting = _key("setting")
+    run = _key("run", int)
+    operands = _key("operands", _list, "the base tasks composed, as goal lists")
+
+
+class Symbolic(_View):
+    """F3's gplearn fit."""
+
+    population = _key("population", int)
+    generations = _key("generations", int)
+    points = _key("points", int, "grid points per axis")
+    seed = _key("seed", int)
+
+
+class BoxmanConvergence(_View):
+    """N of the Boxman DQN in environment steps."""
+
+    max_steps = _key("max_steps", int)
+    eval_every = _key("eval_every", int)
+    seed = _key("seed", int)
+    tolerance = _key("tolerance", float)
+    if_not_converged = _key("if_not_converged", str, "error or budget")
+
+
+class Boxman(_View):
+    """The Boxman DQN WVFs (spec S9)."""
+
+    dqn = _key("dqn", lambda d: DQNConfig.from_dict(dict(d)))
+    convergence = _key("convergence", BoxmanConvergence)
+    levels = _key("levels", _list)
+    seeds = _key("seeds", _list)
+
+
+class TransferSource(_View):
+    experiment = _key("experiment", str)
+    setting = _key("setting")
+
+
+class Transfer(_View):
+    """AND from Four Rooms to Boxman (spec S10)."""
+
+    def __init__(self, raw: Mapping, neat: Mapping):
+        super().__init__(raw)
+        self._neat = neat
+
+    source = _key("source", TransferSource)
+    level = _key("level")
+    runs = _key("runs", _list)
+
+    @property
+    def boxman_neat(self) -> tuple[NEATParams, int]:
+        """(NEAT params, episodes) of the runs learned in Boxman."""
+        return _own_neat(self._neat, self._raw["boxman_neat"])
+
+    @property
+    def finetune_neat(self) -> tuple[NEATParams, int]:
+        """(NEAT params, episodes) of the fine-tuning runs."""
+        return _own_neat(self._neat, self._raw["finetune_neat"])
+
+
 class Params:
     """The validated params (see :func:`validate_params`), typed.
 
@@ -119,14 +250,13 @@ class Params:
     def __init__(self, raw: Mapping):
         self._raw = raw
 
-    profile_name = property(lambda self: self._raw["profile_name"])
-    envs = property(lambda self: self._raw["envs"])
-    convergence = property(lambda self: self._raw["convergence"])
-    wvf = property(lambda self: self._raw["wvf"])
-    testing = property(lambda self: self._raw["testing"])
-    fitness_curve = property(lambda self: self._raw["fitness_curve"])
-    policies = property(lambda self: self._raw["policies"])
-    symbolic = property(lambda self: self._raw["symbolic"])
+    profile_name = _key("profile_name", str)
+    convergence = _key("convergence", Convergence)
+    testing = _key("testing", Testing)
+    fitness_curve = _key("fitness_curve", FitnessCurve)
+    policies = _key("policies", Policies)
+    symbolic = _key("symbolic", Symbolic)
+    boxman = _key("boxman", Boxman)
     neat_episodes = property(lambda self: int(self._raw["neat"]["episodes"]))
     neat_sampling = property(lambda self: self._raw["neat"]["sampling"])
 
@@ -134,6 +264,20 @@ class Params:
     def raw(self) -> dict:
         """Every param as a plain dict (reads them all)."""
         return _plain(self._raw)
+
+    @property
+    def envs(self) -> Mapping[str, EnvConfig]:
+        envs = self._raw["envs"]
+        return _Lazy({name: (lambda n=name: EnvConfig(envs[n])) for name in envs})
+
+    def wvf_grid(self, env: str) -> WVFGrid:
+        """The learned WVF sets of env config ``env``."""
+        return WVFGrid(self._raw["wvf"][env])
+
+    @property
+    def wvf_exact(self) -> list[str]:
+        """The env configs with exact value-iteration WVF sets."""
+        return list(self._raw["wvf"]["exact"])
 
     @property
     def neat(self) -> NEATParams:
@@ -152,24 +296,12 @@ class Params:
         return _Lazy({name: (lambda n=name: Experiment(n, exps[n], neat)) for name in exps})
 
     @property
-    def boxman(self) -> Mapping:
-        """dqn (a DQNConfig), convergence, levels, seeds."""
-        b = self._raw["boxman"]
-        return _Lazy({"dqn": lambda: DQNConfig.from_dict(dict(b["dqn"])),
-                      "convergence": lambda: b["convergence"], "levels": lambda: b["levels"],
-                      "seeds": lambda: b["seeds"]})
-
-    @property
-    def transfer(self) -> Mapping:
-        """source, level, runs, and boxman_neat / finetune_neat as (NEATParams, episodes)."""
-        t, neat = self._raw["transfer"], self._raw["neat"]
-        return _Lazy({"source": lambda: t["source"], "level": lambda: t["level"],
-                      "runs": lambda: t["runs"],
-                      "boxman_neat": lambda: _own_neat(neat, t["boxman_neat"]),
-                      "finetune_neat": lambda: _own_neat(neat, t["finetune_neat"])})
+    def transfer(self) -> Transfer:
+        return Transfer(self._raw["transfer"], self._raw["neat"])
 
     def env_config(self, key: str) -> dict:
-        return {"env": "fourrooms", **self.envs[key]}
+        """The constructor config of env config ``key``."""
+        return self.envs[key].as_config()
 
     def neat_for(self, experiment: str) -> tuple[NEATParams, int]:
         """(NEAT params, evaluation episodes) of an experiment: its own sizes where given."""

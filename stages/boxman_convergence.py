@@ -11,20 +11,18 @@ from stages.paths import convergence_path
 
 def run(params) -> dict:
     box = params.boxman
-    c = box["convergence"]
+    c, dqn = box.convergence, box.dqn
     env = BoxmanEnv()
     model = tabular_model(env)
-    conv = measure_deep_convergence(model, render_table(env), base_desired(),
-                                    int(c["max_steps"]), int(c["eval_every"]), int(c["seed"]),
-                                    box["dqn"], float(c["tolerance"]), progress=True)
+    conv = measure_deep_convergence(model, render_table(env), base_desired(), c.max_steps,
+                                    c.eval_every, c.seed, dqn, c.tolerance, progress=True)
     converged = conv.n >= 0
-    if not converged and c["if_not_converged"] == "error":
+    if not converged and c.if_not_converged == "error":
         raise SystemExit("boxman.convergence.max_steps: some base task did not converge "
                          "within the budget; raise it")
     result = {"env": env.config(), "converged": converged,
-              "n_steps": conv.n if converged else int(c["max_steps"]),
-"tolerance": float(c["tolerance"]),
-              "dqn": box["dqn"].to_dict(), **conv.to_dict()}
+              "n_steps": conv.n if converged else c.max_steps, "tolerance": c.tolerance,
+              "dqn": dqn.to_dict(), **conv.to_dict()}
     write_json(convergence_path("boxman"), result)
     return result
 

@@ -140,11 +140,11 @@ def experiment_wvf_path(params: Params, experiment: str, setting, run: int) -> P
 
 def transfer_wvf_path(params: Params, run: int) -> Path:
     """The Boxman WVF set transfer run ``run`` works on."""
-    seeds = params.boxman["seeds"]
-    return paths.wvf_path("boxman", params.transfer["level"], seeds[run % len(seeds)])
+    seeds = params.boxman.seeds
+    return paths.wvf_path("boxman", params.transfer.level, seeds[run % len(seeds)])
 
 
 def transfer_source_dir(params: Params, run: int) -> Path:
     """The Four Rooms AND run folder transfer run ``run`` takes its operators from."""
-    src = params.transfer["source"]
-    return paths.operator_dir(src["experiment"], src["setting"], "and", run)
+    src = params.transfer.source
+    return paths.operator_dir(src.experiment, src.setting, "and", run)

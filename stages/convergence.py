@@ -11,8 +11,8 @@ from stages.paths import convergence_path
 def run(params, env: str) -> dict:
     cfg = params.env_config(env)
     conv_p = params.convergence
-    conv = convergence_count(make_env(cfg), conv_p["max_episodes"][env],
-                             conv_p["eval_every"][env], conv_p["seed"])
+    conv = convergence_count(make_env(cfg), conv_p.max_episodes[env], conv_p.eval_every[env],
+                             conv_p.seed)
     if conv.n < 0:
         raise SystemExit(f"convergence.max_episodes.{env}: some base task did not converge "
                          "within the budget; raise it")

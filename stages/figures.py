@@ -40,8 +40,8 @@ def draw_F1(params, fig):
 def draw_F2(params, fig):
     hist = pd.read_csv(paths.fitness_curve_dir() / "history.csv")
     fc = params.fitness_curve
-    return F.fitness_curve(hist, f"NEAT, {fc['composition'].upper()} on exact 9x9 WVFs "
-                                 f"(population {fc['population']}, {fc['episodes']} "
+    return F.fitness_curve(hist, f"NEAT, {fc.composition.upper()} on exact 9x9 WVFs "
+                                 f"(population {fc.population}, {fc.episodes} "
                                  "episodes per evaluation)")
 
 
@@ -115,10 +115,10 @@ def draw_F11(params, fig):
 def draw_F12(params, fig):
     tidy, stats = _table("transfer")
     t = params.transfer
-    src = t["source"]
-    return F.source_bars(tidy, stats, f"AND in Boxman ({round(100 * float(t['level']))}% "
-                         f"WVFs) by source, {len(t['runs'])} runs, 95% CI;\nFour Rooms "
-                         f"operators from {src['experiment']} at {src['setting']}; markers "
+    src = t.source
+    return F.source_bars(tidy, stats, f"AND in Boxman ({round(100 * float(t.level))}% "
+                         f"WVFs) by source, {len(t.runs)} runs, 95% CI;\nFour Rooms "
+                         f"operators from {src.experiment} at {src.setting}; markers "
                          "vs min")
 
 
@@ -143,12 +143,12 @@ def draw(params, fid: str):
 
 def draw_F5(params, fig):
     pol = params.policies
-    name, setting, run_id = pol["experiment"], pol["setting"], pol["run"]
+    name, setting, run_id = pol.experiment, pol.setting, pol.run
     wvf, model = load_with_model(experiment_wvf_path(params, name, setting, run_id))
     exact, _ = load_with_model(paths.exact_wvf_path(params.experiments[name].env))
     comps = wvf.compositions("and")
     base = [tuple(np.flatnonzero(wvf.desired[r])) for r in range(len(wvf.desired))]
-    want = tuple(base.index(tuple(o)) for o in pol["operands"])
+    want = tuple(base.index(tuple(o)) for o in pol.operands)
     k = [tuple(o) for o in comps.operands].index(want)
     target = int(np.flatnonzero(comps.target[k])[0])
     learned = parse_operator(str(paths.operator_dir(name, setting, "and", run_id)), "and")
@@ -169,7 +169,7 @@ def draw_F5(params, fig):
     from neatcomp.envs import make_env
 
     world = make_env(wvf.meta["env"]).world
-    ops = " AND ".join("(" + " OR ".join(f"G{g + 1}" for g in o) + ")" for o in pol["operands"])
+    ops = " AND ".join("(" + " OR ".join(f"G{g + 1}" for g in o) + ")" for o in pol.operands)
     fig, df = F.policy_panels(world, model.goals, target, panels, stuck,
                               f"{ops} = G{target + 1}: greedy policies (run {run_id})")
     df["stuck_states"] = df["panel"].map(dict(zip([p[0] for p in panels], stuck, strict=True)))

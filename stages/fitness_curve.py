@@ -11,13 +11,13 @@ from stages.paths import exact_wvf_path, fitness_curve_dir
 
 def run(params) -> dict:
     fc = params.fitness_curve
-    path = exact_wvf_path(fc["env"])
+    path = exact_wvf_path(fc.env)
     wvf, model = load_with_model(path)
     neat, episodes = params.fitness_curve_neat()
-    return learn_operator(wvf, model, fc["composition"], neat, fc["seed"], fitness_curve_dir(),
+    return learn_operator(wvf, model, fc.composition, neat, fc.seed, fitness_curve_dir(),
                           episodes=episodes, sampling=params.neat_sampling,
                           n_jobs=params.n_jobs,
-                          validation_episodes=params.testing["validation_episodes"],
+                          validation_episodes=params.testing.validation_episodes,
                           meta={"wvf": str(path), "env": wvf.meta.get("env")})
 
 

@@ -22,7 +22,7 @@ def learn(params, experiment: str, setting, composition: str, run_id: int) -> di
                           operator_dir(experiment, setting, composition, run_id),
                           episodes=episodes, fitness=exp.fitness, sampling=params.neat_sampling,
                           n_jobs=params.n_jobs,
-                          validation_episodes=params.testing["validation_episodes"], meta=meta)
+                          validation_episodes=params.testing.validation_episodes, meta=meta)
 
 
 def stage(params, experiment: str, setting: str, composition: str, run: int) -> dict:

@@ -38,7 +38,7 @@ def run(params, setting) -> list[pd.DataFrame]:
             out = run_testing_phase(model, wvf.q, wvf.compositions(comp), wvf.bounds,
                                     {"fixed": fixed_operator(comp), "learned": genomes[r][name]},
                                     seed=r,
-                                    n_episodes=params.testing["episodes"],
+                                    n_episodes=params.testing.episodes,
                                     experiment="boxman_pool", setting=str(setting), run=k)
             rows[k] += out + [{"experiment": "boxman_pool", "setting": str(setting),
                                "operator": "learned", "composition": comp, "run": k,

@@ -29,7 +29,7 @@ def design(params, experiment: str) -> tuple[list, list, str]:
     """(settings, runs, metric) of an experiment; ``transfer`` is S10's AND in Boxman."""
     if experiment == "transfer":
         t = params.transfer
-        return [t["level"]], t["runs"], "mean_return"
+        return [t.level], t.runs, "mean_return"
     if experiment == "boxman_pool":
         exp = params.experiments["boxman"]
         return exp.settings, list(range(exp.pool or 10)), "mean_return"

@@ -18,7 +18,7 @@ def run(params, level: float) -> dict:
     images = render_table(env)
     summary = {"level": float(level), "seeds": {}}
     fresh_dir(wvf_level_dir("boxman", level))
-    for seed in params.boxman["seeds"]:
+    for seed in params.boxman.seeds:
         ckpt, sha = load_checkpoint(boxman_checkpoint(level, seed))
         wvf = tabulate_checkpoint(model, images, ckpt, sha, extra_meta={
             "env": env.config(), "optimality": float(level),

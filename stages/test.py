@@ -37,7 +37,7 @@ def run(params, experiment: str, setting, run_id: int) -> pd.DataFrame:
                 alphas[name], _ = select_alpha(problem, name)
                 ops[name] = approximation(name, alphas[name])
         rows += run_testing_phase(model, wvf.q, comps, wvf.bounds, ops, seed=run_id,
-                                  n_episodes=params.testing["episodes"], experiment=experiment,
+                                  n_episodes=params.testing.episodes, experiment=experiment,
                                   setting=str(setting), run=run_id)
         rows += [{"experiment": experiment, "setting": str(setting), "operator": name,
                   "composition": comp, "run": run_id, "metric": "alpha", "value": a}

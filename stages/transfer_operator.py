@@ -18,7 +18,7 @@ def run(params, kind: str, run_id: int) -> dict:
         raise SystemExit(f"--kind: {kind!r} not one of ['boxman', 'finetune']")
     path = transfer_wvf_path(params, run_id)
     wvf, model = load_with_model(path)
-    neat_params, episodes = t["boxman_neat"] if kind == "boxman" else t["finetune_neat"]
+    neat_params, episodes = t.boxman_neat if kind == "boxman" else t.finetune_neat
     seeds = None
     meta = {"experiment": "transfer", "kind": kind, "run": run_id, "wvf": str(path),
             "env": wvf.meta.get("env")}
@@ -30,13 +30,13 @@ def run(params, kind: str, run_id: int) -> dict:
     return learn_operator(wvf, model, "and", neat_params, run_id, transfer_dir(kind, run_id),
                           episodes=episodes, sampling=params.neat_sampling,
                           n_jobs=params.n_jobs,
-                          validation_episodes=params.testing["validation_episodes"], meta=meta,
+                          validation_episodes=params.testing.validation_episodes, meta=meta,
                           initial_genomes=seeds)
 
 
 def stage(params, kind: str) -> None:
     fresh_dir(transfer_root(kind))
-    for run_id in params.transfer["runs"]:
+    for run_id in params.transfer.runs:
         run(params, kind, run_id)
 
 

@@ -38,9 +38,9 @@ def run(params, run_id: int) -> pd.DataFrame:
            "zero_shot_scaled": rescaled(zero, value_range(fr_model), value_range(model)),
            "boxman": parse_operator(str(transfer_dir("boxman", run_id)), "and"),
            "finetune": parse_operator(str(transfer_dir("finetune", run_id)), "and")}
-    level = str(t["level"])
+    level = str(t.level)
     rows = run_testing_phase(model, wvf.q, wvf.compositions("and"), wvf.bounds, ops,
-                             seed=run_id, n_episodes=params.testing["episodes"],
+                             seed=run_id, n_episodes=params.testing.episodes,
                              experiment="transfer", setting=level, run=run_id)
     for name in ops:
         steps = 0
@@ -56,8 +56,8 @@ def run(params, run_id: int) -> pd.DataFrame:
 
 
 def stage(params) -> None:
-    fresh_dir(test_dir(TRANSFER, params.transfer["level"]))
-    for run_id in params.transfer["runs"]:
+    fresh_dir(test_dir(TRANSFER, params.transfer.level))
+    for run_id in params.transfer.runs:
         run(params, run_id)
 
 

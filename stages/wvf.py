@@ -20,7 +20,7 @@ def run(params, env: str, level: float, seed: int):
 
 def stage(params, env: str, level: float) -> None:
     fresh_dir(wvf_level_dir(env, level))
-    for seed in params.wvf[env]["seeds"]:
+    for seed in params.wvf_grid(env).seeds:
         run(params, env, level, seed)
 
 

@@ -39,7 +39,7 @@ def run(params, level: float, seed: int) -> dict:
     conv = json.loads(convergence_path("boxman").read_text())
     steps = max(1, round(float(level) * int(conv["n_steps"])))
     ckpt, histories = train_deep_networks(model, render_table(env), set_desired(base_desired()),
-                                          steps, seed, params.boxman["dqn"], progress=True)
+                                          steps, seed, params.boxman.dqn, progress=True)
     ckpt["optimality"] = float(level)
     ckpt["convergence_steps"] = int(conv["n_steps"])
     path = boxman_checkpoint(level, seed)
@@ -52,7 +52,7 @@ def run(params, level: float, seed: int) -> dict:
 
 def stage(params, level: float) -> None:
     fresh_dir(boxman_nets_dir(level))
-    for seed in params.boxman["seeds"]:
+    for seed in params.boxman.seeds:
         run(params, level, seed)
 
 

@@ -19,7 +19,7 @@ def _profile(name: str) -> dict:
 @pytest.mark.parametrize("profile", ["smoke", "default", "paper"])
 def test_profiles_validate(profile):
     p = validate_params(_profile(profile))
-    assert p.boxman["levels"] and p.boxman["dqn"].batch_size >= 1
+    assert p.boxman.levels and p.boxman.dqn.batch_size >= 1 and p.testing.episodes >= 1
     assert p.neat_for("boxman")[0].population == _profile(profile)["experiments"]["boxman"][
         "neat"]["population"]
 
