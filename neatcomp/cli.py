@@ -76,7 +76,8 @@ def build_parser() -> argparse.ArgumentParser:
                     help="use this N instead of measuring it")
     tw.add_argument("--convergence-seed", type=int, default=0)
     tw.add_argument("--max-episodes", type=_positive_int, default=None,
-                    help="budget of the convergence measurement (default 10000; 40000 on 13x13)")
+                    help="budget of the convergence measurement (default: "
+                         "neatcomp.wvf.defaults.CONVERGENCE_BUDGETS, 10000 on 9x9)")
     tw.add_argument("--eval-every", type=_positive_int, default=None,
                     help="checkpoint spacing of the convergence measurement (default 50; 500 "
                          "on 13x13; 1000 steps in Boxman)")
@@ -140,15 +141,16 @@ def cmd_train_wvf(args) -> dict:
     if args.env == "boxman":
         return cmd_train_wvf_boxman(args)
     from neatcomp.envs import make_env
+    from neatcomp.wvf.defaults import CONVERGENCE_BUDGETS
     from neatcomp.wvf.protocol import convergence_count, train_at_optimality
 
     env = make_env({"env": args.env, "layout": args.layout, "reward": args.reward,
                     "slip": args.slip})
-    big = args.layout == "13x13"
+    budget, every = CONVERGENCE_BUDGETS[args.layout]
     n = args.convergence_episodes
     if n is None:
-        conv = convergence_count(env, args.max_episodes or (40_000 if big else 10_000),
-                                 args.eval_every or (500 if big else 50), args.convergence_seed)
+        conv = convergence_count(env, args.max_episodes or budget, args.eval_every or every,
+                                 args.convergence_seed)
         if conv.n < 0:
             raise CLIError("convergence: some base task did not converge within the budget; "
                            "raise --max-episodes")

@@ -27,3 +27,8 @@ def qlearning_defaults(slip: float) -> QLearningConfig:
 
 def tolerance_default(slip: float) -> float:
     return TOLERANCE_DETERMINISTIC if slip == 0 else TOLERANCE_STOCHASTIC
+
+
+CONVERGENCE_BUDGETS = {"9x9": (10_000, 50), "13x13": (40_000, 500)}
+"""(episode budget, episodes between checkpoints) of a convergence measurement per layout:
+the command line's defaults (the pipeline takes its own from params, `convergence`)."""
