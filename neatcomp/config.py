@@ -386,11 +386,7 @@ def validate_params(p: dict) -> Params:
     check_choice(neat["sampling"], "neat.sampling", SAMPLING_MODES)
     check_population(neat["population"], "neat.population")
     check_int(neat["generations"], "neat.generations", 1)
-    try:
-        neat_params = NEATParams.from_dict({k: v for k, v in neat.items()
-                                            if k not in NEAT_RUN_KEYS})
-    except ValueError as err:
-        raise ParamsError(str(err)) from err
+    NEATParams.from_dict({k: v for k, v in neat.items() if k not in NEAT_RUN_KEYS})
 
     execution = p["execution"]
     check_keys(execution, "execution", {"n_jobs"})
@@ -432,7 +428,7 @@ def validate_params(p: dict) -> Params:
         check_choice(e["fitness"], f"{k}.fitness", FITNESS_KINDS)
         check_bool(e["approximations"], f"{k}.approximations")
         if "neat" in e:
-            _neat_sizes(e["neat"], f"{k}.neat", neat_params)
+            _check_sizes(e["neat"], f"{k}.neat")
         if "pool" in e:
             if env != "boxman":
                 fail(f"{k}.pool", e["pool"], "only for the Boxman experiment")
@@ -465,23 +461,22 @@ def validate_params(p: dict) -> Params:
     check_int(sym["seed"], "symbolic.seed", 0)
     if not isinstance(p["profile_name"], str):
         fail("profile_name", p["profile_name"], "a string")
-    _transfer(p["transfer"], exps, box, neat_params)
+    _transfer(p["transfer"], exps, box)
     return Params(p)
 
 
-def _neat_sizes(d, key: str, base: NEATParams) -> tuple[NEATParams, int]:
-    """A run size {population, generations, episodes} on top of the global NEAT params."""
+def _check_sizes(d, key: str) -> None:
+    """A run's own sizes {population, generations, episodes} (on the global NEAT
+    hyperparameters, which are checked with the ``neat`` section)."""
     if not isinstance(d, dict):
         fail(key, d, "a mapping with population, generations, episodes")
     check_keys(d, key, {"population", "generations", "episodes"})
     check_population(d["population"], f"{key}.population")
     check_int(d["generations"], f"{key}.generations", 1)
     check_int(d["episodes"], f"{key}.episodes", 1)
-    merged = {**base.to_dict(), "population": d["population"], "generations": d["generations"]}
-    return NEATParams.from_dict(merged), int(d["episodes"])
 
 
-def _transfer(t: dict, exps: dict, box: dict, base: NEATParams) -> dict:
+def _transfer(t: dict, exps: dict, box: dict) -> None:
     """Transfer of AND from Four Rooms to Boxman (S10): sources, level, runs, run sizes."""
     check_keys(t, "transfer", {"source", "level", "runs", "boxman_neat", "finetune_neat"})
     src = t["source"]
@@ -497,10 +492,8 @@ def _transfer(t: dict, exps: dict, box: dict, base: NEATParams) -> dict:
                       unique=True)
     if len(runs) < 2:
         fail("transfer.runs", t["runs"], "at least two runs (statistics need them)")
-    learn = _neat_sizes(t["boxman_neat"], "transfer.boxman_neat", base)
-    tune = _neat_sizes(t["finetune_neat"], "transfer.finetune_neat", base)
-    return {"source": dict(src), "level": t["level"], "runs": runs, "boxman_neat": learn,
-            "finetune_neat": tune}
+    _check_sizes(t["boxman_neat"], "transfer.boxman_neat")
+    _check_sizes(t["finetune_neat"], "transfer.finetune_neat")
 
 
 def _boxman(b: dict) -> dict:
