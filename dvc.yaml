@@ -1200,7 +1200,7 @@ stages:
       - stages/paths.py
       - stages/shape.py
       - stages/stats.py
-      - results/tests
+      - results/tests/${item}
       params:
       - experiments.${item}.settings
       - experiments.${item}.runs
@@ -1235,7 +1235,7 @@ stages:
     - stages/paths.py
     - stages/shape.py
     - stages/stats.py
-    - results/tests
+    - results/tests/boxman_pool
     params:
     - experiments.boxman.settings
     - experiments.boxman.pool
@@ -1269,7 +1269,7 @@ stages:
     - stages/paths.py
     - stages/shape.py
     - stages/stats.py
-    - results/tests
+    - results/tests/transfer
     params:
     - transfer.level
     - transfer.runs

@@ -153,8 +153,8 @@ def stages(params: dict) -> dict:
         params=["testing.episodes", f"{box}.axis", f"{box}.env", f"{box}.compositions",
                 f"{box}.runs", f"{box}.pool"],
         outs=[paths.test_dir(POOL, "${item}")]))
-    src = paths.operator_dir("${transfer.source.experiment}", "${transfer.source.setting}",
-                             "and", "").parent
+    src = paths.operator_setting_dir("${transfer.source.experiment}",
+                                     "${transfer.source.setting}") / "and"
     transfer_wvfs = paths.wvf_level_dir("boxman", "${transfer.level}")
     for kind in ("boxman", "finetune"):
         out[f"transfer_operator_{kind}"] = _stage(
@@ -169,9 +169,9 @@ def stages(params: dict) -> dict:
         deps=[transfer_wvfs, paths.transfer_root("boxman"), paths.transfer_root("finetune"), src],
         params=["testing.episodes", "transfer.runs", "transfer.level", "transfer.source",
                 "boxman.seeds"],
-        outs=[paths.test_dir(TRANSFER, "${transfer.level}").parent])
+        outs=[paths.tests_root(TRANSFER)])
     out["stats"] = _foreach(list(params["experiments"]), _stage(
-        "stats", "--experiment ${item}", deps=[paths.test_dir("${item}", "").parent],
+        "stats", "--experiment ${item}", deps=[paths.tests_root("${item}")],
         params=["experiments.${item}.settings", "experiments.${item}.runs",
                 "experiments.${item}.fitness"],
         outs=[paths.stats_csv("${item}"), paths.stats_tests_csv("${item}")],
@@ -179,7 +179,7 @@ def stages(params: dict) -> dict:
     for view, keys in ((POOL, [f"{box}.settings", f"{box}.pool"]),
                        (TRANSFER, ["transfer.level", "transfer.runs"])):
         out[f"stats_{view}"] = _stage(
-            "stats", f"--experiment {view}", deps=[paths.test_dir(view, "").parent],
+            "stats", f"--experiment {view}", deps=[paths.tests_root(view)],
             params=keys, outs=[paths.stats_csv(view), paths.stats_tests_csv(view)],
             metrics=[paths.metrics_json(view)])
     fc = paths.fitness_curve_dir()

@@ -51,8 +51,13 @@ def operator_dir(experiment: str, setting, composition: str, run) -> Path:
     return operator_setting_dir(experiment, setting) / composition / f"run{run}"
 
 
+def tests_root(experiment: str) -> Path:
+    """Every test CSV of an experiment (or statistics view), all settings."""
+    return RESULTS / "tests" / experiment
+
+
 def test_dir(experiment: str, setting) -> Path:
-    return RESULTS / "tests" / experiment / str(setting)
+    return tests_root(experiment) / str(setting)
 
 
 def test_csv(experiment: str, setting, run) -> Path:

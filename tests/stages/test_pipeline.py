@@ -482,3 +482,20 @@ def test_params_yaml_is_the_default_profile():
         from neatcomp.config import validate_params
 
         validate_params(compose([f"profile={profile}"], REPO / "conf"))
+
+
+def test_each_experiments_statistics_depend_on_its_own_stages_only():
+    """A dependency on a folder wider than a stage's own inputs (results/tests instead of
+    results/tests/EXP) would make every experiment's statistics stale with any other."""
+    import networkx as nx
+    from dvc.repo import Repo
+
+    graph = Repo(str(REPO)).index.graph
+    by_name = {s.addressing: s for s in graph.nodes}
+    experiments = yaml.safe_load((REPO / "params.yaml").read_text())["experiments"]
+    for name in experiments:
+        upstream = {s.addressing for s in nx.descendants(graph, by_name[f"stats@{name}"])}
+        foreign = {u for u in upstream if u.startswith(("operator_", "test_", "stats", "pool"))
+                   and not u.startswith((f"operator_{name}@", f"test_{name}@"))}
+        assert not foreign, (name, sorted(foreign)[:5])
+        assert {u.split("@")[0] for u in upstream} >= {f"operator_{name}", f"test_{name}"}
