@@ -1152,7 +1152,6 @@ stages:
     - stages/__init__.py
     - stages/common.py
     - stages/paths.py
-    - stages/pipeline.py
     - stages/shape.py
     - stages/transfer_test.py
     - results/wvf/boxman/p${transfer.level}

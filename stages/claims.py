@@ -80,7 +80,7 @@ def _finetune_claims() -> list[dict]:
     steps = tidy[tidy.metric == "env_steps"].pivot_table(index="run", columns="operator",
                                                          values="value")
     res = compare(ret["finetune"].to_numpy(), ret["boxman"].to_numpy(), paired=True)
-    base = {"section": "5.4", "figure": "F12", "experiment": "transfer",
+    base = {"section": "5.4", "figure": "F12", "experiment": TRANSFER,
             "setting": str(tidy.setting.iloc[0]), "composition": "and", "operator": "finetune",
             "n_runs": len(ret)}
     equal = res["diff_ci"][0] <= 0.0 <= res["diff_ci"][1]

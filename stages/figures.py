@@ -19,6 +19,7 @@ from neatcomp.operators.registry import learned_candidates, parse_operator
 from neatcomp.wvf.store import WVFSet, load_with_model
 from stages import paths
 from stages.common import experiment_wvf_path, main, write_text
+from stages.paths import POOL, TRANSFER
 from stages.pipeline import figure as declared
 
 
@@ -92,7 +93,7 @@ def draw_F10(params, fig):
 
 def draw_F11(params, fig):
     tidy, stats = _table("boxman")
-    pool, pool_stats = _table("boxman_pool")
+    pool, pool_stats = _table(POOL)
     # The pooled genomes come mostly from the run whose WVFs validate best, so their
     # fixed-operator pairs are drawn too: "fixed_pool" is min / max / negation on the
     # same runs as the pooled operators.
@@ -113,7 +114,7 @@ def draw_F11(params, fig):
 
 
 def draw_F12(params, fig):
-    tidy, stats = _table("transfer")
+    tidy, stats = _table(TRANSFER)
     t = params.transfer
     src = t.source
     return F.source_bars(tidy, stats, f"AND in Boxman ({round(100 * float(t.level))}% "

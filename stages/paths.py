@@ -9,6 +9,12 @@ from __future__ import annotations
 
 from pathlib import Path
 
+# Statistics views that are not experiments of params (each has its own stage and folders).
+POOL = "boxman_pool"
+"""The thesis' pooled Boxman view: best stored genomes of all runs (F11)."""
+TRANSFER = "transfer"
+"""AND in Boxman by source (S10, F12)."""
+
 RESULTS = Path("results")
 FIGURES = Path("figures")
 PAPER = Path("paper")

@@ -13,11 +13,7 @@ from pathlib import Path
 
 from stages import paths
 
-# Statistics views that are not experiments of params: each has its own stage.
-POOL = "boxman_pool"
-"""The thesis' pooled Boxman view: best stored genomes of all runs (F11)."""
-TRANSFER = "transfer"
-"""AND in Boxman by source (S10, F12)."""
+POOL, TRANSFER = paths.POOL, paths.TRANSFER
 
 
 @dataclass(frozen=True)

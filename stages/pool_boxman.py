@@ -15,7 +15,7 @@ from neatcomp.operators import fixed_operator
 from neatcomp.operators.registry import learned_candidates
 from neatcomp.wvf.store import load_with_model
 from stages.common import experiment_wvf_path, fresh_dir, main, parse_setting, write_text
-from stages.paths import operator_dir, test_csv, test_dir
+from stages.paths import POOL, operator_dir, test_csv, test_dir
 
 
 def run(params, setting) -> list[pd.DataFrame]:
@@ -39,21 +39,21 @@ def run(params, setting) -> list[pd.DataFrame]:
                                     {"fixed": fixed_operator(comp), "learned": genomes[r][name]},
                                     seed=r,
                                     n_episodes=params.testing.episodes,
-                                    experiment="boxman_pool", setting=str(setting), run=k)
-            rows[k] += out + [{"experiment": "boxman_pool", "setting": str(setting),
+                                    experiment=POOL, setting=str(setting), run=k)
+            rows[k] += out + [{"experiment": POOL, "setting": str(setting),
                                "operator": "learned", "composition": comp, "run": k,
                                "metric": "source_run", "value": r}]
     frames = []
     for k, rs in rows.items():
         df = pd.DataFrame(rs, columns=list(TIDY_COLUMNS))
-        write_text(test_csv("boxman_pool", setting, k), df.to_csv(index=False))
+        write_text(test_csv(POOL, setting, k), df.to_csv(index=False))
         frames.append(df)
     return frames
 
 
 def stage(params, setting: str) -> None:
     value = parse_setting(params, "boxman", setting)
-    fresh_dir(test_dir("boxman_pool", value))
+    fresh_dir(test_dir(POOL, value))
     run(params, value)
 
 

@@ -18,7 +18,7 @@ import pandas as pd
 
 from neatcomp.stats import compare, holm, mean_ci
 from stages.common import main, write_json, write_text
-from stages.paths import metrics_json, stats_csv, stats_tests_csv, test_csv
+from stages.paths import POOL, TRANSFER, metrics_json, stats_csv, stats_tests_csv, test_csv
 
 
 def metric_of(exp) -> str:
@@ -27,10 +27,10 @@ def metric_of(exp) -> str:
 
 def design(params, experiment: str) -> tuple[list, list, str]:
     """(settings, runs, metric) of an experiment; ``transfer`` is S10's AND in Boxman."""
-    if experiment == "transfer":
+    if experiment == TRANSFER:
         t = params.transfer
         return [t.level], t.runs, "mean_return"
-    if experiment == "boxman_pool":
+    if experiment == POOL:
         exp = params.experiments["boxman"]
         return exp.settings, list(range(exp.pool or 10)), "mean_return"
     exp = params.experiments[experiment]

@@ -9,7 +9,7 @@ from neatcomp.evolve import learn_operator
 from neatcomp.runfolder import load_run_genomes
 from neatcomp.wvf.store import load_with_model
 from stages.common import fresh_dir, main, transfer_source_dir, transfer_wvf_path
-from stages.paths import transfer_dir, transfer_root
+from stages.paths import TRANSFER, transfer_dir, transfer_root
 
 
 def run(params, kind: str, run_id: int) -> dict:
@@ -20,7 +20,7 @@ def run(params, kind: str, run_id: int) -> dict:
     wvf, model = load_with_model(path)
     neat_params, episodes = t.boxman_neat if kind == "boxman" else t.finetune_neat
     seeds = None
-    meta = {"experiment": "transfer", "kind": kind, "run": run_id, "wvf": str(path),
+    meta = {"experiment": TRANSFER, "kind": kind, "run": run_id, "wvf": str(path),
             "env": wvf.meta.get("env")}
     if kind == "finetune":
         src = transfer_source_dir(params, run_id)

@@ -22,8 +22,7 @@ from neatcomp.operators.registry import parse_operator
 from neatcomp.transfer import rescaled, value_range
 from neatcomp.wvf.store import load_with_model
 from stages.common import fresh_dir, main, transfer_source_dir, transfer_wvf_path, write_text
-from stages.paths import test_csv, test_dir, transfer_dir
-from stages.pipeline import TRANSFER
+from stages.paths import TRANSFER, test_csv, test_dir, transfer_dir
 
 
 def run(params, run_id: int) -> pd.DataFrame:
@@ -41,17 +40,17 @@ def run(params, run_id: int) -> pd.DataFrame:
     level = str(t.level)
     rows = run_testing_phase(model, wvf.q, wvf.compositions("and"), wvf.bounds, ops,
                              seed=run_id, n_episodes=params.testing.episodes,
-                             experiment="transfer", setting=level, run=run_id)
+                             experiment=TRANSFER, setting=level, run=run_id)
     for name in ops:
         steps = 0
         if name in ("boxman", "finetune"):
             summary = json.loads((transfer_dir(name, run_id) / "summary.json").read_text())
             steps = int(summary["env_steps"])
-        rows.append({"experiment": "transfer", "setting": level, "operator": name,
+        rows.append({"experiment": TRANSFER, "setting": level, "operator": name,
                      "composition": "and", "run": run_id, "metric": "env_steps",
                      "value": steps})
     df = pd.DataFrame(rows, columns=list(TIDY_COLUMNS))
-    write_text(test_csv("transfer", level, run_id), df.to_csv(index=False))
+    write_text(test_csv(TRANSFER, level, run_id), df.to_csv(index=False))
     return df
 
 
