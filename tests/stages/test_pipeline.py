@@ -484,6 +484,7 @@ def test_params_yaml_is_the_default_profile():
         validate_params(compose([f"profile={profile}"], REPO / "conf"))
 
 
+@pytest.mark.filterwarnings("ignore::DeprecationWarning")  # DVC's graph code
 def test_each_experiments_statistics_depend_on_its_own_stages_only():
     """A dependency on a folder wider than a stage's own inputs (results/tests instead of
     results/tests/EXP) would make every experiment's statistics stale with any other."""
