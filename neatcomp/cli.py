@@ -132,7 +132,9 @@ def build_parser() -> argparse.ArgumentParser:
                     help="fixed | boltzmann:ALPHA | logsumexp:ALPHA | mellowmax:ALPHA | a "
                          "learn-operator run folder")
     ev.add_argument("--episodes", type=_positive_int, default=10_000)
-    ev.add_argument("--seed", type=int, default=1)
+    ev.add_argument("--seed", type=int, default=1,
+                    help="the test episodes of this seed: those the testing phase gives run "
+                         "SEED")
     ev.add_argument("--json", action="store_true", help="print one JSON object")
     return parser
 
@@ -245,21 +247,20 @@ def cmd_select_alpha(args) -> dict:
 
 
 def cmd_evaluate(args) -> dict:
-    from neatcomp.evaluate import evaluate, optimal_episode_returns, sample_episodes
+    from neatcomp.evaluate import testing_results
     from neatcomp.stats import mean_ci
 
     wvf, model = load_with_model(args.wvf)
     comps = wvf.compositions(args.composition)
     op = parse_operator(args.operator, args.composition)
-    rng = np.random.default_rng(args.seed)
-    episodes = sample_episodes(rng, args.episodes, len(comps), model.start_states)
-    res = evaluate(model, wvf.q, comps, op, episodes, wvf.bounds, rng)
+    results, optimum = testing_results(model, wvf.q, comps, wvf.bounds, {args.operator: op},
+                                      args.seed, args.episodes)
+    res = results[args.operator]
     m, lo, hi = mean_ci(res.returns)
-    opt = optimal_episode_returns(model, comps, episodes)
     return {"wvf": args.wvf, "composition": args.composition, "operator": args.operator,
             "episodes": args.episodes, "seed": args.seed, "mean_return": m,
             "ci95": [lo, hi], "success_rate": float(res.success.mean()),
-            "optimal_mean_return": float(opt.mean())}
+            "optimal_mean_return": float(optimum.mean())}
 
 
 def main(argv=None) -> int:

@@ -240,6 +240,18 @@ def select_on_validation(model: TabularModel, q: np.ndarray, comps: Compositions
 TIDY_COLUMNS = ("experiment", "setting", "operator", "composition", "run", "metric", "value")
 
 
+def testing_results(model: TabularModel, q: np.ndarray, comps: Compositions, bounds,
+                   operators: dict[str, Operator], seed: int, n_episodes: int = 10_000):
+    """Test every operator on the same ``n_episodes`` test episodes of seed ``seed`` (spec
+    S6: the test stream, disjoint from training and validation): ({name: result}, the exact
+    optimal return of each episode (E,)). The testing phase of the pipeline and
+    ``neatcomp evaluate`` both test this way."""
+    eps, uni = draw_episodes(model, len(comps), n_episodes, seed, TEST_STREAM)
+    results = {name: evaluate_on(model, q, comps, op, bounds, eps, uni)
+               for name, op in operators.items()}
+    return results, optimal_episode_returns(model, comps, eps)
+
+
 def run_testing_phase(model: TabularModel, q: np.ndarray, comps: Compositions, bounds,
                       operators: dict[str, Operator], seed: int, n_episodes: int = 10_000,
                       experiment: str = "", setting: str = "", run: int = 0) -> list[dict]:
@@ -249,16 +261,14 @@ def run_testing_phase(model: TabularModel, q: np.ndarray, comps: Compositions, b
     ``success_rate``, plus the exact optimum (operator ``optimal``, the expected optimal
     step-limited return of each test episode's composed task, averaged).
     """
-    eps, uni = draw_episodes(model, len(comps), n_episodes, seed, TEST_STREAM)
+    results, optimum = testing_results(model, q, comps, bounds, operators, seed, n_episodes)
     base = {"experiment": experiment, "setting": setting, "composition": comps.kind, "run": run}
     rows = []
-    for name, op in operators.items():
-        res = evaluate_on(model, q, comps, op, bounds, eps, uni)
+    for name, res in results.items():
         rows.append({**base, "operator": name, "metric": "mean_return",
                      "value": float(res.returns.mean())})
         rows.append({**base, "operator": name, "metric": "success_rate",
                      "value": float(res.success.mean())})
-    optimum = optimal_episode_returns(model, comps, eps)
     rows.append({**base, "operator": "optimal", "metric": "mean_return",
                  "value": float(optimum.mean())})
     return [{k: r[k] for k in TIDY_COLUMNS} for r in rows]

@@ -227,3 +227,23 @@ def test_n_jobs_beyond_the_cores_is_capped_with_a_note(vi9, tmp_path, capsys):
                  "--generations", "2", "--population", "10", "--episodes", "5", "--n-jobs",
                  "1000", "--no-progress", "--out", str(tmp_path / "run")]) == 0
     assert "--n-jobs 1000 capped at this machine's" in capsys.readouterr().err
+
+
+def test_evaluate_gives_the_testing_phase_numbers_of_the_same_seed(vi9, tmp_path, capsys):
+    """One job, one function: `neatcomp evaluate --seed r` tests on the episodes the
+    pipeline's testing phase gives run r."""
+    from neatcomp.evaluate import run_testing_phase
+    from neatcomp.operators import fixed_operator
+
+    model, wvf = vi9
+    wvf.save(tmp_path / "w.npz")
+    code, text, _ = run(capsys, "evaluate", "--wvf", str(tmp_path / "w.npz"), "--composition",
+                        "or", "--episodes", "300", "--seed", "4", "--json")
+    assert code == 0
+    out = json.loads(text)
+    rows = run_testing_phase(model, wvf.q, wvf.compositions("or"), wvf.bounds,
+                             {"fixed": fixed_operator("or")}, seed=4, n_episodes=300)
+    means = {(r["operator"], r["metric"]): r["value"] for r in rows}
+    assert out["mean_return"] == means[("fixed", "mean_return")]
+    assert out["success_rate"] == means[("fixed", "success_rate")]
+    assert out["optimal_mean_return"] == means[("optimal", "mean_return")]
