@@ -58,3 +58,23 @@ def test_paper_stage_tracks_every_param_section():
     dvc = yaml.safe_load((ROOT / "dvc.yaml").read_text())
     params = yaml.safe_load((ROOT / "params.yaml").read_text())
     assert set(dvc["stages"]["paper"]["params"]) == set(params) - {"execution"}
+
+
+def test_a_stage_starts_from_an_empty_output_folder(vi9, tmp_path):
+    """What a killed attempt left in a stage's output folder is gone after the stage ran."""
+    import yaml
+
+    from stages.compose import compose
+
+    params = compose(["profile=smoke"], ROOT / "conf")
+    (tmp_path / "params.yaml").write_text(yaml.safe_dump(params))
+    _, wvf = vi9
+    wvf.save(tmp_path / "results/wvf/fr9/p0.3/s0.npz")
+    out = tmp_path / "results/operators/and_optimality/0.3/and/run0"
+    out.mkdir(parents=True)
+    (out / "left_by_a_kill.pkl").write_bytes(b"half")
+    proc = _timed(tmp_path, "operator_x", "stages.operator", "--experiment", "and_optimality",
+                  "--setting", "0.3", "--composition", "and", "--run", "0")
+    assert proc.returncode == 0, proc.stderr
+    assert not (out / "left_by_a_kill.pkl").exists()
+    assert (out / "summary.json").exists()
