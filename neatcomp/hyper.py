@@ -86,6 +86,15 @@ def check_population(v, key):
     return v
 
 
+def _from_dict(cls, d: dict, section: str, tuples: tuple[str, ...]):
+    """A frozen dataclass of hyperparameters from a params mapping (lists become tuples)."""
+    known = {f.name for f in fields(cls)}
+    unknown = sorted(set(d) - known)
+    if unknown:
+        raise ParamsError(f"{section}: unknown keys {unknown}; allowed: {sorted(known)}")
+    return cls(**{k: tuple(v) if k in tuples else v for k, v in d.items()})
+
+
 def capped_jobs(n_jobs: int, key: str) -> int:
     """Worker processes: at most the machine's cores (more would only compete for them);
     says so on stderr when it caps."""
@@ -175,15 +184,8 @@ class NEATParams:
 
     @classmethod
     def from_dict(cls, d: dict) -> NEATParams:
-        known = {f.name for f in fields(cls)}
-        unknown = sorted(set(d) - known)
-        if unknown:
-            raise ValueError(f"neat: unknown keys {unknown}; allowed: {sorted(known)}")
-        d = dict(d)
-        for k in ("activations", "aggregations"):
-            if k in d:
-                d[k] = tuple(d[k])
-        return cls(**d)
+        """Build from params; unknown keys and bad values raise ParamsError naming the key."""
+        return _from_dict(cls, d, "neat", ("activations", "aggregations"))
 
 
 RATES = ("activation_mutate_rate", "aggregation_mutate_rate", "conn_add_prob",
@@ -269,15 +271,8 @@ class DQNConfig:
 
     @classmethod
     def from_dict(cls, d: dict) -> DQNConfig:
-        """Build from params; unknown keys and bad values raise ValueError naming the key."""
-        names = {f.name for f in fields(cls)}
-        unknown = sorted(set(d) - names)
-        if unknown:
-            raise ValueError(f"dqn: unknown keys {unknown}; allowed: {sorted(names)}")
-        kw = dict(d)
-        if "channels" in kw:
-            kw["channels"] = tuple(kw["channels"])
-        cfg = cls(**kw)
+        """Build from params; unknown keys and bad values raise ParamsError naming the key."""
+        cfg = _from_dict(cls, d, "dqn", ("channels",))
         cfg.validate()
         return cfg
 
