@@ -142,7 +142,8 @@ def run(params: dict, results: Path = RESULTS, figures: Path = FIGURES, source: 
 def stage(params) -> None:
     start = time.perf_counter()
     try:
-        pdf = run(params.raw)
+        # what the pipeline computed from: every section but how it ran (untracked)
+        pdf = run({k: v for k, v in params.raw.items() if k != "execution"})
     except PaperError as err:
         print(f"paper: {err}", file=sys.stderr)
         raise SystemExit(1) from err
