@@ -204,7 +204,8 @@ def _stale(repo: Path) -> set[str]:
     from dvc.repo import Repo
 
     with Repo(str(repo)) as dvc_repo:
-        return set(dvc_repo.status())
+        # the API names a stage PATH/dvc.yaml:NAME relative to the current folder
+        return {name.rsplit(":", 1)[-1] for name in dvc_repo.status()}
 
 
 @pytest.mark.slow
@@ -299,13 +300,13 @@ def _processes(needle: str) -> list[int]:
 
 
 def _kill_stage_after(repo: Path, stage: str, seconds: float):
-    """Start ``dvc repro -s STAGE``, kill -9 the stage process DVC started after
+    """Start ``dvc repro --force -s STAGE``, kill -9 the stage process DVC started after
     ``seconds``, and return DVC's exit status once it has given up."""
-    dvc = subprocess.Popen(_dvc("repro", "-s", stage), cwd=repo, env=_env(),
+    dvc = subprocess.Popen(_dvc("repro", "--force", "-s", stage), cwd=repo, env=_env(),
                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     needle = f"stages.timed {stage}"
-    deadline = time.time() + 60
-    while not _processes(needle) and time.time() < deadline:
+    deadline = time.time() + 120
+    while not _processes(needle) and time.time() < deadline and dvc.poll() is None:
         time.sleep(0.1)
     time.sleep(seconds)
     victims = _processes(needle)
