@@ -279,9 +279,9 @@ def params_table(params: dict) -> str:
             rows.append([r"\texttt{" + tex_escape(section) + "}",
                          r"\texttt{" + tex_escape(value_text(value)) + "}"])
     return table(["Parameter", "Value"], rows, "lp{9.5cm}",
-                 "Every parameter of the profile that produced this paper (params.yaml, "
-                 "composed from conf/profile/).", "tab:params", long=True,
-                 size=r"\footnotesize")
+                 "Every parameter of the profile that produced this paper (params.yaml: "
+                 "conf/base.yaml with the profile's changes from conf/profile/).", "tab:params",
+                 long=True, size=r"\footnotesize")
 
 
 def boxman_table(m: Macros, boxman_wvf: dict) -> str:
