@@ -136,14 +136,15 @@ def check_tools() -> None:
 def run(params: dict, results: Path = RESULTS, figures: Path = FIGURES, source: Path = PAPER,
         out: Path = PAPER) -> Path:
     check_tools()
+    # what the results were computed from: every section but how the stages ran (untracked)
+    params = {k: v for k, v in params.items() if k != "execution"}
     return build(render(read_data(params, results, figures)), source, figures, out)
 
 
 def stage(params) -> None:
     start = time.perf_counter()
     try:
-        # what the pipeline computed from: every section but how it ran (untracked)
-        pdf = run({k: v for k, v in params.raw.items() if k != "execution"})
+        pdf = run(params.raw)
     except PaperError as err:
         print(f"paper: {err}", file=sys.stderr)
         raise SystemExit(1) from err
