@@ -29,7 +29,7 @@ import numpy as np
 
 from neatcomp.evaluate import select_on_validation
 from neatcomp.fitness import OperatorProblem
-from neatcomp.hyper import S4_ACTIVATIONS, NEATParams, validate_neat_params  # noqa: F401
+from neatcomp.hyper import NEATParams
 from neatcomp.io import die_with_parent, dvclive_logger, write_atomic
 from neatcomp.operators.genome import compile_genome
 from neatcomp.operators.registry import learned_candidates
