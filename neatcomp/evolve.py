@@ -111,7 +111,7 @@ def _worker_fitness(specs, keys, generation):
 
 def run_neat(problem: OperatorProblem, params: NEATParams, seed: int, *, config_path: Path,
              n_jobs: int = 1, checkpoint_dir: Path | None = None, checkpoint_every: int = 0,
-             resume: bool = True, listeners=(), progress: bool = False,
+             resume: bool = True, listeners=(), reporters=(), progress: bool = False,
              initial_genomes: list | None = None, stop_after: int | None = None) -> RunResult:
     """Evolve an operator for ``problem`` (thesis Algorithm 2).
 
@@ -122,6 +122,7 @@ def run_neat(problem: OperatorProblem, params: NEATParams, seed: int, *, config_
             generations; with ``resume`` an existing checkpoint is continued from.
         listeners: called with each generation's statistics row; on a resume, those with a
             ``replay`` method first get the rows of the generations before it.
+        reporters: neat-python reporters added to the population (they see every genome).
         initial_genomes: genomes to seed the first population with (fine-tuning); they
             replace the first members of the random initial population.
         stop_after: end after this many generations of this call (simulates a kill;
@@ -168,6 +169,8 @@ def run_neat(problem: OperatorProblem, params: NEATParams, seed: int, *, config_
     history = HistoryReporter(rows, listeners)
     pop.add_reporter(HallOfFameReporter(hall))
     pop.add_reporter(history)
+    for reporter in reporters:
+        pop.add_reporter(reporter)
     bar = ProgressReporter(params.generations, pop.generation, history) if progress else None
     if bar is not None:
         pop.add_reporter(bar)
