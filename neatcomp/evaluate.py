@@ -90,6 +90,34 @@ def rollout(model: TabularModel, policy: np.ndarray, target: np.ndarray, episode
     """
     comp = np.asarray(episodes.composition)
     s = np.asarray(episodes.start).copy()
+    if not model.deterministic and rng is None and uniforms is None:
+        raise ValueError("stochastic dynamics need an rng or uniforms for the rollout")
+    goal_r = np.where(target, model.desired_reward, model.undesired_reward)  # (C, G)
+    if model.deterministic:
+        return _rollout_deterministic(model, policy, target, goal_r, comp, s)
+    return _lockstep(model, np.asarray(policy).reshape(-1), None, target, goal_r, comp, s,
+                     rng, uniforms)
+
+
+def rollout_on_demand(model: TabularModel, actions: Callable, n_rows: int, target: np.ndarray,
+                      episodes: Episodes, uniforms: np.ndarray | None = None) -> EpisodeResults:
+    """:func:`rollout` of policies known only through ``actions(rows, states)``, the greedy
+    action of each (policy row, state) pair: it is asked once per pair an episode reaches,
+    never for the states no episode visits. Returns, step by step, what :func:`rollout`
+    returns for the full policy table."""
+    comp = np.asarray(episodes.composition)
+    s = np.asarray(episodes.start).copy()
+    if not model.deterministic and uniforms is None:
+        raise ValueError("stochastic dynamics need uniforms for the rollout")
+    goal_r = np.where(target, model.desired_reward, model.undesired_reward)
+    table = np.full(int(n_rows) * model.n_states, -1, dtype=np.int64)
+    return _lockstep(model, table, actions, target, goal_r, comp, s, None, uniforms)
+
+
+def _lockstep(model, table, actions, target, goal_r, comp, s, rng, uniforms):
+    """Step every live episode once per round. ``table`` is the flat (row, state) policy;
+    with ``actions``, its -1 entries are filled on demand. Rewards add in time order."""
+    S = model.n_states
     E = len(s)
     ret = np.zeros(E)
     success = np.zeros(E, dtype=bool)
@@ -97,27 +125,32 @@ def rollout(model: TabularModel, policy: np.ndarray, target: np.ndarray, episode
     length = np.zeros(E, dtype=np.int64)
     deterministic = model.deterministic
     if not deterministic:
-        if rng is None and uniforms is None:
-            raise ValueError("stochastic dynamics need an rng or uniforms for the rollout")
         cdf = np.cumsum(model.P, axis=2)
         cdf[..., -1] = 1.0
-    goal_r = np.where(target, model.desired_reward, model.undesired_reward)  # (C, G)
-    if deterministic:
-        return _rollout_deterministic(model, policy, target, goal_r, comp, s)
     for step in range(model.max_steps):
         idx = np.flatnonzero(alive)
         if len(idx) == 0:
             break
         si, ci = s[idx], comp[idx]
-        a = policy[ci, si]
+        pos = ci * S + si
+        a = table[pos]
+        if actions is not None:
+            missing = a < 0
+            if missing.any():
+                new = np.unique(pos[missing])
+                table[new] = actions(new // S, new % S)
+                a = table[pos]
         tg = model.terminal_goal[si, a]
         term = tg >= 0
         safe = np.maximum(tg, 0)
         ret[idx] += np.where(term, goal_r[ci, safe], model.step_reward)
         length[idx] += 1
         success[idx] = term & target[ci, safe]
-        u = uniforms[idx, step] if uniforms is not None else rng.random(len(idx))
-        s2 = (cdf[si, a] < u[:, None]).sum(axis=1)
+        if deterministic:
+            s2 = model.next_state[si, a]
+        else:
+            u = uniforms[idx, step] if uniforms is not None else rng.random(len(idx))
+            s2 = (cdf[si, a] < u[:, None]).sum(axis=1)
         s[idx] = np.where(term, si, s2)
         alive[idx[term]] = False
     return EpisodeResults(ret, success, length)

@@ -24,7 +24,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from neatcomp.evaluate import Episodes, operator_inputs, rollout
+from neatcomp.evaluate import Episodes, operator_inputs, rollout, rollout_on_demand
 from neatcomp.hyper import FITNESS_KINDS, SAMPLING_MODES
 from neatcomp.mdp import TabularModel, evaluate_policy, greedy_actions
 from neatcomp.operators.genome import CompiledGenome, evaluate_structure
@@ -67,6 +67,7 @@ _CHUNK_VALUES = 1 << 22
 _FULL_TABLE_VALUES = 1 << 16
 # Up to this many (composition, state, goal, action) values, inputs are deduplicated once.
 _DEDUPE_VALUES = 1 << 20
+EVALUATIONS = ("auto", "table", "on_demand")
 
 
 @dataclass
@@ -83,6 +84,12 @@ class OperatorProblem:
         sampling: one of :data:`SAMPLING_MODES`.
         episodes: evaluation episodes per fitness evaluation.
         seed: the run's seed (draws of episodes and slip noise).
+        evaluation: how sampled episodes get their greedy actions: "table" computes each
+            genome's policy over every state of the compositions it draws, "on_demand" only
+            at the states its episodes reach, stepping all of a generation's episodes in
+            lockstep; "auto" takes "table" where the inputs of every composition are
+            deduplicated up front (9x9, Boxman: a few thousand distinct values serve the
+            whole population) and "on_demand" elsewhere (13x13). Results are identical.
     """
 
     model: TabularModel
@@ -94,6 +101,7 @@ class OperatorProblem:
     sampling: str = "independent"
     episodes: int = 25
     seed: int = 0
+    evaluation: str = "auto"
 
     def __post_init__(self):
         check_composition(self.kind)
@@ -102,6 +110,9 @@ class OperatorProblem:
         if self.sampling not in SAMPLING_MODES:
             raise ValueError(f"sampling: unknown {self.sampling!r}; allowed: "
                              f"{list(SAMPLING_MODES)}")
+        if self.evaluation not in EVALUATIONS:
+            raise ValueError(f"evaluation: unknown {self.evaluation!r}; allowed: "
+                             f"{list(EVALUATIONS)}")
         if int(self.episodes) < 1:
             raise ValueError(f"episodes: must be >= 1, got {self.episodes!r}")
         # Small problems (9x9, Boxman) keep the operator inputs of every composition over all
@@ -191,6 +202,8 @@ class OperatorProblem:
             draws = [shared] * P
         else:
             draws = self.draw_many(generation, keys)
+        if draws is not None and self.on_demand:
+            return self._fitness_on_demand(specs, draws)
         # Which compositions each genome needs.
         full = C * int(np.prod(self._sga)) <= _FULL_TABLE_VALUES
         if draws is None or full:
@@ -245,6 +258,64 @@ class OperatorProblem:
         uniforms = None if draws[0][1] is None else np.concatenate([d[1] for d in draws])
         res = rollout(self.model, policy, target, Episodes(comp_rows, starts),
                       uniforms=uniforms)
+        self.last_steps = int(res.lengths.sum())
+        vals = res.returns if self.fitness == "return" else res.success.astype(float)
+        return vals.reshape(P, E).sum(axis=1)
+
+    @property
+    def on_demand(self) -> bool:
+        """Whether sampled episodes compute greedy actions only where they go."""
+        if self.evaluation == "auto":
+            return self._unique is None
+        return self.evaluation == "on_demand"
+
+    def _fitness_on_demand(self, specs, draws) -> np.ndarray:
+        """Fitness from one lockstep rollout of every genome's episodes, each genome's
+        network evaluated only at the (composition, state) pairs its episodes reach."""
+        P, E, C = len(specs), int(self.episodes), len(self.comps)
+        G, A = self._sga[1:]
+        comp = np.concatenate([d[0].composition for d in draws])
+        genome = np.repeat(np.arange(P), E)
+        # one policy row per (genome, composition) drawn
+        pairs, row = np.unique(genome * C + comp, return_inverse=True)
+        row_genome, row_comp = pairs // C, pairs % C
+        structures: dict[tuple, list[int]] = {}
+        for i, (structure, _) in enumerate(specs):
+            structures.setdefault(structure, []).append(i)
+        group = np.empty(P, dtype=np.int64)  # each genome's structure group ...
+        member = np.empty(P, dtype=np.int64)  # ... and its row in the group's parameters
+        groups = []
+        for g, (structure, idx) in enumerate(structures.items()):
+            group[idx], member[idx] = g, np.arange(len(idx))
+            groups.append((structure, np.stack([specs[i][1] for i in idx])))
+        ops = self.comps.operands
+        lo, hi = self.bounds
+
+        def actions(rows, states):
+            out = np.empty(len(rows), dtype=np.int64)
+            genomes = row_genome[rows]
+            order = np.argsort(group[genomes], kind="stable")
+            cuts = np.flatnonzero(np.diff(group[genomes][order])) + 1
+            for sel in np.split(order, cuts):
+                structure, params = groups[group[genomes[sel[0]]]]
+                c, st = row_comp[rows[sel]], states[sel]
+                if self.kind == "not":
+                    x = ops[c, 0]
+                    inputs = [self.q[x, st], self.q[np.full_like(x, lo), st],
+                              self.q[np.full_like(x, hi), st]]
+                else:
+                    inputs = [self.q[ops[c, 0], st], self.q[ops[c, 1], st]]
+                inputs = [v.reshape(len(sel), G * A) for v in inputs]
+                cols = params[member[genomes[sel]]].T[:, :, None]  # (K, pairs, 1)
+                value = evaluate_structure(structure, cols, inputs)
+                out[sel] = greedy_actions(np.broadcast_to(value, (len(sel), G * A))
+                                          .reshape(len(sel), G, A))
+            return out
+
+        starts = np.concatenate([d[0].start for d in draws])
+        uniforms = None if draws[0][1] is None else np.concatenate([d[1] for d in draws])
+        res = rollout_on_demand(self.model, actions, len(pairs), self.comps.target[row_comp],
+                                Episodes(row, starts), uniforms=uniforms)
         self.last_steps = int(res.lengths.sum())
         vals = res.returns if self.fitness == "return" else res.success.astype(float)
         return vals.reshape(P, E).sum(axis=1)

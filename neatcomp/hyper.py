@@ -172,6 +172,9 @@ class NEATParams:
     elitism: int = 2
     survival_threshold: float = 0.2
     min_species_size: int = 2
+    prune_dead_nodes: bool = False
+    """Drop hidden nodes without an enabled path to the output from every offspring
+    (neatcomp.lean; not a neat-python option)."""
 
     def __post_init__(self):
         validate_neat_params(self)
@@ -222,6 +225,7 @@ def validate_neat_params(p: NEATParams) -> None:
     for name in ("num_hidden", "max_stagnation", "species_elitism", "elitism"):
         check_int(getattr(p, name), key(name), 0)
     check_int(p.min_species_size, key("min_species_size"), 1)
+    check_bool(p.prune_dead_nodes, key("prune_dead_nodes"))
 
 
 @dataclass(frozen=True)

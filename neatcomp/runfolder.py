@@ -97,11 +97,21 @@ species_fitness_func = max
 max_stagnation       = {p.max_stagnation}
 species_elitism      = {p.species_elitism}
 
-[DefaultReproduction]
+[{_reproduction_type(p).__name__}]
 elitism            = {p.elitism}
 survival_threshold = {p.survival_threshold}
 min_species_size   = {p.min_species_size}
-"""
+""" + ("prune_dead_nodes   = True\n" if p.prune_dead_nodes else "")
+
+
+def _reproduction_type(p: NEATParams):
+    """neat-python's reproduction class, or neatcomp's lean one where pruning is asked for
+    (a config without pruning stays stock neat-python's)."""
+    import neat
+
+    from neatcomp.lean import LeanReproduction
+
+    return LeanReproduction if p.prune_dead_nodes else neat.DefaultReproduction
 
 
 def _neat_version() -> str:
@@ -112,9 +122,17 @@ def _neat_version() -> str:
 
 def load_neat_config(path):
     """A ``neat.Config`` from an INI file written by :func:`neat_config_text`."""
+    import configparser
+
     import neat
 
-    return neat.Config(neat.DefaultGenome, neat.DefaultReproduction, neat.DefaultSpeciesSet,
+    from neatcomp.lean import LeanReproduction
+
+    sections = configparser.ConfigParser()
+    sections.read(path)
+    reproduction = LeanReproduction if sections.has_section(LeanReproduction.__name__) \
+        else neat.DefaultReproduction
+    return neat.Config(neat.DefaultGenome, reproduction, neat.DefaultSpeciesSet,
                        neat.DefaultStagnation, str(path))
 
 

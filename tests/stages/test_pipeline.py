@@ -1,13 +1,16 @@
 """End to end: the smoke profile through DVC in a temporary copy of the repository."""
 
+import contextlib
 import json
 import os
+import re
 import shutil
 import signal
 import subprocess
 import sys
 import time
 from pathlib import Path
+from unittest import mock
 
 import pandas as pd
 import pytest
@@ -246,41 +249,74 @@ def _changed(value):
     return f"{value}_changed"
 
 
+@contextlib.contextmanager
+def _params_status(repo: Path):
+    """A function naming the stages whose params DVC finds changed: each stage's
+    ParamsDependency.status(), DVC's own comparison with dvc.lock, on one loaded index;
+    params.yaml is parsed once per content, not once per stage."""
+    from dvc.dependency import param
+    from dvc.repo import Repo
+
+    parsed, load_path = {}, param.load_path
+
+    def load_once(path, fs, **kwargs):
+        text = Path(path).read_bytes()
+        if text not in parsed:
+            parsed.clear()
+            parsed[text] = load_path(path, fs, **kwargs)
+        return parsed[text]
+
+    with Repo(str(repo)) as dvc_repo, mock.patch.object(param, "load_path", load_once):
+        deps = [(stage.name, dep) for stage in dvc_repo.index.stages for dep in stage.deps
+                if isinstance(dep, param.ParamsDependency)]
+        yield lambda: {name for name, dep in deps if dep.status()}
+
+
 @pytest.mark.slow
 def test_changing_each_param_stales_exactly_the_stages_that_track_it(smoke_repo):
-    """Through dvc status: every leaf key of the smoke params, changed alone, makes stale
-    exactly the stages whose dvc.lock params include it; execution settings none."""
+    """Every leaf key of the smoke params, changed alone, makes stale exactly the stages whose
+    dvc.lock params include it; execution settings none. Every key through DVC's params
+    comparison; some also through a whole ``dvc status``."""
     assert _stale(smoke_repo) == set()
     path = smoke_repo / "params.yaml"
     original = path.read_text()
     params = yaml.safe_load(original)
     tracked = _tracked(smoke_repo)
     keys = sorted(k[1:] for k in _leaves(params, ""))  # without the leading dot
+    # a whole dvc status for the first key of each section and every key dvc.yaml interpolates
+    # (those change commands and stage lists, which no params comparison sees)
+    dvc_yaml = (smoke_repo / "dvc.yaml").read_text()
+    templated = set(re.findall(r"\$\{((?!item\b)[\w.]+)\}", dvc_yaml))
+    whole = {min(k for k in keys if k.split(".")[0] == section) for section in params} | {
+        k for k in keys if any(k == t or k.startswith(t + ".") for t in templated)}
     wrong, checked = {}, 0
     try:
-        for key in keys:
-            changed = yaml.safe_load(original)
-            node = changed
-            *parents, last = key.split(".")
-            for part in parents:
-                node = node[part]
-            node[last] = _changed(node[last])
-            path.write_text(yaml.safe_dump(changed, sort_keys=False))
-            want = {s for s, ks in tracked.items() if key in ks}
-            got = _stale(smoke_repo)
-            checked += 1
-            if key.startswith("execution."):
-                want = set()
-            elif not want:
-                wrong[key] = "no stage reads it"
-            if got != want:
-                wrong[key] = {"stale, not tracking": sorted(got - want),
-                              "tracking, not stale": sorted(want - got)}
+        with _params_status(smoke_repo) as params_stale:
+            for key in keys:
+                changed = yaml.safe_load(original)
+                node = changed
+                *parents, last = key.split(".")
+                for part in parents:
+                    node = node[part]
+                node[last] = _changed(node[last])
+                path.write_text(yaml.safe_dump(changed, sort_keys=False))
+                want = {s for s, ks in tracked.items() if key in ks}
+                got = params_stale()
+                if key in whole:
+                    assert _stale(smoke_repo) == got, key
+                checked += 1
+                if key.startswith("execution."):
+                    want = set()
+                elif not want:
+                    wrong[key] = "no stage reads it"
+                if got != want:
+                    wrong[key] = {"stale, not tracking": sorted(got - want),
+                                  "tracking, not stale": sorted(want - got)}
     finally:
         path.write_text(original)
     assert not wrong, json.dumps(wrong, indent=1)
     assert checked == len(keys) > 150
-    print(f"param tracking: {checked} keys checked")
+    print(f"param tracking: {checked} keys checked, {len(whole)} through dvc status")
 
 
 def _processes(needle: str) -> list[int]:
@@ -299,19 +335,30 @@ def _processes(needle: str) -> list[int]:
     return found
 
 
+def _parent(pid: int) -> int:
+    try:
+        return int(Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[1])
+    except OSError:
+        return -1
+
+
 def _kill_stage_after(repo: Path, stage: str, seconds: float):
-    """Start ``dvc repro --force -s STAGE``, kill -9 the stage process DVC started after
-    ``seconds``, and return DVC's exit status once it has given up."""
-    dvc = subprocess.Popen(_dvc("repro", "--force", "-s", stage), cwd=repo, env=_env(),
+    """Start ``dvc repro --force -s STAGE`` with /bin/sh as DVC's shell, kill -9 the process
+    DVC started for the stage after ``seconds``, and return DVC's exit status once it has given
+    up. Debian's /bin/sh (dash) does not exec the command, so the process killed is the shell,
+    with the stage and its workers below it: the case where nothing must outlive a kill of a
+    parent (with bash, DVC's child is the stage itself)."""
+    dvc = subprocess.Popen(_dvc("repro", "--force", "-s", stage), cwd=repo,
+                           env=_env(SHELL="/bin/sh"),
                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     needle = f"stages.timed {stage}"
     deadline = time.time() + 120
     while not _processes(needle) and time.time() < deadline and dvc.poll() is None:
         time.sleep(0.1)
     time.sleep(seconds)
-    victims = _processes(needle)
-    assert victims, f"{stage} did not start"
-    os.kill(min(victims), signal.SIGKILL)  # the first one: the process DVC started
+    victims = [pid for pid in _processes(needle) if _parent(pid) == dvc.pid]
+    assert len(victims) == 1, f"{stage} did not start"
+    os.kill(victims[0], signal.SIGKILL)
     return dvc.wait(timeout=60), needle
 
 
@@ -343,7 +390,6 @@ def test_a_killed_operator_stage_leaves_no_process_and_reruns_identically(smoke_
         path.write_text(yaml.safe_dump(params, sort_keys=False))
         _sh(_dvc("repro", "-s", stage), smoke_repo)
         uninterrupted = _run_files(out)
-        _sh(_dvc("repro", "-s", "--force", stage), smoke_repo)  # the same again, for timing
         status, needle = _kill_stage_after(smoke_repo, stage, 3.0)
         assert status != 0
         time.sleep(0.5)

@@ -1,0 +1,91 @@
+"""Greedy actions computed only where episodes go give the fitness of the full tables."""
+
+import numpy as np
+import pytest
+
+from neatcomp.envs.fourrooms import FourRoomsEnv
+from neatcomp.fitness import OperatorProblem
+from neatcomp.operators.genome import compile_genome
+from tests.neat_trace import _q_learned
+from tests.operators.test_genome import grown_genomes, make_config
+
+
+@pytest.fixture(scope="module")
+def q13():
+    return _q_learned(FourRoomsEnv(layout="13x13"), 1500)
+
+
+@pytest.fixture(scope="module")
+def q9_slip():
+    return _q_learned(FourRoomsEnv(layout="9x9", slip=0.1), 400)
+
+
+@pytest.fixture(scope="module")
+def boxman_q():
+    from neatcomp.envs.boxman import BoxmanEnv
+
+    return _q_learned(BoxmanEnv(), 400)
+
+
+def _compiled(tmp_path, n_inputs, n, seed=5):
+    config = make_config(tmp_path, n_inputs, aggregations=("sum",))
+    return [compile_genome(g, config) for g in grown_genomes(config, n, seed, max_mutations=12)]
+
+
+def _problem(case, kind, **kw):
+    model, wvf = case
+    return OperatorProblem(model, wvf.q, wvf.compositions(kind), wvf.bounds, kind, seed=7, **kw)
+
+
+@pytest.mark.parametrize("case", ["q13", "q9_slip", "boxman_q", "vi9"])
+@pytest.mark.parametrize("kind, sampling, fitness", [
+    ("and", "independent", "return"), ("or", "shared", "success"),
+    ("not", "independent", "return")])
+def test_on_demand_and_table_give_identical_fitness(case, kind, sampling, fitness, tmp_path,
+                                                     request):
+    wvfs = request.getfixturevalue(case)
+    compiled = _compiled(tmp_path, 3 if kind == "not" else 2, 14)
+    compiled += compiled[:2]  # clones: the same genome twice in a generation
+    keys = list(range(40, 40 + len(compiled)))
+    out = {}
+    for evaluation in ("table", "on_demand"):
+        prob = _problem(wvfs, kind, sampling=sampling, fitness=fitness, episodes=20,
+                        evaluation=evaluation)
+        out[evaluation] = (prob.fitness_of(compiled, keys, generation=5), prob.last_steps)
+    np.testing.assert_array_equal(out["table"][0], out["on_demand"][0])
+    assert out["table"][1] == out["on_demand"][1] > 0
+
+
+def test_auto_takes_the_table_where_inputs_are_deduplicated(q13, q9_slip, boxman_q, vi9):
+    assert _problem(q13, "and").on_demand
+    for case in (q9_slip, boxman_q, vi9):
+        assert not _problem(case, "and").on_demand
+    with pytest.raises(ValueError, match="evaluation"):
+        _problem(vi9, "and", evaluation="lazy")
+
+
+def test_13x13_fitness_equals_stepping_the_env_with_each_composed_policy(q13, tmp_path):
+    """20 genomes: the fitness of NEAT equals rolling out, in the gymnasium env itself, the
+    greedy policy of the genome's composed WVF (every state tabulated)."""
+    model, wvf = q13
+    env = FourRoomsEnv(layout="13x13")
+    prob = _problem(q13, "and", episodes=10)
+    assert prob.on_demand
+    compiled = _compiled(tmp_path, 2, 20, seed=8)
+    keys = list(range(100, 120))
+    fit = prob.fitness_of(compiled, keys, generation=3)
+    comps = prob.comps
+    for c, key, f in zip(compiled, keys, fit, strict=True):
+        episodes, _ = prob.draw(3, key)
+        total = 0.0
+        for comp, start in zip(episodes.composition, episodes.start, strict=True):
+            i, j = comps.operands[comp]
+            policy = c(wvf.q[i], wvf.q[j]).max(axis=-2).argmax(axis=-1)  # (S,)
+            task = [int(g) for g in np.flatnonzero(comps.target[comp])]
+            _, info = env.reset(options={"start": int(start), "task": task})
+            while True:
+                _, reward, term, trunc, info = env.step(int(policy[info["state"]]))
+                total += reward
+                if term or trunc:
+                    break
+        assert f == pytest.approx(total, abs=1e-9)
