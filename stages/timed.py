@@ -3,8 +3,10 @@
 Every command in dvc.yaml goes through here, so the paper's compute-cost table is measured by
 the pipeline itself: wall-clock seconds of the stage (its imports included) and the CPU
 seconds of it and every process it waited for (NEAT workers included). The stage runs in
-this same process, so a kill of the process DVC started ends the stage with it; the stage's
-own child processes die with their parent (neatcomp.io.die_with_parent). The record is
+this same process, and asks to die with its parent: DVC runs the command through $SHELL (or
+/bin/sh), and where that shell does not exec its last command (dash, Debian's /bin/sh), the
+process DVC started is the shell, so a kill of it must still end the stage. The stage's own
+child processes die with their parent too (neatcomp.io.die_with_parent). The record is
 written, atomically, only when the stage succeeds; the stage's exit status is passed on.
 """
 
@@ -17,6 +19,7 @@ import sys
 import time
 import traceback
 
+from neatcomp.io import die_with_parent
 from stages.common import STAGE_ENV, write_json
 from stages.paths import timing_path
 
@@ -52,6 +55,7 @@ def main(argv=None) -> int:
         print("usage: python -m stages.timed NAME stages.MODULE [ARGS...]", file=sys.stderr)
         return 2
     name, module, args = argv[0], argv[1], argv[2:]
+    die_with_parent()
     os.environ[STAGE_ENV] = name
     cpu0, start = _cpu_seconds(), time.perf_counter()
     status = _run_module(module, args)
