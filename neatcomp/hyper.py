@@ -174,7 +174,7 @@ class NEATParams:
     min_species_size: int = 2
     prune_dead_nodes: bool = False
     """Drop hidden nodes without an enabled path to the output from every offspring
-    (neatcomp.lean; not a neat-python option)."""
+    (neatcomp.neat_classes; not a neat-python option)."""
 
     def __post_init__(self):
         validate_neat_params(self)

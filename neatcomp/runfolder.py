@@ -89,7 +89,7 @@ structural_mutation_surer = default
 compatibility_disjoint_coefficient = {p.compatibility_disjoint_coefficient}
 compatibility_weight_coefficient   = {p.compatibility_weight_coefficient}
 
-[DefaultSpeciesSet]
+[BatchSpeciesSet]
 compatibility_threshold = {p.compatibility_threshold}
 
 [DefaultStagnation]
@@ -97,21 +97,12 @@ species_fitness_func = max
 max_stagnation       = {p.max_stagnation}
 species_elitism      = {p.species_elitism}
 
-[{_reproduction_type(p).__name__}]
+[LeanReproduction]
 elitism            = {p.elitism}
 survival_threshold = {p.survival_threshold}
 min_species_size   = {p.min_species_size}
-""" + ("prune_dead_nodes   = True\n" if p.prune_dead_nodes else "")
-
-
-def _reproduction_type(p: NEATParams):
-    """neat-python's reproduction class, or neatcomp's lean one where pruning is asked for
-    (a config without pruning stays stock neat-python's)."""
-    import neat
-
-    from neatcomp.lean import LeanReproduction
-
-    return LeanReproduction if p.prune_dead_nodes else neat.DefaultReproduction
+prune_dead_nodes   = {p.prune_dead_nodes}
+"""
 
 
 def _neat_version() -> str:
@@ -121,18 +112,23 @@ def _neat_version() -> str:
 
 
 def load_neat_config(path):
-    """A ``neat.Config`` from an INI file written by :func:`neat_config_text`."""
+    """A ``neat.Config`` from an INI file written by :func:`neat_config_text` (or by an
+    earlier version, which named neat-python's stock classes)."""
     import configparser
 
     import neat
 
-    from neatcomp.lean import LeanReproduction
+    from neatcomp.neat_classes import BatchSpeciesSet, LeanReproduction
 
     sections = configparser.ConfigParser()
     sections.read(path)
-    reproduction = LeanReproduction if sections.has_section(LeanReproduction.__name__) \
-        else neat.DefaultReproduction
-    return neat.Config(neat.DefaultGenome, reproduction, neat.DefaultSpeciesSet,
+
+    def named(*types):
+        return next((t for t in types if sections.has_section(t.__name__)), types[-1])
+
+    return neat.Config(neat.DefaultGenome,
+                       named(LeanReproduction, neat.DefaultReproduction),
+                       named(BatchSpeciesSet, neat.DefaultSpeciesSet),
                        neat.DefaultStagnation, str(path))
 
 

@@ -37,15 +37,14 @@ class TraceReporter:
 
     def __init__(self):
         self.rows: list[dict] = []
-        self._fitness = None
+        self.species_counts: list[dict] = []
 
     def start_generation(self, generation):
         pass
 
     def post_evaluate(self, config, population, species, best_genome):
-        self._fitness = _digest(sorted((k, float(g.fitness).hex())
-                                       for k, g in population.items()))
-        self.rows.append({"fitness": self._fitness})
+        self.rows.append({"fitness": _digest(sorted((k, float(g.fitness).hex())
+                                                    for k, g in population.items()))})
 
     def end_generation(self, config, population, species_set):
         self.rows[-1]["genomes"] = _digest(sorted((k, genome_fingerprint(g))
@@ -53,6 +52,8 @@ class TraceReporter:
         self.rows[-1]["species"] = _digest(sorted(
             (sid, s.representative.key, tuple(sorted(s.members)))
             for sid, s in species_set.species.items()))
+        self.species_counts.append({sid: len(s.members)
+                                    for sid, s in species_set.species.items()})
 
     def post_reproduction(self, config, population, species):
         pass

@@ -4,10 +4,16 @@ import random
 
 import neat
 import numpy as np
+import pytest
 
 from neatcomp.evolve import NEATParams, run_neat
 from neatcomp.fitness import OperatorProblem
-from neatcomp.lean import LeanReproduction, dead_nodes, prune_dead_nodes
+from neatcomp.neat_classes import (
+    BatchSpeciesSet,
+    LeanReproduction,
+    dead_nodes,
+    prune_dead_nodes,
+)
 from neatcomp.operators.genome import compile_genome
 from neatcomp.runfolder import load_neat_config, neat_config_text
 from tests.neat_trace import TraceReporter
@@ -34,15 +40,24 @@ def test_pruning_keeps_every_output_and_leaves_no_dead_node(tmp_path):
     assert pruned_some >= 10  # the grown genomes do carry dead nodes
 
 
-def _stock_or_lean_trace(tmp_path, reproduction, generations=60):
-    """Trace of a neat-python run with a cheap deterministic fitness (how close a network
-    comes to min(x, y) on fixed points)."""
-    params = NEATParams(population=50, generations=generations)
-    path = tmp_path / f"{reproduction.__name__}.ini"
+STOCK = {"LeanReproduction": neat.DefaultReproduction, "BatchSpeciesSet": neat.DefaultSpeciesSet}
+
+
+def _trace(tmp_path, stock: bool, threshold: float, generations=60):
+    """Trace of a neat-python run (``Population.run``) with neatcomp's classes or stock ones,
+    and a cheap deterministic fitness: how close a network comes to min(x, y)."""
+    params = NEATParams(population=60, generations=generations,
+                        compatibility_threshold=threshold)
     text = neat_config_text(params, 2, seed=4)
-    path.write_text(text.replace("[DefaultReproduction]", f"[{reproduction.__name__}]"))
-    config = neat.Config(neat.DefaultGenome, reproduction, neat.DefaultSpeciesSet,
-                         neat.DefaultStagnation, str(path))
+    if stock:
+        text = text.replace("prune_dead_nodes   = False\n", "")
+        for ours, theirs in STOCK.items():
+            text = text.replace(f"[{ours}]", f"[{theirs.__name__}]")
+    path = tmp_path / f"{stock}{threshold}.ini"
+    path.write_text(text)
+    config = load_neat_config(path)
+    assert (config.species_set_type is neat.DefaultSpeciesSet) == stock
+    assert (config.reproduction_type is neat.DefaultReproduction) == stock
     x = np.random.default_rng(1).normal(0, 3, size=(64, 2))
     target = x.min(axis=1)
 
@@ -56,24 +71,30 @@ def _stock_or_lean_trace(tmp_path, reproduction, generations=60):
     trace = TraceReporter()
     pop.add_reporter(trace)
     pop.run(fitness, generations)
-    return trace.rows
+    species = [len(s) for s in trace.species_counts]
+    return trace.rows, species
 
 
-def test_lean_reproduction_without_pruning_evolves_as_stock_neat_python(tmp_path):
-    stock = _stock_or_lean_trace(tmp_path, neat.DefaultReproduction)
-    lean = _stock_or_lean_trace(tmp_path, LeanReproduction)
-    assert len(stock) == 60 and stock == lean
+@pytest.mark.parametrize("threshold", [3.0, 2.8])
+def test_neatcomp_classes_without_pruning_evolve_as_stock_neat_python(tmp_path, threshold):
+    """Same genomes, fitness and species in every generation; the lower threshold makes
+    twice as many species."""
+    stock, n_stock = _trace(tmp_path, True, threshold)
+    ours, n_ours = _trace(tmp_path, False, threshold)
+    assert len(stock) == 60 and stock == ours and n_stock == n_ours
+    assert max(n_stock) >= (4 if threshold == 3.0 else 10)
 
 
-def test_the_config_names_the_lean_class_only_when_pruning(tmp_path):
-    for prune, cls in ((False, neat.DefaultReproduction), (True, LeanReproduction)):
+def test_the_config_names_neatcomps_classes_and_reads_older_ones(tmp_path):
+    for prune in (False, True):
         text = neat_config_text(NEATParams(prune_dead_nodes=prune), 2, seed=0)
-        assert (f"[{cls.__name__}]" in text) and ("prune_dead_nodes" in text) == prune
+        assert f"prune_dead_nodes   = {prune}" in text
         path = tmp_path / f"{prune}.ini"
         path.write_text(text)
         config = load_neat_config(path)
-        assert config.reproduction_type is cls
-        assert getattr(config.reproduction_config, "prune_dead_nodes", False) == prune
+        assert config.reproduction_type is LeanReproduction
+        assert config.species_set_type is BatchSpeciesSet
+        assert config.reproduction_config.prune_dead_nodes == prune
 
 
 class _DeadCounter(TraceReporter):
