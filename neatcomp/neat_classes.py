@@ -1,11 +1,11 @@
 """neat-python's config classes as neatcomp runs them: lean genomes, fast speciation.
 
-**Lean genomes.** Under the thesis' structural mutation rates (node add 0.2, delete 0.1; connection add 0.3,
-delete 0.2) genomes keep the nodes whose connections were deleted: at 1000 generations a
-genome carries about 70 nodes of which only a few reach the output, and neat-python copies,
-mutates and compares every one of them in every generation. With ``prune_dead_nodes`` the
-reproduction class below drops, from every genome it returns, each hidden node without an
-enabled path to the output, with the connections that touch it. Such a node never changes
+**Lean genomes.** Under the thesis' structural mutation rates (node add 0.2, delete 0.1;
+connection add 0.3, delete 0.2) genomes keep the nodes whose connections were deleted: at
+1000 generations a genome carries about 70 nodes of which only a few reach the output, and
+neat-python copies, mutates and compares every one of them in every generation. With
+``prune_dead_nodes`` the reproduction class below drops, from every genome it returns,
+each hidden node without an enabled path to the output, with the connections that touch it. Such a node never changes
 the network's output (neat-python's own ``FeedForwardNetwork`` skips it too), so only the
 course of evolution changes: the genes that later mutations and crossovers can pick, and
 the genetic distances. It is a protocol choice (docs/choices.md), off unless asked for.
@@ -79,75 +79,103 @@ class LeanReproduction(DefaultReproduction):
         return population
 
 
+def _conn_code(key: tuple[int, int]) -> int:
+    """One integer per connection key (node ids stay far below 2**31)."""
+    return key[0] * (1 << 32) + key[1]
+
+
 class _GeneTables:
-    """The population's genes by key, as arrays over the genomes that carry each gene."""
+    """Every gene of the population in flat arrays, grouped by gene key: ``slices[key]`` is
+    the range of rows holding that gene, one row per genome that carries it."""
 
     def __init__(self, genomes: list):
-        self.index = {g.key: i for i, g in enumerate(genomes)}
         self.n_nodes = np.array([len(g.nodes) for g in genomes])
         self.n_conns = np.array([len(g.connections) for g in genomes])
-        self.names: dict[str, int] = {}
-        nodes: dict[int, list] = {}
-        conns: dict[tuple, list] = {}
-        for i, g in enumerate(genomes):
-            for k, n in g.nodes.items():
-                nodes.setdefault(k, []).append((i, n.bias, n.response, n.time_constant,
-                                                self.code(n.activation),
-                                                self.code(n.aggregation)))
-            for k, c in g.connections.items():
-                conns.setdefault(k, []).append((i, c.weight, c.enabled))
-        self.nodes = {k: tuple(np.array(col) for col in zip(*rows)) for k, rows in nodes.items()}
-        self.conns = {k: tuple(np.array(col) for col in zip(*rows)) for k, rows in conns.items()}
+        nodes = [(k, i, n.bias, n.response, n.time_constant, n.activation, n.aggregation)
+                 for i, g in enumerate(genomes) for k, n in g.nodes.items()]
+        conns = [(_conn_code(k), i, c.weight, c.enabled)
+                 for i, g in enumerate(genomes) for k, c in g.connections.items()]
+        self.nodes, self.node_slices = self._group(nodes, 7)
+        self.conns, self.conn_slices = self._group(conns, 4)
 
-    def code(self, name: str) -> int:
-        return self.names.setdefault(name, len(self.names))
+    @staticmethod
+    def _group(rows, width):
+        """Columns (genome, attributes...) sorted by gene key (stably: genomes in order
+        within a gene), and each key's row range."""
+        if not rows:
+            return (np.zeros(0, dtype=np.int64),) * (width - 1), {}
+        columns = [np.array(col) for col in zip(*rows, strict=True)]
+        order = np.argsort(columns[0], kind="stable")
+        keys = columns[0][order]
+        unique, starts = np.unique(keys, return_index=True)
+        stops = np.append(starts[1:], len(keys))
+        slices = dict(zip(unique.tolist(), zip(starts.tolist(), stops.tolist(), strict=True),
+                          strict=True))
+        return tuple(col[order] for col in columns[1:]), slices
+
+    def _matches(self, keys, slices):
+        """Rows of the population's genes with keys ``keys``, in that order, and for each
+        row the position of its key in ``keys``."""
+        parts, owner = [], []
+        for j, key in enumerate(keys):
+            span = slices.get(key)
+            if span is not None:
+                parts.append(np.arange(*span))
+                owner.append(np.full(span[1] - span[0], j))
+        if not parts:
+            return np.zeros(0, dtype=np.int64), np.zeros(0, dtype=np.int64)
+        return np.concatenate(parts), np.concatenate(owner)
 
     def distances(self, rep, rows: np.ndarray, weight: float, disjoint: float) -> np.ndarray:
-        """``rep.distance(g)`` (DefaultGenome.distance) for the genomes ``rows``: homologous
-        genes' distances summed in ``rep``'s gene order, from 0.0, as it does."""
-        n = self.n_nodes.size
-        where = np.full(n, -1)
+        """``rep.distance(g)`` (neat-python's DefaultGenome.distance) for the genomes
+        ``rows``: the homologous genes' distances added, from 0.0, in ``rep``'s gene order
+        (np.add.at adds in index order), then the disjoint genes as it counts them."""
+        where = np.full(self.n_nodes.size, -1)
         where[rows] = np.arange(len(rows))
-        acc = np.zeros(len(rows))
-        shared = np.zeros(len(rows), dtype=np.int64)
-        for k, gene in rep.nodes.items():
-            table = self.nodes.get(k)
-            if table is None:
-                continue
-            idx, bias, response, tau, act, agg = table
-            at = where[idx]
+        n = len(rows)
+        # nodes
+        genes = list(rep.nodes.values())
+        match, j = self._matches(list(rep.nodes), self.node_slices)
+        acc = np.zeros(n)
+        shared = np.zeros(n, dtype=np.int64)
+        if len(match):
+            genome, bias, response, tau, act, agg = self.nodes
+            at = where[genome[match]]
             keep = at >= 0
-            at = at[keep]
-            d = np.abs(gene.bias - bias[keep]) + np.abs(gene.response - response[keep])
-            d = d + np.abs(gene.time_constant - tau[keep])
-            d = d + (act[keep] != self.code(gene.activation)) * 1.0
-            d = d + (agg[keep] != self.code(gene.aggregation)) * 1.0
-            column = np.zeros(len(rows))
-            column[at] = d * weight
-            acc = acc + column  # + 0.0 where the gene is not shared: exact
-            shared[at] += 1
+            match, j, at = match[keep], j[keep], at[keep]
+            rb = np.array([g.bias for g in genes])[j]
+            rr = np.array([g.response for g in genes])[j]
+            rt = np.array([g.time_constant for g in genes])[j]
+            ra = np.array([g.activation for g in genes])[j]
+            rg = np.array([g.aggregation for g in genes])[j]
+            d = np.abs(rb - bias[match]) + np.abs(rr - response[match])
+            d = d + np.abs(rt - tau[match])
+            d = d + (ra != act[match]) * 1.0
+            d = d + (rg != agg[match]) * 1.0
+            np.add.at(acc, at, d * weight)
+            shared = np.bincount(at, minlength=n)
         nodes = self.n_nodes[rows]
-        node_distance = (acc + disjoint * (len(rep.nodes) + nodes - 2 * shared)) \
-            / np.maximum(len(rep.nodes), nodes)
-        conns = self.n_conns[rows]
-        acc = np.zeros(len(rows))
-        shared = np.zeros(len(rows), dtype=np.int64)
-        for k, gene in rep.connections.items():
-            table = self.conns.get(k)
-            if table is None:
-                continue
-            idx, w, enabled = table
-            at = where[idx]
+        node_distance = (acc + disjoint * (len(genes) + nodes - 2 * shared)) \
+            / np.maximum(len(genes), nodes)
+        # connections
+        genes = list(rep.connections.values())
+        match, j = self._matches([_conn_code(k) for k in rep.connections], self.conn_slices)
+        acc = np.zeros(n)
+        shared = np.zeros(n, dtype=np.int64)
+        if len(match):
+            genome, w, enabled = self.conns
+            at = where[genome[match]]
             keep = at >= 0
-            at = at[keep]
-            d = np.abs(gene.weight - w[keep]) + (enabled[keep] != gene.enabled) * 1.0
-            column = np.zeros(len(rows))
-            column[at] = d * weight
-            acc = acc + column
-            shared[at] += 1
-        most = np.maximum(len(rep.connections), conns)
+            match, j, at = match[keep], j[keep], at[keep]
+            rw = np.array([g.weight for g in genes])[j]
+            re = np.array([g.enabled for g in genes])[j]
+            d = np.abs(rw - w[match]) + (re != enabled[match]) * 1.0
+            np.add.at(acc, at, d * weight)
+            shared = np.bincount(at, minlength=n)
+        conns = self.n_conns[rows]
+        most = np.maximum(len(genes), conns)
         with np.errstate(invalid="ignore", divide="ignore"):
-            conn_distance = np.where(most > 0, (acc + disjoint * (len(rep.connections) + conns
+            conn_distance = np.where(most > 0, (acc + disjoint * (len(genes) + conns
                                                                   - 2 * shared)) / most, 0.0)
         return node_distance + conn_distance
 
@@ -166,8 +194,10 @@ class BatchSpeciesSet(DefaultSpeciesSet):
         """The placement rules of ``DefaultSpeciesSet.speciate``: each species' new
         representative is the unplaced genome closest to its old one; then, in key order,
         each genome joins the species of its closest representative within the threshold,
-        or founds a new species. Distances are memoised by genome keys, in both orders, as
-        neat-python's cache does, so a pair's first computation decides its value."""
+        or founds a new species. Distances are memoised by genome key in both orders, as
+        neat-python's cache does, so a pair's first computation decides its value (the
+        logged mean distance may differ from neat-python's in its last bits: it sums the
+        same values in another order)."""
         assert isinstance(population, dict)
         gc = config.genome_config
         weight, disjoint = gc.compatibility_weight_coefficient, \
@@ -176,25 +206,21 @@ class BatchSpeciesSet(DefaultSpeciesSet):
         keys = sorted(population)
         genomes = [population[k] for k in keys]
         tables = _GeneTables(genomes)
-        cache: dict[tuple[int, int], float] = {}
+        # a slot per genome key: the population's, then old representatives not in it
+        slot = {k: i for i, k in enumerate(keys)}
+        for s in self.species.values():
+            slot.setdefault(s.representative.key, len(slot))
+        memo = np.full((len(slot), len(slot)), np.nan)
 
         def from_rep(rep, rows: np.ndarray) -> np.ndarray:
-            """Distances (rep, genome) for genomes ``rows``, memoised."""
-            out = np.empty(len(rows))
-            todo = []
-            for j, r in enumerate(rows.tolist()):
-                d = cache.get((rep.key, keys[r]))
-                if d is None:
-                    todo.append(j)
-                else:
-                    out[j] = d
-            if todo:
-                todo = np.array(todo)
+            r = slot[rep.key]
+            out = memo[r, rows]
+            todo = np.isnan(out)
+            if todo.any():
                 fresh = tables.distances(rep, rows[todo], weight, disjoint)
                 out[todo] = fresh
-                for j, d in zip(todo.tolist(), fresh.tolist(), strict=True):
-                    cache[rep.key, keys[rows[j]]] = d
-                    cache[keys[rows[j]], rep.key] = d
+                memo[r, rows[todo]] = fresh
+                memo[rows[todo], r] = fresh
             return out
 
         unplaced = np.ones(len(keys), dtype=bool)
@@ -206,26 +232,25 @@ class BatchSpeciesSet(DefaultSpeciesSet):
             rep_row = int(rows[int(np.argmin(d))])  # the first closest, as min() takes
             reps[sid], members[sid] = rep_row, [keys[rep_row]]
             unplaced[rep_row] = False
-        # distances of every later genome to each representative, filled as reps appear
+        # each later genome's distance to every representative, a column per species
         order = np.flatnonzero(unplaced)
-        rank = np.full(len(keys), -1)
-        rank[order] = np.arange(len(order))
-        columns = {sid: from_rep(genomes[row], order) for sid, row in reps.items()}
+        columns = [from_rep(genomes[row], order) for row in reps.values()]
+        sids = list(reps)
         for pos, row in enumerate(order.tolist()):
-            best_sid, best_d = None, None
-            for sid in reps:
-                d = columns[sid][pos]
+            best, best_d = None, None
+            for sid, column in zip(sids, columns, strict=True):
+                d = column[pos]
                 if d < threshold and (best_d is None or d < best_d):
-                    best_sid, best_d = sid, d
-            if best_sid is not None:
-                members[best_sid].append(keys[row])
+                    best, best_d = sid, d
+            if best is not None:
+                members[best].append(keys[row])
             else:
                 sid = next(self.indexer)
                 reps[sid], members[sid] = row, [keys[row]]
-                later = order[pos:]
                 column = np.full(len(order), np.inf)
-                column[pos:] = from_rep(genomes[row], later)
-                columns[sid] = column
+                column[pos:] = from_rep(genomes[row], order[pos:])
+                sids.append(sid)
+                columns.append(column)
         self.genome_to_species = {}
         for sid in sorted(reps):
             s = self.species.get(sid)
@@ -236,5 +261,6 @@ class BatchSpeciesSet(DefaultSpeciesSet):
                 self.genome_to_species[gid] = sid
             s.update(population[keys[reps[sid]]], {gid: population[gid] for gid in members[sid]})
         if len(population) > 1:
-            self.reporters.info(f'Mean genetic distance {mean(cache.values()):.3f}, '
-                                f'standard deviation {stdev(cache.values()):.3f}')
+            values = memo[~np.isnan(memo)].tolist()
+            self.reporters.info(f'Mean genetic distance {mean(values):.3f}, '
+                                f'standard deviation {stdev(values):.3f}')
