@@ -6,9 +6,10 @@ connection add 0.3, delete 0.2) genomes keep the nodes whose connections were de
 neat-python copies, mutates and compares every one of them in every generation. With
 ``prune_dead_nodes`` the reproduction class below drops, from every genome it returns,
 each hidden node without an enabled path to the output, with the connections that touch
-it. Such a node never changes the network's output (neat-python's own ``FeedForwardNetwork`` skips it too), so only the
-course of evolution changes: the genes that later mutations and crossovers can pick, and
-the genetic distances. It is a protocol choice (docs/choices.md), off unless asked for.
+it. Such a node never changes the network's output (neat-python's own
+``FeedForwardNetwork`` skips it too), so only the course of evolution changes: the genes
+that later mutations and crossovers can pick, and the genetic distances. It is a protocol
+choice (docs/choices.md), off unless asked for.
 
 **Fast speciation.** ``DefaultSpeciesSet`` compares genomes one pair at a time in Python
 (``DefaultGenome.distance``), about 5000 pairs per generation at population 300: most of
