@@ -4,8 +4,12 @@
    growing size;
 2. fitness of one genome (25 episodes, 9x9 AND): ours vs a literal Algorithm 2 that calls
    ``activate`` for every (goal, action) value at each step;
-3. NEAT generations at population 300 on 9x9 AND: evaluation vs neat-python bookkeeping,
-   and the projected paper-scale run (3000 x 300 x 25).
+3. NEAT generations at population 300 on 9x9 AND: evaluation vs neat-python bookkeeping;
+4. whole NEAT runs at the paper profile's sizes and hyperparameters (3000 x 300 x 25, one
+   core) on 9x9 AND at 60% and 13x13 AND at 50% optimality (WVFs by the pipeline's protocol):
+   wall time, evaluation and neat-python bookkeeping per generation at generations 1, 1000
+   and 3000 with the genome sizes there, and the evaluation against a literal Algorithm 2
+   timed on genomes of the same run (``--only runs``; ``--generations`` shortens them).
 
 Prints a table and writes ``benchmarks/results.json`` (or ``--out``).
 """
@@ -214,6 +218,138 @@ def bench_generations(tmp: Path, wvfs, label, generations=100):
              "paper_scale_projection_neat_s": 3000 * nb}]
 
 
+class _GenerationClock:
+    """A neat-python reporter timing each generation: evaluation (start to post_evaluate)
+    and bookkeeping (post_evaluate to end_generation: reproduction and speciation)."""
+
+    def __init__(self):
+        self.rows: list[dict] = []
+
+    def start_generation(self, generation):
+        self._start, self._generation = time.perf_counter(), generation
+
+    def post_evaluate(self, config, population, species, best_genome):
+        self._evaluated = time.perf_counter()
+        nodes = [len(g.nodes) for g in population.values()]
+        enabled = [sum(c.enabled for c in g.connections.values()) for g in population.values()]
+        self.rows.append({"generation": self._generation, "eval_s": self._evaluated - self._start,
+                          "mean_nodes": float(np.mean(nodes)),
+                          "mean_enabled_connections": float(np.mean(enabled)),
+                          "species": len(species.species)})
+
+    def end_generation(self, config, population, species_set):
+        self.rows[-1]["neat_s"] = time.perf_counter() - self._evaluated
+
+    def post_reproduction(self, config, population, species):
+        pass
+
+    def complete_extinction(self):
+        pass
+
+    def found_solution(self, config, generation, best):
+        pass
+
+    def species_stagnant(self, sid, species):
+        pass
+
+    def info(self, msg):
+        pass
+
+
+def _protocol_wvf(env_key: str, level: float, seed: int = 0):
+    """A WVF set as the pipeline makes it: N measured by the base profile's convergence
+    settings, then round(level * N) episodes of Q-learning (neatcomp.wvf.protocol)."""
+    from neatcomp.config import Params
+    from neatcomp.envs import make_env
+    from neatcomp.mdp import tabular_model
+    from neatcomp.wvf.protocol import convergence_count, train_at_optimality
+    from stages.compose import compose
+
+    params = Params(compose([]))
+    env_config = params.env_config(env_key)
+    conv = params.convergence
+    n = convergence_count(make_env(env_config), conv.max_episodes[env_key],
+                          conv.eval_every[env_key], conv.seed).n
+    wvf = train_at_optimality(make_env(env_config), level, n, seed)
+    return tabular_model(make_env(env_config)), wvf, n
+
+
+def bench_whole_run(label: str, env_key: str, level: float, generations: int | None = None,
+                    literal_sample: int = 10) -> dict:
+    """One AND run at the paper profile's NEAT params on one core, measured throughout."""
+    import neat
+
+    from neatcomp.config import Params
+    from neatcomp.evolve import run_neat
+    from neatcomp.fitness import OperatorProblem
+    from stages.compose import compose
+
+    model, wvf, n = _protocol_wvf(env_key, level)
+    params, episodes = Params(compose(["profile=paper"])).neat_for("and_optimality")
+    if generations:
+        params = type(params).from_dict({**params.to_dict(), "generations": generations})
+    prob = OperatorProblem(model, wvf.q, wvf.compositions("and"), wvf.bounds, "and",
+                           episodes=episodes, seed=0)
+    clock = _GenerationClock()
+    import tempfile
+
+    with tempfile.TemporaryDirectory() as tmp:
+        t = time.perf_counter()
+        res = run_neat(prob, params, seed=0, config_path=Path(tmp) / "run.ini",
+                       reporters=[clock])
+        wall = time.perf_counter() - t
+    rows = clock.rows
+    G = len(rows)
+
+    def window(g):
+        part = [r for r in rows if abs(r["generation"] - g) <= 10 and "neat_s" in r]
+        return {"generation": g, "neat_ms": 1e3 * float(np.mean([r["neat_s"] for r in part])),
+                "eval_ms": 1e3 * float(np.mean([r["eval_s"] for r in part])),
+                "mean_nodes": float(np.mean([r["mean_nodes"] for r in part])),
+                "mean_enabled_connections": float(np.mean(
+                    [r["mean_enabled_connections"] for r in part])),
+                "species": float(np.mean([r["species"] for r in part]))}
+
+    marks = sorted({min(m, G - 2) for m in (1, 1000, 3000) if m <= G or m == 3000})
+    # Literal Algorithm 2 on genomes of the last generation (the hall of fame's latest
+    # entries), each on its own episodes, against ours per genome over the last generations.
+    sample = [g for _, _, gen, g in res.hall_of_fame][:literal_sample]
+    eps, _ = prob.draw(G - 1, 1)
+    t_lit = float(np.mean([_timeit(lambda g=g: _literal_fitness(
+        neat.nn.FeedForwardNetwork.create(g, res.config), prob, eps), repeat=1)
+        for g in sample]))
+    late = rows[-min(100, G):]
+    ours = float(np.mean([r["eval_s"] for r in late])) / params.population
+    return {"benchmark": f"whole run, {label}", "env": env_key, "optimality": level,
+            "convergence_n": n, "generations": G, "population": params.population,
+            "episodes": episodes, "prune_dead_nodes": params.prune_dead_nodes,
+            "wall_s": wall, "eval_s": res.eval_seconds, "neat_s": res.neat_seconds,
+            "at": [window(m) for m in marks],
+            "literal_s_per_genome": t_lit, "ours_s_per_genome_late": ours,
+            "ratio_eval_late": t_lit / ours, "final_best_fitness": res.final_best[1]}
+
+
+def bench_whole_runs(generations: int | None = None) -> list[dict]:
+    return [bench_whole_run("9x9 AND, 60% optimality", "fr9", 0.6, generations),
+            bench_whole_run("13x13 AND, 50% optimality", "fr13", 0.5, generations)]
+
+
+def _print_runs(results) -> None:
+    for r in results.get("whole_runs", []):
+        print(f"\n{r['benchmark']}: {r['generations']} x {r['population']} x {r['episodes']}, "
+              f"one core, prune_dead_nodes {r['prune_dead_nodes']}: {r['wall_s']:.0f} s "
+              f"(evaluation {r['eval_s']:.0f} s, neat-python {r['neat_s']:.0f} s); "
+              f"final best {r['final_best_fitness']:.1f}")
+        for w in r["at"]:
+            print(f"  generation {w['generation']:>4}: bookkeeping {w['neat_ms']:.1f} ms, "
+                  f"evaluation {w['eval_ms']:.1f} ms; mean nodes {w['mean_nodes']:.1f}, "
+                  f"enabled connections {w['mean_enabled_connections']:.1f}, "
+                  f"species {w['species']:.1f}")
+        print(f"  literal Algorithm 2 {r['literal_s_per_genome'] * 1e3:.1f} ms per genome vs "
+              f"ours {r['ours_s_per_genome_late'] * 1e3:.3f} ms (last 100 generations): "
+              f"{r['ratio_eval_late']:.0f}x")
+
+
 def _reference_dqn_steps_per_s(config, steps: int, warmup: int) -> float:
     """A plain single-environment DQN loop: the gymnasium env renders every observation,
     the replay stores uint8 frames, every update forwards the online and target networks
@@ -402,9 +538,19 @@ def main(argv=None):
     parser.add_argument("--out", default=str(Path(__file__).parent / "results.json"))
     parser.add_argument("--generations", type=int, default=100)
     parser.add_argument("--quick", action="store_true", help="10^4 values only, 20 generations")
-    parser.add_argument("--only", choices=["dqn", "boxman"], default=None,
+    parser.add_argument("--only", choices=["dqn", "boxman", "runs"], default=None,
                         help="run one benchmark group and update its entry in --out")
+    parser.add_argument("--run-generations", type=int, default=None,
+                        help="whole runs: this many generations instead of the paper's")
     args = parser.parse_args(argv)
+    if args.only == "runs":
+        out = Path(args.out)
+        results = json.loads(out.read_text()) if out.exists() else {}
+        results.update({"whole_runs": bench_whole_runs(args.run_generations),
+                        "machine_runs": _machine()})
+        out.write_text(json.dumps(results, indent=2))
+        _print_runs(results)
+        return None
     if args.only in ("dqn", "boxman"):
         out = Path(args.out)
         results = json.loads(out.read_text()) if out.exists() else {}
@@ -431,6 +577,7 @@ def main(argv=None):
     results["dqn"] = bench_dqn()
     with tempfile.TemporaryDirectory() as tmp:
         results["boxman_generation"] = bench_boxman_generation(Path(tmp))
+    results["whole_runs"] = bench_whole_runs(20 if args.quick else args.run_generations)
     Path(args.out).write_text(json.dumps(results, indent=2))
     print(f"machine: {results['machine']}")
     print("\ncompiled genome vs activate")
@@ -456,6 +603,7 @@ def main(argv=None):
               f"{r['paper_scale_projection_eval_s']:.0f} s, neat-python "
               f"{r['paper_scale_projection_neat_s']:.0f} s)")
     _print_dqn(None, results)
+    _print_runs(results)
     print(f"\nwrote {args.out}")
 
 

@@ -27,7 +27,7 @@ import numpy as np
 from neatcomp.evaluate import Episodes, operator_inputs, rollout, rollout_on_demand
 from neatcomp.hyper import FITNESS_KINDS, SAMPLING_MODES
 from neatcomp.mdp import TabularModel, evaluate_policy, greedy_actions
-from neatcomp.operators.genome import CompiledGenome, evaluate_structure
+from neatcomp.operators.genome import CompiledGenome, evaluate_structure, network_function
 from neatcomp.tasks import Compositions, check_composition
 
 TRAINING_STREAM = 0
@@ -292,24 +292,28 @@ class OperatorProblem:
         lo, hi = self.bounds
 
         def actions(rows, states):
-            out = np.empty(len(rows), dtype=np.int64)
+            """Greedy actions at (policy row, state) pairs: the pairs sorted by structure,
+            the inputs gathered once, one network pass per structure on its slice."""
             genomes = row_genome[rows]
             order = np.argsort(group[genomes], kind="stable")
-            cuts = np.flatnonzero(np.diff(group[genomes][order])) + 1
-            for sel in np.split(order, cuts):
-                structure, params = groups[group[genomes[sel[0]]]]
-                c, st = row_comp[rows[sel]], states[sel]
-                if self.kind == "not":
-                    x = ops[c, 0]
-                    inputs = [self.q[x, st], self.q[np.full_like(x, lo), st],
-                              self.q[np.full_like(x, hi), st]]
-                else:
-                    inputs = [self.q[ops[c, 0], st], self.q[ops[c, 1], st]]
-                inputs = [v.reshape(len(sel), G * A) for v in inputs]
-                cols = params[member[genomes[sel]]].T[:, :, None]  # (K, pairs, 1)
-                value = evaluate_structure(structure, cols, inputs)
-                out[sel] = greedy_actions(np.broadcast_to(value, (len(sel), G * A))
-                                          .reshape(len(sel), G, A))
+            rows, states, genomes = rows[order], states[order], genomes[order]
+            which = group[genomes]
+            bounds = np.concatenate([[0], np.flatnonzero(np.diff(which)) + 1, [len(rows)]])
+            c = row_comp[rows]
+            if self.kind == "not":
+                inputs = [self.q[ops[c, 0], states], self.q[lo, states], self.q[hi, states]]
+            else:
+                inputs = [self.q[ops[c, 0], states], self.q[ops[c, 1], states]]
+            inputs = [v.reshape(len(rows), G * A) for v in inputs]
+            at = member[genomes]
+            values = np.empty((len(rows), G * A))
+            for i, j in zip(bounds[:-1].tolist(), bounds[1:].tolist(), strict=True):
+                structure, params = groups[which[i]]
+                cols = params[at[i:j]].T[:, :, None]  # (K, pairs, 1)
+                v = network_function(structure)(cols, *(x[i:j] for x in inputs))
+                values[i:j] = 0.0 if v is None else v  # None: the output is never set
+            out = np.empty(len(rows), dtype=np.int64)
+            out[order] = greedy_actions(values.reshape(len(rows), G, A))
             return out
 
         starts = np.concatenate([d[0].start for d in draws])
