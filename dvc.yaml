@@ -1,7 +1,7 @@
 # neatcomp pipeline, written by `python -m stages.dvcgen` from params.yaml's experiments,
 # stages/pipeline.py (figures, tables, claims) and stages/paths.py; edit those, not this file.
 # Stage names: KIND_EXPERIMENT@SETTING-...; outputs under results/, figures/ and paper/.
-# shape: {"experiments": {"and_optimality": {"approximations": true, "axis": "optimality", "env": "fr9", "own_neat": false}, "boxman": {"approximations": false, "axis": "optimality", "env": "boxman", "own_neat": true}, "large": {"approximations": true, "axis": "optimality", "env": "fr13", "own_neat": false}, "nonviable": {"approximations": true, "axis": "env", "env": "fr9", "own_neat": false}, "not_optimality": {"approximations": false, "axis": "optimality", "env": "fr9", "own_neat": false}, "or_optimality": {"approximations": true, "axis": "optimality", "env": "fr9", "own_neat": false}, "slip": {"approximations": true, "axis": "env", "env": "fr9", "own_neat": false}}, "learned": ["fr13", "fr9"], "neat": ["activation_default", "activation_mutate_rate", "activations", "aggregation_mutate_rate", "aggregations", "bias_init_stdev", "bias_mutate_power", "bias_mutate_rate", "bias_replace_rate", "compatibility_disjoint_coefficient", "compatibility_threshold", "compatibility_weight_coefficient", "conn_add_prob", "conn_delete_prob", "elitism", "enabled_mutate_rate", "episodes", "generations", "initial_connection", "max_stagnation", "min_species_size", "node_add_prob", "node_delete_prob", "num_hidden", "population", "response_mutate_power", "response_mutate_rate", "sampling", "species_elitism", "survival_threshold", "value_limit", "weight_init_stdev", "weight_mutate_power", "weight_mutate_rate", "weight_replace_rate"], "policies": "and_optimality"}
+# shape: {"experiments": {"and_optimality": {"approximations": true, "axis": "optimality", "env": "fr9", "own_neat": false}, "boxman": {"approximations": false, "axis": "optimality", "env": "boxman", "own_neat": true}, "large": {"approximations": true, "axis": "optimality", "env": "fr13", "own_neat": false}, "nonviable": {"approximations": true, "axis": "env", "env": "fr9", "own_neat": false}, "not_optimality": {"approximations": false, "axis": "optimality", "env": "fr9", "own_neat": false}, "or_optimality": {"approximations": true, "axis": "optimality", "env": "fr9", "own_neat": false}, "slip": {"approximations": true, "axis": "env", "env": "fr9", "own_neat": false}}, "learned": ["fr13", "fr9"], "neat": ["activation_default", "activation_mutate_rate", "activations", "aggregation_mutate_rate", "aggregations", "bias_init_stdev", "bias_mutate_power", "bias_mutate_rate", "bias_replace_rate", "compatibility_disjoint_coefficient", "compatibility_threshold", "compatibility_weight_coefficient", "conn_add_prob", "conn_delete_prob", "elitism", "enabled_mutate_rate", "episodes", "generations", "initial_connection", "max_stagnation", "min_species_size", "node_add_prob", "node_delete_prob", "num_hidden", "population", "prune_dead_nodes", "response_mutate_power", "response_mutate_rate", "sampling", "species_elitism", "survival_threshold", "value_limit", "weight_init_stdev", "weight_mutate_power", "weight_mutate_rate", "weight_replace_rate"], "policies": "and_optimality"}
 stages:
   convergence:
     foreach:
@@ -19,6 +19,7 @@ stages:
       - neatcomp/hyper.py
       - neatcomp/io.py
       - neatcomp/mdp.py
+      - neatcomp/neat_classes.py
       - neatcomp/provenance.py
       - neatcomp/runfolder.py
       - neatcomp/tasks.py
@@ -56,6 +57,7 @@ stages:
     - neatcomp/hyper.py
     - neatcomp/io.py
     - neatcomp/mdp.py
+    - neatcomp/neat_classes.py
     - neatcomp/provenance.py
     - neatcomp/runfolder.py
     - neatcomp/tasks.py
@@ -90,6 +92,7 @@ stages:
     - neatcomp/hyper.py
     - neatcomp/io.py
     - neatcomp/mdp.py
+    - neatcomp/neat_classes.py
     - neatcomp/provenance.py
     - neatcomp/runfolder.py
     - neatcomp/tasks.py
@@ -124,6 +127,7 @@ stages:
       - neatcomp/hyper.py
       - neatcomp/io.py
       - neatcomp/mdp.py
+      - neatcomp/neat_classes.py
       - neatcomp/provenance.py
       - neatcomp/runfolder.py
       - neatcomp/tasks.py
@@ -152,6 +156,7 @@ stages:
     - neatcomp/hyper.py
     - neatcomp/io.py
     - neatcomp/mdp.py
+    - neatcomp/neat_classes.py
     - neatcomp/provenance.py
     - neatcomp/runfolder.py
     - neatcomp/tasks.py
@@ -186,6 +191,7 @@ stages:
       - neatcomp/hyper.py
       - neatcomp/io.py
       - neatcomp/mdp.py
+      - neatcomp/neat_classes.py
       - neatcomp/provenance.py
       - neatcomp/runfolder.py
       - neatcomp/tasks.py
@@ -219,6 +225,7 @@ stages:
       - neatcomp/hyper.py
       - neatcomp/io.py
       - neatcomp/mdp.py
+      - neatcomp/neat_classes.py
       - neatcomp/provenance.py
       - neatcomp/runfolder.py
       - neatcomp/tasks.py
@@ -261,6 +268,7 @@ stages:
     - neatcomp/hyper.py
     - neatcomp/io.py
     - neatcomp/mdp.py
+    - neatcomp/neat_classes.py
     - neatcomp/operators/__init__.py
     - neatcomp/operators/_libm.c
     - neatcomp/operators/approx.py
@@ -305,6 +313,7 @@ stages:
       - neatcomp/hyper.py
       - neatcomp/io.py
       - neatcomp/mdp.py
+      - neatcomp/neat_classes.py
       - neatcomp/operators/__init__.py
       - neatcomp/operators/_libm.c
       - neatcomp/operators/approx.py
@@ -357,6 +366,7 @@ stages:
     - neatcomp/hyper.py
     - neatcomp/io.py
     - neatcomp/mdp.py
+    - neatcomp/neat_classes.py
     - neatcomp/operators/__init__.py
     - neatcomp/operators/_libm.c
     - neatcomp/operators/approx.py
@@ -401,6 +411,7 @@ stages:
       - neatcomp/hyper.py
       - neatcomp/io.py
       - neatcomp/mdp.py
+      - neatcomp/neat_classes.py
       - neatcomp/operators/__init__.py
       - neatcomp/operators/_libm.c
       - neatcomp/operators/approx.py
@@ -450,6 +461,7 @@ stages:
     - neatcomp/hyper.py
     - neatcomp/io.py
     - neatcomp/mdp.py
+    - neatcomp/neat_classes.py
     - neatcomp/operators/__init__.py
     - neatcomp/operators/_libm.c
     - neatcomp/operators/approx.py
@@ -494,6 +506,7 @@ stages:
       - neatcomp/hyper.py
       - neatcomp/io.py
       - neatcomp/mdp.py
+      - neatcomp/neat_classes.py
       - neatcomp/operators/__init__.py
       - neatcomp/operators/_libm.c
       - neatcomp/operators/approx.py
@@ -545,6 +558,7 @@ stages:
     - neatcomp/hyper.py
     - neatcomp/io.py
     - neatcomp/mdp.py
+    - neatcomp/neat_classes.py
     - neatcomp/operators/__init__.py
     - neatcomp/operators/_libm.c
     - neatcomp/operators/approx.py
@@ -588,6 +602,7 @@ stages:
       - neatcomp/hyper.py
       - neatcomp/io.py
       - neatcomp/mdp.py
+      - neatcomp/neat_classes.py
       - neatcomp/operators/__init__.py
       - neatcomp/operators/_libm.c
       - neatcomp/operators/approx.py
@@ -639,6 +654,7 @@ stages:
     - neatcomp/hyper.py
     - neatcomp/io.py
     - neatcomp/mdp.py
+    - neatcomp/neat_classes.py
     - neatcomp/operators/__init__.py
     - neatcomp/operators/_libm.c
     - neatcomp/operators/approx.py
@@ -682,6 +698,7 @@ stages:
       - neatcomp/hyper.py
       - neatcomp/io.py
       - neatcomp/mdp.py
+      - neatcomp/neat_classes.py
       - neatcomp/operators/__init__.py
       - neatcomp/operators/_libm.c
       - neatcomp/operators/approx.py
@@ -733,6 +750,7 @@ stages:
     - neatcomp/hyper.py
     - neatcomp/io.py
     - neatcomp/mdp.py
+    - neatcomp/neat_classes.py
     - neatcomp/operators/__init__.py
     - neatcomp/operators/_libm.c
     - neatcomp/operators/approx.py
@@ -777,6 +795,7 @@ stages:
       - neatcomp/hyper.py
       - neatcomp/io.py
       - neatcomp/mdp.py
+      - neatcomp/neat_classes.py
       - neatcomp/operators/__init__.py
       - neatcomp/operators/_libm.c
       - neatcomp/operators/approx.py
@@ -828,6 +847,7 @@ stages:
     - neatcomp/hyper.py
     - neatcomp/io.py
     - neatcomp/mdp.py
+    - neatcomp/neat_classes.py
     - neatcomp/operators/__init__.py
     - neatcomp/operators/_libm.c
     - neatcomp/operators/approx.py
@@ -883,6 +903,7 @@ stages:
     - neat.elitism
     - neat.survival_threshold
     - neat.min_species_size
+    - neat.prune_dead_nodes
     - experiments.boxman.neat
     outs:
     - results/operators/boxman/${item.setting}/${item.composition}/run${item.run}
@@ -903,6 +924,7 @@ stages:
       - neatcomp/hyper.py
       - neatcomp/io.py
       - neatcomp/mdp.py
+      - neatcomp/neat_classes.py
       - neatcomp/operators/__init__.py
       - neatcomp/operators/_libm.c
       - neatcomp/operators/approx.py
@@ -946,6 +968,7 @@ stages:
       - neatcomp/hyper.py
       - neatcomp/io.py
       - neatcomp/mdp.py
+      - neatcomp/neat_classes.py
       - neatcomp/operators/__init__.py
       - neatcomp/operators/_libm.c
       - neatcomp/operators/approx.py
@@ -989,6 +1012,7 @@ stages:
     - neatcomp/hyper.py
     - neatcomp/io.py
     - neatcomp/mdp.py
+    - neatcomp/neat_classes.py
     - neatcomp/operators/__init__.py
     - neatcomp/operators/_libm.c
     - neatcomp/operators/approx.py
@@ -1040,6 +1064,7 @@ stages:
     - neat.elitism
     - neat.survival_threshold
     - neat.min_species_size
+    - neat.prune_dead_nodes
     - transfer.boxman_neat
     - testing.validation_episodes
     - transfer.runs
@@ -1063,6 +1088,7 @@ stages:
     - neatcomp/hyper.py
     - neatcomp/io.py
     - neatcomp/mdp.py
+    - neatcomp/neat_classes.py
     - neatcomp/operators/__init__.py
     - neatcomp/operators/_libm.c
     - neatcomp/operators/approx.py
@@ -1115,6 +1141,7 @@ stages:
     - neat.elitism
     - neat.survival_threshold
     - neat.min_species_size
+    - neat.prune_dead_nodes
     - transfer.finetune_neat
     - testing.validation_episodes
     - transfer.runs
@@ -1137,6 +1164,7 @@ stages:
     - neatcomp/hyper.py
     - neatcomp/io.py
     - neatcomp/mdp.py
+    - neatcomp/neat_classes.py
     - neatcomp/operators/__init__.py
     - neatcomp/operators/_libm.c
     - neatcomp/operators/approx.py
@@ -1188,6 +1216,7 @@ stages:
       - neatcomp/hyper.py
       - neatcomp/io.py
       - neatcomp/mdp.py
+      - neatcomp/neat_classes.py
       - neatcomp/provenance.py
       - neatcomp/runfolder.py
       - neatcomp/stats.py
@@ -1223,6 +1252,7 @@ stages:
     - neatcomp/hyper.py
     - neatcomp/io.py
     - neatcomp/mdp.py
+    - neatcomp/neat_classes.py
     - neatcomp/provenance.py
     - neatcomp/runfolder.py
     - neatcomp/stats.py
@@ -1257,6 +1287,7 @@ stages:
     - neatcomp/hyper.py
     - neatcomp/io.py
     - neatcomp/mdp.py
+    - neatcomp/neat_classes.py
     - neatcomp/provenance.py
     - neatcomp/runfolder.py
     - neatcomp/stats.py
@@ -1294,6 +1325,7 @@ stages:
     - neatcomp/hyper.py
     - neatcomp/io.py
     - neatcomp/mdp.py
+    - neatcomp/neat_classes.py
     - neatcomp/operators/__init__.py
     - neatcomp/operators/_libm.c
     - neatcomp/operators/approx.py
@@ -1347,6 +1379,7 @@ stages:
     - neat.elitism
     - neat.survival_threshold
     - neat.min_species_size
+    - neat.prune_dead_nodes
     outs:
     - results/fitness_curve
     - results/timings/fitness_curve.json
@@ -1362,6 +1395,7 @@ stages:
     - neatcomp/hyper.py
     - neatcomp/io.py
     - neatcomp/mdp.py
+    - neatcomp/neat_classes.py
     - neatcomp/operators/__init__.py
     - neatcomp/operators/_libm.c
     - neatcomp/operators/approx.py
@@ -1403,6 +1437,7 @@ stages:
     - neatcomp/hyper.py
     - neatcomp/io.py
     - neatcomp/mdp.py
+    - neatcomp/neat_classes.py
     - neatcomp/operators/__init__.py
     - neatcomp/operators/_libm.c
     - neatcomp/operators/approx.py
@@ -1440,6 +1475,7 @@ stages:
     - neatcomp/hyper.py
     - neatcomp/io.py
     - neatcomp/mdp.py
+    - neatcomp/neat_classes.py
     - neatcomp/operators/__init__.py
     - neatcomp/operators/_libm.c
     - neatcomp/operators/approx.py
@@ -1481,6 +1517,7 @@ stages:
     - neatcomp/hyper.py
     - neatcomp/io.py
     - neatcomp/mdp.py
+    - neatcomp/neat_classes.py
     - neatcomp/operators/__init__.py
     - neatcomp/operators/_libm.c
     - neatcomp/operators/approx.py
@@ -1519,6 +1556,7 @@ stages:
     - neatcomp/hyper.py
     - neatcomp/io.py
     - neatcomp/mdp.py
+    - neatcomp/neat_classes.py
     - neatcomp/operators/__init__.py
     - neatcomp/operators/_libm.c
     - neatcomp/operators/approx.py
@@ -1561,6 +1599,7 @@ stages:
     - neatcomp/hyper.py
     - neatcomp/io.py
     - neatcomp/mdp.py
+    - neatcomp/neat_classes.py
     - neatcomp/operators/__init__.py
     - neatcomp/operators/_libm.c
     - neatcomp/operators/approx.py
@@ -1607,6 +1646,7 @@ stages:
     - neatcomp/hyper.py
     - neatcomp/io.py
     - neatcomp/mdp.py
+    - neatcomp/neat_classes.py
     - neatcomp/operators/__init__.py
     - neatcomp/operators/_libm.c
     - neatcomp/operators/approx.py
@@ -1649,6 +1689,7 @@ stages:
     - neatcomp/hyper.py
     - neatcomp/io.py
     - neatcomp/mdp.py
+    - neatcomp/neat_classes.py
     - neatcomp/operators/__init__.py
     - neatcomp/operators/_libm.c
     - neatcomp/operators/approx.py
@@ -1691,6 +1732,7 @@ stages:
     - neatcomp/hyper.py
     - neatcomp/io.py
     - neatcomp/mdp.py
+    - neatcomp/neat_classes.py
     - neatcomp/operators/__init__.py
     - neatcomp/operators/_libm.c
     - neatcomp/operators/approx.py
@@ -1732,6 +1774,7 @@ stages:
     - neatcomp/hyper.py
     - neatcomp/io.py
     - neatcomp/mdp.py
+    - neatcomp/neat_classes.py
     - neatcomp/operators/__init__.py
     - neatcomp/operators/_libm.c
     - neatcomp/operators/approx.py
@@ -1774,6 +1817,7 @@ stages:
     - neatcomp/hyper.py
     - neatcomp/io.py
     - neatcomp/mdp.py
+    - neatcomp/neat_classes.py
     - neatcomp/operators/__init__.py
     - neatcomp/operators/_libm.c
     - neatcomp/operators/approx.py
@@ -1814,6 +1858,7 @@ stages:
     - neatcomp/hyper.py
     - neatcomp/io.py
     - neatcomp/mdp.py
+    - neatcomp/neat_classes.py
     - neatcomp/operators/__init__.py
     - neatcomp/operators/_libm.c
     - neatcomp/operators/approx.py
@@ -1861,6 +1906,7 @@ stages:
     - neatcomp/hyper.py
     - neatcomp/io.py
     - neatcomp/mdp.py
+    - neatcomp/neat_classes.py
     - neatcomp/operators/__init__.py
     - neatcomp/operators/_libm.c
     - neatcomp/operators/approx.py
@@ -1904,6 +1950,7 @@ stages:
     - neatcomp/hyper.py
     - neatcomp/io.py
     - neatcomp/mdp.py
+    - neatcomp/neat_classes.py
     - neatcomp/operators/__init__.py
     - neatcomp/operators/_libm.c
     - neatcomp/operators/approx.py
@@ -1940,6 +1987,7 @@ stages:
     - neatcomp/hyper.py
     - neatcomp/io.py
     - neatcomp/mdp.py
+    - neatcomp/neat_classes.py
     - neatcomp/provenance.py
     - neatcomp/runfolder.py
     - neatcomp/stats.py
@@ -1984,6 +2032,7 @@ stages:
     - neatcomp/hyper.py
     - neatcomp/io.py
     - neatcomp/mdp.py
+    - neatcomp/neat_classes.py
     - neatcomp/paper.py
     - neatcomp/provenance.py
     - neatcomp/report.py

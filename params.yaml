@@ -56,6 +56,7 @@ neat:
   elitism: 2
   survival_threshold: 0.2
   min_species_size: 2
+  prune_dead_nodes: true
 testing: {episodes: 10000, validation_episodes: 1000}
 experiments:
   and_optimality:

@@ -61,6 +61,10 @@ neat:
   elitism: 2
   survival_threshold: 0.2
   min_species_size: 2
+  # Not in the thesis: drop hidden nodes without an enabled path to the output from every
+  # offspring (neatcomp.neat_classes). Networks compute the same; genomes stay lean, so a
+  # 3000-generation run does not slow down (docs/choices.md, docs/pruning_study.json).
+  prune_dead_nodes: true
 testing:
   episodes: 10000
   validation_episodes: 1000
