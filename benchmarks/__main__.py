@@ -274,9 +274,31 @@ def _protocol_wvf(env_key: str, level: float, seed: int = 0):
     return tabular_model(make_env(env_config)), wvf, n
 
 
-def bench_whole_run(label: str, env_key: str, level: float, generations: int | None = None,
-                    literal_sample: int = 10) -> dict:
-    """One AND run at the paper profile's NEAT params on one core, measured throughout."""
+def _boxman_wvf():
+    """Tabulated multi-head DQN WVFs of Boxman (2000 steps, as the Boxman benchmark)."""
+    from neatcomp.envs.boxman import BoxmanEnv, base_desired
+    from neatcomp.mdp import tabular_model
+    from neatcomp.wvf.deep import (
+        DQNConfig,
+        render_table,
+        set_desired,
+        tabulate_checkpoint,
+        train_deep_networks,
+    )
+
+    env = BoxmanEnv()
+    model = tabular_model(env)
+    images = render_table(env)
+    ckpt, _ = train_deep_networks(model, images, set_desired(base_desired()), 2000, 0,
+                                  DQNConfig(multitask=True))
+    return model, tabulate_checkpoint(model, images, ckpt, "benchmark")
+
+
+def bench_whole_run(label: str, env_key: str, model, wvf, experiment: str,
+                    generations: int | None = None, literal_sample: int = 10,
+                    extra: dict | None = None) -> dict:
+    """One AND run at the paper profile's NEAT params for ``experiment`` on one core,
+    measured throughout."""
     import neat
 
     from neatcomp.config import Params
@@ -284,8 +306,7 @@ def bench_whole_run(label: str, env_key: str, level: float, generations: int | N
     from neatcomp.fitness import OperatorProblem
     from stages.compose import compose
 
-    model, wvf, n = _protocol_wvf(env_key, level)
-    params, episodes = Params(compose(["profile=paper"])).neat_for("and_optimality")
+    params, episodes = Params(compose(["profile=paper"])).neat_for(experiment)
     if generations:
         params = type(params).from_dict({**params.to_dict(), "generations": generations})
     prob = OperatorProblem(model, wvf.q, wvf.compositions("and"), wvf.bounds, "and",
@@ -311,27 +332,39 @@ def bench_whole_run(label: str, env_key: str, level: float, generations: int | N
                 "species": float(np.mean([r["species"] for r in part]))}
 
     marks = sorted({min(m, G - 2) for m in (1, 1000, 3000) if m <= G or m == 3000})
-    # Literal Algorithm 2 on genomes of the last generation (the hall of fame's latest
-    # entries), each on its own episodes, against ours per genome over the last generations.
-    sample = [g for _, _, gen, g in res.hall_of_fame][:literal_sample]
-    eps, _ = prob.draw(G - 1, 1)
-    t_lit = float(np.mean([_timeit(lambda g=g: _literal_fitness(
-        neat.nn.FeedForwardNetwork.create(g, res.config), prob, eps), repeat=1)
-        for g in sample]))
-    late = rows[-min(100, G):]
-    ours = float(np.mean([r["eval_s"] for r in late])) / params.population
-    return {"benchmark": f"whole run, {label}", "env": env_key, "optimality": level,
-            "convergence_n": n, "generations": G, "population": params.population,
-            "episodes": episodes, "prune_dead_nodes": params.prune_dead_nodes,
-            "wall_s": wall, "eval_s": res.eval_seconds, "neat_s": res.neat_seconds,
-            "at": [window(m) for m in marks],
-            "literal_s_per_genome": t_lit, "ours_s_per_genome_late": ours,
-            "ratio_eval_late": t_lit / ours, "final_best_fitness": res.final_best[1]}
+    out = {"benchmark": f"whole run, {label}", "env": env_key, **(extra or {}),
+           "generations": G, "population": params.population, "episodes": episodes,
+           "prune_dead_nodes": params.prune_dead_nodes, "wall_s": wall,
+           "eval_s": res.eval_seconds, "neat_s": res.neat_seconds,
+           "at": [window(m) for m in marks], "final_best_fitness": res.final_best[1]}
+    if literal_sample:
+        # Literal Algorithm 2 on the run's best genomes, each on the same episodes, against
+        # ours per genome over the run's last 100 generations.
+        sample = [g for _, _, _, g in res.hall_of_fame][:literal_sample]
+        eps, _ = prob.draw(G - 1, 1)
+        t_lit = float(np.mean([_timeit(lambda g=g: _literal_fitness(
+            neat.nn.FeedForwardNetwork.create(g, res.config), prob, eps), repeat=1)
+            for g in sample]))
+        late = rows[-min(100, G):]
+        ours = float(np.mean([r["eval_s"] for r in late])) / params.population
+        out.update({"literal_s_per_genome": t_lit, "ours_s_per_genome_late": ours,
+                    "ratio_eval_late": t_lit / ours})
+    return out
 
 
 def bench_whole_runs(generations: int | None = None) -> list[dict]:
-    return [bench_whole_run("9x9 AND, 60% optimality", "fr9", 0.6, generations),
-            bench_whole_run("13x13 AND, 50% optimality", "fr13", 0.5, generations)]
+    runs = []
+    for label, env_key, level, experiment in (("9x9 AND, 60% optimality", "fr9", 0.6,
+                                               "and_optimality"),
+                                              ("13x13 AND, 50% optimality", "fr13", 0.5,
+                                               "large")):
+        model, wvf, n = _protocol_wvf(env_key, level)
+        runs.append(bench_whole_run(label, env_key, model, wvf, experiment, generations,
+                                    extra={"optimality": level, "convergence_n": n}))
+    model, wvf = _boxman_wvf()
+    runs.append(bench_whole_run("Boxman AND, tabulated 2000-step DQN WVFs", "boxman", model,
+                                wvf, "boxman", generations, literal_sample=0))
+    return runs
 
 
 def _print_runs(results) -> None:
@@ -345,6 +378,8 @@ def _print_runs(results) -> None:
                   f"evaluation {w['eval_ms']:.1f} ms; mean nodes {w['mean_nodes']:.1f}, "
                   f"enabled connections {w['mean_enabled_connections']:.1f}, "
                   f"species {w['species']:.1f}")
+        if "literal_s_per_genome" not in r:
+            continue
         print(f"  literal Algorithm 2 {r['literal_s_per_genome'] * 1e3:.1f} ms per genome vs "
               f"ours {r['ours_s_per_genome_late'] * 1e3:.3f} ms (last 100 generations): "
               f"{r['ratio_eval_late']:.0f}x")
