@@ -27,7 +27,7 @@ import numpy as np
 from neatcomp.evaluate import Episodes, operator_inputs, rollout, rollout_on_demand
 from neatcomp.hyper import FITNESS_KINDS, SAMPLING_MODES
 from neatcomp.mdp import TabularModel, evaluate_policy, greedy_actions
-from neatcomp.operators.genome import CompiledGenome, evaluate_structure, network_function
+from neatcomp.operators.genome import CompiledGenome, evaluate_structure, network_outputs
 from neatcomp.tasks import Compositions, check_composition
 
 TRAINING_STREAM = 0
@@ -310,7 +310,7 @@ class OperatorProblem:
             for i, j in zip(bounds[:-1].tolist(), bounds[1:].tolist(), strict=True):
                 structure, params = groups[which[i]]
                 cols = params[at[i:j]].T[:, :, None]  # (K, pairs, 1)
-                v = network_function(structure)(cols, *(x[i:j] for x in inputs))
+                v = network_outputs(structure, cols, [x[i:j] for x in inputs])
                 values[i:j] = 0.0 if v is None else v  # None: the output is never set
             out = np.empty(len(rows), dtype=np.int64)
             out[order] = greedy_actions(values.reshape(len(rows), G, A))

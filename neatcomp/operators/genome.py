@@ -312,43 +312,20 @@ def compile_genome(genome, config) -> CompiledGenome:
     return CompiledGenome(structure, np.array(params, dtype=np.float64))
 
 
-_PLANS: dict[tuple, object] = {}
-
-
-def network_function(structure: tuple):
-    """The network of ``structure`` as one generated Python function of (params, *inputs):
-    the operations of the node-by-node evaluation written out in the same order (so the
-    same floats), without its per-node bookkeeping. Returns None where the output node is
-    never evaluated. Cached per structure."""
-    fn = _PLANS.get(structure)
-    if fn is not None:
-        return fn
+def network_outputs(structure: tuple, params: np.ndarray, inputs: Sequence[np.ndarray]):
+    """The output node's values of networks sharing ``structure`` (see
+    :func:`evaluate_structure` for the shapes), unbroadcast: of the shape its operations
+    gave, or None where the output node is never evaluated."""
     input_keys, output_key, nodes = structure
-    names = {k: f"x{i}" for i, k in enumerate(input_keys)}
-    args = ", ".join(names[k] for k in input_keys)
-    lines, env, col = [], {"ACT": ACTIVATIONS, "AGG": AGGREGATIONS}, 0
-    for j, (key, act, agg, sources) in enumerate(nodes):
-        terms = [f"{names[src]} * p[{col + 2 + k}]" for k, src in enumerate(sources)]
-        if agg == "sum" and not _NEUMAIER_SUM:  # _sum's own order, spelled out
-            total = "0.0"
-            if terms:
-                total = f"(0.0 + {terms[0]})"
-                for t in terms[1:]:
-                    total = f"({total} + {t})"
-        else:
-            total = f"AGG[{agg!r}]([{', '.join(terms)}])"
-        env[f"a{j}"] = ACTIVATIONS[act]
-        lines.append(f"    v{j} = a{j}(p[{col}] + p[{col + 1}] * {total})")
-        names[key] = f"v{j}"
+    values: dict[int, np.ndarray] = {k: x for k, x in zip(input_keys, inputs, strict=True)}
+    col = 0
+    for key, act, agg, sources in nodes:
+        bias, response = params[col], params[col + 1]
+        terms = [values[src] * params[col + 2 + k] for k, src in enumerate(sources)]
         col += 2 + len(sources)
-    result = names.get(output_key) if output_key in names and output_key not in input_keys \
-        else None
-    source = f"def plan(p, {args}):\n" + "\n".join(lines + [f"    return {result}"])
-    exec(compile(source, "<neatcomp network>", "exec"), env)  # noqa: S102 - our own code
-    if len(_PLANS) > 20_000:
-        _PLANS.clear()
-    _PLANS[structure] = fn = env["plan"]
-    return fn
+        s = AGGREGATIONS[agg](terms)
+        values[key] = ACTIVATIONS[act](bias + response * s)
+    return values.get(output_key)
 
 
 def evaluate_structure(structure: tuple, params: np.ndarray,
@@ -362,7 +339,7 @@ def evaluate_structure(structure: tuple, params: np.ndarray,
     Returns:
         outputs, of the broadcast shape of inputs and parameters.
     """
-    out = network_function(structure)(params, *inputs)
+    out = network_outputs(structure, params, inputs)
     shape = np.broadcast_shapes(*(np.shape(x) for x in inputs), np.shape(params[0])) \
         if len(params) else np.broadcast_shapes(*(np.shape(x) for x in inputs))
     if out is None:  # output never evaluated: activate() reports its initial 0.0
