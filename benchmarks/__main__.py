@@ -352,6 +352,56 @@ def bench_whole_run(label: str, env_key: str, model, wvf, experiment: str,
     return out
 
 
+class _LastPopulation(_GenerationClock):
+    """A reporter keeping the genomes of the last evaluated generation."""
+
+    def post_evaluate(self, config, population, species, best_genome):
+        self.genomes = list(population.values())
+
+    def end_generation(self, config, population, species_set):
+        pass
+
+
+def bench_evaluation_paths(generations: int = 30, repeat: int = 3) -> list[dict]:
+    """The two ways of computing sampled fitness, on the same population (that of a short run
+    at population 300): every state of the drawn compositions ("table") vs the states the
+    episodes reach ("on_demand"); "auto" should pick the faster."""
+    import tempfile
+
+    from neatcomp.evolve import NEATParams, run_neat
+    from neatcomp.fitness import OperatorProblem
+    from neatcomp.operators.genome import compile_genome
+
+    cases = [("9x9, Q-learned 60%", *_learned9()), ("Boxman, tabulated DQN", *_boxman_wvf())]
+    model, wvf, _ = _protocol_wvf("fr13", 0.5)
+    cases.append(("13x13, Q-learned 50%", model, wvf))
+    rows = []
+    for label, model, wvf in cases:
+        def problem(evaluation):
+            return OperatorProblem(model, wvf.q, wvf.compositions("and"), wvf.bounds, "and",
+                                   episodes=25, seed=0, evaluation=evaluation)
+        last = _LastPopulation()
+        with tempfile.TemporaryDirectory() as tmp:
+            res = run_neat(problem("auto"), NEATParams(population=300, generations=generations,
+                                                       prune_dead_nodes=True),
+                           seed=0, config_path=Path(tmp) / "p.ini", reporters=[last])
+        specs = [(c.structure, c.params) for c in (compile_genome(g, res.config)
+                                                   for g in last.genomes)]
+        keys = list(range(len(specs)))
+        row = {"benchmark": f"sampled fitness of a generation (population 300), {label}",
+               "structures": len({st for st, _ in specs}),
+               "auto": "on_demand" if problem("auto").on_demand else "table"}
+        for evaluation in ("table", "on_demand"):
+            prob = problem(evaluation)
+
+            def one(prob=prob):
+                prob._policy_cache.clear()
+                return prob.fitness_of_operators(specs, keys, 7)
+            row[f"{evaluation}_s"] = _timeit(one, repeat)
+        rows.append(row)
+    return rows
+
+
 def bench_whole_runs(generations: int | None = None) -> list[dict]:
     runs = []
     for label, env_key, level, experiment in (("9x9 AND, 60% optimality", "fr9", 0.6,
@@ -368,6 +418,10 @@ def bench_whole_runs(generations: int | None = None) -> list[dict]:
 
 
 def _print_runs(results) -> None:
+    for r in results.get("evaluation_paths", []):
+        print(f"\n{r['benchmark']}, {r['structures']} structures: table "
+              f"{r['table_s'] * 1e3:.1f} ms, on demand {r['on_demand_s'] * 1e3:.1f} ms; "
+              f"auto takes {r['auto']}")
     for r in results.get("whole_runs", []):
         print(f"\n{r['benchmark']}: {r['generations']} x {r['population']} x {r['episodes']}, "
               f"one core, prune_dead_nodes {r['prune_dead_nodes']}: {r['wall_s']:.0f} s "
@@ -581,7 +635,8 @@ def main(argv=None):
     if args.only == "runs":
         out = Path(args.out)
         results = json.loads(out.read_text()) if out.exists() else {}
-        results.update({"whole_runs": bench_whole_runs(args.run_generations),
+        results.update({"evaluation_paths": bench_evaluation_paths(),
+                        "whole_runs": bench_whole_runs(args.run_generations),
                         "machine_runs": _machine()})
         out.write_text(json.dumps(results, indent=2))
         _print_runs(results)
@@ -612,6 +667,7 @@ def main(argv=None):
     results["dqn"] = bench_dqn()
     with tempfile.TemporaryDirectory() as tmp:
         results["boxman_generation"] = bench_boxman_generation(Path(tmp))
+    results["evaluation_paths"] = bench_evaluation_paths()
     results["whole_runs"] = bench_whole_runs(20 if args.quick else args.run_generations)
     Path(args.out).write_text(json.dumps(results, indent=2))
     print(f"machine: {results['machine']}")

@@ -19,6 +19,7 @@ streams 1 and 2 of the same seed (:mod:`neatcomp.evaluate`).
 
 from __future__ import annotations
 
+import time
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -68,6 +69,7 @@ _FULL_TABLE_VALUES = 1 << 16
 # Up to this many (composition, state, goal, action) values, inputs are deduplicated once.
 _DEDUPE_VALUES = 1 << 20
 EVALUATIONS = ("auto", "table", "on_demand")
+_RETRY_EVERY = 100  # "auto": calls between two timed trials of both evaluation paths
 
 
 @dataclass
@@ -87,9 +89,10 @@ class OperatorProblem:
         evaluation: how sampled episodes get their greedy actions: "table" computes each
             genome's policy over every state of the compositions it draws, "on_demand" only
             at the states its episodes reach, stepping all of a generation's episodes in
-            lockstep; "auto" takes "table" where the inputs of every composition are
-            deduplicated up front (9x9, Boxman: a few thousand distinct values serve the
-            whole population) and "on_demand" elsewhere (13x13). Results are identical.
+            lockstep. Results are identical; "auto" takes "on_demand" where the inputs are
+            not deduplicated up front (13x13: the table costs ~30x more), and elsewhere (9x9,
+            Boxman, where the two are close and either may win) times both on a pair of
+            calls every :data:`_RETRY_EVERY` calls and uses the faster in between.
     """
 
     model: TabularModel
@@ -130,6 +133,7 @@ class OperatorProblem:
             self._unique = [np.ascontiguousarray(uniq[:, k]) for k in range(uniq.shape[1])]
             self._inverse = inverse.reshape(len(every), -1)
         self._policy_cache: dict[tuple, np.ndarray] = {}
+        self._calls, self._seconds, self._faster = 0, {}, "table"  # for evaluation "auto"
         self.last_steps = 0  # environment steps of the last fitness call's sampled episodes
 
     @property
@@ -191,19 +195,40 @@ class OperatorProblem:
 
     def fitness_of_operators(self, specs, keys, generation: int) -> np.ndarray:
         """Like :meth:`fitness_of` for (structure, params) pairs."""
+        self.last_steps = 0  # exact sampling draws no episodes
+        if self.sampling == "exact":
+            return self._fitness_table(specs, None)
+        if self.sampling == "shared":
+            draws = [self.draw(generation, None)] * len(specs)
+        else:
+            draws = self.draw_many(generation, keys)
+        path, trial = self._path()
+        start = time.perf_counter()
+        fitness = (self._fitness_on_demand if path == "on_demand" else self._fitness_table)(
+            specs, draws)
+        if trial:
+            self._seconds[path] = time.perf_counter() - start
+            self._faster = min(self._seconds, key=self._seconds.get)
+        return fitness
+
+    def _path(self) -> tuple[str, bool]:
+        """The evaluation path of this call of sampled fitness, and whether it is timed."""
+        if self.evaluation != "auto":
+            return self.evaluation, False
+        if self._unique is None:
+            return "on_demand", False
+        phase = self._calls % _RETRY_EVERY
+        self._calls += 1
+        if phase < 2:  # a trial pair: the table, then on demand
+            return ("table", "on_demand")[phase], True
+        return self._faster, False
+
+    def _fitness_table(self, specs, draws) -> np.ndarray:
+        """Fitness with each genome's policy over every state of the compositions it needs
+        (all of them for exact sampling)."""
         P = len(specs)
         E = int(self.episodes)
         C = len(self.comps)
-        self.last_steps = 0  # exact sampling draws no episodes
-        if self.sampling == "exact":
-            draws = None
-        elif self.sampling == "shared":
-            shared = self.draw(generation, None)
-            draws = [shared] * P
-        else:
-            draws = self.draw_many(generation, keys)
-        if draws is not None and self.on_demand:
-            return self._fitness_on_demand(specs, draws)
         # Which compositions each genome needs.
         full = C * int(np.prod(self._sga)) <= _FULL_TABLE_VALUES
         if draws is None or full:
@@ -261,13 +286,6 @@ class OperatorProblem:
         self.last_steps = int(res.lengths.sum())
         vals = res.returns if self.fitness == "return" else res.success.astype(float)
         return vals.reshape(P, E).sum(axis=1)
-
-    @property
-    def on_demand(self) -> bool:
-        """Whether sampled episodes compute greedy actions only where they go."""
-        if self.evaluation == "auto":
-            return self._unique is None
-        return self.evaluation == "on_demand"
 
     def _fitness_on_demand(self, specs, draws) -> np.ndarray:
         """Fitness from one lockstep rollout of every genome's episodes, each genome's

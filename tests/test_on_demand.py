@@ -56,10 +56,23 @@ def test_on_demand_and_table_give_identical_fitness(case, kind, sampling, fitnes
     assert out["table"][1] == out["on_demand"][1] > 0
 
 
-def test_auto_takes_the_table_where_inputs_are_deduplicated(q13, q9_slip, boxman_q, vi9):
-    assert _problem(q13, "and").on_demand
-    for case in (q9_slip, boxman_q, vi9):
-        assert not _problem(case, "and").on_demand
+def test_auto_computes_13x13_on_demand_and_times_both_paths_elsewhere(q13, vi9, tmp_path):
+    """Where the table is feasible, "auto" times one call of each path and takes the faster;
+    every call gives the table's fitness."""
+    assert _problem(q13, "and")._path() == ("on_demand", False)
+    compiled = _compiled(tmp_path, 2, 10)
+    keys = list(range(10))
+    table = _problem(vi9, "and", evaluation="table")
+    auto = _problem(vi9, "and")
+    paths = []
+    for generation in range(4):
+        paths.append(auto._path())
+        auto._calls -= 1  # _path counts a call; let fitness_of count it again
+        np.testing.assert_array_equal(auto.fitness_of(compiled, keys, generation),
+                                      table.fitness_of(compiled, keys, generation))
+    assert paths[:2] == [("table", True), ("on_demand", True)]
+    faster = min(auto._seconds, key=auto._seconds.get)
+    assert paths[2:] == [(faster, False)] * 2
     with pytest.raises(ValueError, match="evaluation"):
         _problem(vi9, "and", evaluation="lazy")
 
@@ -69,8 +82,7 @@ def test_13x13_fitness_equals_stepping_the_env_with_each_composed_policy(q13, tm
     greedy policy of the genome's composed WVF (every state tabulated)."""
     model, wvf = q13
     env = FourRoomsEnv(layout="13x13")
-    prob = _problem(q13, "and", episodes=10)
-    assert prob.on_demand
+    prob = _problem(q13, "and", episodes=10)  # auto: on demand in 13x13
     compiled = _compiled(tmp_path, 2, 20, seed=8)
     keys = list(range(100, 120))
     fit = prob.fitness_of(compiled, keys, generation=3)
