@@ -1,4 +1,6 @@
-"""``neatcomp`` command line: train WVF sets and evaluate operators outside DVC."""
+"""``neatcomp`` command line: train WVF sets and evaluate operators outside DVC, and run the
+pipeline's stages in parallel (``neatcomp repro``, the one command that knows DVC: it runs
+the workspace's own ``stages.parallel``)."""
 
 from __future__ import annotations
 
@@ -132,7 +134,39 @@ def build_parser() -> argparse.ArgumentParser:
                     help="the test episodes of this seed: those the testing phase gives run "
                          "SEED")
     ev.add_argument("--json", action="store_true", help="print one JSON object")
+
+    rp = sub.add_parser("repro", help="run the pipeline's stale stages in parallel on Dask "
+                                      "distributed (in the workspace's root)")
+    rp.add_argument("targets", nargs="*", help="stages to bring up to date (default: all)")
+    rp.add_argument("--workers", type=_positive_int, default=None,
+                    help="local cluster: worker processes, one stage each (default: the "
+                         "machine's cores)")
+    rp.add_argument("--scheduler", default=None, metavar="ADDRESS",
+                    help="a running Dask scheduler (tcp://HOST:PORT) whose workers share this "
+                         "workspace; each needs the resource stage=1")
+    rp.add_argument("--profile", default=None,
+                    help="compose this profile into params.yaml first (conf/profile/NAME.yaml)")
     return parser
+
+
+def cmd_repro(args) -> int:
+    from pathlib import Path
+
+    root = Path.cwd()
+    if not (root / "dvc.yaml").exists() or not (root / "stages" / "parallel.py").exists():
+        raise CLIError(f"{root}: not a neatcomp workspace (no dvc.yaml and stages/); run "
+                       "`neatcomp repro` in the repository's root")
+    sys.path.insert(0, str(root))
+    if args.profile is not None:
+        import subprocess
+
+        composed = subprocess.run([sys.executable, "-m", "stages.compose",
+                                   f"profile={args.profile}"], cwd=root)
+        if composed.returncode != 0:
+            return 2
+    from stages.parallel import repro
+
+    return repro(root, args.targets, workers=args.workers, scheduler=args.scheduler)
 
 
 def cmd_train_wvf(args) -> dict:
@@ -263,6 +297,8 @@ def main(argv=None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
     try:
+        if args.command == "repro":
+            return cmd_repro(args)
         if args.command == "train-wvf":
             out = cmd_train_wvf(args)
         elif args.command == "learn-operator":

@@ -27,6 +27,7 @@ from stages.shape import shape_changes
 # compares them with what dvc.yaml declares for the stage.
 READS_DIR = "NEATCOMP_PARAMS_READS"
 STAGE_ENV = "NEATCOMP_STAGE"
+N_JOBS_ENV = "NEATCOMP_N_JOBS"  # overrides execution.n_jobs (set by neatcomp repro)
 
 
 class RecordingMapping(Mapping):
@@ -72,6 +73,9 @@ def load_params(path=paths.PARAMS) -> Params:
     except ParamsError as err:
         print(f"params error: {err}", file=sys.stderr)
         raise SystemExit(2) from err
+    n_jobs = os.environ.get(N_JOBS_ENV)
+    if n_jobs:  # set by neatcomp repro so that stages x NEAT workers fit the cores
+        raw["execution"]["n_jobs"] = int(n_jobs)
     dvc_yaml = Path(path).with_name("dvc.yaml")
     changed = shape_changes(raw, dvc_yaml.read_text()) if dvc_yaml.exists() else []
     if changed:
