@@ -29,6 +29,7 @@ evaluating its greedy policy exactly with the tabular model: no Monte Carlo nois
 
 from __future__ import annotations
 
+import contextlib
 import hashlib
 import io
 import random
@@ -113,11 +114,24 @@ def extended_targets(rewards, terminal_goal, next_values, n_goals: int, rbar_min
     return torch.where(tg >= 0, r_term, r + next_values)
 
 
+@contextlib.contextmanager
+def _one_thread(torch):
+    """torch on one intra-op thread: its reductions then add in one order, so results are
+    bit for bit the same whatever the core count (or OMP_NUM_THREADS, which Dask workers
+    set to 1)."""
+    threads = torch.get_num_threads()
+    torch.set_num_threads(1)
+    try:
+        yield
+    finally:
+        torch.set_num_threads(threads)
+
+
 def tabulate(net, images: np.ndarray, batch: int = 256) -> np.ndarray:
     """Q-bar (S, heads, G, A) float64 of a network over every state's image."""
     torch = _torch()
     out = []
-    with torch.no_grad():
+    with torch.no_grad(), _one_thread(torch):
         for i in range(0, len(images), batch):
             out.append(net(torch.from_numpy(images[i:i + batch])).double().numpy())
     return np.concatenate(out)
@@ -150,13 +164,9 @@ def train_dqn(model: TabularModel, images: np.ndarray, desired: np.ndarray, step
     """
     torch = _torch()
     config.validate()
-    threads = torch.get_num_threads()
-    torch.set_num_threads(1)  # bit-for-bit results whatever the machine's core count
-    try:
+    with _one_thread(torch):
         return _train(torch, model, images, np.atleast_2d(np.asarray(desired, bool)),
                       int(steps), int(seed), config, eval_every, callback, progress)
-    finally:
-        torch.set_num_threads(threads)
 
 
 def _train(torch, model, images, desired, steps, seed, config, eval_every, callback,

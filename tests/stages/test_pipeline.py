@@ -103,6 +103,38 @@ def test_smoke_profile_builds_every_figure_and_table(smoke_repo):
     assert set(claims["verdict"]) <= {"reproduced", "not reproduced", "not measured"}
 
 
+def _outputs(repo: Path) -> dict[str, bytes]:
+    """Every result file but what records cost (timings; the paper, whose cost table reads
+    them) and DVC's .gitignore files (their lines follow the order stages finished in)."""
+    files = {}
+    for top in ("results", "figures"):
+        for f in sorted((repo / top).rglob("*")):
+            rel = str(f.relative_to(repo))
+            if f.is_file() and not rel.startswith("results/timings/") \
+                    and f.name not in ("timing.json", ".gitignore"):
+                files[rel] = f.read_bytes()
+    return files
+
+
+@pytest.mark.slow
+def test_neatcomp_repro_with_two_workers_gives_the_serial_results(smoke_repo, tmp_path):
+    """The smoke profile through `neatcomp repro --workers 2` in a fresh copy: every output
+    byte-identical to the serial `dvc repro`'s, DVC's records complete. (Before the tests
+    that change the smoke workspace's params.)"""
+    (tmp_path / "parallel").mkdir()
+    repo = _copy_repo(tmp_path / "parallel")
+    proc = subprocess.run([sys.executable, "-m", "neatcomp.cli", "repro", "--workers", "2"],
+                          cwd=repo, env=_env(), capture_output=True, text=True, timeout=1800)
+    assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
+    assert "0 failed, 0 not run" in proc.stdout
+    assert _stale(repo) == set()
+    serial, parallel = _outputs(smoke_repo), _outputs(repo)
+    assert set(serial) == set(parallel)
+    differ = [f for f in serial if serial[f] != parallel[f]]
+    assert not differ, differ[:10]
+    assert len(serial) > 300
+
+
 def _pdf_text(pdf: Path) -> str:
     """The PDF's words, one space apart, with siunitx's minus sign as '-'."""
     if shutil.which("pdftotext") is None:
@@ -548,33 +580,3 @@ def test_each_experiments_statistics_depend_on_its_own_stages_only():
         assert not foreign, (name, sorted(foreign)[:5])
         assert {u.split("@")[0] for u in upstream} >= {f"operator_{name}", f"test_{name}"}
 
-
-def _outputs(repo: Path) -> dict[str, bytes]:
-    """Every result file but what records cost (timings; the paper, whose cost table reads
-    them)."""
-    files = {}
-    for top in ("results", "figures"):
-        for f in sorted((repo / top).rglob("*")):
-            rel = str(f.relative_to(repo))
-            if f.is_file() and not rel.startswith("results/timings/") \
-                    and f.name != "timing.json":
-                files[rel] = f.read_bytes()
-    return files
-
-
-@pytest.mark.slow
-def test_neatcomp_repro_with_two_workers_gives_the_serial_results(smoke_repo, tmp_path):
-    """The smoke profile through `neatcomp repro --workers 2` in a fresh copy: every output
-    byte-identical to the serial `dvc repro`'s, DVC's records complete."""
-    (tmp_path / "parallel").mkdir()
-    repo = _copy_repo(tmp_path / "parallel")
-    proc = subprocess.run([sys.executable, "-m", "neatcomp.cli", "repro", "--workers", "2"],
-                          cwd=repo, env=_env(), capture_output=True, text=True, timeout=1800)
-    assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
-    assert "0 failed, 0 not run" in proc.stdout
-    assert _stale(repo) == set()
-    serial, parallel = _outputs(smoke_repo), _outputs(repo)
-    assert set(serial) == set(parallel)
-    differ = [f for f in serial if serial[f] != parallel[f]]
-    assert not differ, differ[:10]
-    assert len(serial) > 300

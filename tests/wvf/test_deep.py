@@ -82,6 +82,23 @@ def test_tabulated_values_equal_the_network(boxman):
     assert table.shape == (58, 3, 6, 5)
 
 
+def test_tabulated_values_do_not_depend_on_the_callers_thread_count(boxman):
+    """Dask workers run stages with OMP_NUM_THREADS=1, a plain `dvc repro` with every core:
+    the tabulated WVFs must be the same bits either way."""
+    _, model, images = boxman
+    net = make_network(6, 5, DQNConfig(), n_heads=3, mean_image=images.mean(axis=0))
+    before = torch.get_num_threads()
+    tables = []
+    try:
+        for threads in (1, 2, 4):
+            torch.set_num_threads(threads)
+            tables.append(tabulate(net, images))
+            assert torch.get_num_threads() == threads  # the caller's setting is left alone
+    finally:
+        torch.set_num_threads(before)
+    assert all(np.array_equal(tables[0], t) for t in tables[1:])
+
+
 @pytest.mark.parametrize("multitask", [True, False])
 def test_tabulated_wvf_set_equals_calling_the_networks(boxman, tmp_path, multitask):
     _, model, images = boxman
