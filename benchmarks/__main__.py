@@ -388,9 +388,12 @@ def bench_evaluation_paths(generations: int = 30, repeat: int = 3) -> list[dict]
         specs = [(c.structure, c.params) for c in (compile_genome(g, res.config)
                                                    for g in last.genomes)]
         keys = list(range(len(specs)))
+        auto = problem("auto")
+        for generation in (7, 8):  # "auto" times both paths on its first two calls
+            auto.fitness_of_operators(specs, keys, generation)
         row = {"benchmark": f"sampled fitness of a generation (population 300), {label}",
                "structures": len({st for st, _ in specs}),
-               "auto": "on_demand" if problem("auto").on_demand else "table"}
+               "auto": auto._path()[0]}
         for evaluation in ("table", "on_demand"):
             prob = problem(evaluation)
 
