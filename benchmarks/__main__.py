@@ -208,14 +208,10 @@ def bench_generations(tmp: Path, wvfs, label, generations=100):
     t_lit = np.mean([_timeit(lambda g=g: _literal_fitness(
         neat.nn.FeedForwardNetwork.create(g, res.config), prob, eps), repeat=1) for g in sample])
     sizes = [compile_genome(g, res.config).n_nodes for g in sample]
-    paper = 3000 * (ev + nb)
     return [{"benchmark": f"NEAT generation, population 300 (mean of {generations}), {label}",
              "eval_s_per_gen": ev, "neat_s_per_gen": nb, "wall_s": wall,
              "literal_eval_s_per_gen_projected": 300 * t_lit,
-             "ratio_eval": 300 * t_lit / ev, "mean_nodes_sampled": float(np.mean(sizes)),
-             "paper_scale_projection_s": paper,
-             "paper_scale_projection_eval_s": 3000 * ev,
-             "paper_scale_projection_neat_s": 3000 * nb}]
+             "ratio_eval": 300 * t_lit / ev, "mean_nodes_sampled": float(np.mean(sizes))}]
 
 
 class _GenerationClock:
@@ -692,10 +688,6 @@ def main(argv=None):
               f"neat-python bookkeeping {r['neat_s_per_gen'] * 1e3:.1f} ms/gen; literal "
               f"evaluation (projected from 10 genomes) "
               f"{r['literal_eval_s_per_gen_projected']:.1f} s/gen, ratio {r['ratio_eval']:.0f}")
-        print(f"  paper-scale 9x9 run 3000 x 300 x 25, projected: "
-              f"{r['paper_scale_projection_s']:.0f} s (evaluation "
-              f"{r['paper_scale_projection_eval_s']:.0f} s, neat-python "
-              f"{r['paper_scale_projection_neat_s']:.0f} s)")
     _print_dqn(None, results)
     _print_runs(results)
     print(f"\nwrote {args.out}")
