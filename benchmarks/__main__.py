@@ -24,6 +24,7 @@ import time
 from pathlib import Path
 
 import numpy as np
+from neat.reporting import BaseReporter
 
 
 def _timeit(fn, repeat=3):
@@ -214,7 +215,7 @@ def bench_generations(tmp: Path, wvfs, label, generations=100):
              "ratio_eval": 300 * t_lit / ev, "mean_nodes_sampled": float(np.mean(sizes))}]
 
 
-class _GenerationClock:
+class _GenerationClock(BaseReporter):
     """A neat-python reporter timing each generation: evaluation (start to post_evaluate)
     and bookkeeping (post_evaluate to end_generation: reproduction and speciation)."""
 
@@ -236,21 +237,6 @@ class _GenerationClock:
     def end_generation(self, config, population, species_set):
         self.rows[-1]["neat_s"] = time.perf_counter() - self._evaluated
 
-    def post_reproduction(self, config, population, species):
-        pass
-
-    def complete_extinction(self):
-        pass
-
-    def found_solution(self, config, generation, best):
-        pass
-
-    def species_stagnant(self, sid, species):
-        pass
-
-    def info(self, msg):
-        pass
-
 
 def _protocol_wvf(env_key: str, level: float, seed: int = 0):
     """A WVF set as the pipeline makes it: N measured by the base profile's convergence
@@ -270,8 +256,9 @@ def _protocol_wvf(env_key: str, level: float, seed: int = 0):
     return tabular_model(make_env(env_config)), wvf, n
 
 
-def _boxman_wvf():
-    """Tabulated multi-head DQN WVFs of Boxman (2000 steps, as the Boxman benchmark)."""
+def _boxman_trained():
+    """Boxman with a multi-head DQN of 2000 steps and its tabulated WVF set:
+    (env, model, images, checkpoint, wvf)."""
     from neatcomp.envs.boxman import BoxmanEnv, base_desired
     from neatcomp.mdp import tabular_model
     from neatcomp.wvf.deep import (
@@ -287,7 +274,13 @@ def _boxman_wvf():
     images = render_table(env)
     ckpt, _ = train_deep_networks(model, images, set_desired(base_desired()), 2000, 0,
                                   DQNConfig(multitask=True))
-    return model, tabulate_checkpoint(model, images, ckpt, "benchmark")
+    return env, model, images, ckpt, tabulate_checkpoint(model, images, ckpt, "benchmark")
+
+
+def _boxman_wvf():
+    """Tabulated multi-head DQN WVFs of Boxman (2000 steps, as the Boxman benchmark)."""
+    _, model, _, _, wvf = _boxman_trained()
+    return model, wvf
 
 
 def bench_whole_run(label: str, env_key: str, model, wvf, experiment: str,
@@ -571,25 +564,11 @@ def bench_boxman_generation(tmp: Path, generations: int = 20) -> dict:
     the projected paper-scale Boxman run (800 x 80 x 15)."""
     import neat
 
-    from neatcomp.envs.boxman import BoxmanEnv, base_desired
     from neatcomp.evolve import NEATParams, run_neat
     from neatcomp.fitness import OperatorProblem
-    from neatcomp.mdp import tabular_model
-    from neatcomp.wvf.deep import (
-        DQNConfig,
-        checkpoint_networks,
-        render_table,
-        set_desired,
-        tabulate_checkpoint,
-        train_deep_networks,
-    )
+    from neatcomp.wvf.deep import checkpoint_networks
 
-    env = BoxmanEnv()
-    model = tabular_model(env)
-    images = render_table(env)
-    ckpt, _ = train_deep_networks(model, images, set_desired(base_desired()), 2000, 0,
-                                  DQNConfig(multitask=True))
-    wvf = tabulate_checkpoint(model, images, ckpt, "benchmark")
+    env, model, images, ckpt, wvf = _boxman_trained()
     [(rows, dqn)] = checkpoint_networks(ckpt)
     prob = OperatorProblem(model, wvf.q, wvf.compositions("and"), wvf.bounds, "and",
                            episodes=15, seed=0)

@@ -16,6 +16,7 @@ import tempfile
 from pathlib import Path
 
 import numpy as np
+from neat.reporting import BaseReporter
 
 TRACES = Path(__file__).parent / "data" / "neat_traces.json"
 
@@ -32,15 +33,12 @@ def genome_fingerprint(g) -> tuple:
     return nodes, conns
 
 
-class TraceReporter:
+class TraceReporter(BaseReporter):
     """A neat-python reporter collecting one fingerprint per generation."""
 
     def __init__(self):
         self.rows: list[dict] = []
         self.species_counts: list[dict] = []
-
-    def start_generation(self, generation):
-        pass
 
     def post_evaluate(self, config, population, species, best_genome):
         self.rows.append({"fitness": _digest(sorted((k, float(g.fitness).hex())
@@ -54,21 +52,6 @@ class TraceReporter:
             for sid, s in species_set.species.items()))
         self.species_counts.append({sid: len(s.members)
                                     for sid, s in species_set.species.items()})
-
-    def post_reproduction(self, config, population, species):
-        pass
-
-    def complete_extinction(self):
-        pass
-
-    def found_solution(self, config, generation, best):
-        pass
-
-    def species_stagnant(self, sid, species):
-        pass
-
-    def info(self, msg):
-        pass
 
 
 def _q_learned(env, episodes: int, seed: int = 0):
