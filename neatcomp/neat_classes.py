@@ -181,6 +181,13 @@ class _GeneTables:
         return node_distance + conn_distance
 
 
+# With fewer species than this the stock pairwise loop is used (same result): gene tables
+# cost about as much as 2-3 representatives' distances (at 139 nodes per genome and 2
+# species, stock 115 ms vs batched 327 ms per generation; at 2.4 nodes and ~9 species,
+# 21.9 vs 11.1 ms).
+_BATCH_FROM_SPECIES = 4
+
+
 class BatchSpeciesSet(DefaultSpeciesSet):
     """``DefaultSpeciesSet.speciate`` with each representative's distances to the
     population computed in one batch (INI section ``[BatchSpeciesSet]``)."""
@@ -200,6 +207,9 @@ class BatchSpeciesSet(DefaultSpeciesSet):
         logged mean distance may differ from neat-python's in its last bits: it sums the
         same values in another order)."""
         assert isinstance(population, dict)
+        if len(self.species) < _BATCH_FROM_SPECIES:
+            # few representatives: neat-python's pairwise loop costs less than the tables
+            return super().speciate(config, population, generation)
         gc = config.genome_config
         weight, disjoint = gc.compatibility_weight_coefficient, \
             gc.compatibility_disjoint_coefficient
