@@ -64,8 +64,8 @@ def plan(root: Path, targets: list[str] | None = None) -> Plan:
         if targets:
             unknown = [t for t in targets if t not in by_name]
             if unknown:
-                raise SystemExit(f"neatcomp repro: unknown stage {unknown[0]!r}; "
-                                 f"`dvc stage list` names them")
+                raise ValueError(f"unknown stage {unknown[0]!r}; `dvc stage list` names "
+                                 "them")
             wanted = set()
             for t in targets:
                 wanted |= {by_name[t]} | nx.descendants(graph, by_name[t])

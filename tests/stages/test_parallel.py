@@ -103,7 +103,7 @@ def test_only_stale_stages_and_what_follows_them_are_planned(tmp_path):
     p = plan(repo)
     assert p.stages == ["a", "b", "d"] and p.after["d"] == ["b"]
     assert plan(repo, ["b"]).stages == ["a", "b"]
-    with pytest.raises(SystemExit, match="unknown stage"):
+    with pytest.raises(ValueError, match="unknown stage 'nope'"):
         plan(repo, ["nope"])
 
 
