@@ -8,7 +8,7 @@ stages:
     - fr9
     - fr13
     do:
-      cmd: python -m stages.timed convergence@${item} stages.convergence --env ${item}
+      cmd: exec python -m stages.timed convergence@${item} stages.convergence --env ${item}
       deps:
       - neatcomp/__init__.py
       - neatcomp/config.py
@@ -39,14 +39,13 @@ stages:
       - convergence.max_episodes.${item}
       - convergence.eval_every.${item}
       metrics:
-      - results/convergence/${item}.json:
-          cache: false
+      - results/convergence/${item}.json
       outs:
       - results/timings/convergence@${item}.json
   wvf_fr9:
     matrix:
       level: ${wvf.fr9.levels}
-    cmd: python -m stages.timed wvf_fr9@${item.level} stages.wvf --env fr9 --level ${item.level}
+    cmd: exec python -m stages.timed wvf_fr9@${item.level} stages.wvf --env fr9 --level ${item.level}
     deps:
     - neatcomp/__init__.py
     - neatcomp/config.py
@@ -81,7 +80,7 @@ stages:
   wvf_fr13:
     matrix:
       level: ${wvf.fr13.levels}
-    cmd: python -m stages.timed wvf_fr13@${item.level} stages.wvf --env fr13 --level ${item.level}
+    cmd: exec python -m stages.timed wvf_fr13@${item.level} stages.wvf --env fr13 --level ${item.level}
     deps:
     - neatcomp/__init__.py
     - neatcomp/config.py
@@ -116,7 +115,7 @@ stages:
   wvf_exact:
     foreach: ${wvf.exact}
     do:
-      cmd: python -m stages.timed wvf_exact@${item} stages.wvf_exact --env ${item}
+      cmd: exec python -m stages.timed wvf_exact@${item} stages.wvf_exact --env ${item}
       deps:
       - neatcomp/__init__.py
       - neatcomp/config.py
@@ -145,7 +144,7 @@ stages:
       - results/wvf_exact/${item}.npz
       - results/timings/wvf_exact@${item}.json
   boxman_convergence:
-    cmd: python -m stages.timed boxman_convergence stages.boxman_convergence
+    cmd: exec python -m stages.timed boxman_convergence stages.boxman_convergence
     deps:
     - neatcomp/__init__.py
     - neatcomp/config.py
@@ -173,14 +172,13 @@ stages:
     - boxman.dqn
     - boxman.convergence
     metrics:
-    - results/convergence/boxman.json:
-        cache: false
+    - results/convergence/boxman.json
     outs:
     - results/timings/boxman_convergence.json
   wvf_boxman:
     foreach: ${boxman.levels}
     do:
-      cmd: python -m stages.timed wvf_boxman@${item} stages.wvf_boxman --level ${item}
+      cmd: exec python -m stages.timed wvf_boxman@${item} stages.wvf_boxman --level ${item}
       deps:
       - neatcomp/__init__.py
       - neatcomp/config.py
@@ -214,7 +212,7 @@ stages:
   tabulate_boxman:
     foreach: ${boxman.levels}
     do:
-      cmd: python -m stages.timed tabulate_boxman@${item} stages.tabulate_boxman --level ${item}
+      cmd: exec python -m stages.timed tabulate_boxman@${item} stages.tabulate_boxman --level ${item}
       deps:
       - neatcomp/__init__.py
       - neatcomp/config.py
@@ -245,14 +243,13 @@ stages:
       - results/wvf/boxman/p${item}
       - results/timings/tabulate_boxman@${item}.json
       metrics:
-      - results/metrics/boxman_wvf_p${item}.json:
-          cache: false
+      - results/metrics/boxman_wvf_p${item}.json
   operator_and_optimality:
     matrix:
       setting: ${experiments.and_optimality.settings}
       composition: ${experiments.and_optimality.compositions}
       run: ${experiments.and_optimality.runs}
-    cmd: python -m stages.timed operator_and_optimality@${item.setting}-${item.composition}-${item.run}
+    cmd: exec python -m stages.timed operator_and_optimality@${item.setting}-${item.composition}-${item.run}
       stages.operator --experiment and_optimality --setting ${item.setting} --composition ${item.composition}
       --run ${item.run}
     deps:
@@ -299,7 +296,7 @@ stages:
   test_and_optimality:
     foreach: ${experiments.and_optimality.settings}
     do:
-      cmd: python -m stages.timed test_and_optimality@${item} stages.test --experiment and_optimality
+      cmd: exec python -m stages.timed test_and_optimality@${item} stages.test --experiment and_optimality
         --setting ${item}
       deps:
       - neatcomp/__init__.py
@@ -350,7 +347,7 @@ stages:
       setting: ${experiments.not_optimality.settings}
       composition: ${experiments.not_optimality.compositions}
       run: ${experiments.not_optimality.runs}
-    cmd: python -m stages.timed operator_not_optimality@${item.setting}-${item.composition}-${item.run}
+    cmd: exec python -m stages.timed operator_not_optimality@${item.setting}-${item.composition}-${item.run}
       stages.operator --experiment not_optimality --setting ${item.setting} --composition ${item.composition}
       --run ${item.run}
     deps:
@@ -397,7 +394,7 @@ stages:
   test_not_optimality:
     foreach: ${experiments.not_optimality.settings}
     do:
-      cmd: python -m stages.timed test_not_optimality@${item} stages.test --experiment not_optimality
+      cmd: exec python -m stages.timed test_not_optimality@${item} stages.test --experiment not_optimality
         --setting ${item}
       deps:
       - neatcomp/__init__.py
@@ -445,7 +442,7 @@ stages:
       setting: ${experiments.or_optimality.settings}
       composition: ${experiments.or_optimality.compositions}
       run: ${experiments.or_optimality.runs}
-    cmd: python -m stages.timed operator_or_optimality@${item.setting}-${item.composition}-${item.run}
+    cmd: exec python -m stages.timed operator_or_optimality@${item.setting}-${item.composition}-${item.run}
       stages.operator --experiment or_optimality --setting ${item.setting} --composition ${item.composition}
       --run ${item.run}
     deps:
@@ -492,8 +489,8 @@ stages:
   test_or_optimality:
     foreach: ${experiments.or_optimality.settings}
     do:
-      cmd: python -m stages.timed test_or_optimality@${item} stages.test --experiment or_optimality --setting
-        ${item}
+      cmd: exec python -m stages.timed test_or_optimality@${item} stages.test --experiment or_optimality
+        --setting ${item}
       deps:
       - neatcomp/__init__.py
       - neatcomp/config.py
@@ -543,7 +540,7 @@ stages:
       setting: ${experiments.large.settings}
       composition: ${experiments.large.compositions}
       run: ${experiments.large.runs}
-    cmd: python -m stages.timed operator_large@${item.setting}-${item.composition}-${item.run} stages.operator
+    cmd: exec python -m stages.timed operator_large@${item.setting}-${item.composition}-${item.run} stages.operator
       --experiment large --setting ${item.setting} --composition ${item.composition} --run ${item.run}
     deps:
     - neatcomp/__init__.py
@@ -589,7 +586,7 @@ stages:
   test_large:
     foreach: ${experiments.large.settings}
     do:
-      cmd: python -m stages.timed test_large@${item} stages.test --experiment large --setting ${item}
+      cmd: exec python -m stages.timed test_large@${item} stages.test --experiment large --setting ${item}
       deps:
       - neatcomp/__init__.py
       - neatcomp/config.py
@@ -639,7 +636,7 @@ stages:
       setting: ${experiments.slip.settings}
       composition: ${experiments.slip.compositions}
       run: ${experiments.slip.runs}
-    cmd: python -m stages.timed operator_slip@${item.setting}-${item.composition}-${item.run} stages.operator
+    cmd: exec python -m stages.timed operator_slip@${item.setting}-${item.composition}-${item.run} stages.operator
       --experiment slip --setting ${item.setting} --composition ${item.composition} --run ${item.run}
     deps:
     - neatcomp/__init__.py
@@ -685,7 +682,7 @@ stages:
   test_slip:
     foreach: ${experiments.slip.settings}
     do:
-      cmd: python -m stages.timed test_slip@${item} stages.test --experiment slip --setting ${item}
+      cmd: exec python -m stages.timed test_slip@${item} stages.test --experiment slip --setting ${item}
       deps:
       - neatcomp/__init__.py
       - neatcomp/config.py
@@ -735,8 +732,9 @@ stages:
       setting: ${experiments.nonviable.settings}
       composition: ${experiments.nonviable.compositions}
       run: ${experiments.nonviable.runs}
-    cmd: python -m stages.timed operator_nonviable@${item.setting}-${item.composition}-${item.run} stages.operator
-      --experiment nonviable --setting ${item.setting} --composition ${item.composition} --run ${item.run}
+    cmd: exec python -m stages.timed operator_nonviable@${item.setting}-${item.composition}-${item.run}
+      stages.operator --experiment nonviable --setting ${item.setting} --composition ${item.composition}
+      --run ${item.run}
     deps:
     - neatcomp/__init__.py
     - neatcomp/config.py
@@ -781,7 +779,7 @@ stages:
   test_nonviable:
     foreach: ${experiments.nonviable.settings}
     do:
-      cmd: python -m stages.timed test_nonviable@${item} stages.test --experiment nonviable --setting
+      cmd: exec python -m stages.timed test_nonviable@${item} stages.test --experiment nonviable --setting
         ${item}
       deps:
       - neatcomp/__init__.py
@@ -832,7 +830,7 @@ stages:
       setting: ${experiments.boxman.settings}
       composition: ${experiments.boxman.compositions}
       run: ${experiments.boxman.runs}
-    cmd: python -m stages.timed operator_boxman@${item.setting}-${item.composition}-${item.run} stages.operator
+    cmd: exec python -m stages.timed operator_boxman@${item.setting}-${item.composition}-${item.run} stages.operator
       --experiment boxman --setting ${item.setting} --composition ${item.composition} --run ${item.run}
     deps:
     - neatcomp/__init__.py
@@ -911,7 +909,7 @@ stages:
   test_boxman:
     foreach: ${experiments.boxman.settings}
     do:
-      cmd: python -m stages.timed test_boxman@${item} stages.test --experiment boxman --setting ${item}
+      cmd: exec python -m stages.timed test_boxman@${item} stages.test --experiment boxman --setting ${item}
       deps:
       - neatcomp/__init__.py
       - neatcomp/config.py
@@ -956,7 +954,7 @@ stages:
   pool_boxman:
     foreach: ${experiments.boxman.settings}
     do:
-      cmd: python -m stages.timed pool_boxman@${item} stages.pool_boxman --setting ${item}
+      cmd: exec python -m stages.timed pool_boxman@${item} stages.pool_boxman --setting ${item}
       deps:
       - neatcomp/__init__.py
       - neatcomp/config.py
@@ -998,7 +996,7 @@ stages:
       - results/tests/boxman_pool/${item}
       - results/timings/pool_boxman@${item}.json
   transfer_operator_boxman:
-    cmd: python -m stages.timed transfer_operator_boxman stages.transfer_operator --kind boxman
+    cmd: exec python -m stages.timed transfer_operator_boxman stages.transfer_operator --kind boxman
     deps:
     - neatcomp/__init__.py
     - neatcomp/config.py
@@ -1074,7 +1072,7 @@ stages:
     - results/transfer/boxman
     - results/timings/transfer_operator_boxman.json
   transfer_operator_finetune:
-    cmd: python -m stages.timed transfer_operator_finetune stages.transfer_operator --kind finetune
+    cmd: exec python -m stages.timed transfer_operator_finetune stages.transfer_operator --kind finetune
     deps:
     - neatcomp/__init__.py
     - neatcomp/config.py
@@ -1152,7 +1150,7 @@ stages:
     - results/transfer/finetune
     - results/timings/transfer_operator_finetune.json
   transfer_test:
-    cmd: python -m stages.timed transfer_test stages.transfer_test
+    cmd: exec python -m stages.timed transfer_test stages.transfer_test
     deps:
     - neatcomp/__init__.py
     - neatcomp/config.py
@@ -1205,7 +1203,7 @@ stages:
     - nonviable
     - boxman
     do:
-      cmd: python -m stages.timed stats@${item} stages.stats --experiment ${item}
+      cmd: exec python -m stages.timed stats@${item} stages.stats --experiment ${item}
       deps:
       - neatcomp/__init__.py
       - neatcomp/config.py
@@ -1238,10 +1236,9 @@ stages:
       - results/stats/${item}_tests.csv
       - results/timings/stats@${item}.json
       metrics:
-      - results/metrics/${item}.json:
-          cache: false
+      - results/metrics/${item}.json
   stats_boxman_pool:
-    cmd: python -m stages.timed stats_boxman_pool stages.stats --experiment boxman_pool
+    cmd: exec python -m stages.timed stats_boxman_pool stages.stats --experiment boxman_pool
     deps:
     - neatcomp/__init__.py
     - neatcomp/config.py
@@ -1273,10 +1270,9 @@ stages:
     - results/stats/boxman_pool_tests.csv
     - results/timings/stats_boxman_pool.json
     metrics:
-    - results/metrics/boxman_pool.json:
-        cache: false
+    - results/metrics/boxman_pool.json
   stats_transfer:
-    cmd: python -m stages.timed stats_transfer stages.stats --experiment transfer
+    cmd: exec python -m stages.timed stats_transfer stages.stats --experiment transfer
     deps:
     - neatcomp/__init__.py
     - neatcomp/config.py
@@ -1308,10 +1304,9 @@ stages:
     - results/stats/transfer_tests.csv
     - results/timings/stats_transfer.json
     metrics:
-    - results/metrics/transfer.json:
-        cache: false
+    - results/metrics/transfer.json
   fitness_curve:
-    cmd: python -m stages.timed fitness_curve stages.fitness_curve
+    cmd: exec python -m stages.timed fitness_curve stages.fitness_curve
     deps:
     - neatcomp/__init__.py
     - neatcomp/config.py
@@ -1384,7 +1379,7 @@ stages:
     - results/fitness_curve
     - results/timings/fitness_curve.json
   symbolic:
-    cmd: python -m stages.timed symbolic stages.symbolic
+    cmd: exec python -m stages.timed symbolic stages.symbolic
     deps:
     - neatcomp/__init__.py
     - neatcomp/config.py
@@ -1420,12 +1415,11 @@ stages:
     - fitness_curve.env
     - fitness_curve.composition
     metrics:
-    - results/symbolic.json:
-        cache: false
+    - results/symbolic.json
     outs:
     - results/timings/symbolic.json
   figure_F1:
-    cmd: python -m stages.timed figure_F1 stages.figures --figure F1
+    cmd: exec python -m stages.timed figure_F1 stages.figures --figure F1
     deps:
     - neatcomp/__init__.py
     - neatcomp/config.py
@@ -1463,7 +1457,7 @@ stages:
     - figures/F1.csv
     - results/timings/figure_F1.json
   figure_F2:
-    cmd: python -m stages.timed figure_F2 stages.figures --figure F2
+    cmd: exec python -m stages.timed figure_F2 stages.figures --figure F2
     deps:
     - neatcomp/__init__.py
     - neatcomp/config.py
@@ -1505,7 +1499,7 @@ stages:
     - figures/F2.csv
     - results/timings/figure_F2.json
   figure_F3:
-    cmd: python -m stages.timed figure_F3 stages.figures --figure F3
+    cmd: exec python -m stages.timed figure_F3 stages.figures --figure F3
     deps:
     - neatcomp/__init__.py
     - neatcomp/config.py
@@ -1544,7 +1538,7 @@ stages:
     - figures/F3.csv
     - results/timings/figure_F3.json
   figure_F4:
-    cmd: python -m stages.timed figure_F4 stages.figures --figure F4
+    cmd: exec python -m stages.timed figure_F4 stages.figures --figure F4
     deps:
     - neatcomp/__init__.py
     - neatcomp/config.py
@@ -1587,7 +1581,7 @@ stages:
     - figures/F4.csv
     - results/timings/figure_F4.json
   figure_F5:
-    cmd: python -m stages.timed figure_F5 stages.figures --figure F5
+    cmd: exec python -m stages.timed figure_F5 stages.figures --figure F5
     deps:
     - neatcomp/__init__.py
     - neatcomp/config.py
@@ -1634,7 +1628,7 @@ stages:
     - figures/F5.csv
     - results/timings/figure_F5.json
   figure_F6:
-    cmd: python -m stages.timed figure_F6 stages.figures --figure F6
+    cmd: exec python -m stages.timed figure_F6 stages.figures --figure F6
     deps:
     - neatcomp/__init__.py
     - neatcomp/config.py
@@ -1677,7 +1671,7 @@ stages:
     - figures/F6.csv
     - results/timings/figure_F6.json
   figure_F7:
-    cmd: python -m stages.timed figure_F7 stages.figures --figure F7
+    cmd: exec python -m stages.timed figure_F7 stages.figures --figure F7
     deps:
     - neatcomp/__init__.py
     - neatcomp/config.py
@@ -1720,7 +1714,7 @@ stages:
     - figures/F7.csv
     - results/timings/figure_F7.json
   figure_F8:
-    cmd: python -m stages.timed figure_F8 stages.figures --figure F8
+    cmd: exec python -m stages.timed figure_F8 stages.figures --figure F8
     deps:
     - neatcomp/__init__.py
     - neatcomp/config.py
@@ -1762,7 +1756,7 @@ stages:
     - figures/F8.csv
     - results/timings/figure_F8.json
   figure_F9:
-    cmd: python -m stages.timed figure_F9 stages.figures --figure F9
+    cmd: exec python -m stages.timed figure_F9 stages.figures --figure F9
     deps:
     - neatcomp/__init__.py
     - neatcomp/config.py
@@ -1805,7 +1799,7 @@ stages:
     - figures/F9.csv
     - results/timings/figure_F9.json
   figure_F10:
-    cmd: python -m stages.timed figure_F10 stages.figures --figure F10
+    cmd: exec python -m stages.timed figure_F10 stages.figures --figure F10
     deps:
     - neatcomp/__init__.py
     - neatcomp/config.py
@@ -1846,7 +1840,7 @@ stages:
     - figures/F10.csv
     - results/timings/figure_F10.json
   figure_F11:
-    cmd: python -m stages.timed figure_F11 stages.figures --figure F11
+    cmd: exec python -m stages.timed figure_F11 stages.figures --figure F11
     deps:
     - neatcomp/__init__.py
     - neatcomp/config.py
@@ -1894,7 +1888,7 @@ stages:
     - figures/F11.csv
     - results/timings/figure_F11.json
   figure_F12:
-    cmd: python -m stages.timed figure_F12 stages.figures --figure F12
+    cmd: exec python -m stages.timed figure_F12 stages.figures --figure F12
     deps:
     - neatcomp/__init__.py
     - neatcomp/config.py
@@ -1938,7 +1932,7 @@ stages:
     - figures/F12.csv
     - results/timings/figure_F12.json
   figure_F13:
-    cmd: python -m stages.timed figure_F13 stages.figures --figure F13
+    cmd: exec python -m stages.timed figure_F13 stages.figures --figure F13
     deps:
     - neatcomp/__init__.py
     - neatcomp/config.py
@@ -1976,7 +1970,7 @@ stages:
     - figures/F13.csv
     - results/timings/figure_F13.json
   claims:
-    cmd: python -m stages.timed claims stages.claims
+    cmd: exec python -m stages.timed claims stages.claims
     deps:
     - neatcomp/__init__.py
     - neatcomp/config.py
@@ -2018,10 +2012,9 @@ stages:
     - results/claims.csv
     - results/timings/claims.json
     metrics:
-    - results/claims.json:
-        cache: false
+    - results/claims.json
   paper:
-    cmd: python -m stages.paper
+    cmd: exec python -m stages.paper
     deps:
     - neatcomp/__init__.py
     - neatcomp/config.py

@@ -144,8 +144,12 @@ def build_parser() -> argparse.ArgumentParser:
     rp.add_argument("--scheduler", default=None, metavar="ADDRESS",
                     help="a running Dask scheduler (tcp://HOST:PORT) whose workers share this "
                          "workspace; each needs the resource stage=1")
+    rp.add_argument("--remote", default=None, metavar="NAME",
+                    help="with --scheduler: the workers run in clones of their own and share "
+                         "only this DVC remote (run-cache pushed and pulled)")
     rp.add_argument("--profile", default=None,
-                    help="compose this profile into params.yaml first (conf/profile/NAME.yaml)")
+                    help="compose this profile into params.yaml first (conf/profile/NAME.yaml)"
+                         " and record the run as `dvc exp run -S profile=NAME` would")
     return parser
 
 
@@ -166,7 +170,8 @@ def cmd_repro(args) -> int:
             return 2
     from stages.parallel import repro
 
-    return repro(root, args.targets, workers=args.workers, scheduler=args.scheduler)
+    return repro(root, args.targets, workers=args.workers, scheduler=args.scheduler,
+                 remote=args.remote, profile=args.profile)
 
 
 def cmd_train_wvf(args) -> dict:

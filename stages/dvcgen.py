@@ -90,14 +90,16 @@ def code_deps(module: str) -> list[str]:
 
 # --- stages ----------------------------------------------------------------------------------
 def _stage(module: str, args: str, deps=(), params=(), outs=(), metrics=(), extra_code=()):
-    body = {"cmd": f"python -m stages.{module} {args}".strip(),
+    # exec: the stage is the process DVC starts, whatever its shell, so that it dies with DVC
+    # (a DVC killed with its Dask worker by neatcomp repro leaves no stage running behind it)
+    body = {"cmd": f"exec python -m stages.{module} {args}".strip(),
             "deps": code_deps(f"stages.{module}") + [str(d) for d in (*extra_code, *deps)]}
     if params:
         body["params"] = list(params)
     if outs:
         body["outs"] = [str(o) for o in outs]
     if metrics:
-        body["metrics"] = [{str(m): {"cache": False}} for m in metrics]
+        body["metrics"] = [str(m) for m in metrics]  # cached: they travel with the run-cache
     return body
 
 

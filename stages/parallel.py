@@ -11,6 +11,16 @@ resource, and the scheduler's worker saturation is 1.0, so a worker runs one sta
 and no stage queues behind another while a worker is idle. A final ``dvc repro`` must run
 nothing; it records nothing new and proves the workspace is complete.
 
+With ``--remote NAME`` the workers have clones of their own (one worker, one stage slot, per
+clone; the clone is the worker's ``NEATCOMP_WORKSPACE``, else its working directory) and share
+nothing but the DVC remote NAME. A stage's task pulls the run-cache, reproduces the stage there
+(what it needs is restored from the run-cache, pulling its outputs from NAME) and pushes the
+run-cache back. A stage whose outputs the run-cache cannot carry (DVC's own rule: no deps, no
+outs, ``always_changed``, persistent outputs, or ``cache: false`` outputs, whose files the
+run-cache does not push), and everything downstream of one, runs in the main workspace instead,
+on a worker that ``neatcomp repro`` starts there. At the end the main workspace restores every
+stage from the run-cache and must run none.
+
 A stage that fails stops only the stages that depend on it; the others run on, and the
 summary names the failure with its output. Ctrl-C cancels what has not started and ends the
 running stages (their ``dvc repro`` processes die with the worker threads that started
@@ -37,6 +47,7 @@ class Plan:
 
     stages: list[str]
     after: dict[str, list[str]] = field(default_factory=dict)
+    travels: dict[str, bool] = field(default_factory=dict)  # can run in another clone
 
     @property
     def levels(self) -> list[int]:
@@ -79,7 +90,30 @@ def plan(root: Path, targets: list[str] | None = None) -> Plan:
         order = [s for s in reversed(list(nx.topological_sort(graph))) if s in run]
         return Plan([s.name for s in order],
                     {s.name: sorted(d.name for d in graph.successors(s) if d in run)
+                     for s in order},
+                    {s.name: _travels(s) and all(map(_travels, nx.descendants(graph, s)))
                      for s in order})
+
+
+def _travels(stage) -> bool:
+    """Whether DVC's run-cache carries this stage's results to another clone: DVC saves it
+    to the run-cache at all (its rule in ``dvc.stage.cache._can_hash``, less the dependency
+    hashes that exist only once upstream stages ran), and every output's file is pushed with
+    it (not so for ``cache: false``)."""
+    return bool(stage.cmd and stage.deps and stage.outs) and not stage.always_changed \
+        and all(d.protocol == "local" and d.def_path for d in stage.deps) \
+        and all(o.protocol == "local" and o.def_path and not o.persist and o.is_in_repo
+                and o.use_cache for o in stage.outs)
+
+
+def _env(**extra: str) -> dict:
+    """The environment for the ``dvc`` and ``stages`` processes started here: this Python's
+    scripts first on PATH, and this ``stages`` package importable."""
+    env = dict(os.environ, **extra)
+    env["PATH"] = f"{Path(sys.executable).parent}{os.pathsep}{env.get('PATH', '')}"
+    here = str(Path(__file__).resolve().parents[1])
+    env["PYTHONPATH"] = os.pathsep.join(filter(None, [here, env.get("PYTHONPATH")]))
+    return env
 
 
 class StageFailed(RuntimeError):
@@ -94,17 +128,93 @@ def run_stage(root: str, stage: str, n_jobs: int, *upstream) -> dict:
     """Run one stage in the workspace ``root`` (a Dask task; ``upstream`` are the results of
     the stages it waits for). Returns when it started and ended, and whether DVC ran it or
     found it up to date (restored from its run-cache included)."""
-    env = dict(os.environ, **{N_JOBS_ENV: str(n_jobs)})
-    env["PATH"] = f"{Path(sys.executable).parent}{os.pathsep}{env.get('PATH', '')}"
     start = time.time()
     proc = subprocess.run([sys.executable, "-m", "dvc", "--wait-for-lock", "repro",
-                           "--single-item", stage], cwd=root, env=env, capture_output=True,
+                           "--single-item", stage], cwd=root, env=_env(**{N_JOBS_ENV: str(n_jobs)}),
+                          capture_output=True,
                           text=True, preexec_fn=die_with_parent)
     end = time.time()
     if proc.returncode != 0:
         raise StageFailed(stage, (proc.stdout + proc.stderr)[-3000:])
     return {"stage": stage, "start": start, "end": end,
             "ran": "Running stage" in proc.stdout}
+
+
+#: the environment variable naming a remote-mode worker's own clone (default: its cwd)
+WORKSPACE_ENV = "NEATCOMP_WORKSPACE"
+#: the files that make a clone's pipeline the main workspace's, shipped with every task
+SHIPPED = ("dvc.yaml", "params.yaml")
+
+
+def _git(root, *args) -> str:
+    return subprocess.run(["git", *args], cwd=root, capture_output=True, text=True,
+                          check=True).stdout.strip()
+
+
+def workspace_state(root: Path) -> tuple[str, dict[str, str]]:
+    """The commit a remote-mode clone must have checked out and the pipeline files it is
+    given; ValueError if the main workspace has code changes that no commit holds."""
+    dirty = [f for f in _git(root, "diff", "--name-only", "HEAD").splitlines()
+             if f not in (*SHIPPED, "dvc.lock")]
+    if dirty:
+        raise ValueError(f"--remote: {dirty[0]} has uncommitted changes; commit them and "
+                         "check the commit out in every worker's clone")
+    return _git(root, "rev-parse", "HEAD"), {
+        name: (root / name).read_text() for name in SHIPPED if (root / name).exists()}
+
+
+def run_stage_remote(stage: str, n_jobs: int, remote: str, commit: str,
+                     files: dict[str, str], *upstream) -> dict:
+    """Run one stage in this worker's own clone (a remote-mode Dask task): same commit, the
+    main workspace's pipeline files, what it needs restored from the run-cache of the DVC
+    remote ``remote``, its own results pushed there."""
+    root = Path(os.environ.get(WORKSPACE_ENV) or os.getcwd())
+    try:
+        head = _git(root, "rev-parse", "HEAD")
+    except (OSError, subprocess.CalledProcessError):
+        raise StageFailed(stage, f"{root} is not a git clone of the workspace (set "
+                                 f"{WORKSPACE_ENV} to the worker's clone)") from None
+    if head != commit:
+        raise StageFailed(stage, f"the worker's clone {root} is at commit {head[:12]}, the "
+                                 f"main workspace at {commit[:12]}; check it out there")
+    for name, text in files.items():
+        path = root / name
+        if not path.exists() or path.read_text() != text:
+            path.write_text(text)
+    start = time.time()
+    proc = subprocess.run([sys.executable, "-m", "stages.parallel", "--remote", remote,
+                           "--push", stage], cwd=root, env=_env(**{N_JOBS_ENV: str(n_jobs)}),
+                          capture_output=True,
+                          text=True, preexec_fn=die_with_parent)
+    end = time.time()
+    if proc.returncode != 0:
+        raise StageFailed(stage, (proc.stdout + proc.stderr)[-3000:])
+    return {"stage": stage, "start": start, "end": end,
+            "ran": f"Running stage '{stage}'" in proc.stdout}
+
+
+def reproduce_from_remote(root: Path, remote: str, targets: list[str], push: bool) -> int:
+    """``dvc repro`` of ``targets`` (all if none) in ``root`` with the run-cache and outputs
+    pulled from the DVC remote ``remote`` (what ``dvc repro --pull`` does with the default
+    remote), then, if ``push``, ``dvc push --run-cache`` to it."""
+    from dvc.exceptions import DvcException
+    from dvc.logger import setup
+    from dvc.repo import Repo
+
+    setup()
+    try:
+        with Repo(str(root), remote=remote, _wait_for_lock=True) as repo:
+            repo.reproduce(targets or None, pull=True)
+            if push:
+                repo.push(remote=remote, run_cache=True)
+    except DvcException as err:  # as the dvc command says it: the error and its causes
+        causes, cause = [str(err)], err.__cause__
+        while cause is not None:
+            causes.append(str(cause))
+            cause = cause.__cause__
+        print("ERROR: " + ": ".join(causes), file=sys.stderr)
+        return 1
+    return 0
 
 
 @dataclass
@@ -115,15 +225,25 @@ class Summary:
     wall_s: float = 0.0
 
 
-def execute(root: Path, the_plan: Plan, client, n_jobs: int = 1, out=sys.stdout) -> Summary:
-    """Submit ``the_plan`` to the Dask ``client`` and report each stage as it finishes."""
+def execute(root: Path, the_plan: Plan, client, n_jobs: int = 1, out=sys.stdout,
+            remote: str | None = None) -> Summary:
+    """Submit ``the_plan`` to the Dask ``client`` and report each stage as it finishes. With
+    ``remote`` (a DVC remote's name), stages that travel run in the workers' own clones and
+    the others on the worker with the ``main`` resource, in ``root``."""
     from distributed import as_completed
 
+    if remote is not None:
+        commit, files = workspace_state(root)
     futures, by_key = {}, {}
     for stage in the_plan.stages:
-        fut = client.submit(run_stage, str(root), stage, n_jobs,
-                            *(futures[d] for d in the_plan.after[stage]),
-                            key=f"stage-{stage}", pure=False, resources={"stage": 1})
+        upstream = [futures[d] for d in the_plan.after[stage]]
+        if remote is None:
+            fut = client.submit(run_stage, str(root), stage, n_jobs, *upstream,
+                                key=f"stage-{stage}", pure=False, resources={"stage": 1})
+        else:
+            fut = client.submit(run_stage_remote, stage, n_jobs, remote, commit, files,
+                                *upstream, key=f"stage-{stage}", pure=False,
+                                resources={"stage" if the_plan.travels[stage] else "main": 1})
         futures[stage] = fut
         by_key[fut.key] = stage
     summary, start = Summary(), time.time()
@@ -158,10 +278,24 @@ def execute(root: Path, the_plan: Plan, client, n_jobs: int = 1, out=sys.stdout)
     return summary
 
 
-def _final_check(root: Path, targets: list[str]) -> str | None:
-    """``dvc repro`` after the parallel run: None if it ran nothing, else its output."""
-    proc = subprocess.run([sys.executable, "-m", "dvc", "repro", *targets], cwd=root,
+def _final_check(root: Path, targets: list[str], remote: str | None) -> str | None:
+    """``dvc repro`` after the parallel run (``--pull`` from ``remote`` in remote mode): None
+    if it ran nothing, else its output."""
+    cmd = ["dvc", "repro", *targets] if remote is None else \
+        ["stages.parallel", "--remote", remote, *targets]
+    proc = subprocess.run([sys.executable, "-m", *cmd], cwd=root, env=_env(),
                           capture_output=True, text=True)
+    if proc.returncode != 0 or "Running stage" in proc.stdout:
+        return (proc.stdout + proc.stderr)[-3000:]
+    return None
+
+
+def record_experiment(root: Path, profile: str) -> str | None:
+    """``dvc exp run -S profile=PROFILE`` after the parallel run, which records the
+    experiment as DVC's own command would; None if it ran no stage, else its output."""
+    proc = subprocess.run([sys.executable, "-m", "dvc", "exp", "run", "-S",
+                           f"profile={profile}"], cwd=root, env=_env(), capture_output=True,
+                          text=True)
     if proc.returncode != 0 or "Running stage" in proc.stdout:
         return (proc.stdout + proc.stderr)[-3000:]
     return None
@@ -178,15 +312,46 @@ def local_cluster(workers: int):
     return cluster, Client(cluster)
 
 
+def main_worker(root: Path, client) -> subprocess.Popen:
+    """Start a ``dask worker`` in the main workspace with the ``main`` resource (the stages
+    that cannot travel run on it) and wait until the scheduler has it."""
+    address = client.scheduler_info()["address"]
+    env = _env(**{WORKSPACE_ENV: str(root)})
+    log = root / ".dvc" / "tmp" / "neatcomp-main-worker.log"
+    log.parent.mkdir(parents=True, exist_ok=True)
+    with open(log, "w") as sink:
+        proc = subprocess.Popen([sys.executable, "-m", "distributed.cli.dask_worker", address,
+                                 "--nthreads", "1", "--resources", "main=1", "--no-dashboard",
+                                 "--name", "neatcomp-main"], cwd=root, env=env, stdout=sink,
+                                stderr=subprocess.STDOUT, preexec_fn=die_with_parent)
+    deadline = time.time() + 120
+    while time.time() < deadline:
+        if any(w.get("resources", {}).get("main") for w in
+               client.scheduler_info()["workers"].values()):
+            return proc
+        if proc.poll() is not None:
+            break
+        time.sleep(0.2)
+    proc.kill()
+    raise RuntimeError(f"neatcomp repro: the main workspace's Dask worker did not start; its "
+                       f"log: {log}")
+
+
 def repro(root: Path, targets: list[str], workers: int | None = None,
-          scheduler: str | None = None, out=sys.stdout) -> int:
+          scheduler: str | None = None, out=sys.stdout, remote: str | None = None,
+          profile: str | None = None) -> int:
     """Run the workspace's stale stages in parallel; the exit status (0: all done and a
-    final ``dvc repro`` ran nothing; 1: a stage failed or the check ran something)."""
+    final ``dvc repro`` ran nothing; 1: a stage failed or the check ran something). With
+    ``profile``, the run is then recorded as ``dvc exp run -S profile=PROFILE``."""
+    if remote is not None and scheduler is None:
+        raise ValueError("--remote: needs --scheduler ADDRESS, whose workers run in clones "
+                         "of their own")
     cores = os.cpu_count() or 1
     the_plan = plan(root, targets)
     print(f"neatcomp repro: {len(the_plan.stages)} stages to run, by dependency level "
           f"{the_plan.levels}", file=out, flush=True)
     if the_plan.stages:
+        home = None
         if scheduler:
             from distributed import Client
 
@@ -197,9 +362,14 @@ def repro(root: Path, targets: list[str], workers: int | None = None,
             cluster, client = local_cluster(workers)
             n_jobs = max(1, cores // workers)  # stages x NEAT workers fit the cores
         try:
-            summary = execute(root, the_plan, client, n_jobs, out)
+            if remote is not None and not all(the_plan.travels.values()):
+                home = main_worker(root, client)
+            summary = execute(root, the_plan, client, n_jobs, out, remote)
         finally:
             client.close()
+            if home is not None:
+                home.terminate()
+                home.wait(timeout=60)
             if cluster is not None:
                 cluster.close()
         ran = sum(r["ran"] for r in summary.finished)
@@ -210,9 +380,34 @@ def repro(root: Path, targets: list[str], workers: int | None = None,
             print(f"\n--- {stage} failed; its output ends:\n{output}", file=out)
         if summary.failed or summary.skipped:
             return 1
-    leftover = _final_check(root, targets)
+    leftover = _final_check(root, targets, remote)
     if leftover is not None:
         print(f"neatcomp repro: the final `dvc repro` did not find everything done:\n"
               f"{leftover}", file=out)
         return 1
+    if profile is not None:
+        leftover = record_experiment(root, profile)
+        if leftover is not None:
+            print(f"neatcomp repro: `dvc exp run -S profile={profile}` after the run did not "
+                  f"find everything done:\n{leftover}", file=out)
+            return 1
+        print(f"neatcomp repro: recorded as `dvc exp run -S profile={profile}` (see `dvc exp "
+              "show`)", file=out)
     return 0
+
+
+def _main(argv=None) -> int:
+    """``python -m stages.parallel --remote NAME [--push] [STAGE ...]``: one remote-mode
+    step in this clone (see :func:`reproduce_from_remote`)."""
+    import argparse
+
+    ap = argparse.ArgumentParser(prog="python -m stages.parallel")
+    ap.add_argument("--remote", required=True)
+    ap.add_argument("--push", action="store_true")
+    ap.add_argument("targets", nargs="*")
+    args = ap.parse_args(argv)
+    return reproduce_from_remote(Path.cwd(), args.remote, args.targets, args.push)
+
+
+if __name__ == "__main__":
+    sys.exit(_main())

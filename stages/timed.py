@@ -3,10 +3,10 @@
 Every command in dvc.yaml goes through here, so the paper's compute-cost table is measured by
 the pipeline itself: wall-clock seconds of the stage (its imports included) and the CPU
 seconds of it and every process it waited for (NEAT workers included). The stage runs in
-this same process, and asks to die with its parent: DVC runs the command through $SHELL (or
-/bin/sh), and where that shell does not exec its last command (dash, Debian's /bin/sh), the
-process DVC started is the shell, so a kill of it must still end the stage. The stage's own
-child processes die with their parent too (neatcomp.io.die_with_parent). The record is
+this same process, and asks to die with its parent: dvc.yaml's commands ``exec`` it, so its
+parent is the DVC process that runs it (``neatcomp repro``'s DVC dies with its Dask worker),
+and a command started through a shell that does not exec still ends with that shell. The
+stage's own child processes die with their parent too (neatcomp.io.die_with_parent). The record is
 written, atomically, only when the stage succeeds; the stage's exit status is passed on.
 """
 

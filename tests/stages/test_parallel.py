@@ -13,8 +13,8 @@ import yaml
 
 from stages.parallel import plan, repro
 
-SLEEPER = ("python -c \"import json, sys, time; t = time.time(); time.sleep({s}); "
-           "json.dump([t, time.time()], open(sys.argv[1], 'w'))\" {out}")
+SLEEPER = ("python -c \"import json, os, sys, time; t = time.time(); time.sleep({s}); "
+           "json.dump([t, time.time(), os.getcwd()], open(sys.argv[1], 'w'))\" {out}")
 
 
 def _dvc(repo, *args):
@@ -27,6 +27,7 @@ def _toy(tmp_path: Path, stages: dict) -> Path:
     (repo / "out").mkdir(parents=True)
     subprocess.run(["git", "init", "-q"], cwd=repo, check=True)
     assert _dvc(repo, "init", "-q").returncode == 0
+    (repo / "out" / ".gitkeep").touch()  # so that clones have the folder too
     (repo / "dvc.yaml").write_text(yaml.safe_dump({"stages": stages}))
     return repo
 
@@ -57,7 +58,7 @@ def test_independent_stages_overlap_and_dvc_records_every_stage(tmp_path):
     status, log = _run(repo)
     assert status == 0, log
     spans = {n: json.loads((repo / "out" / f"{n}.json").read_text()) for n in stages}
-    a = sorted(spans[f"a{i}"] for i in range(4))
+    a = sorted(spans[f"a{i}"][:2] for i in range(4))
     overlaps = sum(1 for x, y in zip(a, a[1:], strict=False) if y[0] < x[1])
     assert overlaps >= 1, spans  # two workers: pairs of the four run at once
     assert spans["join"][0] >= max(end for _, end in a)  # after all it needs
@@ -114,39 +115,219 @@ def _wait_for_workers(address, n, timeout=60):
         client.wait_for_workers(n, timeout=timeout)
 
 
-def test_a_scheduler_with_two_workers_on_this_machine_runs_the_graph(tmp_path):
-    """``--scheduler``: a `dask scheduler` and two `dask worker` processes (stage resource 1
-    each), as on a cluster whose workers share the workspace."""
-    import socket
+class _Cluster:
+    """A `dask scheduler` and `dask worker` processes on 127.0.0.1 (stage resource 1 each),
+    started as the README's recipe says; ``workspaces``: one directory per worker to start it
+    in (its own clone, for the remote mode), or None to share this process's cwd."""
 
-    with socket.socket() as sock:
-        sock.bind(("127.0.0.1", 0))
-        port = sock.getsockname()[1]
-    address = f"tcp://127.0.0.1:{port}"
-    bin_dir = Path(sys.executable).parent
-    # as the README's recipe: scheduler and workers import the workspace's stages package
-    env = dict(os.environ, DASK_DISTRIBUTED__SCHEDULER__WORKER_SATURATION="1.0",
-               PYTHONPATH=str(Path(__file__).resolve().parents[2]))
-    procs = [subprocess.Popen([str(bin_dir / "dask"), "scheduler", "--host", "127.0.0.1",
-                               "--port", str(port), "--no-dashboard"], env=env,
-                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)]
-    try:
-        for _ in range(2):
-            procs.append(subprocess.Popen(
-                [str(bin_dir / "dask"), "worker", address, "--nthreads", "1",
-                 "--resources", "stage=1", "--no-dashboard"], env=env,
-                stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL))
-        _wait_for_workers(address, 2)
+    def __init__(self, workspaces):
+        import socket
+
+        with socket.socket() as sock:
+            sock.bind(("127.0.0.1", 0))
+            port = sock.getsockname()[1]
+        self.address = f"tcp://127.0.0.1:{port}"
+        dask = str(Path(sys.executable).parent / "dask")
+        # scheduler and workers import the project's stages package
+        env = dict(os.environ, DASK_DISTRIBUTED__SCHEDULER__WORKER_SATURATION="1.0",
+                   PYTHONPATH=str(Path(__file__).resolve().parents[2]))
+        self.procs = [subprocess.Popen([dask, "scheduler", "--host", "127.0.0.1", "--port",
+                                        str(port), "--no-dashboard"], env=env,
+                                       stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)]
+        for ws in workspaces:
+            wenv = env if ws is None else dict(env, NEATCOMP_WORKSPACE=str(ws))
+            self.procs.append(subprocess.Popen(
+                [dask, "worker", self.address, "--nthreads", "1", "--resources", "stage=1",
+                 "--no-dashboard"], env=wenv, cwd=ws, stdout=subprocess.DEVNULL,
+                stderr=subprocess.DEVNULL))
+        _wait_for_workers(self.address, len(workspaces))
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        for proc in reversed(self.procs):
+            proc.terminate()
+        for proc in self.procs:
+            proc.wait(timeout=30)
+
+
+def test_a_scheduler_with_two_workers_on_this_machine_runs_the_graph(tmp_path):
+    """``--scheduler``: workers that share the workspace."""
+    with _Cluster([None, None]) as cluster:
         stages = {f"a{i}": _sleeper(f"a{i}", 1.5) for i in range(2)}
         stages["join"] = _sleeper("join", 0, deps=["a0", "a1"])
         repo = _toy(tmp_path, stages)
         out = io.StringIO()
-        assert repro(repo, [], scheduler=address, out=out) == 0, out.getvalue()
+        assert repro(repo, [], scheduler=cluster.address, out=out) == 0, out.getvalue()
         a0, a1 = (json.loads((repo / "out" / f"a{i}.json").read_text()) for i in range(2))
         assert a1[0] < a0[1] and a0[0] < a1[1]  # the two ran at once
         assert _clean(repo)
+
+
+def test_remote_mode_runs_in_two_clones_and_restores_the_main_workspace(tmp_path):
+    """``--remote``: two workers with clones of their own and a local-directory DVC remote;
+    a stage with a ``cache: false`` output, and what follows it, run in the main workspace."""
+    # (DVC's run-cache keeps only stages with dependencies)
+    stages = {f"a{i}": dict(_sleeper(f"a{i}", 1.5), deps=["in.txt"]) for i in range(2)}
+    stages["join"] = _sleeper("join", 0, deps=["a0", "a1"])
+    stages["note"] = dict(_sleeper("note", 0, deps=["join"]),
+                          outs=[{"out/note.json": {"cache": False}}])
+    stages["after_note"] = _sleeper("after_note", 0, deps=["note"])
+    repo = _toy(tmp_path, stages)
+    (repo / "in.txt").write_text("input")
+    assert _dvc(repo, "remote", "add", "store", str(tmp_path / "store")).returncode == 0
+    subprocess.run(["git", "add", "-A"], cwd=repo, check=True)
+    subprocess.run(["git", "-c", "user.name=t", "-c", "user.email=t@t", "commit", "-qm", "toy"],
+                   cwd=repo, check=True)
+    p = plan(repo)
+    assert p.travels == {"a0": True, "a1": True, "join": True, "note": False,
+                         "after_note": False}
+    clones = [tmp_path / f"clone{i}" for i in range(2)]
+    for clone in clones:
+        subprocess.run(["git", "clone", "-q", str(repo), str(clone)], check=True)
+    with _Cluster(clones) as cluster:
+        out = io.StringIO()
+        status = repro(repo, [], scheduler=cluster.address, remote="store", out=out)
+        assert status == 0, out.getvalue()
+    where = {n: json.loads((repo / "out" / f"{n}.json").read_text())[2] for n in stages}
+    assert {where["a0"], where["a1"]} == {str(c) for c in clones}  # one in each clone
+    assert where["join"] in {str(c) for c in clones}
+    assert where["note"] == where["after_note"] == str(repo)
+    a0, a1 = (json.loads((repo / "out" / f"a{i}.json").read_text()) for i in range(2))
+    assert a1[0] < a0[1] and a0[0] < a1[1]  # the two ran at once
+    assert set(yaml.safe_load((repo / "dvc.lock").read_text())["stages"]) == set(stages)
+    assert _clean(repo)
+    again = _dvc(repo, "repro")
+    assert again.returncode == 0 and "Running stage" not in again.stdout
+
+
+def test_remote_mode_needs_a_scheduler_and_committed_code(tmp_path):
+    repo = _toy(tmp_path, {"a": _sleeper("a", 0)})
+    with pytest.raises(ValueError, match="--remote: needs --scheduler"):
+        repro(repo, [], remote="store", out=io.StringIO())
+    from stages.parallel import workspace_state
+
+    (repo / "tracked.txt").write_text("v1")
+    subprocess.run(["git", "add", "-A"], cwd=repo, check=True)
+    subprocess.run(["git", "-c", "user.name=t", "-c", "user.email=t@t", "commit", "-qm", "toy"],
+                   cwd=repo, check=True)
+    (repo / "tracked.txt").write_text("v2")
+    with pytest.raises(ValueError, match="tracked.txt has uncommitted changes"):
+        workspace_state(repo)
+    (repo / "tracked.txt").write_text("v1")
+    (repo / "dvc.yaml").write_text((repo / "dvc.yaml").read_text() + "\n")  # shipped as is
+    commit, files = workspace_state(repo)
+    assert len(commit) == 40 and set(files) == {"dvc.yaml"}
+
+
+# a stage as the project's are: exec'd by DVC's shell, it dies with its parent (stages.timed)
+MARKED = ("exec python -c \"import json, os, sys, time; from neatcomp.io import die_with_parent; "
+          "die_with_parent(); open(sys.argv[2], 'w').write(str(os.getpid())); "
+          "time.sleep({s}); json.dump([os.getpid()], open(sys.argv[1], 'w'))\" "
+          "out/{name}.json started/{name}.pid")
+
+
+def _alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    return Path(f"/proc/{pid}").exists() and "zombie" not in \
+        Path(f"/proc/{pid}/status").read_text().lower()
+
+
+def test_ctrl_c_leaves_no_stage_half_recorded_and_a_rerun_finishes(tmp_path):
+    """Ctrl-C as a terminal sends it (SIGINT to the whole foreground process group) while two
+    stages run: the command ends, no stage process outlives it, DVC recorded only stages
+    that completed, and a rerun does the rest."""
+    import signal
+    import time
+
+    stages = {f"a{i}": {"cmd": MARKED.format(s=30 if i < 2 else 0, name=f"a{i}"),
+                        "outs": [f"out/a{i}.json"]} for i in range(4)}
+    repo = _toy(tmp_path, stages)
+    (repo / "started").mkdir()
+    code = ("import sys; from pathlib import Path; from stages.parallel import repro; "
+            "sys.exit(repro(Path.cwd(), [], workers=2))")
+    env = dict(os.environ, DVC_NO_ANALYTICS="1",
+               PYTHONPATH=str(Path(__file__).resolve().parents[2]))
+    proc = subprocess.Popen([sys.executable, "-c", code], cwd=repo, env=env,
+                            start_new_session=True, stdout=subprocess.PIPE,
+                            stderr=subprocess.STDOUT, text=True)
+    pids = repo / "started"
+    deadline = time.time() + 120
+    while not ((pids / "a0.pid").exists() and (pids / "a1.pid").exists()):
+        assert time.time() < deadline and proc.poll() is None, proc.stdout.read()
+        time.sleep(0.1)
+    time.sleep(1.0)
+    os.killpg(proc.pid, signal.SIGINT)
+    try:
+        proc.wait(timeout=90)
     finally:
-        for proc in reversed(procs):
-            proc.terminate()
-        for proc in procs:
-            proc.wait(timeout=30)
+        if proc.poll() is None:
+            os.killpg(proc.pid, signal.SIGKILL)
+    assert proc.returncode != 0
+    time.sleep(1.0)
+    stage_pids = [int((pids / f).read_text()) for f in ("a0.pid", "a1.pid")]
+    assert not [p for p in stage_pids if _alive(p)], "a stage outlived Ctrl-C"
+    assert not (repo / "out" / "a0.json").exists() and not (repo / "out" / "a1.json").exists()
+    lock = repo / "dvc.lock"
+    recorded = set(yaml.safe_load(lock.read_text())["stages"]) if lock.exists() else set()
+    assert not recorded & {"a0", "a1"}  # the interrupted stages are not recorded
+    for name in recorded:  # what is recorded is whole
+        assert (repo / "out" / f"{name}.json").exists()
+    for name in ("a0", "a1"):
+        stages[name]["cmd"] = MARKED.format(s=0, name=name)
+    (repo / "dvc.yaml").write_text(yaml.safe_dump({"stages": stages}))
+    status, log = _run(repo)
+    assert status == 0, log
+    assert set(yaml.safe_load(lock.read_text())["stages"]) == set(stages)
+    assert _clean(repo)
+
+
+def test_losing_a_worker_reruns_its_stage_elsewhere_and_leaves_nothing_behind(tmp_path):
+    """A worker killed mid-stage: its DVC and stage die with it, Dask runs the stage again on
+    a worker that lives, and DVC records the second run's output."""
+    import signal
+    import threading
+    import time
+
+    stages = {f"a{i}": {"cmd": MARKED.format(s=4, name=f"a{i}"), "outs": [f"out/a{i}.json"]}
+              for i in range(2)}
+    repo = _toy(tmp_path, stages)
+    (repo / "started").mkdir()
+    killed = {}
+
+    def kill_a0_worker():
+        pid_file = repo / "started" / "a0.pid"
+        deadline = time.time() + 60
+        while not pid_file.exists() and time.time() < deadline:
+            time.sleep(0.05)
+        time.sleep(0.5)
+        stage = int(pid_file.read_text())
+        dvc = _parent_of(stage)
+        worker = _parent_of(dvc)
+        killed.update(stage=stage, dvc=dvc, worker=worker)
+        os.kill(worker, signal.SIGKILL)
+
+    killer = threading.Thread(target=kill_a0_worker)
+    old = dict(os.environ)
+    os.environ["PYTHONPATH"] = str(Path(__file__).resolve().parents[2])  # for the workers
+    try:
+        killer.start()
+        status, log = _run(repo)
+        killer.join()
+    finally:
+        os.environ.clear()
+        os.environ.update(old)
+    assert status == 0, log
+    assert not _alive(killed["stage"]) and not _alive(killed["dvc"])
+    second = json.loads((repo / "out" / "a0.json").read_text())[0]
+    assert second != killed["stage"]  # the output is the rerun's
+    assert set(yaml.safe_load((repo / "dvc.lock").read_text())["stages"]) == set(stages)
+    assert _clean(repo)
+
+
+def _parent_of(pid: int) -> int:
+    return int(Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[1])

@@ -377,9 +377,9 @@ def _parent(pid: int) -> int:
 def _kill_stage_after(repo: Path, stage: str, seconds: float):
     """Start ``dvc repro --force -s STAGE`` with /bin/sh as DVC's shell, kill -9 the process
     DVC started for the stage after ``seconds``, and return DVC's exit status once it has given
-    up. Debian's /bin/sh (dash) does not exec the command, so the process killed is the shell,
-    with the stage and its workers below it: the case where nothing must outlive a kill of a
-    parent (with bash, DVC's child is the stage itself)."""
+    up. dvc.yaml's commands start with ``exec``, so even under Debian's /bin/sh (dash) the
+    process killed is the stage itself, with its NEAT workers below it, which must not outlive
+    it."""
     dvc = subprocess.Popen(_dvc("repro", "--force", "-s", stage), cwd=repo,
                            env=_env(SHELL="/bin/sh"),
                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)

@@ -47,7 +47,8 @@ def test_every_stage_is_timed():
     for stage in stages:
         if stage.addressing == "paper":  # cannot report its own cost; it prints its time
             continue
-        assert stage.cmd.startswith(f"python -m stages.timed {stage.addressing} stages."), stage.cmd
+        assert stage.cmd.startswith(f"exec python -m stages.timed {stage.addressing} stages."), \
+            stage.cmd
         outs = [str(out.def_path) for out in stage.outs]
         assert f"results/timings/{stage.addressing}.json" in outs
 
