@@ -118,16 +118,22 @@ def _outputs(repo: Path) -> dict[str, bytes]:
 
 @pytest.mark.slow
 def test_neatcomp_repro_with_two_workers_gives_the_serial_results(smoke_repo, tmp_path):
-    """The smoke profile through `neatcomp repro --workers 2` in a fresh copy: every output
-    byte-identical to the serial `dvc repro`'s, DVC's records complete. (Before the tests
+    """The smoke profile through `neatcomp repro --workers 2 --profile smoke` in a fresh copy:
+    every output byte-identical to the serial `dvc repro`'s, DVC's records complete, and the
+    run recorded as an experiment. (Before the tests
     that change the smoke workspace's params.)"""
     (tmp_path / "parallel").mkdir()
     repo = _copy_repo(tmp_path / "parallel")
-    proc = subprocess.run([sys.executable, "-m", "neatcomp.cli", "repro", "--workers", "2"],
-                          cwd=repo, env=_env(), capture_output=True, text=True, timeout=1800)
+    proc = subprocess.run([sys.executable, "-m", "neatcomp.cli", "repro", "--workers", "2",
+                           "--profile", "smoke"], cwd=repo, env=_env(), capture_output=True,
+                          text=True, timeout=1800)
     assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
     assert "0 failed, 0 not run" in proc.stdout
     assert _stale(repo) == set()
+    # recorded as `dvc exp run -S profile=smoke` would, which found every stage done
+    assert "recorded as `dvc exp run -S profile=smoke`" in proc.stdout
+    exps = _sh(_dvc("exp", "list", "--name-only"), repo).stdout.split()
+    assert len(exps) == 1, exps
     serial, parallel = _outputs(smoke_repo), _outputs(repo)
     assert set(serial) == set(parallel)
     differ = [f for f in serial if serial[f] != parallel[f]]
