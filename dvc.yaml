@@ -38,9 +38,8 @@ stages:
       - convergence.seed
       - convergence.max_episodes.${item}
       - convergence.eval_every.${item}
-      metrics:
-      - results/convergence/${item}.json
       outs:
+      - results/convergence/${item}.json
       - results/timings/convergence@${item}.json
   wvf_fr9:
     matrix:
@@ -171,9 +170,8 @@ stages:
     params:
     - boxman.dqn
     - boxman.convergence
-    metrics:
-    - results/convergence/boxman.json
     outs:
+    - results/convergence/boxman.json
     - results/timings/boxman_convergence.json
   wvf_boxman:
     foreach: ${boxman.levels}
@@ -241,9 +239,8 @@ stages:
       - boxman.seeds
       outs:
       - results/wvf/boxman/p${item}
-      - results/timings/tabulate_boxman@${item}.json
-      metrics:
       - results/metrics/boxman_wvf_p${item}.json
+      - results/timings/tabulate_boxman@${item}.json
   operator_and_optimality:
     matrix:
       setting: ${experiments.and_optimality.settings}
@@ -1234,9 +1231,8 @@ stages:
       outs:
       - results/stats/${item}.csv
       - results/stats/${item}_tests.csv
-      - results/timings/stats@${item}.json
-      metrics:
       - results/metrics/${item}.json
+      - results/timings/stats@${item}.json
   stats_boxman_pool:
     cmd: exec python -m stages.timed stats_boxman_pool stages.stats --experiment boxman_pool
     deps:
@@ -1268,9 +1264,8 @@ stages:
     outs:
     - results/stats/boxman_pool.csv
     - results/stats/boxman_pool_tests.csv
-    - results/timings/stats_boxman_pool.json
-    metrics:
     - results/metrics/boxman_pool.json
+    - results/timings/stats_boxman_pool.json
   stats_transfer:
     cmd: exec python -m stages.timed stats_transfer stages.stats --experiment transfer
     deps:
@@ -1302,9 +1297,8 @@ stages:
     outs:
     - results/stats/transfer.csv
     - results/stats/transfer_tests.csv
-    - results/timings/stats_transfer.json
-    metrics:
     - results/metrics/transfer.json
+    - results/timings/stats_transfer.json
   fitness_curve:
     cmd: exec python -m stages.timed fitness_curve stages.fitness_curve
     deps:
@@ -1414,9 +1408,8 @@ stages:
     - symbolic
     - fitness_curve.env
     - fitness_curve.composition
-    metrics:
-    - results/symbolic.json
     outs:
+    - results/symbolic.json
     - results/timings/symbolic.json
   figure_F1:
     cmd: exec python -m stages.timed figure_F1 stages.figures --figure F1
@@ -2010,9 +2003,51 @@ stages:
     - profile_name
     outs:
     - results/claims.csv
-    - results/timings/claims.json
-    metrics:
     - results/claims.json
+    - results/timings/claims.json
+  headline:
+    cmd: exec python -m stages.timed headline stages.headline
+    deps:
+    - neatcomp/__init__.py
+    - neatcomp/config.py
+    - neatcomp/envs/__init__.py
+    - neatcomp/envs/boxman.py
+    - neatcomp/envs/fourrooms.py
+    - neatcomp/envs/grid.py
+    - neatcomp/hyper.py
+    - neatcomp/io.py
+    - neatcomp/mdp.py
+    - neatcomp/neat_classes.py
+    - neatcomp/provenance.py
+    - neatcomp/report.py
+    - neatcomp/runfolder.py
+    - neatcomp/stats.py
+    - neatcomp/tasks.py
+    - neatcomp/wvf/__init__.py
+    - neatcomp/wvf/defaults.py
+    - neatcomp/wvf/store.py
+    - neatcomp/wvf/tabular.py
+    - stages/__init__.py
+    - stages/common.py
+    - stages/headline.py
+    - stages/paths.py
+    - stages/pipeline.py
+    - stages/shape.py
+    - results/stats/and_optimality.csv
+    - results/stats/not_optimality.csv
+    - results/stats/or_optimality.csv
+    - results/stats/large.csv
+    - results/stats/slip.csv
+    - results/stats/nonviable.csv
+    - results/stats/boxman.csv
+    - results/stats/transfer.csv
+    - results/claims.csv
+    params:
+    - profile_name
+    metrics:
+    - results/headline.json
+    outs:
+    - results/timings/headline.json
   paper:
     cmd: exec python -m stages.paper
     deps:
@@ -2066,11 +2101,56 @@ stages:
     - paper/generated
     - paper/main.pdf
 plots:
-- results/fitness_curve/history.csv:
+- figures/F1.png: {}
+- figures/F2.png: {}
+- figures/F3.png: {}
+- figures/F4.png: {}
+- figures/F5.png: {}
+- figures/F6.png: {}
+- figures/F7.png: {}
+- figures/F8.png: {}
+- figures/F9.png: {}
+- figures/F10.png: {}
+- figures/F11.png: {}
+- figures/F12.png: {}
+- figures/F13.png: {}
+- figures/F1.csv:
+    x: episodes
+    y: mean_return
+    title: 'F1: Q-learning episodes vs mean return'
+    template: linear
+- figures/F2.csv:
     x: generation
     y:
     - mean_fitness
     - max_fitness
-    title: NEAT fitness per generation (F2 data)
-- results/fitness_curve/dvclive/plots/metrics:
-    x: step
+    title: 'F2: NEAT fitness per generation'
+    template: linear
+- figures/F4.csv:
+    x: x
+    y: mean
+    title: 'F4: AND vs WVF optimality'
+    template: by_operator
+    x_label: optimality (%)
+    y_label: mean return
+- figures/F6.csv:
+    x: x
+    y: mean
+    title: 'F6: NOT vs WVF optimality'
+    template: by_operator
+    x_label: optimality (%)
+    y_label: mean return
+- figures/F7.csv:
+    x: x
+    y: mean
+    title: 'F7: OR vs WVF optimality'
+    template: by_operator
+    x_label: optimality (%)
+    y_label: mean return
+- figures/F9.csv:
+    x: x
+    y: mean
+    title: 'F9: AND under slip'
+    template: by_operator
+    x_label: slip (%)
+    y_label: mean return

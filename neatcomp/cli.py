@@ -7,6 +7,7 @@ from __future__ import annotations
 import argparse
 import json
 import sys
+from pathlib import Path
 
 import numpy as np
 
@@ -135,6 +136,13 @@ def build_parser() -> argparse.ArgumentParser:
                          "SEED")
     ev.add_argument("--json", action="store_true", help="print one JSON object")
 
+    cl = sub.add_parser("claims", help="the thesis claims against a run's results, one line "
+                                        "per claim and setting")
+    cl.add_argument("--results", default="results", metavar="DIR",
+                    help="the results folder with claims.csv (default: results)")
+    cl.add_argument("--compare", default=None, metavar="DIR2",
+                    help="a second results folder, set side by side with the first")
+
     rp = sub.add_parser("repro", help="run the pipeline's stale stages in parallel on Dask "
                                       "distributed (in the workspace's root)")
     rp.add_argument("targets", nargs="*", help="stages to bring up to date (default: all)")
@@ -172,6 +180,42 @@ def cmd_repro(args) -> int:
 
     return repro(root, args.targets, workers=args.workers, scheduler=args.scheduler,
                  remote=args.remote, profile=args.profile)
+
+
+def _claims_table(folder: str):
+    import pandas as pd
+
+    path = Path(folder) / "claims.csv"
+    if not path.is_file():
+        raise CLIError(f"{folder}: no claims.csv there; run the pipeline first (neatcomp "
+                       "repro), or name a results folder that has one")
+    try:
+        df = pd.read_csv(path, dtype={"setting": str})
+    except (pd.errors.ParserError, UnicodeDecodeError) as err:
+        raise CLIError(f"{path}: not a claims table ({err})") from err
+    missing = {"claim", "figure", "statement", "setting", "operator", "kind", "verdict",
+               "mean_alt", "mean_fixed", "diff", "p"} - set(df.columns)
+    if missing:
+        raise CLIError(f"{path}: not a claims table (no column {sorted(missing)[0]!r})")
+    return df
+
+
+def cmd_claims(args) -> int:
+    from neatcomp.terminal import claims_lines, compare_lines
+
+    table = _claims_table(args.results)
+    if args.compare is None:
+        lines = claims_lines(table)
+    else:
+        lines = compare_lines(table, _claims_table(args.compare),
+                              (args.results, args.compare))
+    try:
+        print("\n".join(lines), flush=True)
+    except BrokenPipeError:  # a pager or head that stopped reading
+        import os
+
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+    return 0
 
 
 def cmd_train_wvf(args) -> dict:
@@ -304,6 +348,8 @@ def main(argv=None) -> int:
     try:
         if args.command == "repro":
             return cmd_repro(args)
+        if args.command == "claims":
+            return cmd_claims(args)
         if args.command == "train-wvf":
             out = cmd_train_wvf(args)
         elif args.command == "learn-operator":

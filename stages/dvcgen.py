@@ -126,7 +126,7 @@ def stages(params: dict) -> dict:
         "convergence", "--env ${item}",
         params=["envs.${item}", "convergence.seed", "convergence.max_episodes.${item}",
                 "convergence.eval_every.${item}"],
-        metrics=[paths.convergence_path("${item}")]))
+        outs=[paths.convergence_path("${item}")]))
     for env in learned:
         out[f"wvf_{env}"] = _matrix({"level": f"${{wvf.{env}.levels}}"}, _stage(
             "wvf", f"--env {env} --level ${{item.level}}",
@@ -137,14 +137,14 @@ def stages(params: dict) -> dict:
         outs=[paths.exact_wvf_path("${item}")]))
     out["boxman_convergence"] = _stage(
         "boxman_convergence", "", params=["boxman.dqn", "boxman.convergence"],
-        metrics=[paths.convergence_path("boxman")])
+        outs=[paths.convergence_path("boxman")])
     out["wvf_boxman"] = _foreach("${boxman.levels}", _stage(
         "wvf_boxman", "--level ${item}", deps=[paths.convergence_path("boxman")],
         params=["boxman.dqn", "boxman.seeds"], outs=[paths.boxman_nets_dir("${item}")]))
     out["tabulate_boxman"] = _foreach("${boxman.levels}", _stage(
         "tabulate_boxman", "--level ${item}", deps=[paths.boxman_nets_dir("${item}")],
-        params=["boxman.seeds"], outs=[paths.wvf_level_dir("boxman", "${item}")],
-        metrics=[paths.boxman_wvf_metrics("${item}")]))
+        params=["boxman.seeds"], outs=[paths.wvf_level_dir("boxman", "${item}"),
+                                       paths.boxman_wvf_metrics("${item}")]))
     for name, e in params["experiments"].items():
         out.update(_experiment(params, name, e))
     box = "experiments.boxman"
@@ -176,14 +176,14 @@ def stages(params: dict) -> dict:
         "stats", "--experiment ${item}", deps=[paths.tests_root("${item}")],
         params=["experiments.${item}.settings", "experiments.${item}.runs",
                 "experiments.${item}.fitness"],
-        outs=[paths.stats_csv("${item}"), paths.stats_tests_csv("${item}")],
-        metrics=[paths.metrics_json("${item}")]))
+        outs=[paths.stats_csv("${item}"), paths.stats_tests_csv("${item}"),
+              paths.metrics_json("${item}")]))
     for view, keys in ((POOL, [f"{box}.settings", f"{box}.pool"]),
                        (TRANSFER, ["transfer.level", "transfer.runs"])):
         out[f"stats_{view}"] = _stage(
             "stats", f"--experiment {view}", deps=[paths.tests_root(view)],
-            params=keys, outs=[paths.stats_csv(view), paths.stats_tests_csv(view)],
-            metrics=[paths.metrics_json(view)])
+            params=keys, outs=[paths.stats_csv(view), paths.stats_tests_csv(view),
+                               paths.metrics_json(view)])
     fc = paths.fitness_curve_dir()
     out["fitness_curve"] = _stage(
         "fitness_curve", "", deps=[paths.exact_wvf_path("${fitness_curve.env}")],
@@ -192,7 +192,7 @@ def stages(params: dict) -> dict:
     out["symbolic"] = _stage(
         "symbolic", "", deps=[fc, paths.exact_wvf_path("${fitness_curve.env}")],
         params=["symbolic", "fitness_curve.env", "fitness_curve.composition"],
-        metrics=[paths.symbolic_json()])
+        outs=[paths.symbolic_json()])
     policy = params["policies"]["experiment"]
     names = {"policy_experiment": policy, "policy_env": params["experiments"][policy]["env"]}
     for fig in FIGURES:
@@ -206,7 +206,10 @@ def stages(params: dict) -> dict:
     out["claims"] = _stage(
         "claims", "", deps=[paths.stats_csv(t.name) for f in FIGURES for t in f.tables]
         + [paths.stats_tests_csv(TRANSFER), paths.symbolic_json()],
-        params=["profile_name"], outs=[paths.claims_csv()], metrics=[paths.claims_json()])
+        params=["profile_name"], outs=[paths.claims_csv(), paths.claims_json()])
+    out["headline"] = _stage(
+        "headline", "", deps=[paths.stats_csv(f.tables[0].name) for f in FIGURES if f.headline]
+        + [paths.claims_csv()], params=["profile_name"], metrics=[paths.headline_json()])
     sections = [k for k in params if k != "execution"]
     out["paper"] = _stage(
         "paper", "", extra_code=[paths.PAPER / "main.tex", paths.PAPER / "refs.bib"],
@@ -261,12 +264,27 @@ def timed(doc: dict) -> dict:
     return doc
 
 
-PLOTS = [
-    {str(paths.fitness_curve_dir() / "history.csv"): {
-        "x": "generation", "y": ["mean_fitness", "max_fitness"],
-        "title": "NEAT fitness per generation (F2 data)"}},
-    {str(paths.fitness_curve_dir() / "dvclive" / "plots" / "metrics"): {"x": "step"}},
-]
+def plots() -> list[dict]:
+    """DVC plots: every figure's PNG as an image plot, and the tidy CSVs of the figures with a
+    curve as data plots, so that ``dvc plots diff`` sets two experiments side by side. The
+    per-operator curves (F4, F6, F7, F9) use the template in .dvc/plots/by_operator.json: one
+    colour per operator, one dash per experiment."""
+    def data(fid, x, y, title, template="linear", x_label=None, y_label=None):
+        spec = {"x": x, "y": y, "title": f"{fid}: {title}", "template": template}
+        spec.update({k: v for k, v in (("x_label", x_label), ("y_label", y_label)) if v})
+        return {str(paths.figure_base(fid).with_suffix(".csv")): spec}
+
+    by_op = dict(template="by_operator", y="mean", y_label="mean return")
+    return [
+        *({str(paths.figure_base(f.id).with_suffix(".png")): {}} for f in FIGURES),
+        data("F1", "episodes", "mean_return", "Q-learning episodes vs mean return"),
+        data("F2", "generation", ["mean_fitness", "max_fitness"],
+             "NEAT fitness per generation"),
+        data("F4", "x", title="AND vs WVF optimality", x_label="optimality (%)", **by_op),
+        data("F6", "x", title="NOT vs WVF optimality", x_label="optimality (%)", **by_op),
+        data("F7", "x", title="OR vs WVF optimality", x_label="optimality (%)", **by_op),
+        data("F9", "x", title="AND under slip", x_label="slip (%)", **by_op),
+    ]
 
 
 def render(params: dict) -> str:
@@ -275,7 +293,7 @@ def render(params: dict) -> str:
               "stages/paths.py; edit those, not this file.\n# Stage names: "
               "KIND_EXPERIMENT@SETTING-...; outputs under results/, figures/ and paper/.\n"
               f"{SHAPE_TAG}{json.dumps(shape(params), sort_keys=True)}\n")
-    doc = {"stages": timed(stages(params)), "plots": PLOTS}
+    doc = {"stages": timed(stages(params)), "plots": plots()}
     return header + yaml.safe_dump(doc, sort_keys=False, width=100)
 
 

@@ -119,6 +119,10 @@ def claims_json(root: Path = RESULTS) -> Path:
     return root / "claims.json"
 
 
+def headline_json(root: Path = RESULTS) -> Path:
+    return root / "headline.json"
+
+
 def timings_dir(root: Path = RESULTS) -> Path:
     return root / "timings"
 

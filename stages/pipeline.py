@@ -26,6 +26,17 @@ class Table:
 
 
 @dataclass(frozen=True)
+class Headline:
+    """A figure's key comparison for results/headline.json: the ``operator`` minus the fixed
+    operator for ``composition`` at ``setting`` (the nearest setting a profile has, if it
+    lacks this one), from the figure's first statistics table."""
+
+    composition: str
+    operator: str
+    setting: str
+
+
+@dataclass(frozen=True)
 class Figure:
     """One figure of spec S11, drawn by ``stages.figures.draw_<draw>``.
 
@@ -42,6 +53,7 @@ class Figure:
     tables: tuple[Table, ...] = ()
     inputs: tuple[Path, ...] = ()
     params: tuple[str, ...] = ()
+    headline: Headline | None = None
 
 
 def _exp_params(name: str, *keys: str) -> tuple[str, ...]:
@@ -59,7 +71,8 @@ FIGURES = (
            inputs=(paths.fitness_curve_dir(), paths.symbolic_json())),
     Figure("F4", "Fig 4.5", "AND vs optimality", "along_optimality",
            (Table("and_optimality", "AND against WVF optimality (9x9)"),),
-           params=_exp_params("and_optimality", "settings", "compositions", "runs")),
+           params=_exp_params("and_optimality", "settings", "compositions", "runs"),
+           headline=Headline("and", "learned", "0.6")),
     Figure("F5", "Fig 4.6", "policies for (G1 OR G2) AND (G2 OR G4) at 60%", "F5",
            inputs=(paths.RESULTS / "operators" / "{policy_experiment}",
                    paths.RESULTS / "wvf" / "{policy_env}", paths.exact_wvf_path("{policy_env}")),
@@ -68,28 +81,35 @@ FIGURES = (
                    "experiments.{policy_experiment}.env")),
     Figure("F6", "Fig 4.7", "NOT vs optimality", "along_optimality",
            (Table("not_optimality", "NOT against WVF optimality (9x9)"),),
-           params=_exp_params("not_optimality", "settings", "compositions", "runs")),
+           params=_exp_params("not_optimality", "settings", "compositions", "runs"),
+           headline=Headline("not", "learned", "0.6")),
     Figure("F7", "Fig 4.8", "OR vs optimality", "along_optimality",
            (Table("or_optimality", "OR against WVF optimality (9x9)"),),
-           params=_exp_params("or_optimality", "settings", "compositions", "runs")),
+           params=_exp_params("or_optimality", "settings", "compositions", "runs"),
+           headline=Headline("or", "learned", "0.6")),
     Figure("F8", "Fig 4.9", "13x13, 12 goals, AND / OR / NOT at 50%", "F8",
            (Table("large", "13x13, 12 goals, 50\\% WVFs"),),
-           params=_exp_params("large", "settings", "runs")),
+           params=_exp_params("large", "settings", "runs"),
+           headline=Headline("and", "learned", "0.5")),
     Figure("F9", "Fig 4.10", "AND, optimal WVFs, slip 5-25%", "F9",
            (Table("slip", "AND under slip, exact WVFs (9x9)"),),
-           inputs=(paths.RESULTS / "wvf_exact",), params=_exp_params("slip", "settings", "runs")),
+           inputs=(paths.RESULTS / "wvf_exact",), params=_exp_params("slip", "settings", "runs"),
+           headline=Headline("and", "learned", "fr9_slip25")),
     Figure("F10", "Fig 4.11", "non-viable reward, success-rate fitness, AND / OR / NOT",
            "F10", (Table("nonviable", "non-viable reward, exact WVFs, success rate (9x9)"),),
-           params=_exp_params("nonviable", "runs")),
+           params=_exp_params("nonviable", "runs"),
+           headline=Headline("and", "learned", "fr9_nonviable")),
     Figure("F11", "Fig 5.2", "Boxman AND / OR / NOT at 50%, fixed vs learned", "F11",
            (Table("boxman", "Boxman, 50\\% DQN WVFs, one operator per run"),
             Table(POOL, "Boxman, pooled: best stored genomes of all runs")),
            params=_exp_params("boxman", "settings", "runs", "pool", "neat.population",
-                              "neat.generations", "neat.episodes")),
+                              "neat.generations", "neat.episodes"),
+           headline=Headline("and", "learned", "0.5")),
     Figure("F12", "Fig 5.3", "Boxman AND by source, with sample counts", "F12",
            (Table(TRANSFER, "Boxman AND by source (transfer)"),),
            params=("transfer.level", "transfer.runs", "transfer.source.experiment",
-                   "transfer.source.setting")),
+                   "transfer.source.setting"),
+           headline=Headline("and", "zero_shot", "0.5")),
     Figure("F13", "Fig 3.3", "diagram of an evolved pointwise operator network", "F13",
            inputs=(paths.fitness_curve_dir(),)),
 )

@@ -1,0 +1,84 @@
+"""Stage headline: results/headline.json, the pipeline's one DVC metrics file.
+
+The few numbers a researcher compares across experiments (``dvc exp show``, ``dvc metrics
+diff``): the profile and WVF protocol; per figure with a learned-vs-fixed comparison, its key
+difference (alternative minus fixed, declared as the figure's ``headline`` in
+stages.pipeline) and verdict; how many thesis claims reproduce; and the compute spent. Keys
+are short and stable so that the experiments table stays readable in a terminal; which
+comparison each figure's number is says ``compared``.
+"""
+
+from __future__ import annotations
+
+import json
+
+import pandas as pd
+
+from neatcomp.report import direction
+from neatcomp.wvf.defaults import DETERMINISTIC
+from stages import paths
+from stages.common import main, write_json
+from stages.pipeline import FIGURES
+
+PROTOCOL = (f"Q-learning alpha {DETERMINISTIC.alpha} epsilon {DETERMINISTIC.epsilon}, "
+            "N at policy convergence, optimal WVFs by value iteration")
+"""The WVF protocol the pipeline implements (the Four Rooms defaults of
+neatcomp.wvf.defaults; "optimal" sets are exact, docs/choices.md)."""
+
+VERDICTS = ("reproduced", "not reproduced", "not measured")
+
+
+def nearest(wanted: str, available: list[str]) -> str:
+    """``wanted`` if available, else the available setting closest to it (numeric settings)
+    or the last one (named settings)."""
+    if wanted in available:
+        return wanted
+    try:
+        return min(available, key=lambda s: (abs(float(s) - float(wanted)), float(s)))
+    except ValueError:
+        return available[-1]
+
+
+def figure_comparisons(results=paths.RESULTS) -> tuple[dict, dict, list[str]]:
+    """Per figure with a headline: its difference, its verdict, and a description."""
+    diffs, verdicts, compared = {}, {}, []
+    for fig in FIGURES:
+        h = fig.headline
+        if h is None:
+            continue
+        stats = pd.read_csv(paths.stats_csv(fig.tables[0].name, results),
+                            dtype={"setting": str})
+        sel = stats[(stats.composition == h.composition) & (stats.operator == h.operator)]
+        if sel.empty:
+            verdicts[fig.id] = "not measured"
+            continue
+        setting = nearest(h.setting, list(sel.setting))
+        row = sel[sel.setting == setting].iloc[0]
+        diffs[fig.id] = round(float(row["diff"]), 4)
+        verdicts[fig.id] = direction(row.p, row.diff_ci_hi)
+        compared.append(f"{fig.id} {h.composition.upper()} {h.operator} at {setting} "
+                        f"({row.metric})")
+    return diffs, verdicts, compared
+
+
+def headline(profile: str, results=paths.RESULTS) -> dict:
+    diffs, verdicts, compared = figure_comparisons(results)
+    claims = pd.read_csv(paths.claims_csv(results))
+    counts = claims.verdict.value_counts()
+    timings = [json.loads(p.read_text()) for p in sorted(paths.timings_dir(results).glob(
+        "*.json"))]
+    return {"profile": profile, "protocol": PROTOCOL,
+            "compared": "alternative minus fixed: " + "; ".join(compared),
+            **diffs, "verdict": verdicts,
+            "claims": {v.replace(" ", "_"): int(counts.get(v, 0)) for v in VERDICTS},
+            "cpu_h": round(sum(t["cpu_seconds"] for t in timings) / 3600, 3)}
+
+
+def run(params) -> None:
+    # The stages' timing records are read, not tracked: a cost is no result (as the paper's
+    # cost table), so a rerun that only changes costs leaves this stage up to date.
+    write_json(paths.headline_json(), headline(params.profile_name))
+
+
+if __name__ == "__main__":
+    main(run)
