@@ -461,6 +461,52 @@ def test_a_killed_paper_stage_does_not_block_the_rerun(smoke_repo):
 
 
 @pytest.mark.slow
+def test_the_headline_is_the_one_metrics_file_and_reads_at_a_glance(smoke_repo):
+    shown = json.loads(_sh(_dvc("metrics", "show", "--json"), smoke_repo).stdout)
+    files = shown[""]["data"] if "" in shown else next(iter(shown.values()))["data"]
+    assert list(files) == ["results/headline.json"]
+
+    def count(node):
+        return sum(count(v) for v in node.values()) if isinstance(node, dict) else 1
+
+    headline = files["results/headline.json"]["data"]
+    assert count(headline) <= 40
+    assert headline["profile"] == "smoke"
+    claims = pd.read_csv(smoke_repo / "results" / "claims.csv")
+    assert sum(headline["claims"].values()) == len(claims)
+    assert headline["claims"]["reproduced"] == (claims.verdict == "reproduced").sum()
+    stats = pd.read_csv(smoke_repo / "results" / "stats" / "and_optimality.csv",
+                        dtype={"setting": str})
+    row = stats[(stats.operator == "learned") & (stats.setting == "0.3")].iloc[0]
+    assert headline["F4"] == round(row["diff"], 4)  # smoke's nearest level to 60%
+    assert "F4 AND learned at 0.3" in headline["compared"]
+    assert set(headline["verdict"]) == {"F4", "F6", "F7", "F8", "F9", "F10", "F11", "F12"}
+    assert headline["cpu_h"] > 0
+
+
+@pytest.mark.slow
+def test_neatcomp_claims_reads_the_smoke_results(smoke_repo):
+    out = _sh([sys.executable, "-m", "neatcomp.cli", "claims"], smoke_repo).stdout
+    lines = out.splitlines()
+    assert max(map(len, lines)) <= 100
+    claims = pd.read_csv(smoke_repo / "results" / "claims.csv")
+    for claim in claims.claim.unique():
+        assert any(line.startswith(f"{claim} ") for line in lines), claim
+    assert lines[-1].startswith(f"{claims.claim.nunique()} claims at {len(claims)} settings")
+    other = smoke_repo.parent / "other_results"
+    other.mkdir(exist_ok=True)
+    changed = claims.copy()
+    changed.loc[0, "verdict"] = ("not reproduced" if changed.loc[0, "verdict"] == "reproduced"
+                                 else "reproduced")
+    changed.to_csv(other / "claims.csv", index=False)
+    out = _sh([sys.executable, "-m", "neatcomp.cli", "claims", "--compare", str(other)],
+              smoke_repo).stdout
+    lines = out.splitlines()
+    assert max(map(len, lines)) <= 100
+    assert sum(line.startswith("*    ") for line in lines) == 1
+
+
+@pytest.mark.slow
 def test_exp_run_of_one_neat_param_reruns_only_what_it_reaches(smoke_repo):
     _sh(["git", "add", "-A"], smoke_repo)
     _sh(["git", "commit", "-qm", "smoke results"], smoke_repo)
@@ -479,6 +525,21 @@ def test_exp_run_of_one_neat_param_reruns_only_what_it_reaches(smoke_repo):
     assert "transfer_operator_finetune" in ran
     params = yaml.safe_load((smoke_repo / "params.yaml").read_text())
     assert params["neat"]["generations"] == 4 and params["profile_name"] == "smoke"
+    # what moved reads in a 160-column terminal: the changed param and headline numbers
+    table = _sh(_dvc("exp", "show", "--only-changed", "--no-pager"), smoke_repo,
+                COLUMNS="160").stdout
+    assert "\u2026" not in table and "..." not in table, table
+    assert max(map(len, table.splitlines())) <= 160, table
+    assert "neat.generations" in table and "F4" in table
+    # the thirteen figures (and the data plots) of the workspace and of HEAD side by side
+    out = smoke_repo.parent / "plots"
+    _sh(_dvc("plots", "diff", "HEAD", "--out", str(out)), smoke_repo)
+    html = (out / "index.html").read_text()
+    for fid in FIGURE_IDS:
+        assert re.search(rf"workspace[^\"']*figures[_/]{fid}\.png", html), fid
+        assert re.search(rf"HEAD[^\"']*figures[_/]{fid}\.png", html), fid
+    for fid in ("F1", "F2", "F4", "F6", "F7", "F9"):
+        assert f"figures/{fid}.csv" in html, fid
 
 
 @pytest.mark.parametrize("change,needle", [
