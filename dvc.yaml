@@ -16,10 +16,13 @@ stages:
       - neatcomp/envs/boxman.py
       - neatcomp/envs/fourrooms.py
       - neatcomp/envs/grid.py
+      - neatcomp/evaluate.py
       - neatcomp/hyper.py
       - neatcomp/io.py
       - neatcomp/mdp.py
       - neatcomp/neat_classes.py
+      - neatcomp/operators/__init__.py
+      - neatcomp/operators/fixed.py
       - neatcomp/provenance.py
       - neatcomp/runfolder.py
       - neatcomp/tasks.py
@@ -38,6 +41,9 @@ stages:
       - convergence.seed
       - convergence.max_episodes.${item}
       - convergence.eval_every.${item}
+      - wvf.learner
+      - wvf.convergence
+      - wvf.value_tolerance
       outs:
       - results/convergence/${item}.json
       - results/timings/convergence@${item}.json
@@ -52,10 +58,13 @@ stages:
     - neatcomp/envs/boxman.py
     - neatcomp/envs/fourrooms.py
     - neatcomp/envs/grid.py
+    - neatcomp/evaluate.py
     - neatcomp/hyper.py
     - neatcomp/io.py
     - neatcomp/mdp.py
     - neatcomp/neat_classes.py
+    - neatcomp/operators/__init__.py
+    - neatcomp/operators/fixed.py
     - neatcomp/provenance.py
     - neatcomp/runfolder.py
     - neatcomp/tasks.py
@@ -73,6 +82,7 @@ stages:
     params:
     - envs.fr9
     - wvf.fr9.seeds
+    - wvf.learner
     outs:
     - results/wvf/fr9/p${item.level}
     - results/timings/wvf_fr9@${item.level}.json
@@ -87,10 +97,13 @@ stages:
     - neatcomp/envs/boxman.py
     - neatcomp/envs/fourrooms.py
     - neatcomp/envs/grid.py
+    - neatcomp/evaluate.py
     - neatcomp/hyper.py
     - neatcomp/io.py
     - neatcomp/mdp.py
     - neatcomp/neat_classes.py
+    - neatcomp/operators/__init__.py
+    - neatcomp/operators/fixed.py
     - neatcomp/provenance.py
     - neatcomp/runfolder.py
     - neatcomp/tasks.py
@@ -108,6 +121,7 @@ stages:
     params:
     - envs.fr13
     - wvf.fr13.seeds
+    - wvf.learner
     outs:
     - results/wvf/fr13/p${item.level}
     - results/timings/wvf_fr13@${item.level}.json
@@ -130,6 +144,7 @@ stages:
       - neatcomp/runfolder.py
       - neatcomp/tasks.py
       - neatcomp/wvf/__init__.py
+      - neatcomp/wvf/defaults.py
       - neatcomp/wvf/store.py
       - neatcomp/wvf/tabular.py
       - stages/__init__.py
@@ -160,6 +175,7 @@ stages:
     - neatcomp/tasks.py
     - neatcomp/wvf/__init__.py
     - neatcomp/wvf/deep.py
+    - neatcomp/wvf/defaults.py
     - neatcomp/wvf/store.py
     - neatcomp/wvf/tabular.py
     - stages/__init__.py
@@ -193,6 +209,7 @@ stages:
       - neatcomp/tasks.py
       - neatcomp/wvf/__init__.py
       - neatcomp/wvf/deep.py
+      - neatcomp/wvf/defaults.py
       - neatcomp/wvf/store.py
       - neatcomp/wvf/tabular.py
       - stages/__init__.py
@@ -227,6 +244,7 @@ stages:
       - neatcomp/tasks.py
       - neatcomp/wvf/__init__.py
       - neatcomp/wvf/deep.py
+      - neatcomp/wvf/defaults.py
       - neatcomp/wvf/store.py
       - neatcomp/wvf/tabular.py
       - stages/__init__.py
@@ -274,7 +292,9 @@ stages:
     - neatcomp/runfolder.py
     - neatcomp/tasks.py
     - neatcomp/wvf/__init__.py
+    - neatcomp/wvf/defaults.py
     - neatcomp/wvf/store.py
+    - neatcomp/wvf/tabular.py
     - stages/__init__.py
     - stages/common.py
     - stages/operator.py
@@ -318,7 +338,9 @@ stages:
       - neatcomp/runfolder.py
       - neatcomp/tasks.py
       - neatcomp/wvf/__init__.py
+      - neatcomp/wvf/defaults.py
       - neatcomp/wvf/store.py
+      - neatcomp/wvf/tabular.py
       - stages/__init__.py
       - stages/common.py
       - stages/paths.py
@@ -372,7 +394,9 @@ stages:
     - neatcomp/runfolder.py
     - neatcomp/tasks.py
     - neatcomp/wvf/__init__.py
+    - neatcomp/wvf/defaults.py
     - neatcomp/wvf/store.py
+    - neatcomp/wvf/tabular.py
     - stages/__init__.py
     - stages/common.py
     - stages/operator.py
@@ -416,7 +440,9 @@ stages:
       - neatcomp/runfolder.py
       - neatcomp/tasks.py
       - neatcomp/wvf/__init__.py
+      - neatcomp/wvf/defaults.py
       - neatcomp/wvf/store.py
+      - neatcomp/wvf/tabular.py
       - stages/__init__.py
       - stages/common.py
       - stages/paths.py
@@ -467,7 +493,9 @@ stages:
     - neatcomp/runfolder.py
     - neatcomp/tasks.py
     - neatcomp/wvf/__init__.py
+    - neatcomp/wvf/defaults.py
     - neatcomp/wvf/store.py
+    - neatcomp/wvf/tabular.py
     - stages/__init__.py
     - stages/common.py
     - stages/operator.py
@@ -511,7 +539,9 @@ stages:
       - neatcomp/runfolder.py
       - neatcomp/tasks.py
       - neatcomp/wvf/__init__.py
+      - neatcomp/wvf/defaults.py
       - neatcomp/wvf/store.py
+      - neatcomp/wvf/tabular.py
       - stages/__init__.py
       - stages/common.py
       - stages/paths.py
@@ -564,7 +594,9 @@ stages:
     - neatcomp/runfolder.py
     - neatcomp/tasks.py
     - neatcomp/wvf/__init__.py
+    - neatcomp/wvf/defaults.py
     - neatcomp/wvf/store.py
+    - neatcomp/wvf/tabular.py
     - stages/__init__.py
     - stages/common.py
     - stages/operator.py
@@ -607,7 +639,9 @@ stages:
       - neatcomp/runfolder.py
       - neatcomp/tasks.py
       - neatcomp/wvf/__init__.py
+      - neatcomp/wvf/defaults.py
       - neatcomp/wvf/store.py
+      - neatcomp/wvf/tabular.py
       - stages/__init__.py
       - stages/common.py
       - stages/paths.py
@@ -660,7 +694,9 @@ stages:
     - neatcomp/runfolder.py
     - neatcomp/tasks.py
     - neatcomp/wvf/__init__.py
+    - neatcomp/wvf/defaults.py
     - neatcomp/wvf/store.py
+    - neatcomp/wvf/tabular.py
     - stages/__init__.py
     - stages/common.py
     - stages/operator.py
@@ -703,7 +739,9 @@ stages:
       - neatcomp/runfolder.py
       - neatcomp/tasks.py
       - neatcomp/wvf/__init__.py
+      - neatcomp/wvf/defaults.py
       - neatcomp/wvf/store.py
+      - neatcomp/wvf/tabular.py
       - stages/__init__.py
       - stages/common.py
       - stages/paths.py
@@ -757,7 +795,9 @@ stages:
     - neatcomp/runfolder.py
     - neatcomp/tasks.py
     - neatcomp/wvf/__init__.py
+    - neatcomp/wvf/defaults.py
     - neatcomp/wvf/store.py
+    - neatcomp/wvf/tabular.py
     - stages/__init__.py
     - stages/common.py
     - stages/operator.py
@@ -801,7 +841,9 @@ stages:
       - neatcomp/runfolder.py
       - neatcomp/tasks.py
       - neatcomp/wvf/__init__.py
+      - neatcomp/wvf/defaults.py
       - neatcomp/wvf/store.py
+      - neatcomp/wvf/tabular.py
       - stages/__init__.py
       - stages/common.py
       - stages/paths.py
@@ -854,7 +896,9 @@ stages:
     - neatcomp/runfolder.py
     - neatcomp/tasks.py
     - neatcomp/wvf/__init__.py
+    - neatcomp/wvf/defaults.py
     - neatcomp/wvf/store.py
+    - neatcomp/wvf/tabular.py
     - stages/__init__.py
     - stages/common.py
     - stages/operator.py
@@ -930,7 +974,9 @@ stages:
       - neatcomp/runfolder.py
       - neatcomp/tasks.py
       - neatcomp/wvf/__init__.py
+      - neatcomp/wvf/defaults.py
       - neatcomp/wvf/store.py
+      - neatcomp/wvf/tabular.py
       - stages/__init__.py
       - stages/common.py
       - stages/paths.py
@@ -974,7 +1020,9 @@ stages:
       - neatcomp/runfolder.py
       - neatcomp/tasks.py
       - neatcomp/wvf/__init__.py
+      - neatcomp/wvf/defaults.py
       - neatcomp/wvf/store.py
+      - neatcomp/wvf/tabular.py
       - stages/__init__.py
       - stages/common.py
       - stages/paths.py
@@ -1019,7 +1067,9 @@ stages:
     - neatcomp/runfolder.py
     - neatcomp/tasks.py
     - neatcomp/wvf/__init__.py
+    - neatcomp/wvf/defaults.py
     - neatcomp/wvf/store.py
+    - neatcomp/wvf/tabular.py
     - stages/__init__.py
     - stages/common.py
     - stages/paths.py
@@ -1095,7 +1145,9 @@ stages:
     - neatcomp/runfolder.py
     - neatcomp/tasks.py
     - neatcomp/wvf/__init__.py
+    - neatcomp/wvf/defaults.py
     - neatcomp/wvf/store.py
+    - neatcomp/wvf/tabular.py
     - stages/__init__.py
     - stages/common.py
     - stages/paths.py
@@ -1171,7 +1223,9 @@ stages:
     - neatcomp/tasks.py
     - neatcomp/transfer.py
     - neatcomp/wvf/__init__.py
+    - neatcomp/wvf/defaults.py
     - neatcomp/wvf/store.py
+    - neatcomp/wvf/tabular.py
     - stages/__init__.py
     - stages/common.py
     - stages/paths.py
@@ -1217,7 +1271,9 @@ stages:
       - neatcomp/stats.py
       - neatcomp/tasks.py
       - neatcomp/wvf/__init__.py
+      - neatcomp/wvf/defaults.py
       - neatcomp/wvf/store.py
+      - neatcomp/wvf/tabular.py
       - stages/__init__.py
       - stages/common.py
       - stages/paths.py
@@ -1251,7 +1307,9 @@ stages:
     - neatcomp/stats.py
     - neatcomp/tasks.py
     - neatcomp/wvf/__init__.py
+    - neatcomp/wvf/defaults.py
     - neatcomp/wvf/store.py
+    - neatcomp/wvf/tabular.py
     - stages/__init__.py
     - stages/common.py
     - stages/paths.py
@@ -1284,7 +1342,9 @@ stages:
     - neatcomp/stats.py
     - neatcomp/tasks.py
     - neatcomp/wvf/__init__.py
+    - neatcomp/wvf/defaults.py
     - neatcomp/wvf/store.py
+    - neatcomp/wvf/tabular.py
     - stages/__init__.py
     - stages/common.py
     - stages/paths.py
@@ -1326,7 +1386,9 @@ stages:
     - neatcomp/runfolder.py
     - neatcomp/tasks.py
     - neatcomp/wvf/__init__.py
+    - neatcomp/wvf/defaults.py
     - neatcomp/wvf/store.py
+    - neatcomp/wvf/tabular.py
     - stages/__init__.py
     - stages/common.py
     - stages/fitness_curve.py
@@ -1396,7 +1458,9 @@ stages:
     - neatcomp/symbolic.py
     - neatcomp/tasks.py
     - neatcomp/wvf/__init__.py
+    - neatcomp/wvf/defaults.py
     - neatcomp/wvf/store.py
+    - neatcomp/wvf/tabular.py
     - stages/__init__.py
     - stages/common.py
     - stages/paths.py
@@ -1436,7 +1500,9 @@ stages:
     - neatcomp/stats.py
     - neatcomp/tasks.py
     - neatcomp/wvf/__init__.py
+    - neatcomp/wvf/defaults.py
     - neatcomp/wvf/store.py
+    - neatcomp/wvf/tabular.py
     - stages/__init__.py
     - stages/common.py
     - stages/figures.py
@@ -1474,7 +1540,9 @@ stages:
     - neatcomp/stats.py
     - neatcomp/tasks.py
     - neatcomp/wvf/__init__.py
+    - neatcomp/wvf/defaults.py
     - neatcomp/wvf/store.py
+    - neatcomp/wvf/tabular.py
     - stages/__init__.py
     - stages/common.py
     - stages/figures.py
@@ -1516,7 +1584,9 @@ stages:
     - neatcomp/stats.py
     - neatcomp/tasks.py
     - neatcomp/wvf/__init__.py
+    - neatcomp/wvf/defaults.py
     - neatcomp/wvf/store.py
+    - neatcomp/wvf/tabular.py
     - stages/__init__.py
     - stages/common.py
     - stages/figures.py
@@ -1555,7 +1625,9 @@ stages:
     - neatcomp/stats.py
     - neatcomp/tasks.py
     - neatcomp/wvf/__init__.py
+    - neatcomp/wvf/defaults.py
     - neatcomp/wvf/store.py
+    - neatcomp/wvf/tabular.py
     - stages/__init__.py
     - stages/common.py
     - stages/figures.py
@@ -1598,7 +1670,9 @@ stages:
     - neatcomp/stats.py
     - neatcomp/tasks.py
     - neatcomp/wvf/__init__.py
+    - neatcomp/wvf/defaults.py
     - neatcomp/wvf/store.py
+    - neatcomp/wvf/tabular.py
     - stages/__init__.py
     - stages/common.py
     - stages/figures.py
@@ -1645,7 +1719,9 @@ stages:
     - neatcomp/stats.py
     - neatcomp/tasks.py
     - neatcomp/wvf/__init__.py
+    - neatcomp/wvf/defaults.py
     - neatcomp/wvf/store.py
+    - neatcomp/wvf/tabular.py
     - stages/__init__.py
     - stages/common.py
     - stages/figures.py
@@ -1688,7 +1764,9 @@ stages:
     - neatcomp/stats.py
     - neatcomp/tasks.py
     - neatcomp/wvf/__init__.py
+    - neatcomp/wvf/defaults.py
     - neatcomp/wvf/store.py
+    - neatcomp/wvf/tabular.py
     - stages/__init__.py
     - stages/common.py
     - stages/figures.py
@@ -1731,7 +1809,9 @@ stages:
     - neatcomp/stats.py
     - neatcomp/tasks.py
     - neatcomp/wvf/__init__.py
+    - neatcomp/wvf/defaults.py
     - neatcomp/wvf/store.py
+    - neatcomp/wvf/tabular.py
     - stages/__init__.py
     - stages/common.py
     - stages/figures.py
@@ -1773,7 +1853,9 @@ stages:
     - neatcomp/stats.py
     - neatcomp/tasks.py
     - neatcomp/wvf/__init__.py
+    - neatcomp/wvf/defaults.py
     - neatcomp/wvf/store.py
+    - neatcomp/wvf/tabular.py
     - stages/__init__.py
     - stages/common.py
     - stages/figures.py
@@ -1816,7 +1898,9 @@ stages:
     - neatcomp/stats.py
     - neatcomp/tasks.py
     - neatcomp/wvf/__init__.py
+    - neatcomp/wvf/defaults.py
     - neatcomp/wvf/store.py
+    - neatcomp/wvf/tabular.py
     - stages/__init__.py
     - stages/common.py
     - stages/figures.py
@@ -1857,7 +1941,9 @@ stages:
     - neatcomp/stats.py
     - neatcomp/tasks.py
     - neatcomp/wvf/__init__.py
+    - neatcomp/wvf/defaults.py
     - neatcomp/wvf/store.py
+    - neatcomp/wvf/tabular.py
     - stages/__init__.py
     - stages/common.py
     - stages/figures.py
@@ -1905,7 +1991,9 @@ stages:
     - neatcomp/stats.py
     - neatcomp/tasks.py
     - neatcomp/wvf/__init__.py
+    - neatcomp/wvf/defaults.py
     - neatcomp/wvf/store.py
+    - neatcomp/wvf/tabular.py
     - stages/__init__.py
     - stages/common.py
     - stages/figures.py
@@ -1949,7 +2037,9 @@ stages:
     - neatcomp/stats.py
     - neatcomp/tasks.py
     - neatcomp/wvf/__init__.py
+    - neatcomp/wvf/defaults.py
     - neatcomp/wvf/store.py
+    - neatcomp/wvf/tabular.py
     - stages/__init__.py
     - stages/common.py
     - stages/figures.py
@@ -1981,7 +2071,9 @@ stages:
     - neatcomp/symbolic.py
     - neatcomp/tasks.py
     - neatcomp/wvf/__init__.py
+    - neatcomp/wvf/defaults.py
     - neatcomp/wvf/store.py
+    - neatcomp/wvf/tabular.py
     - stages/__init__.py
     - stages/claims.py
     - stages/common.py
@@ -2069,7 +2161,9 @@ stages:
     - neatcomp/symbolic.py
     - neatcomp/tasks.py
     - neatcomp/wvf/__init__.py
+    - neatcomp/wvf/defaults.py
     - neatcomp/wvf/store.py
+    - neatcomp/wvf/tabular.py
     - stages/__init__.py
     - stages/common.py
     - stages/paper.py

@@ -16,6 +16,12 @@ convergence:
   max_episodes: {fr9: 10000, fr13: 40000}
   eval_every: {fr9: 50, fr13: 500}
 wvf:
+  # How WVFs are learned and what N counts (neatcomp.wvf.defaults, docs/choices.md):
+  # learner: today | reference | {alpha, alpha_decay, epsilon, q_init, discover_goals};
+  # convergence: policy | composition | values (values: |Q - Q*| < value_tolerance).
+  learner: today
+  convergence: policy
+  value_tolerance: 0.01
   fr9:
     levels: [0.15, 0.3, 0.45, 0.6, 0.75, 0.9, 1.0]
     seeds: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9]

@@ -14,6 +14,7 @@ import numpy as np
 from neatcomp.envs.fourrooms import LAYOUTS, REWARDS
 from neatcomp.hyper import capped_jobs
 from neatcomp.operators.registry import parse_operator
+from neatcomp.wvf.defaults import CONVERGENCE_DEFINITIONS, LEARNERS, VALUE_TOLERANCE
 from neatcomp.wvf.store import load_with_model
 
 
@@ -74,6 +75,14 @@ def build_parser() -> argparse.ArgumentParser:
     tw.add_argument("--convergence-episodes", type=_positive_int, default=None,
                     help="use this N instead of measuring it")
     tw.add_argument("--convergence-seed", type=int, default=0)
+    tw.add_argument("--learner", choices=sorted(LEARNERS), default="today",
+                    help="Four Rooms: the WVF learner scheme (neatcomp.wvf.defaults.LEARNERS; "
+                         "reference: the public reference code's, alpha 1 and epsilon 1)")
+    tw.add_argument("--convergence", choices=list(CONVERGENCE_DEFINITIONS), default="policy",
+                    help="Four Rooms: what N counts: every base task's greedy policy optimal "
+                         "(policy), the fixed AND/OR/NOT optimal on every composition and "
+                         "start (composition), or |Q - Q*| below --value-tolerance (values)")
+    tw.add_argument("--value-tolerance", type=float, default=VALUE_TOLERANCE)
     tw.add_argument("--max-episodes", type=_positive_int, default=None,
                     help="budget of the convergence measurement (default: "
                          "neatcomp.wvf.defaults.CONVERGENCE_BUDGETS, 10000 on 9x9)")
@@ -231,12 +240,13 @@ def cmd_train_wvf(args) -> dict:
     n = args.convergence_episodes
     if n is None:
         conv = convergence_count(env, args.max_episodes or budget, args.eval_every or every,
-                                 args.convergence_seed)
+                                 args.convergence_seed, args.learner, args.convergence,
+                                 args.value_tolerance)
         if conv.n < 0:
-            raise CLIError("convergence: some base task did not converge within the budget; "
-                           "raise --max-episodes")
+            raise CLIError(f"convergence: N ({args.convergence} convergence) was not reached "
+                           "within the budget; raise --max-episodes")
         n = conv.n
-    wvf = train_at_optimality(env, args.optimality, n, args.seed)
+    wvf = train_at_optimality(env, args.optimality, n, args.seed, args.learner)
     wvf.save(args.out)
     q = wvf.meta["quality"]
     nb = len(wvf.base)

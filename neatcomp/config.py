@@ -29,6 +29,11 @@ from neatcomp.hyper import (  # noqa: F401  (ParamsError: the error every check 
     fail,
 )
 from neatcomp.tasks import COMPOSITION_TYPES
+from neatcomp.wvf.defaults import (
+    CONVERGENCE_DEFINITIONS,
+    LEARNER_KEYS,
+    LEARNERS,
+)
 
 NEAT_SIZES = ("population", "generations")
 """NEAT params an experiment or transfer run may set for itself (with ``episodes``)."""
@@ -280,6 +285,18 @@ class Params:
         return list(self._raw["wvf"]["exact"])
 
     @property
+    def wvf_learner(self):
+        """The WVF learner scheme: a name of neatcomp.wvf.defaults.LEARNERS or a mapping."""
+        learner = self._raw["wvf"]["learner"]
+        return learner if isinstance(learner, str) else _plain(learner)
+
+    @property
+    def wvf_convergence(self) -> tuple[str, float]:
+        """What N counts (``wvf.convergence``) and, for ``values``, its tolerance."""
+        wvf = self._raw["wvf"]
+        return wvf["convergence"], float(wvf["value_tolerance"])
+
+    @property
     def neat(self) -> NEATParams:
         neat = self._raw["neat"]
         return NEATParams.from_dict({k: neat[k] for k in neat if k not in NEAT_RUN_KEYS})
@@ -339,6 +356,30 @@ TOP = {"profile_name", "envs", "convergence", "wvf", "neat", "testing", "experim
        "fitness_curve", "policies", "symbolic", "boxman", "transfer", "execution"}
 
 
+WVF_SETTINGS = ("exact", "learner", "convergence", "value_tolerance")
+"""The keys of ``wvf`` that are not an env config's learned WVF grid."""
+
+
+def learned_envs(params: Mapping) -> list[str]:
+    """The env configs with Q-learned WVF sets (their grids under ``wvf``)."""
+    return [k for k in params["wvf"] if k not in WVF_SETTINGS]
+
+
+def check_learner(v, key):
+    """A learner scheme: a name of LEARNERS, or a mapping of its Q-learning settings."""
+    if isinstance(v, str):
+        return check_choice(v, key, sorted(LEARNERS))
+    if not isinstance(v, Mapping):
+        fail(key, v, f"one of {sorted(LEARNERS)} or a mapping of {list(LEARNER_KEYS)}")
+    check_keys(dict(v), key, set(LEARNER_KEYS))
+    check_float(v["alpha"], f"{key}.alpha", 0.0, 1.0, lo_open=True)
+    check_float(v["alpha_decay"], f"{key}.alpha_decay", 0.0)
+    check_float(v["epsilon"], f"{key}.epsilon", 0.0, 1.0)
+    check_float(v["q_init"], f"{key}.q_init")
+    check_bool(v["discover_goals"], f"{key}.discover_goals")
+    return v
+
+
 def validate_params(p: dict) -> Params:
     """Check every key of a params dict and return it typed."""
     check_keys(p, "params", TOP)
@@ -364,10 +405,13 @@ def validate_params(p: dict) -> Params:
             check_int(v, f"convergence.{part}.{k}", 1)
 
     wvf = p["wvf"]
-    check_keys(wvf, "wvf", {"exact"}, set(envs))
+    check_keys(wvf, "wvf", set(WVF_SETTINGS), set(envs))
     check_list(wvf["exact"], "wvf.exact", env_key, unique=True)
+    check_learner(wvf["learner"], "wvf.learner")
+    check_choice(wvf["convergence"], "wvf.convergence", CONVERGENCE_DEFINITIONS)
+    check_float(wvf["value_tolerance"], "wvf.value_tolerance", 0.0, lo_open=True)
     for k, grid in wvf.items():
-        if k == "exact":
+        if k in WVF_SETTINGS:
             continue
         check_keys(grid, f"wvf.{k}", {"levels", "seeds"})
         check_list(grid["levels"], f"wvf.{k}.levels",

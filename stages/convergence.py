@@ -11,12 +11,13 @@ from stages.paths import convergence_path
 def run(params, env: str) -> dict:
     cfg = params.env_config(env)
     conv_p = params.convergence
+    definition, value_tolerance = params.wvf_convergence
     conv = convergence_count(make_env(cfg), conv_p.max_episodes[env], conv_p.eval_every[env],
-                             conv_p.seed)
+                             conv_p.seed, params.wvf_learner, definition, value_tolerance)
     if conv.n < 0:
-        raise SystemExit(f"convergence.max_episodes.{env}: some base task did not converge "
-                         "within the budget; raise it")
-    result = {"env": cfg, **conv.to_dict()}
+        raise SystemExit(f"convergence.max_episodes.{env}: N ({definition} convergence) was "
+                         "not reached within the budget; raise it")
+    result = {"env": cfg, "learner": params.wvf_learner, **conv.to_dict()}
     write_json(convergence_path(env), result)
     return result
 

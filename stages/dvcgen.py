@@ -23,7 +23,7 @@ from pathlib import Path
 
 import yaml
 
-from neatcomp.config import neat_hyper_keys
+from neatcomp.config import learned_envs, neat_hyper_keys
 from stages import paths
 from stages.pipeline import FIGURES, POOL, TRANSFER
 from stages.shape import SHAPE_TAG, shape
@@ -121,16 +121,18 @@ def _neat_params(params: dict, own: str | None) -> list[str]:
 
 def stages(params: dict) -> dict:
     out = {}
-    learned = [k for k in params["wvf"] if k != "exact"]
+    learned = learned_envs(params)
     out["convergence"] = _foreach(learned, _stage(
         "convergence", "--env ${item}",
         params=["envs.${item}", "convergence.seed", "convergence.max_episodes.${item}",
-                "convergence.eval_every.${item}"],
+                "convergence.eval_every.${item}", "wvf.learner", "wvf.convergence",
+                "wvf.value_tolerance"],
         outs=[paths.convergence_path("${item}")]))
     for env in learned:
         out[f"wvf_{env}"] = _matrix({"level": f"${{wvf.{env}.levels}}"}, _stage(
             "wvf", f"--env {env} --level ${{item.level}}",
-            deps=[paths.convergence_path(env)], params=[f"envs.{env}", f"wvf.{env}.seeds"],
+            deps=[paths.convergence_path(env)],
+            params=[f"envs.{env}", f"wvf.{env}.seeds", "wvf.learner"],
             outs=[paths.wvf_level_dir(env, "${item.level}")]))
     out["wvf_exact"] = _foreach("${wvf.exact}", _stage(
         "wvf_exact", "--env ${item}", params=["envs.${item}"],

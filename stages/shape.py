@@ -7,6 +7,8 @@ from __future__ import annotations
 
 import json
 
+from neatcomp.config import learned_envs
+
 SHAPE_TAG = "# shape: "
 
 
@@ -17,7 +19,7 @@ def shape(params: dict) -> dict:
         "experiments": {name: {"axis": e["axis"], "env": e["env"], "own_neat": "neat" in e,
                                "approximations": e["approximations"]}
                         for name, e in params["experiments"].items()},
-        "learned": sorted(k for k in params["wvf"] if k != "exact"),
+        "learned": sorted(learned_envs(params)),
         "neat": sorted(params["neat"]),
         "policies": params["policies"]["experiment"],
     }

@@ -13,7 +13,8 @@ from stages.paths import convergence_path, wvf_level_dir, wvf_path
 def run(params, env: str, level: float, seed: int):
     """One seed's WVF set at ``level`` of the env's convergence count N."""
     n = int(json.loads(convergence_path(env).read_text())["n"])
-    wvf = train_at_optimality(make_env(params.env_config(env)), level, n, seed)
+    wvf = train_at_optimality(make_env(params.env_config(env)), level, n, seed,
+                              params.wvf_learner)
     wvf.save(wvf_path(env, level, seed))
     return wvf
 

@@ -99,3 +99,33 @@ def test_a_population_beyond_the_memory_is_refused_naming_the_limit():
     with pytest.raises(ParamsError, match=r"neat.population: got 1000000000; allowed: at most "
                                           r"\d+ on this machine"):
         validate_params(p)
+
+
+@pytest.mark.parametrize("change,needle", [
+    (lambda w: w.update(learner="fast"), "wvf.learner: got 'fast'"),
+    (lambda w: w.update(learner=3), "wvf.learner: got 3"),
+    (lambda w: w.update(learner={"alpha": 1.0}), "wvf.learner: missing keys"),
+    (lambda w: w.update(learner={"alpha": 0.0, "alpha_decay": 0.0, "epsilon": 1.0,
+                                 "q_init": 0.0, "discover_goals": True}), "wvf.learner.alpha"),
+    (lambda w: w.update(learner={"alpha": 1.0, "alpha_decay": 0.0, "epsilon": 1.0,
+                                 "q_init": 0.0, "discover_goals": "yes"}),
+     "wvf.learner.discover_goals"),
+    (lambda w: w.update(convergence="returns"), "wvf.convergence: got 'returns'"),
+    (lambda w: w.update(value_tolerance=0.0), "wvf.value_tolerance"),
+    (lambda w: w.pop("learner"), r"wvf: missing keys \['learner'\]"),
+])
+def test_bad_learner_or_convergence_params_name_the_key(change, needle):
+    p = _profile("smoke")
+    change(p["wvf"])
+    with pytest.raises(ParamsError, match=needle):
+        validate_params(p)
+
+
+def test_a_learner_mapping_is_a_valid_param():
+    p = _profile("smoke")
+    p["wvf"]["learner"] = {"alpha": 1.0, "alpha_decay": 0.0, "epsilon": 1.0, "q_init": 0.0,
+                           "discover_goals": True}
+    p["wvf"]["convergence"] = "values"
+    params = validate_params(p)
+    assert params.wvf_learner["discover_goals"] is True
+    assert params.wvf_convergence == ("values", 0.01)

@@ -25,6 +25,47 @@ def qlearning_defaults(slip: float) -> QLearningConfig:
     return DETERMINISTIC if slip == 0 else STOCHASTIC
 
 
+LEARNERS = {
+    "today": (DETERMINISTIC, STOCHASTIC),
+    # The public reference code's scheme (geraudnt/boolean_composition, four_rooms/library.py,
+    # Goal_Oriented_Q_learning): uniformly random behaviour, exact updates for deterministic
+    # dynamics, Q0 = 0, goals known once reached. Under slip alpha 1 cannot settle, so there
+    # it decays as today's stochastic scheme does (the reference code has no slip).
+    "reference": (QLearningConfig(alpha=1.0, epsilon=1.0, q_init=0.0, discover_goals=True),
+                  QLearningConfig(alpha=0.5, epsilon=1.0, q_init=0.0, alpha_decay=0.1,
+                                  discover_goals=True)),
+}
+"""Named WVF learner schemes: (deterministic dynamics, slip > 0)."""
+
+LEARNER_KEYS = ("alpha", "alpha_decay", "epsilon", "q_init", "discover_goals")
+
+
+def learner_config(learner, slip: float) -> QLearningConfig:
+    """The Q-learning config of ``learner`` (a name of LEARNERS, or a mapping of
+    LEARNER_KEYS used for every kind of dynamics) for an env with slip ``slip``."""
+    if isinstance(learner, str):
+        if learner not in LEARNERS:
+            raise ValueError(f"learner: got {learner!r}; allowed: one of {sorted(LEARNERS)} "
+                             f"or a mapping of {list(LEARNER_KEYS)}")
+        return LEARNERS[learner][0 if slip == 0 else 1]
+    unknown = set(learner) - set(LEARNER_KEYS)
+    if unknown:
+        raise ValueError(f"learner.{sorted(unknown)[0]}: unknown key; allowed: "
+                         f"{list(LEARNER_KEYS)}")
+    return QLearningConfig(**dict(learner))
+
+
+CONVERGENCE_DEFINITIONS = ("policy", "composition", "values")
+"""What N counts (spec S3 and issue 16): ``policy``, the first checkpoint after which every
+base task's greedy policy is optimal; ``composition``, after which the set's fixed AND, OR
+and NOT are optimal over every composition and start; ``values``, after which the largest
+|Q - Q*| over every task, bounds included, is below a tolerance. Each must hold to the end
+of the budget. Optimality is within the return tolerance of the dynamics."""
+
+VALUE_TOLERANCE = 0.01
+"""The ``values`` definition's default bound on |Q - Q*| (in reward units)."""
+
+
 def tolerance_default(slip: float) -> float:
     return TOLERANCE_DETERMINISTIC if slip == 0 else TOLERANCE_STOCHASTIC
 

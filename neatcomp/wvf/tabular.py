@@ -30,6 +30,11 @@ class QLearningConfig:
     alpha_decay: float = 0.0
     """Learning rate of the n-th update of (s, a) is alpha / (1 + alpha_decay * n); a decay
     lets the estimates settle under slip, where a constant rate keeps them noisy."""
+    discover_goals: bool = False
+    """A goal enters a task's WVF only once an episode of that task has ended in it, as in
+    the public reference code (Nangue Tasse et al.'s goal memory): until then its values are
+    neither updated nor used to act, and once known they are updated on every transition.
+    False: every goal of the world is known from the start."""
 
     def __post_init__(self):
         if not 0.0 < self.alpha <= 1.0:
@@ -76,6 +81,7 @@ def q_learning(model: TabularModel, desired: np.ndarray, episodes: int,
     tasks = np.arange(T)
     goals = np.arange(G)
     starts = model.start_states
+    known = np.full((T, G), not config.discover_goals)  # the goals each task's WVF holds
     if callback is not None and eval_every:
         callback(0, q)
     for ep in range(1, episodes + 1):
@@ -84,7 +90,12 @@ def q_learning(model: TabularModel, desired: np.ndarray, episodes: int,
         for _ in range(model.max_steps):
             t = tasks[alive]
             st = s[t]
-            greedy = _argmax_random_ties(q[t, st].max(axis=1), rng)
+            if config.discover_goals:  # act on the known goals; with none, uniformly
+                values = np.where(known[t, :, None], q[t, st], -np.inf).max(axis=1)
+                values[~known[t].any(axis=1)] = 0.0
+                greedy = _argmax_random_ties(values, rng)
+            else:
+                greedy = _argmax_random_ties(q[t, st].max(axis=1), rng)
             explore = rng.random(len(t)) < config.epsilon
             a = np.where(explore, rng.integers(A, size=len(t)), greedy)
             tg = term_goal[st, a]
@@ -101,7 +112,12 @@ def q_learning(model: TabularModel, desired: np.ndarray, episodes: int,
             target = np.where(term[:, None], r_term, boot)
             lr = config.alpha / (1.0 + config.alpha_decay * visits[t, st, a])
             visits[t, st, a] += 1.0
-            q[t, st, :, a] += lr[:, None] * (target - q[t, st, :, a])
+            if config.discover_goals:  # the goal an episode ends in is known from then on
+                known[t[term], tg[term]] = True
+                step = np.where(known[t], lr[:, None] * (target - q[t, st, :, a]), 0.0)
+                q[t, st, :, a] += step
+            else:
+                q[t, st, :, a] += lr[:, None] * (target - q[t, st, :, a])
             s[t] = s2
             alive[t[term]] = False
             if not alive.any():
