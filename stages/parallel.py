@@ -225,6 +225,16 @@ class Summary:
     wall_s: float = 0.0
 
 
+def _count_executing(dask_worker) -> int:
+    return sum(ts.state == "executing" for ts in dask_worker.state.tasks.values())
+
+
+def _executing(client) -> int:
+    """How many stages run right now: the tasks the workers execute (the scheduler's
+    "processing" also counts those queued on a worker for its stage slot)."""
+    return sum(client.run(_count_executing).values())
+
+
 def execute(root: Path, the_plan: Plan, client, n_jobs: int = 1, out=sys.stdout,
             remote: str | None = None) -> Summary:
     """Submit ``the_plan`` to the Dask ``client`` and report each stage as it finishes. With
@@ -268,7 +278,7 @@ def execute(root: Path, the_plan: Plan, client, n_jobs: int = 1, out=sys.stdout,
                         else f"{type(exc).__name__}: {exc}"
                     line = f"{stage}: FAILED"
             done = len(summary.finished) + len(summary.failed) + len(summary.skipped)
-            running = sum(len(keys) for keys in client.processing().values())
+            running = _executing(client)
             print(f"[{done}/{total} done, {running} running, {len(pending) - running} "
                   f"waiting] {line}", file=out, flush=True)
     except KeyboardInterrupt:

@@ -68,6 +68,10 @@ def test_independent_stages_overlap_and_dvc_records_every_stage(tmp_path):
     again = _dvc(repo, "repro")
     assert again.returncode == 0 and "Running stage" not in again.stdout
     assert "[5/5 done" in log and "5 stages done (5 ran" in log
+    import re
+
+    running = [int(n) for n in re.findall(r"done, (\d+) running", log)]
+    assert len(running) == 5 and max(running) <= 2  # what executes, not what is queued
 
 
 def test_a_failing_stage_spares_its_independent_siblings(tmp_path):
