@@ -3,8 +3,11 @@
 # Only what differs from base.yaml.
 profile_name: smoke
 convergence:
-  max_episodes: {fr9: 6000, fr13: 15000}
+  max_episodes: {fr9: 2000, fr13: 4000}
 wvf:
+  # the reference learner reaches N in a fraction of today's episodes (9x9: 400 vs 2350,
+  # 13x13: 2000 vs 11500), which keeps the Q-learning stages short; every path is the same
+  learner: reference
   fr9: {levels: [0.3, 1.0], seeds: [0, 1]}
   fr13: {seeds: [0, 1]}
   exact: [fr9, fr9_slip05, fr9_slip25, fr9_nonviable]
