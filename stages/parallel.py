@@ -124,20 +124,26 @@ class StageFailed(RuntimeError):
         self.stage, self.output = stage, output
 
 
-def run_stage(root: str, stage: str, n_jobs: int, *upstream) -> dict:
-    """Run one stage in the workspace ``root`` (a Dask task; ``upstream`` are the results of
-    the stages it waits for). Returns when it started and ended, and whether DVC ran it or
-    found it up to date (restored from its run-cache included)."""
+def _run(stage: str, cmd: list[str], root, n_jobs: int) -> dict:
+    """Run ``python -m CMD`` for ``stage`` in ``root``; when it started and ended and whether
+    DVC ran the stage (rather than finding it up to date or restoring it from the
+    run-cache). StageFailed with the end of its output if it fails."""
     start = time.time()
-    proc = subprocess.run([sys.executable, "-m", "dvc", "--wait-for-lock", "repro",
-                           "--single-item", stage], cwd=root, env=_env(**{N_JOBS_ENV: str(n_jobs)}),
-                          capture_output=True,
+    proc = subprocess.run([sys.executable, "-m", *cmd], cwd=root,
+                          env=_env(**{N_JOBS_ENV: str(n_jobs)}), capture_output=True,
                           text=True, preexec_fn=die_with_parent)
     end = time.time()
     if proc.returncode != 0:
         raise StageFailed(stage, (proc.stdout + proc.stderr)[-3000:])
     return {"stage": stage, "start": start, "end": end,
-            "ran": "Running stage" in proc.stdout}
+            "ran": f"Running stage '{stage}'" in proc.stdout}
+
+
+def run_stage(root: str, stage: str, n_jobs: int, *upstream) -> dict:
+    """Run one stage in the workspace ``root`` (a Dask task; ``upstream`` are the results of
+    the stages it waits for)."""
+    return _run(stage, ["dvc", "--wait-for-lock", "repro", "--single-item", stage], root,
+                n_jobs)
 
 
 #: the environment variable naming a remote-mode worker's own clone (default: its cwd)
@@ -181,16 +187,7 @@ def run_stage_remote(stage: str, n_jobs: int, remote: str, commit: str,
         path = root / name
         if not path.exists() or path.read_text() != text:
             path.write_text(text)
-    start = time.time()
-    proc = subprocess.run([sys.executable, "-m", "stages.parallel", "--remote", remote,
-                           "--push", stage], cwd=root, env=_env(**{N_JOBS_ENV: str(n_jobs)}),
-                          capture_output=True,
-                          text=True, preexec_fn=die_with_parent)
-    end = time.time()
-    if proc.returncode != 0:
-        raise StageFailed(stage, (proc.stdout + proc.stderr)[-3000:])
-    return {"stage": stage, "start": start, "end": end,
-            "ran": f"Running stage '{stage}'" in proc.stdout}
+    return _run(stage, ["stages.parallel", "--remote", remote, "--push", stage], root, n_jobs)
 
 
 def reproduce_from_remote(root: Path, remote: str, targets: list[str], push: bool) -> int:
