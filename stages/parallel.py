@@ -29,6 +29,7 @@ them); DVC records a stage only once it completed, so a rerun does the rest.
 
 from __future__ import annotations
 
+import json
 import os
 import subprocess
 import sys
@@ -48,6 +49,9 @@ class Plan:
     stages: list[str]
     after: dict[str, list[str]] = field(default_factory=dict)
     travels: dict[str, bool] = field(default_factory=dict)  # can run in another clone
+    rank: dict[str, float] = field(default_factory=dict)
+    """The longest chain of estimated stage seconds from a stage to the end of the plan, the
+    stage's own included: stages with more behind them start first."""
 
     @property
     def levels(self) -> list[int]:
@@ -88,11 +92,35 @@ def plan(root: Path, targets: list[str] | None = None) -> Plan:
             run |= nx.ancestors(graph, stage)
         run &= wanted
         order = [s for s in reversed(list(nx.topological_sort(graph))) if s in run]
-        return Plan([s.name for s in order],
-                    {s.name: sorted(d.name for d in graph.successors(s) if d in run)
-                     for s in order},
+        after = {s.name: sorted(d.name for d in graph.successors(s) if d in run)
+                 for s in order}
+        return Plan([s.name for s in order], after,
                     {s.name: _travels(s) and all(map(_travels, nx.descendants(graph, s)))
-                     for s in order})
+                     for s in order},
+                    _ranks([s.name for s in order], after, root))
+
+
+def _ranks(order: list[str], after: dict[str, list[str]], root: Path) -> dict[str, float]:
+    """Each stage's longest chain of estimated seconds to the end of the plan: a stage's
+    estimate is what its last run cost (its timing record), else 1 s. Dask starts the
+    ready stage of highest rank first, so long chains (Boxman's DQN training, say) start
+    early instead of holding up the end of a run."""
+    from stages.paths import timing_path
+
+    def seconds(stage):
+        try:
+            return float(json.loads((root / timing_path(stage)).read_text())["seconds"])
+        except (OSError, ValueError, KeyError, TypeError):
+            return 1.0
+
+    rank: dict[str, float] = {}
+    needed_by: dict[str, list[str]] = {s: [] for s in order}
+    for s in order:
+        for d in after[s]:
+            needed_by[d].append(s)
+    for s in reversed(order):  # every stage after those that need it
+        rank[s] = seconds(s) + max((rank[n] for n in needed_by[s]), default=0.0)
+    return rank
 
 
 def _travels(stage) -> bool:
@@ -246,11 +274,13 @@ def execute(root: Path, the_plan: Plan, client, n_jobs: int = 1, out=sys.stdout,
         upstream = [futures[d] for d in the_plan.after[stage]]
         if remote is None:
             fut = client.submit(run_stage, str(root), stage, n_jobs, *upstream,
-                                key=f"stage-{stage}", pure=False, resources={"stage": 1})
+                                key=f"stage-{stage}", pure=False, resources={"stage": 1},
+                                priority=the_plan.rank.get(stage, 0.0))
         else:
             fut = client.submit(run_stage_remote, stage, n_jobs, remote, commit, files,
                                 *upstream, key=f"stage-{stage}", pure=False,
-                                resources={"stage" if the_plan.travels[stage] else "main": 1})
+                                resources={"stage" if the_plan.travels[stage] else "main": 1},
+                                priority=the_plan.rank.get(stage, 0.0))
         futures[stage] = fut
         by_key[fut.key] = stage
     summary, start = Summary(), time.time()

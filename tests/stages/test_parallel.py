@@ -335,3 +335,18 @@ def test_losing_a_worker_reruns_its_stage_elsewhere_and_leaves_nothing_behind(tm
 
 def _parent_of(pid: int) -> int:
     return int(Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[1])
+
+
+def test_stages_with_the_longest_chain_behind_them_start_first(tmp_path):
+    """A stage's rank: its last measured cost (timing record, else 1 s) plus the longest
+    chain of the stages that need it; Dask starts the ready stage of highest rank first."""
+    from stages.parallel import _ranks
+    from stages.paths import timing_path
+
+    order = ["a", "b", "c", "d"]  # a <- b <- c, d alone
+    after = {"a": [], "b": ["a"], "c": ["b"], "d": []}
+    assert _ranks(order, after, tmp_path) == {"a": 3.0, "b": 2.0, "c": 1.0, "d": 1.0}
+    record = tmp_path / timing_path("d")
+    record.parent.mkdir(parents=True)
+    record.write_text(json.dumps({"stage": "d", "seconds": 120.0, "cpu_seconds": 119.0}))
+    assert _ranks(order, after, tmp_path)["d"] == 120.0
