@@ -31,6 +31,7 @@ from __future__ import annotations
 
 import json
 import os
+import re
 import subprocess
 import sys
 import time
@@ -152,17 +153,45 @@ class StageFailed(RuntimeError):
         self.stage, self.output = stage, output
 
 
+#: how long a stage waits for the DVC processes of a killed attempt to be reaped
+REAP_WAIT_S = 120.0
+
+
+def _dead_blockers(output: str) -> bool:
+    """Whether DVC refused the stage only because of processes that are dead or zombies:
+    those of an earlier attempt killed with its worker, whose entries in DVC's rwlock stand
+    until the system reaps them (DVC counts a zombie as alive)."""
+    import psutil
+
+    if "is busy, it is being blocked by" not in output:
+        return False
+    for pid in map(int, re.findall(r"\(PID (\d+)\)", output)):
+        try:
+            if psutil.Process(pid).status() != psutil.STATUS_ZOMBIE:
+                return False
+        except psutil.NoSuchProcess:
+            pass
+    return True
+
+
 def _run(stage: str, cmd: list[str], root, n_jobs: int) -> dict:
     """Run ``python -m CMD`` for ``stage`` in ``root``; when it started and ended and whether
     DVC ran the stage (rather than finding it up to date or restoring it from the
-    run-cache). StageFailed with the end of its output if it fails."""
+    run-cache). StageFailed with the end of its output if it fails. A stage whose outputs
+    are still locked by the dead DVC of a lost attempt waits until that one is reaped."""
     start = time.time()
-    proc = subprocess.run([sys.executable, "-m", *cmd], cwd=root,
-                          env=_env(**{N_JOBS_ENV: str(n_jobs)}), capture_output=True,
-                          text=True, preexec_fn=die_with_parent)
+    while True:
+        proc = subprocess.run([sys.executable, "-m", *cmd], cwd=root,
+                              env=_env(**{N_JOBS_ENV: str(n_jobs)}), capture_output=True,
+                              text=True, preexec_fn=die_with_parent)
+        output = proc.stdout + proc.stderr
+        if proc.returncode == 0 or not _dead_blockers(output) or \
+                time.time() - start > REAP_WAIT_S:
+            break
+        time.sleep(1.0)
     end = time.time()
     if proc.returncode != 0:
-        raise StageFailed(stage, (proc.stdout + proc.stderr)[-3000:])
+        raise StageFailed(stage, output[-3000:])
     return {"stage": stage, "start": start, "end": end,
             "ran": f"Running stage '{stage}'" in proc.stdout}
 

@@ -350,3 +350,25 @@ def test_stages_with_the_longest_chain_behind_them_start_first(tmp_path):
     record.parent.mkdir(parents=True)
     record.write_text(json.dumps({"stage": "d", "seconds": 120.0, "cpu_seconds": 119.0}))
     assert _ranks(order, after, tmp_path)["d"] == 120.0
+
+
+def test_a_stage_waits_only_for_blockers_that_are_dead_or_zombies():
+    """DVC counts a zombie as alive, so a DVC killed with its worker blocks the stage's
+    outputs until the system reaps it; the rerun waits for that, not for a live DVC."""
+    import time
+
+    from stages.parallel import _dead_blockers
+
+    zombie = subprocess.Popen([sys.executable, "-c", "pass"])
+    while Path(f"/proc/{zombie.pid}").exists() and \
+            "Z" not in Path(f"/proc/{zombie.pid}/stat").read_text().split(")")[1].split()[0]:
+        time.sleep(0.05)  # exited, not yet waited for: a zombie
+    busy = ("ERROR: failed to reproduce 'a0': 'out/a0.json' is busy, it is being blocked by:\n"
+            "  (PID {}): dvc --wait-for-lock repro --single-item a0\n")
+    try:
+        assert _dead_blockers(busy.format(zombie.pid))
+        assert _dead_blockers(busy.format(2 ** 22 + 17))  # no such process
+        assert not _dead_blockers(busy.format(os.getpid()))  # alive: a real conflict
+        assert not _dead_blockers("ERROR: failed to reproduce 'a0': exited with 1")
+    finally:
+        zombie.wait()
