@@ -2136,6 +2136,9 @@ stages:
     - results/claims.csv
     params:
     - profile_name
+    - wvf.learner
+    - wvf.convergence
+    - wvf.value_tolerance
     metrics:
     - results/headline.json
     outs:

@@ -15,15 +15,21 @@ import json
 import pandas as pd
 
 from neatcomp.report import direction
-from neatcomp.wvf.defaults import DETERMINISTIC
 from stages import paths
 from stages.common import main, write_json
 from stages.pipeline import FIGURES
 
-PROTOCOL = (f"Q-learning alpha {DETERMINISTIC.alpha} epsilon {DETERMINISTIC.epsilon}, "
-            "N at policy convergence, optimal WVFs by value iteration")
-"""The WVF protocol the pipeline implements (the Four Rooms defaults of
-neatcomp.wvf.defaults; "optimal" sets are exact, docs/choices.md)."""
+
+def protocol(params) -> str:
+    """The WVF protocol in a few words: the learner scheme (wvf.learner) and what N counts
+    (wvf.convergence); the "optimal" sets of F2, F3, F9 and F10 are value iteration's."""
+    learner = params.wvf_learner
+    if not isinstance(learner, str):
+        learner = ",".join(f"{k}={v}" for k, v in learner.items())
+    definition, tolerance = params.wvf_convergence
+    n = f"{definition} N" + (f" (|Q-Q*|<{tolerance})" if definition == "values" else "")
+    return f"{learner} learner, {n}, exact optimal WVFs"
+
 
 VERDICTS = ("reproduced", "not reproduced", "not measured")
 
@@ -61,13 +67,13 @@ def figure_comparisons(results=paths.RESULTS) -> tuple[dict, dict, list[str]]:
     return diffs, verdicts, compared
 
 
-def headline(profile: str, results=paths.RESULTS) -> dict:
+def headline(params, results=paths.RESULTS) -> dict:
     diffs, verdicts, compared = figure_comparisons(results)
     claims = pd.read_csv(paths.claims_csv(results))
     counts = claims.verdict.value_counts()
     timings = [json.loads(p.read_text()) for p in sorted(paths.timings_dir(results).glob(
         "*.json"))]
-    return {"profile": profile, "protocol": PROTOCOL,
+    return {"profile": params.profile_name, "protocol": protocol(params),
             "compared": "alternative minus fixed: " + "; ".join(compared),
             **diffs, "verdict": verdicts,
             "claims": {v.replace(" ", "_"): int(counts.get(v, 0)) for v in VERDICTS},
@@ -77,7 +83,7 @@ def headline(profile: str, results=paths.RESULTS) -> dict:
 def run(params) -> None:
     # The stages' timing records are read, not tracked: a cost is no result (as the paper's
     # cost table), so a rerun that only changes costs leaves this stage up to date.
-    write_json(paths.headline_json(), headline(params.profile_name))
+    write_json(paths.headline_json(), headline(params))
 
 
 if __name__ == "__main__":

@@ -105,7 +105,8 @@ def test_smoke_profile_builds_every_figure_and_table(smoke_repo):
 
 def _outputs(repo: Path) -> dict[str, bytes]:
     """Every result file but what records cost (timings; the paper, whose cost table reads
-    them) and DVC's .gitignore files (their lines follow the order stages finished in)."""
+    them; the headline's CPU-hours) and DVC's .gitignore files (their lines follow the order
+    stages finished in)."""
     files = {}
     for top in ("results", "figures"):
         for f in sorted((repo / top).rglob("*")):
@@ -113,6 +114,9 @@ def _outputs(repo: Path) -> dict[str, bytes]:
             if f.is_file() and not rel.startswith("results/timings/") \
                     and f.name not in ("timing.json", ".gitignore"):
                 files[rel] = f.read_bytes()
+    headline = json.loads(files.pop("results/headline.json"))
+    files["results/headline.json (without cpu_h)"] = json.dumps(
+        {k: v for k, v in headline.items() if k != "cpu_h"}).encode()
     return files
 
 
