@@ -2139,10 +2139,11 @@ stages:
     - wvf.learner
     - wvf.convergence
     - wvf.value_tolerance
+    outs:
+    - results/headline.txt
+    - results/timings/headline.json
     metrics:
     - results/headline.json
-    outs:
-    - results/timings/headline.json
   paper:
     cmd: exec python -m stages.paper
     deps:

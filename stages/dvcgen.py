@@ -213,7 +213,7 @@ def stages(params: dict) -> dict:
         "headline", "", deps=[paths.stats_csv(f.tables[0].name) for f in FIGURES if f.headline]
         + [paths.claims_csv()], params=["profile_name", "wvf.learner", "wvf.convergence",
                                         "wvf.value_tolerance"],
-        metrics=[paths.headline_json()])
+        outs=[paths.headline_json().with_suffix(".txt")], metrics=[paths.headline_json()])
     sections = [k for k in params if k != "execution"]
     out["paper"] = _stage(
         "paper", "", extra_code=[paths.PAPER / "main.tex", paths.PAPER / "refs.bib"],

@@ -5,7 +5,7 @@ diff``): the profile and WVF protocol; per figure with a learned-vs-fixed compar
 difference (alternative minus fixed, declared as the figure's ``headline`` in
 stages.pipeline) and verdict; how many thesis claims reproduce; and the compute spent. Keys
 are short and stable so that the experiments table stays readable in a terminal; which
-comparison each figure's number is says ``compared``.
+comparison each figure's number is (the setting a profile has) says results/headline.txt.
 """
 
 from __future__ import annotations
@@ -16,7 +16,7 @@ import pandas as pd
 
 from neatcomp.report import direction
 from stages import paths
-from stages.common import main, write_json
+from stages.common import main, write_json, write_text
 from stages.pipeline import FIGURES
 
 
@@ -27,8 +27,8 @@ def protocol(params) -> str:
     if not isinstance(learner, str):
         learner = ",".join(f"{k}={v}" for k, v in learner.items())
     definition, tolerance = params.wvf_convergence
-    n = f"{definition} N" + (f" (|Q-Q*|<{tolerance})" if definition == "values" else "")
-    return f"{learner} learner, {n}, exact optimal WVFs"
+    n = f"{definition}<{tolerance}" if definition == "values" else definition
+    return f"{learner}/{n}"
 
 
 VERDICTS = ("reproduced", "not reproduced", "not measured")
@@ -67,23 +67,27 @@ def figure_comparisons(results=paths.RESULTS) -> tuple[dict, dict, list[str]]:
     return diffs, verdicts, compared
 
 
-def headline(params, results=paths.RESULTS) -> dict:
+def headline(params, results=paths.RESULTS) -> tuple[dict, list[str]]:
+    """The metrics, and one line per figure saying which comparison its number is."""
     diffs, verdicts, compared = figure_comparisons(results)
     claims = pd.read_csv(paths.claims_csv(results))
     counts = claims.verdict.value_counts()
     timings = [json.loads(p.read_text()) for p in sorted(paths.timings_dir(results).glob(
         "*.json"))]
     return {"profile": params.profile_name, "protocol": protocol(params),
-            "compared": "alternative minus fixed: " + "; ".join(compared),
             **diffs, "verdict": verdicts,
             "claims": {v.replace(" ", "_"): int(counts.get(v, 0)) for v in VERDICTS},
-            "cpu_h": round(sum(t["cpu_seconds"] for t in timings) / 3600, 3)}
+            "cpu_h": round(sum(t["cpu_seconds"] for t in timings) / 3600, 3)}, compared
 
 
 def run(params) -> None:
     # The stages' timing records are read, not tracked: a cost is no result (as the paper's
     # cost table), so a rerun that only changes costs leaves this stage up to date.
-    write_json(paths.headline_json(), headline(params))
+    metrics, compared = headline(params)
+    write_json(paths.headline_json(), metrics)
+    write_text(paths.headline_json().with_suffix(".txt"),
+               "Each figure's headline number: alternative minus fixed operator\n"
+               + "".join(f"{line}\n" for line in compared))
 
 
 if __name__ == "__main__":

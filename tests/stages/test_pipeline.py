@@ -475,7 +475,7 @@ def test_the_headline_is_the_one_metrics_file_and_reads_at_a_glance(smoke_repo):
 
     headline = files["results/headline.json"]["data"]
     assert count(headline) <= 40
-    assert headline["profile"] == "smoke"
+    assert headline["profile"] == "smoke" and headline["protocol"] == "reference/policy"
     claims = pd.read_csv(smoke_repo / "results" / "claims.csv")
     assert sum(headline["claims"].values()) == len(claims)
     assert headline["claims"]["reproduced"] == (claims.verdict == "reproduced").sum()
@@ -483,7 +483,7 @@ def test_the_headline_is_the_one_metrics_file_and_reads_at_a_glance(smoke_repo):
                         dtype={"setting": str})
     row = stats[(stats.operator == "learned") & (stats.setting == "0.3")].iloc[0]
     assert headline["F4"] == round(row["diff"], 4)  # smoke's nearest level to 60%
-    assert "F4 AND learned at 0.3" in headline["compared"]
+    assert "F4 AND learned at 0.3" in (smoke_repo / "results" / "headline.txt").read_text()
     assert set(headline["verdict"]) == {"F4", "F6", "F7", "F8", "F9", "F10", "F11", "F12"}
     assert headline["cpu_h"] > 0
 
