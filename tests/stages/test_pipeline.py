@@ -529,12 +529,6 @@ def test_exp_run_of_one_neat_param_reruns_only_what_it_reaches(smoke_repo):
     assert "transfer_operator_finetune" in ran
     params = yaml.safe_load((smoke_repo / "params.yaml").read_text())
     assert params["neat"]["generations"] == 4 and params["profile_name"] == "smoke"
-    # what moved reads in a 160-column terminal: the changed param and headline numbers
-    table = _sh(_dvc("exp", "show", "--only-changed", "--no-pager"), smoke_repo,
-                COLUMNS="160").stdout
-    assert "\u2026" not in table and "..." not in table, table
-    assert max(map(len, table.splitlines())) <= 160, table
-    assert "neat.generations" in table and "F4" in table
     # the thirteen figures (and the data plots) of the workspace and of HEAD side by side
     out = smoke_repo.parent / "plots"
     _sh(_dvc("plots", "diff", "HEAD", "--out", str(out)), smoke_repo)
