@@ -529,6 +529,12 @@ def test_exp_run_of_one_neat_param_reruns_only_what_it_reaches(smoke_repo):
     assert "transfer_operator_finetune" in ran
     params = yaml.safe_load((smoke_repo / "params.yaml").read_text())
     assert params["neat"]["generations"] == 4 and params["profile_name"] == "smoke"
+    # what moved reads in a 160-column terminal once the data dependencies' hashes are
+    # dropped (--only-changed lists every one that changed): the param and the headline
+    table = _sh(_dvc("exp", "show", "--only-changed", "--drop", "^(results|figures|paper)",
+                     "--no-pager"), smoke_repo, COLUMNS="160").stdout
+    assert "\u2026" not in table and max(map(len, table.splitlines())) <= 160, table
+    assert "neat.generations" in table and "cpu_h" in table
     # the thirteen figures (and the data plots) of the workspace and of HEAD side by side
     out = smoke_repo.parent / "plots"
     _sh(_dvc("plots", "diff", "HEAD", "--out", str(out)), smoke_repo)
