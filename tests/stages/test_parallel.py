@@ -256,9 +256,12 @@ def test_ctrl_c_leaves_no_stage_half_recorded_and_a_rerun_finishes(tmp_path):
             "sys.exit(repro(Path.cwd(), [], workers=2))")
     env = dict(os.environ, DVC_NO_ANALYTICS="1",
                PYTHONPATH=str(Path(__file__).resolve().parents[2]))
+    # as a shell starts a foreground job: its own process group, Ctrl-C not ignored (a test
+    # runner may hand its children an ignored SIGINT, which Python would keep)
     proc = subprocess.Popen([sys.executable, "-c", code], cwd=repo, env=env,
                             start_new_session=True, stdout=subprocess.PIPE,
-                            stderr=subprocess.STDOUT, text=True)
+                            stderr=subprocess.STDOUT, text=True,
+                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     pids = repo / "started"
     deadline = time.time() + 120
     while not ((pids / "a0.pid").exists() and (pids / "a1.pid").exists()):
@@ -271,7 +274,7 @@ def test_ctrl_c_leaves_no_stage_half_recorded_and_a_rerun_finishes(tmp_path):
     finally:
         if proc.poll() is None:
             os.killpg(proc.pid, signal.SIGKILL)
-    assert proc.returncode != 0
+    assert proc.returncode != 0, proc.stdout.read()
     time.sleep(1.0)
     stage_pids = [int((pids / f).read_text()) for f in ("a0.pid", "a1.pid")]
     assert not [p for p in stage_pids if _alive(p)], "a stage outlived Ctrl-C"
