@@ -542,8 +542,8 @@ def test_exp_run_of_one_neat_param_reruns_only_what_it_reaches(smoke_repo):
     for fid in FIGURE_IDS:
         assert re.search(rf"workspace[^\"']*figures[_/]{fid}\.png", html), fid
         assert re.search(rf"HEAD[^\"']*figures[_/]{fid}\.png", html), fid
-    for fid in ("F1", "F2", "F4", "F6", "F7", "F9"):
-        assert f"figures/{fid}.csv" in html, fid
+    for fid in ("F1", "F2", "F4", "F6", "F7", "F9"):  # the data plots, by their titles
+        assert f"{fid}: " in html, fid
 
 
 @pytest.mark.parametrize("change,needle", [
