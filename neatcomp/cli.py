@@ -171,8 +171,6 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def cmd_repro(args) -> int:
-    from pathlib import Path
-
     root = Path.cwd()
     if not (root / "dvc.yaml").exists() or not (root / "stages" / "parallel.py").exists():
         raise CLIError(f"{root}: not a neatcomp workspace (no dvc.yaml and stages/); run "
@@ -255,8 +253,6 @@ def cmd_train_wvf(args) -> dict:
 
 
 def cmd_train_wvf_boxman(args) -> dict:
-    from pathlib import Path
-
     from neatcomp.envs.boxman import BoxmanEnv, base_desired
     from neatcomp.mdp import tabular_model
     from neatcomp.wvf import deep
@@ -295,8 +291,6 @@ def cmd_train_wvf_boxman(args) -> dict:
 
 
 def cmd_learn_operator(args) -> dict:
-    from pathlib import Path
-
     from neatcomp.evolve import NEATParams, learn_operator
 
     extra = {}

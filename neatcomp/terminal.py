@@ -64,10 +64,6 @@ def _header(row) -> str:
     return _clip(f"{row.claim:<6} {row.figure:<4} {row.statement}", WIDTH)
 
 
-def _groups(df: pd.DataFrame):
-    return df.groupby("claim", sort=False)
-
-
 def summary(df: pd.DataFrame) -> str:
     counts = df.verdict.value_counts()
     parts = [f"{int(counts.get(v, 0))} {v}" for v in SHORT]
@@ -77,7 +73,7 @@ def summary(df: pd.DataFrame) -> str:
 def claims_lines(df: pd.DataFrame) -> list[str]:
     """The claims of one result set."""
     lines = HEAD.splitlines() + [""]
-    for _, rows in _groups(df):
+    for _, rows in df.groupby("claim", sort=False):
         lines.append(_header(rows.iloc[0]))
         lines += [_line(r) for r in rows.itertuples()]
     return [_clip(line.rstrip(), WIDTH) for line in [*lines, "", summary(df)]]

@@ -344,11 +344,9 @@ def execute(root: Path, the_plan: Plan, client, n_jobs: int = 1, out=sys.stdout,
     return summary
 
 
-def _final_check(root: Path, targets: list[str], remote: str | None) -> str | None:
-    """``dvc repro`` after the parallel run (``--pull`` from ``remote`` in remote mode): None
-    if it ran nothing, else its output."""
-    cmd = ["dvc", "repro", *targets] if remote is None else \
-        ["stages.parallel", "--remote", remote, *targets]
+def _runs_nothing(root: Path, cmd: list[str]) -> str | None:
+    """Run ``python -m CMD`` in ``root`` after the parallel run: None if it succeeded and
+    ran no stage, else the end of its output."""
     proc = subprocess.run([sys.executable, "-m", *cmd], cwd=root, env=_env(),
                           capture_output=True, text=True)
     if proc.returncode != 0 or "Running stage" in proc.stdout:
@@ -356,15 +354,16 @@ def _final_check(root: Path, targets: list[str], remote: str | None) -> str | No
     return None
 
 
+def _final_check(root: Path, targets: list[str], remote: str | None) -> str | None:
+    """``dvc repro`` after the parallel run (``--pull`` from ``remote`` in remote mode)."""
+    return _runs_nothing(root, ["dvc", "repro", *targets] if remote is None else
+                         ["stages.parallel", "--remote", remote, *targets])
+
+
 def record_experiment(root: Path, profile: str) -> str | None:
     """``dvc exp run -S profile=PROFILE`` after the parallel run, which records the
-    experiment as DVC's own command would; None if it ran no stage, else its output."""
-    proc = subprocess.run([sys.executable, "-m", "dvc", "exp", "run", "-S",
-                           f"profile={profile}"], cwd=root, env=_env(), capture_output=True,
-                          text=True)
-    if proc.returncode != 0 or "Running stage" in proc.stdout:
-        return (proc.stdout + proc.stderr)[-3000:]
-    return None
+    experiment as DVC's own command would."""
+    return _runs_nothing(root, ["dvc", "exp", "run", "-S", f"profile={profile}"])
 
 
 def local_cluster(workers: int):
