@@ -41,13 +41,16 @@ NEAT_KINDS = ("operator_", "transfer_operator_", "fitness_curve")
 
 def stage_graph(params: dict) -> tuple[list[str], dict[str, list[str]]]:
     """The stages of the pipeline under ``params`` in dependency order, with the stages each
-    needs, from DVC's graph of the repository's dvc.yaml."""
+    needs, from DVC's graph of the repository's dvc.yaml files."""
     import networkx as nx
     import yaml
     from dvc.repo import Repo
 
     with tempfile.TemporaryDirectory() as tmp:
-        shutil.copy(ROOT / "dvc.yaml", tmp)
+        for dvc_yaml in [ROOT / "dvc.yaml", *ROOT.glob("pipelines/*/dvc.yaml")]:
+            dst = Path(tmp) / dvc_yaml.relative_to(ROOT)
+            dst.parent.mkdir(parents=True, exist_ok=True)
+            shutil.copy(dvc_yaml, dst)
         (Path(tmp) / "params.yaml").write_text(yaml.safe_dump(params))
         subprocess.run([sys.executable, "-m", "dvc", "init", "--no-scm", "-q"], cwd=tmp,
                        check=True)

@@ -1,6 +1,16 @@
-"""Write dvc.yaml: ``python -m stages.dvcgen`` (``--check``: exit 1 if it is out of date).
+"""Write the pipeline's dvc.yaml files: ``python -m stages.dvcgen`` (``--check``: exit 1 if
+one is out of date).
 
-dvc.yaml follows from three sources and nothing else: the experiments and env configs of
+The pipeline is one DVC project in several dvc.yaml files (:func:`shard`): the root's
+``dvc.yaml`` holds the statistics, figures, claims and paper; ``pipelines/wvf/dvc.yaml`` the
+WVF sets; ``pipelines/EXPERIMENT/dvc.yaml`` one experiment's NEAT runs and tests;
+``pipelines/transfer/dvc.yaml`` the transfer runs. Each file has its own dvc.lock, so that
+recording one stage (DVC re-reads and rewrites its lock file, holding the repository's lock
+meanwhile) costs in proportion to its file's stages, not the whole pipeline's. Every stage
+runs in the repository root (``wdir``), so that paths and params read the same in each file;
+stage names stay unique over the files.
+
+The pipeline follows from three sources and nothing else: the experiments and env configs of
 params.yaml, the registry of figures and tables (stages.pipeline) and the layout
 (stages.paths). DVC's own templating expands what varies with the profile: ``foreach`` over
 levels, env configs and figures, ``matrix`` over (setting, composition, run). The generator
@@ -29,6 +39,9 @@ from stages.pipeline import FIGURES, POOL, TRANSFER
 from stages.shape import SHAPE_TAG, shape
 
 DVC_YAML = Path("dvc.yaml")
+SHARDS = Path("pipelines")
+#: stage groups with a dvc.yaml of their own that are not experiments
+GROUPS = ("wvf", "transfer")
 ROOT = Path(__file__).resolve().parents[1]
 PACKAGES = ("neatcomp", "stages")
 
@@ -291,28 +304,86 @@ def plots() -> list[dict]:
     ]
 
 
-def render(params: dict) -> str:
+def shard(stage: str, experiments) -> Path:
+    """The dvc.yaml file that holds ``stage``."""
+    if stage in ("convergence", "wvf_exact", "boxman_convergence", "tabulate_boxman") \
+            or stage.startswith("wvf_"):
+        return SHARDS / "wvf" / "dvc.yaml"
+    if stage.startswith("transfer_"):
+        return SHARDS / "transfer" / "dvc.yaml"
+    if stage == "pool_boxman":
+        return SHARDS / "boxman" / "dvc.yaml"
+    for name in experiments:
+        if stage in (f"operator_{name}", f"test_{name}"):
+            return SHARDS / name / "dvc.yaml"
+    return DVC_YAML
+
+
+def _in_root(body: dict) -> dict:
+    """A stage of a dvc.yaml below the root, run in the root."""
+    if "do" in body:
+        return {**body, "do": {"wdir": "../..", **body["do"]}}
+    return {"wdir": "../..", **body}
+
+
+def render(params: dict) -> dict[Path, str]:
+    """Every dvc.yaml of the pipeline, by path."""
+    clash = sorted(set(params["experiments"]) & set(GROUPS))
+    if clash:
+        raise ValueError(f"experiments.{clash[0]}: the name is taken by "
+                         f"{SHARDS / clash[0]}; name the experiment otherwise")
+    files: dict[Path, dict] = {DVC_YAML: {}}
+    for name, body in timed(stages(params)).items():
+        files.setdefault(shard(name, params["experiments"]), {})[name] = body
     header = ("# neatcomp pipeline, written by `python -m stages.dvcgen` from params.yaml's "
               "experiments,\n# stages/pipeline.py (figures, tables, claims) and "
               "stages/paths.py; edit those, not this file.\n# Stage names: "
               "KIND_EXPERIMENT@SETTING-...; outputs under results/, figures/ and paper/.\n"
+              "# The WVF, NEAT and transfer stages are in pipelines/*/dvc.yaml.\n"
               f"{SHAPE_TAG}{json.dumps(shape(params), sort_keys=True)}\n")
-    doc = {"stages": timed(stages(params)), "plots": plots()}
-    return header + yaml.safe_dump(doc, sort_keys=False, width=100)
+    out = {DVC_YAML: header + yaml.safe_dump(
+        {"stages": files.pop(DVC_YAML), "plots": plots()}, sort_keys=False, width=100)}
+    for path, group in sorted(files.items()):
+        doc = {"vars": ["../../params.yaml"],
+               "stages": {name: _in_root(body) for name, body in group.items()}}
+        out[path] = (f"# written by `python -m stages.dvcgen`, like ../../{DVC_YAML}; edit "
+                     "what it is written from, not this file.\n"
+                     + yaml.safe_dump(doc, sort_keys=False, width=100))
+    return out
+
+
+def stale_files(texts: dict[Path, str], root: Path = Path(".")) -> list[Path]:
+    """The pipeline files under ``root`` that differ from ``texts``, and any dvc.yaml under
+    pipelines/ that the generator no longer writes."""
+    stale = [p for p, t in texts.items()
+             if not (root / p).exists() or (root / p).read_text() != t]
+    stale += [p.relative_to(root) for p in sorted((root / SHARDS).glob("*/dvc.yaml"))
+              if p.relative_to(root) not in texts]
+    return stale
 
 
 def main(argv=None) -> int:
     argv = sys.argv[1:] if argv is None else argv
     params = yaml.safe_load(paths.PARAMS.read_text())
-    text = render(params)
+    try:
+        texts = render(params)
+    except ValueError as err:
+        print(f"stages.dvcgen: {err}", file=sys.stderr)
+        return 2
+    stale = stale_files(texts)
     if "--check" in argv:
-        if DVC_YAML.read_text() != text:
-            print("dvc.yaml is out of date: run python -m stages.dvcgen", file=sys.stderr)
+        if stale:
+            print(f"{stale[0]} is out of date: run python -m stages.dvcgen", file=sys.stderr)
             return 1
         return 0
     from neatcomp.io import write_atomic
 
-    write_atomic(DVC_YAML, text.encode())
+    for path in stale:
+        if path in texts:
+            path.parent.mkdir(parents=True, exist_ok=True)
+            write_atomic(path, texts[path].encode())
+        else:  # an experiment that is gone: its stages go with it (its dvc.lock stays)
+            path.unlink()
     return 0
 
 

@@ -44,8 +44,9 @@ from stages.common import N_JOBS_ENV
 
 @dataclass
 class Plan:
-    """Stages to run, each after the stages it depends on (``after``), in an order DVC would
-    also take (dependencies first)."""
+    """Stages to run (as ``dvc repro`` in the workspace addresses them), each after the
+    stages it depends on (``after``), in an order DVC would also take (dependencies
+    first)."""
 
     stages: list[str]
     after: dict[str, list[str]] = field(default_factory=dict)
@@ -53,6 +54,7 @@ class Plan:
     rank: dict[str, float] = field(default_factory=dict)
     """The longest chain of estimated stage seconds from a stage to the end of the plan, the
     stage's own included: stages with more behind them start first."""
+    targets: list[str] = field(default_factory=list)  # as dvc repro addresses them
 
     @property
     def levels(self) -> list[int]:
@@ -66,39 +68,55 @@ class Plan:
         return counts
 
 
+def address(stage, root: Path) -> str:
+    """How ``dvc repro`` run in ``root`` names ``stage``: NAME for the root's dvc.yaml,
+    else PATH/dvc.yaml:NAME (DVC's own ``addressing`` is relative to the current folder)."""
+    path = Path(os.path.relpath(stage.dvcfile.path, root))
+    return stage.name if str(path) == "dvc.yaml" else f"{path}:{stage.name}"
+
+
+def stage_name(addr: str) -> str:
+    """The stage's name in its dvc.yaml (unique over the pipeline's files)."""
+    return addr.rsplit(":", 1)[-1]
+
+
 def plan(root: Path, targets: list[str] | None = None) -> Plan:
-    """The stale stages of the workspace ``root`` (for ``targets``: those they need) and
-    everything downstream of them, from DVC's graph and status."""
+    """The stale stages of the workspace ``root`` (for ``targets``, given by name or as
+    ``dvc repro`` addresses them: those they need) and everything downstream of them, from
+    DVC's graph and status."""
     import networkx as nx
     from dvc.repo import Repo
 
     with Repo(str(root)) as repo:
         graph = repo.index.graph  # an edge a -> b: stage a depends on stage b
-        # names as in the workspace's dvc.yaml (DVC's addressing is relative to the cwd)
-        by_name = {stage.name: stage for stage in graph}
+        addr = {stage: address(stage, root) for stage in graph}
+        by_addr = {a: s for s, a in addr.items()}
+        by_addr.update({s.name: s for s in graph if s.name not in by_addr})
         wanted = set(graph)
         if targets:
-            unknown = [t for t in targets if t not in by_name]
+            unknown = [t for t in targets if t not in by_addr]
             if unknown:
-                raise ValueError(f"unknown stage {unknown[0]!r}; `dvc stage list` names "
-                                 "them")
+                raise ValueError(f"unknown stage {unknown[0]!r}; `dvc stage list --all` "
+                                 "names them")
             wanted = set()
             for t in targets:
-                wanted |= {by_name[t]} | nx.descendants(graph, by_name[t])
-        changed = {name.rsplit(":", 1)[-1] for name in repo.status(
-            targets=[s.addressing for s in wanted] if targets else None)}
-        stale = {by_name[n] for n in changed if n in by_name}
+                wanted |= {by_addr[t]} | nx.descendants(graph, by_addr[t])
+        by_status = {s.addressing: s for s in graph}  # how repo.status names them
+        stale = {by_status[n] for n in repo.status(
+            targets=[s.addressing for s in wanted] if targets else None) if n in by_status}
         run = set(stale)
         for stage in stale:
             run |= nx.ancestors(graph, stage)
         run &= wanted
         order = [s for s in reversed(list(nx.topological_sort(graph))) if s in run]
-        after = {s.name: sorted(d.name for d in graph.successors(s) if d in run)
+        after = {addr[s]: sorted(addr[d] for d in graph.successors(s) if d in run)
                  for s in order}
-        return Plan([s.name for s in order], after,
-                    {s.name: _travels(s) and all(map(_travels, nx.descendants(graph, s)))
+        names = [addr[s] for s in order]
+        return Plan(names, after,
+                    {addr[s]: _travels(s) and all(map(_travels, nx.descendants(graph, s)))
                      for s in order},
-                    _ranks([s.name for s in order], after, root))
+                    _ranks(names, after, root),
+                    [addr[by_addr[t]] for t in targets or []])
 
 
 def _ranks(order: list[str], after: dict[str, list[str]], root: Path) -> dict[str, float]:
@@ -110,7 +128,8 @@ def _ranks(order: list[str], after: dict[str, list[str]], root: Path) -> dict[st
 
     def seconds(stage):
         try:
-            return float(json.loads((root / timing_path(stage)).read_text())["seconds"])
+            record = root / timing_path(stage_name(stage))
+            return float(json.loads(record.read_text())["seconds"])
         except (OSError, ValueError, KeyError, TypeError):
             return 1.0
 
@@ -205,8 +224,11 @@ def run_stage(root: str, stage: str, n_jobs: int, *upstream) -> dict:
 
 #: the environment variable naming a remote-mode worker's own clone (default: its cwd)
 WORKSPACE_ENV = "NEATCOMP_WORKSPACE"
-#: the files that make a clone's pipeline the main workspace's, shipped with every task
-SHIPPED = ("dvc.yaml", "params.yaml")
+def pipeline_files(root: Path) -> list[str]:
+    """The files that make a clone's pipeline the main workspace's, shipped with every task:
+    params.yaml and every dvc.yaml (the generator writes them from params.yaml)."""
+    return ["params.yaml", "dvc.yaml"] + sorted(
+        str(p.relative_to(root)) for p in root.glob("pipelines/*/dvc.yaml"))
 
 
 def _git(root, *args) -> str:
@@ -217,13 +239,14 @@ def _git(root, *args) -> str:
 def workspace_state(root: Path) -> tuple[str, dict[str, str]]:
     """The commit a remote-mode clone must have checked out and the pipeline files it is
     given; ValueError if the main workspace has code changes that no commit holds."""
+    shipped = pipeline_files(root)
     dirty = [f for f in _git(root, "diff", "--name-only", "HEAD").splitlines()
-             if f not in (*SHIPPED, "dvc.lock")]
+             if f not in shipped and Path(f).name != "dvc.lock"]
     if dirty:
         raise ValueError(f"--remote: {dirty[0]} has uncommitted changes; commit them and "
                          "check the commit out in every worker's clone")
     return _git(root, "rev-parse", "HEAD"), {
-        name: (root / name).read_text() for name in SHIPPED if (root / name).exists()}
+        name: (root / name).read_text() for name in shipped if (root / name).exists()}
 
 
 def run_stage_remote(stage: str, n_jobs: int, remote: str, commit: str,
@@ -243,6 +266,7 @@ def run_stage_remote(stage: str, n_jobs: int, remote: str, commit: str,
     for name, text in files.items():
         path = root / name
         if not path.exists() or path.read_text() != text:
+            path.parent.mkdir(parents=True, exist_ok=True)
             path.write_text(text)
     return _run(stage, ["stages.parallel", "--remote", remote, "--push", stage], root, n_jobs)
 
@@ -319,20 +343,21 @@ def execute(root: Path, the_plan: Plan, client, n_jobs: int = 1, out=sys.stdout,
         for fut in as_completed(list(futures.values())):
             stage = by_key[fut.key]
             pending.discard(stage)
+            name = stage_name(stage)
             if fut.status == "finished":
                 res = fut.result()
                 summary.finished.append(res)
                 what = "ran" if res["ran"] else "up to date"
-                line = f"{stage}: {what} in {res['end'] - res['start']:.1f} s"
+                line = f"{name}: {what} in {res['end'] - res['start']:.1f} s"
             else:
                 exc = fut.exception()
                 if isinstance(exc, StageFailed) and exc.stage != stage:
                     summary.skipped.append(stage)
-                    line = f"{stage}: not run ({exc.stage}, which it needs, failed)"
+                    line = f"{name}: not run ({stage_name(exc.stage)}, which it needs, failed)"
                 else:  # its own dvc repro failed, or the task could not run at all
                     summary.failed[stage] = exc.output if isinstance(exc, StageFailed) \
                         else f"{type(exc).__name__}: {exc}"
-                    line = f"{stage}: FAILED"
+                    line = f"{name}: FAILED"
             done = len(summary.finished) + len(summary.failed) + len(summary.skipped)
             running = _executing(client)
             print(f"[{done}/{total} done, {running} running, {len(pending) - running} "
@@ -442,10 +467,10 @@ def repro(root: Path, targets: list[str], workers: int | None = None,
               f"{len(summary.finished) - ran} up to date), {len(summary.failed)} failed, "
               f"{len(summary.skipped)} not run, in {summary.wall_s:.1f} s", file=out)
         for stage, output in summary.failed.items():
-            print(f"\n--- {stage} failed; its output ends:\n{output}", file=out)
+            print(f"\n--- {stage_name(stage)} failed; its output ends:\n{output}", file=out)
         if summary.failed or summary.skipped:
             return 1
-    leftover = _final_check(root, targets, remote)
+    leftover = _final_check(root, the_plan.targets, remote)
     if leftover is not None:
         print(f"neatcomp repro: the final `dvc repro` did not find everything done:\n"
               f"{leftover}", file=out)

@@ -74,6 +74,28 @@ def test_independent_stages_overlap_and_dvc_records_every_stage(tmp_path):
     assert len(running) == 5 and max(running) <= 2  # what executes, not what is queued
 
 
+def test_stages_of_a_dvc_yaml_below_the_root_run_and_are_named_as_dvc_names_them(tmp_path):
+    """The pipeline's layout: stages in pipelines/X/dvc.yaml, run in the root (wdir), each
+    file with its own dvc.lock; targets by name or by DVC's address."""
+    repo = _toy(tmp_path, {"join": _sleeper("join", 0, deps=["b0", "b1"])})
+    shard = repo / "pipelines" / "x"
+    shard.mkdir(parents=True)
+    (shard / "dvc.yaml").write_text(yaml.safe_dump({"stages": {
+        f"b{i}": {"wdir": "../..", **_sleeper(f"b{i}", 1)} for i in range(2)}}))
+    p = plan(repo, ["join"])
+    assert sorted(p.stages[:2]) == ["pipelines/x/dvc.yaml:b0", "pipelines/x/dvc.yaml:b1"]
+    assert p.stages[2] == "join" and sorted(p.after["join"]) == sorted(p.stages[:2])
+    assert p.targets == ["join"] and plan(repo, ["b1"]).targets == ["pipelines/x/dvc.yaml:b1"]
+    status, log = _run(repo)
+    assert status == 0, log
+    assert "b0: ran" in log and "join: ran" in log and "3 stages done (3 ran" in log
+    assert set(yaml.safe_load((shard / "dvc.lock").read_text())["stages"]) == {"b0", "b1"}
+    assert set(yaml.safe_load((repo / "dvc.lock").read_text())["stages"]) == {"join"}
+    assert _clean(repo)
+    with pytest.raises(ValueError, match="unknown stage 'nope'"):
+        plan(repo, ["nope"])
+
+
 def test_a_failing_stage_spares_its_independent_siblings(tmp_path):
     stages = {"good": _sleeper("good", 0.5), "bad": {"cmd": "python -c 'raise SystemExit(3)'",
                                                      "outs": ["out/bad.json"]},

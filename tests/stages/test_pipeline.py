@@ -50,7 +50,8 @@ def _copy_repo(dst: Path) -> Path:
             shutil.copy2(src, dst / f)
     for so in (REPO / "neatcomp" / "operators").glob("_libm*.so"):
         shutil.copy2(so, dst / "neatcomp" / "operators" / so.name)
-    (dst / "dvc.lock").unlink(missing_ok=True)
+    for lock in [dst / "dvc.lock", *dst.glob("pipelines/*/dvc.lock")]:
+        lock.unlink(missing_ok=True)
     _sh([sys.executable, "-m", "stages.compose", "profile=smoke"], dst)
     _sh(["git", "init", "-q"], dst)
     _sh(["git", "add", "-A"], dst)
@@ -237,11 +238,22 @@ def _leaves(value, prefix: str) -> set[str]:
 
 
 def _tracked(repo: Path) -> dict[str, set[str]]:
-    """Per stage of dvc.lock, the params leaves DVC hashes for it."""
-    lock = yaml.safe_load((repo / "dvc.lock").read_text())["stages"]
+    """Per stage of the dvc.lock files, the params leaves DVC hashes for it."""
+    lock = {}
+    for path in [repo / "dvc.lock", *sorted(repo.glob("pipelines/*/dvc.lock"))]:
+        lock.update(yaml.safe_load(path.read_text())["stages"])
     return {name: set().union(set(), *(_leaves(v, k) for k, v in
                                        spec.get("params", {}).get("params.yaml", {}).items()))
             for name, spec in lock.items()}
+
+
+def _target(repo: Path, stage: str) -> str:
+    """How ``dvc repro`` names the stage ``stage``: PATH/dvc.yaml:NAME below the root."""
+    from stages.dvcgen import shard
+
+    path = shard(stage.split("@")[0], yaml.safe_load((repo / "params.yaml").read_text())
+                 ["experiments"])
+    return stage if path.parent == Path(".") else f"{path}:{stage}"
 
 
 def _stale(repo: Path) -> set[str]:
@@ -327,7 +339,8 @@ def test_changing_each_param_stales_exactly_the_stages_that_track_it(smoke_repo)
     keys = sorted(k[1:] for k in _leaves(params, ""))  # without the leading dot
     # a whole dvc status for the first key of each section and every key dvc.yaml interpolates
     # (those change commands and stage lists, which no params comparison sees)
-    dvc_yaml = (smoke_repo / "dvc.yaml").read_text()
+    dvc_yaml = "".join(p.read_text() for p in [smoke_repo / "dvc.yaml",
+                                                *smoke_repo.glob("pipelines/*/dvc.yaml")])
     templated = set(re.findall(r"\$\{((?!item\b)[\w.]+)\}", dvc_yaml))
     whole = {min(k for k in keys if k.split(".")[0] == section) for section in params} | {
         k for k in keys if any(k == t or k.startswith(t + ".") for t in templated)}
@@ -390,7 +403,7 @@ def _kill_stage_after(repo: Path, stage: str, seconds: float):
     up. dvc.yaml's commands start with ``exec``, so even under Debian's /bin/sh (dash) the
     process killed is the stage itself, with its NEAT workers below it, which must not outlive
     it."""
-    dvc = subprocess.Popen(_dvc("repro", "--force", "-s", stage), cwd=repo,
+    dvc = subprocess.Popen(_dvc("repro", "--force", "-s", _target(repo, stage)), cwd=repo,
                            env=_env(SHELL="/bin/sh"),
                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     needle = f"stages.timed {stage}"
@@ -415,7 +428,7 @@ def test_a_forced_rerun_with_the_same_results_leaves_everything_up_to_date(smoke
     """A stage's cost is no result: rerunning stages (their timing records change) makes
     nothing after them stale, the paper included."""
     for stage in ("operator_and_optimality@0.3-and-0", "wvf_boxman@0.5", "convergence@fr9"):
-        _sh(_dvc("repro", "-f", "-s", stage), smoke_repo)
+        _sh(_dvc("repro", "-f", "-s", _target(smoke_repo, stage)), smoke_repo)
     assert _stale(smoke_repo) == set()
 
 
@@ -430,13 +443,13 @@ def test_a_killed_operator_stage_leaves_no_process_and_reruns_identically(smoke_
     out = smoke_repo / "results" / "operators" / "slip" / "fr9_slip05" / "and" / "run0"
     try:
         path.write_text(yaml.safe_dump(params, sort_keys=False))
-        _sh(_dvc("repro", "-s", stage), smoke_repo)
+        _sh(_dvc("repro", "-s", _target(smoke_repo, stage)), smoke_repo)
         uninterrupted = _run_files(out)
         status, needle = _kill_stage_after(smoke_repo, stage, 3.0)
         assert status != 0
         time.sleep(0.5)
         assert not _processes(needle), "a process of the killed stage survived"
-        _sh(_dvc("repro", "-s", stage), smoke_repo)
+        _sh(_dvc("repro", "-s", _target(smoke_repo, stage)), smoke_repo)
         assert _run_files(out) == uninterrupted
     finally:
         path.write_text(original)
@@ -516,7 +529,7 @@ def test_exp_run_of_one_neat_param_reruns_only_what_it_reaches(smoke_repo):
     _sh(["git", "commit", "-qm", "smoke results"], smoke_repo)
     out = _sh(_dvc("exp", "run", "-S", "profile=smoke", "-S", "neat.generations=4"),
               smoke_repo).stdout
-    ran = {line.split("'")[1].split("@")[0] for line in out.splitlines()
+    ran = {line.split("'")[1].rsplit(":", 1)[-1].split("@")[0] for line in out.splitlines()
            if line.startswith("Running stage")}
     assert ran, out
     assert not ran & {"convergence", "wvf_fr9", "wvf_fr13", "wvf_exact", "boxman_convergence",
@@ -611,6 +624,28 @@ def test_dvc_yaml_is_what_the_generator_writes():
     assert proc.returncode == 0, proc.stderr
 
 
+def test_the_generator_finds_a_stale_or_orphaned_pipeline_file(tmp_path):
+    from stages.dvcgen import render, stale_files
+
+    params = yaml.safe_load((REPO / "params.yaml").read_text())
+    texts = render(params)
+    assert {str(p) for p in texts} == {"dvc.yaml", "pipelines/wvf/dvc.yaml",
+                                       "pipelines/transfer/dvc.yaml"} | {
+        f"pipelines/{name}/dvc.yaml" for name in params["experiments"]}
+    for path, text in texts.items():
+        (tmp_path / path).parent.mkdir(parents=True, exist_ok=True)
+        (tmp_path / path).write_text(text)
+    assert stale_files(texts, tmp_path) == []
+    (tmp_path / "pipelines" / "gone").mkdir()
+    (tmp_path / "pipelines" / "gone" / "dvc.yaml").write_text("stages: {}\n")
+    (tmp_path / "pipelines" / "slip" / "dvc.yaml").write_text("stages: {}\n")
+    assert stale_files(texts, tmp_path) == [Path("pipelines/slip/dvc.yaml"),
+                                            Path("pipelines/gone/dvc.yaml")]
+    params["experiments"]["wvf"] = params["experiments"]["slip"]
+    with pytest.raises(ValueError, match="experiments.wvf: the name is taken"):
+        render(params)
+
+
 def test_a_param_that_changes_the_pipelines_shape_is_refused(tmp_path):
     params = yaml.safe_load((REPO / "params.yaml").read_text())
     params["experiments"]["boxman"]["approximations"] = True
@@ -642,10 +677,10 @@ def test_each_experiments_statistics_depend_on_its_own_stages_only():
     from dvc.repo import Repo
 
     graph = Repo(str(REPO)).index.graph
-    by_name = {s.addressing: s for s in graph.nodes}
+    by_name = {s.name: s for s in graph.nodes}
     experiments = yaml.safe_load((REPO / "params.yaml").read_text())["experiments"]
     for name in experiments:
-        upstream = {s.addressing for s in nx.descendants(graph, by_name[f"stats@{name}"])}
+        upstream = {s.name for s in nx.descendants(graph, by_name[f"stats@{name}"])}
         foreign = {u for u in upstream if u.startswith(("operator_", "test_", "stats", "pool"))
                    and not u.startswith((f"operator_{name}@", f"test_{name}@"))}
         assert not foreign, (name, sorted(foreign)[:5])

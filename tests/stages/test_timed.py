@@ -44,13 +44,15 @@ def test_every_stage_is_timed():
     dvc_repo = pytest.importorskip("dvc.repo")
     stages = dvc_repo.Repo(str(ROOT)).index.stages
     assert len(stages) > 50
+    assert len({stage.name for stage in stages}) == len(stages)  # unique over the files
     for stage in stages:
-        if stage.addressing == "paper":  # cannot report its own cost; it prints its time
+        assert Path(stage.wdir) == ROOT  # every dvc.yaml's stages run in the root
+        if stage.name == "paper":  # cannot report its own cost; it prints its time
             continue
-        assert stage.cmd.startswith(f"exec python -m stages.timed {stage.addressing} stages."), \
+        assert stage.cmd.startswith(f"exec python -m stages.timed {stage.name} stages."), \
             stage.cmd
         outs = [str(out.def_path) for out in stage.outs]
-        assert f"results/timings/{stage.addressing}.json" in outs
+        assert f"results/timings/{stage.name}.json" in outs
 
 
 def test_paper_stage_tracks_every_param_section():

@@ -1,0 +1,105 @@
+# written by `python -m stages.dvcgen`, like ../../dvc.yaml; edit what it is written from, not this file.
+vars:
+- ../../params.yaml
+stages:
+  operator_not_optimality:
+    wdir: ../..
+    matrix:
+      setting: ${experiments.not_optimality.settings}
+      composition: ${experiments.not_optimality.compositions}
+      run: ${experiments.not_optimality.runs}
+    cmd: exec python -m stages.timed operator_not_optimality@${item.setting}-${item.composition}-${item.run}
+      stages.operator --experiment not_optimality --setting ${item.setting} --composition ${item.composition}
+      --run ${item.run}
+    deps:
+    - neatcomp/__init__.py
+    - neatcomp/config.py
+    - neatcomp/envs/__init__.py
+    - neatcomp/envs/boxman.py
+    - neatcomp/envs/fourrooms.py
+    - neatcomp/envs/grid.py
+    - neatcomp/evaluate.py
+    - neatcomp/evolve.py
+    - neatcomp/fitness.py
+    - neatcomp/hyper.py
+    - neatcomp/io.py
+    - neatcomp/mdp.py
+    - neatcomp/neat_classes.py
+    - neatcomp/operators/__init__.py
+    - neatcomp/operators/_libm.c
+    - neatcomp/operators/approx.py
+    - neatcomp/operators/fixed.py
+    - neatcomp/operators/genome.py
+    - neatcomp/operators/registry.py
+    - neatcomp/provenance.py
+    - neatcomp/reporters.py
+    - neatcomp/runfolder.py
+    - neatcomp/tasks.py
+    - neatcomp/wvf/__init__.py
+    - neatcomp/wvf/defaults.py
+    - neatcomp/wvf/store.py
+    - neatcomp/wvf/tabular.py
+    - stages/__init__.py
+    - stages/common.py
+    - stages/operator.py
+    - stages/paths.py
+    - stages/shape.py
+    - results/wvf/fr9/p${item.setting}/s${item.run}.npz
+    params:
+    - experiments.not_optimality.axis
+    - experiments.not_optimality.env
+    - experiments.not_optimality.fitness
+    - testing.validation_episodes
+    - neat
+    outs:
+    - results/operators/not_optimality/${item.setting}/${item.composition}/run${item.run}
+    - results/timings/operator_not_optimality@${item.setting}-${item.composition}-${item.run}.json
+  test_not_optimality:
+    foreach: ${experiments.not_optimality.settings}
+    do:
+      wdir: ../..
+      cmd: exec python -m stages.timed test_not_optimality@${item} stages.test --experiment not_optimality
+        --setting ${item}
+      deps:
+      - neatcomp/__init__.py
+      - neatcomp/config.py
+      - neatcomp/envs/__init__.py
+      - neatcomp/envs/boxman.py
+      - neatcomp/envs/fourrooms.py
+      - neatcomp/envs/grid.py
+      - neatcomp/evaluate.py
+      - neatcomp/fitness.py
+      - neatcomp/hyper.py
+      - neatcomp/io.py
+      - neatcomp/mdp.py
+      - neatcomp/neat_classes.py
+      - neatcomp/operators/__init__.py
+      - neatcomp/operators/_libm.c
+      - neatcomp/operators/approx.py
+      - neatcomp/operators/fixed.py
+      - neatcomp/operators/genome.py
+      - neatcomp/operators/registry.py
+      - neatcomp/provenance.py
+      - neatcomp/runfolder.py
+      - neatcomp/tasks.py
+      - neatcomp/wvf/__init__.py
+      - neatcomp/wvf/defaults.py
+      - neatcomp/wvf/store.py
+      - neatcomp/wvf/tabular.py
+      - stages/__init__.py
+      - stages/common.py
+      - stages/paths.py
+      - stages/shape.py
+      - stages/test.py
+      - results/wvf/fr9/p${item}
+      - results/operators/not_optimality/${item}
+      params:
+      - experiments.not_optimality.axis
+      - experiments.not_optimality.env
+      - experiments.not_optimality.compositions
+      - experiments.not_optimality.runs
+      - experiments.not_optimality.approximations
+      - testing.episodes
+      outs:
+      - results/tests/not_optimality/${item}
+      - results/timings/test_not_optimality@${item}.json

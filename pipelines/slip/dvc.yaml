@@ -1,0 +1,106 @@
+# written by `python -m stages.dvcgen`, like ../../dvc.yaml; edit what it is written from, not this file.
+vars:
+- ../../params.yaml
+stages:
+  operator_slip:
+    wdir: ../..
+    matrix:
+      setting: ${experiments.slip.settings}
+      composition: ${experiments.slip.compositions}
+      run: ${experiments.slip.runs}
+    cmd: exec python -m stages.timed operator_slip@${item.setting}-${item.composition}-${item.run} stages.operator
+      --experiment slip --setting ${item.setting} --composition ${item.composition} --run ${item.run}
+    deps:
+    - neatcomp/__init__.py
+    - neatcomp/config.py
+    - neatcomp/envs/__init__.py
+    - neatcomp/envs/boxman.py
+    - neatcomp/envs/fourrooms.py
+    - neatcomp/envs/grid.py
+    - neatcomp/evaluate.py
+    - neatcomp/evolve.py
+    - neatcomp/fitness.py
+    - neatcomp/hyper.py
+    - neatcomp/io.py
+    - neatcomp/mdp.py
+    - neatcomp/neat_classes.py
+    - neatcomp/operators/__init__.py
+    - neatcomp/operators/_libm.c
+    - neatcomp/operators/approx.py
+    - neatcomp/operators/fixed.py
+    - neatcomp/operators/genome.py
+    - neatcomp/operators/registry.py
+    - neatcomp/provenance.py
+    - neatcomp/reporters.py
+    - neatcomp/runfolder.py
+    - neatcomp/tasks.py
+    - neatcomp/wvf/__init__.py
+    - neatcomp/wvf/defaults.py
+    - neatcomp/wvf/store.py
+    - neatcomp/wvf/tabular.py
+    - stages/__init__.py
+    - stages/common.py
+    - stages/operator.py
+    - stages/paths.py
+    - stages/shape.py
+    - results/wvf_exact/${item.setting}.npz
+    params:
+    - experiments.slip.axis
+    - experiments.slip.env
+    - experiments.slip.fitness
+    - testing.validation_episodes
+    - neat
+    outs:
+    - results/operators/slip/${item.setting}/${item.composition}/run${item.run}
+    - results/timings/operator_slip@${item.setting}-${item.composition}-${item.run}.json
+  test_slip:
+    foreach: ${experiments.slip.settings}
+    do:
+      wdir: ../..
+      cmd: exec python -m stages.timed test_slip@${item} stages.test --experiment slip --setting ${item}
+      deps:
+      - neatcomp/__init__.py
+      - neatcomp/config.py
+      - neatcomp/envs/__init__.py
+      - neatcomp/envs/boxman.py
+      - neatcomp/envs/fourrooms.py
+      - neatcomp/envs/grid.py
+      - neatcomp/evaluate.py
+      - neatcomp/fitness.py
+      - neatcomp/hyper.py
+      - neatcomp/io.py
+      - neatcomp/mdp.py
+      - neatcomp/neat_classes.py
+      - neatcomp/operators/__init__.py
+      - neatcomp/operators/_libm.c
+      - neatcomp/operators/approx.py
+      - neatcomp/operators/fixed.py
+      - neatcomp/operators/genome.py
+      - neatcomp/operators/registry.py
+      - neatcomp/provenance.py
+      - neatcomp/runfolder.py
+      - neatcomp/tasks.py
+      - neatcomp/wvf/__init__.py
+      - neatcomp/wvf/defaults.py
+      - neatcomp/wvf/store.py
+      - neatcomp/wvf/tabular.py
+      - stages/__init__.py
+      - stages/common.py
+      - stages/paths.py
+      - stages/shape.py
+      - stages/test.py
+      - results/wvf_exact/${item}.npz
+      - results/operators/slip/${item}
+      params:
+      - experiments.slip.axis
+      - experiments.slip.env
+      - experiments.slip.compositions
+      - experiments.slip.runs
+      - experiments.slip.approximations
+      - testing.episodes
+      - experiments.slip.fitness
+      - neat.sampling
+      - neat.episodes
+      outs:
+      - results/tests/slip/${item}
+      - results/timings/test_slip@${item}.json
