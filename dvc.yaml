@@ -812,6 +812,51 @@ stages:
     - figures/F13.png
     - figures/F13.csv
     - results/timings/figure_F13.json
+  figure_F14:
+    cmd: exec python -m stages.timed figure_F14 stages.figures --figure F14
+    deps:
+    - neatcomp/__init__.py
+    - neatcomp/config.py
+    - neatcomp/envs/__init__.py
+    - neatcomp/envs/boxman.py
+    - neatcomp/envs/fourrooms.py
+    - neatcomp/envs/grid.py
+    - neatcomp/figures/__init__.py
+    - neatcomp/hyper.py
+    - neatcomp/io.py
+    - neatcomp/mdp.py
+    - neatcomp/neat_classes.py
+    - neatcomp/operators/__init__.py
+    - neatcomp/operators/_libm.c
+    - neatcomp/operators/approx.py
+    - neatcomp/operators/fixed.py
+    - neatcomp/operators/genome.py
+    - neatcomp/operators/registry.py
+    - neatcomp/provenance.py
+    - neatcomp/runfolder.py
+    - neatcomp/stats.py
+    - neatcomp/tasks.py
+    - neatcomp/wvf/__init__.py
+    - neatcomp/wvf/defaults.py
+    - neatcomp/wvf/store.py
+    - neatcomp/wvf/tabular.py
+    - stages/__init__.py
+    - stages/common.py
+    - stages/figures.py
+    - stages/paths.py
+    - stages/pipeline.py
+    - stages/shape.py
+    - results/protocol
+    params:
+    - protocol_study.env
+    - protocol_study.learners
+    - protocol_study.definitions
+    - protocol_study.seeds
+    outs:
+    - figures/F14.pdf
+    - figures/F14.png
+    - figures/F14.csv
+    - results/timings/figure_F14.json
   claims:
     cmd: exec python -m stages.timed claims stages.claims
     deps:
@@ -942,11 +987,13 @@ stages:
     - results/convergence
     - results/symbolic.json
     - results/metrics
+    - results/protocol
     params:
     - profile_name
     - envs
     - convergence
     - wvf
+    - protocol_study
     - neat
     - testing
     - experiments
@@ -972,6 +1019,7 @@ plots:
 - figures/F11.png: {}
 - figures/F12.png: {}
 - figures/F13.png: {}
+- figures/F14.png: {}
 - figures/F1.csv:
     x: episodes
     y: mean_return

@@ -29,6 +29,17 @@ wvf:
     levels: [0.5]
     seeds: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9]
   exact: [fr9, fr9_slip05, fr9_slip10, fr9_slip15, fr9_slip20, fr9_slip25, fr9_nonviable]
+protocol_study:
+  # F14 (issue 16): N of `env` under each learner x definition (the convergence stage's way,
+  # with this budget), then the fixed AND, OR and NOT on the sets at each level of that N,
+  # per seed. No NEAT; one Q-learning run per seed gives every level's set.
+  env: fr9
+  learners: [today, reference]
+  definitions: [policy, composition, values]
+  levels: [0.15, 0.3, 0.45, 0.6, 0.75, 0.9, 1.0]
+  seeds: [0, 1, 2, 3, 4]
+  max_episodes: 40000
+  eval_every: 50
 neat:
   population: 60
   generations: 60

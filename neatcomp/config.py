@@ -168,6 +168,19 @@ class Testing(_View):
                                "episodes that choose a run's operator among its genomes")
 
 
+class ProtocolStudy(_View):
+    """F14's study of the WVF protocol: N under each (learner, definition) on one env
+    config, then the fixed operators at each level, several seeds."""
+
+    env = _key("env", str)
+    learners = _key("learners", _list)
+    definitions = _key("definitions", _list)
+    levels = _key("levels", _list)
+    seeds = _key("seeds", _list)
+    max_episodes = _key("max_episodes", int)
+    eval_every = _key("eval_every", int)
+
+
 class FitnessCurve(_View):
     """F2's NEAT run on exact WVFs."""
 
@@ -262,6 +275,7 @@ class Params:
     policies = _key("policies", Policies)
     symbolic = _key("symbolic", Symbolic)
     boxman = _key("boxman", Boxman)
+    protocol_study = _key("protocol_study", ProtocolStudy)
     neat_episodes = property(lambda self: int(self._raw["neat"]["episodes"]))
     neat_sampling = property(lambda self: self._raw["neat"]["sampling"])
 
@@ -289,6 +303,11 @@ class Params:
         """The WVF learner scheme: a name of neatcomp.wvf.defaults.LEARNERS or a mapping."""
         learner = self._raw["wvf"]["learner"]
         return learner if isinstance(learner, str) else _plain(learner)
+
+    @property
+    def wvf_value_tolerance(self) -> float:
+        """The ``values`` definition's bound on |Q - Q*| (``wvf.value_tolerance``)."""
+        return float(self._raw["wvf"]["value_tolerance"])
 
     @property
     def wvf_convergence(self) -> tuple[str, float]:
@@ -353,7 +372,8 @@ def _plain(value):
 
 
 TOP = {"profile_name", "envs", "convergence", "wvf", "neat", "testing", "experiments",
-       "fitness_curve", "policies", "symbolic", "boxman", "transfer", "execution"}
+       "fitness_curve", "policies", "symbolic", "boxman", "transfer", "execution",
+       "protocol_study"}
 
 
 WVF_SETTINGS = ("exact", "learner", "convergence", "value_tolerance")
@@ -503,10 +523,34 @@ def validate_params(p: dict) -> Params:
     for k in ("population", "generations", "points"):
         check_int(sym[k], f"symbolic.{k}", 1)
     check_int(sym["seed"], "symbolic.seed", 0)
+    _protocol_study(p["protocol_study"], envs)
     if not isinstance(p["profile_name"], str):
         fail("profile_name", p["profile_name"], "a string")
     _transfer(p["transfer"], exps, box)
     return Params(p)
+
+
+def _protocol_study(ps: dict, envs: dict) -> None:
+    """F14's study: a deterministic env config, named learners, N definitions, levels in
+    (0, 1] that include 100%, seeds, a budget."""
+    k = "protocol_study"
+    check_keys(ps, k, {"env", "learners", "definitions", "levels", "seeds", "max_episodes",
+                       "eval_every"})
+    env = check_choice(ps["env"], f"{k}.env", sorted(envs))
+    if envs[env]["slip"] != 0:
+        fail(f"{k}.env", env, "an env config without slip (the study's facts are about "
+             "deterministic Four Rooms)")
+    check_list(ps["learners"], f"{k}.learners",
+               lambda v, kk: check_choice(v, kk, sorted(LEARNERS)), unique=True)
+    check_list(ps["definitions"], f"{k}.definitions",
+               lambda v, kk: check_choice(v, kk, CONVERGENCE_DEFINITIONS), unique=True)
+    levels = check_list(ps["levels"], f"{k}.levels",
+                        lambda v, kk: check_float(v, kk, 0.0, 1.0, lo_open=True), unique=True)
+    if 1.0 not in [float(v) for v in levels]:
+        fail(f"{k}.levels", ps["levels"], "levels that include 1.0 (fact b is about 100%)")
+    check_list(ps["seeds"], f"{k}.seeds", lambda v, kk: check_int(v, kk, 0), unique=True)
+    check_int(ps["max_episodes"], f"{k}.max_episodes", 1)
+    check_int(ps["eval_every"], f"{k}.eval_every", 1)
 
 
 def _check_sizes(d, key: str) -> None:

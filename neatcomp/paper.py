@@ -298,6 +298,64 @@ def boxman_table(m: Macros, boxman_wvf: dict) -> str:
                  "tab:boxman-wvf")
 
 
+FACT_VALUE = {"a": ("rise", "plateau_spread"), "b": ("worst_optimal_fraction",),
+              "c": ("base_score",), "d": ("and_optimal_fraction_max",)}
+
+
+def _fact_cell(fact: dict, keys) -> str:
+    if fact["holds"] is None:
+        return "--"
+    values = "/".join(num(fact["value"][k]) for k in keys)
+    return (r"\textbf{yes} " if fact["holds"] else "no ") + rf"\scriptsize({values})"
+
+
+def protocol_rank(protocol: list[dict]) -> list[tuple[int, dict]]:
+    """The study's pairs with the number of facts each shows, most first (ties in the
+    study's order)."""
+    counts = [(sum(bool(f["holds"]) for f in s["facts"].values()), s) for s in protocol]
+    return sorted(counts, key=lambda c: -c[0])
+
+
+def protocol_macros(m: Macros, params: dict, protocol: list[dict]) -> None:
+    wvf = params["wvf"]
+    learner = wvf["learner"] if isinstance(wvf["learner"], str) else "a custom scheme"
+    m["protocol/default"] = tex_escape(f"{learner} / {wvf['convergence']}")
+    best, top = protocol_rank(protocol)[0][0], []
+    for count, s in protocol_rank(protocol):
+        if count == best:
+            top.append(tex_escape(f"{s['learner']} / {s['definition']}"))
+    m["protocol/best"] = join_words(top)
+    m["protocol/best/facts"] = str(best)
+    m["protocol/env"] = tex_escape(params["protocol_study"]["env"])
+    m["protocol/seeds"] = str(len(params["protocol_study"]["seeds"]))
+    m["protocol/budget"] = integer(params["protocol_study"]["max_episodes"])
+
+
+def protocol_table(protocol: list[dict]) -> str:
+    """F14's facts: per (learner, N definition), its N and whether each fact holds."""
+    rows = []
+    for s in protocol:
+        facts = s["facts"]
+        n = integer(s["n"]) if s["n"] > 0 else "not reached"
+        rows.append([tex_escape(s["learner"]), tex_escape(s["definition"]), n,
+                     *(_fact_cell(facts[k], FACT_VALUE[k]) for k in "abcd"),
+                     str(sum(bool(f["holds"]) for f in facts.values()))])
+    texts = "; ".join(f"({k}) {tex_escape(v['text'])}"
+                      for k, v in protocol[0]["facts"].items())
+    return table(["Learner", "$N$ counts", "$N$", "(a)", "(b)", "(c)", "(d)", "Facts"], rows,
+                 "llrlllll", "The WVF protocol study (F14): which (learner, definition of "
+                 "$N$) shows the facts the thesis states. " + texts + ". In brackets the "
+                 "value tested. (a), (c): the base tasks' score (return $-$ floor) / (optimum "
+                 "$-$ floor), 1 being optimal, the floor a policy that never ends: its rise "
+                 "from the lowest level to 100\\% / its largest distance from 100\\%'s at "
+                 "75\\% and above (at least 0.2 / at most 0.05); the score at the lowest level "
+                 "(at most 0.5). (b), (d): the fraction of (composition, start) pairs on which "
+                 "the fixed operator is optimal: the smallest of AND, OR and NOT at 100\\% (at "
+                 "least 0.95); AND's largest at 45--90\\% (below 0.95). --: $N$ not reached "
+                 "within the budget.", "tab:protocol",
+                 size=r"\footnotesize")
+
+
 def setup_macros(m: Macros, params: dict) -> None:
     m["profile"] = tex_escape(params["profile_name"])
     neat, testing = params["neat"], params["testing"]
@@ -389,7 +447,8 @@ def render(data: dict) -> dict[str, str]:
     """``data``: params (dict), tables ([(name, figure, title)] of the statistics tables in
     the paper's order), stats and tidy ({table: DataFrame}), claims (list),
     convergence ({env: dict}), symbolic (dict), boxman_wvf ({level: dict}), figures
-    ({Fk: DataFrame}), timings (list of dicts). Returns {file name: LaTeX}."""
+    ({Fk: DataFrame}), timings (list of dicts), protocol (F14's summaries in the study's
+    order). Returns {file name: LaTeX}."""
     params = data["params"]
     stats = {name: with_directions(df) for name, df in data["stats"].items()}
     m = Macros()
@@ -399,7 +458,9 @@ def render(data: dict) -> dict[str, str]:
     for name, _fig, _title in tables:
         stats_macros(m, params, name, stats[name], data["tidy"][name])
     claim_macros(m, data["claims"])
+    protocol_macros(m, params, data["protocol"])
     files = {
+        "gen-protocol.tex": protocol_table(data["protocol"]),
         "gen-summary.tex": summary_table(params, stats, tables),
         "gen-claims.tex": claims_table(params, data["claims"]),
         "gen-stats.tex": "\n".join(stats_table(params, name, fig, title, data["stats"][name])

@@ -147,6 +147,14 @@ def stages(params: dict) -> dict:
             deps=[paths.convergence_path(env)],
             params=[f"envs.{env}", f"wvf.{env}.seeds", "wvf.learner"],
             outs=[paths.wvf_level_dir(env, "${item.level}")]))
+    ps = "protocol_study"
+    out[ps] = _matrix(
+        {"learner": f"${{{ps}.learners}}", "definition": f"${{{ps}.definitions}}"},
+        _stage(ps, "--learner ${item.learner} --definition ${item.definition}",
+               params=[f"{ps}.{k}" for k in ("env", "levels", "seeds", "max_episodes",
+                                             "eval_every")]
+               + [f"envs.${{{ps}.env}}", "convergence.seed", "wvf.value_tolerance"],
+               outs=[paths.protocol_dir("${item.learner}-${item.definition}")]))
     out["wvf_exact"] = _foreach("${wvf.exact}", _stage(
         "wvf_exact", "--env ${item}", params=["envs.${item}"],
         outs=[paths.exact_wvf_path("${item}")]))
@@ -231,7 +239,8 @@ def stages(params: dict) -> dict:
     out["paper"] = _stage(
         "paper", "", extra_code=[paths.PAPER / "main.tex", paths.PAPER / "refs.bib"],
         deps=[paths.FIGURES, paths.RESULTS / "stats", paths.claims_json(),
-              paths.RESULTS / "convergence", paths.symbolic_json(), paths.RESULTS / "metrics"],
+              paths.RESULTS / "convergence", paths.symbolic_json(), paths.RESULTS / "metrics",
+              paths.protocol_dir()],
         params=sections, outs=[paths.PAPER / "generated", paths.PAPER / "main.pdf"])
     return out
 
@@ -306,8 +315,8 @@ def plots() -> list[dict]:
 
 def shard(stage: str, experiments) -> Path:
     """The dvc.yaml file that holds ``stage``."""
-    if stage in ("convergence", "wvf_exact", "boxman_convergence", "tabulate_boxman") \
-            or stage.startswith("wvf_"):
+    if stage in ("convergence", "protocol_study", "wvf_exact", "boxman_convergence",
+                 "tabulate_boxman") or stage.startswith("wvf_"):
         return SHARDS / "wvf" / "dvc.yaml"
     if stage.startswith("transfer_"):
         return SHARDS / "transfer" / "dvc.yaml"

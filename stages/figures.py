@@ -56,6 +56,20 @@ def draw_F3(params, fig):
                               f"plane fits it with R² = {sym['linear_r2']:.4f}")
 
 
+def draw_F14(params, fig):
+    ps = params.protocol_study
+    pairs, rows = [], []
+    for learner in ps.learners:
+        for definition in ps.definitions:
+            folder = paths.protocol_dir(f"{learner}-{definition}")
+            summary = json.loads((folder / "summary.json").read_text())
+            pairs.append((learner, definition, int(summary["n"]), int(summary["max_episodes"])))
+            rows.append(pd.read_csv(folder / "rows.csv"))
+    return F.protocol_grid(pd.concat(rows), pairs,
+                           f"The WVF protocol on {ps.env}: fixed operators against WVF "
+                           f"optimality, {len(ps.seeds)} seeds, 95% CI")
+
+
 def draw_along_optimality(params, fig):
     name = fig.tables[0].name
     tidy, stats = _table(name)

@@ -64,6 +64,10 @@ def read_data(params: dict, results: Path = RESULTS, figures: Path = FIGURES) ->
                        for level in params["boxman"]["levels"]},
         "figures": {fid: pd.read_csv(paths.figure_base(fid, figures).with_suffix(".csv"))
                     for fid in ("F2", "F5", "F12", "F13")},
+        "protocol": [{k: v for k, v in js(paths.protocol_dir(f"{lr}-{d}", results)
+                                          / "summary.json").items() if k != "convergence"}
+                     for lr in params["protocol_study"]["learners"]
+                     for d in params["protocol_study"]["definitions"]],
         # every stage but the paper, which is not timed
         "timings": [js(p) for p in sorted(paths.timings_dir(results).glob("*.json"))],
     }

@@ -139,3 +139,9 @@ def figure_base(fid: str, root: Path = FIGURES) -> Path:
 
 def figure_files(fid: str) -> list[Path]:
     return [figure_base(fid).with_suffix(ext) for ext in (".pdf", ".png", ".csv")]
+
+
+def protocol_dir(pair: str | None = None, root: Path = RESULTS) -> Path:
+    """F14's protocol study: one folder per (learner, N definition), named LEARNER-DEFINITION."""
+    base = root / "protocol"
+    return base if pair is None else base / pair

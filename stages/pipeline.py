@@ -112,6 +112,10 @@ FIGURES = (
            headline=Headline("and", "zero_shot", "0.5")),
     Figure("F13", "Fig 3.3", "diagram of an evolved pointwise operator network", "F13",
            inputs=(paths.fitness_curve_dir(),)),
+    Figure("F14", "ours", "the WVF protocol: fixed operators against optimality for each "
+           "(learner, N definition)", "F14", inputs=(paths.protocol_dir(),),
+           params=("protocol_study.env", "protocol_study.learners", "protocol_study.definitions",
+                   "protocol_study.seeds")),
 )
 FIGURE_IDS = tuple(f.id for f in FIGURES)
 TABLES = tuple({t.name: (t, f.id) for f in reversed(FIGURES) for t in f.tables}[name]

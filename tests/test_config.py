@@ -129,3 +129,21 @@ def test_a_learner_mapping_is_a_valid_param():
     params = validate_params(p)
     assert params.wvf_learner["discover_goals"] is True
     assert params.wvf_convergence == ("values", 0.01)
+
+
+@pytest.mark.parametrize("change,needle", [
+    (lambda s: s.update(learners=["today", "fast"]), r"protocol_study.learners\[1\]: got 'fast'"),
+    (lambda s: s.update(definitions=["returns"]), r"protocol_study.definitions\[0\]"),
+    (lambda s: s.update(levels=[0.5, 0.9]), "protocol_study.levels: .*include 1.0"),
+    (lambda s: s.update(levels=[0.0, 1.0]), r"protocol_study.levels\[0\]"),
+    (lambda s: s.update(env="fr9_slip05"), "protocol_study.env: got 'fr9_slip05'.*without slip"),
+    (lambda s: s.update(env="fr7"), "protocol_study.env: got 'fr7'"),
+    (lambda s: s.update(seeds=[]), "protocol_study.seeds"),
+    (lambda s: s.update(max_episodes=0), "protocol_study.max_episodes"),
+    (lambda s: s.pop("eval_every"), r"protocol_study: missing keys \['eval_every'\]"),
+])
+def test_bad_protocol_study_params_name_the_key(change, needle):
+    p = _profile("smoke")
+    change(p["protocol_study"])
+    with pytest.raises(ParamsError, match=needle):
+        validate_params(p)

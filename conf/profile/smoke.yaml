@@ -11,6 +11,8 @@ wvf:
   fr9: {levels: [0.3, 1.0], seeds: [0, 1]}
   fr13: {seeds: [0, 1]}
   exact: [fr9, fr9_slip05, fr9_slip25, fr9_nonviable]
+# today's learner reaches only its policy N within this budget (the others: not reached)
+protocol_study: {levels: [0.15, 0.6, 1.0], seeds: [0, 1], max_episodes: 3000}
 neat: {population: 10, generations: 3, episodes: 10}
 testing: {episodes: 500, validation_episodes: 100}
 experiments:

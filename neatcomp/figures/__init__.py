@@ -158,6 +158,62 @@ def convergence_curve(conv: dict, task: int = 0, task_label: str = "G1 OR G2"):
                               "n_all": conv["n"]})
 
 
+STUDY_COLOURS = {"base": "grey", "and": "#d62728", "or": "#2ca02c", "not": "#9467bd"}
+STUDY_LABEL = {"base": "base tasks", "and": "fixed AND (min)", "or": "fixed OR (max)",
+               "not": "fixed NOT"}
+
+
+def protocol_grid(rows: pd.DataFrame, pairs: list[tuple[str, str, int, int]], title: str):
+    """F14: per (learner, N definition), the base tasks' and the fixed operators' mean return
+    (95% CI over seeds) against the optimality level, each optimum dashed in its colour.
+    ``pairs``: (learner, definition, N, budget) in panel order, learners down, definitions
+    across; a pair whose N was not reached gets an empty panel that says so."""
+    learners = list(dict.fromkeys(p[0] for p in pairs))
+    definitions = list(dict.fromkeys(p[1] for p in pairs))
+    fig, axes = plt.subplots(len(learners), len(definitions), squeeze=False, sharex=True,
+                             sharey=True, figsize=(3.2 * len(definitions),
+                                                   2.6 * len(learners) + 0.6))
+    drawn = []
+    for learner, definition, n, budget in pairs:
+        ax = axes[learners.index(learner), definitions.index(definition)]
+        ax.grid(alpha=0.3)
+        if n < 0:
+            ax.set_title(f"{learner} / {definition}: N not reached", fontsize=8)
+            ax.text(0.5, 0.5, f"N not reached\nin {budget} episodes", ha="center",
+                    va="center", transform=ax.transAxes, fontsize=8, color="grey")
+            continue
+        ax.set_title(f"{learner} / {definition}: N = {n}", fontsize=8)
+        pair = rows[(rows.learner == learner) & (rows.definition == definition)]
+        for task, colour in STUDY_COLOURS.items():
+            part = pair[pair.task == task]
+            for level, g in part.groupby("level", sort=True):
+                m, lo, hi = mean_ci(g["mean_return"].to_numpy())
+                drawn.append({"learner": learner, "definition": definition, "n": n,
+                              "task": task, "x": round(100 * level), "mean": m, "ci_lo": lo,
+                              "ci_hi": hi, "optimum": float(g["optimum"].iloc[0]),
+                              "seeds": len(g)})
+            mine = [d for d in drawn if d["learner"] == learner
+                    and d["definition"] == definition and d["task"] == task]
+            x = [d["x"] for d in mine]
+            ax.errorbar(x, [d["mean"] for d in mine],
+                        yerr=[[d["mean"] - d["ci_lo"] for d in mine],
+                              [d["ci_hi"] - d["mean"] for d in mine]],
+                        color=colour, lw=1, ms=3, marker="o", capsize=2,
+                        label=STUDY_LABEL[task])
+            ax.axhline(mine[0]["optimum"], color=colour, ls="--", lw=0.8)
+    for ax in axes[-1]:
+        ax.set_xlabel("optimality (% of N)", fontsize=8)
+    for ax in axes[:, 0]:
+        ax.set_ylabel("mean return", fontsize=8)
+    handles, labels = next((a.get_legend_handles_labels() for a in axes.flat
+                            if a.get_legend_handles_labels()[0]), ([], []))
+    fig.legend(handles, labels, loc="lower center", ncol=4, fontsize=7, frameon=False)
+    fig.suptitle(title, fontsize=10)
+    fig.tight_layout(rect=(0, 0.05, 1, 1))
+    return fig, pd.DataFrame(drawn, columns=["learner", "definition", "n", "task", "x", "mean",
+                                             "ci_lo", "ci_hi", "optimum", "seeds"])
+
+
 def fitness_curve(history: pd.DataFrame, title: str):
     """F2: mean and max fitness per generation of one NEAT run."""
     fig, ax = plt.subplots(figsize=(6.4, 3.6))

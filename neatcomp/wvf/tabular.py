@@ -236,6 +236,15 @@ def convergence_from_checkpoints(model: TabularModel, desired: np.ndarray, check
     return Convergence(n=n, per_task=per_task, checkpoints=cps, returns=rets, optimal=opt)
 
 
+WVF_SET_SALT = 0x57F
+"""Mixed into a WVF set's seed (see CONVERGENCE_SALT)."""
+
+
+def wvf_set_rng(seed: int) -> np.random.Generator:
+    """The random stream of the WVF set trained with seed ``seed``."""
+    return np.random.default_rng(np.random.SeedSequence([int(seed), WVF_SET_SALT]))
+
+
 def train_wvf_set(model: TabularModel, base_desired: np.ndarray, episodes: int, seed: int,
                   config: QLearningConfig = QLearningConfig(), extra_meta: dict | None = None):
     """A WVF set of base tasks plus bounds, each trained for ``episodes`` episodes.
@@ -249,8 +258,7 @@ def train_wvf_set(model: TabularModel, base_desired: np.ndarray, episodes: int, 
     base_desired = np.asarray(base_desired, dtype=bool)
     G = base_desired.shape[1]
     desired = np.concatenate([base_desired, desired_matrix([], G, bounds=True)])
-    rng = np.random.default_rng(np.random.SeedSequence([int(seed), 0x57F]))
-    q = q_learning(model, desired, int(episodes), rng, config)
+    q = q_learning(model, desired, int(episodes), wvf_set_rng(seed), config)
     meta = {"episodes": int(episodes), "seed": int(seed), "qlearning": config.to_dict(),
             "quality": quality(model, q, desired)}
     meta.update(extra_meta or {})

@@ -78,7 +78,17 @@ def test_smoke_profile_builds_every_figure_and_table(smoke_repo):
             assert path.exists() and path.stat().st_size > 5000, path
         data = pd.read_csv(smoke_repo / "figures" / f"{fid}.csv")
         assert len(data) > 1, fid
-    assert len(FIGURE_IDS) == 13
+    assert len(FIGURE_IDS) == 14
+    study = yaml.safe_load((smoke_repo / "params.yaml").read_text())["protocol_study"]
+    drawn = pd.read_csv(smoke_repo / "figures" / "F14.csv")
+    for learner in study["learners"]:
+        for definition in study["definitions"]:
+            summary = json.loads((smoke_repo / "results" / "protocol" /
+                                  f"{learner}-{definition}" / "summary.json").read_text())
+            assert set(summary["facts"]) == {"a", "b", "c", "d"}
+            mine = drawn[(drawn.learner == learner) & (drawn.definition == definition)]
+            # a pair is drawn at every level exactly when its N was reached
+            assert len(mine) == (4 * len(study["levels"]) if summary["n"] > 0 else 0)
     for exp in [t.name for t, _ in TABLES]:
         stats = pd.read_csv(smoke_repo / "results" / "stats" / f"{exp}.csv")
         assert len(stats) >= 1 and stats["p"].between(0, 1).all()
@@ -532,8 +542,8 @@ def test_exp_run_of_one_neat_param_reruns_only_what_it_reaches(smoke_repo):
     ran = {line.split("'")[1].rsplit(":", 1)[-1].split("@")[0] for line in out.splitlines()
            if line.startswith("Running stage")}
     assert ran, out
-    assert not ran & {"convergence", "wvf_fr9", "wvf_fr13", "wvf_exact", "boxman_convergence",
-                      "wvf_boxman", "tabulate_boxman"}
+    assert not ran & {"convergence", "protocol_study", "wvf_fr9", "wvf_fr13", "wvf_exact",
+                      "boxman_convergence", "wvf_boxman", "tabulate_boxman"}
     assert {"operator_and_optimality", "test_and_optimality", "stats", "figure_F4",
             "paper"} <= ran
     # runs with their own sizes do not read neat.generations; fine-tuning starts from the
@@ -548,7 +558,7 @@ def test_exp_run_of_one_neat_param_reruns_only_what_it_reaches(smoke_repo):
                      "--no-pager"), smoke_repo, COLUMNS="160").stdout
     assert "\u2026" not in table and max(map(len, table.splitlines())) <= 160, table
     assert "neat.generations" in table and "cpu_h" in table
-    # the thirteen figures (and the data plots) of the workspace and of HEAD side by side
+    # every figure (and the data plots) of the workspace and of HEAD side by side
     out = smoke_repo.parent / "plots"
     _sh(_dvc("plots", "diff", "HEAD", "--out", str(out)), smoke_repo)
     html = (out / "index.html").read_text()

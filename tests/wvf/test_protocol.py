@@ -7,9 +7,13 @@ from neatcomp.envs import make_env
 from neatcomp.mdp import TabularModel, tabular_model
 from neatcomp.wvf.defaults import LEARNERS, learner_config
 from neatcomp.wvf.protocol import (
+    FACTS,
     convergence_count,
     first_lasting,
     fixed_composition_optimal,
+    protocol_facts,
+    sets_at_levels,
+    study_rows,
     train_at_optimality,
 )
 from neatcomp.wvf.tabular import QLearningConfig, q_learning
@@ -120,3 +124,52 @@ def test_learner_names_and_mappings():
         learner_config("fast", 0.0)
     with pytest.raises(ValueError, match="learner.gamma: unknown key"):
         learner_config({**mapping, "gamma": 0.9}, 0.0)
+
+
+def test_one_run_gives_every_levels_set_bit_for_bit(fr9):
+    """A fresh run per level (the wvf stages) and one run read at each level's episodes
+    (the protocol study) are the same sets."""
+    for learner in ("today", "reference"):
+        sets = sets_at_levels(tabular_model(fr9), 300, [0.15, 0.5, 1.0], 4,
+                              learner_config(learner, 0.0))
+        for level, q in sets.items():
+            assert np.array_equal(q, train_at_optimality(fr9, level, 300, 4, learner).q)
+
+
+def test_on_exact_wvfs_every_fixed_operator_scores_one(vi9):
+    """The Boolean algebra is optimal on optimal WVFs: every base task and every fixed AND,
+    OR and NOT composition is optimal from every start."""
+    model, wvf = vi9
+    rows = study_rows(model, 0.0, {1.0: wvf.q})
+    assert {r["task"] for r in rows} == {"base", "and", "or", "not"}
+    for r in rows:
+        assert r["optimal_fraction"] == 1.0 and r["score"] == pytest.approx(1.0), r
+
+
+def _rows(scores: dict, fractions: dict):
+    """Study rows of one seed: {(task, level): score} and {(task, level): optimal fraction}
+    (1 where not given)."""
+    return [{"seed": 0, "level": lv, "task": t, "score": v,
+             "optimal_fraction": fractions.get((t, lv), 1.0)} for (t, lv), v in scores.items()]
+
+
+def test_the_thesis_facts_hold_where_they_must_and_not_where_they_must_not():
+    levels = [0.15, 0.45, 0.75, 0.9, 1.0]
+    base, conj = [0.3, 0.8, 0.99, 1.0, 1.0], [0.2, 0.7, 0.8, 0.9, 1.0]
+    scores = {("base", lv): s for lv, s in zip(levels, base, strict=True)}
+    scores |= {("and", lv): s for lv, s in zip(levels, conj, strict=True)}
+    scores |= {(k, lv): 1.0 for k in ("or", "not") for lv in levels}
+    min_loses = {("and", lv): s for lv, s in zip(levels, conj, strict=True)}
+    facts = protocol_facts(_rows(scores, min_loses))
+    assert set(facts) == set(FACTS) and all(f["holds"] for f in facts.values()), facts
+    assert facts["d"]["value"]["and_optimal_fraction_max"] == 0.9
+    # a set whose min is optimal on 95% of the pairs at 90% (nothing left for a learned AND
+    # there), whose base tasks are good at 15% and still rising at 75%, and whose NOT is not
+    # optimal at 100%
+    early = dict(scores) | {("base", 0.15): 0.9, ("base", 0.75): 0.9}
+    facts = protocol_facts(_rows(early, min_loses | {("and", 0.9): 0.95, ("not", 1.0): 0.8}))
+    assert not any(f["holds"] for f in facts.values()), facts
+    assert facts["b"]["value"]["worst_optimal_fraction"] == 0.8
+    assert facts["a"]["value"]["plateau_spread"] == pytest.approx(0.1)
+    # N not reached: nothing to say
+    assert all(f["holds"] is None for f in protocol_facts([]).values())
