@@ -154,11 +154,12 @@ stages:
     - stages/fitness_curve.py
     - stages/paths.py
     - stages/shape.py
-    - results/wvf_exact/${fitness_curve.env}.npz
+    - results/wvf_optimal/${fitness_curve.env}
     params:
     - fitness_curve
     - neat.sampling
     - testing.validation_episodes
+    - wvf.optimal_seeds
     - neat.activations
     - neat.activation_default
     - neat.activation_mutate_rate
@@ -227,11 +228,12 @@ stages:
     - stages/shape.py
     - stages/symbolic.py
     - results/fitness_curve
-    - results/wvf_exact/${fitness_curve.env}.npz
+    - results/wvf_optimal/${fitness_curve.env}
     params:
     - symbolic
     - fitness_curve.env
     - fitness_curve.composition
+    - wvf.optimal_seeds
     outs:
     - results/symbolic.json
     - results/timings/symbolic.json
@@ -314,6 +316,7 @@ stages:
     - fitness_curve.composition
     - fitness_curve.population
     - fitness_curve.episodes
+    - wvf.optimal_wvfs
     outs:
     - figures/F2.pdf
     - figures/F2.png
@@ -355,6 +358,8 @@ stages:
     - stages/shape.py
     - results/fitness_curve
     - results/symbolic.json
+    params:
+    - wvf.optimal_wvfs
     outs:
     - figures/F3.pdf
     - figures/F3.png
@@ -628,6 +633,7 @@ stages:
     params:
     - experiments.slip.settings
     - experiments.slip.runs
+    - wvf.optimal_wvfs
     outs:
     - figures/F9.pdf
     - figures/F9.png
@@ -671,6 +677,7 @@ stages:
     - results/stats/nonviable_tests.csv
     params:
     - experiments.nonviable.runs
+    - wvf.optimal_wvfs
     outs:
     - figures/F10.pdf
     - figures/F10.png
@@ -807,6 +814,8 @@ stages:
     - stages/pipeline.py
     - stages/shape.py
     - results/fitness_curve
+    params:
+    - wvf.optimal_wvfs
     outs:
     - figures/F13.pdf
     - figures/F13.png

@@ -10,8 +10,10 @@ envs:
   fr9_nonviable: {layout: 9x9, reward: nonviable, slip: 0.0}
 convergence:
   seed: 0
-  max_episodes: {fr9: 10000, fr13: 40000}
-  eval_every: {fr9: 50, fr13: 500}
+  max_episodes: {fr9: 10000, fr13: 40000, fr9_slip05: 40000, fr9_slip10: 40000, fr9_slip15: 40000, fr9_slip20: 40000,
+    fr9_slip25: 40000, fr9_nonviable: 10000}
+  eval_every: {fr9: 50, fr13: 500, fr9_slip05: 100, fr9_slip10: 100, fr9_slip15: 100, fr9_slip20: 100,
+    fr9_slip25: 100, fr9_nonviable: 50}
 wvf:
   learner: today
   convergence: policy
@@ -23,6 +25,8 @@ wvf:
     levels: [0.5]
     seeds: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9]
   exact: [fr9, fr9_slip05, fr9_slip10, fr9_slip15, fr9_slip20, fr9_slip25, fr9_nonviable]
+  optimal_wvfs: exact
+  optimal_seeds: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9]
 protocol_study:
   env: fr9
   learners: [today, reference]

@@ -13,8 +13,12 @@ envs:
   fr9_nonviable: {layout: 9x9, reward: nonviable, slip: 0.0}
 convergence:
   seed: 0
-  max_episodes: {fr9: 10000, fr13: 40000}
-  eval_every: {fr9: 50, fr13: 500}
+  # per env config: its learned grid's N (fr9, fr13) and its converged optimal sets
+  # (wvf.optimal_wvfs: learned; every config of wvf.exact)
+  max_episodes: {fr9: 10000, fr13: 40000, fr9_slip05: 40000, fr9_slip10: 40000,
+                 fr9_slip15: 40000, fr9_slip20: 40000, fr9_slip25: 40000, fr9_nonviable: 10000}
+  eval_every: {fr9: 50, fr13: 500, fr9_slip05: 100, fr9_slip10: 100, fr9_slip15: 100,
+               fr9_slip20: 100, fr9_slip25: 100, fr9_nonviable: 50}
 wvf:
   # How WVFs are learned and what N counts (neatcomp.wvf.defaults, docs/choices.md):
   # learner: today | reference | {alpha, alpha_decay, epsilon, q_init, discover_goals};
@@ -29,6 +33,11 @@ wvf:
     levels: [0.5]
     seeds: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9]
   exact: [fr9, fr9_slip05, fr9_slip10, fr9_slip15, fr9_slip20, fr9_slip25, fr9_nonviable]
+  # Where the thesis says "optimal" (F2, F3, F9, F10): exact (value iteration) or learned
+  # (the learner above, trained to 100% of N under wvf.convergence; under slip `values` is
+  # read on returns as `composition`), one set per seed; an env-axis run r uses seed r.
+  optimal_wvfs: exact
+  optimal_seeds: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9]
 protocol_study:
   # F14 (issue 16): N of `env` under each learner x definition (the convergence stage's way,
   # with this budget), then the fixed AND, OR and NOT on the sets at each level of that N,

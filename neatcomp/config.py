@@ -305,6 +305,16 @@ class Params:
         return learner if isinstance(learner, str) else _plain(learner)
 
     @property
+    def wvf_optimal(self) -> str:
+        """Where the thesis says "optimal": ``exact`` or ``learned`` sets (wvf.optimal_wvfs)."""
+        return self._raw["wvf"]["optimal_wvfs"]
+
+    @property
+    def wvf_optimal_seeds(self) -> list[int]:
+        """The seeds of each env config's optimal sets (an env-axis run r uses seed r)."""
+        return [int(s) for s in self._raw["wvf"]["optimal_seeds"]]
+
+    @property
     def wvf_value_tolerance(self) -> float:
         """The ``values`` definition's bound on |Q - Q*| (``wvf.value_tolerance``)."""
         return float(self._raw["wvf"]["value_tolerance"])
@@ -376,7 +386,10 @@ TOP = {"profile_name", "envs", "convergence", "wvf", "neat", "testing", "experim
        "protocol_study"}
 
 
-WVF_SETTINGS = ("exact", "learner", "convergence", "value_tolerance")
+WVF_SETTINGS = ("exact", "learner", "convergence", "value_tolerance", "optimal_wvfs",
+                "optimal_seeds")
+OPTIMAL_WVFS = ("exact", "learned")
+"""Where the thesis says "optimal" WVFs: value iteration, or Q-learning to convergence."""
 """The keys of ``wvf`` that are not an env config's learned WVF grid."""
 
 
@@ -430,6 +443,13 @@ def validate_params(p: dict) -> Params:
     check_learner(wvf["learner"], "wvf.learner")
     check_choice(wvf["convergence"], "wvf.convergence", CONVERGENCE_DEFINITIONS)
     check_float(wvf["value_tolerance"], "wvf.value_tolerance", 0.0, lo_open=True)
+    check_choice(wvf["optimal_wvfs"], "wvf.optimal_wvfs", OPTIMAL_WVFS)
+    optimal_seeds = check_list(wvf["optimal_seeds"], "wvf.optimal_seeds",
+                               lambda v, kk: check_int(v, kk, 0), unique=True)
+    for k in wvf["exact"]:  # the budget of a converged set
+        if k not in conv["max_episodes"] or k not in conv["eval_every"]:
+            raise ParamsError(f"convergence.max_episodes.{k} / convergence.eval_every.{k}: "
+                              f"needed for the optimal WVF sets of {k} (wvf.exact)")
     for k, grid in wvf.items():
         if k in WVF_SETTINGS:
             continue
@@ -481,12 +501,11 @@ def validate_params(p: dict) -> Params:
                 raise ParamsError(f"{k}.env: {env!r} has no learned WVF sets (wvf.{env})")
             levels, seeds = wvf[env]["levels"], wvf[env]["seeds"]
         else:
-            levels, seeds = wvf["exact"], None
+            levels, seeds = wvf["exact"], optimal_seeds
         settings = check_list(e["settings"], f"{k}.settings",
                               lambda v, kk, opts=levels: check_choice(v, kk, opts), unique=True)
         runs = check_list(e["runs"], f"{k}.runs",
-                          (lambda v, kk: check_int(v, kk, 0)) if seeds is None else
-                          (lambda v, kk, opts=seeds: check_choice(v, kk, opts)), unique=True)
+                          lambda v, kk, opts=seeds: check_choice(v, kk, opts), unique=True)
         if len(runs) < 2:
             fail(f"{k}.runs", e["runs"], "at least two runs (statistics need them)")
         check_choice(e["fitness"], f"{k}.fitness", FITNESS_KINDS)
@@ -504,7 +523,7 @@ def validate_params(p: dict) -> Params:
     fc = p["fitness_curve"]
     check_keys(fc, "fitness_curve", {"env", "composition", "population", "generations",
                                      "episodes", "seed"})
-    env_key(fc["env"], "fitness_curve.env")
+    check_choice(fc["env"], "fitness_curve.env", wvf["exact"])
     check_choice(fc["composition"], "fitness_curve.composition", COMPOSITION_TYPES)
     check_population(fc["population"], "fitness_curve.population")
     check_int(fc["generations"], "fitness_curve.generations", 1)

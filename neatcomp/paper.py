@@ -225,8 +225,10 @@ def stage_group(stage: str) -> str:
     base = stage.split("@")[0]
     if base in ("convergence", "boxman_convergence"):
         return "Convergence counts $N$ (Q-learning, DQN)"
-    if base in ("wvf_fr9", "wvf_fr13", "wvf_exact"):
+    if base in ("wvf_fr9", "wvf_fr13", "wvf_exact", "wvf_optimal"):
         return "Four Rooms WVF sets (Q-learning, value iteration)"
+    if base == "protocol_study":
+        return "The WVF protocol study (F14)"
     if base in ("wvf_boxman", "tabulate_boxman"):
         return "Boxman WVF sets (DQN from pixels)"
     if base in ("operator_boxman", "test_boxman", "pool_boxman") or base.startswith("transfer"):
@@ -377,6 +379,15 @@ def setup_macros(m: Macros, params: dict) -> None:
     for kind in ("boxman_neat", "finetune_neat"):
         for k in ("population", "generations", "episodes"):
             m[_key("transfer", kind, k)] = integer(t[kind][k])
+    m["wvf/optimal/text"] = (
+        "are exact value-iteration sets (\\texttt{wvf.optimal\\_wvfs: exact}), not Q-learned "
+        "to convergence as in the thesis: a Q-learned set whose base-task policies are "
+        "optimal can keep values far from optimal off those policies, which min and max "
+        "then combine" if params["wvf"]["optimal_wvfs"] == "exact" else
+        "are Q-learned to convergence as in the thesis: with this document's learner, to "
+        "100\\% of the env's $N$ (under slip read on returns), one set per run "
+        "(\\texttt{wvf.optimal\\_wvfs: learned}); value iteration stays the reference of "
+        "the tests and of F5")
     fr9 = params["wvf"]["fr9"]
     m["wvf/fr9/levels"] = ", ".join(percent(x) for x in fr9["levels"])
     m["wvf/fr9/seeds"] = str(len(fr9["seeds"]))

@@ -142,6 +142,11 @@ def experiment_wvf_path(params: Params, experiment: str, setting, run: int) -> P
     return paths.experiment_wvf(exp.axis, exp.env, setting, run)
 
 
+def fitness_curve_wvf_path(params: Params) -> Path:
+    """The optimal set the fitness-curve run (F2, F3, F13) evolves on: its env's first."""
+    return paths.optimal_wvf_path(params.fitness_curve.env, params.wvf_optimal_seeds[0])
+
+
 def transfer_wvf_path(params: Params, run: int) -> Path:
     """The Boxman WVF set transfer run ``run`` works on."""
     seeds = params.boxman.seeds

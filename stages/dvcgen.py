@@ -158,6 +158,12 @@ def stages(params: dict) -> dict:
     out["wvf_exact"] = _foreach("${wvf.exact}", _stage(
         "wvf_exact", "--env ${item}", params=["envs.${item}"],
         outs=[paths.exact_wvf_path("${item}")]))
+    out["wvf_optimal"] = _foreach("${wvf.exact}", _stage(
+        "wvf_optimal", "--env ${item}",
+        params=["envs.${item}", "wvf.optimal_wvfs", "wvf.optimal_seeds", "wvf.learner",
+                "wvf.convergence", "wvf.value_tolerance", "convergence.seed",
+                "convergence.max_episodes.${item}", "convergence.eval_every.${item}"],
+        outs=[paths.optimal_wvf_dir("${item}")]))
     out["boxman_convergence"] = _stage(
         "boxman_convergence", "", params=["boxman.dqn", "boxman.convergence"],
         outs=[paths.convergence_path("boxman")])
@@ -208,13 +214,16 @@ def stages(params: dict) -> dict:
             params=keys, outs=[paths.stats_csv(view), paths.stats_tests_csv(view),
                                paths.metrics_json(view)])
     fc = paths.fitness_curve_dir()
+    fc_wvfs = paths.optimal_wvf_dir("${fitness_curve.env}")
     out["fitness_curve"] = _stage(
-        "fitness_curve", "", deps=[paths.exact_wvf_path("${fitness_curve.env}")],
-        params=["fitness_curve", "neat.sampling", "testing.validation_episodes"]
+        "fitness_curve", "", deps=[fc_wvfs],
+        params=["fitness_curve", "neat.sampling", "testing.validation_episodes",
+                "wvf.optimal_seeds"]
         + [f"neat.{k}" for k in neat_hyper_keys(params["neat"])], outs=[fc])
     out["symbolic"] = _stage(
-        "symbolic", "", deps=[fc, paths.exact_wvf_path("${fitness_curve.env}")],
-        params=["symbolic", "fitness_curve.env", "fitness_curve.composition"],
+        "symbolic", "", deps=[fc, fc_wvfs],
+        params=["symbolic", "fitness_curve.env", "fitness_curve.composition",
+                "wvf.optimal_seeds"],
         outs=[paths.symbolic_json()])
     policy = params["policies"]["experiment"]
     names = {"policy_experiment": policy, "policy_env": params["experiments"][policy]["env"]}

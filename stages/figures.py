@@ -29,6 +29,11 @@ def _table(name):
     return tidy, stats
 
 
+def _optimal(params) -> str:
+    """How this run's optimal WVFs were made, for titles (``wvf.optimal_wvfs``)."""
+    return "exact" if params.wvf_optimal == "exact" else "converged"
+
+
 def _levels(exp):
     return {str(s): round(100 * float(s)) for s in exp.settings}
 
@@ -41,8 +46,8 @@ def draw_F1(params, fig):
 def draw_F2(params, fig):
     hist = pd.read_csv(paths.fitness_curve_dir() / "history.csv")
     fc = params.fitness_curve
-    return F.fitness_curve(hist, f"NEAT, {fc.composition.upper()} on exact 9x9 WVFs "
-                                 f"(population {fc.population}, {fc.episodes} "
+    return F.fitness_curve(hist, f"NEAT, {fc.composition.upper()} on {_optimal(params)} 9x9 "
+                                 f"WVFs (population {fc.population}, {fc.episodes} "
                                  "episodes per evaluation)")
 
 
@@ -52,7 +57,8 @@ def draw_F3(params, fig):
     axis = np.linspace(sym["grid_min"], sym["grid_max"], 40)
     X, Y = np.meshgrid(axis, axis, indexing="ij")
     return F.operator_surface(axis, op(X, Y), np.minimum(X, Y), sym["expression"],
-                              sym["r2"], "Learned AND vs min (exact 9x9 WVFs); the best "
+                              sym["r2"], f"Learned AND vs min ({_optimal(params)} 9x9 "
+                              "WVFs); the best "
                               f"plane fits it with R² = {sym['linear_r2']:.4f}")
 
 
@@ -87,7 +93,8 @@ def draw_F9(params, fig):
     xs = {s: round(100 * WVFSet.load(paths.exact_wvf_path(s)).meta["env"]["slip"])
           for s in exp.settings}
     return F.along_axis(tidy, stats, "mean_return", xs, "slip probability (%)",
-                        f"AND with exact WVFs under slip, {len(exp.runs)} runs, 95% CI")
+                        f"AND with {_optimal(params)} WVFs under slip, {len(exp.runs)} runs, "
+                        "95% CI")
 
 
 def draw_F8(params, fig):
@@ -100,7 +107,8 @@ def draw_F8(params, fig):
 
 def draw_F10(params, fig):
     tidy, stats = _table("nonviable")
-    return F.grouped_bars(tidy, stats, "success_rate", "Non-viable reward, exact WVFs, "
+    return F.grouped_bars(tidy, stats, "success_rate",
+                          f"Non-viable reward, {_optimal(params)} WVFs, "
                           f"success fitness, {len(params.experiments['nonviable'].runs)} runs",
                           "success rate", reference=1.0, reference_label="perfect")
 
@@ -142,7 +150,7 @@ def draw_F13(params, fig):
     cands = dict(learned_candidates(run_dir))
     chosen = json.loads((run_dir / "selection.json").read_text())
     c = cands[chosen["selected"]]
-    return F.network_diagram(c.structure, c.params, "Evolved AND operator (exact 9x9 "
+    return F.network_diagram(c.structure, c.params, f"Evolved AND operator ({_optimal(params)} 9x9 "
                              f"WVFs, {chosen['selected']})")
 
 

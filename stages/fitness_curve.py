@@ -1,17 +1,18 @@
-"""Stage fitness_curve: one NEAT run on exact 9x9 WVFs whose history is figure F2 (thesis
-Fig 4.3) and whose operator feeds F3 (symbolic fit) and F13 (network diagram)."""
+"""Stage fitness_curve: one NEAT run on optimal 9x9 WVFs (exact or converged, see
+``wvf.optimal_wvfs``) whose history is figure F2 (thesis Fig 4.3) and whose operator feeds
+F3 (symbolic fit) and F13 (network diagram)."""
 
 from __future__ import annotations
 
 from neatcomp.evolve import learn_operator
 from neatcomp.wvf.store import load_with_model
-from stages.common import main
-from stages.paths import exact_wvf_path, fitness_curve_dir
+from stages.common import fitness_curve_wvf_path, main
+from stages.paths import fitness_curve_dir
 
 
 def run(params) -> dict:
     fc = params.fitness_curve
-    path = exact_wvf_path(fc.env)
+    path = fitness_curve_wvf_path(params)
     wvf, model = load_with_model(path)
     neat, episodes = params.fitness_curve_neat()
     return learn_operator(wvf, model, fc.composition, neat, fc.seed, fitness_curve_dir(),

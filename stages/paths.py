@@ -38,15 +38,26 @@ def exact_wvf_path(env: str) -> Path:
     return RESULTS / "wvf_exact" / f"{env}.npz"
 
 
+def optimal_wvf_dir(env: str) -> Path:
+    """The "optimal" sets of an env config, one per seed (exact or converged, see
+    ``wvf.optimal_wvfs``)."""
+    return RESULTS / "wvf_optimal" / env
+
+
+def optimal_wvf_path(env: str, seed) -> Path:
+    return optimal_wvf_dir(env) / f"s{seed}.npz"
+
+
 def experiment_wvfs(axis: str, env: str, setting) -> Path:
     """What an experiment's setting trains and tests on: the folder of Q-learned sets of a
-    level (axis optimality), or the exact set of an env config (axis env)."""
-    return wvf_level_dir(env, setting) if axis == "optimality" else exact_wvf_path(setting)
+    level (axis optimality), or the optimal sets of an env config (axis env)."""
+    return wvf_level_dir(env, setting) if axis == "optimality" else optimal_wvf_dir(setting)
 
 
 def experiment_wvf(axis: str, env: str, setting, run) -> Path:
     """The one WVF set run ``run`` of a setting uses."""
-    return wvf_path(env, setting, run) if axis == "optimality" else exact_wvf_path(setting)
+    return wvf_path(env, setting, run) if axis == "optimality" else \
+        optimal_wvf_path(setting, run)
 
 
 def operator_setting_dir(experiment: str, setting) -> Path:

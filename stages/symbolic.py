@@ -7,13 +7,13 @@ import numpy as np
 from neatcomp.operators.registry import parse_operator
 from neatcomp.symbolic import fit_operator
 from neatcomp.wvf.store import load_with_model
-from stages.common import main, write_json
-from stages.paths import exact_wvf_path, fitness_curve_dir, symbolic_json
+from stages.common import fitness_curve_wvf_path, main, write_json
+from stages.paths import fitness_curve_dir, symbolic_json
 
 
 def run(params) -> dict:
     fc, sym = params.fitness_curve, params.symbolic
-    wvf, _ = load_with_model(exact_wvf_path(fc.env))
+    wvf, _ = load_with_model(fitness_curve_wvf_path(params))
     op = parse_operator(str(fitness_curve_dir()), fc.composition)
     # The grid spans the Q-values the operator meets: those of the base tasks, without the
     # extended-reward penalty rows, which dominate the range but never win an argmax.

@@ -147,3 +147,19 @@ def test_bad_protocol_study_params_name_the_key(change, needle):
     change(p["protocol_study"])
     with pytest.raises(ParamsError, match=needle):
         validate_params(p)
+
+
+@pytest.mark.parametrize("change,needle", [
+    (lambda p: p["wvf"].update(optimal_wvfs="vi"), "wvf.optimal_wvfs: got 'vi'"),
+    (lambda p: p["wvf"].update(optimal_seeds=[0, 0]), "wvf.optimal_seeds"),
+    (lambda p: p["experiments"]["slip"].update(runs=[0, 7]),
+     r"experiments.slip.runs\[1\]: got 7"),  # an env-axis run r uses optimal seed r
+    (lambda p: p["convergence"]["max_episodes"].pop("fr9_slip25"),
+     "convergence.max_episodes.fr9_slip25 .*wvf.exact"),
+    (lambda p: p["fitness_curve"].update(env="fr13"), "fitness_curve.env: got 'fr13'"),
+])
+def test_bad_optimal_wvf_params_name_the_key(change, needle):
+    p = _profile("smoke")
+    change(p)
+    with pytest.raises(ParamsError, match=needle):
+        validate_params(p)

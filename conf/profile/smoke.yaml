@@ -3,7 +3,7 @@
 # Only what differs from base.yaml.
 profile_name: smoke
 convergence:
-  max_episodes: {fr9: 2000, fr13: 4000}
+  max_episodes: {fr9: 2000, fr13: 4000, fr9_slip05: 4000, fr9_slip25: 4000, fr9_nonviable: 2000}
 wvf:
   # the reference learner reaches N in a fraction of today's episodes (9x9: 400 vs 2350,
   # 13x13: 2000 vs 11500), which keeps the Q-learning stages short; every path is the same
@@ -11,6 +11,9 @@ wvf:
   fr9: {levels: [0.3, 1.0], seeds: [0, 1]}
   fr13: {seeds: [0, 1]}
   exact: [fr9, fr9_slip05, fr9_slip25, fr9_nonviable]
+  # converged Q-learned sets where the thesis says "optimal" (reference: 9x9 slip 25% N 3050)
+  optimal_wvfs: learned
+  optimal_seeds: [0, 1]
 # today's learner reaches only its policy N within this budget (the others: not reached)
 protocol_study: {levels: [0.15, 0.6, 1.0], seeds: [0, 1], max_episodes: 3000}
 neat: {population: 10, generations: 3, episodes: 10}

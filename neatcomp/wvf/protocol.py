@@ -35,6 +35,7 @@ from neatcomp.wvf.tabular import (
     convergence_rng,
     policy_returns,
     q_learning,
+    quality,
     train_wvf_set,
     wvf_set_rng,
 )
@@ -164,6 +165,37 @@ def train_at_optimality(env, optimality: float, n: int, seed: int,
                          learner_config(learner, cfg["slip"]),
                          extra_meta={"env": cfg, "optimality": float(optimality),
                                      "convergence_episodes": int(n), "source": "q-learning"})
+
+
+def exact_set(env) -> WVFSet:
+    """The optimal WVF set of ``env`` (base tasks and bounds) by value iteration."""
+    model = tabular_model(env)
+    desired = _with_bounds(_base(model))
+    q = value_iteration_wvf(model, desired)
+    return WVFSet(q, desired, model.goals, {"env": env.unwrapped.config(), "optimality": 1.0,
+                                            "source": "value-iteration",
+                                            "quality": quality(model, q, desired)})
+
+
+def definition_under(definition: str, slip: float) -> str:
+    """The N definition a converged set uses: ``definition``, but under slip ``values``
+    is read on returns (``composition``): a decaying-rate learner's values approach Q*
+    too slowly under noise for a bound on |Q - Q*| to be reached in a usable budget."""
+    return "composition" if definition == "values" and slip > 0 else definition
+
+
+def converged_sets(env, seeds, learner, definition: str, max_episodes: int, eval_every: int,
+                   convergence_seed: int, value_tolerance: float = VALUE_TOLERANCE
+                   ) -> tuple[Measured, list[WVFSet]]:
+    """Q-learned sets of ``env`` trained to convergence (100% of N under ``definition``, see
+    :func:`definition_under`), one per seed, where the thesis says "optimal" (issue 16).
+    The sets are empty when N was not reached within ``max_episodes``."""
+    slip = env.unwrapped.config()["slip"]
+    conv = convergence_count(env, max_episodes, eval_every, convergence_seed, learner,
+                             definition_under(definition, slip), value_tolerance)
+    if conv.n < 0:
+        return conv, []
+    return conv, [train_at_optimality(env, 1.0, conv.n, seed, learner) for seed in seeds]
 
 
 def sets_at_levels(model, n: int, levels, seed: int, config) -> dict[float, np.ndarray]:

@@ -44,7 +44,7 @@ stages:
     - stages/operator.py
     - stages/paths.py
     - stages/shape.py
-    - results/wvf_exact/${item.setting}.npz
+    - results/wvf_optimal/${item.setting}/s${item.run}.npz
     params:
     - experiments.nonviable.axis
     - experiments.nonviable.env
@@ -91,7 +91,7 @@ stages:
       - stages/paths.py
       - stages/shape.py
       - stages/test.py
-      - results/wvf_exact/${item}.npz
+      - results/wvf_optimal/${item}
       - results/operators/nonviable/${item}
       params:
       - experiments.nonviable.axis

@@ -43,7 +43,7 @@ stages:
     - stages/operator.py
     - stages/paths.py
     - stages/shape.py
-    - results/wvf_exact/${item.setting}.npz
+    - results/wvf_optimal/${item.setting}/s${item.run}.npz
     params:
     - experiments.slip.axis
     - experiments.slip.env
@@ -89,7 +89,7 @@ stages:
       - stages/paths.py
       - stages/shape.py
       - stages/test.py
-      - results/wvf_exact/${item}.npz
+      - results/wvf_optimal/${item}
       - results/operators/slip/${item}
       params:
       - experiments.slip.axis

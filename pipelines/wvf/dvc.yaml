@@ -185,15 +185,19 @@ stages:
       - neatcomp/envs/boxman.py
       - neatcomp/envs/fourrooms.py
       - neatcomp/envs/grid.py
+      - neatcomp/evaluate.py
       - neatcomp/hyper.py
       - neatcomp/io.py
       - neatcomp/mdp.py
       - neatcomp/neat_classes.py
+      - neatcomp/operators/__init__.py
+      - neatcomp/operators/fixed.py
       - neatcomp/provenance.py
       - neatcomp/runfolder.py
       - neatcomp/tasks.py
       - neatcomp/wvf/__init__.py
       - neatcomp/wvf/defaults.py
+      - neatcomp/wvf/protocol.py
       - neatcomp/wvf/store.py
       - neatcomp/wvf/tabular.py
       - stages/__init__.py
@@ -206,6 +210,51 @@ stages:
       outs:
       - results/wvf_exact/${item}.npz
       - results/timings/wvf_exact@${item}.json
+  wvf_optimal:
+    foreach: ${wvf.exact}
+    do:
+      wdir: ../..
+      cmd: exec python -m stages.timed wvf_optimal@${item} stages.wvf_optimal --env ${item}
+      deps:
+      - neatcomp/__init__.py
+      - neatcomp/config.py
+      - neatcomp/envs/__init__.py
+      - neatcomp/envs/boxman.py
+      - neatcomp/envs/fourrooms.py
+      - neatcomp/envs/grid.py
+      - neatcomp/evaluate.py
+      - neatcomp/hyper.py
+      - neatcomp/io.py
+      - neatcomp/mdp.py
+      - neatcomp/neat_classes.py
+      - neatcomp/operators/__init__.py
+      - neatcomp/operators/fixed.py
+      - neatcomp/provenance.py
+      - neatcomp/runfolder.py
+      - neatcomp/tasks.py
+      - neatcomp/wvf/__init__.py
+      - neatcomp/wvf/defaults.py
+      - neatcomp/wvf/protocol.py
+      - neatcomp/wvf/store.py
+      - neatcomp/wvf/tabular.py
+      - stages/__init__.py
+      - stages/common.py
+      - stages/paths.py
+      - stages/shape.py
+      - stages/wvf_optimal.py
+      params:
+      - envs.${item}
+      - wvf.optimal_wvfs
+      - wvf.optimal_seeds
+      - wvf.learner
+      - wvf.convergence
+      - wvf.value_tolerance
+      - convergence.seed
+      - convergence.max_episodes.${item}
+      - convergence.eval_every.${item}
+      outs:
+      - results/wvf_optimal/${item}
+      - results/timings/wvf_optimal@${item}.json
   boxman_convergence:
     wdir: ../..
     cmd: exec python -m stages.timed boxman_convergence stages.boxman_convergence

@@ -8,7 +8,10 @@ from neatcomp.mdp import TabularModel, tabular_model
 from neatcomp.wvf.defaults import LEARNERS, learner_config
 from neatcomp.wvf.protocol import (
     FACTS,
+    converged_sets,
     convergence_count,
+    definition_under,
+    exact_set,
     first_lasting,
     fixed_composition_optimal,
     protocol_facts,
@@ -173,3 +176,21 @@ def test_the_thesis_facts_hold_where_they_must_and_not_where_they_must_not():
     assert facts["a"]["value"]["plateau_spread"] == pytest.approx(0.1)
     # N not reached: nothing to say
     assert all(f["holds"] is None for f in protocol_facts([]).values())
+
+
+def test_converged_sets_are_trained_to_n_one_per_seed(fr9):
+    conv, sets = converged_sets(fr9, [3, 5], "reference", "composition", 2500, 50, 0)
+    assert conv.n > 0 and conv.definition == "composition" and len(sets) == 2
+    for seed, wvf in zip([3, 5], sets, strict=True):
+        assert wvf.meta["seed"] == seed and wvf.meta["episodes"] == conv.n
+        assert wvf.meta["optimality"] == 1.0 and wvf.meta["convergence_episodes"] == conv.n
+        assert np.array_equal(wvf.desired, exact_set(fr9).desired)
+    # not reached: no sets (today's scheme never gets its avoided goals' values right)
+    conv, sets = converged_sets(fr9, [0], "today", "values", 500, 50, 0)
+    assert conv.n == -1 and sets == []
+
+
+def test_under_slip_values_are_read_on_returns():
+    assert definition_under("values", 0.1) == "composition"
+    assert definition_under("values", 0.0) == "values"
+    assert definition_under("policy", 0.25) == "policy"
