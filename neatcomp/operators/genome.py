@@ -312,10 +312,76 @@ def compile_genome(genome, config) -> CompiledGenome:
     return CompiledGenome(structure, np.array(params, dtype=np.float64))
 
 
+# --- whole networks in one C call --------------------------------------------------------------
+_FUSED_CODES = {name: code for code, name in enumerate(
+    ("sigmoid", "tanh", "sin", "relu", "softplus", "identity", "abs", "clamped", "hat", "lelu"))}
+_specs: dict[tuple, np.ndarray | None] = {}
+
+
+def fused_spec(structure: tuple) -> np.ndarray | None:
+    """The C helper's description of ``structure`` (see ``network`` in _libm.c), or None
+    where it cannot evaluate it: an aggregation other than ``sum``, or an output node that
+    is never evaluated."""
+    if structure in _specs:
+        return _specs[structure]
+    spec = None
+    input_keys, output_key, nodes = structure
+    if (all(agg == "sum" and act in _FUSED_CODES for _, act, agg, _ in nodes)
+            and any(key == output_key for key, *_ in nodes)):
+        n_in = len(input_keys)
+        slot = {k: i for i, k in enumerate(input_keys)}
+        slot.update({key: n_in + pos for pos, (key, *_) in enumerate(nodes)})
+        words = [n_in, len(nodes), slot[output_key], int(_NEUMAIER_SUM)]
+        for _, act, _, sources in nodes:
+            words += [_FUSED_CODES[act], len(sources), *(slot[src] for src in sources)]
+        spec = np.array(words, dtype=np.intc)
+    if len(_specs) >= 65536:
+        _specs.clear()
+    _specs[structure] = spec
+    return spec
+
+
+def _fused_outputs(spec: np.ndarray, params: np.ndarray, inputs: Sequence[np.ndarray]):
+    """Outputs by the C helper for the three layouts the evaluators use: one network on
+    (N,) inputs (params (K,)), R networks on shared (N,) inputs (params (K, R, 1)), and R
+    networks on their own rows of (R, M) inputs (params (K, R, 1)); None for others."""
+    params = np.asarray(params, dtype=np.float64)
+    shapes = {np.shape(x) for x in inputs}
+    if len(shapes) != 1:
+        return None
+    (shape,) = shapes
+    K = params.shape[0]
+    if params.ndim == 1 and len(shape) == 1:
+        R, Rin, M = 1, 1, shape[0]
+    elif params.ndim == 3 and params.shape[2] == 1 and len(shape) == 1:
+        R, Rin, M = params.shape[1], 1, shape[0]
+    elif params.ndim == 3 and params.shape[2] == 1 and len(shape) == 2 \
+            and shape[0] == params.shape[1]:
+        R, Rin, M = params.shape[1], shape[0], shape[1]
+    else:
+        return None
+    rows = np.ascontiguousarray(params.reshape(K, R).T)
+    x = np.ascontiguousarray(np.stack([np.asarray(v, dtype=np.float64) for v in inputs]))
+    out = np.empty((R, M))
+    _libm.network(spec, rows, x, out, R, K, Rin, M)
+    return out[0] if params.ndim == 1 else out
+
+
 def network_outputs(structure: tuple, params: np.ndarray, inputs: Sequence[np.ndarray]):
     """The output node's values of networks sharing ``structure`` (see
     :func:`evaluate_structure` for the shapes), unbroadcast: of the shape its operations
-    gave, or None where the output node is never evaluated."""
+    gave, or None where the output node is never evaluated. Sum-aggregated networks go
+    through the C helper in one call where it is built (same floats, same order)."""
+    spec = fused_spec(structure) if hasattr(_libm, "network") else None
+    if spec is not None and len(inputs):
+        out = _fused_outputs(spec, params, inputs)
+        if out is not None:
+            return out
+    return _numpy_outputs(structure, params, inputs)
+
+
+def _numpy_outputs(structure: tuple, params: np.ndarray, inputs: Sequence[np.ndarray]):
+    """:func:`network_outputs` node by node in numpy."""
     input_keys, output_key, nodes = structure
     values: dict[int, np.ndarray] = {k: x for k, x in zip(input_keys, inputs, strict=True)}
     col = 0

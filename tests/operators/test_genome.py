@@ -167,3 +167,76 @@ def test_large_inputs_are_evaluated_in_pieces_exactly(tmp_path):
     np.testing.assert_array_equal(c(x[0], x[1]), np.broadcast_to(whole, x[0].shape))
     sub = slice(_CHUNK - 50, _CHUNK + 50)  # across a piece boundary
     np.testing.assert_array_equal(c(x[0], x[1])[sub], reference(g, config, x[:, sub].T))
+
+
+def _sum_only_genomes(tmp_path, n_inputs, n, seed, acts=ALL_ACTS):
+    config = make_config(tmp_path, n_inputs, aggregations=("sum",))
+    config.genome_config.activation_options = list(acts)
+    return config, grown_genomes(config, n, seed, max_mutations=25)
+
+
+@pytest.mark.filterwarnings("ignore::RuntimeWarning")  # inf - inf in the numpy path
+@pytest.mark.parametrize("n_inputs", [2, 3])
+def test_the_fused_c_network_equals_neat_python_and_the_numpy_path(tmp_path, n_inputs):
+    """One C call per network (sum aggregation) gives neat-python's floats, in the three
+    layouts the evaluators use; non-finite inputs included."""
+    from neatcomp.operators import genome as mod
+
+    if not hasattr(mod._libm, "network"):
+        pytest.skip("the C helper is not built")
+    acts = ALL_ACTS + ("clamped", "hat", "lelu")
+    config, genomes = _sum_only_genomes(tmp_path, n_inputs, 40, 3 + n_inputs, acts)
+    rows = np.concatenate([inputs_for(n_inputs, np.random.default_rng(n_inputs), n=80),
+                           np.array([[np.inf] * n_inputs, [-np.inf] * n_inputs,
+                                     [np.nan] * n_inputs])])
+    compiled = [compile_genome(g, config) for g in genomes]
+    fused = [c for c in compiled if mod.fused_spec(c.structure) is not None]
+    assert len(fused) >= 30  # most: only genomes whose output is cut off are not
+    for g, c in zip(genomes, compiled, strict=True):
+        want = reference(g, config, rows)
+        np.testing.assert_array_equal(c(*rows.T), want)  # one network, (N,) inputs
+    # many networks on shared inputs, and each on its own rows
+    groups: dict = {}
+    for c in fused:
+        groups.setdefault(c.structure, []).append(c)
+    for structure, members in groups.items():
+        cols = np.stack([c.params for c in members]).T[:, :, None]
+        shared = mod.network_outputs(structure, cols, list(rows.T))
+        numpy_shared = mod._numpy_outputs(structure, cols, list(rows.T))
+        np.testing.assert_array_equal(shared, np.broadcast_to(numpy_shared, shared.shape))
+        own = [np.stack([rows[:, i]] * len(members)) + np.arange(len(members))[:, None]
+               for i in range(n_inputs)]
+        got = mod.network_outputs(structure, cols, own)
+        np.testing.assert_array_equal(
+            got, np.broadcast_to(mod._numpy_outputs(structure, cols, own), got.shape))
+
+
+def test_the_fused_c_network_compensates_as_python_312_sums(tmp_path, monkeypatch):
+    """Python 3.12's compensated sum() in C equals the numpy version of it."""
+    from neatcomp.operators import genome as mod
+
+    if not hasattr(mod._libm, "network"):
+        pytest.skip("the C helper is not built")
+    monkeypatch.setattr(mod, "_NEUMAIER_SUM", True)
+    monkeypatch.setattr(mod, "_specs", {})
+    config, genomes = _sum_only_genomes(tmp_path, 2, 40, 17)
+    rows = np.random.default_rng(5).normal(scale=1e6, size=(300, 2))
+    for g in genomes:
+        c = compile_genome(g, config)
+        if mod.fused_spec(c.structure) is None:
+            continue
+        assert mod.fused_spec(c.structure)[3] == 1
+        np.testing.assert_array_equal(
+            mod.network_outputs(c.structure, c.params, list(rows.T)),
+            np.broadcast_to(mod._numpy_outputs(c.structure, c.params, list(rows.T)), 300))
+
+
+def test_a_malformed_spec_is_refused_by_the_c_helper():
+    from neatcomp.operators import genome as mod
+
+    if not hasattr(mod._libm, "network"):
+        pytest.skip("the C helper is not built")
+    out = np.empty((1, 3))
+    bad = np.array([2, 1, 2, 0, 0, 1, 5], dtype=np.intc)  # a source after its node
+    with pytest.raises(ValueError, match="disagree"):
+        mod._libm.network(bad, np.zeros((1, 3)), np.zeros((2, 1, 3)), out, 1, 3, 1, 3)
