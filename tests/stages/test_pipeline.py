@@ -191,7 +191,7 @@ def test_smoke_profile_builds_the_paper(smoke_repo):
             "gen-params.tex"} <= generated
     # every stage but the paper recorded its cost, and the paper's cost table adds them up
     timings = list((smoke_repo / "results" / "timings").glob("*.json"))
-    stages = _sh(_dvc("stage", "list", "--name-only"), smoke_repo).stdout.split()
+    stages = _sh(_dvc("stage", "list", "--all", "--name-only"), smoke_repo).stdout.split()
     assert len(timings) == len(stages) - 1
 
 
