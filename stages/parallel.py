@@ -119,19 +119,33 @@ def plan(root: Path, targets: list[str] | None = None) -> Plan:
                     [addr[by_addr[t]] for t in targets or []])
 
 
+#: each stage kind's median seconds in a measured default run (scripts/stage_costs.py)
+STAGE_COSTS = Path(__file__).with_name("stage_costs.json")
+
+
+def _prior() -> dict[str, float]:
+    try:
+        return dict(json.loads(STAGE_COSTS.read_text())["seconds"])
+    except (OSError, ValueError, KeyError):
+        return {}
+
+
 def _ranks(order: list[str], after: dict[str, list[str]], root: Path) -> dict[str, float]:
     """Each stage's longest chain of estimated seconds to the end of the plan: a stage's
-    estimate is what its last run cost (its timing record), else 1 s. Dask starts the
-    ready stage of highest rank first, so long chains (Boxman's DQN training, say) start
-    early instead of holding up the end of a run."""
+    estimate is what its last run cost (its timing record), else what its kind cost in
+    the measured run of STAGE_COSTS (a fresh clone has no records), else 1 s. Dask starts
+    the ready stage of highest rank first, so long chains (Boxman's DQN training, say)
+    start early instead of holding up the end of a run."""
     from stages.paths import timing_path
 
+    prior = _prior()
+
     def seconds(stage):
+        name = stage_name(stage)
         try:
-            record = root / timing_path(stage_name(stage))
-            return float(json.loads(record.read_text())["seconds"])
+            return float(json.loads((root / timing_path(name)).read_text())["seconds"])
         except (OSError, ValueError, KeyError, TypeError):
-            return 1.0
+            return float(prior.get(name.split("@")[0], 1.0))
 
     rank: dict[str, float] = {}
     needed_by: dict[str, list[str]] = {s: [] for s in order}

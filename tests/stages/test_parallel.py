@@ -377,6 +377,22 @@ def test_stages_with_the_longest_chain_behind_them_start_first(tmp_path):
     assert _ranks(order, after, tmp_path)["d"] == 120.0
 
 
+def test_without_a_record_a_stage_is_ranked_by_its_kinds_measured_cost(tmp_path):
+    """In a fresh clone (no timing records) the DQN training of wvf_boxman ranks above a
+    chain of short stages, from stages/stage_costs.json."""
+    from stages.parallel import _prior, _ranks
+
+    prior = _prior()
+    assert prior["wvf_boxman"] > 60 and prior["stats"] < 10
+    order = ["pipelines/wvf/dvc.yaml:wvf_boxman@1.0", "stats@slip", "figure_F9", "paper"]
+    after = {order[0]: [], "stats@slip": [], "figure_F9": ["stats@slip"],
+             "paper": ["figure_F9", order[0]]}
+    rank = _ranks(order, after, tmp_path)
+    assert rank[order[0]] == prior["wvf_boxman"] + 1.0  # the paper has no measured kind
+    assert rank["stats@slip"] == pytest.approx(prior["stats"] + prior["figure_F9"] + 1.0)
+    assert rank[order[0]] > rank["stats@slip"]
+
+
 def test_a_stage_waits_only_for_blockers_that_are_dead_or_zombies():
     """DVC counts a zombie as alive, so a DVC killed with its worker blocks the stage's
     outputs until the system reaps it; the rerun waits for that, not for a live DVC."""
