@@ -311,22 +311,24 @@ def _fact_cell(fact: dict, keys) -> str:
     return (r"\textbf{yes} " if fact["holds"] else "no ") + rf"\scriptsize({values})"
 
 
+def _facts_shown(summary: dict) -> int:
+    return sum(bool(f["holds"]) for f in summary["facts"].values())
+
+
 def protocol_rank(protocol: list[dict]) -> list[tuple[int, dict]]:
     """The study's pairs with the number of facts each shows, most first (ties in the
     study's order)."""
-    counts = [(sum(bool(f["holds"]) for f in s["facts"].values()), s) for s in protocol]
-    return sorted(counts, key=lambda c: -c[0])
+    return sorted(((_facts_shown(s), s) for s in protocol), key=lambda c: -c[0])
 
 
 def protocol_macros(m: Macros, params: dict, protocol: list[dict]) -> None:
     wvf = params["wvf"]
     learner = wvf["learner"] if isinstance(wvf["learner"], str) else "a custom scheme"
     m["protocol/default"] = tex_escape(f"{learner} / {wvf['convergence']}")
-    best, top = protocol_rank(protocol)[0][0], []
-    for count, s in protocol_rank(protocol):
-        if count == best:
-            top.append(tex_escape(f"{s['learner']} / {s['definition']}"))
-    m["protocol/best"] = join_words(top)
+    ranked = protocol_rank(protocol)
+    best = ranked[0][0]
+    m["protocol/best"] = join_words([tex_escape(f"{s['learner']} / {s['definition']}")
+                                     for count, s in ranked if count == best])
     m["protocol/best/facts"] = str(best)
     m["protocol/env"] = tex_escape(params["protocol_study"]["env"])
     m["protocol/seeds"] = str(len(params["protocol_study"]["seeds"]))
@@ -341,7 +343,7 @@ def protocol_table(protocol: list[dict]) -> str:
         n = integer(s["n"]) if s["n"] > 0 else "not reached"
         rows.append([tex_escape(s["learner"]), tex_escape(s["definition"]), n,
                      *(_fact_cell(facts[k], FACT_VALUE[k]) for k in "abcd"),
-                     str(sum(bool(f["holds"]) for f in facts.values()))])
+                     str(_facts_shown(s))])
     texts = "; ".join(f"({k}) {tex_escape(v['text'])}"
                       for k, v in protocol[0]["facts"].items())
     return table(["Learner", "$N$ counts", "$N$", "(a)", "(b)", "(c)", "(d)", "Facts"], rows,

@@ -185,15 +185,14 @@ def protocol_grid(rows: pd.DataFrame, pairs: list[tuple[str, str, int, int]], ti
         ax.set_title(f"{learner} / {definition}: N = {n}", fontsize=8)
         pair = rows[(rows.learner == learner) & (rows.definition == definition)]
         for task, colour in STUDY_COLOURS.items():
-            part = pair[pair.task == task]
-            for level, g in part.groupby("level", sort=True):
+            mine = []
+            for level, g in pair[pair.task == task].groupby("level", sort=True):
                 m, lo, hi = mean_ci(g["mean_return"].to_numpy())
-                drawn.append({"learner": learner, "definition": definition, "n": n,
-                              "task": task, "x": round(100 * level), "mean": m, "ci_lo": lo,
-                              "ci_hi": hi, "optimum": float(g["optimum"].iloc[0]),
-                              "seeds": len(g)})
-            mine = [d for d in drawn if d["learner"] == learner
-                    and d["definition"] == definition and d["task"] == task]
+                mine.append({"learner": learner, "definition": definition, "n": n,
+                             "task": task, "x": round(100 * level), "mean": m, "ci_lo": lo,
+                             "ci_hi": hi, "optimum": float(g["optimum"].iloc[0]),
+                             "seeds": len(g)})
+            drawn += mine
             x = [d["x"] for d in mine]
             ax.errorbar(x, [d["mean"] for d in mine],
                         yerr=[[d["mean"] - d["ci_lo"] for d in mine],

@@ -132,10 +132,8 @@ def measure(model, slip: float, max_episodes: int, eval_every: int,
                callback=record)
     policy = convergence_from_checkpoints(model, base, checkpoints, returns, tolerance)
     if definition == "policy":
-        opt, rets = policy.optimal, policy.returns
-        ok = rets >= opt - tolerance * np.maximum(1.0, np.abs(opt))
-        return Measured(**vars(policy), definition="policy",
-                        criterion=ok.mean(axis=1))
+        ok = _optimal(policy.returns, policy.optimal, tolerance)
+        return Measured(**vars(policy), definition="policy", criterion=ok.mean(axis=1))
     crit = np.asarray(criterion)
     ok = crit >= 1.0 if definition == "composition" else crit < value_tolerance
     return replace(Measured(**vars(policy), definition=definition, criterion=crit),
