@@ -2,7 +2,7 @@
 # stages/pipeline.py (figures, tables, claims) and stages/paths.py; edit those, not this file.
 # Stage names: KIND_EXPERIMENT@SETTING-...; outputs under results/, figures/ and paper/.
 # The WVF, NEAT and transfer stages are in pipelines/*/dvc.yaml.
-# shape: {"experiments": {"and_optimality": {"approximations": true, "axis": "optimality", "env": "fr9", "own_neat": false}, "boxman": {"approximations": false, "axis": "optimality", "env": "boxman", "own_neat": true}, "large": {"approximations": true, "axis": "optimality", "env": "fr13", "own_neat": false}, "nonviable": {"approximations": true, "axis": "env", "env": "fr9", "own_neat": false}, "not_optimality": {"approximations": false, "axis": "optimality", "env": "fr9", "own_neat": false}, "or_optimality": {"approximations": true, "axis": "optimality", "env": "fr9", "own_neat": false}, "slip": {"approximations": true, "axis": "env", "env": "fr9", "own_neat": false}}, "learned": ["fr13", "fr9"], "neat": ["activation_default", "activation_mutate_rate", "activations", "aggregation_mutate_rate", "aggregations", "bias_init_stdev", "bias_mutate_power", "bias_mutate_rate", "bias_replace_rate", "compatibility_disjoint_coefficient", "compatibility_threshold", "compatibility_weight_coefficient", "conn_add_prob", "conn_delete_prob", "elitism", "enabled_mutate_rate", "episodes", "generations", "initial_connection", "max_stagnation", "min_species_size", "node_add_prob", "node_delete_prob", "num_hidden", "population", "prune_dead_nodes", "response_mutate_power", "response_mutate_rate", "sampling", "species_elitism", "survival_threshold", "value_limit", "weight_init_stdev", "weight_mutate_power", "weight_mutate_rate", "weight_replace_rate"], "policies": "and_optimality"}
+# shape: {"experiments": {"and_ceiling": {"approximations": false, "axis": "optimality", "env": "fr9", "own_neat": true, "own_sampling": true}, "and_optimality": {"approximations": true, "axis": "optimality", "env": "fr9", "own_neat": false, "own_sampling": false}, "boxman": {"approximations": false, "axis": "optimality", "env": "boxman", "own_neat": true, "own_sampling": false}, "budget_large": {"approximations": false, "axis": "sampling", "env": "fr9", "own_neat": true, "own_sampling": false}, "budget_medium": {"approximations": false, "axis": "sampling", "env": "fr9", "own_neat": true, "own_sampling": false}, "budget_small": {"approximations": false, "axis": "sampling", "env": "fr9", "own_neat": true, "own_sampling": false}, "large": {"approximations": true, "axis": "optimality", "env": "fr13", "own_neat": false, "own_sampling": false}, "nonviable": {"approximations": true, "axis": "env", "env": "fr9", "own_neat": false, "own_sampling": false}, "not_optimality": {"approximations": false, "axis": "optimality", "env": "fr9", "own_neat": false, "own_sampling": false}, "or_optimality": {"approximations": true, "axis": "optimality", "env": "fr9", "own_neat": false, "own_sampling": false}, "slip": {"approximations": true, "axis": "env", "env": "fr9", "own_neat": false, "own_sampling": false}}, "learned": ["fr13", "fr9"], "neat": ["activation_default", "activation_mutate_rate", "activations", "aggregation_mutate_rate", "aggregations", "bias_init_stdev", "bias_mutate_power", "bias_mutate_rate", "bias_replace_rate", "compatibility_disjoint_coefficient", "compatibility_threshold", "compatibility_weight_coefficient", "conn_add_prob", "conn_delete_prob", "elitism", "enabled_mutate_rate", "episodes", "generations", "initial_connection", "max_stagnation", "min_species_size", "node_add_prob", "node_delete_prob", "num_hidden", "population", "prune_dead_nodes", "response_mutate_power", "response_mutate_rate", "sampling", "species_elitism", "survival_threshold", "value_limit", "weight_init_stdev", "weight_mutate_power", "weight_mutate_rate", "weight_replace_rate"], "policies": "and_optimality"}
 stages:
   stats:
     foreach:
@@ -12,6 +12,10 @@ stages:
     - large
     - slip
     - nonviable
+    - and_ceiling
+    - budget_small
+    - budget_medium
+    - budget_large
     - boxman
     do:
       cmd: exec python -m stages.timed stats@${item} stages.stats --experiment ${item}
@@ -401,10 +405,16 @@ stages:
     - stages/shape.py
     - results/stats/and_optimality.csv
     - results/stats/and_optimality_tests.csv
+    - results/stats/and_ceiling.csv
+    - results/stats/and_ceiling_tests.csv
     params:
     - experiments.and_optimality.settings
     - experiments.and_optimality.compositions
     - experiments.and_optimality.runs
+    - experiments.and_ceiling.settings
+    - experiments.and_ceiling.runs
+    - experiments.and_ceiling.neat.population
+    - experiments.and_ceiling.neat.generations
     outs:
     - figures/F4.pdf
     - figures/F4.png
@@ -866,6 +876,67 @@ stages:
     - figures/F14.png
     - figures/F14.csv
     - results/timings/figure_F14.json
+  figure_F15:
+    cmd: exec python -m stages.timed figure_F15 stages.figures --figure F15
+    deps:
+    - neatcomp/__init__.py
+    - neatcomp/config.py
+    - neatcomp/envs/__init__.py
+    - neatcomp/envs/boxman.py
+    - neatcomp/envs/fourrooms.py
+    - neatcomp/envs/grid.py
+    - neatcomp/figures/__init__.py
+    - neatcomp/hyper.py
+    - neatcomp/io.py
+    - neatcomp/mdp.py
+    - neatcomp/neat_classes.py
+    - neatcomp/operators/__init__.py
+    - neatcomp/operators/_libm.c
+    - neatcomp/operators/approx.py
+    - neatcomp/operators/fixed.py
+    - neatcomp/operators/genome.py
+    - neatcomp/operators/registry.py
+    - neatcomp/provenance.py
+    - neatcomp/runfolder.py
+    - neatcomp/stats.py
+    - neatcomp/tasks.py
+    - neatcomp/wvf/__init__.py
+    - neatcomp/wvf/defaults.py
+    - neatcomp/wvf/store.py
+    - neatcomp/wvf/tabular.py
+    - stages/__init__.py
+    - stages/common.py
+    - stages/figures.py
+    - stages/paths.py
+    - stages/pipeline.py
+    - stages/shape.py
+    - results/stats/budget_small.csv
+    - results/stats/budget_small_tests.csv
+    - results/stats/budget_medium.csv
+    - results/stats/budget_medium_tests.csv
+    - results/stats/budget_large.csv
+    - results/stats/budget_large_tests.csv
+    params:
+    - experiments.budget_small.level
+    - experiments.budget_small.settings
+    - experiments.budget_small.runs
+    - experiments.budget_small.neat.population
+    - experiments.budget_small.neat.generations
+    - experiments.budget_medium.level
+    - experiments.budget_medium.settings
+    - experiments.budget_medium.runs
+    - experiments.budget_medium.neat.population
+    - experiments.budget_medium.neat.generations
+    - experiments.budget_large.level
+    - experiments.budget_large.settings
+    - experiments.budget_large.runs
+    - experiments.budget_large.neat.population
+    - experiments.budget_large.neat.generations
+    outs:
+    - figures/F15.pdf
+    - figures/F15.png
+    - figures/F15.csv
+    - results/timings/figure_F15.json
   claims:
     cmd: exec python -m stages.timed claims stages.claims
     deps:
@@ -895,6 +966,7 @@ stages:
     - stages/pipeline.py
     - stages/shape.py
     - results/stats/and_optimality.csv
+    - results/stats/and_ceiling.csv
     - results/stats/not_optimality.csv
     - results/stats/or_optimality.csv
     - results/stats/large.csv
@@ -903,6 +975,9 @@ stages:
     - results/stats/boxman.csv
     - results/stats/boxman_pool.csv
     - results/stats/transfer.csv
+    - results/stats/budget_small.csv
+    - results/stats/budget_medium.csv
+    - results/stats/budget_large.csv
     - results/stats/transfer_tests.csv
     - results/symbolic.json
     params:
@@ -1029,6 +1104,7 @@ plots:
 - figures/F12.png: {}
 - figures/F13.png: {}
 - figures/F14.png: {}
+- figures/F15.png: {}
 - figures/F1.csv:
     x: episodes
     y: mean_return

@@ -10,13 +10,13 @@ envs:
   fr9_nonviable: {layout: 9x9, reward: nonviable, slip: 0.0}
 convergence:
   seed: 0
-  max_episodes: {fr9: 10000, fr13: 40000, fr9_slip05: 40000, fr9_slip10: 40000, fr9_slip15: 40000, fr9_slip20: 40000,
-    fr9_slip25: 40000, fr9_nonviable: 10000}
+  max_episodes: {fr9: 10000, fr13: 10000, fr9_slip05: 10000, fr9_slip10: 10000, fr9_slip15: 10000, fr9_slip20: 10000,
+    fr9_slip25: 10000, fr9_nonviable: 10000}
   eval_every: {fr9: 50, fr13: 500, fr9_slip05: 100, fr9_slip10: 100, fr9_slip15: 100, fr9_slip20: 100,
     fr9_slip25: 100, fr9_nonviable: 50}
 wvf:
-  learner: today
-  convergence: policy
+  learner: reference
+  convergence: composition
   value_tolerance: 0.01
   fr9:
     levels: [0.15, 0.3, 0.45, 0.6, 0.75, 0.9, 1.0]
@@ -25,7 +25,7 @@ wvf:
     levels: [0.5]
     seeds: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9]
   exact: [fr9, fr9_slip05, fr9_slip10, fr9_slip15, fr9_slip20, fr9_slip25, fr9_nonviable]
-  optimal_wvfs: exact
+  optimal_wvfs: learned
   optimal_seeds: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9]
 protocol_study:
   env: fr9
@@ -122,6 +122,45 @@ experiments:
     runs: [0, 1, 2, 3, 4]
     fitness: success
     approximations: true
+  and_ceiling:
+    axis: optimality
+    env: fr9
+    compositions: [and]
+    settings: [0.45, 0.6, 0.9]
+    runs: [0, 1, 2, 3, 4]
+    fitness: return
+    approximations: false
+    neat: {population: 150, generations: 1000, episodes: 25, sampling: exact}
+  budget_small:
+    axis: sampling
+    env: fr9
+    level: 0.6
+    compositions: [and]
+    settings: [independent, shared, exact]
+    runs: [0, 1, 2]
+    fitness: return
+    approximations: false
+    neat: {population: 60, generations: 60, episodes: 25}
+  budget_medium:
+    axis: sampling
+    env: fr9
+    level: 0.6
+    compositions: [and]
+    settings: [independent, shared, exact]
+    runs: [0, 1, 2]
+    fitness: return
+    approximations: false
+    neat: {population: 150, generations: 300, episodes: 25}
+  budget_large:
+    axis: sampling
+    env: fr9
+    level: 0.6
+    compositions: [and]
+    settings: [independent, shared, exact]
+    runs: [0, 1, 2]
+    fitness: return
+    approximations: false
+    neat: {population: 150, generations: 1000, episodes: 25}
   boxman:
     axis: optimality
     env: boxman

@@ -14,17 +14,22 @@ envs:
 convergence:
   seed: 0
   # per env config: its learned grid's N (fr9, fr13) and its converged optimal sets
-  # (wvf.optimal_wvfs: learned; every config of wvf.exact)
-  max_episodes: {fr9: 10000, fr13: 40000, fr9_slip05: 40000, fr9_slip10: 40000,
-                 fr9_slip15: 40000, fr9_slip20: 40000, fr9_slip25: 40000, fr9_nonviable: 10000}
+  # (wvf.optimal_wvfs: learned; every config of wvf.exact). Measured N with the default
+  # protocol (reference learner; composition, under slip policy): fr9 1500, fr13 2500,
+  # slip 5-25% 1200, 1700, 1800, 1700, 3100, non-viable 500; a budget of at least 3 N
+  # checks that it lasts (today's learner needs fr13 40000, slip 40000).
+  max_episodes: {fr9: 10000, fr13: 10000, fr9_slip05: 10000, fr9_slip10: 10000,
+                 fr9_slip15: 10000, fr9_slip20: 10000, fr9_slip25: 10000, fr9_nonviable: 10000}
   eval_every: {fr9: 50, fr13: 500, fr9_slip05: 100, fr9_slip10: 100, fr9_slip15: 100,
                fr9_slip20: 100, fr9_slip25: 100, fr9_nonviable: 50}
 wvf:
   # How WVFs are learned and what N counts (neatcomp.wvf.defaults, docs/choices.md):
   # learner: today | reference | {alpha, alpha_decay, epsilon, q_init, discover_goals};
   # convergence: policy | composition | values (values: |Q - Q*| < value_tolerance).
-  learner: today
-  convergence: policy
+  # The default is the protocol study's choice (F14, docs/choices.md): the pair whose 100%
+  # sets compose (fact b), with the most of the other facts.
+  learner: reference
+  convergence: composition
   value_tolerance: 0.01
   fr9:
     levels: [0.15, 0.3, 0.45, 0.6, 0.75, 0.9, 1.0]
@@ -34,9 +39,9 @@ wvf:
     seeds: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9]
   exact: [fr9, fr9_slip05, fr9_slip10, fr9_slip15, fr9_slip20, fr9_slip25, fr9_nonviable]
   # Where the thesis says "optimal" (F2, F3, F9, F10): exact (value iteration) or learned
-  # (the learner above, trained to 100% of N under wvf.convergence; under slip `values` is
-  # read on returns as `composition`), one set per seed; an env-axis run r uses seed r.
-  optimal_wvfs: exact
+  # (the learner above, trained to 100% of N under wvf.convergence; under slip N counts
+  # `policy` convergence, see docs/choices.md), one set per seed; an env-axis run r uses seed r.
+  optimal_wvfs: learned
   optimal_seeds: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9]
 protocol_study:
   # F14 (issue 16): N of `env` under each learner x definition (the convergence stage's way,
@@ -143,6 +148,49 @@ experiments:
     runs: [0, 1, 2, 3, 4]
     fitness: success
     approximations: true
+  # F4's noise-free ceiling (ours, issue 16): learned AND with exact sampling (every
+  # composition and start, no sampled episodes) at a budget that fits this profile.
+  and_ceiling:
+    axis: optimality
+    env: fr9
+    compositions: [and]
+    settings: [0.45, 0.6, 0.9]
+    runs: [0, 1, 2, 3, 4]
+    fitness: return
+    approximations: false
+    neat: {population: 150, generations: 1000, episodes: 25, sampling: exact}
+  # F15's NEAT budget curve (ours): learned AND minus min at one WVF level, one experiment
+  # per budget, each with every sampling mode as its settings.
+  budget_small:
+    axis: sampling
+    env: fr9
+    level: 0.6
+    compositions: [and]
+    settings: [independent, shared, exact]
+    runs: [0, 1, 2]
+    fitness: return
+    approximations: false
+    neat: {population: 60, generations: 60, episodes: 25}
+  budget_medium:
+    axis: sampling
+    env: fr9
+    level: 0.6
+    compositions: [and]
+    settings: [independent, shared, exact]
+    runs: [0, 1, 2]
+    fitness: return
+    approximations: false
+    neat: {population: 150, generations: 300, episodes: 25}
+  budget_large:
+    axis: sampling
+    env: fr9
+    level: 0.6
+    compositions: [and]
+    settings: [independent, shared, exact]
+    runs: [0, 1, 2]
+    fitness: return
+    approximations: false
+    neat: {population: 150, generations: 1000, episodes: 25}
   boxman:
     axis: optimality
     env: boxman

@@ -14,7 +14,13 @@ import numpy as np
 from neatcomp.envs.fourrooms import LAYOUTS, REWARDS
 from neatcomp.hyper import capped_jobs
 from neatcomp.operators.registry import parse_operator
-from neatcomp.wvf.defaults import CONVERGENCE_DEFINITIONS, LEARNERS, VALUE_TOLERANCE
+from neatcomp.wvf.defaults import (
+    CONVERGENCE_DEFINITIONS,
+    DEFAULT_CONVERGENCE,
+    DEFAULT_LEARNER,
+    LEARNERS,
+    VALUE_TOLERANCE,
+)
 from neatcomp.wvf.store import load_with_model
 
 
@@ -75,13 +81,17 @@ def build_parser() -> argparse.ArgumentParser:
     tw.add_argument("--convergence-episodes", type=_positive_int, default=None,
                     help="use this N instead of measuring it")
     tw.add_argument("--convergence-seed", type=int, default=0)
-    tw.add_argument("--learner", choices=sorted(LEARNERS), default="today",
+    tw.add_argument("--learner", choices=sorted(LEARNERS), default=DEFAULT_LEARNER,
                     help="Four Rooms: the WVF learner scheme (neatcomp.wvf.defaults.LEARNERS; "
-                         "reference: the public reference code's, alpha 1 and epsilon 1)")
-    tw.add_argument("--convergence", choices=list(CONVERGENCE_DEFINITIONS), default="policy",
+                         "reference: the public reference code's, alpha 1 and epsilon 1; "
+                         f"default {DEFAULT_LEARNER})")
+    tw.add_argument("--convergence", choices=list(CONVERGENCE_DEFINITIONS),
+                    default=DEFAULT_CONVERGENCE,
                     help="Four Rooms: what N counts: every base task's greedy policy optimal "
                          "(policy), the fixed AND/OR/NOT optimal on every composition and "
-                         "start (composition), or |Q - Q*| below --value-tolerance (values)")
+                         "start (composition), or |Q - Q*| below --value-tolerance (values); "
+                         f"default {DEFAULT_CONVERGENCE}; under slip always policy (as the "
+                         "pipeline's optimal sets)")
     tw.add_argument("--value-tolerance", type=float, default=VALUE_TOLERANCE)
     tw.add_argument("--max-episodes", type=_positive_int, default=None,
                     help="budget of the convergence measurement (default: "
@@ -230,18 +240,19 @@ def cmd_train_wvf(args) -> dict:
         return cmd_train_wvf_boxman(args)
     from neatcomp.envs import make_env
     from neatcomp.wvf.defaults import CONVERGENCE_BUDGETS
-    from neatcomp.wvf.protocol import convergence_count, train_at_optimality
+    from neatcomp.wvf.protocol import convergence_count, definition_under, train_at_optimality
 
     env = make_env({"env": args.env, "layout": args.layout, "reward": args.reward,
                     "slip": args.slip})
     budget, every = CONVERGENCE_BUDGETS[args.layout]
     n = args.convergence_episodes
     if n is None:
+        definition = definition_under(args.convergence, args.slip)
         conv = convergence_count(env, args.max_episodes or budget, args.eval_every or every,
-                                 args.convergence_seed, args.learner, args.convergence,
+                                 args.convergence_seed, args.learner, definition,
                                  args.value_tolerance)
         if conv.n < 0:
-            raise CLIError(f"convergence: N ({args.convergence} convergence) was not reached "
+            raise CLIError(f"convergence: N ({definition} convergence) was not reached "
                            "within the budget; raise --max-episodes")
         n = conv.n
     wvf = train_at_optimality(env, args.optimality, n, args.seed, args.learner)

@@ -38,6 +38,8 @@ from neatcomp.wvf.defaults import (
 NEAT_SIZES = ("population", "generations")
 """NEAT params an experiment or transfer run may set for itself (with ``episodes``)."""
 NEAT_RUN_KEYS = ("episodes", "sampling")
+AXES = ("optimality", "env", "sampling")
+"""What an experiment's settings are: WVF levels, env configs, or NEAT sampling modes."""
 """Keys of the ``neat`` section that are not neat-python hyperparameters."""
 
 
@@ -59,7 +61,9 @@ class Experiment:
     """One tabular experiment: operators of some compositions along one axis of settings.
 
     ``axis`` "optimality": settings are WVF levels of ``env`` (Q-learned sets, one per run
-    seed); "env": settings are env keys, with exact value-iteration WVFs ("optimal WVFs").
+    seed); "env": settings are env keys, with the optimal WVF sets ("optimal WVFs");
+    "sampling": settings are NEAT sampling modes, all on the sets of one ``level`` of ``env``
+    (F15's budget curve: one experiment per NEAT budget).
     A view over the experiment's params: each attribute reads its key when asked for, so a
     stage reads exactly the keys it uses (see :class:`Params`).
     """
@@ -74,6 +78,8 @@ class Experiment:
     runs = property(lambda self: list(self._raw["runs"]))
     fitness = property(lambda self: self._raw["fitness"])
     approximations = property(lambda self: self._raw["approximations"])
+    level = property(lambda self: self._raw["level"])
+    """Axis "sampling": the WVF level of ``env`` every setting uses."""
 
     @property
     def has_own_neat(self) -> bool:
@@ -361,6 +367,16 @@ class Params:
         exp = self.experiments[experiment]
         return exp.episodes if exp.has_own_neat else self.neat_episodes
 
+    def sampling_for(self, experiment: str, setting=None) -> str:
+        """How an experiment's NEAT runs sample their fitness episodes: the setting on the
+        sampling axis, else its own ``neat.sampling`` where given, else ``neat.sampling``."""
+        exp = self.experiments[experiment]
+        if exp.axis == "sampling":
+            return str(setting)
+        if exp.has_own_neat and "sampling" in self._raw["experiments"][experiment]["neat"]:
+            return self._raw["experiments"][experiment]["neat"]["sampling"]
+        return self.neat_sampling
+
     def sizes_for(self, experiment: str) -> tuple[int, int, int]:
         """(generations, population, episodes) of an experiment's NEAT runs."""
         exp = self.experiments[experiment]
@@ -487,19 +503,25 @@ def validate_params(p: dict) -> Params:
     for name, e in p["experiments"].items():
         k = f"experiments.{name}"
         check_keys(e, k, {"axis", "env", "compositions", "settings", "runs", "fitness",
-                          "approximations"}, {"neat", "pool"})
-        axis = check_choice(e["axis"], f"{k}.axis", ["optimality", "env"])
+                          "approximations"}, {"neat", "pool", "level"})
+        axis = check_choice(e["axis"], f"{k}.axis", list(AXES))
         env = check_choice(e["env"], f"{k}.env", sorted(envs) + ["boxman"])
+        if ("level" in e) != (axis == "sampling"):
+            fail(f"{k}.level", e.get("level"), "a WVF level of the env exactly when axis is "
+                 "'sampling'")
         comps = check_list(e["compositions"], f"{k}.compositions",
                            lambda v, kk: check_choice(v, kk, COMPOSITION_TYPES), unique=True)
         if env == "boxman":
             if axis != "optimality":
                 fail(f"{k}.axis", axis, "'optimality' for Boxman (DQN WVF levels)")
             levels, seeds = box["levels"], box["seeds"]
-        elif axis == "optimality":
+        elif axis in ("optimality", "sampling"):
             if env not in wvf:
                 raise ParamsError(f"{k}.env: {env!r} has no learned WVF sets (wvf.{env})")
             levels, seeds = wvf[env]["levels"], wvf[env]["seeds"]
+            if axis == "sampling":
+                check_choice(e["level"], f"{k}.level", levels)
+                levels = list(SAMPLING_MODES)
         else:
             levels, seeds = wvf["exact"], optimal_seeds
         settings = check_list(e["settings"], f"{k}.settings",
@@ -511,7 +533,7 @@ def validate_params(p: dict) -> Params:
         check_choice(e["fitness"], f"{k}.fitness", FITNESS_KINDS)
         check_bool(e["approximations"], f"{k}.approximations")
         if "neat" in e:
-            _check_sizes(e["neat"], f"{k}.neat")
+            _check_sizes(e["neat"], f"{k}.neat", sampling=axis != "sampling")
         if "pool" in e:
             if env != "boxman":
                 fail(f"{k}.pool", e["pool"], "only for the Boxman experiment")
@@ -572,12 +594,16 @@ def _protocol_study(ps: dict, envs: dict) -> None:
     check_int(ps["eval_every"], f"{k}.eval_every", 1)
 
 
-def _check_sizes(d, key: str) -> None:
+def _check_sizes(d, key: str, sampling: bool = False) -> None:
     """A run's own sizes {population, generations, episodes} (on the global NEAT
-    hyperparameters, which are checked with the ``neat`` section)."""
+    hyperparameters, which are checked with the ``neat`` section), and where ``sampling``
+    its own sampling mode if it names one."""
     if not isinstance(d, dict):
         fail(key, d, "a mapping with population, generations, episodes")
-    check_keys(d, key, {"population", "generations", "episodes"})
+    check_keys(d, key, {"population", "generations", "episodes"},
+               {"sampling"} if sampling else set())
+    if "sampling" in d:
+        check_choice(d["sampling"], f"{key}.sampling", SAMPLING_MODES)
     check_population(d["population"], f"{key}.population")
     check_int(d["generations"], f"{key}.generations", 1)
     check_int(d["episodes"], f"{key}.episodes", 1)

@@ -44,13 +44,18 @@ def _key(*parts) -> str:
 
 
 def setting_label(params: dict, experiment: str, setting: str, short: bool = False) -> str:
-    """How the paper names a setting: "60\\%", "15\\% slip", "the non-viable reward"
-    (``short``: "non-viable", for tables)."""
+    """How the paper names a setting: "60\\%", "15\\% slip", "exact sampling, NEAT 300
+    $\\times$ 150" (the sampling axis), "the non-viable reward" (``short``: "non-viable",
+    for tables)."""
     if experiment in ("transfer", "boxman_pool"):
         return percent(float(setting))
     exp = params["experiments"][experiment]
     if exp["axis"] == "optimality":
         return percent(float(setting))
+    if exp["axis"] == "sampling":
+        neat = exp.get("neat", params["neat"])
+        return (f"{tex_escape(setting)} sampling, NEAT {integer(neat['generations'])} "
+                rf"$\times$ {integer(neat['population'])}")
     env = params["envs"][setting]
     if env.get("slip", 0):
         return percent(env["slip"]) + " slip"
@@ -94,6 +99,8 @@ def stats_macros(m: Macros, params: dict, name: str, stats: pd.DataFrame,
     (setting, composition): the optimum where it was measured. ``stats`` has directions."""
     unit = {"slip": "slip level", "nonviable": "setting"}.get(name, "level")
     prep = "under" if name == "nonviable" else "at"
+    if name in params["experiments"] and params["experiments"][name]["axis"] == "sampling":
+        unit, prep = "sampling mode", "with"
     for row in stats.itertuples():
         k = _key(name, row.setting, row.composition, row.operator)
         m[k + "/mean"] = num(row.mean)
@@ -315,10 +322,21 @@ def _facts_shown(summary: dict) -> int:
     return sum(bool(f["holds"]) for f in summary["facts"].values())
 
 
+def _composes(summary: dict) -> bool:
+    return bool(summary["facts"]["b"]["holds"])
+
+
 def protocol_rank(protocol: list[dict]) -> list[tuple[int, dict]]:
-    """The study's pairs with the number of facts each shows, most first (ties in the
-    study's order)."""
-    return sorted(((_facts_shown(s), s) for s in protocol), key=lambda c: -c[0])
+    """The study's pairs with the number of facts each shows: those whose 100% sets compose
+    (fact b) first, then by the number, most first (ties in the study's order). The default
+    protocol is the first (docs/choices.md): without (b) "100%" is not an optimality level
+    on which the fixed operators are provably optimal."""
+    return sorted(((_facts_shown(s), s) for s in protocol),
+                  key=lambda c: (not _composes(c[1]), -c[0]))
+
+
+def _pairs(summaries) -> str:
+    return join_words([tex_escape(f"{s['learner']} / {s['definition']}") for s in summaries])
 
 
 def protocol_macros(m: Macros, params: dict, protocol: list[dict]) -> None:
@@ -326,10 +344,14 @@ def protocol_macros(m: Macros, params: dict, protocol: list[dict]) -> None:
     learner = wvf["learner"] if isinstance(wvf["learner"], str) else "a custom scheme"
     m["protocol/default"] = tex_escape(f"{learner} / {wvf['convergence']}")
     ranked = protocol_rank(protocol)
-    best = ranked[0][0]
-    m["protocol/best"] = join_words([tex_escape(f"{s['learner']} / {s['definition']}")
-                                     for count, s in ranked if count == best])
+    best, first = ranked[0][0], _composes(ranked[0][1])
+    m["protocol/best"] = _pairs([s for count, s in ranked
+                                 if count == best and _composes(s) == first])
     m["protocol/best/facts"] = str(best)
+    m["protocol/best/composes"] = "compose" if first else "do not compose"
+    most = max(count for count, _ in ranked)
+    m["protocol/most"] = _pairs([s for count, s in ranked if count == most])
+    m["protocol/most/facts"] = str(most)
     m["protocol/env"] = tex_escape(params["protocol_study"]["env"])
     m["protocol/seeds"] = str(len(params["protocol_study"]["seeds"]))
     m["protocol/budget"] = integer(params["protocol_study"]["max_episodes"])
@@ -387,7 +409,7 @@ def setup_macros(m: Macros, params: dict) -> None:
         "optimal can keep values far from optimal off those policies, which min and max "
         "then combine" if params["wvf"]["optimal_wvfs"] == "exact" else
         "are Q-learned to convergence as in the thesis: with this document's learner, to "
-        "100\\% of the env's $N$ (under slip read on returns), one set per run "
+        "100\\% of the env's $N$ (under slip, $N$ of policy convergence), one set per run "
         "(\\texttt{wvf.optimal\\_wvfs: learned}); value iteration stays the reference of "
         "the tests and of F5")
     fr9 = params["wvf"]["fr9"]

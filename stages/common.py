@@ -16,6 +16,7 @@ from pathlib import Path
 import yaml
 
 from neatcomp.config import Params, ParamsError, validate_params
+from neatcomp.hyper import SAMPLING_MODES
 from neatcomp.io import write_atomic
 from neatcomp.runfolder import RunFolderError
 from neatcomp.wvf.store import WVFFormatError
@@ -125,9 +126,14 @@ def write_json(path, obj) -> None:
 
 def parse_setting(params: Params, experiment: str, text: str):
     """A setting from the command line: a WVF level (a number) on the optimality axis, an
-    env key on the env axis. Whether it is one of the experiment's settings is for dvc.yaml
+    env key on the env axis, a sampling mode on the sampling axis. Whether it is one of the experiment's settings is for dvc.yaml
     to say: a stage reads only its own setting."""
-    if params.experiments[experiment].axis != "optimality":
+    axis = params.experiments[experiment].axis
+    if axis == "sampling" and text not in SAMPLING_MODES:
+        print(f"--setting: got {text!r}; allowed: a sampling mode, one of {list(SAMPLING_MODES)}",
+              file=sys.stderr)
+        raise SystemExit(2)
+    if axis != "optimality":
         return text
     try:
         return float(text)
@@ -139,6 +145,8 @@ def parse_setting(params: Params, experiment: str, text: str):
 
 def experiment_wvf_path(params: Params, experiment: str, setting, run: int) -> Path:
     exp = params.experiments[experiment]
+    if exp.axis == "sampling":  # every setting on the sets of the experiment's level
+        return paths.experiment_wvf("optimality", exp.env, exp.level, run)
     return paths.experiment_wvf(exp.axis, exp.env, setting, run)
 
 

@@ -124,12 +124,14 @@ def _matrix(axes: dict, body):
     return {"matrix": axes, **body}
 
 
-def _neat_params(params: dict, own: str | None) -> list[str]:
+def _neat_params(params: dict, own: str | None, sampling: bool = True) -> list[str]:
     """The ``neat`` keys a NEAT run reads: all of them, or, for a run with its own sizes
-    (the params key ``own``), the hyperparameters and sampling plus those sizes."""
+    (the params key ``own``), the hyperparameters plus those sizes, and ``neat.sampling``
+    where ``sampling`` (the run neither names its own nor has it from its setting)."""
     if own is None:
-        return ["neat"]
-    return ["neat.sampling"] + [f"neat.{k}" for k in neat_hyper_keys(params["neat"])] + [own]
+        return ["neat"] if sampling else [f"neat.{k}" for k in params["neat"] if k != "sampling"]
+    return ["neat.sampling"] * sampling + [f"neat.{k}" for k in neat_hyper_keys(params["neat"])] \
+        + [own]
 
 
 def stages(params: dict) -> dict:
@@ -259,23 +261,30 @@ def _experiment(params: dict, name: str, e: dict) -> dict:
     key = f"experiments.{name}"
     own = f"{key}.neat" if "neat" in e else None
     axis, env = e["axis"], e["env"]
+    # the sampling axis: every setting on the sets of one level; its setting is the sampling
+    own_sampling = axis == "sampling" or "sampling" in e.get("neat", {})
+    at, where = ("optimality", f"${{{key}.level}}") if axis == "sampling" else (axis, None)
+    located = [f"{key}.level"] if axis == "sampling" else []
     operator = _matrix(
         {"setting": f"${{{key}.settings}}", "composition": f"${{{key}.compositions}}",
          "run": f"${{{key}.runs}}"},
         _stage("operator", f"--experiment {name} --setting ${{item.setting}} "
                "--composition ${item.composition} --run ${item.run}",
-               deps=[paths.experiment_wvf(axis, env, "${item.setting}", "${item.run}")],
+               deps=[paths.experiment_wvf(at, env, where or "${item.setting}", "${item.run}")],
                params=[f"{key}.axis", f"{key}.env", f"{key}.fitness",
-                       "testing.validation_episodes"] + _neat_params(params, own),
+                       "testing.validation_episodes"] + located
+               + _neat_params(params, own, not own_sampling),
                outs=[paths.operator_dir(name, "${item.setting}", "${item.composition}",
                                         "${item.run}")]))
     reads = [f"{key}.{k}" for k in ("axis", "env", "compositions", "runs", "approximations")]
-    reads.append("testing.episodes")
+    reads += ["testing.episodes"] + located
     if e["approximations"]:  # alphas are chosen by the NEAT training fitness
-        reads += [f"{key}.fitness", "neat.sampling", f"{own}.episodes" if own else "neat.episodes"]
+        sampling = [] if axis == "sampling" else [f"{own}.sampling"] if own_sampling else \
+            ["neat.sampling"]
+        reads += [f"{key}.fitness", *sampling, f"{own}.episodes" if own else "neat.episodes"]
     test = _foreach(f"${{{key}.settings}}", _stage(
         "test", f"--experiment {name} --setting ${{item}}",
-        deps=[paths.experiment_wvfs(axis, env, "${item}"),
+        deps=[paths.experiment_wvfs(at, env, where or "${item}"),
               paths.operator_setting_dir(name, "${item}")],
         params=reads, outs=[paths.test_dir(name, "${item}")]))
     return {f"operator_{name}": operator, f"test_{name}": test}

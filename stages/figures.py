@@ -80,10 +80,41 @@ def draw_along_optimality(params, fig):
     name = fig.tables[0].name
     tidy, stats = _table(name)
     exp = params.experiments[name]
-    return F.along_axis(tidy, stats, "mean_return", _levels(exp),
-                        "WVF optimality (% of convergence episodes N)",
-                        f"{exp.compositions[0].upper()} in 9x9 Four Rooms, "
-                        f"{len(exp.runs)} runs, 95% CI")
+    levels, title = _levels(exp), (f"{exp.compositions[0].upper()} in 9x9 Four Rooms, "
+                                   f"{len(exp.runs)} runs, 95% CI")
+    for extra in fig.tables[1:]:  # F4's ceiling: its learned operator as a series of its own
+        more, more_stats = _table(extra.name)
+        ceiling = params.experiments[extra.name]
+        generations, population, _ = params.sizes_for(extra.name)
+        tidy = pd.concat([tidy, more[more.operator == "learned"].assign(
+            operator="learned_exact")], ignore_index=True)
+        stats = pd.concat([stats, more_stats[more_stats.operator == "learned"].assign(
+            operator="learned_exact")], ignore_index=True)
+        levels = {**levels, **_levels(ceiling)}
+        title += (f";\nexact sampling: NEAT {generations} x {population}, "
+                  f"{len(ceiling.runs)} runs")
+    return F.along_axis(tidy, stats, "mean_return", levels,
+                        "WVF optimality (% of convergence episodes N)", title)
+
+
+def draw_F15(params, fig):
+    rows = []
+    for t in fig.tables:
+        _, stats = _table(t.name)
+        generations, population, _ = params.sizes_for(t.name)
+        exp = params.experiments[t.name]
+        learned = stats[(stats.operator == "learned") & (stats.composition == "and")]
+        rows.append(learned.assign(sampling=learned["setting"], generations=generations,
+                                   population=population, runs=len(exp.runs),
+                                   level=float(exp.level)))
+    data = pd.concat(rows, ignore_index=True)
+    levels = sorted(set(data["level"]))
+    return F.budget_curve(data, f"Learned AND minus min at {_percent_list(levels)} WVFs "
+                          "(9x9) against the NEAT budget, paired 95% CI")
+
+
+def _percent_list(levels) -> str:
+    return ", ".join(f"{round(100 * v)}%" for v in levels)
 
 
 def draw_F9(params, fig):

@@ -20,7 +20,8 @@ def learn(params, experiment: str, setting, composition: str, run_id: int) -> di
             "env": wvf.meta.get("env")}
     return learn_operator(wvf, model, composition, neat_params, run_id,
                           operator_dir(experiment, setting, composition, run_id),
-                          episodes=episodes, fitness=exp.fitness, sampling=params.neat_sampling,
+                          episodes=episodes, fitness=exp.fitness,
+                          sampling=params.sampling_for(experiment, setting),
                           n_jobs=params.n_jobs,
                           validation_episodes=params.testing.validation_episodes, meta=meta)
 

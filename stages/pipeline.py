@@ -60,6 +60,9 @@ def _exp_params(name: str, *keys: str) -> tuple[str, ...]:
     return tuple(f"experiments.{name}.{k}" for k in keys)
 
 
+BUDGETS = ("small", "medium", "large")
+"""F15's experiments, ``budget_SIZE``, in order of budget."""
+
 FIGURES = (
     Figure("F1", "Fig 4.2", "Q-learning episodes vs mean return, one base task, 9x9", "F1",
            inputs=(paths.convergence_path("fr9"),)),
@@ -70,9 +73,14 @@ FIGURES = (
     Figure("F3", "Fig 4.4", "learned AND vs min over (q1, q2), with the symbolic fit", "F3",
            inputs=(paths.fitness_curve_dir(), paths.symbolic_json()),
            params=("wvf.optimal_wvfs",)),
-    Figure("F4", "Fig 4.5", "AND vs optimality", "along_optimality",
-           (Table("and_optimality", "AND against WVF optimality (9x9)"),),
-           params=_exp_params("and_optimality", "settings", "compositions", "runs"),
+    Figure("F4", "Fig 4.5", "AND vs optimality, with the exact-sampling ceiling (ours)",
+           "along_optimality",
+           (Table("and_optimality", "AND against WVF optimality (9x9)"),
+            Table("and_ceiling", "AND against WVF optimality, NEAT with exact sampling: the "
+                  "noise-free ceiling (9x9)")),
+           params=_exp_params("and_optimality", "settings", "compositions", "runs")
+           + _exp_params("and_ceiling", "settings", "runs", "neat.population",
+                         "neat.generations"),
            headline=Headline("and", "learned", "0.6")),
     Figure("F5", "Fig 4.6", "policies for (G1 OR G2) AND (G2 OR G4) at 60%", "F5",
            inputs=(paths.RESULTS / "operators" / "{policy_experiment}",
@@ -118,6 +126,13 @@ FIGURES = (
            "(learner, N definition)", "F14", inputs=(paths.protocol_dir(),),
            params=("protocol_study.env", "protocol_study.learners", "protocol_study.definitions",
                    "protocol_study.seeds")),
+    Figure("F15", "ours", "learned AND minus min at one WVF level against the NEAT budget, "
+           "per sampling mode", "F15",
+           tuple(Table(f"budget_{size}", f"NEAT budget curve, {size} budget: AND at one WVF "
+                       "level by sampling mode (9x9)") for size in BUDGETS),
+           params=tuple(k for size in BUDGETS for k in _exp_params(
+               f"budget_{size}", "level", "settings", "runs", "neat.population",
+               "neat.generations"))),
 )
 FIGURE_IDS = tuple(f.id for f in FIGURES)
 TABLES = tuple({t.name: (t, f.id) for f in reversed(FIGURES) for t in f.tables}[name]
@@ -188,6 +203,8 @@ CLAIMS = (
           "Non-viable reward: learned NOT succeeds more often than the fixed negation"),
     Claim("C4.9c", "4.9", "nonviable", "and", "boltzmann", None, "better",
           "Non-viable reward: the AND approximation beats min (Boltzmann)"),
+    Claim("C4.6i", "4.6", "and_ceiling", "and", "learned", None, "better",
+          "(ours) With exact sampling, learned AND beats min at 45-90% optimality"),
     Claim("C5.3a", "5.3", "boxman", "and", "learned", None, "better",
           "Boxman at 50%: learned AND beats min"),
     Claim("C5.3b", "5.3", "boxman", "or", "learned", None, "better",

@@ -31,7 +31,8 @@ def run(params, experiment: str, setting, run_id: int) -> pd.DataFrame:
         alphas = {}
         if exp.approximations and comp in ("and", "or"):
             problem = OperatorProblem(model, wvf.q, comps, wvf.bounds, comp,
-                                      fitness=exp.fitness, sampling=params.neat_sampling,
+                                      fitness=exp.fitness,
+                                      sampling=params.sampling_for(experiment, setting),
                                       episodes=params.episodes_for(experiment), seed=run_id)
             for name in APPROXIMATIONS:
                 alphas[name], _ = select_alpha(problem, name)

@@ -4,6 +4,7 @@ import numpy as np
 import pytest
 
 from neatcomp.cli import main
+from neatcomp.wvf.store import load_with_model
 
 
 def run(capsys, *argv):
@@ -39,6 +40,26 @@ def test_train_measures_n(tmp_path, capsys):
     meta = WVFSet.load(out).meta
     assert meta["episodes"] == meta["convergence_episodes"] > 100
     assert np.allclose(meta["quality"]["quality"][:6], 1.0, atol=0.05)
+
+
+def test_default_protocol_composes_at_100_percent(tmp_path, capsys):
+    """Issue 16: with the default protocol a 100% set composes (fixed AND, OR and NOT
+    optimal against value iteration) on at least 95% of (composition, start) pairs, and the
+    command line's default is the pipeline's."""
+    import yaml
+
+    from neatcomp.wvf.defaults import DEFAULT_CONVERGENCE, DEFAULT_LEARNER
+    from neatcomp.wvf.protocol import fixed_composition_optimal
+
+    base = yaml.safe_load(open("conf/base.yaml"))["wvf"]
+    assert (base["learner"], base["convergence"]) == (DEFAULT_LEARNER, DEFAULT_CONVERGENCE)
+    out = tmp_path / "w.npz"
+    code, _, _ = run(capsys, "train-wvf", "--layout", "9x9", "--optimality", "1.0",
+                     "--seed", "0", "--out", str(out))
+    assert code == 0
+    wvf, model = load_with_model(out)
+    assert wvf.meta["episodes"] == wvf.meta["convergence_episodes"]
+    assert fixed_composition_optimal(model, wvf.q, wvf.desired, 1e-6) >= 0.95
 
 
 @pytest.mark.parametrize("argv,needle", [

@@ -6,6 +6,13 @@ neat: {population: 300, generations: 3000}
 experiments:
   boxman:
     neat: {generations: 800}
+  # F15 at the paper's scale: the curve moves up to the thesis' budget (3000 x 300)
+  budget_small:
+    neat: {population: 150, generations: 300}
+  budget_medium:
+    neat: {population: 150, generations: 1000}
+  budget_large:
+    neat: {population: 300, generations: 3000}
 fitness_curve: {generations: 1500}
 boxman:
   # Multi-head layout (base.yaml): measured to converge in 22k shared steps where one network

@@ -5,14 +5,14 @@ profile_name: smoke
 convergence:
   max_episodes: {fr9: 2000, fr13: 4000, fr9_slip05: 4000, fr9_slip25: 4000, fr9_nonviable: 2000}
 wvf:
-  # the reference learner reaches N in a fraction of today's episodes (9x9: 400 vs 2350,
-  # 13x13: 2000 vs 11500), which keeps the Q-learning stages short; every path is the same
-  learner: reference
+  # policy N (reference learner, the default's) is a fraction of the default's composition N
+  # (9x9: 400 vs 1500; 13x13: 2000), which keeps the Q-learning stages short; the protocol
+  # study runs every definition, so every path is still taken
+  convergence: policy
   fr9: {levels: [0.3, 1.0], seeds: [0, 1]}
   fr13: {seeds: [0, 1]}
   exact: [fr9, fr9_slip05, fr9_slip25, fr9_nonviable]
-  # converged Q-learned sets where the thesis says "optimal" (reference: 9x9 slip 25% N 3050)
-  optimal_wvfs: learned
+  # (the default's learned optimal sets; 9x9 slip 25% N 3050)
   optimal_seeds: [0, 1]
 # today's learner reaches only its policy N within this budget (the others: not reached)
 protocol_study: {levels: [0.15, 0.6, 1.0], seeds: [0, 1], max_episodes: 3000}
@@ -25,6 +25,13 @@ experiments:
   large: {runs: [0, 1]}
   slip: {settings: [fr9_slip05, fr9_slip25], runs: [0, 1]}
   nonviable: {runs: [0, 1]}
+  and_ceiling: {settings: [0.3], runs: [0, 1], neat: {population: 10, generations: 3, episodes: 10}}
+  budget_small: {level: 0.3, settings: [independent, exact], runs: [0, 1],
+                 neat: {population: 10, generations: 2, episodes: 10}}
+  budget_medium: {level: 0.3, settings: [shared], runs: [0, 1],
+                  neat: {population: 10, generations: 3, episodes: 10}}
+  budget_large: {level: 0.3, settings: [exact], runs: [0, 1],
+                 neat: {population: 10, generations: 4, episodes: 10}}
   boxman:
     runs: [0, 1]
     neat: {population: 10, generations: 3, episodes: 5}

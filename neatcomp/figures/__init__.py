@@ -16,9 +16,10 @@ import pandas as pd  # noqa: E402
 
 from neatcomp.stats import mean_ci  # noqa: E402
 
-OPERATOR_ORDER = ["fixed", "learned", "fixed_pool", "learned_pool", "boltzmann", "logsumexp",
-                  "mellowmax"]
+OPERATOR_ORDER = ["fixed", "learned", "learned_exact", "fixed_pool", "learned_pool", "boltzmann",
+                  "logsumexp", "mellowmax"]
 OPERATOR_LABEL = {"fixed": "fixed (Boolean algebra)", "learned": "learned (NEAT)",
+                  "learned_exact": "learned, exact sampling (ours)",
                   "fixed_pool": "fixed, on the pooled runs",
                   "learned_pool": "learned, pooled over runs",
                   "boltzmann": "Boltzmann", "logsumexp": "LogSumExp", "mellowmax": "MellowMax"}
@@ -26,7 +27,8 @@ COLOURS = {"fixed": "#d62728", "learned": "#1f77b4", "boltzmann": "#2ca02c",
            "logsumexp": "#9467bd", "mellowmax": "#ff7f0e", "optimal": "black",
            "zero_shot": "#8c564b", "zero_shot_scaled": "#bcbd22", "boxman": "#1f77b4",
            "finetune": "#17becf", "learned_pool": "#aec7e8",
-           "fixed_pool": "#ff9896"}
+           "fixed_pool": "#ff9896", "learned_exact": "#e377c2"}
+SAMPLING_COLOURS = {"independent": "#1f77b4", "shared": "#ff7f0e", "exact": "#e377c2"}
 SOURCE_ORDER = ["zero_shot", "zero_shot_scaled", "boxman", "finetune", "fixed"]
 SOURCE_LABEL = {"zero_shot": "Four Rooms,\nzero-shot", "zero_shot_scaled":
                 "Four Rooms, zero-shot,\nrescaled (ours)", "boxman": "learned in\nBoxman",
@@ -89,6 +91,40 @@ def along_axis(tidy: pd.DataFrame, stats: pd.DataFrame | None, metric: str, x_va
     ax.grid(alpha=0.3)
     fig.tight_layout()
     return fig, summ
+
+
+def budget_curve(stats: pd.DataFrame, title: str):
+    """F15: learned minus fixed (paired bootstrap 95% CI over runs) against the NEAT budget,
+    generations x population on a log axis, one line per sampling mode; zero dashed.
+    ``stats`` has the statistics table's ``diff``, ``diff_ci_lo``, ``diff_ci_hi`` with
+    ``sampling``, ``generations``, ``population`` and ``runs``."""
+    data = stats.assign(evaluations=stats["generations"] * stats["population"])
+    data = data.sort_values("evaluations", kind="stable")
+    fig, ax = plt.subplots(figsize=(6.4, 4.0))
+    modes = [m for m in SAMPLING_COLOURS if m in set(data["sampling"])]
+    for k, mode in enumerate(modes):
+        d = data[data.sampling == mode]
+        x = d["evaluations"] * 1.04 ** (k - (len(modes) - 1) / 2)  # a small dodge
+        ax.errorbar(x, d["diff"], yerr=[d["diff"] - d["diff_ci_lo"], d["diff_ci_hi"] - d["diff"]],
+                    fmt="o-", ms=4, capsize=3, lw=1.2, color=SAMPLING_COLOURS[mode],
+                    label=f"{mode} sampling")
+    ax.axhline(0.0, color="black", ls="--", lw=1, label="min (fixed AND)")
+    ticks = data.drop_duplicates("evaluations")
+    ax.set_xscale("log")
+    ax.set_xticks(ticks["evaluations"])
+    ax.set_xticklabels([f"{g} x {p}" for g, p in zip(ticks["generations"], ticks["population"],
+                                                     strict=True)])
+    ax.minorticks_off()
+    ax.set_xlabel("NEAT budget (generations x population)")
+    ax.set_ylabel("learned AND minus min (mean return)")
+    ax.set_title(title, fontsize=10)
+    ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=4,
+              frameon=False)
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    return fig, data[["sampling", "generations", "population", "evaluations", "level", "runs",
+                      "diff", "diff_ci_lo", "diff_ci_hi", "mean", "mean_fixed", "p",
+                      "marker"]].reset_index(drop=True)
 
 
 def grouped_bars(tidy: pd.DataFrame, stats: pd.DataFrame | None, metric: str, title: str,

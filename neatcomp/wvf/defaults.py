@@ -62,6 +62,10 @@ and NOT are optimal over every composition and start; ``values``, after which th
 |Q - Q*| over every task, bounds included, is below a tolerance. Each must hold to the end
 of the budget. Optimality is within the return tolerance of the dynamics."""
 
+DEFAULT_LEARNER, DEFAULT_CONVERGENCE = "reference", "composition"
+"""The default WVF protocol (``wvf.learner``, ``wvf.convergence`` in conf/base.yaml, and the
+command line's): chosen by the protocol study, F14 (docs/choices.md)."""
+
 VALUE_TOLERANCE = 0.01
 """The ``values`` definition's default bound on |Q - Q*| (in reward units)."""
 

@@ -176,10 +176,14 @@ def exact_set(env) -> WVFSet:
 
 
 def definition_under(definition: str, slip: float) -> str:
-    """The N definition a converged set uses: ``definition``, but under slip ``values``
-    is read on returns (``composition``): a decaying-rate learner's values approach Q*
-    too slowly under noise for a bound on |Q - Q*| to be reached in a usable budget."""
-    return "composition" if definition == "values" and slip > 0 else definition
+    """The N definition a converged set uses: ``definition`` without slip; under slip,
+    ``policy`` (the base tasks' greedy policies within the return tolerance, and staying
+    there). Under noise neither of the others lasts in a usable budget: a decaying-rate
+    learner's values approach Q* too slowly for a bound on |Q - Q*|, and the set's fixed
+    operators keep leaving and re-entering the tolerance on a pair or two (reference
+    learner, composition: slip 15% never lasting within 40,000 episodes, 0.9992 of the pairs
+    at the end; slip 25% from 38,000)."""
+    return "policy" if slip > 0 else definition
 
 
 def converged_sets(env, seeds, learner, definition: str, max_episodes: int, eval_every: int,

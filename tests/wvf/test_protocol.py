@@ -190,7 +190,9 @@ def test_converged_sets_are_trained_to_n_one_per_seed(fr9):
     assert conv.n == -1 and sets == []
 
 
-def test_under_slip_values_are_read_on_returns():
-    assert definition_under("values", 0.1) == "composition"
+def test_under_slip_converged_sets_count_policy_convergence():
+    assert definition_under("values", 0.1) == "policy"
+    assert definition_under("composition", 0.05) == "policy"
     assert definition_under("values", 0.0) == "values"
+    assert definition_under("composition", 0.0) == "composition"
     assert definition_under("policy", 0.25) == "policy"

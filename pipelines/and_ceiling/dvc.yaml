@@ -1,0 +1,137 @@
+# written by `python -m stages.dvcgen`, like ../../dvc.yaml; edit what it is written from, not this file.
+vars:
+- ../../params.yaml
+stages:
+  operator_and_ceiling:
+    wdir: ../..
+    matrix:
+      setting: ${experiments.and_ceiling.settings}
+      composition: ${experiments.and_ceiling.compositions}
+      run: ${experiments.and_ceiling.runs}
+    cmd: exec python -m stages.timed operator_and_ceiling@${item.setting}-${item.composition}-${item.run}
+      stages.operator --experiment and_ceiling --setting ${item.setting} --composition ${item.composition}
+      --run ${item.run}
+    deps:
+    - neatcomp/__init__.py
+    - neatcomp/config.py
+    - neatcomp/envs/__init__.py
+    - neatcomp/envs/boxman.py
+    - neatcomp/envs/fourrooms.py
+    - neatcomp/envs/grid.py
+    - neatcomp/evaluate.py
+    - neatcomp/evolve.py
+    - neatcomp/fitness.py
+    - neatcomp/hyper.py
+    - neatcomp/io.py
+    - neatcomp/mdp.py
+    - neatcomp/neat_classes.py
+    - neatcomp/operators/__init__.py
+    - neatcomp/operators/_libm.c
+    - neatcomp/operators/approx.py
+    - neatcomp/operators/fixed.py
+    - neatcomp/operators/genome.py
+    - neatcomp/operators/registry.py
+    - neatcomp/provenance.py
+    - neatcomp/reporters.py
+    - neatcomp/runfolder.py
+    - neatcomp/tasks.py
+    - neatcomp/wvf/__init__.py
+    - neatcomp/wvf/defaults.py
+    - neatcomp/wvf/store.py
+    - neatcomp/wvf/tabular.py
+    - stages/__init__.py
+    - stages/common.py
+    - stages/operator.py
+    - stages/paths.py
+    - stages/shape.py
+    - results/wvf/fr9/p${item.setting}/s${item.run}.npz
+    params:
+    - experiments.and_ceiling.axis
+    - experiments.and_ceiling.env
+    - experiments.and_ceiling.fitness
+    - testing.validation_episodes
+    - neat.activations
+    - neat.activation_default
+    - neat.activation_mutate_rate
+    - neat.aggregations
+    - neat.aggregation_mutate_rate
+    - neat.initial_connection
+    - neat.num_hidden
+    - neat.conn_add_prob
+    - neat.conn_delete_prob
+    - neat.node_add_prob
+    - neat.node_delete_prob
+    - neat.bias_init_stdev
+    - neat.bias_mutate_rate
+    - neat.bias_mutate_power
+    - neat.bias_replace_rate
+    - neat.response_mutate_rate
+    - neat.response_mutate_power
+    - neat.weight_init_stdev
+    - neat.weight_mutate_rate
+    - neat.weight_mutate_power
+    - neat.weight_replace_rate
+    - neat.value_limit
+    - neat.enabled_mutate_rate
+    - neat.compatibility_threshold
+    - neat.compatibility_disjoint_coefficient
+    - neat.compatibility_weight_coefficient
+    - neat.max_stagnation
+    - neat.species_elitism
+    - neat.elitism
+    - neat.survival_threshold
+    - neat.min_species_size
+    - neat.prune_dead_nodes
+    - experiments.and_ceiling.neat
+    outs:
+    - results/operators/and_ceiling/${item.setting}/${item.composition}/run${item.run}
+    - results/timings/operator_and_ceiling@${item.setting}-${item.composition}-${item.run}.json
+  test_and_ceiling:
+    foreach: ${experiments.and_ceiling.settings}
+    do:
+      wdir: ../..
+      cmd: exec python -m stages.timed test_and_ceiling@${item} stages.test --experiment and_ceiling --setting
+        ${item}
+      deps:
+      - neatcomp/__init__.py
+      - neatcomp/config.py
+      - neatcomp/envs/__init__.py
+      - neatcomp/envs/boxman.py
+      - neatcomp/envs/fourrooms.py
+      - neatcomp/envs/grid.py
+      - neatcomp/evaluate.py
+      - neatcomp/fitness.py
+      - neatcomp/hyper.py
+      - neatcomp/io.py
+      - neatcomp/mdp.py
+      - neatcomp/neat_classes.py
+      - neatcomp/operators/__init__.py
+      - neatcomp/operators/_libm.c
+      - neatcomp/operators/approx.py
+      - neatcomp/operators/fixed.py
+      - neatcomp/operators/genome.py
+      - neatcomp/operators/registry.py
+      - neatcomp/provenance.py
+      - neatcomp/runfolder.py
+      - neatcomp/tasks.py
+      - neatcomp/wvf/__init__.py
+      - neatcomp/wvf/defaults.py
+      - neatcomp/wvf/store.py
+      - neatcomp/wvf/tabular.py
+      - stages/__init__.py
+      - stages/common.py
+      - stages/paths.py
+      - stages/shape.py
+      - stages/test.py
+      - results/wvf/fr9/p${item}
+      - results/operators/and_ceiling/${item}
+      params:
+      - experiments.and_ceiling.axis
+      - experiments.and_ceiling.env
+      - experiments.and_ceiling.compositions
+      - experiments.and_ceiling.runs
+      - experiments.and_ceiling.approximations
+      - testing.episodes
+      outs:
+      - results/tests/and_ceiling/${item}
+      - results/timings/test_and_ceiling@${item}.json
