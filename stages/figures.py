@@ -110,7 +110,13 @@ def draw_F15(params, fig):
     data = pd.concat(rows, ignore_index=True)
     levels = sorted(set(data["level"]))
     return F.budget_curve(data, f"Learned AND minus min at {_percent_list(levels)} WVFs "
-                          "(9x9) against the NEAT budget, paired 95% CI")
+                          "(9x9) by NEAT budget,\n"
+                          f"{_runs(data)} runs per point, paired 95% CI")
+
+
+def _runs(data) -> str:
+    runs = sorted(set(data["runs"]))
+    return str(runs[0]) if len(runs) == 1 else f"{runs[0]}-{runs[-1]}"
 
 
 def _percent_list(levels) -> str:

@@ -78,7 +78,22 @@ def test_smoke_profile_builds_every_figure_and_table(smoke_repo):
             assert path.exists() and path.stat().st_size > 5000, path
         data = pd.read_csv(smoke_repo / "figures" / f"{fid}.csv")
         assert len(data) > 1, fid
-    assert len(FIGURE_IDS) == 14
+    assert len(FIGURE_IDS) == 15
+    params = yaml.safe_load((smoke_repo / "params.yaml").read_text())
+    # F4's ceiling is its own labelled series at its own levels; F15 has a point per
+    # (budget, sampling mode) with the budget from that experiment's own sizes
+    f4 = pd.read_csv(smoke_repo / "figures" / "F4.csv", dtype={"setting": str})
+    ceiling = params["experiments"]["and_ceiling"]
+    assert set(f4[f4.operator == "learned_exact"].setting) == {str(x) for x in ceiling["settings"]}
+    f15 = pd.read_csv(smoke_repo / "figures" / "F15.csv")
+    want = {(m, e["neat"]["generations"], e["neat"]["population"])
+            for name, e in params["experiments"].items() if e["axis"] == "sampling"
+            for m in e["settings"]}
+    assert set(zip(f15.sampling, f15.generations, f15.population, strict=True)) == want
+    assert (f15.diff_ci_lo <= f15["diff"]).all() and (f15["diff"] <= f15.diff_ci_hi).all()
+    run = json.loads((smoke_repo / "results" / "operators" / "budget_small" / "exact" / "and" /
+                      "run0" / "run.json").read_text())
+    assert run["sampling"] == "exact" and run["neat"]["generations"] == 2
     study = yaml.safe_load((smoke_repo / "params.yaml").read_text())["protocol_study"]
     drawn = pd.read_csv(smoke_repo / "figures" / "F14.csv")
     for learner in study["learners"]:
