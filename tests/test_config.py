@@ -132,6 +132,34 @@ def test_a_learner_mapping_is_a_valid_param():
 
 
 @pytest.mark.parametrize("change,needle", [
+    (lambda e: e["budget_small"].pop("level"), r"experiments.budget_small.level: got None"),
+    (lambda e: e["budget_small"].update(level=0.45),
+     r"experiments.budget_small.level: got 0.45; allowed: one of \[0.3, 1.0\]"),
+    (lambda e: e["budget_small"].update(settings=["exact", "noisy"]),
+     r"experiments.budget_small.settings\[1\]: got 'noisy'"),
+    (lambda e: e["budget_small"]["neat"].update(sampling="exact"),
+     r"experiments.budget_small.neat: unknown keys \['sampling'\]"),
+    (lambda e: e["and_ceiling"]["neat"].update(sampling="all"),
+     r"experiments.and_ceiling.neat.sampling: got 'all'"),
+    (lambda e: e["and_ceiling"].update(level=0.3), r"experiments.and_ceiling.level: got 0.3"),
+])
+def test_bad_ceiling_or_budget_params_name_the_key(change, needle):
+    p = _profile("smoke")
+    change(p["experiments"])
+    with pytest.raises(ParamsError, match=needle):
+        validate_params(p)
+
+
+def test_an_experiment_samples_as_its_own_neat_or_its_setting_says():
+    params = validate_params(_profile("default"))
+    assert params.sampling_for("and_optimality") == params.neat_sampling == "independent"
+    assert params.sampling_for("and_ceiling") == "exact"
+    assert [params.sampling_for("budget_large", s) for s in ("independent", "exact")] == [
+        "independent", "exact"]
+    assert params.sizes_for("budget_medium") == (300, 150, 25)
+
+
+@pytest.mark.parametrize("change,needle", [
     (lambda s: s.update(learners=["today", "fast"]), r"protocol_study.learners\[1\]: got 'fast'"),
     (lambda s: s.update(definitions=["returns"]), r"protocol_study.definitions\[0\]"),
     (lambda s: s.update(levels=[0.5, 0.9]), "protocol_study.levels: .*include 1.0"),
