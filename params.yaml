@@ -130,7 +130,7 @@ experiments:
     runs: [0, 1, 2, 3, 4]
     fitness: return
     approximations: false
-    neat: {population: 150, generations: 1000, episodes: 25, sampling: exact}
+    neat: {population: 150, generations: 300, episodes: 25, sampling: exact}
   budget_small:
     axis: sampling
     env: fr9

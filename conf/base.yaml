@@ -149,7 +149,9 @@ experiments:
     fitness: success
     approximations: true
   # F4's noise-free ceiling (ours, issue 16): learned AND with exact sampling (every
-  # composition and start, no sampled episodes) at a budget that fits this profile.
+  # composition and start, no sampled episodes) at a budget that fits this profile. With
+  # this protocol min is optimal here and the best genome equals it by generation 1
+  # (measured at 1000 x 150: 331 s a run at 90%), so 300 generations answer the question.
   and_ceiling:
     axis: optimality
     env: fr9
@@ -158,7 +160,7 @@ experiments:
     runs: [0, 1, 2, 3, 4]
     fitness: return
     approximations: false
-    neat: {population: 150, generations: 1000, episodes: 25, sampling: exact}
+    neat: {population: 150, generations: 300, episodes: 25, sampling: exact}
   # F15's NEAT budget curve (ours): learned AND minus min at one WVF level, one experiment
   # per budget, each with every sampling mode as its settings.
   budget_small:
