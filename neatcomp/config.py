@@ -38,9 +38,9 @@ from neatcomp.wvf.defaults import (
 NEAT_SIZES = ("population", "generations")
 """NEAT params an experiment or transfer run may set for itself (with ``episodes``)."""
 NEAT_RUN_KEYS = ("episodes", "sampling")
+"""Keys of the ``neat`` section that are not neat-python hyperparameters."""
 AXES = ("optimality", "env", "sampling")
 """What an experiment's settings are: WVF levels, env configs, or NEAT sampling modes."""
-"""Keys of the ``neat`` section that are not neat-python hyperparameters."""
 
 
 def neat_hyper_keys(neat: Mapping) -> list[str]:

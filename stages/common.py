@@ -126,8 +126,8 @@ def write_json(path, obj) -> None:
 
 def parse_setting(params: Params, experiment: str, text: str):
     """A setting from the command line: a WVF level (a number) on the optimality axis, an
-    env key on the env axis, a sampling mode on the sampling axis. Whether it is one of the experiment's settings is for dvc.yaml
-    to say: a stage reads only its own setting."""
+    env key on the env axis, a sampling mode on the sampling axis. Whether it is one of the
+    experiment's settings is for dvc.yaml to say: a stage reads only its own setting."""
     axis = params.experiments[experiment].axis
     if axis == "sampling" and text not in SAMPLING_MODES:
         print(f"--setting: got {text!r}; allowed: a sampling mode, one of {list(SAMPLING_MODES)}",

@@ -14,7 +14,8 @@ SHAPE_TAG = "# shape: "
 
 def shape(params: dict) -> dict:
     """What dvc.yaml is generated from: the experiments with their axis, env, own NEAT
-    sizes (and sampling) and approximations; the learned WVF grids; the NEAT keys; F5's experiment."""
+    sizes (and sampling) and approximations; the learned WVF grids; the NEAT keys; F5's
+    experiment."""
     return {
         "experiments": {name: {"axis": e["axis"], "env": e["env"], "own_neat": "neat" in e,
                                "own_sampling": "sampling" in e.get("neat", {}),
