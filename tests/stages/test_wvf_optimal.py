@@ -16,11 +16,11 @@ from stages.compose import compose
 ROOT = Path(__file__).resolve().parents[2]
 
 
-def _stage(tmp_path, **wvf):
+def _stage(tmp_path, env="fr9_nonviable", **wvf):
     params = compose(["profile=smoke"], ROOT / "conf")
     params["wvf"].update(wvf)
     (tmp_path / "params.yaml").write_text(yaml.safe_dump(params))
-    return subprocess.run([sys.executable, "-m", "stages.wvf_optimal", "--env", "fr9_nonviable"],
+    return subprocess.run([sys.executable, "-m", "stages.wvf_optimal", "--env", env],
                           cwd=tmp_path, env={"PYTHONPATH": str(ROOT), "PATH": "/usr/bin:/bin"},
                           capture_output=True, text=True), params
 
@@ -54,3 +54,14 @@ def test_a_budget_that_does_not_reach_n_fails_naming_it_and_writes_nothing(tmp_p
     assert proc.returncode != 0
     assert "convergence.max_episodes.fr9_nonviable" in proc.stderr
     assert not (tmp_path / "results").exists()
+
+
+def test_under_slip_the_sets_are_trained_to_policy_n(tmp_path):
+    # composition does not last under noise (docs/choices.md): the record says what N counted
+    proc, _ = _stage(tmp_path, env="fr9_slip05", optimal_wvfs="learned", learner="reference",
+                     convergence="composition")
+    assert proc.returncode == 0, proc.stderr
+    out = tmp_path / "results" / "wvf_optimal" / "fr9_slip05"
+    conv = json.loads((out / "convergence.json").read_text())
+    assert conv["definition"] == "policy" and conv["n"] > 0 and conv["env"]["slip"] == 0.05
+    assert WVFSet.load(out / "s1.npz").meta["episodes"] == conv["n"]
