@@ -415,6 +415,7 @@ stages:
     - experiments.and_ceiling.runs
     - experiments.and_ceiling.neat.population
     - experiments.and_ceiling.neat.generations
+    - experiments.and_ceiling.neat.episodes
     outs:
     - figures/F4.pdf
     - figures/F4.png
@@ -922,16 +923,19 @@ stages:
     - experiments.budget_small.runs
     - experiments.budget_small.neat.population
     - experiments.budget_small.neat.generations
+    - experiments.budget_small.neat.episodes
     - experiments.budget_medium.level
     - experiments.budget_medium.settings
     - experiments.budget_medium.runs
     - experiments.budget_medium.neat.population
     - experiments.budget_medium.neat.generations
+    - experiments.budget_medium.neat.episodes
     - experiments.budget_large.level
     - experiments.budget_large.settings
     - experiments.budget_large.runs
     - experiments.budget_large.neat.population
     - experiments.budget_large.neat.generations
+    - experiments.budget_large.neat.episodes
     outs:
     - figures/F15.pdf
     - figures/F15.png

@@ -80,7 +80,7 @@ FIGURES = (
                   "noise-free ceiling (9x9)")),
            params=_exp_params("and_optimality", "settings", "compositions", "runs")
            + _exp_params("and_ceiling", "settings", "runs", "neat.population",
-                         "neat.generations"),
+                         "neat.generations", "neat.episodes"),
            headline=Headline("and", "learned", "0.6")),
     Figure("F5", "Fig 4.6", "policies for (G1 OR G2) AND (G2 OR G4) at 60%", "F5",
            inputs=(paths.RESULTS / "operators" / "{policy_experiment}",
@@ -132,7 +132,7 @@ FIGURES = (
                        "level by sampling mode (9x9)") for size in BUDGETS),
            params=tuple(k for size in BUDGETS for k in _exp_params(
                f"budget_{size}", "level", "settings", "runs", "neat.population",
-               "neat.generations"))),
+               "neat.generations", "neat.episodes"))),
 )
 FIGURE_IDS = tuple(f.id for f in FIGURES)
 TABLES = tuple({t.name: (t, f.id) for f in reversed(FIGURES) for t in f.tables}[name]
