@@ -919,19 +919,16 @@ stages:
     - results/stats/budget_large_tests.csv
     params:
     - experiments.budget_small.level
-    - experiments.budget_small.settings
     - experiments.budget_small.runs
     - experiments.budget_small.neat.population
     - experiments.budget_small.neat.generations
     - experiments.budget_small.neat.episodes
     - experiments.budget_medium.level
-    - experiments.budget_medium.settings
     - experiments.budget_medium.runs
     - experiments.budget_medium.neat.population
     - experiments.budget_medium.neat.generations
     - experiments.budget_medium.neat.episodes
     - experiments.budget_large.level
-    - experiments.budget_large.settings
     - experiments.budget_large.runs
     - experiments.budget_large.neat.population
     - experiments.budget_large.neat.generations

@@ -131,8 +131,8 @@ FIGURES = (
            tuple(Table(f"budget_{size}", f"NEAT budget curve, {size} budget: AND at one WVF "
                        "level by sampling mode (9x9)") for size in BUDGETS),
            params=tuple(k for size in BUDGETS for k in _exp_params(
-               f"budget_{size}", "level", "settings", "runs", "neat.population",
-               "neat.generations", "neat.episodes"))),
+               f"budget_{size}", "level", "runs", "neat.population", "neat.generations",
+               "neat.episodes"))),
 )
 FIGURE_IDS = tuple(f.id for f in FIGURES)
 TABLES = tuple({t.name: (t, f.id) for f in reversed(FIGURES) for t in f.tables}[name]
