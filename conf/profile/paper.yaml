@@ -10,7 +10,7 @@ experiments:
   budget_small:
     neat: {population: 150, generations: 300}
   budget_medium:
-    neat: {population: 150, generations: 1000}
+    neat: {generations: 1000}
   budget_large:
     neat: {population: 300, generations: 3000}
 fitness_curve: {generations: 1500}
