@@ -145,9 +145,8 @@ def parse_setting(params: Params, experiment: str, text: str):
 
 def experiment_wvf_path(params: Params, experiment: str, setting, run: int) -> Path:
     exp = params.experiments[experiment]
-    if exp.axis == "sampling":  # every setting on the sets of the experiment's level
-        return paths.experiment_wvf("optimality", exp.env, exp.level, run)
-    return paths.experiment_wvf(exp.axis, exp.env, setting, run)
+    level = exp.level if exp.axis == "sampling" else None
+    return paths.experiment_wvf(exp.axis, exp.env, setting, run, level)
 
 
 def fitness_curve_wvf_path(params: Params) -> Path:

@@ -263,14 +263,14 @@ def _experiment(params: dict, name: str, e: dict) -> dict:
     axis, env = e["axis"], e["env"]
     # the sampling axis: every setting on the sets of one level; its setting is the sampling
     own_sampling = axis == "sampling" or "sampling" in e.get("neat", {})
-    at, where = ("optimality", f"${{{key}.level}}") if axis == "sampling" else (axis, None)
+    level = f"${{{key}.level}}" if axis == "sampling" else None
     located = [f"{key}.level"] if axis == "sampling" else []
     operator = _matrix(
         {"setting": f"${{{key}.settings}}", "composition": f"${{{key}.compositions}}",
          "run": f"${{{key}.runs}}"},
         _stage("operator", f"--experiment {name} --setting ${{item.setting}} "
                "--composition ${item.composition} --run ${item.run}",
-               deps=[paths.experiment_wvf(at, env, where or "${item.setting}", "${item.run}")],
+               deps=[paths.experiment_wvf(axis, env, "${item.setting}", "${item.run}", level)],
                params=[f"{key}.axis", f"{key}.env", f"{key}.fitness",
                        "testing.validation_episodes"] + located
                + _neat_params(params, own, not own_sampling),
@@ -284,7 +284,7 @@ def _experiment(params: dict, name: str, e: dict) -> dict:
         reads += [f"{key}.fitness", *sampling, f"{own}.episodes" if own else "neat.episodes"]
     test = _foreach(f"${{{key}.settings}}", _stage(
         "test", f"--experiment {name} --setting ${{item}}",
-        deps=[paths.experiment_wvfs(at, env, where or "${item}"),
+        deps=[paths.experiment_wvfs(axis, env, "${item}", level),
               paths.operator_setting_dir(name, "${item}")],
         params=reads, outs=[paths.test_dir(name, "${item}")]))
     return {f"operator_{name}": operator, f"test_{name}": test}

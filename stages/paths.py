@@ -48,14 +48,19 @@ def optimal_wvf_path(env: str, seed) -> Path:
     return optimal_wvf_dir(env) / f"s{seed}.npz"
 
 
-def experiment_wvfs(axis: str, env: str, setting) -> Path:
+def experiment_wvfs(axis: str, env: str, setting, level=None) -> Path:
     """What an experiment's setting trains and tests on: the folder of Q-learned sets of a
-    level (axis optimality), or the optimal sets of an env config (axis env)."""
+    level (axis optimality; axis sampling: the experiment's ``level`` for every setting), or
+    the optimal sets of an env config (axis env)."""
+    if axis == "sampling":
+        return wvf_level_dir(env, level)
     return wvf_level_dir(env, setting) if axis == "optimality" else optimal_wvf_dir(setting)
 
 
-def experiment_wvf(axis: str, env: str, setting, run) -> Path:
+def experiment_wvf(axis: str, env: str, setting, run, level=None) -> Path:
     """The one WVF set run ``run`` of a setting uses."""
+    if axis == "sampling":
+        return wvf_path(env, level, run)
     return wvf_path(env, setting, run) if axis == "optimality" else \
         optimal_wvf_path(setting, run)
 
