@@ -2,11 +2,14 @@
 one is out of date).
 
 The pipeline is one DVC project in several dvc.yaml files (:func:`shard`): the root's
-``dvc.yaml`` holds the statistics, figures, claims and paper; ``pipelines/wvf/dvc.yaml`` the
-WVF sets; ``pipelines/EXPERIMENT/dvc.yaml`` one experiment's NEAT runs and tests;
-``pipelines/transfer/dvc.yaml`` the transfer runs. Each file has its own dvc.lock, so that
-recording one stage (DVC re-reads and rewrites its lock file, holding the repository's lock
-meanwhile) costs in proportion to its file's stages, not the whole pipeline's. Every stage
+``dvc.yaml`` holds the claims, the paper and what feeds them directly; ``pipelines/wvf/`` the
+Four Rooms WVF sets, ``pipelines/boxman_wvf/`` the Boxman ones, ``pipelines/protocol/`` the
+protocol study; ``pipelines/EXPERIMENT/dvc.yaml`` one experiment's NEAT runs and tests;
+``pipelines/transfer/`` the transfer runs; ``pipelines/stats/`` the statistics tables and
+``pipelines/figures/`` the figures. Each file has its own dvc.lock, so that recording one
+stage (DVC re-reads and rewrites its lock file with a pure-Python round-trip YAML parser,
+holding the repository's lock meanwhile) costs in proportion to its file's stages, not the
+whole pipeline's. Every stage
 runs in the repository root (``wdir``), so that paths and params read the same in each file;
 stage names stay unique over the files.
 
@@ -41,7 +44,7 @@ from stages.shape import SHAPE_TAG, shape
 DVC_YAML = Path("dvc.yaml")
 SHARDS = Path("pipelines")
 #: stage groups with a dvc.yaml of their own that are not experiments
-GROUPS = ("wvf", "transfer")
+GROUPS = ("wvf", "boxman_wvf", "protocol", "transfer", "stats", "figures")
 ROOT = Path(__file__).resolve().parents[1]
 PACKAGES = ("neatcomp", "stages")
 
@@ -247,11 +250,14 @@ def stages(params: dict) -> dict:
                                         "wvf.value_tolerance"],
         outs=[paths.headline_json().with_suffix(".txt")], metrics=[paths.headline_json()])
     sections = [k for k in params if k != "execution"]
+    # the paper's cost table reads every stage's timing record, so it runs last: after the
+    # headline too (whose file it does not read), else a parallel run could build it before
+    # the headline's record exists and a rebuild from the same results would differ
     out["paper"] = _stage(
         "paper", "", extra_code=[paths.PAPER / "main.tex", paths.PAPER / "refs.bib"],
         deps=[paths.FIGURES, paths.RESULTS / "stats", paths.claims_json(),
               paths.RESULTS / "convergence", paths.symbolic_json(), paths.RESULTS / "metrics",
-              paths.protocol_dir()],
+              paths.protocol_dir(), paths.headline_json()],
         params=sections, outs=[paths.PAPER / "generated", paths.PAPER / "main.pdf"])
     return out
 
@@ -333,8 +339,15 @@ def plots() -> list[dict]:
 
 def shard(stage: str, experiments) -> Path:
     """The dvc.yaml file that holds ``stage``."""
-    if stage in ("convergence", "protocol_study", "wvf_exact", "boxman_convergence",
-                 "tabulate_boxman") or stage.startswith("wvf_"):
+    if stage.startswith("figure_"):
+        return SHARDS / "figures" / "dvc.yaml"
+    if stage.startswith("stats"):
+        return SHARDS / "stats" / "dvc.yaml"
+    if stage == "protocol_study":
+        return SHARDS / "protocol" / "dvc.yaml"
+    if stage in ("boxman_convergence", "wvf_boxman", "tabulate_boxman"):
+        return SHARDS / "boxman_wvf" / "dvc.yaml"
+    if stage in ("convergence", "wvf_exact") or stage.startswith("wvf_"):
         return SHARDS / "wvf" / "dvc.yaml"
     if stage.startswith("transfer_"):
         return SHARDS / "transfer" / "dvc.yaml"

@@ -384,7 +384,8 @@ def test_without_a_record_a_stage_is_ranked_by_its_kinds_measured_cost(tmp_path)
 
     prior = _prior()
     assert prior["wvf_boxman"] > 60 and prior["stats"] < 10
-    order = ["pipelines/wvf/dvc.yaml:wvf_boxman@1.0", "stats@slip", "figure_F9", "paper"]
+    order = ["pipelines/boxman_wvf/dvc.yaml:wvf_boxman@1.0", "stats@slip", "figure_F9",
+             "paper"]
     after = {order[0]: [], "stats@slip": [], "figure_F9": ["stats@slip"],
              "paper": ["figure_F9", order[0]]}
     rank = _ranks(order, after, tmp_path)

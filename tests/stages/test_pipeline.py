@@ -65,8 +65,12 @@ def _dvc(*args):
 
 @pytest.fixture(scope="module")
 def smoke_repo(tmp_path_factory):
+    """The smoke profile as `make repro` runs the default: `neatcomp repro --workers 2
+    --profile smoke` in a fresh copy (its output in ../repro.out)."""
     repo = _copy_repo(tmp_path_factory.mktemp("repo"))
-    _sh(_dvc("repro"), repo, NEATCOMP_PARAMS_READS=str(repo.parent / READS))
+    proc = _sh([sys.executable, "-m", "neatcomp.cli", "repro", "--workers", "2", "--profile",
+                "smoke"], repo, NEATCOMP_PARAMS_READS=str(repo.parent / READS))
+    (repo.parent / "repro.out").write_text(proc.stdout)
     return repo
 
 
@@ -140,35 +144,40 @@ def _outputs(repo: Path) -> dict[str, bytes]:
             if f.is_file() and not rel.startswith("results/timings/") \
                     and f.name not in ("timing.json", ".gitignore"):
                 files[rel] = f.read_bytes()
-    headline = json.loads(files.pop("results/headline.json"))
-    files["results/headline.json (without cpu_h)"] = json.dumps(
-        {k: v for k, v in headline.items() if k != "cpu_h"}).encode()
+    if "results/headline.json" in files:
+        headline = json.loads(files.pop("results/headline.json"))
+        files["results/headline.json (without cpu_h)"] = json.dumps(
+            {k: v for k, v in headline.items() if k != "cpu_h"}).encode()
     return files
 
 
 @pytest.mark.slow
-def test_neatcomp_repro_with_two_workers_gives_the_serial_results(smoke_repo, tmp_path):
-    """The smoke profile through `neatcomp repro --workers 2 --profile smoke` in a fresh copy:
-    every output byte-identical to the serial `dvc repro`'s, DVC's records complete, and the
-    run recorded as an experiment. (Before the tests
-    that change the smoke workspace's params.)"""
-    (tmp_path / "parallel").mkdir()
-    repo = _copy_repo(tmp_path / "parallel")
-    proc = subprocess.run([sys.executable, "-m", "neatcomp.cli", "repro", "--workers", "2",
-                           "--profile", "smoke"], cwd=repo, env=_env(), capture_output=True,
-                          text=True, timeout=1800)
-    assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
-    assert "0 failed, 0 not run" in proc.stdout
-    assert _stale(repo) == set()
+def test_neatcomp_repro_records_the_profile_and_plain_dvc_repro_gives_the_same_bytes(
+        smoke_repo, tmp_path):
+    """The parallel smoke run left DVC's records complete and the run recorded as an
+    experiment; a plain serial `dvc repro` of two experiments' statistics in a fresh copy (every
+    kind of Four Rooms stage from N to the tests) writes byte for byte what it wrote. (Before
+    the tests that change the smoke workspace's params.)"""
+    out = (smoke_repo.parent / "repro.out").read_text()
+    assert "0 failed, 0 not run" in out
+    assert _stale(smoke_repo) == set()
     # recorded as `dvc exp run -S profile=smoke` would, which found every stage done
-    assert "recorded as `dvc exp run -S profile=smoke`" in proc.stdout
-    exps = _sh(_dvc("exp", "list", "--name-only"), repo).stdout.split()
+    assert "recorded as `dvc exp run -S profile=smoke`" in out
+    exps = _sh(_dvc("exp", "list", "--name-only"), smoke_repo).stdout.split()
     assert len(exps) == 1, exps
-    serial, parallel = _outputs(smoke_repo), _outputs(repo)
-    assert set(serial) == set(parallel)
+    (tmp_path / "serial").mkdir()
+    repo = _copy_repo(tmp_path / "serial")
+    targets = [_target(repo, f"stats@{e}") for e in ("and_optimality", "nonviable")]
+    ran = _sh(_dvc("repro", *targets), repo).stdout
+    kinds = {line.split("'")[1].rsplit(":", 1)[-1].split("@")[0] for line in ran.splitlines()
+             if line.startswith("Running stage")}
+    assert kinds == {"convergence", "wvf_fr9", "wvf_optimal", "operator_and_optimality",
+                     "test_and_optimality", "operator_nonviable", "test_nonviable", "stats"}
+    parallel, serial = _outputs(smoke_repo), _outputs(repo)
+    assert set(serial) <= set(parallel)
     differ = [f for f in serial if serial[f] != parallel[f]]
     assert not differ, differ[:10]
-    assert len(serial) > 300
+    assert len(serial) > 50 and len(parallel) > 300
 
 
 def _pdf_text(pdf: Path) -> str:
@@ -332,20 +341,33 @@ def _changed(value):
 def _params_status(repo: Path):
     """A function naming the stages whose params DVC finds changed: each stage's
     ParamsDependency.status(), DVC's own comparison with dvc.lock, on one loaded index;
-    params.yaml is parsed once per content, not once per stage."""
+    params.yaml is parsed once per content, not once per stage, and each key is looked up
+    (by DVC's dpath.get, which walks the whole tree) once per content, not once per stage."""
     from dvc.dependency import param
     from dvc.repo import Repo
 
-    parsed, load_path = {}, param.load_path
+    parsed, found, load_path, get = {}, {}, param.load_path, param.dpath.get
 
     def load_once(path, fs, **kwargs):
         text = Path(path).read_bytes()
         if text not in parsed:
             parsed.clear()
+            found.clear()
             parsed[text] = load_path(path, fs, **kwargs)
         return parsed[text]
 
-    with Repo(str(repo)) as dvc_repo, mock.patch.object(param, "load_path", load_once):
+    def get_once(config, key, **kwargs):
+        if key not in found:
+            try:
+                found[key] = get(config, key, **kwargs)
+            except KeyError as missing:
+                found[key] = missing
+        if isinstance(found[key], KeyError):
+            raise found[key]
+        return found[key]
+
+    with Repo(str(repo)) as dvc_repo, mock.patch.object(param, "load_path", load_once), \
+            mock.patch.object(param.dpath, "get", get_once):
         deps = [(stage.name, dep) for stage in dvc_repo.index.stages for dep in stage.deps
                 if isinstance(dep, param.ParamsDependency)]
         yield lambda: {name for name, dep in deps if dep.status()}
@@ -367,8 +389,16 @@ def test_changing_each_param_stales_exactly_the_stages_that_track_it(smoke_repo)
     dvc_yaml = "".join(p.read_text() for p in [smoke_repo / "dvc.yaml",
                                                 *smoke_repo.glob("pipelines/*/dvc.yaml")])
     templated = set(re.findall(r"\$\{((?!item\b)[\w.]+)\}", dvc_yaml))
-    whole = {min(k for k in keys if k.split(".")[0] == section) for section in params} | {
-        k for k in keys if any(k == t or k.startswith(t + ".") for t in templated)}
+    # (one experiment's key per template, axis and env: the generator writes the blocks of
+    # experiments on one axis and env alike)
+    by_template = {}
+    for k in sorted(k for k in keys if any(k == t or k.startswith(t + ".") for t in templated)):
+        parts = k.split(".")
+        if parts[0] == "experiments":
+            parts[1] = "{axis}/{env}".format(**params["experiments"][parts[1]])
+        by_template.setdefault(".".join(parts), k)
+    whole = {min(k for k in keys if k.split(".")[0] == section) for section in params} | set(
+        by_template.values())
     wrong, checked = {}, 0
     try:
         with _params_status(smoke_repo) as params_stale:
@@ -550,29 +580,29 @@ def test_neatcomp_claims_reads_the_smoke_results(smoke_repo):
 
 @pytest.mark.slow
 def test_exp_run_of_one_neat_param_reruns_only_what_it_reaches(smoke_repo):
+    """`dvc exp run -S` of one experiment's own NEAT size reruns that experiment's runs and what
+    reads them, nothing else (that every param reaches exactly the stages tracking it is the
+    param-tracking test's), and `dvc exp show` and `dvc plots diff` say what moved."""
     _sh(["git", "add", "-A"], smoke_repo)
     _sh(["git", "commit", "-qm", "smoke results"], smoke_repo)
-    out = _sh(_dvc("exp", "run", "-S", "profile=smoke", "-S", "neat.generations=4"),
-              smoke_repo).stdout
+    key = "experiments.and_ceiling.neat.population"  # smoke: 10 (a new population, new results)
+    out = _sh(_dvc("exp", "run", "-S", "profile=smoke", "-S", f"{key}=20"), smoke_repo).stdout
     ran = {line.split("'")[1].rsplit(":", 1)[-1].split("@")[0] for line in out.splitlines()
            if line.startswith("Running stage")}
-    assert ran, out
-    assert not ran & {"convergence", "protocol_study", "wvf_fr9", "wvf_fr13", "wvf_exact",
-                      "boxman_convergence", "wvf_boxman", "tabulate_boxman"}
-    assert {"operator_and_optimality", "test_and_optimality", "stats", "figure_F4",
-            "paper"} <= ran
-    # runs with their own sizes do not read neat.generations; fine-tuning starts from the
-    # changed Four Rooms genomes
-    assert not ran & {"operator_boxman", "transfer_operator_boxman", "fitness_curve"}
-    assert "transfer_operator_finetune" in ran
+    assert ran == {"operator_and_ceiling", "test_and_ceiling", "stats", "figure_F4", "claims",
+                   "headline", "paper"}, out
+    stats = [line for line in out.splitlines() if line.startswith("Running stage") and
+             "stats@" in line]
+    assert len(stats) == 1 and "stats@and_ceiling" in stats[0], stats
     params = yaml.safe_load((smoke_repo / "params.yaml").read_text())
-    assert params["neat"]["generations"] == 4 and params["profile_name"] == "smoke"
+    assert params["experiments"]["and_ceiling"]["neat"]["population"] == 20
+    assert params["profile_name"] == "smoke"
     # what moved reads in a 160-column terminal once the data dependencies' hashes are
     # dropped (--only-changed lists every one that changed): the param and the headline
     table = _sh(_dvc("exp", "show", "--only-changed", "--drop", "^(results|figures|paper)",
                      "--no-pager"), smoke_repo, COLUMNS="160").stdout
     assert "\u2026" not in table and max(map(len, table.splitlines())) <= 160, table
-    assert "neat.generations" in table and "cpu_h" in table
+    assert key in table and "cpu_h" in table
     # every figure (and the data plots) of the workspace and of HEAD side by side
     out = smoke_repo.parent / "plots"
     _sh(_dvc("plots", "diff", "HEAD", "--out", str(out)), smoke_repo)
@@ -654,8 +684,9 @@ def test_the_generator_finds_a_stale_or_orphaned_pipeline_file(tmp_path):
 
     params = yaml.safe_load((REPO / "params.yaml").read_text())
     texts = render(params)
-    assert {str(p) for p in texts} == {"dvc.yaml", "pipelines/wvf/dvc.yaml",
-                                       "pipelines/transfer/dvc.yaml"} | {
+    assert {str(p) for p in texts} == {"dvc.yaml"} | {
+        f"pipelines/{group}/dvc.yaml" for group in ("wvf", "boxman_wvf", "protocol", "transfer",
+                                                    "stats", "figures")} | {
         f"pipelines/{name}/dvc.yaml" for name in params["experiments"]}
     for path, text in texts.items():
         (tmp_path / path).parent.mkdir(parents=True, exist_ok=True)

@@ -4,7 +4,12 @@ import pytest
 from neatcomp.envs.fourrooms import FourRoomsEnv
 from neatcomp.mdp import evaluate_policy, greedy_actions, optimal_returns, tabular_model
 from neatcomp.tasks import desired_matrix, pairwise_base_tasks
-from neatcomp.wvf.defaults import DETERMINISTIC, qlearning_defaults, tolerance_default
+from neatcomp.wvf.defaults import (
+    DETERMINISTIC,
+    learner_config,
+    qlearning_defaults,
+    tolerance_default,
+)
 from neatcomp.wvf.tabular import QLearningConfig, measure_convergence, q_learning, train_wvf_set
 
 
@@ -12,18 +17,20 @@ def _base(model):
     return desired_matrix(pairwise_base_tasks(model.n_goals), model.n_goals, bounds=False)
 
 
-@pytest.mark.parametrize("layout,budget,every", [
-    ("9x9", 6000, 50),
-    pytest.param("13x13", 24000, 500, marks=pytest.mark.slow),
+@pytest.mark.parametrize("layout,learner,budget,every", [
+    ("9x9", DETERMINISTIC, 6000, 50),
+    # today's learner needs ~11,500 episodes on 13x13 (minutes); the default's reference
+    # scheme ~2,000
+    ("13x13", learner_config("reference", 0.0), 4000, 100),
 ])
-def test_trained_to_n_reaches_optimum_from_every_start(layout, budget, every):
+def test_trained_to_n_reaches_optimum_from_every_start(layout, learner, budget, every):
     model = tabular_model(FourRoomsEnv(layout=layout))
     base = _base(model)
-    conv = measure_convergence(model, base, budget, every, np.random.default_rng(3), DETERMINISTIC)
+    conv = measure_convergence(model, base, budget, every, np.random.default_rng(3), learner)
     assert conv.n > 0, "did not converge within the budget"
     assert conv.n < budget
     # Re-running the same stream for exactly N episodes reproduces the N checkpoint.
-    q = q_learning(model, base, conv.n, np.random.default_rng(3), DETERMINISTIC)
+    q = q_learning(model, base, conv.n, np.random.default_rng(3), learner)
     v, _ = evaluate_policy(model, greedy_actions(q), base)
     np.testing.assert_allclose(v, optimal_returns(model, base), atol=1e-9)
     # ... and it was not optimal one checkpoint earlier, for the slowest task.

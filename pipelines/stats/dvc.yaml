@@ -1,0 +1,126 @@
+# written by `python -m stages.dvcgen`, like ../../dvc.yaml; edit what it is written from, not this file.
+vars:
+- ../../params.yaml
+stages:
+  stats:
+    foreach:
+    - and_optimality
+    - not_optimality
+    - or_optimality
+    - large
+    - slip
+    - nonviable
+    - and_ceiling
+    - budget_small
+    - budget_medium
+    - budget_large
+    - boxman
+    do:
+      wdir: ../..
+      cmd: exec python -m stages.timed stats@${item} stages.stats --experiment ${item}
+      deps:
+      - neatcomp/__init__.py
+      - neatcomp/config.py
+      - neatcomp/envs/__init__.py
+      - neatcomp/envs/boxman.py
+      - neatcomp/envs/fourrooms.py
+      - neatcomp/envs/grid.py
+      - neatcomp/hyper.py
+      - neatcomp/io.py
+      - neatcomp/mdp.py
+      - neatcomp/neat_classes.py
+      - neatcomp/provenance.py
+      - neatcomp/runfolder.py
+      - neatcomp/stats.py
+      - neatcomp/tasks.py
+      - neatcomp/wvf/__init__.py
+      - neatcomp/wvf/defaults.py
+      - neatcomp/wvf/store.py
+      - neatcomp/wvf/tabular.py
+      - stages/__init__.py
+      - stages/common.py
+      - stages/paths.py
+      - stages/shape.py
+      - stages/stats.py
+      - results/tests/${item}
+      params:
+      - experiments.${item}.settings
+      - experiments.${item}.runs
+      - experiments.${item}.fitness
+      outs:
+      - results/stats/${item}.csv
+      - results/stats/${item}_tests.csv
+      - results/metrics/${item}.json
+      - results/timings/stats@${item}.json
+  stats_boxman_pool:
+    wdir: ../..
+    cmd: exec python -m stages.timed stats_boxman_pool stages.stats --experiment boxman_pool
+    deps:
+    - neatcomp/__init__.py
+    - neatcomp/config.py
+    - neatcomp/envs/__init__.py
+    - neatcomp/envs/boxman.py
+    - neatcomp/envs/fourrooms.py
+    - neatcomp/envs/grid.py
+    - neatcomp/hyper.py
+    - neatcomp/io.py
+    - neatcomp/mdp.py
+    - neatcomp/neat_classes.py
+    - neatcomp/provenance.py
+    - neatcomp/runfolder.py
+    - neatcomp/stats.py
+    - neatcomp/tasks.py
+    - neatcomp/wvf/__init__.py
+    - neatcomp/wvf/defaults.py
+    - neatcomp/wvf/store.py
+    - neatcomp/wvf/tabular.py
+    - stages/__init__.py
+    - stages/common.py
+    - stages/paths.py
+    - stages/shape.py
+    - stages/stats.py
+    - results/tests/boxman_pool
+    params:
+    - experiments.boxman.settings
+    - experiments.boxman.pool
+    outs:
+    - results/stats/boxman_pool.csv
+    - results/stats/boxman_pool_tests.csv
+    - results/metrics/boxman_pool.json
+    - results/timings/stats_boxman_pool.json
+  stats_transfer:
+    wdir: ../..
+    cmd: exec python -m stages.timed stats_transfer stages.stats --experiment transfer
+    deps:
+    - neatcomp/__init__.py
+    - neatcomp/config.py
+    - neatcomp/envs/__init__.py
+    - neatcomp/envs/boxman.py
+    - neatcomp/envs/fourrooms.py
+    - neatcomp/envs/grid.py
+    - neatcomp/hyper.py
+    - neatcomp/io.py
+    - neatcomp/mdp.py
+    - neatcomp/neat_classes.py
+    - neatcomp/provenance.py
+    - neatcomp/runfolder.py
+    - neatcomp/stats.py
+    - neatcomp/tasks.py
+    - neatcomp/wvf/__init__.py
+    - neatcomp/wvf/defaults.py
+    - neatcomp/wvf/store.py
+    - neatcomp/wvf/tabular.py
+    - stages/__init__.py
+    - stages/common.py
+    - stages/paths.py
+    - stages/shape.py
+    - stages/stats.py
+    - results/tests/transfer
+    params:
+    - transfer.level
+    - transfer.runs
+    outs:
+    - results/stats/transfer.csv
+    - results/stats/transfer_tests.csv
+    - results/metrics/transfer.json
+    - results/timings/stats_transfer.json
