@@ -30,18 +30,6 @@ def test_train_and_evaluate(tmp_path, capsys):
     assert code == 0 and "95% CI" in text and "success rate" in text
 
 
-def test_train_measures_n(tmp_path, capsys):
-    out = tmp_path / "w.npz"
-    code, text, _ = run(capsys, "train-wvf", "--optimality", "1.0", "--seed", "1",
-                        "--out", str(out))
-    assert code == 0
-    from neatcomp.wvf import WVFSet
-
-    meta = WVFSet.load(out).meta
-    assert meta["episodes"] == meta["convergence_episodes"] > 100
-    assert np.allclose(meta["quality"]["quality"][:6], 1.0, atol=0.05)
-
-
 def test_default_protocol_composes_at_100_percent(tmp_path, capsys):
     """Issue 16: with the default protocol a 100% set composes (fixed AND, OR and NOT
     optimal against value iteration) on at least 95% of (composition, start) pairs, and the
@@ -58,7 +46,9 @@ def test_default_protocol_composes_at_100_percent(tmp_path, capsys):
                      "--seed", "0", "--out", str(out))
     assert code == 0
     wvf, model = load_with_model(out)
-    assert wvf.meta["episodes"] == wvf.meta["convergence_episodes"]
+    # trained to the N it measured, and every base task's return optimal there
+    assert wvf.meta["episodes"] == wvf.meta["convergence_episodes"] > 100
+    assert np.allclose(wvf.meta["quality"]["quality"][:6], 1.0, atol=0.05)
     assert fixed_composition_optimal(model, wvf.q, wvf.desired, 1e-6) >= 0.95
 
 

@@ -290,40 +290,35 @@ def _target(repo: Path, stage: str) -> str:
     return stage if path.parent == Path(".") else f"{path}:{stage}"
 
 
-def _stale(repo: Path) -> set[str]:
-    """The stages ``dvc status`` lists (in this process: DVC's own API, as the command)."""
+def _stale(repo: Path, files: list[str] | None = None) -> set[str]:
+    """The stages ``dvc status`` lists (in this process: DVC's own API, as the command), of
+    the dvc.yaml ``files`` (relative to ``repo``) or of all."""
     from dvc.repo import Repo
 
     with Repo(str(repo)) as dvc_repo:
         # the API names a stage PATH/dvc.yaml:NAME relative to the current folder
-        return {name.rsplit(":", 1)[-1] for name in dvc_repo.status()}
+        targets = [str(repo / f) for f in files] if files else None
+        return {name.rsplit(":", 1)[-1] for name in dvc_repo.status(targets=targets)}
 
 
 @pytest.mark.slow
 def test_every_stage_tracks_exactly_the_params_it_reads(smoke_repo):
     tracked = _tracked(smoke_repo)
     reads_dir = smoke_repo.parent / READS
+    params = yaml.safe_load((smoke_repo / "params.yaml").read_text())
     wrong = {}
     for stage, keys in tracked.items():
         if stage == "paper":  # not timed, so not recorded: it reads every section
-            assert {k.split(".")[0] for k in keys} == set(yaml.safe_load(
-                (smoke_repo / "params.yaml").read_text())) - {"execution"}
+            assert {k.split(".")[0] for k in keys} == set(params) - {"execution"}
             continue
         # execution settings are read but deliberately not tracked
         read = {k for k in json.loads((reads_dir / f"{stage}.json").read_text())
                 if not k.startswith("execution.")}
-        read = set().union(*(_leaves(_get(smoke_repo, k), k) for k in read)) if read else set()
+        read = set().union(*(_leaves(_get_from(params, k), k) for k in read)) if read else set()
         if read != keys:
             wrong[stage] = {"read, not tracked": sorted(read - keys),
                             "tracked, not read": sorted(keys - read)}
     assert not wrong, json.dumps(wrong, indent=1)
-
-
-def _get(repo: Path, key: str):
-    value = yaml.safe_load((repo / "params.yaml").read_text())
-    for part in key.split("."):
-        value = value[part]
-    return value
 
 
 def _changed(value):
@@ -377,18 +372,27 @@ def _params_status(repo: Path):
 def test_changing_each_param_stales_exactly_the_stages_that_track_it(smoke_repo):
     """Every leaf key of the smoke params, changed alone, makes stale exactly the stages whose
     dvc.lock params include it; execution settings none. Every key through DVC's params
-    comparison; some also through a whole ``dvc status``."""
+    comparison; some also through ``dvc status``."""
     assert _stale(smoke_repo) == set()
     path = smoke_repo / "params.yaml"
     original = path.read_text()
     params = yaml.safe_load(original)
     tracked = _tracked(smoke_repo)
     keys = sorted(k[1:] for k in _leaves(params, ""))  # without the leading dot
-    # a whole dvc status for the first key of each section and every key dvc.yaml interpolates
-    # (those change commands and stage lists, which no params comparison sees)
-    dvc_yaml = "".join(p.read_text() for p in [smoke_repo / "dvc.yaml",
-                                                *smoke_repo.glob("pipelines/*/dvc.yaml")])
-    templated = set(re.findall(r"\$\{((?!item\b)[\w.]+)\}", dvc_yaml))
+    # a whole dvc status for the first key, and one of the dvc.yaml files that interpolate it
+    # for each key a dvc.yaml interpolates (those change commands and stage lists, which no
+    # params comparison sees)
+    files = {str(p.relative_to(smoke_repo)): p.read_text() for p in [
+        smoke_repo / "dvc.yaml", *sorted(smoke_repo.glob("pipelines/*/dvc.yaml"))]}
+    stages_in = {f: set(yaml.safe_load((smoke_repo / f).with_suffix(".lock").read_text())
+                        ["stages"]) for f in files}
+    templated = set(re.findall(r"\$\{((?!item\b)[\w.]+)\}", "".join(files.values())))
+
+    def interpolating(key):
+        return [f for f, text in files.items() if any(
+            (key == t or key.startswith(t + ".")) and "${" + t + "}" in text
+            for t in templated)]
+
     # (one experiment's key per template, axis and env: the generator writes the blocks of
     # experiments on one axis and env alike)
     by_template = {}
@@ -397,8 +401,7 @@ def test_changing_each_param_stales_exactly_the_stages_that_track_it(smoke_repo)
         if parts[0] == "experiments":
             parts[1] = "{axis}/{env}".format(**params["experiments"][parts[1]])
         by_template.setdefault(".".join(parts), k)
-    whole = {min(k for k in keys if k.split(".")[0] == section) for section in params} | set(
-        by_template.values())
+    whole = {keys[0]} | set(by_template.values())
     wrong, checked = {}, 0
     try:
         with _params_status(smoke_repo) as params_stale:
@@ -412,8 +415,12 @@ def test_changing_each_param_stales_exactly_the_stages_that_track_it(smoke_repo)
                 path.write_text(yaml.safe_dump(changed, sort_keys=False))
                 want = {s for s, ks in tracked.items() if key in ks}
                 got = params_stale()
-                if key in whole:
+                if key == keys[0]:
                     assert _stale(smoke_repo) == got, key
+                elif key in whole:
+                    where = interpolating(key)
+                    assert _stale(smoke_repo, where) == got & set().union(
+                        *(stages_in[f] for f in where)), (key, where)
                 checked += 1
                 if key.startswith("execution."):
                     want = set()

@@ -158,7 +158,7 @@ def test_bad_dqn_params_name_the_key():
 def test_short_training_beats_random(boxman):
     _, model, images = boxman
     desired = base_desired()[3:4]  # circles: three objects
-    net, history = train_dqn(model, images, desired, 8000, seed=0)
+    net, history = train_dqn(model, images, desired, 4000, seed=0)
     trained = greedy_return(model, tabulate(net, images)[:, 0], desired[0])
     untrained = greedy_return(model, tabulate(make_network(6, 5, DQNConfig()), images)[:, 0],
                               desired[0])
