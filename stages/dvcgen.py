@@ -9,9 +9,8 @@ protocol study; ``pipelines/EXPERIMENT/dvc.yaml`` one experiment's NEAT runs and
 ``pipelines/figures/`` the figures. Each file has its own dvc.lock, so that recording one
 stage (DVC re-reads and rewrites its lock file with a pure-Python round-trip YAML parser,
 holding the repository's lock meanwhile) costs in proportion to its file's stages, not the
-whole pipeline's. Every stage
-runs in the repository root (``wdir``), so that paths and params read the same in each file;
-stage names stay unique over the files.
+whole pipeline's. Every stage runs in the repository root (``wdir``), so that paths and
+params read the same in each file; stage names stay unique over the files.
 
 The pipeline follows from three sources and nothing else: the experiments and env configs of
 params.yaml, the registry of figures and tables (stages.pipeline) and the layout
