@@ -63,6 +63,16 @@ def _dvc(*args):
     return [sys.executable, "-m", "dvc", *args]
 
 
+def _ran(out: str) -> list[str]:
+    """The stages a `dvc repro` / `dvc exp run` output says it ran, by name (no file)."""
+    return [line.split("'")[1].rsplit(":", 1)[-1] for line in out.splitlines()
+            if line.startswith("Running stage")]
+
+
+def _kinds(out: str) -> set[str]:
+    return {name.split("@")[0] for name in _ran(out)}
+
+
 @pytest.fixture(scope="module")
 def smoke_repo(tmp_path_factory):
     """The smoke profile as `make repro` runs the default: `neatcomp repro --workers 2
@@ -169,9 +179,7 @@ def test_neatcomp_repro_records_the_profile_and_plain_dvc_repro_gives_the_same_b
     repo = _copy_repo(tmp_path / "serial")
     targets = [_target(repo, f"stats@{e}") for e in ("and_optimality", "nonviable")]
     ran = _sh(_dvc("repro", *targets), repo).stdout
-    kinds = {line.split("'")[1].rsplit(":", 1)[-1].split("@")[0] for line in ran.splitlines()
-             if line.startswith("Running stage")}
-    assert kinds == {"convergence", "wvf_fr9", "wvf_optimal", "operator_and_optimality",
+    assert _kinds(ran) == {"convergence", "wvf_fr9", "wvf_optimal", "operator_and_optimality",
                      "test_and_optimality", "operator_nonviable", "test_nonviable", "stats"}
     parallel, serial = _outputs(smoke_repo), _outputs(repo)
     assert set(serial) <= set(parallel)
@@ -388,15 +396,17 @@ def test_changing_each_param_stales_exactly_the_stages_that_track_it(smoke_repo)
                         ["stages"]) for f in files}
     templated = set(re.findall(r"\$\{((?!item\b)[\w.]+)\}", "".join(files.values())))
 
+    def templates(key):
+        return [t for t in templated if key == t or key.startswith(t + ".")]
+
     def interpolating(key):
-        return [f for f, text in files.items() if any(
-            (key == t or key.startswith(t + ".")) and "${" + t + "}" in text
-            for t in templated)]
+        return [f for f, text in files.items() if any("${" + t + "}" in text
+                                                      for t in templates(key))]
 
     # (one experiment's key per template, axis and env: the generator writes the blocks of
     # experiments on one axis and env alike)
     by_template = {}
-    for k in sorted(k for k in keys if any(k == t or k.startswith(t + ".") for t in templated)):
+    for k in filter(templates, keys):
         parts = k.split(".")
         if parts[0] == "experiments":
             parts[1] = "{axis}/{env}".format(**params["experiments"][parts[1]])
@@ -594,13 +604,10 @@ def test_exp_run_of_one_neat_param_reruns_only_what_it_reaches(smoke_repo):
     _sh(["git", "commit", "-qm", "smoke results"], smoke_repo)
     key = "experiments.and_ceiling.neat.population"  # smoke: 10 (a new population, new results)
     out = _sh(_dvc("exp", "run", "-S", "profile=smoke", "-S", f"{key}=20"), smoke_repo).stdout
-    ran = {line.split("'")[1].rsplit(":", 1)[-1].split("@")[0] for line in out.splitlines()
-           if line.startswith("Running stage")}
-    assert ran == {"operator_and_ceiling", "test_and_ceiling", "stats", "figure_F4", "claims",
-                   "headline", "paper"}, out
-    stats = [line for line in out.splitlines() if line.startswith("Running stage") and
-             "stats@" in line]
-    assert len(stats) == 1 and "stats@and_ceiling" in stats[0], stats
+    assert _kinds(out) == {"operator_and_ceiling", "test_and_ceiling", "stats", "figure_F4",
+                           "claims", "headline", "paper"}, out
+    stats = [name for name in _ran(out) if name.startswith("stats@")]
+    assert stats == ["stats@and_ceiling"], stats
     params = yaml.safe_load((smoke_repo / "params.yaml").read_text())
     assert params["experiments"]["and_ceiling"]["neat"]["population"] == 20
     assert params["profile_name"] == "smoke"
