@@ -48,17 +48,9 @@ def _vi9():
 
 
 def _learned9(optimality=0.6, seed=0):
-    """A Q-learned 9x9 WVF set at ``optimality`` (the F4 setting; N measured here)."""
-    from neatcomp.envs.fourrooms import FourRoomsEnv
-    from neatcomp.mdp import tabular_model
-    from neatcomp.tasks import desired_matrix, pairwise_base_tasks
-    from neatcomp.wvf.defaults import DETERMINISTIC
-    from neatcomp.wvf.tabular import measure_convergence, train_wvf_set
-
-    model = tabular_model(FourRoomsEnv(layout="9x9"))
-    base = desired_matrix(pairwise_base_tasks(4), 4, bounds=False)
-    n = measure_convergence(model, base, 10_000, 50, np.random.default_rng(0), DETERMINISTIC).n
-    return model, train_wvf_set(model, base, round(optimality * n), seed, DETERMINISTIC)
+    """A Q-learned 9x9 WVF set at ``optimality`` by the pipeline's protocol (the F4 setting)."""
+    model, wvf, _ = _protocol_wvf("fr9", optimality, seed)
+    return model, wvf
 
 
 def _config(tmp: Path):
@@ -227,6 +219,7 @@ class _GenerationClock(BaseReporter):
 
     def post_evaluate(self, config, population, species, best_genome):
         self._evaluated = time.perf_counter()
+        self.genomes = list(population.values())  # the last evaluated generation
         nodes = [len(g.nodes) for g in population.values()]
         enabled = [sum(c.enabled for c in g.connections.values()) for g in population.values()]
         self.rows.append({"generation": self._generation, "eval_s": self._evaluated - self._start,
@@ -240,7 +233,8 @@ class _GenerationClock(BaseReporter):
 
 def _protocol_wvf(env_key: str, level: float, seed: int = 0):
     """A WVF set as the pipeline makes it: N measured by the base profile's convergence
-    settings, then round(level * N) episodes of Q-learning (neatcomp.wvf.protocol)."""
+    settings under its WVF protocol (learner and N definition), then round(level * N)
+    episodes of Q-learning with that learner (neatcomp.wvf.protocol)."""
     from neatcomp.config import Params
     from neatcomp.envs import make_env
     from neatcomp.mdp import tabular_model
@@ -250,9 +244,11 @@ def _protocol_wvf(env_key: str, level: float, seed: int = 0):
     params = Params(compose([]))
     env_config = params.env_config(env_key)
     conv = params.convergence
+    definition, value_tolerance = params.wvf_convergence
     n = convergence_count(make_env(env_config), conv.max_episodes[env_key],
-                          conv.eval_every[env_key], conv.seed).n
-    wvf = train_at_optimality(make_env(env_config), level, n, seed)
+                          conv.eval_every[env_key], conv.seed, params.wvf_learner, definition,
+                          value_tolerance).n
+    wvf = train_at_optimality(make_env(env_config), level, n, seed, params.wvf_learner)
     return tabular_model(make_env(env_config)), wvf, n
 
 
@@ -327,28 +323,27 @@ def bench_whole_run(label: str, env_key: str, model, wvf, experiment: str,
            "eval_s": res.eval_seconds, "neat_s": res.neat_seconds,
            "at": [window(m) for m in marks], "final_best_fitness": res.final_best[1]}
     if literal_sample:
-        # Literal Algorithm 2 on the run's best genomes, each on the same episodes, against
-        # ours per genome over the run's last 100 generations.
-        sample = [g for _, _, _, g in res.hall_of_fame][:literal_sample]
-        eps, _ = prob.draw(G - 1, 1)
-        t_lit = float(np.mean([_timeit(lambda g=g: _literal_fitness(
-            neat.nn.FeedForwardNetwork.create(g, res.config), prob, eps), repeat=1)
-            for g in sample]))
+        # Literal Algorithm 2 on genomes of the last generation (a seeded sample), each on its
+        # own training episodes of that generation, against ours per genome over the run's
+        # last 100 generations: both sides price a late generation. The run's best genomes
+        # on one draw are timed too, for comparison with earlier results (they usually end
+        # their episodes sooner than the average genome of a generation).
+        def literal_s(genomes, draw_key):
+            return float(np.mean([_timeit(lambda g=g: _literal_fitness(
+                neat.nn.FeedForwardNetwork.create(g, res.config), prob,
+                prob.draw(G - 1, draw_key(g))[0]), repeat=1) for g in genomes]))
+
+        last = clock.genomes
+        pick = np.random.default_rng(0).choice(len(last), min(literal_sample, len(last)),
+                                               replace=False)
+        t_lit = literal_s([last[i] for i in pick], lambda g: g.key)
+        best = [g for _, _, _, g in res.hall_of_fame][:literal_sample]
         late = rows[-min(100, G):]
         ours = float(np.mean([r["eval_s"] for r in late])) / params.population
         out.update({"literal_s_per_genome": t_lit, "ours_s_per_genome_late": ours,
-                    "ratio_eval_late": t_lit / ours})
+                    "ratio_eval_late": t_lit / ours,
+                    "literal_s_per_genome_hall_of_fame": literal_s(best, lambda g: 1)})
     return out
-
-
-class _LastPopulation(_GenerationClock):
-    """A reporter keeping the genomes of the last evaluated generation."""
-
-    def post_evaluate(self, config, population, species, best_genome):
-        self.genomes = list(population.values())
-
-    def end_generation(self, config, population, species_set):
-        pass
 
 
 def bench_evaluation_paths(generations: int = 30, repeat: int = 3) -> list[dict]:
@@ -369,7 +364,7 @@ def bench_evaluation_paths(generations: int = 30, repeat: int = 3) -> list[dict]
         def problem(evaluation):
             return OperatorProblem(model, wvf.q, wvf.compositions("and"), wvf.bounds, "and",
                                    episodes=25, seed=0, evaluation=evaluation)
-        last = _LastPopulation()
+        last = _GenerationClock()
         with tempfile.TemporaryDirectory() as tmp:
             res = run_neat(problem("auto"), NEATParams(population=300, generations=generations,
                                                        prune_dead_nodes=True),
@@ -426,9 +421,10 @@ def _print_runs(results) -> None:
                   f"species {w['species']:.1f}")
         if "literal_s_per_genome" not in r:
             continue
-        print(f"  literal Algorithm 2 {r['literal_s_per_genome'] * 1e3:.1f} ms per genome vs "
-              f"ours {r['ours_s_per_genome_late'] * 1e3:.3f} ms (last 100 generations): "
-              f"{r['ratio_eval_late']:.0f}x")
+        print(f"  literal Algorithm 2 {r['literal_s_per_genome'] * 1e3:.1f} ms per genome of "
+              f"the last generation vs ours {r['ours_s_per_genome_late'] * 1e3:.3f} ms (last "
+              f"100 generations): {r['ratio_eval_late']:.0f}x; on the run's best genomes "
+              f"literal {r['literal_s_per_genome_hall_of_fame'] * 1e3:.1f} ms")
 
 
 def _reference_dqn_steps_per_s(config, steps: int, warmup: int) -> float:

@@ -28,7 +28,13 @@ import numpy as np
 from neatcomp.evaluate import Episodes, operator_inputs, rollout, rollout_on_demand
 from neatcomp.hyper import FITNESS_KINDS, SAMPLING_MODES
 from neatcomp.mdp import TabularModel, evaluate_policy, greedy_actions
-from neatcomp.operators.genome import CompiledGenome, evaluate_structure, network_outputs
+from neatcomp.operators.genome import (
+    CompiledGenome,
+    evaluate_structure,
+    network_outputs,
+    network_table,
+    table_outputs,
+)
 from neatcomp.tasks import Compositions, check_composition
 
 TRAINING_STREAM = 0
@@ -309,30 +315,44 @@ class OperatorProblem:
         ops = self.comps.operands
         lo, hi = self.bounds
 
-        def actions(rows, states):
-            """Greedy actions at (policy row, state) pairs: the pairs sorted by structure,
-            the inputs gathered once, one network pass per structure on its slice."""
-            genomes = row_genome[rows]
+        table = network_table(specs)  # every genome's network for one C call per step
+        fused = np.zeros(P, dtype=bool) if table is None else table.spec_at >= 0
+
+        def by_structure(genomes, inputs):
+            """Outputs (n, G*A) of genomes without a fused spec, one network pass per
+            structure on its slice of the inputs (n_in, n, G*A)."""
             order = np.argsort(group[genomes], kind="stable")
-            rows, states, genomes = rows[order], states[order], genomes[order]
-            which = group[genomes]
-            bounds = np.concatenate([[0], np.flatnonzero(np.diff(which)) + 1, [len(rows)]])
+            which = group[genomes[order]]
+            at = member[genomes[order]]
+            cuts = np.concatenate([[0], np.flatnonzero(np.diff(which)) + 1, [len(order)]])
+            values = np.empty((len(genomes), G * A))
+            for i, j in zip(cuts[:-1].tolist(), cuts[1:].tolist(), strict=True):
+                structure, params = groups[which[i]]
+                cols = params[at[i:j]].T[:, :, None]  # (K, pairs, 1)
+                v = network_outputs(structure, cols, list(inputs[:, order[i:j]]))
+                values[order[i:j]] = 0.0 if v is None else v  # None: the output is never set
+            return values
+
+        def actions(rows, states):
+            """Greedy actions at (policy row, state) pairs: the inputs gathered once, every
+            network with a fused spec in one C call, the others one pass per structure."""
+            genomes = row_genome[rows]
             c = row_comp[rows]
             if self.kind == "not":
                 inputs = [self.q[ops[c, 0], states], self.q[lo, states], self.q[hi, states]]
             else:
                 inputs = [self.q[ops[c, 0], states], self.q[ops[c, 1], states]]
-            inputs = [v.reshape(len(rows), G * A) for v in inputs]
-            at = member[genomes]
-            values = np.empty((len(rows), G * A))
-            for i, j in zip(bounds[:-1].tolist(), bounds[1:].tolist(), strict=True):
-                structure, params = groups[which[i]]
-                cols = params[at[i:j]].T[:, :, None]  # (K, pairs, 1)
-                v = network_outputs(structure, cols, [x[i:j] for x in inputs])
-                values[i:j] = 0.0 if v is None else v  # None: the output is never set
-            out = np.empty(len(rows), dtype=np.int64)
-            out[order] = greedy_actions(values.reshape(len(rows), G, A))
-            return out
+            inputs = np.stack([v.reshape(len(rows), G * A) for v in inputs])
+            on = fused[genomes]
+            if on.all():
+                values = table_outputs(table, genomes, inputs)
+            else:
+                values = np.empty((len(rows), G * A))
+                f, rest = np.flatnonzero(on), np.flatnonzero(~on)
+                if len(f):
+                    values[f] = table_outputs(table, genomes[f], inputs[:, f])
+                values[rest] = by_structure(genomes[rest], inputs[:, rest])
+            return greedy_actions(values.reshape(len(rows), G, A))
 
         starts = np.concatenate([d[0].start for d in draws])
         uniforms = None if draws[0][1] is None else np.concatenate([d[1] for d in draws])

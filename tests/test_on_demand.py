@@ -28,8 +28,14 @@ def boxman_q():
 
 
 def _compiled(tmp_path, n_inputs, n, seed=5):
+    """n sum-aggregated genomes (one C call evaluates them all) and 4 of any aggregation
+    (most evaluated structure by structure in numpy)."""
     config = make_config(tmp_path, n_inputs, aggregations=("sum",))
-    return [compile_genome(g, config) for g in grown_genomes(config, n, seed, max_mutations=12)]
+    out = [compile_genome(g, config) for g in grown_genomes(config, n, seed, max_mutations=12)]
+    (tmp_path / "any").mkdir(exist_ok=True)
+    mixed = make_config(tmp_path / "any", n_inputs)
+    return out + [compile_genome(g, mixed)
+                  for g in grown_genomes(mixed, 4, seed, max_mutations=12)]
 
 
 def _problem(case, kind, **kw):
@@ -61,7 +67,7 @@ def test_auto_computes_13x13_on_demand_and_times_both_paths_elsewhere(q13, vi9, 
     every call gives the table's fitness."""
     assert _problem(q13, "and")._path() == ("on_demand", False)
     compiled = _compiled(tmp_path, 2, 10)
-    keys = list(range(10))
+    keys = list(range(len(compiled)))
     table = _problem(vi9, "and", evaluation="table")
     auto = _problem(vi9, "and")
     paths = []
@@ -78,13 +84,14 @@ def test_auto_computes_13x13_on_demand_and_times_both_paths_elsewhere(q13, vi9, 
 
 
 def test_13x13_fitness_equals_stepping_the_env_with_each_composed_policy(q13, tmp_path):
-    """20 genomes: the fitness of NEAT equals rolling out, in the gymnasium env itself, the
-    greedy policy of the genome's composed WVF (every state tabulated)."""
+    """24 genomes (20 sum-aggregated): the fitness of NEAT equals rolling out, in the
+    gymnasium env itself, the greedy policy of the genome's composed WVF (every state
+    tabulated)."""
     model, wvf = q13
     env = FourRoomsEnv(layout="13x13")
     prob = _problem(q13, "and", episodes=10)  # auto: on demand in 13x13
     compiled = _compiled(tmp_path, 2, 20, seed=8)
-    keys = list(range(100, 120))
+    keys = list(range(100, 100 + len(compiled)))
     fit = prob.fitness_of(compiled, keys, generation=3)
     comps = prob.comps
     for c, key, f in zip(compiled, keys, fit, strict=True):

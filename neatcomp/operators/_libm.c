@@ -134,6 +134,66 @@ static void sum_block(const int *src, int links, const double *w, double *const 
             if (comp[m] != 0.0 && isfinite(comp[m])) s[m] = s[m] + comp[m];
 }
 
+/* The length of a well-formed spec at ``spec`` (at most ``avail`` ints), with its slot
+ * count and parameter count; -1 if it is not one: every source slot before its node, the
+ * output a node. */
+static Py_ssize_t check_spec(const int *spec, Py_ssize_t avail, int *n_slots,
+                             Py_ssize_t *n_params) {
+    if (avail < 4) return -1;
+    int n_in = spec[0], n_nodes = spec[1], out_slot = spec[2];
+    if (n_in < 0 || n_nodes < 0 || out_slot < n_in || out_slot >= n_in + n_nodes) return -1;
+    Py_ssize_t pos = 4, k_params = 0;
+    for (int k = 0; k < n_nodes; k++) {
+        if (pos + 2 > avail || spec[pos] < 0 || spec[pos] >= A_COUNT || spec[pos + 1] < 0)
+            return -1;
+        int links = spec[pos + 1];
+        if (pos + 2 + links > avail) return -1;
+        for (int j = 0; j < links; j++) {
+            int src = spec[pos + 2 + j];
+            if (src < 0 || src >= n_in + k) return -1;
+        }
+        k_params += 2 + links;
+        pos += 2 + links;
+    }
+    *n_slots = n_in + n_nodes;
+    *n_params = k_params;
+    return pos;
+}
+
+/* One network (a checked spec, its parameters w) on M values: input i at x + i * stride,
+ * output to out. ``slot`` has a BLOCK buffer per slot; s and comp are BLOCK long. */
+static void run_network(const int *spec, const double *w, const double *x, Py_ssize_t stride,
+                        double *out, Py_ssize_t M, double **slot, double *s, double *comp) {
+    int n_in = spec[0], n_nodes = spec[1], out_slot = spec[2], compensated = spec[3];
+    for (Py_ssize_t m0 = 0; m0 < M; m0 += BLOCK) {
+        Py_ssize_t b = (M - m0 < BLOCK) ? M - m0 : BLOCK;
+        for (int i = 0; i < n_in; i++)
+            memcpy(slot[i], x + (Py_ssize_t)i * stride + m0, sizeof(double) * (size_t)b);
+        Py_ssize_t p = 4, c = 0;
+        for (int k = 0; k < n_nodes; k++) {
+            int code = spec[p], links = spec[p + 1];
+            sum_block(spec + p + 2, links, w + c + 2, slot, compensated, s, comp, b);
+            activate_block(code, w[c], w[c + 1], s, slot[n_in + k], b);
+            p += 2 + links;
+            c += 2 + links;
+        }
+        memcpy(out + m0, slot[out_slot], sizeof(double) * (size_t)b);
+    }
+}
+
+/* Work buffers for networks of up to n_slots slots: slot pointers, then s and comp. */
+static double *work_buffers(int n_slots, double ***slot) {
+    double *buf = (double *)PyMem_Malloc(sizeof(double) * BLOCK * (size_t)(n_slots + 2));
+    *slot = (double **)PyMem_Malloc(sizeof(double *) * (size_t)(n_slots > 0 ? n_slots : 1));
+    if (buf == NULL || *slot == NULL) {
+        PyMem_Free(buf);
+        PyMem_Free(*slot);
+        return NULL;
+    }
+    for (int i = 0; i < n_slots; i++) (*slot)[i] = buf + (Py_ssize_t)i * BLOCK;
+    return buf;
+}
+
 static PyObject *py_network(PyObject *self, PyObject *args) {
     Py_buffer spec_b, par_b, in_b, out_b;
     Py_ssize_t R, K, Rin, M;
@@ -141,38 +201,15 @@ static PyObject *py_network(PyObject *self, PyObject *args) {
                           &M))
         return NULL;
     const int *spec = (const int *)spec_b.buf;
-    Py_ssize_t n_spec = spec_b.len / (Py_ssize_t)sizeof(int);
-    int ok = n_spec >= 4;
-    int n_in = ok ? spec[0] : 0, n_nodes = ok ? spec[1] : 0, out_slot = ok ? spec[2] : 0;
-    int compensated = ok ? spec[3] : 0;
-    /* check the spec once: every source slot before its node, the sizes as given */
-    Py_ssize_t pos = 4, n_params = 0;
-    for (int k = 0; ok && k < n_nodes; k++) {
-        if (pos + 2 > n_spec || spec[pos] < 0 || spec[pos] >= A_COUNT || spec[pos + 1] < 0) {
-            ok = 0;
-            break;
-        }
-        int links = spec[pos + 1];
-        if (pos + 2 + links > n_spec) { ok = 0; break; }
-        for (int j = 0; j < links; j++) {
-            int src = spec[pos + 2 + j];
-            if (src < 0 || src >= n_in + k) ok = 0;
-        }
-        n_params += 2 + links;
-        pos += 2 + links;
-    }
-    ok = ok && pos == n_spec && out_slot >= n_in && out_slot < n_in + n_nodes && n_params == K
-         && (Rin == 1 || Rin == R) && par_b.len == (Py_ssize_t)sizeof(double) * R * K
-         && in_b.len == (Py_ssize_t)sizeof(double) * n_in * Rin * M
-         && out_b.len == (Py_ssize_t)sizeof(double) * R * M;
-    int n_slots = n_in + n_nodes;
-    /* one block per slot, then the sum and its compensation */
-    double *buf = ok ? (double *)PyMem_Malloc(sizeof(double) * BLOCK * (size_t)(n_slots + 2))
-                     : NULL;
-    double **slot = ok ? (double **)PyMem_Malloc(sizeof(double *) * (size_t)n_slots) : NULL;
-    if (!ok || buf == NULL || slot == NULL) {
-        PyMem_Free(buf);
-        PyMem_Free(slot);
+    Py_ssize_t n_spec = spec_b.len / (Py_ssize_t)sizeof(int), n_params = 0;
+    int n_slots = 0;
+    int ok = check_spec(spec, n_spec, &n_slots, &n_params) == n_spec && n_params == K
+             && (Rin == 1 || Rin == R) && par_b.len == (Py_ssize_t)sizeof(double) * R * K
+             && in_b.len == (Py_ssize_t)sizeof(double) * spec[0] * Rin * M
+             && out_b.len == (Py_ssize_t)sizeof(double) * R * M;
+    double **slot = NULL;
+    double *buf = ok ? work_buffers(n_slots, &slot) : NULL;
+    if (buf == NULL) {
         PyBuffer_Release(&spec_b); PyBuffer_Release(&par_b);
         PyBuffer_Release(&in_b); PyBuffer_Release(&out_b);
         if (!ok) {
@@ -181,34 +218,70 @@ static PyObject *py_network(PyObject *self, PyObject *args) {
         }
         return PyErr_NoMemory();
     }
-    for (int i = 0; i < n_slots; i++) slot[i] = buf + (Py_ssize_t)i * BLOCK;
     double *s = buf + (Py_ssize_t)n_slots * BLOCK, *comp = s + BLOCK;
     const double *params = (const double *)par_b.buf, *inputs = (const double *)in_b.buf;
     double *out = (double *)out_b.buf;
     Py_BEGIN_ALLOW_THREADS
-    for (Py_ssize_t r = 0; r < R; r++) {
-        const double *w = params + r * K;
-        const double *x = inputs + (Rin == 1 ? 0 : r) * M;
-        for (Py_ssize_t m0 = 0; m0 < M; m0 += BLOCK) {
-            Py_ssize_t b = (M - m0 < BLOCK) ? M - m0 : BLOCK;
-            for (int i = 0; i < n_in; i++)
-                memcpy(slot[i], x + (Py_ssize_t)i * Rin * M + m0, sizeof(double) * (size_t)b);
-            Py_ssize_t p = 4, c = 0;
-            for (int k = 0; k < n_nodes; k++) {
-                int code = spec[p], links = spec[p + 1];
-                sum_block(spec + p + 2, links, w + c + 2, slot, compensated, s, comp, b);
-                activate_block(code, w[c], w[c + 1], s, slot[n_in + k], b);
-                p += 2 + links;
-                c += 2 + links;
-            }
-            memcpy(out + r * M + m0, slot[out_slot], sizeof(double) * (size_t)b);
-        }
-    }
+    for (Py_ssize_t r = 0; r < R; r++)
+        run_network(spec, params + r * K, inputs + (Rin == 1 ? 0 : r) * M, Rin * M,
+                    out + r * M, M, slot, s, comp);
     Py_END_ALLOW_THREADS
     PyMem_Free(buf);
     PyMem_Free(slot);
     PyBuffer_Release(&spec_b); PyBuffer_Release(&par_b);
     PyBuffer_Release(&in_b); PyBuffer_Release(&out_b);
+    Py_RETURN_NONE;
+}
+
+/* Many networks of different structures, one per row: row r runs the spec at
+ * specs[spec_at[r]] with the parameters at params[param_at[r]] on its own inputs, row r of
+ * (n_in, R, M), to row r of out (R, M). The same arithmetic as ``network``, value for value. */
+static PyObject *py_networks(PyObject *self, PyObject *args) {
+    Py_buffer spec_b, sat_b, par_b, pat_b, in_b, out_b;
+    Py_ssize_t R, M, n_in;
+    if (!PyArg_ParseTuple(args, "y*y*y*y*y*w*nnn", &spec_b, &sat_b, &par_b, &pat_b, &in_b,
+                          &out_b, &R, &M, &n_in))
+        return NULL;
+    const int *specs = (const int *)spec_b.buf;
+    const long long *spec_at = (const long long *)sat_b.buf, *param_at = (const long long *)pat_b.buf;
+    Py_ssize_t n_spec = spec_b.len / (Py_ssize_t)sizeof(int);
+    Py_ssize_t n_par = par_b.len / (Py_ssize_t)sizeof(double);
+    int ok = R >= 0 && M >= 0 && sat_b.len == (Py_ssize_t)sizeof(long long) * R
+             && pat_b.len == (Py_ssize_t)sizeof(long long) * R
+             && in_b.len == (Py_ssize_t)sizeof(double) * n_in * R * M
+             && out_b.len == (Py_ssize_t)sizeof(double) * R * M;
+    int max_slots = 0;
+    for (Py_ssize_t r = 0; ok && r < R; r++) {  /* check every row's spec and parameters */
+        int n_slots = 0;
+        Py_ssize_t n_params = 0;
+        ok = spec_at[r] >= 0 && spec_at[r] < n_spec && param_at[r] >= 0
+             && check_spec(specs + spec_at[r], n_spec - spec_at[r], &n_slots, &n_params) > 0
+             && specs[spec_at[r]] == n_in && param_at[r] + n_params <= n_par;
+        if (n_slots > max_slots) max_slots = n_slots;
+    }
+    double **slot = NULL;
+    double *buf = ok ? work_buffers(max_slots, &slot) : NULL;
+    if (buf == NULL) {
+        PyBuffer_Release(&spec_b); PyBuffer_Release(&sat_b); PyBuffer_Release(&par_b);
+        PyBuffer_Release(&pat_b); PyBuffer_Release(&in_b); PyBuffer_Release(&out_b);
+        if (!ok) {
+            PyErr_SetString(PyExc_ValueError, "networks: specs, params, inputs and out disagree");
+            return NULL;
+        }
+        return PyErr_NoMemory();
+    }
+    double *s = buf + (Py_ssize_t)max_slots * BLOCK, *comp = s + BLOCK;
+    const double *params = (const double *)par_b.buf, *inputs = (const double *)in_b.buf;
+    double *out = (double *)out_b.buf;
+    Py_BEGIN_ALLOW_THREADS
+    for (Py_ssize_t r = 0; r < R; r++)
+        run_network(specs + spec_at[r], params + param_at[r], inputs + r * M, R * M,
+                    out + r * M, M, slot, s, comp);
+    Py_END_ALLOW_THREADS
+    PyMem_Free(buf);
+    PyMem_Free(slot);
+    PyBuffer_Release(&spec_b); PyBuffer_Release(&sat_b); PyBuffer_Release(&par_b);
+    PyBuffer_Release(&pat_b); PyBuffer_Release(&in_b); PyBuffer_Release(&out_b);
     Py_RETURN_NONE;
 }
 
@@ -223,6 +296,8 @@ static PyMethodDef methods[] = {
     {"softplus_activation", py_softplus, METH_VARARGS, "neat-python softplus_activation"},
     {"network", py_network, METH_VARARGS,
      "network(spec, params, inputs, out, R, K, Rin, M): whole sum-aggregated networks"},
+    {"networks", py_networks, METH_VARARGS,
+     "networks(specs, spec_at, params, param_at, inputs, out, R, M, n_in): a network per row"},
     {NULL, NULL, 0, NULL}};
 
 static struct PyModuleDef module = {PyModuleDef_HEAD_INIT, "_libm", NULL, -1, methods};

@@ -367,6 +367,61 @@ def _fused_outputs(spec: np.ndarray, params: np.ndarray, inputs: Sequence[np.nda
     return out[0] if params.ndim == 1 else out
 
 
+@dataclass(frozen=True)
+class NetworkTable:
+    """Networks of any structures laid out for one C call that runs a different network on
+    each row of its inputs (``networks`` in _libm.c): the fused specs of their structures
+    end to end, and every network's parameters end to end.
+
+    Attributes:
+        specs: int32, the distinct structures' specs.
+        spec_at: (P,) int64, where network p's spec starts in ``specs``; -1 where its
+            structure has no fused spec (see :func:`fused_spec`).
+        params: float64, every network's parameters.
+        param_at: (P,) int64, where network p's parameters start in ``params``.
+    """
+
+    specs: np.ndarray
+    spec_at: np.ndarray
+    params: np.ndarray
+    param_at: np.ndarray
+
+
+def network_table(specs: Sequence[tuple[tuple, np.ndarray]]) -> NetworkTable | None:
+    """The :class:`NetworkTable` of (structure, params) pairs; None without the C helper."""
+    if not hasattr(_libm, "networks"):
+        return None
+    words: list[np.ndarray] = []
+    offset: dict[tuple, int] = {}
+    spec_at = np.full(len(specs), -1, dtype=np.int64)
+    size = 0
+    for p, (structure, _) in enumerate(specs):
+        if structure not in offset:
+            spec = fused_spec(structure)
+            offset[structure] = -1 if spec is None else size
+            if spec is not None:
+                words.append(spec)
+                size += len(spec)
+        spec_at[p] = offset[structure]
+    lengths = [len(params) for _, params in specs]
+    param_at = np.concatenate([[0], np.cumsum(lengths)[:-1]]).astype(np.int64)
+    return NetworkTable(np.concatenate(words or [np.zeros(0)]).astype(np.intc), spec_at,
+                        np.concatenate([np.asarray(pr, dtype=np.float64) for _, pr in specs]
+                                       or [np.zeros(0)]), param_at)
+
+
+def table_outputs(table: NetworkTable, which: np.ndarray, inputs: np.ndarray) -> np.ndarray:
+    """Outputs (n, M) of networks ``which`` (n,), all with a fused spec, each on its own row
+    of ``inputs`` (n_in, n, M): the values :func:`network_outputs` gives for each network
+    on its row, float for float."""
+    x = np.ascontiguousarray(inputs, dtype=np.float64)
+    n_in, n, M = x.shape
+    out = np.empty((n, M))
+    _libm.networks(table.specs, np.ascontiguousarray(table.spec_at[which]), table.params,
+                   np.ascontiguousarray(table.param_at[which]), x, out, n, M, n_in)
+    return out
+
+
 def network_outputs(structure: tuple, params: np.ndarray, inputs: Sequence[np.ndarray]):
     """The output node's values of networks sharing ``structure`` (see
     :func:`evaluate_structure` for the shapes), unbroadcast: of the shape its operations

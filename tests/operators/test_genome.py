@@ -240,3 +240,53 @@ def test_a_malformed_spec_is_refused_by_the_c_helper():
     bad = np.array([2, 1, 2, 0, 0, 1, 5], dtype=np.intc)  # a source after its node
     with pytest.raises(ValueError, match="disagree"):
         mod._libm.network(bad, np.zeros((1, 3)), np.zeros((2, 1, 3)), out, 1, 3, 1, 3)
+
+
+@pytest.mark.filterwarnings("ignore::RuntimeWarning")  # inf - inf in the numpy path
+@pytest.mark.parametrize("n_inputs", [2, 3])
+def test_one_c_call_runs_a_different_network_on_each_row_as_network_outputs(tmp_path,
+                                                                              n_inputs):
+    """table_outputs (one C call, networks of many structures, each on its own row of
+    inputs) gives, row for row, the floats of network_outputs; a network whose structure
+    has no fused spec is marked, not run."""
+    from neatcomp.operators import genome as mod
+
+    if not hasattr(mod._libm, "networks"):
+        pytest.skip("the C helper is not built")
+    config, genomes = _sum_only_genomes(tmp_path, n_inputs, 40, 11 + n_inputs)
+    compiled = [compile_genome(g, config) for g in genomes]
+    (tmp_path / "mixed").mkdir()
+    mixed = make_config(tmp_path / "mixed", n_inputs)  # every aggregation: most not fused
+    compiled += [compile_genome(g, mixed)
+                 for g in grown_genomes(mixed, 20, 11 + n_inputs, max_mutations=14)]
+    specs = [(c.structure, c.params) for c in compiled]
+    table = mod.network_table(specs)
+    fusable = np.array([mod.fused_spec(c.structure) is not None for c in compiled])
+    np.testing.assert_array_equal(table.spec_at >= 0, fusable)
+    assert 20 <= fusable.sum() < len(compiled)
+    rng = np.random.default_rng(n_inputs)
+    which = rng.choice(np.flatnonzero(fusable), 200)  # repeats: a network on several rows
+    inputs = rng.normal(scale=3.0, size=(n_inputs, len(which), 7))
+    inputs[:, :3] = [[np.inf], [-np.inf], [np.nan]]
+    got = mod.table_outputs(table, which, inputs)
+    for r, p in enumerate(which.tolist()):
+        want = mod.network_outputs(compiled[p].structure, compiled[p].params,
+                                   list(inputs[:, r]))
+        np.testing.assert_array_equal(got[r], np.broadcast_to(want, 7))
+
+
+def test_the_many_network_c_call_refuses_rows_it_cannot_run():
+    from neatcomp.operators import genome as mod
+
+    if not hasattr(mod._libm, "networks"):
+        pytest.skip("the C helper is not built")
+    spec = np.array([2, 1, 2, 0, 5, 2, 0, 1], dtype=np.intc)  # identity(w0*x0 + w1*x1)
+    params = np.array([0.0, 1.0, 2.0, 3.0])
+    x, out = np.ones((2, 1, 3)), np.empty((1, 3))
+    at = np.zeros(1, dtype=np.int64)
+    mod._libm.networks(spec, at, params, at, x, out, 1, 3, 2)
+    np.testing.assert_array_equal(out, [[5.0, 5.0, 5.0]])
+    for spec_at, param_at, n_in in ([-1], [0], 2), ([0], [1], 2), ([0], [0], 3), ([3], [0], 2):
+        with pytest.raises(ValueError, match="disagree"):
+            mod._libm.networks(spec, np.array(spec_at, dtype=np.int64), params,
+                               np.array(param_at, dtype=np.int64), x, out, 1, 3, n_in)
