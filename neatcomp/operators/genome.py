@@ -403,8 +403,8 @@ def network_table(specs: Sequence[tuple[tuple, np.ndarray]]) -> NetworkTable | N
                 words.append(spec)
                 size += len(spec)
         spec_at[p] = offset[structure]
-    lengths = [len(params) for _, params in specs]
-    param_at = np.concatenate([[0], np.cumsum(lengths)[:-1]]).astype(np.int64)
+    param_at = np.zeros(len(specs), dtype=np.int64)
+    param_at[1:] = np.cumsum([len(params) for _, params in specs])[:-1]
     return NetworkTable(np.concatenate(words or [np.zeros(0)]).astype(np.intc), spec_at,
                         np.concatenate([np.asarray(pr, dtype=np.float64) for _, pr in specs]
                                        or [np.zeros(0)]), param_at)
