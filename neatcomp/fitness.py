@@ -96,7 +96,7 @@ class OperatorProblem:
             genome's policy over every state of the compositions it draws, "on_demand" only
             at the states its episodes reach, stepping all of a generation's episodes in
             lockstep. Results are identical; "auto" takes "on_demand" where the inputs are
-            not deduplicated up front (13x13: the table costs ~30x more), and elsewhere (9x9,
+            not deduplicated up front (13x13: the table costs ~20x more), and elsewhere (9x9,
             Boxman, where the two are close and either may win) times both on a pair of
             calls every :data:`_RETRY_EVERY` calls and uses the faster in between.
     """
