@@ -188,68 +188,76 @@ static double *work_buffers(int n_slots, double ***slot) {
     if (buf == NULL || *slot == NULL) {
         PyMem_Free(buf);
         PyMem_Free(*slot);
+        *slot = NULL;
         return NULL;
     }
     for (int i = 0; i < n_slots; i++) (*slot)[i] = buf + (Py_ssize_t)i * BLOCK;
     return buf;
 }
 
-static PyObject *py_network(PyObject *self, PyObject *args) {
-    Py_buffer spec_b, par_b, in_b, out_b;
-    Py_ssize_t R, K, Rin, M;
-    if (!PyArg_ParseTuple(args, "y*y*y*w*nnnn", &spec_b, &par_b, &in_b, &out_b, &R, &K, &Rin,
-                          &M))
+/* The end of a call: the work buffers freed and the n argument buffers released, then None,
+ * or NULL with a ValueError (msg) where the arguments disagreed (!ok), or a MemoryError
+ * where the work buffers could not be had. */
+static PyObject *finish(Py_buffer *b, int n, double *buf, double **slot, int ok,
+                        const char *msg) {
+    PyMem_Free(buf);
+    PyMem_Free(slot);
+    for (int i = 0; i < n; i++) PyBuffer_Release(&b[i]);
+    if (!ok) {
+        PyErr_SetString(PyExc_ValueError, msg);
         return NULL;
-    const int *spec = (const int *)spec_b.buf;
-    Py_ssize_t n_spec = spec_b.len / (Py_ssize_t)sizeof(int), n_params = 0;
+    }
+    if (buf == NULL) return PyErr_NoMemory();
+    Py_RETURN_NONE;
+}
+
+static PyObject *py_network(PyObject *self, PyObject *args) {
+    Py_buffer b[4]; /* spec, params, inputs, out */
+    Py_buffer *spec_b = &b[0], *par_b = &b[1], *in_b = &b[2], *out_b = &b[3];
+    Py_ssize_t R, K, Rin, M;
+    if (!PyArg_ParseTuple(args, "y*y*y*w*nnnn", spec_b, par_b, in_b, out_b, &R, &K, &Rin, &M))
+        return NULL;
+    const int *spec = (const int *)spec_b->buf;
+    Py_ssize_t n_spec = spec_b->len / (Py_ssize_t)sizeof(int), n_params = 0;
     int n_slots = 0;
     int ok = check_spec(spec, n_spec, &n_slots, &n_params) == n_spec && n_params == K
-             && (Rin == 1 || Rin == R) && par_b.len == (Py_ssize_t)sizeof(double) * R * K
-             && in_b.len == (Py_ssize_t)sizeof(double) * spec[0] * Rin * M
-             && out_b.len == (Py_ssize_t)sizeof(double) * R * M;
+             && (Rin == 1 || Rin == R) && par_b->len == (Py_ssize_t)sizeof(double) * R * K
+             && in_b->len == (Py_ssize_t)sizeof(double) * spec[0] * Rin * M
+             && out_b->len == (Py_ssize_t)sizeof(double) * R * M;
     double **slot = NULL;
     double *buf = ok ? work_buffers(n_slots, &slot) : NULL;
-    if (buf == NULL) {
-        PyBuffer_Release(&spec_b); PyBuffer_Release(&par_b);
-        PyBuffer_Release(&in_b); PyBuffer_Release(&out_b);
-        if (!ok) {
-            PyErr_SetString(PyExc_ValueError, "network: spec, params, inputs and out disagree");
-            return NULL;
-        }
-        return PyErr_NoMemory();
-    }
+    const char *bad = "network: spec, params, inputs and out disagree";
+    if (buf == NULL) return finish(b, 4, buf, slot, ok, bad);
     double *s = buf + (Py_ssize_t)n_slots * BLOCK, *comp = s + BLOCK;
-    const double *params = (const double *)par_b.buf, *inputs = (const double *)in_b.buf;
-    double *out = (double *)out_b.buf;
+    const double *params = (const double *)par_b->buf, *inputs = (const double *)in_b->buf;
+    double *out = (double *)out_b->buf;
     Py_BEGIN_ALLOW_THREADS
     for (Py_ssize_t r = 0; r < R; r++)
         run_network(spec, params + r * K, inputs + (Rin == 1 ? 0 : r) * M, Rin * M,
                     out + r * M, M, slot, s, comp);
     Py_END_ALLOW_THREADS
-    PyMem_Free(buf);
-    PyMem_Free(slot);
-    PyBuffer_Release(&spec_b); PyBuffer_Release(&par_b);
-    PyBuffer_Release(&in_b); PyBuffer_Release(&out_b);
-    Py_RETURN_NONE;
+    return finish(b, 4, buf, slot, 1, bad);
 }
 
 /* Many networks of different structures, one per row: row r runs the spec at
  * specs[spec_at[r]] with the parameters at params[param_at[r]] on its own inputs, row r of
  * (n_in, R, M), to row r of out (R, M). The same arithmetic as ``network``, value for value. */
 static PyObject *py_networks(PyObject *self, PyObject *args) {
-    Py_buffer spec_b, sat_b, par_b, pat_b, in_b, out_b;
+    Py_buffer b[6]; /* specs, spec_at, params, param_at, inputs, out */
+    Py_buffer *spec_b = &b[0], *sat_b = &b[1], *par_b = &b[2], *pat_b = &b[3], *in_b = &b[4],
+              *out_b = &b[5];
     Py_ssize_t R, M, n_in;
-    if (!PyArg_ParseTuple(args, "y*y*y*y*y*w*nnn", &spec_b, &sat_b, &par_b, &pat_b, &in_b,
-                          &out_b, &R, &M, &n_in))
+    if (!PyArg_ParseTuple(args, "y*y*y*y*y*w*nnn", spec_b, sat_b, par_b, pat_b, in_b, out_b,
+                          &R, &M, &n_in))
         return NULL;
-    const int *specs = (const int *)spec_b.buf;
-    const long long *spec_at = (const long long *)sat_b.buf, *param_at = (const long long *)pat_b.buf;
-    Py_ssize_t n_spec = spec_b.len / (Py_ssize_t)sizeof(int);
-    Py_ssize_t n_par = par_b.len / (Py_ssize_t)sizeof(double);
-    int ok = R >= 0 && M >= 0 && sat_b.len == (Py_ssize_t)sizeof(long long) * R
-             && pat_b.len == (Py_ssize_t)sizeof(long long) * R
-             && in_b.len == (Py_ssize_t)sizeof(double) * n_in * R * M
-             && out_b.len == (Py_ssize_t)sizeof(double) * R * M;
+    const int *specs = (const int *)spec_b->buf;
+    const long long *spec_at = (const long long *)sat_b->buf, *param_at = (const long long *)pat_b->buf;
+    Py_ssize_t n_spec = spec_b->len / (Py_ssize_t)sizeof(int);
+    Py_ssize_t n_par = par_b->len / (Py_ssize_t)sizeof(double);
+    int ok = R >= 0 && M >= 0 && sat_b->len == (Py_ssize_t)sizeof(long long) * R
+             && pat_b->len == (Py_ssize_t)sizeof(long long) * R
+             && in_b->len == (Py_ssize_t)sizeof(double) * n_in * R * M
+             && out_b->len == (Py_ssize_t)sizeof(double) * R * M;
     int max_slots = 0;
     for (Py_ssize_t r = 0; ok && r < R; r++) {  /* check every row's spec and parameters */
         int n_slots = 0;
@@ -261,28 +269,17 @@ static PyObject *py_networks(PyObject *self, PyObject *args) {
     }
     double **slot = NULL;
     double *buf = ok ? work_buffers(max_slots, &slot) : NULL;
-    if (buf == NULL) {
-        PyBuffer_Release(&spec_b); PyBuffer_Release(&sat_b); PyBuffer_Release(&par_b);
-        PyBuffer_Release(&pat_b); PyBuffer_Release(&in_b); PyBuffer_Release(&out_b);
-        if (!ok) {
-            PyErr_SetString(PyExc_ValueError, "networks: specs, params, inputs and out disagree");
-            return NULL;
-        }
-        return PyErr_NoMemory();
-    }
+    const char *bad = "networks: specs, params, inputs and out disagree";
+    if (buf == NULL) return finish(b, 6, buf, slot, ok, bad);
     double *s = buf + (Py_ssize_t)max_slots * BLOCK, *comp = s + BLOCK;
-    const double *params = (const double *)par_b.buf, *inputs = (const double *)in_b.buf;
-    double *out = (double *)out_b.buf;
+    const double *params = (const double *)par_b->buf, *inputs = (const double *)in_b->buf;
+    double *out = (double *)out_b->buf;
     Py_BEGIN_ALLOW_THREADS
     for (Py_ssize_t r = 0; r < R; r++)
         run_network(specs + spec_at[r], params + param_at[r], inputs + r * M, R * M,
                     out + r * M, M, slot, s, comp);
     Py_END_ALLOW_THREADS
-    PyMem_Free(buf);
-    PyMem_Free(slot);
-    PyBuffer_Release(&spec_b); PyBuffer_Release(&sat_b); PyBuffer_Release(&par_b);
-    PyBuffer_Release(&pat_b); PyBuffer_Release(&in_b); PyBuffer_Release(&out_b);
-    Py_RETURN_NONE;
+    return finish(b, 6, buf, slot, 1, bad);
 }
 
 static PyMethodDef methods[] = {
