@@ -17,15 +17,28 @@ neat-python's time once genomes are lean. :class:`BatchSpeciesSet` places genome
 same rules and computes the same distances, float for float (the same operations in the
 same order), for one representative against the whole population at once with numpy.
 
-Both classes extend neat-python through its config (the reproduction and species-set
-types), as its documentation intends; tests check that they evolve exactly the genomes and
-species of the stock classes.
+**Fast genes.** Once genomes are lean, the rest of neat-python's time goes to the genes
+themselves: each crossover, copy, mutation and distance of a gene is a few method calls and
+a ``getattr`` per attribute and config value. :class:`FastGenome` does that work inline for
+neat-python's default genes: the same random draws in the same order, the same float
+operations, so the same genomes.
+
+All of them extend neat-python through its config (the genome, reproduction and
+species-set types), as its documentation intends; tests check that they evolve exactly the
+genomes and species of the stock classes.
 """
 
 from __future__ import annotations
 
+import warnings
+import weakref
+from random import choice, gauss, random, uniform
+
 import numpy as np
 from neat.config import ConfigParameter, DefaultClassConfig
+from neat.genes import DefaultConnectionGene, DefaultNodeGene
+from neat.genome import DefaultGenome
+from neat.graphs import creates_cycle
 from neat.math_util import mean, stdev
 from neat.reproduction import DefaultReproduction
 from neat.species import DefaultSpeciesSet, Species
@@ -78,6 +91,238 @@ class LeanReproduction(DefaultReproduction):
             for genome in population.values():
                 prune_dead_nodes(genome, outputs)
         return population
+
+
+class _FloatRule:
+    """A ``FloatAttribute``'s config values, read once: ``mutate`` and ``init`` do what its
+    ``mutate_value`` and ``init_value`` do, draw for draw."""
+
+    def __init__(self, config, name: str):
+        def get(item):
+            return getattr(config, f"{name}_{item}")
+
+        self.name = f"{name}_init_type"
+        self.rate, self.power = get("mutate_rate"), get("mutate_power")
+        self.replace = get("replace_rate") + self.rate  # the sum mutate_value compares with
+        self.low, self.high = get("min_value"), get("max_value")
+        self.mean, self.stdev, self.kind = get("init_mean"), get("init_stdev"), \
+            get("init_type")
+
+    def init(self):
+        kind = self.kind.lower()
+        if "gauss" in kind or "normal" in kind:
+            return max(min(gauss(self.mean, self.stdev), self.high), self.low)
+        if "uniform" in kind:
+            return uniform(max(self.low, self.mean - 2 * self.stdev),
+                           min(self.high, self.mean + 2 * self.stdev))
+        raise RuntimeError(f"Unknown init_type {self.kind!r} for {self.name!s}")
+
+    def mutate(self, value):
+        r = random()
+        if r < self.rate:
+            return max(min(value + gauss(0.0, self.power), self.high), self.low)
+        if r < self.replace:
+            return self.init()
+        return value
+
+
+class _GeneRules:
+    """The mutation rules of the default genes' attributes under one genome config (read
+    once per config: neat-python keeps a run's config fixed)."""
+
+    _cache: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
+
+    @classmethod
+    def of(cls, config) -> _GeneRules:
+        rules = cls._cache.get(config)
+        if rules is None:
+            rules = cls._cache[config] = cls(config)
+        return rules
+
+    def __init__(self, config):
+        self.weight, self.bias, self.response, self.time_constant = (
+            _FloatRule(config, name) for name in ("weight", "bias", "response",
+                                                  "time_constant"))
+        self.enabled_rate = config.enabled_mutate_rate
+        self.to_false, self.to_true = config.enabled_rate_to_false_add, \
+            config.enabled_rate_to_true_add
+        self.activation = config.activation_mutate_rate, config.activation_options
+        self.aggregation = config.aggregation_mutate_rate, config.aggregation_options
+
+
+def _choose(value, rule):
+    """``StringAttribute.mutate_value``: ``rule`` is (mutate rate, options)."""
+    rate, options = rule
+    if rate > 0 and random() < rate:
+        return choice(options)
+    return value
+
+
+def _new_connection(key, innovation, weight, enabled):
+    gene = DefaultConnectionGene.__new__(DefaultConnectionGene)
+    gene.key, gene.innovation, gene.weight, gene.enabled = key, innovation, weight, enabled
+    return gene
+
+
+def _new_node(key, bias, response, activation, aggregation, time_constant):
+    gene = DefaultNodeGene.__new__(DefaultNodeGene)
+    gene.key, gene.bias, gene.response = key, bias, response
+    gene.activation, gene.aggregation, gene.time_constant = activation, aggregation, \
+        time_constant
+    return gene
+
+
+def _cross_connections(a, b):
+    """``a.crossover(b)`` for connection genes: each attribute from ``a`` when a draw is
+    above 0.5, then NEAT's rule that a gene disabled in either parent stays disabled with
+    probability 0.75."""
+    gene = _new_connection(a.key, a.innovation, a.weight if random() > 0.5 else b.weight,
+                           a.enabled if random() > 0.5 else b.enabled)
+    if (not a.enabled or not b.enabled) and random() < 0.75:
+        gene.enabled = False
+    return gene
+
+
+def _cross_nodes(a, b):
+    """``a.crossover(b)`` for node genes, attribute by attribute in the gene's order."""
+    return _new_node(a.key,
+                     a.bias if random() > 0.5 else b.bias,
+                     a.response if random() > 0.5 else b.response,
+                     a.activation if random() > 0.5 else b.activation,
+                     a.aggregation if random() > 0.5 else b.aggregation,
+                     a.time_constant if random() > 0.5 else b.time_constant)
+
+
+class FastGenome(DefaultGenome):
+    """``DefaultGenome`` with the per-gene work of crossover, mutation and distance done
+    inline (INI section ``[FastGenome]``, the same keys as ``[DefaultGenome]``). Its genes
+    are neat-python's ``DefaultNodeGene`` and ``DefaultConnectionGene``; structural
+    mutations are the stock ones."""
+
+    def configure_crossover(self, genome1, genome2, config):
+        """``DefaultGenome.configure_crossover``: connections lined up by innovation number
+        (in the same set order), homologous ones crossed, the fitter parent's others copied,
+        a feed-forward cycle skipped; then the nodes. A connection can close a cycle only
+        if one already ends where it starts, so ``creates_cycle`` runs only then."""
+        if genome1.fitness > genome2.fitness:
+            parent1, parent2 = genome1, genome2
+        else:
+            parent1, parent2 = genome2, genome1
+        by_innovation1 = {cg.innovation: cg for cg in parent1.connections.values()}
+        by_innovation2 = {cg.innovation: cg for cg in parent2.connections.values()}
+        feed_forward = config.feed_forward
+        connections, ends = self.connections, set()
+        for innovation in set(by_innovation1.keys()) | set(by_innovation2.keys()):
+            cg1 = by_innovation1.get(innovation)
+            if cg1 is None:
+                continue  # only in the less fit parent
+            cg2 = by_innovation2.get(innovation)
+            if cg2 is None or cg1.key != cg2.key:
+                if cg2 is not None:
+                    warnings.warn(f"Innovation number collision: innovation {innovation} "
+                                  f"assigned to both {cg1.key} and {cg2.key}. Treating as "
+                                  "disjoint genes.", RuntimeWarning, stacklevel=2)
+                gene = _new_connection(cg1.key, cg1.innovation, cg1.weight, cg1.enabled)
+            else:
+                gene = _cross_connections(cg1, cg2)
+            start, end = gene.key
+            if feed_forward and (start == end or start in ends
+                                 and creates_cycle(list(connections), gene.key)):
+                continue
+            connections[gene.key] = gene
+            ends.add(end)
+        nodes2 = parent2.nodes
+        for key, ng1 in parent1.nodes.items():
+            ng2 = nodes2.get(key)
+            self.nodes[key] = (_new_node(key, ng1.bias, ng1.response, ng1.activation,
+                                         ng1.aggregation, ng1.time_constant)
+                               if ng2 is None else _cross_nodes(ng1, ng2))
+
+    def mutate(self, config):
+        """``DefaultGenome.mutate``: the structural mutations (stock), then every
+        connection's weight and enabled flag, then every node's bias, response, activation,
+        aggregation and time constant, as the genes' ``mutate`` does."""
+        rules = _GeneRules.of(config)
+        self._mutate_structure(config)
+        weight, rate = rules.weight.mutate, rules.enabled_rate
+        to_false, to_true = rate + rules.to_false, rate + rules.to_true
+        for cg in self.connections.values():
+            cg.weight = weight(cg.weight)
+            flip = to_false if cg.enabled else to_true
+            if flip > 0 and random() < flip:
+                cg.enabled = random() < 0.5
+        bias, response, tau = rules.bias.mutate, rules.response.mutate, \
+            rules.time_constant.mutate
+        activation, aggregation = rules.activation, rules.aggregation
+        for ng in self.nodes.values():
+            ng.bias = bias(ng.bias)
+            ng.response = response(ng.response)
+            ng.activation = _choose(ng.activation, activation)
+            ng.aggregation = _choose(ng.aggregation, aggregation)
+            ng.time_constant = tau(ng.time_constant)
+
+    def _mutate_structure(self, config):
+        """The structural part of ``DefaultGenome.mutate``, draw for draw."""
+        add_node, delete_node = config.node_add_prob, config.node_delete_prob
+        add_conn, delete_conn = config.conn_add_prob, config.conn_delete_prob
+        if config.single_structural_mutation:
+            div = max(1, add_node + delete_node + add_conn + delete_conn)
+            r = random()
+            if r < add_node / div:
+                self.mutate_add_node(config)
+            elif r < (add_node + delete_node) / div:
+                self.mutate_delete_node(config)
+            elif r < (add_node + delete_node + add_conn) / div:
+                self.mutate_add_connection(config)
+            elif r < (add_node + delete_node + add_conn + delete_conn) / div:
+                self.mutate_delete_connection()
+            return
+        if random() < add_node:
+            self.mutate_add_node(config)
+        if random() < delete_node:
+            self.mutate_delete_node(config)
+        if random() < add_conn:
+            self.mutate_add_connection(config)
+        if random() < delete_conn:
+            self.mutate_delete_connection()
+
+    def distance(self, other, config):
+        """``DefaultGenome.distance``, the genes' distances added in the same order."""
+        weight, disjoint = config.compatibility_weight_coefficient, \
+            config.compatibility_disjoint_coefficient
+        node_distance = 0.0
+        nodes1, nodes2 = self.nodes, other.nodes
+        if nodes1 or nodes2:
+            apart = len(nodes2.keys() - nodes1.keys())
+            for key, n1 in nodes1.items():
+                n2 = nodes2.get(key)
+                if n2 is None:
+                    apart += 1
+                    continue
+                d = abs(n1.bias - n2.bias) + abs(n1.response - n2.response)
+                d += abs(n1.time_constant - n2.time_constant)
+                if n1.activation != n2.activation:
+                    d += 1.0
+                if n1.aggregation != n2.aggregation:
+                    d += 1.0
+                node_distance += d * weight
+            node_distance = (node_distance + disjoint * apart) / max(len(nodes1), len(nodes2))
+        connection_distance = 0.0
+        conns1, conns2 = self.connections, other.connections
+        if conns1 or conns2:
+            apart = len(conns2.keys() - conns1.keys())
+            for key, c1 in conns1.items():
+                c2 = conns2.get(key)
+                if c2 is None:
+                    apart += 1
+                    continue
+                d = abs(c1.weight - c2.weight)
+                if c1.enabled != c2.enabled:
+                    d += 1.0
+                connection_distance += d * weight
+            connection_distance = (connection_distance + disjoint * apart) \
+                / max(len(conns1), len(conns2))
+        return node_distance + connection_distance
 
 
 def _conn_code(key: tuple[int, int]) -> int:

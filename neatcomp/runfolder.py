@@ -40,7 +40,7 @@ pop_size              = {p.population}
 reset_on_extinction   = True
 seed                  = {seed}
 
-[DefaultGenome]
+[FastGenome]
 num_inputs            = {n_inputs}
 num_outputs           = 1
 num_hidden            = {p.num_hidden}
@@ -118,7 +118,7 @@ def load_neat_config(path):
 
     import neat
 
-    from neatcomp.neat_classes import BatchSpeciesSet, LeanReproduction
+    from neatcomp.neat_classes import BatchSpeciesSet, FastGenome, LeanReproduction
 
     sections = configparser.ConfigParser()
     sections.read(path)
@@ -126,7 +126,7 @@ def load_neat_config(path):
     def named(*types):
         return next((t for t in types if sections.has_section(t.__name__)), types[-1])
 
-    return neat.Config(neat.DefaultGenome,
+    return neat.Config(named(FastGenome, neat.DefaultGenome),
                        named(LeanReproduction, neat.DefaultReproduction),
                        named(BatchSpeciesSet, neat.DefaultSpeciesSet),
                        neat.DefaultStagnation, str(path))

@@ -1,6 +1,8 @@
 """Pruning the nodes that feed nothing: outputs unchanged, genomes lean, stock otherwise."""
 
+import itertools
 import random
+import warnings
 
 import neat
 import numpy as np
@@ -10,6 +12,7 @@ from neatcomp.evolve import NEATParams, run_neat
 from neatcomp.fitness import OperatorProblem
 from neatcomp.neat_classes import (
     BatchSpeciesSet,
+    FastGenome,
     LeanReproduction,
     dead_nodes,
     prune_dead_nodes,
@@ -40,7 +43,8 @@ def test_pruning_keeps_every_output_and_leaves_no_dead_node(tmp_path):
     assert pruned_some >= 10  # the grown genomes do carry dead nodes
 
 
-STOCK = {"LeanReproduction": neat.DefaultReproduction, "BatchSpeciesSet": neat.DefaultSpeciesSet}
+STOCK = {"LeanReproduction": neat.DefaultReproduction, "BatchSpeciesSet": neat.DefaultSpeciesSet,
+         "FastGenome": neat.DefaultGenome}
 
 
 def _trace(tmp_path, stock: bool, threshold: float, generations=60):
@@ -58,6 +62,7 @@ def _trace(tmp_path, stock: bool, threshold: float, generations=60):
     config = load_neat_config(path)
     assert (config.species_set_type is neat.DefaultSpeciesSet) == stock
     assert (config.reproduction_type is neat.DefaultReproduction) == stock
+    assert (config.genome_type is neat.DefaultGenome) == stock
     x = np.random.default_rng(1).normal(0, 3, size=(64, 2))
     target = x.min(axis=1)
 
@@ -94,6 +99,7 @@ def test_the_config_names_neatcomps_classes_and_reads_older_ones(tmp_path):
         config = load_neat_config(path)
         assert config.reproduction_type is LeanReproduction
         assert config.species_set_type is BatchSpeciesSet
+        assert config.genome_type is FastGenome
         assert config.reproduction_config.prune_dead_nodes == prune
 
 
@@ -119,3 +125,80 @@ def test_a_pruned_run_has_no_dead_node_after_its_first_generation(vi9, tmp_path)
              config_path=tmp_path / "d.ini", reporters=[stock])
     assert counter.dead[1:] == [0] * 39
     assert sum(stock.dead) > 0
+
+
+def _genes_in_order(g) -> tuple:
+    """Every gene attribute, time constants and innovation numbers included, in the genome's
+    dict order (later mutations draw from that order)."""
+    return (tuple((k, type(n), n.bias.hex(), n.response.hex(), n.activation, n.aggregation,
+                   n.time_constant.hex()) for k, n in g.nodes.items()),
+            tuple((k, type(c), c.innovation, c.weight.hex(), c.enabled)
+                  for k, c in g.connections.items()))
+
+
+@pytest.mark.parametrize("edits", [
+    {},
+    {"single_structural_mutation = False": "single_structural_mutation = True",
+     "weight_init_type      = gaussian": "weight_init_type      = uniform",
+     "enabled_rate_to_true_add = 0.0": "enabled_rate_to_true_add = 0.4\n"
+                                       "time_constant_mutate_rate = 0.5\n"
+                                       "time_constant_mutate_power = 0.3"},
+])
+def test_fast_genome_crosses_mutates_and_measures_as_the_default_genome(tmp_path, edits):
+    """For grown parents with disabled genes, FastGenome's crossover then mutation makes the
+    child neat-python's DefaultGenome makes from the same random state (and leaves the same
+    state); its distance is DefaultGenome.distance, float for float."""
+    import copy
+
+    config = make_config(tmp_path, 2, aggregations=("sum", "product", "max"))
+    if edits:
+        text = (tmp_path / "cfg2.ini").read_text()
+        for old, new in edits.items():
+            assert old in text
+            text = text.replace(old, new)
+        (tmp_path / "cfg2.ini").write_text(text)
+        config = load_neat_config(tmp_path / "cfg2.ini")
+    gc = config.genome_config
+    assert config.genome_type is FastGenome
+    parents = grown_genomes(config, 40, seed=5, max_mutations=25)
+    rng = random.Random(9)
+    for g in parents:
+        g.fitness = rng.choice([rng.random(), 0.5])  # ties too: the second parent leads
+    assert sum(not c.enabled for g in parents for c in g.connections.values()) > 20
+    # an initial connection's innovation number reused on another key: crossing with a
+    # genome that has the connection warns and copies the fitter parent's gene
+    odd = copy.deepcopy(parents[7])
+    key = next(k for k, c in odd.connections.items() if c.innovation == 4)
+    conn = odd.connections.pop(key)
+    conn.key = (key[0], 10**6)
+    odd.connections[conn.key] = conn
+    odd.key, odd.fitness = 99, 2.0
+    pairs = [(rng.choice(parents), rng.choice(parents)) for _ in range(150)]
+    pairs += [pair for g in parents[:6] for pair in ((odd, g), (g, odd))]
+    tracker, next_node = gc.innovation_tracker, max(k for g in parents for k in g.nodes) + 1
+    warned = 0
+    for k, (a, b) in enumerate(pairs):
+        children, states = [], []
+        for kind in (neat.DefaultGenome, FastGenome):
+            random.seed(k)
+            gc.innovation_tracker = copy.deepcopy(tracker)
+            gc.node_indexer = itertools.count(next_node)
+            child = kind(1000 + k)
+            with warnings.catch_warnings(record=True) as caught:
+                warnings.simplefilter("always")
+                child.configure_crossover(a, b, gc)
+                child.mutate(gc)
+            children.append(child)
+            states.append((random.getstate(), gc.innovation_tracker.global_counter,
+                           next(gc.node_indexer),
+                           [str(w.message) for w in caught]))
+        assert _genes_in_order(children[0]) == _genes_in_order(children[1]), k
+        assert states[0] == states[1], k
+        warned += bool(states[0][-1])
+    assert warned >= 4
+    parents.append(odd)
+    fast = [FastGenome.distance, neat.DefaultGenome.distance]
+    for a in parents:
+        for b in parents[::3]:
+            got, want = (f(a, b, gc) for f in fast)
+            assert got.hex() == want.hex()
