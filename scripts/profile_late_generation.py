@@ -1,11 +1,12 @@
 """Profile neat-python's bookkeeping (reproduction and speciation) on a late population.
 
 Loads a run's checkpoint (``run_neat(..., checkpoint_dir=D, checkpoint_every=K)``), then
-runs GENERATIONS generations from it twice, with neat-python's stock species set and with
-neatcomp's BatchSpeciesSet (the reproduction class is the run's own), evaluating fitness
-on WVF as the run did (AND, 25 episodes, seed 0) outside the timed part. Prints the
-milliseconds per generation of each, whether both gave the same genomes and species, and
-the top of a cProfile of the bookkeeping (a second, profiled pass).
+runs GENERATIONS generations from it with three sets of classes: neat-python's stock
+genome and species set, neatcomp's FastGenome with the stock species set, and FastGenome
+with neatcomp's BatchSpeciesSet (the reproduction class is the run's own), evaluating
+fitness on WVF as the run did (AND, 25 episodes, seed 0) outside the timed part. Prints
+the milliseconds per generation of each, whether all gave the same genomes and species,
+and the top of a cProfile of the bookkeeping (a second, profiled pass).
 
     python scripts/profile_late_generation.py CHECKPOINT_DIR WVF.npz [GENERATIONS]
 """
@@ -27,19 +28,26 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 import neat  # noqa: E402
 
 from neatcomp.fitness import OperatorProblem  # noqa: E402
-from neatcomp.neat_classes import BatchSpeciesSet  # noqa: E402
+from neatcomp.neat_classes import BatchSpeciesSet, FastGenome  # noqa: E402
 from neatcomp.operators.genome import compile_genome  # noqa: E402
 from neatcomp.runfolder import load_neat_config  # noqa: E402
 from neatcomp.wvf.store import load_with_model  # noqa: E402
 from tests.neat_trace import genome_fingerprint  # noqa: E402
 
 
-def _population(folder: Path, batch: bool):
+VARIANTS = {"DefaultGenome + DefaultSpeciesSet": (False, False),
+            "FastGenome + DefaultSpeciesSet": (True, False),
+            "FastGenome + BatchSpeciesSet": (True, True)}
+
+
+def _population(folder: Path, fast: bool, batch: bool):
     state = pickle.loads((folder / "checkpoint.pkl").read_bytes())
     config = load_neat_config(folder / "config.ini")
+    config.genome_type = FastGenome if fast else neat.DefaultGenome
     species = state["species"]
-    if batch and not isinstance(species, BatchSpeciesSet):
-        ours = BatchSpeciesSet.__new__(BatchSpeciesSet)
+    kind = BatchSpeciesSet if batch else neat.DefaultSpeciesSet
+    if type(species) is not kind:
+        ours = kind.__new__(kind)
         ours.__dict__.update(species.__dict__)
         species = ours
     pop = neat.Population(config, initial_state=(state["population"], species,
@@ -53,10 +61,10 @@ def _population(folder: Path, batch: bool):
     return pop, config
 
 
-def run(folder: Path, problem: OperatorProblem, generations: int, batch: bool,
+def run(folder: Path, problem: OperatorProblem, generations: int, fast: bool, batch: bool,
         profile: cProfile.Profile | None = None):
     """Time (or, with ``profile``, profile) the bookkeeping of ``generations`` generations."""
-    pop, config = _population(folder, batch)
+    pop, config = _population(folder, fast, batch)
     reproduce = speciate = 0.0
     trace = []
     for _ in range(generations):
@@ -92,17 +100,17 @@ def main(argv=None) -> None:
     problem = OperatorProblem(model, wvf.q, wvf.compositions("and"), wvf.bounds, "and",
                               episodes=25, seed=0)
     traces = {}
-    for batch in (False, True):
-        rep, spc, nodes, traces[batch] = run(folder, problem, generations, batch)
+    for name, (fast, batch) in VARIANTS.items():
+        rep, spc, nodes, traces[name] = run(folder, problem, generations, fast, batch)
         profile = cProfile.Profile()
-        run(folder, problem, generations, batch, profile)
-        name = "BatchSpeciesSet" if batch else "DefaultSpeciesSet"
+        run(folder, problem, generations, fast, batch, profile)
         print(f"{name}: reproduction {rep * 1e3:.1f} ms + speciation {spc * 1e3:.1f} ms per "
               f"generation (mean nodes per genome {nodes:.1f}); profile of the same:")
         out = io.StringIO()
         pstats.Stats(profile, stream=out).sort_stats("tottime").print_stats(8)
         print("\n".join(line for line in out.getvalue().splitlines()[6:] if line.strip()))
-    print("same genomes and species:", traces[False] == traces[True])
+    first = next(iter(traces.values()))
+    print("same genomes and species:", all(trace == first for trace in traces.values()))
 
 
 if __name__ == "__main__":

@@ -340,40 +340,61 @@ def _changed(value):
     return f"{value}_changed"
 
 
+def _nodes(tree, prefix="") -> dict:
+    """Every node of a parsed params file by its dotted path, as dpath.get names them."""
+    out = {}
+    for key, value in tree.items():
+        path = f"{prefix}{key}"
+        out[path] = value
+        if isinstance(value, dict):
+            out.update(_nodes(value, path + "."))
+    return out
+
+
 @contextlib.contextmanager
 def _params_status(repo: Path):
     """A function naming the stages whose params DVC finds changed: each stage's
     ParamsDependency.status(), DVC's own comparison with dvc.lock, on one loaded index;
-    params.yaml is parsed once per content, not once per stage, and each key is looked up
-    (by DVC's dpath.get, which walks the whole tree) once per content, not once per stage."""
+    params.yaml is parsed once per content, not once per stage, and a key is looked up in a
+    table of the file's nodes made once per content (DVC's dpath.get walks the whole tree
+    for each key of each stage; the table gives what it gives, checked on the first
+    content for every key, and dpath answers any key not in it)."""
     from dvc.dependency import param
     from dvc.repo import Repo
 
-    parsed, found, load_path, get = {}, {}, param.load_path, param.dpath.get
+    parsed, load_path, get = {}, param.load_path, param.dpath.get
+    state = {"nodes": None, "checked": False}
 
     def load_once(path, fs, **kwargs):
         text = Path(path).read_bytes()
         if text not in parsed:
             parsed.clear()
-            found.clear()
             parsed[text] = load_path(path, fs, **kwargs)
+            state["nodes"] = _nodes(parsed[text])
         return parsed[text]
 
-    def get_once(config, key, **kwargs):
-        if key not in found:
-            try:
-                found[key] = get(config, key, **kwargs)
-            except KeyError as missing:
-                found[key] = missing
-        if isinstance(found[key], KeyError):
-            raise found[key]
-        return found[key]
+    def get_from_nodes(config, key, **kwargs):
+        nodes = state["nodes"]
+        if config is not next(iter(parsed.values()), None) or key not in nodes:
+            return get(config, key, **kwargs)
+        return nodes[key]
 
     with Repo(str(repo)) as dvc_repo, mock.patch.object(param, "load_path", load_once), \
-            mock.patch.object(param.dpath, "get", get_once):
+            mock.patch.object(param.dpath, "get", get_from_nodes):
         deps = [(stage.name, dep) for stage in dvc_repo.index.stages for dep in stage.deps
                 if isinstance(dep, param.ParamsDependency)]
-        yield lambda: {name for name, dep in deps if dep.status()}
+
+        def stale():
+            names = {name for name, dep in deps if dep.status()}
+            if not state["checked"]:  # the table agrees with dpath on every tracked key
+                config = next(iter(parsed.values()))
+                for key in sorted({k for _, dep in deps for k in dep.params}):
+                    assert get_from_nodes(config, key, separator=".") == get(
+                        config, key, separator="."), key
+                state["checked"] = True
+            return names
+
+        yield stale
 
 
 @pytest.mark.slow
