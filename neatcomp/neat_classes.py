@@ -39,7 +39,6 @@ from neat.config import ConfigParameter, DefaultClassConfig
 from neat.genes import DefaultConnectionGene, DefaultNodeGene
 from neat.genome import DefaultGenome
 from neat.graphs import creates_cycle
-from neat.math_util import mean, stdev
 from neat.reproduction import DefaultReproduction
 from neat.species import DefaultSpeciesSet, Species
 
@@ -287,41 +286,44 @@ class FastGenome(DefaultGenome):
             self.mutate_delete_connection()
 
     def distance(self, other, config):
-        """``DefaultGenome.distance``, the genes' distances added in the same order."""
-        weight, disjoint = config.compatibility_weight_coefficient, \
-            config.compatibility_disjoint_coefficient
+        """``DefaultGenome.distance``: the homologous genes' distances added in this
+        genome's gene order, the disjoint ones counted (as both sets' sizes less twice the
+        shared genes)."""
+        weight = config.compatibility_weight_coefficient
+        disjoint = config.compatibility_disjoint_coefficient
         node_distance = 0.0
         nodes1, nodes2 = self.nodes, other.nodes
         if nodes1 or nodes2:
-            apart = len(nodes2.keys() - nodes1.keys())
+            shared, find = 0, nodes2.get
             for key, n1 in nodes1.items():
-                n2 = nodes2.get(key)
-                if n2 is None:
-                    apart += 1
-                    continue
-                d = abs(n1.bias - n2.bias) + abs(n1.response - n2.response)
-                d += abs(n1.time_constant - n2.time_constant)
-                if n1.activation != n2.activation:
-                    d += 1.0
-                if n1.aggregation != n2.aggregation:
-                    d += 1.0
-                node_distance += d * weight
-            node_distance = (node_distance + disjoint * apart) / max(len(nodes1), len(nodes2))
+                n2 = find(key)
+                if n2 is not None:
+                    shared += 1
+                    d = abs(n1.bias - n2.bias) + abs(n1.response - n2.response)
+                    d += abs(n1.time_constant - n2.time_constant)
+                    if n1.activation != n2.activation:
+                        d += 1.0
+                    if n1.aggregation != n2.aggregation:
+                        d += 1.0
+                    node_distance += d * weight
+            size1, size2 = len(nodes1), len(nodes2)
+            node_distance = (node_distance + disjoint * (size1 + size2 - 2 * shared)) \
+                / max(size1, size2)
         connection_distance = 0.0
         conns1, conns2 = self.connections, other.connections
         if conns1 or conns2:
-            apart = len(conns2.keys() - conns1.keys())
+            shared, find = 0, conns2.get
             for key, c1 in conns1.items():
-                c2 = conns2.get(key)
-                if c2 is None:
-                    apart += 1
-                    continue
-                d = abs(c1.weight - c2.weight)
-                if c1.enabled != c2.enabled:
-                    d += 1.0
-                connection_distance += d * weight
-            connection_distance = (connection_distance + disjoint * apart) \
-                / max(len(conns1), len(conns2))
+                c2 = find(key)
+                if c2 is not None:
+                    shared += 1
+                    d = abs(c1.weight - c2.weight)
+                    if c1.enabled != c2.enabled:
+                        d += 1.0
+                    connection_distance += d * weight
+            size1, size2 = len(conns1), len(conns2)
+            connection_distance = (connection_distance
+                                   + disjoint * (size1 + size2 - 2 * shared)) / max(size1, size2)
         return node_distance + connection_distance
 
 
@@ -517,6 +519,6 @@ class BatchSpeciesSet(DefaultSpeciesSet):
                 self.genome_to_species[gid] = sid
             s.update(population[keys[reps[sid]]], {gid: population[gid] for gid in members[sid]})
         if len(population) > 1:
-            values = memo[~np.isnan(memo)].tolist()
-            self.reporters.info(f'Mean genetic distance {mean(values):.3f}, '
-                                f'standard deviation {stdev(values):.3f}')
+            values = memo[~np.isnan(memo)]
+            self.reporters.info(f'Mean genetic distance {values.mean():.3f}, '
+                                f'standard deviation {values.std():.3f}')

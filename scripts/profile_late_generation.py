@@ -107,7 +107,7 @@ def main(argv=None) -> None:
         print(f"{name}: reproduction {rep * 1e3:.1f} ms + speciation {spc * 1e3:.1f} ms per "
               f"generation (mean nodes per genome {nodes:.1f}); profile of the same:")
         out = io.StringIO()
-        pstats.Stats(profile, stream=out).sort_stats("tottime").print_stats(8)
+        pstats.Stats(profile, stream=out).sort_stats("tottime").print_stats(14)
         print("\n".join(line for line in out.getvalue().splitlines()[6:] if line.strip()))
     first = next(iter(traces.values()))
     print("same genomes and species:", all(trace == first for trace in traces.values()))
