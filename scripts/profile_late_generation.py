@@ -34,7 +34,6 @@ from neatcomp.runfolder import load_neat_config  # noqa: E402
 from neatcomp.wvf.store import load_with_model  # noqa: E402
 from tests.neat_trace import genome_fingerprint  # noqa: E402
 
-
 VARIANTS = {"DefaultGenome + DefaultSpeciesSet": (False, False),
             "FastGenome + DefaultSpeciesSet": (True, False),
             "FastGenome + BatchSpeciesSet": (True, True)}
