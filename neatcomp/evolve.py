@@ -15,7 +15,9 @@ structure, optionally across worker processes) and so that checkpoints restore e
 
 from __future__ import annotations
 
+import contextlib
 import copy
+import gc
 import itertools
 import json
 import os
@@ -178,6 +180,7 @@ def run_neat(problem: OperatorProblem, params: NEATParams, seed: int, *, config_
     t_start = time.perf_counter()
     done_here = 0
     final_best = None
+    restore_collector = _collector_for_a_run()
     try:
         while pop.generation < params.generations:
             gen = pop.generation
@@ -224,6 +227,7 @@ def run_neat(problem: OperatorProblem, params: NEATParams, seed: int, *, config_
             if stop_after is not None and done_here >= stop_after:
                 return None
     finally:
+        restore_collector()
         if pool is not None:
             pool.close()
         if bar is not None:
@@ -231,6 +235,27 @@ def run_neat(problem: OperatorProblem, params: NEATParams, seed: int, *, config_
     wall = time.perf_counter() - t_start
     return RunResult(history=history.rows, hall_of_fame=hall.ranked(), final_best=final_best,
                      config=config, eval_seconds=eval_s, neat_seconds=neat_s, wall_seconds=wall)
+
+
+def _collector_for_a_run():
+    """Python's cyclic garbage collector set for a NEAT run; returns what restores it.
+
+    A generation makes and drops some 10^4 small objects (genomes, genes, their dicts), none
+    in a reference cycle, so reference counting frees them; the collector still runs every
+    700 allocations and, every so often, over every object alive (the run's history, the
+    imported libraries): a quarter to a third of the bookkeeping over 1000 generations
+    of a 9x9 run at population 300 (46 vs 30-35 ms per generation). Objects
+    from before the run are frozen out of its passes and the passes made rarer; nothing
+    computed changes."""
+    threshold = gc.get_threshold()
+    gc.freeze()
+    gc.set_threshold(50_000, *threshold[1:])
+
+    def restore():
+        gc.set_threshold(*threshold)
+        gc.unfreeze()
+
+    return restore
 
 
 def _seed_population(pop, config, genomes) -> None:

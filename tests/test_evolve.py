@@ -116,6 +116,31 @@ def test_killed_and_resumed_run_equals_uninterrupted(vi9, tmp_path):
     assert resumed.history == full.history
 
 
+def test_a_run_sets_the_garbage_collector_only_while_it_runs(vi9, tmp_path):
+    """During the generations objects from before the run are frozen and collections are
+    rarer; after it (finished, stopped early or failed) the collector is as it was."""
+    import gc
+
+    before, seen = gc.get_threshold(), []
+
+    def watch(row):
+        seen.append((gc.get_threshold()[0], gc.get_freeze_count() > 0))
+        if row["generation"] == 2 and len(seen) == 3 and fail:
+            raise RuntimeError("stop")
+
+    fail = False
+    _run(vi9, tmp_path, "a", generations=3, listeners=[watch])
+    assert seen == [(50_000, True)] * 3
+    assert gc.get_threshold() == before and gc.get_freeze_count() == 0
+    _run(vi9, tmp_path, "b", generations=5, stop_after=2)
+    assert gc.get_threshold() == before and gc.get_freeze_count() == 0
+    seen.clear()
+    fail = True
+    with pytest.raises(RuntimeError, match="stop"):
+        _run(vi9, tmp_path, "c", generations=5, listeners=[watch])
+    assert gc.get_threshold() == before and gc.get_freeze_count() == 0
+
+
 def test_checkpoint_of_another_run_is_refused(vi9, tmp_path):
     ck = tmp_path / "ck"
     _run(vi9, tmp_path, "x", generations=6, checkpoint_dir=ck, checkpoint_every=2, stop_after=3)
