@@ -15,7 +15,6 @@ structure, optionally across worker processes) and so that checkpoints restore e
 
 from __future__ import annotations
 
-import contextlib
 import copy
 import gc
 import itertools
