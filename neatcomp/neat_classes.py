@@ -192,6 +192,12 @@ def _cross_nodes(a, b):
                      a.time_constant if random() > 0.5 else b.time_constant)
 
 
+def _per_gene(homologous: float, disjoint: float, shared: int, size1: int, size2: int):
+    """One gene set's part of ``DefaultGenome.distance``: the homologous genes' distances
+    plus ``disjoint`` per gene in only one genome, over the larger gene count."""
+    return (homologous + disjoint * (size1 + size2 - 2 * shared)) / max(size1, size2)
+
+
 class FastGenome(DefaultGenome):
     """``DefaultGenome`` with the per-gene work of crossover, mutation and distance done
     inline (INI section ``[FastGenome]``, the same keys as ``[DefaultGenome]``). Its genes
@@ -306,9 +312,7 @@ class FastGenome(DefaultGenome):
                     if n1.aggregation != n2.aggregation:
                         d += 1.0
                     node_distance += d * weight
-            size1, size2 = len(nodes1), len(nodes2)
-            node_distance = (node_distance + disjoint * (size1 + size2 - 2 * shared)) \
-                / max(size1, size2)
+            node_distance = _per_gene(node_distance, disjoint, shared, len(nodes1), len(nodes2))
         connection_distance = 0.0
         conns1, conns2 = self.connections, other.connections
         if conns1 or conns2:
@@ -321,9 +325,8 @@ class FastGenome(DefaultGenome):
                     if c1.enabled != c2.enabled:
                         d += 1.0
                     connection_distance += d * weight
-            size1, size2 = len(conns1), len(conns2)
-            connection_distance = (connection_distance
-                                   + disjoint * (size1 + size2 - 2 * shared)) / max(size1, size2)
+            connection_distance = _per_gene(connection_distance, disjoint, shared, len(conns1),
+                                            len(conns2))
         return node_distance + connection_distance
 
 
