@@ -1,4 +1,5 @@
-# Two commands do all set-up on a fresh machine: `make repro` and `make test`.
+# Three commands do all set-up on a fresh machine: `make repro`, `make test` and
+# `make paper-results` (the stored thesis-scale results, restored, and their paper).
 # Each creates .venv on first use and installs the project into it (editable, dev extras).
 PYTHON ?= python3
 VENV := .venv
@@ -11,7 +12,7 @@ STAMP := $(VENV)/.installed
 TEX_PACKAGES := latexmk texlive-latex-recommended texlive-latex-extra texlive-fonts-recommended \
 	texlive-science poppler-utils
 
-.PHONY: test repro bench lint clean-venv tex lock
+.PHONY: test repro paper-results bench lint clean-venv tex lock
 
 $(STAMP): pyproject.toml constraints.txt
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
@@ -36,6 +37,11 @@ test: $(STAMP) tex
 
 repro: $(STAMP) tex
 	PATH="$(CURDIR)/$(VENV)/bin:$$PATH" $(VENV)/bin/neatcomp repro
+
+# The paper profile's stored results (store/, see README) put into this workspace and the
+# paper built from them; never runs a NEAT or WVF stage (it names what is not stored).
+paper-results: $(STAMP) tex
+	PATH="$(CURDIR)/$(VENV)/bin:$$PATH" $(VENV)/bin/neatcomp store restore paper --build
 
 bench: $(STAMP)
 	PATH="$(CURDIR)/$(VENV)/bin:$$PATH" $(PY) -m benchmarks

@@ -177,15 +177,70 @@ def build_parser() -> argparse.ArgumentParser:
     rp.add_argument("--profile", default=None,
                     help="compose this profile into params.yaml first (conf/profile/NAME.yaml)"
                          " and record the run as `dvc exp run -S profile=NAME` would")
+    st = sub.add_parser("store", help="a profile's results stored with the repository "
+                                      "(store/): save, restore, check, re-record")
+    st.add_argument("action", choices=["save", "restore", "check", "rerecord"],
+                    help="save: push this workspace's run of PROFILE to the store; restore: "
+                         "put the stored results into this workspace (add --build to build "
+                         "what they feed, never a NEAT or WVF stage); check: what is stored "
+                         "and current, figure by figure; rerecord: after a code change, "
+                         "rerun a sample of the stale stored stages and, if every output is "
+                         "the same, re-record them all")
+    st.add_argument("profile", help="the profile (conf/profile/NAME.yaml), e.g. paper")
+    st.add_argument("--store", default=None, metavar="DIR",
+                    help="the records' folder (default: the workspace's store/)")
+    st.add_argument("--build", action="store_true",
+                    help="restore: then run what the stored stages feed (figures, "
+                         "statistics, the paper) as `neatcomp repro --profile PROFILE`, "
+                         "only if no NEAT or WVF stage would run")
+    st.add_argument("--per-kind", type=_positive_int, default=1,
+                    help="rerecord: how many stale stages of each stage kind are rerun, the "
+                         "cheapest (default 1)")
     return parser
 
 
-def cmd_repro(args) -> int:
+def _workspace(command: str) -> Path:
     root = Path.cwd()
     if not (root / "dvc.yaml").exists() or not (root / "stages" / "parallel.py").exists():
         raise CLIError(f"{root}: not a neatcomp workspace (no dvc.yaml and stages/); run "
-                       "`neatcomp repro` in the repository's root")
+                       f"`neatcomp {command}` in the repository's root")
     sys.path.insert(0, str(root))
+    return root
+
+
+def cmd_store(args) -> int:
+    root = _workspace("store")
+    from stages import store
+
+    try:
+        if args.action == "save":
+            store.save(root, args.profile, args.store)
+            return 0
+        if args.action == "rerecord":
+            return store.rerecord(root, args.profile, args.per_kind, args.store)
+        if args.action == "check":
+            print(store.summary(store.check_profile(root, args.profile, args.store),
+                                args.profile))
+            return 0
+        report = store.restore(root, args.profile, args.store)
+    except store.StoreError as err:
+        raise CLIError(str(err)) from err
+    if not args.build:
+        return 0
+    todo = sorted(s for s, state in report.state.items() if state != "stored")
+    costly = [s for s in todo if store.costly(s)]
+    if costly:
+        print(f"neatcomp store: not built: {len(costly)} NEAT or WVF stages of the "
+              f"{args.profile} profile are not stored (e.g. {costly[0]}); "
+              f"`neatcomp repro --profile {args.profile}` computes them", file=sys.stderr)
+        return 1
+    from stages.parallel import repro
+
+    return repro(root, [], profile=args.profile)
+
+
+def cmd_repro(args) -> int:
+    root = _workspace("repro")
     if args.profile is not None:
         import subprocess
 
@@ -365,6 +420,8 @@ def main(argv=None) -> int:
             return cmd_repro(args)
         if args.command == "claims":
             return cmd_claims(args)
+        if args.command == "store":
+            return cmd_store(args)
         if args.command == "train-wvf":
             out = cmd_train_wvf(args)
         elif args.command == "learn-operator":

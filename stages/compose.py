@@ -43,18 +43,24 @@ def compose(overrides: list[str], conf_dir: Path = CONF) -> dict:
     return OmegaConf.to_container(cfg)
 
 
+def params_text(params: dict) -> str:
+    """params.yaml's text for composed ``params``, validated first (ParamsError)."""
+    from neatcomp.config import validate_params
+
+    validate_params(params)
+    return yaml.safe_dump(params, sort_keys=False, default_flow_style=None, width=100)
+
+
 def main(argv=None) -> int:
-    from neatcomp.config import ParamsError, validate_params
+    from neatcomp.config import ParamsError
     from neatcomp.io import write_atomic
 
     argv = sys.argv[1:] if argv is None else argv
     try:
-        params = compose(argv)
-        validate_params(params)
+        text = params_text(compose(argv))
     except ParamsError as err:
         print(f"params error: {err}", file=sys.stderr)
         return 2
-    text = yaml.safe_dump(params, sort_keys=False, default_flow_style=None, width=100)
     write_atomic(Path("params.yaml"), text.encode())
     return 0
 

@@ -41,11 +41,12 @@ def _sh(args, cwd, check=True, timeout=900, **env):
 
 
 def _copy_repo(dst: Path) -> Path:
-    """The tracked files of the working tree (no results, no caches) in a fresh git repo."""
+    """The tracked files of the working tree (no results, no caches, not the stored results
+    of store/) in a fresh git repo."""
     files = _sh(["git", "ls-files", "-z"], REPO).stdout.split("\0")
     for f in filter(None, files):
         src = REPO / f
-        if src.is_file() and not f.startswith(("results/", "figures/")):
+        if src.is_file() and not f.startswith(("results/", "figures/", "store/")):
             (dst / f).parent.mkdir(parents=True, exist_ok=True)
             shutil.copy2(src, dst / f)
     for so in (REPO / "neatcomp" / "operators").glob("_libm*.so"):
@@ -269,6 +270,123 @@ def test_second_repro_runs_nothing_and_status_is_clean(smoke_repo):
     assert "Running stage" not in out
     status = _sh(_dvc("status"), smoke_repo).stdout
     assert "up to date" in status
+
+
+@pytest.fixture(scope="module")
+def stored(smoke_repo, tmp_path_factory):
+    """The smoke run stored as the paper profile is (`neatcomp store save smoke`) in a store
+    of its own: (a copy of the run's workspace, the store's folder, save's report)."""
+    from stages import store
+
+    base = tmp_path_factory.mktemp("stored")
+    ws = base / "run"
+    shutil.copytree(smoke_repo, ws, symlinks=True)
+    _point_store(ws, base / "store")
+    report = store.save(ws, "smoke", base / "store")
+    return ws, base / "store", report
+
+
+def _point_store(repo: Path, folder: Path) -> None:
+    _sh(_dvc("remote", "modify", "--local", "store", "url", str(folder / "dvc")), repo)
+
+
+@pytest.mark.slow
+def test_a_stored_run_restores_in_a_fresh_clone_with_nothing_to_run(stored, tmp_path):
+    from stages import store
+
+    ws, folder, report = stored
+    assert report.counts() == {"stored": len(report.state)}, report.why
+    assert report.complete() == [*FIGURE_IDS, "paper"]
+    records = folder / "smoke"
+    assert json.loads((records / "figures.json").read_text())["incomplete"] == []
+    costs = json.loads((records / "costs.json").read_text())
+    assert any(k.startswith("results/timings/") for k in costs)
+    assert any(k.endswith("/timing.json") for k in costs)
+    fresh = _copy_repo(tmp_path)
+    _point_store(fresh, folder)
+    again = store.restore(fresh, "smoke", folder)
+    assert again.counts() == report.counts()
+    assert _outputs(fresh) == _outputs(ws)
+    assert (fresh / "paper" / "main.pdf").read_bytes() == (ws / "paper" / "main.pdf").read_bytes()
+    for rel in costs:  # the cost records are back, so the paper's cost table can be rebuilt
+        assert json.loads((fresh / rel).read_text()) == costs[rel]
+    assert _stale(fresh) == set()
+    out = _sh(_dvc("exp", "run", "-S", "profile=smoke"), fresh).stdout
+    assert "Running stage" not in out
+    untracked = _sh(["git", "status", "--porcelain", "--untracked-files=all", "results",
+                     "figures", "paper"], fresh).stdout
+    assert untracked == "", untracked[:500]
+
+
+@pytest.mark.slow
+def test_the_store_check_names_what_a_change_makes_stale(stored, tmp_path):
+    from stages import store
+
+    ws, folder, _ = stored
+    work = tmp_path / "w"
+    shutil.copytree(ws, work, symlinks=True)
+    odb = store.remote_odb(work)
+    records = store.records_dir("smoke", folder)
+    stats = work / "stages" / "stats.py"
+    stats.write_text(stats.read_text() + "\n# a change\n")
+    report = store.check(work, records, odb)
+    stale = {s.rsplit(":", 1)[-1] for s, st in report.state.items() if st == "stale"}
+    assert {s.split("@")[0] for s in stale} == {"stats"}, stale
+    why = {report.why[s] for s in report.state if report.state[s] == "stale"}
+    assert why == {"stages/stats.py differs from what it ran with"}
+    assert "F4" in report.incomplete() and "F1" in report.complete()
+    stats.write_text(stats.read_text().removesuffix("\n# a change\n"))
+    params = yaml.safe_load((work / "params.yaml").read_text())
+    params["testing"]["episodes"] += 1
+    (work / "params.yaml").write_text(yaml.safe_dump(params, sort_keys=False))
+    report = store.check(work, records, odb)
+    stale = {s.rsplit(":", 1)[-1].split("@")[0] for s, st in report.state.items()
+             if st == "stale"}
+    assert stale and all(k.startswith("test_") for k in stale), stale
+    assert {report.why[s] for s in report.state if report.state[s] == "stale"} == \
+        {"param testing.episodes differs from what it ran with"}
+    shutil.copy2(ws / "params.yaml", work / "params.yaml")
+    lock = yaml.safe_load((records / "locks" / "dvc.lock").read_text())["stages"]
+    md5 = next(o["md5"] for o in lock["figure_F1"]["outs"] if not o["md5"].endswith(".dir"))
+    remote = Path(odb.path)
+    shelf = tmp_path / "shelf"
+    shutil.move(remote / md5[:2] / md5[2:], shelf)
+    try:
+        report = store.check(work, records, odb)
+    finally:
+        shutil.move(shelf, remote / md5[:2] / md5[2:])
+    assert report.state["figure_F1"] == "stale"
+    assert report.why["figure_F1"].startswith("the remote lacks files of figures/F1")
+    assert report.incomplete() == ["F1", "paper"]
+
+
+@pytest.mark.slow
+def test_rerecord_keeps_results_only_when_a_sample_rerun_gives_the_same_bytes(stored,
+                                                                           tmp_path):
+    from stages import store
+
+    ws, folder, _ = stored
+    shutil.copytree(folder, tmp_path / "store")
+    folder = tmp_path / "store"
+    work = _copy_repo(tmp_path / "w")
+    _point_store(work, folder)
+    records = store.records_dir("smoke", folder)
+    tabulate = work / "stages" / "tabulate_boxman.py"
+    tabulate.write_text(tabulate.read_text() + "\n# a change that computes the same\n")
+    _sh(["git", "commit", "-qam", "same"], work)
+    assert store.rerecord(work, "smoke", per_kind=1, store=folder) == 0
+    report = store.check_profile(work, "smoke", folder)
+    assert report.counts() == {"stored": len(report.state)}, report.why
+    # a change that computes something else: the sample shows it, nothing is re-recorded
+    before = {p: p.read_bytes() for p in sorted(records.rglob("*")) if p.is_file()}
+    head = work / "stages" / "headline.py"
+    text = head.read_text()
+    assert text.count("Each figure's headline number") == 1
+    head.write_text(text.replace("Each figure's headline number", "Each headline number"))
+    _sh(["git", "commit", "-qam", "different"], work)
+    assert store.rerecord(work, "smoke", per_kind=1, store=folder) == 1
+    after = {p: p.read_bytes() for p in sorted(records.rglob("*")) if p.is_file()}
+    assert after == before
 
 
 def _leaves(value, prefix: str) -> set[str]:

@@ -1,0 +1,124 @@
+"""One batch of a profile's run, sized to finish in a given time, then stored.
+
+The paper profile costs ~25 CPU-hours of NEAT runs; on a small machine it runs as a series of
+batches that each end with their results stored (``neatcomp store save``), so that nothing
+computed is lost when a session ends. A batch takes the stages that are not yet done in the
+order the figures need them (issue 18: F4, F6, F7, F10, F9, F11, F12, F8, then the rest and
+the paper), each with what it needs, until their estimated cost fills the time on the given
+workers; it runs them with ``neatcomp repro``, then stores the workspace's run and appends
+the batch's wall time to the records (``batches.json``).
+
+The workspace is a clone of the repository at the same commit as the one whose store/ the
+records go to; its remote ``store`` is pointed at that store (``.dvc/config.local``).
+
+    python scripts/paper_batch.py WORKSPACE --store REPO/store [--hours 2] [--workers 2]
+        [--profile paper] [--dry-run]
+
+A stage's estimate: a NEAT run is priced from the measured whole runs of ``python -m
+benchmarks --only runs`` (as scripts/paper_cost.py does); any other stage from the median of
+its kind in a measured default run (stages/stage_costs.json).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+from scripts.parallel_projection import neat_run_seconds, price  # noqa: E402
+from stages import store  # noqa: E402
+from stages.compose import compose  # noqa: E402
+from stages.parallel import _prior, plan, stage_name  # noqa: E402
+
+ORDER = ["F4", "F6", "F7", "F10", "F9", "F11", "F12", "F8"]
+#: the share of the workers' time a batch plans to fill (DVC's own per-stage work, stages
+#: that wait for others)
+FILL = 0.8
+
+
+def closures(ws: Path) -> dict[str, set[str]]:
+    """Each figure's stages (the paper's too: ``paper``), as ``dvc repro`` in ``ws`` names
+    them, itself and all it needs."""
+    import networkx as nx
+    from dvc.repo import Repo
+
+    from stages.parallel import address
+
+    with Repo(str(ws)) as repo:
+        graph = repo.index.graph
+        return {s.name.removeprefix("figure_"): {address(n, ws) for n in
+                                                 {s} | nx.descendants(graph, s)}
+                for s in graph if s.name.startswith("figure_") or s.name == "paper"}
+
+
+def choose(ws: Path, profile: str, seconds: float) -> tuple[list[str], float]:
+    """The stages of the next batch, in dependency order, and their estimated seconds."""
+    todo = plan(ws).stages  # dependency order
+    groups = closures(ws)
+    figures = ORDER + sorted((f for f in groups if f not in ORDER and f != "paper"),
+                             key=lambda f: int(f[1:])) + ["paper"]
+    neat = neat_run_seconds(compose([f"profile={profile}"], ROOT / "conf"))
+    prior = _prior()
+    chosen, total = [], 0.0
+    for fid in figures:
+        for stage in todo:
+            if stage in groups[fid] and stage not in chosen:
+                cost = price(stage_name(stage), prior, neat)
+                if chosen and total + cost > seconds:
+                    return chosen, total
+                chosen.append(stage)
+                total += cost
+    return chosen, total
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(prog="python scripts/paper_batch.py")
+    ap.add_argument("workspace", type=Path)
+    ap.add_argument("--store", type=Path, required=True, help="the records' folder")
+    ap.add_argument("--profile", default="paper")
+    ap.add_argument("--hours", type=float, default=2.0)
+    ap.add_argument("--workers", type=int, default=2)
+    ap.add_argument("--dry-run", action="store_true")
+    args = ap.parse_args(argv)
+    ws, records = args.workspace.resolve(), store.records_dir(args.profile, args.store.resolve())
+
+    def sh(*cmd):
+        subprocess.run(list(cmd), cwd=ws, check=True)
+
+    sh(sys.executable, "-m", "dvc", "remote", "modify", "--local", store.REMOTE, "url",
+       str(args.store.resolve() / "dvc"))
+    if not store.lockfiles(ws) and (records / "locks").is_dir():
+        store.restore(ws, args.profile, args.store.resolve())
+    sh(sys.executable, "-m", "stages.compose", f"profile={args.profile}")
+    budget = args.hours * 3600 * args.workers * FILL
+    stages, estimate = choose(ws, args.profile, budget)
+    print(f"paper_batch: {len(stages)} stages, estimated {estimate / 3600:.2f} stage-hours "
+          f"for {args.hours} h on {args.workers} workers", flush=True)
+    for s in stages:
+        print("  " + stage_name(s))
+    if args.dry_run or not stages:
+        return 0
+    start = time.time()
+    proc = subprocess.run([sys.executable, "-m", "neatcomp.cli", "repro", "--workers",
+                           str(args.workers), *stages], cwd=ws)
+    wall = time.time() - start
+    store.save(ws, args.profile, args.store.resolve())
+    log = records / "batches.json"
+    batches = json.loads(log.read_text()) if log.exists() else []
+    batches.append({"started": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime(start)),
+                    "wall_s": round(wall, 1), "workers": args.workers, "stages": len(stages),
+                    "estimated_stage_s": round(estimate, 1), "exit": proc.returncode})
+    log.write_text(json.dumps(batches, indent=1) + "\n")
+    print(f"paper_batch: ran in {wall / 3600:.2f} h (exit {proc.returncode}); stored in "
+          f"{records}", flush=True)
+    return proc.returncode
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,481 @@
+"""A profile's results stored with the repository (``neatcomp store``), so that a fresh clone
+restores them instead of recomputing them.
+
+What is stored, under ``store/`` (git-tracked):
+
+- ``store/dvc/``: the DVC remote ``store`` (``.dvc/config``; ``dvc remote modify --local store
+  url s3://...`` points it anywhere else), filled by ``dvc push --run-cache``: every output's
+  files and DVC's run-cache, so ``dvc exp run --pull -S profile=PROFILE`` restores each stored
+  stage instead of running it;
+- ``store/PROFILE/``: which results those are: the ``params.yaml`` they ran with, the run's
+  lockfiles (``locks/``), what each stage cost (``costs.json``: the timing records and NEAT
+  run folders' ``timing.json``, which are not DVC outputs but feed the paper's cost table)
+  and the figures whose every stage is stored (``figures.json``).
+
+:func:`save` stores a workspace's run of a profile, :func:`restore` puts it back in a
+workspace (lockfiles in place, ``dvc pull`` from the remote), :func:`check` says, stage by
+stage and figure by figure, whether what is stored is what the current code and params
+would compute (each stage's command, source files and params as its lock entry recorded
+them, its data dependencies what the stages that make them stored, every output's files in
+the remote), and :func:`rerecord` re-records stored stages after a code change once a sample
+of them, rerun, gave the same bytes.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+from collections import Counter
+from dataclasses import dataclass, field
+from pathlib import Path, PurePosixPath
+
+import yaml
+
+from neatcomp.io import write_atomic
+
+STORE = Path("store")
+REMOTE = "store"
+LOCKFILES = ("dvc.lock", "pipelines/*/dvc.lock")
+KEPT = ("batches.json",)  # records that a save keeps as they were
+#: the stage kinds that evolve NEAT networks or train WVFs: restoring stored results must
+#: never run one of them
+COSTLY_KINDS = ("operator_", "transfer_operator_", "fitness_curve", "protocol_study",
+                "wvf_", "boxman_convergence", "convergence")
+
+
+class StoreError(RuntimeError):
+    """A one-line reason why the store cannot do what was asked (exit status 2)."""
+
+
+def records_dir(profile: str, store: Path = STORE) -> Path:
+    return Path(store) / profile
+
+
+def stored_profiles(store: Path = STORE) -> list[str]:
+    return sorted(p.parent.name for p in Path(store).glob("*/locks"))
+
+
+def lockfiles(root: Path) -> list[str]:
+    """The workspace's lockfiles, relative to its root."""
+    root = Path(root)
+    found = [p for pattern in LOCKFILES for p in sorted(root.glob(pattern))]
+    return [str(p.relative_to(root)) for p in found if p.is_file()]
+
+
+def composed_params(profile: str, root: Path) -> str:
+    """params.yaml as ``python -m stages.compose profile=PROFILE`` writes it in ``root``."""
+    from stages.compose import compose, params_text
+
+    try:
+        return params_text(compose([f"profile={profile}"], Path(root) / "conf"))
+    except ValueError as err:  # ParamsError: an unknown profile, a bad override
+        raise StoreError(str(err)) from err
+
+
+def _kind(stage: str) -> str:
+    return stage.rsplit(":", 1)[-1].split("@")[0]
+
+
+def costly(stage: str) -> bool:
+    return _kind(stage).startswith(COSTLY_KINDS)
+
+
+def _dvc(root: Path, *args: str, check: bool = True) -> subprocess.CompletedProcess:
+    from stages.parallel import _env
+
+    proc = subprocess.run([sys.executable, "-m", "dvc", *args], cwd=root, env=_env(),
+                          capture_output=True, text=True)
+    if check and proc.returncode != 0:
+        tail = (proc.stdout + proc.stderr).strip().splitlines()[-1:] or ["(no output)"]
+        raise StoreError(f"`dvc {' '.join(args)}` failed in {root}: {tail[0]}")
+    return proc
+
+
+# --- costs: what stages cost, kept beside the DVC outputs -----------------------------------
+
+def _cost_files(root: Path) -> list[Path]:
+    results = Path(root) / "results"
+    return sorted([*results.glob("timings/*.json"), *results.rglob("timing.json")])
+
+
+def read_costs(root: Path) -> dict[str, dict]:
+    out = {}
+    for f in _cost_files(root):
+        try:
+            out[str(f.relative_to(root))] = json.loads(f.read_text())
+        except ValueError:
+            continue  # a record being written; the next save has it
+    return out
+
+
+def write_costs(root: Path, costs: dict[str, dict]) -> None:
+    for rel, record in costs.items():
+        path = Path(root) / rel
+        path.parent.mkdir(parents=True, exist_ok=True)
+        write_atomic(path, (json.dumps(record, indent=1) + "\n").encode())
+
+
+# --- check --------------------------------------------------------------------------------
+
+@dataclass
+class Report:
+    """Each stage of the profile's graph: ``stored`` (its lock entry is what the code and
+    params compute now, and every output is in the remote), ``stale`` or ``missing``, with
+    why; each figure's stages that are not ``stored`` (itself and all it needs)."""
+
+    state: dict[str, str] = field(default_factory=dict)
+    why: dict[str, str] = field(default_factory=dict)
+    figures: dict[str, list[str]] = field(default_factory=dict)
+
+    def complete(self) -> list[str]:
+        return sorted((f for f, missing in self.figures.items() if not missing), key=_fig_key)
+
+    def incomplete(self) -> list[str]:
+        return sorted((f for f, missing in self.figures.items() if missing), key=_fig_key)
+
+    def counts(self) -> Counter:
+        return Counter(self.state.values())
+
+
+def _fig_key(fid: str) -> tuple:
+    return (0, int(fid[1:])) if fid[1:].isdigit() else (1, fid)
+
+
+def _load_locks(records: Path) -> dict[str, dict]:
+    """Stored lock entries by lockfile (relative path) and stage name."""
+    out = {}
+    for f in sorted((records / "locks").rglob("dvc.lock")):
+        data = yaml.safe_load(f.read_text()) or {}
+        out[str(f.relative_to(records / "locks"))] = data.get("stages", {})
+    return out
+
+
+def _norm(wdir: str, path: str) -> str:
+    return os.path.normpath(os.path.join(wdir, path))
+
+
+def _stored_files(entries, odb) -> tuple[dict[str, str], set[str]]:
+    """Every file the stored outputs hold (repository path -> md5), from the remote's
+    directory manifests, and the outputs whose files the remote lacks."""
+    from dvc_data.hashfile.hash_info import HashInfo
+    from dvc_data.hashfile.tree import Tree
+
+    files: dict[str, str] = {}
+    lacking: set[str] = set()
+    for (wdir, out) in entries:
+        path, md5 = _norm(wdir, out["path"]), out.get("md5")
+        if not md5:
+            lacking.add(path)
+        elif md5.endswith(".dir"):
+            try:
+                tree = Tree.load(odb, HashInfo("md5", md5))
+            except (FileNotFoundError, OSError, ValueError):
+                lacking.add(path)
+                continue
+            for key, _, info in tree:
+                files[str(PurePosixPath(path, *key))] = info.value
+                if not odb.exists(info.value):
+                    lacking.add(path)
+        else:
+            files[path] = md5
+            if not odb.exists(md5):
+                lacking.add(path)
+    return files, lacking
+
+
+def _expected_hash(path: str, files: dict[str, str], ordered: list[str]) -> str | None:
+    """The md5 DVC gives ``path`` (a file, or a folder of stored files) from the stored
+    outputs (``files``; ``ordered``: their paths sorted); None if no stored output holds
+    anything there."""
+    from bisect import bisect_left
+
+    from dvc_data.hashfile.tree import Tree
+
+    if path in files:
+        return files[path]
+    prefix = path.rstrip("/") + "/"
+    lo, hi = bisect_left(ordered, prefix), bisect_left(ordered, prefix[:-1] + "0")
+    if lo == hi:  # "0" follows "/": the paths below the folder lie in [lo, hi)
+        return None
+    tree = Tree.from_list([{"relpath": p[len(prefix):], "md5": files[p]}
+                           for p in ordered[lo:hi]], hash_name="md5")
+    tree.digest()
+    return tree.hash_info.value
+
+
+def check(workspace: Path, records: Path, odb=None) -> Report:
+    """What of the graph of ``workspace`` (its params.yaml the profile's) ``records`` hold,
+    current. ``odb``: the remote's object database (default: the workspace's remote
+    ``store``)."""
+    import networkx as nx
+    from dvc.dependency.param import ParamsDependency
+    from dvc.repo import Repo
+
+    from stages.parallel import address
+
+    workspace, records = Path(workspace), Path(records)
+    locks = _load_locks(records) if records.is_dir() else {}
+    report = Report()
+    with Repo(str(workspace)) as repo:
+        odb = odb or repo.cloud.get_remote_odb(REMOTE, hash_name="md5")
+        graph = repo.index.graph
+        addr = {s: address(s, workspace) for s in graph}
+        entry = {}
+        for s in graph:
+            lock = str(Path(os.path.relpath(s.dvcfile.path, workspace)).with_suffix(".lock"))
+            entry[s] = locks.get(lock, {}).get(s.name)
+        wdir = {s: os.path.relpath(s.wdir, workspace) for s in graph}
+        outs = [(wdir[s], o) for s in graph if entry[s] for o in entry[s].get("outs", [])]
+        files, lacking = _stored_files(outs, odb)
+        ordered = sorted(files)
+        produced = {_norm(wdir[s], o.def_path) for s in graph for o in s.outs}
+
+        def made_by_stages(path):
+            return any(p == path or p.startswith(path + "/") or path.startswith(p + "/")
+                       for p in produced)
+
+        source_hash: dict[str, str | None] = {}
+        for s in graph:
+            e = entry[s]
+            if e is None:
+                report.state[addr[s]], report.why[addr[s]] = "missing", "not stored"
+                continue
+            why = _stage_differs(s, e, wdir[s], (files, ordered), lacking, made_by_stages,
+                                 source_hash, ParamsDependency)
+            report.state[addr[s]] = "stale" if why else "stored"
+            if why:
+                report.why[addr[s]] = why
+        for s in graph:
+            if s.name.startswith("figure_") or s.name == "paper":
+                need = {s} | nx.descendants(graph, s)
+                fid = s.name.removeprefix("figure_")
+                report.figures[fid] = sorted(addr[n] for n in need
+                                             if report.state[addr[n]] != "stored")
+    return report
+
+
+def _stage_differs(stage, e, wdir, files, lacking, made_by_stages, source_hash,
+                   params_dep) -> str | None:
+    """Why the stored lock entry ``e`` is not what ``stage`` computes now (None if it is)."""
+    cmd = e.get("cmd")
+    if cmd != stage.cmd:
+        return "its command changed"
+    stored_deps = {_norm(wdir, d["path"]): d.get("md5") for d in e.get("deps", [])}
+    deps = [d for d in stage.deps if not isinstance(d, params_dep)]
+    now = {_norm(wdir, d.def_path) for d in deps}
+    if now != set(stored_deps):
+        return f"its dependencies changed: {sorted(now ^ set(stored_deps))[:3]}"
+    for d in deps:
+        path = _norm(wdir, d.def_path)
+        if made_by_stages(path):
+            expected = _expected_hash(path, *files)
+        else:
+            if path not in source_hash:
+                hi = d.get_hash()
+                source_hash[path] = hi.value if hi else None
+            expected = source_hash[path]
+        if expected != stored_deps[path]:
+            return f"{path} differs from what it ran with"
+    stored_params = e.get("params", {})
+    for d in stage.deps:
+        if isinstance(d, params_dep):
+            values = d.read_params()
+            ran = stored_params.get(d.def_path, {})
+            changed = sorted(k for k in set(values) | set(ran) if values.get(k) != ran.get(k))
+            if changed:
+                return f"param {changed[0]} differs from what it ran with"
+    stored_outs = [_norm(wdir, o["path"]) for o in e.get("outs", [])]
+    if sorted(stored_outs) != sorted(_norm(wdir, o.def_path) for o in stage.outs):
+        return "its outputs changed"
+    missing = [p for p in stored_outs if p in lacking]
+    if missing:
+        return f"the remote lacks files of {missing[0]}"
+    return None
+
+
+def remote_odb(root: Path):
+    """The object database of the workspace's remote ``store``, as its DVC config has it."""
+    from dvc.repo import Repo
+
+    with Repo(str(root)) as repo:
+        return repo.cloud.get_remote_odb(REMOTE, hash_name="md5")
+
+
+def check_profile(root: Path, profile: str, store: Path | None = None) -> Report:
+    """:func:`check` of ``profile``'s records against the code of the workspace ``root``,
+    whatever profile the workspace holds: in a scratch copy of its git-tracked files (the
+    store's aside) with the profile composed."""
+    root = Path(root)
+    store = Path(store) if store is not None else root / STORE
+    records = records_dir(profile, store)
+    with tempfile.TemporaryDirectory(prefix="neatcomp-check-") as tmp:
+        scratch = Path(tmp)
+        files = subprocess.run(["git", "ls-files", "-z"], cwd=root, capture_output=True,
+                               check=True).stdout.decode().split("\0")
+        for f in filter(None, files):
+            if not f.startswith(f"{STORE}/") and (root / f).is_file():
+                (scratch / f).parent.mkdir(parents=True, exist_ok=True)
+                shutil.copy2(root / f, scratch / f)
+        for rel in lockfiles(scratch):
+            (scratch / rel).unlink()
+        (scratch / "params.yaml").write_text(composed_params(profile, root))
+        subprocess.run(["git", "init", "-q"], cwd=scratch, check=True)
+        return check(scratch, records, remote_odb(root))
+
+
+# --- save / restore -----------------------------------------------------------------------
+
+def save(root: Path, profile: str, store: Path | None = None, out=sys.stdout) -> Report:
+    """Store the workspace ``root``'s run of ``profile``: push its outputs and run-cache to
+    the remote ``store`` and write the records (``store``, default ROOT/store) of what was
+    stored. The workspace's params.yaml must be the profile's composition."""
+    root = Path(root)
+    store = Path(store) if store is not None else root / STORE
+    params = (root / "params.yaml").read_text()
+    if params != composed_params(profile, root):
+        raise StoreError(f"{root / 'params.yaml'}: not the {profile} profile as "
+                         f"`python -m stages.compose profile={profile}` writes it; run the "
+                         "profile there first")
+    if not lockfiles(root):
+        raise StoreError(f"{root}: no dvc.lock; nothing has run there to store")
+    print(f"neatcomp store: pushing {root}'s outputs and run-cache to the remote "
+          f"'{REMOTE}'", file=out, flush=True)
+    _dvc(root, "push", "--run-cache", "-r", REMOTE)
+    records = records_dir(profile, store)
+    tmp = Path(tempfile.mkdtemp(prefix=f".{profile}-", dir=store))
+    try:
+        (tmp / "params.yaml").write_text(params)
+        for kept in KEPT:  # what others write into the records
+            if (records / kept).exists():
+                shutil.copy2(records / kept, tmp / kept)
+        for rel in lockfiles(root):
+            (tmp / "locks" / rel).parent.mkdir(parents=True, exist_ok=True)
+            shutil.copy2(root / rel, tmp / "locks" / rel)
+        (tmp / "costs.json").write_text(json.dumps(read_costs(root), indent=0,
+                                                   sort_keys=True) + "\n")
+        report = check(root, tmp)
+        (tmp / "figures.json").write_text(json.dumps(
+            {"complete": report.complete(), "incomplete": report.incomplete()}, indent=1)
+            + "\n")
+        old = store / f".{profile}-old"
+        shutil.rmtree(old, ignore_errors=True)
+        if records.exists():
+            records.rename(old)
+        tmp.rename(records)
+        shutil.rmtree(old, ignore_errors=True)
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+    print(summary(report, profile), file=out)
+    return report
+
+
+def restore(root: Path, profile: str, store: Path | None = None, out=sys.stdout) -> Report:
+    """Put ``profile``'s stored results into the workspace ``root``: its params.yaml composed,
+    the stored lockfiles in place, the outputs pulled from the remote and checked out, the
+    cost records written back. Returns what the store holds for the current code."""
+    root = Path(root)
+    store = Path(store) if store is not None else root / STORE
+    records = records_dir(profile, store)
+    if not (records / "locks").is_dir():
+        raise StoreError(f"{records}: no stored results of the {profile} profile (stored: "
+                         f"{stored_profiles(store) or 'none'})")
+    write_atomic(root / "params.yaml", composed_params(profile, root).encode())
+    for rel in lockfiles(root):
+        (root / rel).unlink()
+    for lock in sorted((records / "locks").rglob("dvc.lock")):
+        rel = lock.relative_to(records / "locks")
+        shutil.copy2(lock, root / rel)
+    print(f"neatcomp store: pulling the {profile} profile's outputs from the remote "
+          f"'{REMOTE}'", file=out, flush=True)
+    _dvc(root, "pull", "-r", REMOTE)
+    write_costs(root, json.loads((records / "costs.json").read_text()))
+    _ignore_outputs(root)
+    report = check(root, records)
+    print(summary(report, profile), file=out)
+    return report
+
+
+def _ignore_outputs(root: Path) -> None:
+    """The .gitignore entries DVC writes for outputs when it runs a stage (a checkout does
+    not), so git sees the restored workspace as a run one."""
+    from dvc.repo import Repo
+
+    with Repo(str(root)) as repo, repo.scm_context:
+        for stage in repo.index.stages:
+            stage.ignore_outs()
+
+
+def summary(report: Report, profile: str) -> str:
+    c = report.counts()
+    lines = [f"neatcomp store: {profile}: {c['stored']} stages stored and current, "
+             f"{c['stale']} stale, {c['missing']} not stored; figures complete: "
+             f"{', '.join(report.complete()) or 'none'}"]
+    for fid in report.incomplete():
+        need = report.figures[fid]
+        lines.append(f"  {fid}: {len(need)} stages not stored or stale, e.g. "
+                     f"{need[0].rsplit(':', 1)[-1]} ({report.why.get(need[0], '')})")
+    return "\n".join(lines)
+
+
+# --- re-record after a code change ----------------------------------------------------------
+
+def sample(stale: list[str], per_kind: int, costs: dict[str, dict]) -> list[str]:
+    """The ``per_kind`` cheapest stages of each stage kind among ``stale`` (by the seconds
+    of their stored timing records; a stage without one counts as costly), by name on ties."""
+    def seconds(stage):
+        record = costs.get(f"results/timings/{stage.rsplit(':', 1)[-1]}.json", {})
+        return float(record.get("seconds", float("inf")))
+
+    by_kind: dict[str, list[str]] = {}
+    for s in sorted(stale, key=lambda s: (seconds(s), s)):
+        by_kind.setdefault(_kind(s), []).append(s)
+    return sorted(s for group in by_kind.values() for s in group[:per_kind])
+
+
+def rerecord(root: Path, profile: str, per_kind: int = 1, store: Path | None = None,
+             out=sys.stdout) -> int:
+    """After a change to code that stored stages depend on: restore the stored results,
+    rerun the ``per_kind`` cheapest stale stages of each kind and compare every output's
+    bytes (DVC's hashes) with the stored ones. Only if all are equal are the stale stages
+    re-recorded (``dvc commit``: their lock entries and run-cache for the new code, outputs
+    as stored) and the store updated; else nothing is stored and the differing outputs are named.
+    Exit status 0 (re-recorded or nothing to do) or 1 (outputs changed)."""
+    root = Path(root)
+    store = Path(store) if store is not None else root / STORE
+    report = restore(root, profile, store, out)
+    stale = [s for s, st in report.state.items() if st == "stale"]
+    if not stale:
+        print("neatcomp store: nothing stale; nothing to re-record", file=out)
+        return 0
+    records = records_dir(profile, store)
+    locks = _load_locks(records)
+    chosen = sample(stale, per_kind, json.loads((records / "costs.json").read_text()))
+    print(f"neatcomp store: {len(stale)} stored stages are stale; rerunning {len(chosen)} "
+          f"({per_kind} per kind) to compare their outputs", file=out, flush=True)
+    changed = []
+    for s in chosen:
+        _dvc(root, "repro", "--single-item", "--force", s)
+        changed += _changed_outputs(root, s, locks)
+    if changed:
+        print("neatcomp store: outputs changed, nothing re-recorded: "
+              + ", ".join(changed[:10]), file=out)
+        return 1
+    rest = [s for s in stale if s not in chosen]
+    for i in range(0, len(rest), 50):
+        _dvc(root, "commit", "--force", *rest[i:i + 50])
+    save(root, profile, store, out)
+    return 0
+
+
+def _changed_outputs(root: Path, stage: str, stored_locks: dict) -> list[str]:
+    """The outputs of ``stage`` whose hash in the workspace's lock differs from the stored."""
+    lockfile, _, name = stage.rpartition(":")
+    lock = str(Path(lockfile or "dvc.yaml").with_suffix(".lock"))
+    now = (yaml.safe_load((root / lock).read_text()) or {})["stages"][name]
+    ran = stored_locks[lock][name]
+    before = {o["path"]: o.get("md5") for o in ran.get("outs", [])}
+    return [o["path"] for o in now.get("outs", []) if before.get(o["path"]) != o.get("md5")]
