@@ -12,7 +12,10 @@ The workspace is a clone of the repository at the same commit as the one whose s
 records go to; its remote ``store`` is pointed at that store (``.dvc/config.local``).
 
     python scripts/paper_batch.py WORKSPACE --store REPO/store [--hours 2] [--workers 2]
-        [--profile paper] [--dry-run]
+        [--stop-after H] [--profile paper] [--dry-run]
+
+Past ``--stop-after`` hours the run is stopped as by Ctrl-C (running stages end; DVC has
+recorded only finished ones) and what finished is stored all the same.
 
 A stage's estimate: a NEAT run is priced from the measured whole runs of ``python -m
 benchmarks --only runs`` (as scripts/paper_cost.py does); any other stage from the median of
@@ -23,6 +26,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import signal
 import subprocess
 import sys
 import time
@@ -84,8 +88,12 @@ def main(argv=None) -> int:
     ap.add_argument("--profile", default="paper")
     ap.add_argument("--hours", type=float, default=2.0)
     ap.add_argument("--workers", type=int, default=2)
+    ap.add_argument("--stop-after", type=float, default=None,
+                    help="hours after which the run is stopped as by Ctrl-C and what finished "
+                         "is stored (default: 1.25 x --hours)")
     ap.add_argument("--dry-run", action="store_true")
     args = ap.parse_args(argv)
+    args.stop_after = args.stop_after or 1.25 * args.hours
     ws, records = args.workspace.resolve(), store.records_dir(args.profile, args.store.resolve())
 
     def sh(*cmd):
@@ -105,15 +113,27 @@ def main(argv=None) -> int:
     if args.dry_run or not stages:
         return 0
     start = time.time()
-    proc = subprocess.run([sys.executable, "-m", "neatcomp.cli", "repro", "--workers",
-                           str(args.workers), *stages], cwd=ws)
+    proc = subprocess.Popen([sys.executable, "-m", "neatcomp.cli", "repro", "--workers",
+                             str(args.workers), *stages], cwd=ws)
+    try:
+        proc.wait(timeout=args.stop_after * 3600)
+    except subprocess.TimeoutExpired:  # as Ctrl-C: running stages end, none half-recorded
+        print(f"paper_batch: {args.stop_after} h are up; stopping the run", flush=True)
+        proc.send_signal(signal.SIGINT)
+        try:
+            proc.wait(timeout=300)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+            proc.wait()
     wall = time.time() - start
     store.save(ws, args.profile, args.store.resolve())
     log = records / "batches.json"
     batches = json.loads(log.read_text()) if log.exists() else []
     batches.append({"started": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime(start)),
                     "wall_s": round(wall, 1), "workers": args.workers, "stages": len(stages),
-                    "estimated_stage_s": round(estimate, 1), "exit": proc.returncode})
+                    "estimated_stage_s": round(estimate, 1), "exit": proc.returncode,
+                    "commit": subprocess.run(["git", "rev-parse", "HEAD"], cwd=ws,
+                                             capture_output=True, text=True).stdout.strip()})
     log.write_text(json.dumps(batches, indent=1) + "\n")
     print(f"paper_batch: ran in {wall / 3600:.2f} h (exit {proc.returncode}); stored in "
           f"{records}", flush=True)

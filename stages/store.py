@@ -336,9 +336,9 @@ def save(root: Path, profile: str, store: Path | None = None, out=sys.stdout) ->
     root = Path(root)
     store = Path(store) if store is not None else root / STORE
     params = (root / "params.yaml").read_text()
-    if params != composed_params(profile, root):
-        raise StoreError(f"{root / 'params.yaml'}: not the {profile} profile as "
-                         f"`python -m stages.compose profile={profile}` writes it; run the "
+    if yaml.safe_load(params) != yaml.safe_load(composed_params(profile, root)):
+        raise StoreError(f"{root / 'params.yaml'}: not the {profile} profile (`python -m "
+                         f"stages.compose profile={profile}` composes other values); run the "
                          "profile there first")
     if not lockfiles(root):
         raise StoreError(f"{root}: no dvc.lock; nothing has run there to store")

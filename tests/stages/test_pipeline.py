@@ -313,9 +313,11 @@ def test_a_stored_run_restores_in_a_fresh_clone_with_nothing_to_run(stored, tmp_
     assert _stale(fresh) == set()
     out = _sh(_dvc("exp", "run", "-S", "profile=smoke"), fresh).stdout
     assert "Running stage" not in out
-    untracked = _sh(["git", "status", "--porcelain", "--untracked-files=all", "results",
-                     "figures", "paper"], fresh).stdout
-    assert untracked == "", untracked[:500]
+    # git ignores the restored outputs as it does those of a run (DVC's .gitignore files)
+    untracked = [line for line in _sh(["git", "status", "--porcelain", "--untracked-files=all",
+                                       "results", "figures", "paper"], fresh).stdout.splitlines()
+                 if not line.endswith("/.gitignore")]
+    assert untracked == [], untracked[:10]
 
 
 @pytest.mark.slow
@@ -895,3 +897,22 @@ def test_each_experiments_statistics_depend_on_its_own_stages_only():
         assert not foreign, (name, sorted(foreign)[:5])
         assert {u.split("@")[0] for u in upstream} >= {f"operator_{name}", f"test_{name}"}
 
+
+
+def test_the_stored_paper_results_hold_every_figure_they_call_complete():
+    """store/paper/: each figure its records call complete is stored and current for this
+    commit (every stage it needs: command, sources, params, dependencies, files in the
+    remote); the incomplete ones are named in a warning."""
+    import warnings
+
+    from stages import store
+
+    records = store.records_dir("paper", REPO / store.STORE)
+    listed = records / "figures.json"
+    claimed = json.loads(listed.read_text())["complete"] if listed.exists() else []
+    report = store.check_profile(REPO, "paper")
+    broken = {f: report.figures[f] for f in claimed if report.figures[f]}
+    assert not broken, {f: (len(need), need[0], report.why[need[0]])
+                        for f, need in broken.items()}
+    if report.incomplete():
+        warnings.warn(store.summary(report, "paper"), stacklevel=1)
