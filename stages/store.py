@@ -8,8 +8,8 @@ What is stored, under ``store/`` (git-tracked):
   files and DVC's run-cache, so ``dvc exp run --pull -S profile=PROFILE`` restores each stored
   stage instead of running it;
 - ``store/PROFILE/``: which results those are: the ``params.yaml`` they ran with, the run's
-  lockfiles (``locks/``), what each stage cost (``costs.json``: the timing records and NEAT
-  run folders' ``timing.json``, which are not DVC outputs but feed the paper's cost table)
+  lockfiles (``locks/``), what each NEAT run cost (``costs.json``: the run folders'
+  ``timing.json``, which DVC does not store; the stages' own timing records are outputs)
   and the figures whose every stage is stored (``figures.json``).
 
 :func:`save` stores a workspace's run of a profile, :func:`restore` puts it back in a
@@ -95,28 +95,23 @@ def _dvc(root: Path, *args: str, check: bool = True) -> subprocess.CompletedProc
     return proc
 
 
-# --- costs: what stages cost, kept beside the DVC outputs -----------------------------------
+# --- costs: what NEAT runs cost, kept beside the DVC outputs ------------------------------
 
 def _cost_files(root: Path) -> list[Path]:
-    results = Path(root) / "results"
-    return sorted([*results.glob("timings/*.json"), *results.rglob("timing.json")])
+    """The NEAT run folders' timing.json (in .dvcignore: a cost is no result, so DVC neither
+    hashes nor stores it; the stages' own records, results/timings, are DVC outputs)."""
+    return sorted((Path(root) / "results").rglob("timing.json"))
 
 
-def read_costs(root: Path) -> dict[str, dict]:
-    out = {}
-    for f in _cost_files(root):
-        try:
-            out[str(f.relative_to(root))] = json.loads(f.read_text())
-        except ValueError:
-            continue  # a record being written; the next save has it
-    return out
+def read_costs(root: Path) -> dict[str, str]:
+    return {str(f.relative_to(root)): f.read_text() for f in _cost_files(root)}
 
 
-def write_costs(root: Path, costs: dict[str, dict]) -> None:
-    for rel, record in costs.items():
+def write_costs(root: Path, costs: dict[str, str]) -> None:
+    for rel, text in costs.items():
         path = Path(root) / rel
         path.parent.mkdir(parents=True, exist_ok=True)
-        write_atomic(path, (json.dumps(record, indent=1) + "\n").encode())
+        write_atomic(path, text.encode())
 
 
 # --- check --------------------------------------------------------------------------------
@@ -356,7 +351,7 @@ def save(root: Path, profile: str, store: Path | None = None, out=sys.stdout) ->
             (tmp / "locks" / rel).parent.mkdir(parents=True, exist_ok=True)
             shutil.copy2(root / rel, tmp / "locks" / rel)
         (tmp / "costs.json").write_text(json.dumps(read_costs(root), indent=0,
-                                                   sort_keys=True) + "\n")
+                                                   sort_keys=True) + "\n")  # text as is
         report = check(root, tmp)
         (tmp / "figures.json").write_text(json.dumps(
             {"complete": report.complete(), "incomplete": report.incomplete()}, indent=1)
@@ -423,12 +418,19 @@ def summary(report: Report, profile: str) -> str:
 
 # --- re-record after a code change ----------------------------------------------------------
 
-def sample(stale: list[str], per_kind: int, costs: dict[str, dict]) -> list[str]:
+def sample(stale: list[str], per_kind: int, root: Path) -> list[str]:
     """The ``per_kind`` cheapest stages of each stage kind among ``stale`` (by the seconds
-    of their stored timing records; a stage without one counts as costly), by name on ties."""
+    of their timing records in ``root``; a stage without one counts as costly), by name on
+    ties."""
+    from stages.paths import timing_path
+
     def seconds(stage):
-        record = costs.get(f"results/timings/{stage.rsplit(':', 1)[-1]}.json", {})
-        return float(record.get("seconds", float("inf")))
+        try:
+            record = json.loads((Path(root) / timing_path(stage.rsplit(":", 1)[-1]))
+                                .read_text())
+            return float(record["seconds"])
+        except (OSError, ValueError, KeyError, TypeError):
+            return float("inf")
 
     by_kind: dict[str, list[str]] = {}
     for s in sorted(stale, key=lambda s: (seconds(s), s)):
@@ -453,7 +455,7 @@ def rerecord(root: Path, profile: str, per_kind: int = 1, store: Path | None = N
         return 0
     records = records_dir(profile, store)
     locks = _load_locks(records)
-    chosen = sample(stale, per_kind, json.loads((records / "costs.json").read_text()))
+    chosen = sample(stale, per_kind, root)
     print(f"neatcomp store: {len(stale)} stored stages are stale; rerunning {len(chosen)} "
           f"({per_kind} per kind) to compare their outputs", file=out, flush=True)
     changed = []

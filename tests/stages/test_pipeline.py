@@ -300,16 +300,16 @@ def test_a_stored_run_restores_in_a_fresh_clone_with_nothing_to_run(stored, tmp_
     records = folder / "smoke"
     assert json.loads((records / "figures.json").read_text())["incomplete"] == []
     costs = json.loads((records / "costs.json").read_text())
-    assert any(k.startswith("results/timings/") for k in costs)
-    assert any(k.endswith("/timing.json") for k in costs)
+    assert costs and all(k.endswith("/timing.json") for k in costs)
     fresh = _copy_repo(tmp_path)
     _point_store(fresh, folder)
     again = store.restore(fresh, "smoke", folder)
     assert again.counts() == report.counts()
     assert _outputs(fresh) == _outputs(ws)
     assert (fresh / "paper" / "main.pdf").read_bytes() == (ws / "paper" / "main.pdf").read_bytes()
-    for rel in costs:  # the cost records are back, so the paper's cost table can be rebuilt
-        assert json.loads((fresh / rel).read_text()) == costs[rel]
+    for rel in costs:  # what the NEAT runs cost is back (DVC does not store it)
+        assert (fresh / rel).read_text() == costs[rel] == (ws / rel).read_text()
+    assert sorted((fresh / "results" / "timings").glob("*.json")) != []
     assert _stale(fresh) == set()
     out = _sh(_dvc("exp", "run", "-S", "profile=smoke"), fresh).stdout
     assert "Running stage" not in out
