@@ -474,10 +474,15 @@ def rerecord(root: Path, profile: str, per_kind: int = 1, store: Path | None = N
 
 
 def _changed_outputs(root: Path, stage: str, stored_locks: dict) -> list[str]:
-    """The outputs of ``stage`` whose hash in the workspace's lock differs from the stored."""
+    """The outputs of ``stage`` whose hash in the workspace's lock differs from the stored
+    (its timing record aside)."""
+    from stages.paths import timings_dir
+
     lockfile, _, name = stage.rpartition(":")
     lock = str(Path(lockfile or "dvc.yaml").with_suffix(".lock"))
     now = (yaml.safe_load((root / lock).read_text()) or {})["stages"][name]
     ran = stored_locks[lock][name]
     before = {o["path"]: o.get("md5") for o in ran.get("outs", [])}
-    return [o["path"] for o in now.get("outs", []) if before.get(o["path"]) != o.get("md5")]
+    timings = f"{timings_dir()}/"  # what the rerun cost is no result
+    return [o["path"] for o in now.get("outs", [])
+            if before.get(o["path"]) != o.get("md5") and not o["path"].startswith(timings)]
