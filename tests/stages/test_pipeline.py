@@ -345,7 +345,7 @@ def test_the_store_check_names_what_a_change_makes_stale(stored, tmp_path):
     report = store.check(work, records, odb)
     stale = {s.rsplit(":", 1)[-1].split("@")[0] for s, st in report.state.items()
              if st == "stale"}
-    assert stale and all(k.startswith("test_") for k in stale), stale
+    assert {"test_and_optimality", "test_nonviable"} <= stale, stale  # and all that read it
     assert {report.why[s] for s in report.state if report.state[s] == "stale"} == \
         {"param testing.episodes differs from what it ran with"}
     shutil.copy2(ws / "params.yaml", work / "params.yaml")
