@@ -346,8 +346,9 @@ def test_the_store_check_names_what_a_change_makes_stale(stored, tmp_path):
     stale = {s.rsplit(":", 1)[-1].split("@")[0] for s, st in report.state.items()
              if st == "stale"}
     assert {"test_and_optimality", "test_nonviable"} <= stale, stale  # and all that read it
-    assert {report.why[s] for s in report.state if report.state[s] == "stale"} == \
-        {"param testing.episodes differs from what it ran with"}
+    whys = {report.why[s] for s in report.state if report.state[s] == "stale"}
+    assert "param testing.episodes differs from what it ran with" in whys
+    assert all(w.startswith("param testing") for w in whys), whys  # or the whole "testing"
     shutil.copy2(ws / "params.yaml", work / "params.yaml")
     lock = yaml.safe_load((records / "locks" / "dvc.lock").read_text())["stages"]
     md5 = next(o["md5"] for o in lock["figure_F1"]["outs"] if not o["md5"].endswith(".dir"))
