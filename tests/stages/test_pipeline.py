@@ -350,7 +350,9 @@ def test_the_store_check_names_what_a_change_makes_stale(stored, tmp_path):
     assert "param testing.episodes differs from what it ran with" in whys
     assert all(w.startswith("param testing") for w in whys), whys  # or the whole "testing"
     shutil.copy2(ws / "params.yaml", work / "params.yaml")
-    lock = yaml.safe_load((records / "locks" / "dvc.lock").read_text())["stages"]
+    lock = {}
+    for f in (records / "locks").rglob("dvc.lock"):
+        lock.update(yaml.safe_load(f.read_text())["stages"])
     md5 = next(o["md5"] for o in lock["figure_F1"]["outs"] if not o["md5"].endswith(".dir"))
     remote = Path(odb.path)
     shelf = tmp_path / "shelf"
