@@ -361,8 +361,9 @@ def test_the_store_check_names_what_a_change_makes_stale(stored, tmp_path):
         report = store.check(work, records, odb)
     finally:
         shutil.move(shelf, remote / md5[:2] / md5[2:])
-    assert report.state["figure_F1"] == "stale"
-    assert report.why["figure_F1"].startswith("the remote lacks files of figures/F1")
+    f1 = next(a for a in report.state if a.rsplit(":", 1)[-1] == "figure_F1")
+    assert report.state[f1] == "stale"
+    assert report.why[f1].startswith("the remote lacks files of figures/F1")
     assert report.incomplete() == ["F1", "paper"]
 
 
