@@ -49,16 +49,13 @@ FILL = 0.8
 def closures(ws: Path) -> dict[str, set[str]]:
     """Each figure's stages (the paper's too: ``paper``), as ``dvc repro`` in ``ws`` names
     them, itself and all it needs."""
-    import networkx as nx
     from dvc.repo import Repo
 
     from stages.parallel import address
 
     with Repo(str(ws)) as repo:
-        graph = repo.index.graph
-        return {s.name.removeprefix("figure_"): {address(n, ws) for n in
-                                                 {s} | nx.descendants(graph, s)}
-                for s in graph if s.name.startswith("figure_") or s.name == "paper"}
+        return {fid: {address(n, ws) for n in need}
+                for fid, need in store.figure_stages(repo.index.graph).items()}
 
 
 def choose(ws: Path, profile: str, seconds: float) -> tuple[list[str], float]:

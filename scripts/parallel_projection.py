@@ -35,8 +35,7 @@ sys.path.insert(0, str(ROOT))
 from neatcomp.config import Params  # noqa: E402
 from scripts.paper_cost import measured, runs_of  # noqa: E402
 from stages.compose import compose  # noqa: E402
-
-NEAT_KINDS = ("operator_", "transfer_operator_", "fitness_curve")
+from stages.store import NEAT_KINDS  # noqa: E402
 
 
 def stage_graph(params: dict) -> tuple[list[str], dict[str, list[str]]]:

@@ -41,10 +41,10 @@ STORE = Path("store")
 REMOTE = "store"
 LOCKFILES = ("dvc.lock", "pipelines/*/dvc.lock")
 KEPT = ("batches.json",)  # records that a save keeps as they were
-#: the stage kinds that evolve NEAT networks or train WVFs: restoring stored results must
-#: never run one of them
-COSTLY_KINDS = ("operator_", "transfer_operator_", "fitness_curve", "protocol_study",
-                "wvf_", "boxman_convergence", "convergence")
+#: the stage kinds that evolve NEAT networks
+NEAT_KINDS = ("operator_", "transfer_operator_", "fitness_curve")
+#: ... and those that train WVFs: restoring stored results must never run one of them
+COSTLY_KINDS = (*NEAT_KINDS, "protocol_study", "wvf_", "boxman_convergence", "convergence")
 
 
 class StoreError(RuntimeError):
@@ -206,8 +206,6 @@ def check(workspace: Path, records: Path, odb=None) -> Report:
     """What of the graph of ``workspace`` (its params.yaml the profile's) ``records`` hold,
     current. ``odb``: the remote's object database (default: the workspace's remote
     ``store``)."""
-    import networkx as nx
-    from dvc.dependency.param import ParamsDependency
     from dvc.repo import Repo
 
     from stages.parallel import address
@@ -233,29 +231,42 @@ def check(workspace: Path, records: Path, odb=None) -> Report:
             return any(p == path or p.startswith(path + "/") or path.startswith(p + "/")
                        for p in produced)
 
-        source_hash: dict[str, str | None] = {}
+        def dep_hash(dep, path):  # what the dependency at ``path`` hashes to now
+            if made_by_stages(path):
+                return _expected_hash(path, files, ordered)
+            hi = dep.get_hash()
+            return hi.value if hi else None
+
+        known: dict[str, str | None] = {}  # dependency hashes, by path
         for s in graph:
             e = entry[s]
             if e is None:
                 report.state[addr[s]], report.why[addr[s]] = "missing", "not stored"
                 continue
-            why = _stage_differs(s, e, wdir[s], (files, ordered), lacking, made_by_stages,
-                                 source_hash, ParamsDependency)
+            why = _stage_differs(s, e, wdir[s], lacking, dep_hash, known)
             report.state[addr[s]] = "stale" if why else "stored"
             if why:
                 report.why[addr[s]] = why
-        for s in graph:
-            if s.name.startswith("figure_") or s.name == "paper":
-                need = {s} | nx.descendants(graph, s)
-                fid = s.name.removeprefix("figure_")
-                report.figures[fid] = sorted(addr[n] for n in need
-                                             if report.state[addr[n]] != "stored")
+        for fid, need in figure_stages(graph).items():
+            report.figures[fid] = sorted(addr[n] for n in need
+                                         if report.state[addr[n]] != "stored")
     return report
 
 
-def _stage_differs(stage, e, wdir, files, lacking, made_by_stages, source_hash,
-                   params_dep) -> str | None:
-    """Why the stored lock entry ``e`` is not what ``stage`` computes now (None if it is)."""
+def figure_stages(graph) -> dict:
+    """Each figure's stages in DVC's ``graph`` (the paper's too, as ``paper``): the figure's
+    stage and every stage it needs."""
+    import networkx as nx
+
+    return {s.name.removeprefix("figure_"): {s} | nx.descendants(graph, s)
+            for s in graph if s.name.startswith("figure_") or s.name == "paper"}
+
+
+def _stage_differs(stage, e, wdir, lacking, dep_hash, known) -> str | None:
+    """Why the stored lock entry ``e`` is not what ``stage`` computes now (None if it is);
+    ``dep_hash(dep, path)`` is a dependency's hash now, memoised in ``known``."""
+    from dvc.dependency.param import ParamsDependency as params_dep
+
     cmd = e.get("cmd")
     if cmd != stage.cmd:
         return "its command changed"
@@ -266,14 +277,9 @@ def _stage_differs(stage, e, wdir, files, lacking, made_by_stages, source_hash,
         return f"its dependencies changed: {sorted(now ^ set(stored_deps))[:3]}"
     for d in deps:
         path = _norm(wdir, d.def_path)
-        if made_by_stages(path):
-            expected = _expected_hash(path, *files)
-        else:
-            if path not in source_hash:
-                hi = d.get_hash()
-                source_hash[path] = hi.value if hi else None
-            expected = source_hash[path]
-        if expected != stored_deps[path]:
+        if path not in known:
+            known[path] = dep_hash(d, path)
+        if known[path] != stored_deps[path]:
             return f"{path} differs from what it ran with"
     stored_params = e.get("params", {})
     for d in stage.deps:
