@@ -9,7 +9,9 @@
    core) on 9x9 AND at 60% and 13x13 AND at 50% optimality (WVFs by the pipeline's protocol):
    wall time, evaluation and neat-python bookkeeping per generation at generations 1, 1000
    and 3000 with the genome sizes there, and the evaluation against a literal Algorithm 2
-   timed on genomes of the same run (``--only runs``; ``--generations`` shortens them).
+   timed on genomes of the same run (``--only runs``; ``--generations`` shortens them);
+5. two jobs at once against one at a time, NEAT runs and one-core work: what running stages
+   in parallel can gain on this machine (``--only pair``; benchmarks/pair.py).
 
 Prints a table and writes ``benchmarks/results.json`` (or ``--out``).
 """
@@ -25,6 +27,8 @@ from pathlib import Path
 
 import numpy as np
 from neat.reporting import BaseReporter
+
+from benchmarks.pair import bench_pair, print_pair
 
 
 def _timeit(fn, repeat=3):
@@ -601,7 +605,7 @@ def main(argv=None):
     parser.add_argument("--out", default=str(Path(__file__).parent / "results.json"))
     parser.add_argument("--generations", type=int, default=100)
     parser.add_argument("--quick", action="store_true", help="10^4 values only, 20 generations")
-    parser.add_argument("--only", choices=["dqn", "boxman", "runs"], default=None,
+    parser.add_argument("--only", choices=["dqn", "boxman", "runs", "pair"], default=None,
                         help="run one benchmark group and update its entry in --out")
     parser.add_argument("--run-generations", type=int, default=None,
                         help="whole runs: this many generations instead of the paper's")
@@ -614,6 +618,13 @@ def main(argv=None):
                         "machine_runs": _machine()})
         out.write_text(json.dumps(results, indent=2))
         _print_runs(results)
+        return None
+    if args.only == "pair":
+        out = Path(args.out)
+        results = json.loads(out.read_text()) if out.exists() else {}
+        results.update({"pair": bench_pair(), "machine_pair": _machine()})
+        out.write_text(json.dumps(results, indent=2))
+        print_pair(results["pair"])
         return None
     if args.only in ("dqn", "boxman"):
         out = Path(args.out)
@@ -643,6 +654,7 @@ def main(argv=None):
         results["boxman_generation"] = bench_boxman_generation(Path(tmp))
     results["evaluation_paths"] = bench_evaluation_paths()
     results["whole_runs"] = bench_whole_runs(20 if args.quick else args.run_generations)
+    results["pair"] = bench_pair()
     Path(args.out).write_text(json.dumps(results, indent=2))
     print(f"machine: {results['machine']}")
     print("\ncompiled genome vs activate")
@@ -665,6 +677,7 @@ def main(argv=None):
               f"{r['literal_eval_s_per_gen_projected']:.1f} s/gen, ratio {r['ratio_eval']:.0f}")
     _print_dqn(None, results)
     _print_runs(results)
+    print_pair(results["pair"])
     print(f"\nwrote {args.out}")
 
 
