@@ -258,6 +258,7 @@ stages:
     - results/metrics
     - results/protocol
     - results/headline.json
+    - store/claims/default.json
     params:
     - profile_name
     - envs

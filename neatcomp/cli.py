@@ -179,8 +179,10 @@ def build_parser() -> argparse.ArgumentParser:
                          " and record the run as `dvc exp run -S profile=NAME` would")
     st = sub.add_parser("store", help="a profile's results stored with the repository "
                                       "(store/): save, restore, check, re-record")
-    st.add_argument("action", choices=["save", "restore", "check", "rerecord"],
-                    help="save: push this workspace's run of PROFILE to the store; restore: "
+    st.add_argument("action", choices=["save", "claims", "restore", "check", "rerecord"],
+                    help="save: push this workspace's run of PROFILE to the store; claims: "
+                         "store only its claims (store/claims/PROFILE.json, which papers set "
+                         "beside their own); restore: "
                          "put the stored results into this workspace (add --build to build "
                          "what they feed, never a NEAT or WVF stage); check: what is stored "
                          "and current, figure by figure; rerecord: after a code change, "
@@ -215,6 +217,9 @@ def cmd_store(args) -> int:
     try:
         if args.action == "save":
             store.save(root, args.profile, args.store)
+            return 0
+        if args.action == "claims":
+            store.save_claims(root, args.profile, args.store)
             return 0
         if args.action == "rerecord":
             return store.rerecord(root, args.profile, args.per_kind, args.store)

@@ -206,6 +206,66 @@ def claims_table(params: dict, claims: list[dict]) -> str:
                  "tab:claims", long=True, size=r"\footnotesize", colsep="3pt")
 
 
+def _claim_key(c: dict) -> tuple:
+    return tuple(str(c.get(k)) for k in ("claim", "experiment", "setting", "composition",
+                                         "operator"))
+
+
+def _scale_cells(c: dict | None) -> list[str]:
+    """A claim row's effect, p-value and verdict at one scale ("--" where not measured)."""
+    if c is None or c["verdict"] == "not measured":
+        return ["--", "--", "not run" if c is None else "not measured"]
+    kind = c.get("kind")
+    if kind == "fit":
+        effect, p = f"$R^2$ {num(c['mean_alt'])}", "--"
+    elif kind == "ratio":
+        effect, p = f"ratio {num(c['diff'], 2)}", "--"
+    else:
+        effect = num(c["diff"])
+        p = "--" if kind == "equal" else pvalue(c["p"])
+    verdict = r"\textbf{reproduced}" if c["verdict"] == "reproduced" else tex_escape(c["verdict"])
+    return [effect, p, verdict]
+
+
+def scales_table(params: dict, claims: list[dict], reference: dict | None) -> str:
+    """Each claim row at two scales side by side: the ``reference`` profile's stored claims
+    ({"profile", "claims"}) and this run's. With no reference, or when this run is the
+    reference profile, one sentence says so instead."""
+    own = params["profile_name"]
+    if reference is None:
+        return "No other profile's claims are stored (\\texttt{store/claims/}).\n"
+    if reference["profile"] == own:
+        return (f"This run is the \\texttt{{{tex_escape(own)}}} profile's, the scale the "
+                "pipeline runs by default; a run of another profile (the thesis' sizes: "
+                "\\texttt{paper}) sets its claims beside these, as stored in "
+                "\\texttt{store/claims/}.\n")
+    ref = {_claim_key(c): c for c in reference["claims"]}
+    rows, last = [], None
+    for c in sorted(claims, key=lambda c: c["section"]):
+        first = c["claim"] != last
+        last = c["claim"]
+        setting = ("" if c.get("setting") in (None, "") else
+                   setting_label(params, c["experiment"], c["setting"], short=True))
+        rows.append([tex_escape(c["claim"]) if first else "", c["figure"] if first else "",
+                     setting] + _scale_cells(ref.get(_claim_key(c))) + _scale_cells(c))
+    a, b = tex_escape(reference["profile"]), tex_escape(own)
+    intro = (r"Table~\ref{tab:scales} sets each comparison beside the same one at the "
+             rf"\texttt{{{a}}} profile's scale, from its stored claims "
+             r"(\texttt{store/claims/}), so that what changes with the NEAT budget and the "
+             "run counts shows row by row: the effect (alternative minus fixed), its "
+             "$p$-value and the verdict at each scale.\n\n")
+    return intro + table(["Claim", "Fig.", "Setting", f"$\\Delta$ ({a})", f"$p$ ({a})",
+                  f"Verdict ({a})", f"$\\Delta$ ({b})", f"$p$ ({b})", f"Verdict ({b})"], rows,
+                 "lllrrlrrl",
+                 f"Each claim at two scales: the \\texttt{{{a}}} profile's stored verdict "
+                 f"(store/claims/{a}.json) beside this run's (\\texttt{{{b}}}). "
+                 r"$\Delta$ = alternative $-$ fixed, the mean difference (for the "
+                 r"symbolic claim the fit's $R^2$, for the sample-count claim the ratio); $p$ "
+                 "of the thesis' one-sided test. Settings are this run's; a row the other "
+                 "profile did not measure reads ``not run''.",
+                 "tab:scales", long=True, size=r"\footnotesize", colsep="2pt")
+
+
 def stats_table(params: dict, name: str, fig: str, title: str, stats: pd.DataFrame) -> str:
     """Every comparison of one experiment, with the extra statistics (Holm, Wilcoxon,
     probability of improvement)."""
@@ -481,6 +541,7 @@ def claim_macros(m: Macros, claims: list[dict]) -> None:
 def render(data: dict) -> dict[str, str]:
     """``data``: params (dict), tables ([(name, figure, title)] of the statistics tables in
     the paper's order), stats and tidy ({table: DataFrame}), claims (list),
+    reference_claims (a profile's stored claims.json to set beside them, or None),
     convergence ({env: dict}), symbolic (dict), boxman_wvf ({level: dict}), figures
     ({Fk: DataFrame}), timings (list of dicts), protocol (F14's summaries in the study's
     order). Returns {file name: LaTeX}."""
@@ -498,6 +559,7 @@ def render(data: dict) -> dict[str, str]:
         "gen-protocol.tex": protocol_table(data["protocol"]),
         "gen-summary.tex": summary_table(params, stats, tables),
         "gen-claims.tex": claims_table(params, data["claims"]),
+        "gen-scales.tex": scales_table(params, data["claims"], data.get("reference_claims")),
         "gen-stats.tex": "\n".join(stats_table(params, name, fig, title, data["stats"][name])
                                    for name, fig, title in tables),
         "gen-params.tex": params_table(params),

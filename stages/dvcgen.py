@@ -37,7 +37,7 @@ import yaml
 
 from neatcomp.config import learned_envs, neat_hyper_keys
 from stages import paths
-from stages.pipeline import FIGURES, POOL, TRANSFER
+from stages.pipeline import FIGURES, POOL, REFERENCE_PROFILE, TRANSFER, stored_claims
 from stages.shape import SHAPE_TAG, shape
 
 DVC_YAML = Path("dvc.yaml")
@@ -256,7 +256,7 @@ def stages(params: dict) -> dict:
         "paper", "", extra_code=[paths.PAPER / "main.tex", paths.PAPER / "refs.bib"],
         deps=[paths.FIGURES, paths.RESULTS / "stats", paths.claims_json(),
               paths.RESULTS / "convergence", paths.symbolic_json(), paths.RESULTS / "metrics",
-              paths.protocol_dir(), paths.headline_json()],
+              paths.protocol_dir(), paths.headline_json(), stored_claims(REFERENCE_PROFILE)],
         params=sections, outs=[paths.PAPER / "generated", paths.PAPER / "main.pdf"])
     return out
 

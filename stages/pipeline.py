@@ -60,6 +60,16 @@ def _exp_params(name: str, *keys: str) -> tuple[str, ...]:
     return tuple(f"experiments.{name}.{k}" for k in keys)
 
 
+REFERENCE_PROFILE = "default"
+"""The profile whose stored claims every paper sets beside its own (Table "claims at two
+scales"): the scale the pipeline runs by default, against which the thesis-scale paper reads."""
+
+
+def stored_claims(profile: str) -> Path:
+    """A profile's claims as ``neatcomp store claims PROFILE`` stored them, tracked by git."""
+    return Path("store") / "claims" / f"{profile}.json"
+
+
 BUDGETS = ("small", "medium", "large")
 """F15's experiments, ``budget_SIZE``, in order of budget."""
 

@@ -51,6 +51,12 @@ class StoreError(RuntimeError):
     """A one-line reason why the store cannot do what was asked (exit status 2)."""
 
 
+def stored_result(path: str) -> bool:
+    """Whether a repository path is part of the stored results (the remote and the
+    profiles' records), not an input: store/claims/ is an input, the paper reads it."""
+    return path.startswith(f"{STORE}/") and not path.startswith(f"{STORE}/claims/")
+
+
 def records_dir(profile: str, store: Path = STORE) -> Path:
     return Path(store) / profile
 
@@ -309,7 +315,7 @@ def remote_odb(root: Path):
 def check_profile(root: Path, profile: str, store: Path | None = None) -> Report:
     """:func:`check` of ``profile``'s records against the code of the workspace ``root``,
     whatever profile the workspace holds: in a scratch copy of its git-tracked files (the
-    store's aside) with the profile composed."""
+    stored results aside) with the profile composed."""
     root = Path(root)
     store = Path(store) if store is not None else root / STORE
     records = records_dir(profile, store)
@@ -318,7 +324,7 @@ def check_profile(root: Path, profile: str, store: Path | None = None) -> Report
         files = subprocess.run(["git", "ls-files", "-z"], cwd=root, capture_output=True,
                                check=True).stdout.decode().split("\0")
         for f in filter(None, files):
-            if not f.startswith(f"{STORE}/") and (root / f).is_file():
+            if not stored_result(f) and (root / f).is_file():
                 (scratch / f).parent.mkdir(parents=True, exist_ok=True)
                 shutil.copy2(root / f, scratch / f)
         for rel in lockfiles(scratch):
@@ -371,7 +377,35 @@ def save(root: Path, profile: str, store: Path | None = None, out=sys.stdout) ->
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
     print(summary(report, profile), file=out)
+    if report.state.get("claims") == "stored":
+        save_claims(root, profile, store, out)
     return report
+
+
+def save_claims(root: Path, profile: str, store: Path | None = None, out=sys.stdout) -> Path:
+    """Store the workspace ``root``'s claims of ``profile`` (results/claims.json, as DVC's
+    ``claims`` stage last recorded it) as store/claims/PROFILE.json, which every paper sets
+    beside its own claims; results themselves need not be stored."""
+    from stages.pipeline import stored_claims
+
+    root = Path(root)
+    store = Path(store) if store is not None else root / STORE
+    if yaml.safe_load((root / "params.yaml").read_text()) != \
+            yaml.safe_load(composed_params(profile, root)):
+        raise StoreError(f"{root / 'params.yaml'}: not the {profile} profile; run the profile "
+                         "there first")
+    status = _dvc(root, "status", "claims", check=False)
+    if status.returncode or "up to date" not in status.stdout:
+        raise StoreError(f"{root}: the claims stage is not current (`dvc status claims`); run "
+                         f"the {profile} profile there first")
+    text = (root / "results" / "claims.json").read_bytes()
+    if json.loads(text).get("profile") != profile:
+        raise StoreError(f"{root / 'results/claims.json'}: not the {profile} profile's claims")
+    dest = store / stored_claims(profile).relative_to(STORE)
+    dest.parent.mkdir(parents=True, exist_ok=True)
+    write_atomic(dest, text)
+    print(f"neatcomp store: {profile}'s claims stored as {dest}", file=out)
+    return dest
 
 
 def restore(root: Path, profile: str, store: Path | None = None, out=sys.stdout) -> Report:

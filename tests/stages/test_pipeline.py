@@ -42,11 +42,13 @@ def _sh(args, cwd, check=True, timeout=900, **env):
 
 def _copy_repo(dst: Path) -> Path:
     """The tracked files of the working tree (no results, no caches, not the stored results
-    of store/) in a fresh git repo."""
+    of store/ but the stored claims the paper reads) in a fresh git repo."""
+    from stages.store import stored_result
+
     files = _sh(["git", "ls-files", "-z"], REPO).stdout.split("\0")
     for f in filter(None, files):
         src = REPO / f
-        if src.is_file() and not f.startswith(("results/", "figures/", "store/")):
+        if src.is_file() and not f.startswith(("results/", "figures/")) and not stored_result(f):
             (dst / f).parent.mkdir(parents=True, exist_ok=True)
             shutil.copy2(src, dst / f)
     for so in (REPO / "neatcomp" / "operators").glob("_libm*.so"):
@@ -219,9 +221,11 @@ def test_smoke_profile_builds_the_paper(smoke_repo):
     missing = [n for n in _headline_numbers(smoke_repo / "results") if n not in text]
     assert not missing, missing
     assert "smoke profile" in text and "C4.6a" in text and "C5.4f" in text
+    # the claims at two scales: the stored default profile's beside the smoke run's
+    assert "Verdict (default)" in text and "Verdict (smoke)" in text
     generated = {p.name for p in (smoke_repo / "paper" / "generated").iterdir()}
-    assert {"gen-results.tex", "gen-claims.tex", "gen-summary.tex", "gen-cost.tex",
-            "gen-params.tex"} <= generated
+    assert {"gen-results.tex", "gen-claims.tex", "gen-scales.tex", "gen-summary.tex",
+            "gen-cost.tex", "gen-params.tex"} <= generated
     # every stage but the paper recorded its cost, and the paper's cost table adds them up
     timings = list((smoke_repo / "results" / "timings").glob("*.json"))
     stages = _sh(_dvc("stage", "list", "--all", "--name-only"), smoke_repo).stdout.split()
