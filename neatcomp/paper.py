@@ -254,8 +254,12 @@ def scales_table(params: dict, claims: list[dict], reference: dict | None) -> st
              r"(\texttt{store/claims/}), so that what changes with the NEAT budget and the "
              "run counts shows row by row: the effect (alternative minus fixed), its "
              "$p$-value and the verdict at each scale.\n\n")
-    return intro + table(["Claim", "Fig.", "Setting", f"$\\Delta$ ({a})", f"$p$ ({a})",
-                  f"Verdict ({a})", f"$\\Delta$ ({b})", f"$p$ ({b})", f"Verdict ({b})"], rows,
+    # two header rows: each scale's three columns under its profile's name
+    scales = (rf" & & & \multicolumn{{3}}{{c}}{{\texttt{{{a}}}}} & "
+              rf"\multicolumn{{3}}{{c}}{{\texttt{{{b}}}}} \\ \cmidrule(lr){{4-6}}"
+              r"\cmidrule(lr){7-9} ")
+    return intro + table([scales + "Claim", "Fig.", "Setting", r"$\Delta$", "$p$", "Verdict",
+                          r"$\Delta$", "$p$", "Verdict"], rows,
                  "lllrrlrrl",
                  f"Each claim at two scales: the \\texttt{{{a}}} profile's stored verdict "
                  f"(store/claims/{a}.json) beside this run's (\\texttt{{{b}}}). "
@@ -298,14 +302,13 @@ def stage_group(stage: str) -> str:
         return "The WVF protocol study (F14)"
     if base in ("wvf_boxman", "tabulate_boxman"):
         return "Boxman WVF sets (DQN from pixels)"
-    if base in ("operator_boxman", "test_boxman", "pool_boxman") or base.startswith("transfer"):
-        return "Boxman operators, pooled view and transfer"
-    if base == "operator_large":
-        return "NEAT runs, 13x13"
-    if base.startswith("operator_"):
-        return "NEAT runs, 9x9"
-    if base.startswith("test_"):
-        return "Testing phase, Four Rooms"
+    if base.startswith("transfer"):
+        return "Transfer to Boxman: NEAT runs and tests"
+    if base == "pool_boxman":
+        base = "test_boxman"
+    for kind in ("operator_", "test_"):  # one row per experiment: its NEAT runs and tests
+        if base.startswith(kind):
+            return rf"Experiment \texttt{{{tex_escape(base[len(kind):])}}}: NEAT runs and tests"
     if base in ("fitness_curve", "symbolic"):
         return "F2's NEAT run and the symbolic fit"
     if base in ("stats", "claims"):
@@ -322,18 +325,24 @@ def cost(m: Macros, timings: list[dict]) -> str:
         g[0] += 1
         g[1] += t["seconds"]
         g[2] += t["cpu_seconds"]
-    rows = [[name, str(n), seconds(wall), seconds(cpu)] for name, (n, wall, cpu) in
-            sorted(groups.items(), key=lambda kv: -kv[1][1])]
+    def hours(x):
+        return f"{x / 3600:.2f}"
+
+    rows = [[name, str(n), seconds(wall), hours(cpu)] for name, (n, wall, cpu) in
+            sorted(groups.items(), key=lambda kv: -kv[1][2])]
     total = [sum(g[i] for g in groups.values()) for i in range(3)]
-    rows.append([r"\midrule Total", str(total[0]), seconds(total[1]), seconds(total[2])])
+    rows.append([r"\midrule Total", str(total[0]), seconds(total[1]), hours(total[2])])
     m["cost/stages"] = str(total[0])
     m["cost/wall"] = seconds(total[1])
     m["cost/cpu"] = seconds(total[2])
-    return table(["Stage group", "Stages", "Wall clock", "CPU"], rows, "lrrr",
-                 "Compute cost of the run that produced this paper, by stage group, as the "
-                 "pipeline recorded it (stages.timed: wall-clock and CPU seconds of each stage "
-                 "process, interpreter start and NEAT workers included). Stages restored from "
-                 "DVC's cache keep the time of the run that computed them.", "tab:cost")
+    m["cost/cpu/hours"] = hours(total[2])
+    return table(["Stage group", "Stages", "Wall clock", "CPU-hours"], rows, "lrrr",
+                 "Compute cost of the run that produced this paper, by experiment and stage "
+                 "group, as the pipeline recorded it (stages.timed: wall-clock time and CPU "
+                 "hours of each stage process, interpreter start and NEAT workers included), "
+                 "summed over the group's stages; stages that ran at the same time on "
+                 "different cores count once each. Stages restored from DVC's cache or the "
+                 "repository's store keep the cost of the run that computed them.", "tab:cost")
 
 
 def params_table(params: dict) -> str:

@@ -30,7 +30,8 @@ def test_each_row_sits_beside_the_same_comparison_at_the_other_scale():
     # default's effect, p, verdict, then this run's: matched by claim and setting, not order
     assert cells[3] == r"\num{-0.200}" and cells[5] == "not reproduced"
     assert cells[6] == r"\num{0.500}" and cells[8] == r"\textbf{reproduced}"
-    assert "Verdict (default)" in tex and "Verdict (paper)" in tex and r"\label{tab:scales}" in tex
+    assert r"\multicolumn{3}{c}{\texttt{default}}" in tex and r"\label{tab:scales}" in tex
+    assert r"\multicolumn{3}{c}{\texttt{paper}}" in tex
 
 
 def test_a_row_the_other_scale_did_not_measure_says_so():

@@ -222,7 +222,8 @@ def test_smoke_profile_builds_the_paper(smoke_repo):
     assert not missing, missing
     assert "smoke profile" in text and "C4.6a" in text and "C5.4f" in text
     # the claims at two scales: the stored default profile's beside the smoke run's
-    assert "Verdict (default)" in text and "Verdict (smoke)" in text
+    scales = "stored verdict (store/claims/default.json) beside this run's (smoke)"
+    assert scales in text.replace("\u2019", "'")
     generated = {p.name for p in (smoke_repo / "paper" / "generated").iterdir()}
     assert {"gen-results.tex", "gen-claims.tex", "gen-scales.tex", "gen-summary.tex",
             "gen-cost.tex", "gen-params.tex"} <= generated
