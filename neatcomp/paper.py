@@ -168,23 +168,31 @@ def summary_table(params: dict, stats: dict[str, pd.DataFrame], tables: list) ->
                  "n.s. otherwise.", "tab:summary", long=True, size=r"\footnotesize")
 
 
+def _setting_cell(params: dict, c: dict) -> str:
+    if c.get("setting") in (None, ""):
+        return ""
+    return setting_label(params, c["experiment"], c["setting"], short=True)
+
+
+def _verdict(verdict: str) -> str:
+    return r"\textbf{reproduced}" if verdict == "reproduced" else tex_escape(verdict)
+
+
 def claims_table(params: dict, claims: list[dict]) -> str:
     rows, last = [], None
     for c in sorted(claims, key=lambda c: c["section"]):  # stable: thesis order within
         first = c["claim"] != last
         last = c["claim"]
-        verdict = c["verdict"]
-        verdict = r"\textbf{reproduced}" if verdict == "reproduced" else tex_escape(verdict)
+        verdict = _verdict(c["verdict"])
         kind = c.get("kind")
-        setting = ("" if c.get("setting") in (None, "") else
-                   setting_label(params, c["experiment"], c["setting"], short=True))
+        setting = _setting_cell(params, c)
         if kind == "fit":
             ours = f"$R^2$ = {num(c['mean_alt'])} (a plane: {num(c['mean_fixed'])})"
             test, p = "gplearn", "--"
         elif kind == "ratio":
             ours = f"{integer(c['mean_alt'])} vs {integer(c['mean_fixed'])} samples"
             test, p = f"ratio {num(c['diff'], 2)}", "--"
-        elif verdict == "not measured":
+        elif c["verdict"] == "not measured":
             ours, test, p = "--", "--", "--"
         else:
             ours = f"{num(c['mean_alt'])} vs {num(c['mean_fixed'])}"
@@ -223,8 +231,7 @@ def _scale_cells(c: dict | None) -> list[str]:
     else:
         effect = num(c["diff"])
         p = "--" if kind == "equal" else pvalue(c["p"])
-    verdict = r"\textbf{reproduced}" if c["verdict"] == "reproduced" else tex_escape(c["verdict"])
-    return [effect, p, verdict]
+    return [effect, p, _verdict(c["verdict"])]
 
 
 def scales_table(params: dict, claims: list[dict], reference: dict | None) -> str:
@@ -244,8 +251,7 @@ def scales_table(params: dict, claims: list[dict], reference: dict | None) -> st
     for c in sorted(claims, key=lambda c: c["section"]):
         first = c["claim"] != last
         last = c["claim"]
-        setting = ("" if c.get("setting") in (None, "") else
-                   setting_label(params, c["experiment"], c["setting"], short=True))
+        setting = _setting_cell(params, c)
         rows.append([tex_escape(c["claim"]) if first else "", c["figure"] if first else "",
                      setting] + _scale_cells(ref.get(_claim_key(c))) + _scale_cells(c))
     a, b = tex_escape(reference["profile"]), tex_escape(own)
