@@ -17,9 +17,11 @@ records go to; its remote ``store`` is pointed at that store (``.dvc/config.loca
 Past ``--stop-after`` hours the run is stopped as by Ctrl-C (running stages end; DVC has
 recorded only finished ones) and what finished is stored all the same.
 
-A stage's estimate: a NEAT run is priced from the measured whole runs of ``python -m
-benchmarks --only runs`` (as scripts/paper_cost.py does); any other stage from the median of
-its kind in a measured default run (stages/stage_costs.json).
+A stage's estimate: the mean of what its kind took in this workspace so far (the timing
+records of earlier batches, restored with their results); for a kind not run yet, a NEAT run
+is priced from the measured whole runs of ``python -m benchmarks --only runs`` (as
+scripts/paper_cost.py does) and any other stage from the median of its kind in a measured
+default run (stages/stage_costs.json).
 """
 
 from __future__ import annotations
@@ -31,6 +33,7 @@ import subprocess
 import sys
 import time
 from pathlib import Path
+from statistics import mean
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
@@ -58,6 +61,22 @@ def closures(ws: Path) -> dict[str, set[str]]:
                 for fid, need in store.figure_stages(repo.index.graph).items()}
 
 
+def measured_kinds(ws: Path) -> dict[str, list[float]]:
+    """The seconds each stage kind took in this workspace's runs so far (its timing records,
+    those of earlier batches restored with them): a batch prices a stage by what its kind
+    cost here before the benchmarks' estimate, which the first batch found ~1.5x short."""
+    from stages.paths import timings_dir
+
+    out: dict[str, list[float]] = {}
+    for path in sorted((ws / timings_dir()).glob("*.json")):
+        try:
+            record = json.loads(path.read_text())
+            out.setdefault(record["stage"].split("@")[0], []).append(float(record["seconds"]))
+        except (OSError, ValueError, KeyError, TypeError):
+            continue
+    return out
+
+
 def choose(ws: Path, profile: str, seconds: float) -> tuple[list[str], float]:
     """The stages of the next batch, in dependency order, and their estimated seconds."""
     todo = plan(ws).stages  # dependency order
@@ -66,11 +85,14 @@ def choose(ws: Path, profile: str, seconds: float) -> tuple[list[str], float]:
                              key=lambda f: int(f[1:])) + ["paper"]
     neat = neat_run_seconds(compose([f"profile={profile}"], ROOT / "conf"))
     prior = _prior()
+    ran = measured_kinds(ws)
     chosen, total = [], 0.0
     for fid in figures:
         for stage in todo:
             if stage in groups[fid] and stage not in chosen:
-                cost = price(stage_name(stage), prior, neat)
+                name = stage_name(stage)
+                same = ran.get(name.split("@")[0])
+                cost = mean(same) if same else price(name, prior, neat)
                 if chosen and total + cost > seconds:
                     return chosen, total
                 chosen.append(stage)
