@@ -304,6 +304,9 @@ def test_a_stored_run_restores_in_a_fresh_clone_with_nothing_to_run(stored, tmp_
     assert report.complete() == [*FIGURE_IDS, "paper"]
     records = folder / "smoke"
     assert json.loads((records / "figures.json").read_text())["incomplete"] == []
+    # its claims are stored for papers to set beside their own, byte for byte
+    assert (folder / "claims" / "smoke.json").read_bytes() == \
+        (ws / "results" / "claims.json").read_bytes()
     costs = json.loads((records / "costs.json").read_text())
     assert costs and all(k.endswith("/timing.json") for k in costs)
     fresh = _copy_repo(tmp_path)
