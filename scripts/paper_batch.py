@@ -38,7 +38,12 @@ from statistics import mean
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from scripts.parallel_projection import neat_run_seconds, price  # noqa: E402
+from scripts.parallel_projection import (  # noqa: E402
+    kind,
+    neat_run_seconds,
+    price,
+    recorded_seconds,
+)
 from stages import store  # noqa: E402
 from stages.compose import compose  # noqa: E402
 from stages.parallel import _prior, plan, stage_name  # noqa: E402
@@ -65,15 +70,9 @@ def measured_kinds(ws: Path) -> dict[str, list[float]]:
     """The seconds each stage kind took in this workspace's runs so far (its timing records,
     those of earlier batches restored with them): a batch prices a stage by what its kind
     cost here before the benchmarks' estimate, which the first batch found ~1.5x short."""
-    from stages.paths import timings_dir
-
     out: dict[str, list[float]] = {}
-    for path in sorted((ws / timings_dir()).glob("*.json")):
-        try:
-            record = json.loads(path.read_text())
-            out.setdefault(record["stage"].split("@")[0], []).append(float(record["seconds"]))
-        except (OSError, ValueError, KeyError, TypeError):
-            continue
+    for stage, seconds in recorded_seconds(ws).items():
+        out.setdefault(kind(stage), []).append(seconds)
     return out
 
 
@@ -91,7 +90,7 @@ def choose(ws: Path, profile: str, seconds: float) -> tuple[list[str], float]:
         for stage in todo:
             if stage in groups[fid] and stage not in chosen:
                 name = stage_name(stage)
-                same = ran.get(name.split("@")[0])
+                same = ran.get(kind(name))
                 cost = mean(same) if same else price(name, prior, neat)
                 if chosen and total + cost > seconds:
                     return chosen, total

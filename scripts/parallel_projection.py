@@ -64,13 +64,21 @@ def kind(stage: str) -> str:
     return stage.split("@", 1)[0]
 
 
+def recorded_seconds(workspace: Path) -> dict[str, float]:
+    """Each stage's seconds as its timing record in ``workspace`` holds them."""
+    from stages.paths import timings_dir
+
+    own = {}
+    for path in sorted((workspace / timings_dir()).glob("*.json")):
+        rec = json.loads(path.read_text())
+        own[rec["stage"]] = float(rec["seconds"])
+    return own
+
+
 def measured_stage_costs(workspace: Path, log: Path) -> tuple[dict[str, float], float]:
     """Each stage's seconds in the default run, and DVC's mean overhead per stage (the
     log's "ran in" minus the stage's own timing record)."""
-    own = {}
-    for path in (workspace / "results" / "timings").glob("*.json"):
-        rec = json.loads(path.read_text())
-        own[rec["stage"]] = float(rec["seconds"])
+    own = recorded_seconds(workspace)
     whole = {m[1]: float(m[2]) for m in re.finditer(r"\] (\S+): ran in ([\d.]+) s",
                                                     log.read_text())}
     overhead = mean(whole[s] - own[s] for s in own if s in whole)

@@ -336,17 +336,23 @@ def check_profile(root: Path, profile: str, store: Path | None = None) -> Report
 
 # --- save / restore -----------------------------------------------------------------------
 
+def _profile_params(root: Path, profile: str) -> str:
+    """The workspace's params.yaml text, which must hold the profile's composed values."""
+    params = (root / "params.yaml").read_text()
+    if yaml.safe_load(params) != yaml.safe_load(composed_params(profile, root)):
+        raise StoreError(f"{root / 'params.yaml'}: not the {profile} profile (`python -m "
+                         f"stages.compose profile={profile}` composes other values); run the "
+                         "profile there first")
+    return params
+
+
 def save(root: Path, profile: str, store: Path | None = None, out=sys.stdout) -> Report:
     """Store the workspace ``root``'s run of ``profile``: push its outputs and run-cache to
     the remote ``store`` and write the records (``store``, default ROOT/store) of what was
     stored. The workspace's params.yaml must be the profile's composition."""
     root = Path(root)
     store = Path(store) if store is not None else root / STORE
-    params = (root / "params.yaml").read_text()
-    if yaml.safe_load(params) != yaml.safe_load(composed_params(profile, root)):
-        raise StoreError(f"{root / 'params.yaml'}: not the {profile} profile (`python -m "
-                         f"stages.compose profile={profile}` composes other values); run the "
-                         "profile there first")
+    params = _profile_params(root, profile)
     if not lockfiles(root):
         raise StoreError(f"{root}: no dvc.lock; nothing has run there to store")
     print(f"neatcomp store: pushing {root}'s outputs and run-cache to the remote "
@@ -377,8 +383,8 @@ def save(root: Path, profile: str, store: Path | None = None, out=sys.stdout) ->
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
     print(summary(report, profile), file=out)
-    if report.state.get("claims") == "stored":
-        save_claims(root, profile, store, out)
+    if report.state.get("claims") == "stored":  # params checked, claims current
+        _write_claims(root, profile, store, out)
     return report
 
 
@@ -386,18 +392,18 @@ def save_claims(root: Path, profile: str, store: Path | None = None, out=sys.std
     """Store the workspace ``root``'s claims of ``profile`` (results/claims.json, as DVC's
     ``claims`` stage last recorded it) as store/claims/PROFILE.json, which every paper sets
     beside its own claims; results themselves need not be stored."""
-    from stages.pipeline import stored_claims
-
     root = Path(root)
-    store = Path(store) if store is not None else root / STORE
-    if yaml.safe_load((root / "params.yaml").read_text()) != \
-            yaml.safe_load(composed_params(profile, root)):
-        raise StoreError(f"{root / 'params.yaml'}: not the {profile} profile; run the profile "
-                         "there first")
+    _profile_params(root, profile)
     status = _dvc(root, "status", "claims", check=False)
     if status.returncode or "up to date" not in status.stdout:
         raise StoreError(f"{root}: the claims stage is not current (`dvc status claims`); run "
                          f"the {profile} profile there first")
+    return _write_claims(root, profile, Path(store) if store is not None else root / STORE, out)
+
+
+def _write_claims(root: Path, profile: str, store: Path, out) -> Path:
+    from stages.pipeline import stored_claims
+
     text = (root / "results" / "claims.json").read_bytes()
     if json.loads(text).get("profile") != profile:
         raise StoreError(f"{root / 'results/claims.json'}: not the {profile} profile's claims")
