@@ -432,7 +432,9 @@ def restore(root: Path, profile: str, store: Path | None = None, out=sys.stdout)
         shutil.copy2(lock, root / rel)
     print(f"neatcomp store: pulling the {profile} profile's outputs from the remote "
           f"'{REMOTE}'", file=out, flush=True)
-    _dvc(root, "pull", "-r", REMOTE)
+    # a partial store (a profile run in batches) leaves stages with no lock entry, whose
+    # outputs DVC counts as missing; what is stored but absent shows in the check below
+    _dvc(root, "pull", "-r", REMOTE, "--allow-missing")
     write_costs(root, json.loads((records / "costs.json").read_text()))
     _ignore_outputs(root)
     report = check(root, records)
