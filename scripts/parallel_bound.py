@@ -33,15 +33,15 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
+from scripts.parallel_projection import timing_records  # noqa: E402
 from stages.store import NEAT_KINDS  # noqa: E402
 
 
 def split(workspace: Path) -> dict[str, float]:
     """A run's recorded stage seconds: NEAT stages' wall and CPU, the others' wall."""
     parts = {"neat": 0.0, "neat_cpu": 0.0, "other": 0.0}
-    for path in (workspace / "results" / "timings").glob("*.json"):
-        record = json.loads(path.read_text())
-        if record["stage"].startswith(NEAT_KINDS):
+    for stage, record in timing_records(workspace).items():
+        if stage.startswith(NEAT_KINDS):
             parts["neat"] += float(record["seconds"])
             parts["neat_cpu"] += float(record["cpu_seconds"])
         else:

@@ -64,15 +64,18 @@ def kind(stage: str) -> str:
     return stage.split("@", 1)[0]
 
 
-def recorded_seconds(workspace: Path) -> dict[str, float]:
-    """Each stage's seconds as its timing record in ``workspace`` holds them."""
+def timing_records(workspace: Path) -> dict[str, dict]:
+    """Each stage's timing record in ``workspace`` (its seconds, CPU seconds, ...)."""
     from stages.paths import timings_dir
 
-    own = {}
-    for path in sorted((workspace / timings_dir()).glob("*.json")):
-        rec = json.loads(path.read_text())
-        own[rec["stage"]] = float(rec["seconds"])
-    return own
+    records = (json.loads(p.read_text())
+               for p in sorted((workspace / timings_dir()).glob("*.json")))
+    return {rec["stage"]: rec for rec in records}
+
+
+def recorded_seconds(workspace: Path) -> dict[str, float]:
+    """Each stage's seconds as its timing record in ``workspace`` holds them."""
+    return {stage: float(rec["seconds"]) for stage, rec in timing_records(workspace).items()}
 
 
 def measured_stage_costs(workspace: Path, log: Path) -> tuple[dict[str, float], float]:
