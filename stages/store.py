@@ -320,18 +320,24 @@ def check_profile(root: Path, profile: str, store: Path | None = None) -> Report
     store = Path(store) if store is not None else root / STORE
     records = records_dir(profile, store)
     with tempfile.TemporaryDirectory(prefix="neatcomp-check-") as tmp:
-        scratch = Path(tmp)
-        files = subprocess.run(["git", "ls-files", "-z"], cwd=root, capture_output=True,
-                               check=True).stdout.decode().split("\0")
-        for f in filter(None, files):
-            if not stored_result(f) and (root / f).is_file():
-                (scratch / f).parent.mkdir(parents=True, exist_ok=True)
-                shutil.copy2(root / f, scratch / f)
-        for rel in lockfiles(scratch):
-            (scratch / rel).unlink()
+        scratch = tracked_copy(root, Path(tmp))
         (scratch / "params.yaml").write_text(composed_params(profile, root))
-        subprocess.run(["git", "init", "-q"], cwd=scratch, check=True)
         return check(scratch, records, remote_odb(root))
+
+
+def tracked_copy(root: Path, dst: Path) -> Path:
+    """The git-tracked files of the workspace ``root`` (not the stored results, no lockfiles)
+    in ``dst``, a new git repository: the code as a fresh clone has it, nothing run."""
+    files = subprocess.run(["git", "ls-files", "-z"], cwd=root, capture_output=True,
+                           check=True).stdout.decode().split("\0")
+    for f in filter(None, files):
+        if not stored_result(f) and (root / f).is_file():
+            (dst / f).parent.mkdir(parents=True, exist_ok=True)
+            shutil.copy2(root / f, dst / f)
+    for rel in lockfiles(dst):
+        (dst / rel).unlink()
+    subprocess.run(["git", "init", "-q"], cwd=dst, check=True)
+    return dst
 
 
 # --- save / restore -----------------------------------------------------------------------

@@ -42,21 +42,14 @@ def _sh(args, cwd, check=True, timeout=900, **env):
 
 def _copy_repo(dst: Path) -> Path:
     """The tracked files of the working tree (no results, no caches, not the stored results
-    of store/ but the stored claims the paper reads) in a fresh git repo."""
-    from stages.store import stored_result
+    of store/ but the stored claims the paper reads), composed as the smoke profile, in a
+    fresh git repo with one commit."""
+    from stages.store import tracked_copy
 
-    files = _sh(["git", "ls-files", "-z"], REPO).stdout.split("\0")
-    for f in filter(None, files):
-        src = REPO / f
-        if src.is_file() and not f.startswith(("results/", "figures/")) and not stored_result(f):
-            (dst / f).parent.mkdir(parents=True, exist_ok=True)
-            shutil.copy2(src, dst / f)
+    tracked_copy(REPO, dst)
     for so in (REPO / "neatcomp" / "operators").glob("_libm*.so"):
         shutil.copy2(so, dst / "neatcomp" / "operators" / so.name)
-    for lock in [dst / "dvc.lock", *dst.glob("pipelines/*/dvc.lock")]:
-        lock.unlink(missing_ok=True)
     _sh([sys.executable, "-m", "stages.compose", "profile=smoke"], dst)
-    _sh(["git", "init", "-q"], dst)
     _sh(["git", "add", "-A"], dst)
     _sh(["git", "commit", "-qm", "copy"], dst)
     return dst
@@ -329,6 +322,32 @@ def test_a_stored_run_restores_in_a_fresh_clone_with_nothing_to_run(stored, tmp_
 
 
 @pytest.mark.slow
+def test_a_partial_store_restores_what_it_holds_and_names_the_rest(stored, tmp_path):
+    """As after a batch of a profile's run: some stages have no stored lock entry, so DVC
+    has no hash for their outputs; restore pulls the rest and names what is missing."""
+    from stages import store
+
+    ws, folder, _ = stored
+    part = tmp_path / "store"
+    shutil.copytree(folder, part)
+    locks = store.records_dir("smoke", part) / "locks"
+    for lockfile, name in [(locks / "pipelines" / "figures" / "dvc.lock", "figure_F1"),
+                           (locks / "dvc.lock", "paper")]:
+        lock = yaml.safe_load(lockfile.read_text())
+        del lock["stages"][name]
+        lockfile.write_text(yaml.safe_dump(lock, sort_keys=False))
+    fresh = _copy_repo(tmp_path / "fresh")
+    _point_store(fresh, part)
+    report = store.restore(fresh, "smoke", part)
+    missing = {s.rsplit(":", 1)[-1] for s, st in report.state.items() if st != "stored"}
+    assert missing == {"figure_F1", "paper"}, missing
+    assert report.incomplete() == ["F1", "paper"]
+    assert not (fresh / "figures" / "F1.png").exists()
+    assert (fresh / "figures" / "F2.png").read_bytes() == (ws / "figures" / "F2.png").read_bytes()
+    assert _stale(fresh) == {"figure_F1", "paper"}
+
+
+@pytest.mark.slow
 def test_the_store_check_names_what_a_change_makes_stale(stored, tmp_path):
     from stages import store
 
@@ -358,9 +377,7 @@ def test_the_store_check_names_what_a_change_makes_stale(stored, tmp_path):
     assert "param testing.episodes differs from what it ran with" in whys
     assert all(w.startswith("param testing") for w in whys), whys  # or the whole "testing"
     shutil.copy2(ws / "params.yaml", work / "params.yaml")
-    lock = {}
-    for f in (records / "locks").rglob("dvc.lock"):
-        lock.update(yaml.safe_load(f.read_text())["stages"])
+    lock = store._load_locks(records)["pipelines/figures/dvc.lock"]
     md5 = next(o["md5"] for o in lock["figure_F1"]["outs"] if not o["md5"].endswith(".dir"))
     remote = Path(odb.path)
     shelf = tmp_path / "shelf"
