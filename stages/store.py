@@ -312,12 +312,17 @@ def remote_odb(root: Path):
         return repo.cloud.get_remote_odb(REMOTE, hash_name="md5")
 
 
+def _store_dir(root: Path, store: Path | None) -> Path:
+    """The store's folder: ``store`` if given, else the workspace's own store/."""
+    return Path(store) if store is not None else Path(root) / STORE
+
+
 def check_profile(root: Path, profile: str, store: Path | None = None) -> Report:
     """:func:`check` of ``profile``'s records against the code of the workspace ``root``,
     whatever profile the workspace holds: in a scratch copy of its git-tracked files (the
     stored results aside) with the profile composed."""
     root = Path(root)
-    store = Path(store) if store is not None else root / STORE
+    store = _store_dir(root, store)
     records = records_dir(profile, store)
     with tempfile.TemporaryDirectory(prefix="neatcomp-check-") as tmp:
         scratch = tracked_copy(root, Path(tmp))
@@ -357,7 +362,7 @@ def save(root: Path, profile: str, store: Path | None = None, out=sys.stdout) ->
     the remote ``store`` and write the records (``store``, default ROOT/store) of what was
     stored. The workspace's params.yaml must be the profile's composition."""
     root = Path(root)
-    store = Path(store) if store is not None else root / STORE
+    store = _store_dir(root, store)
     params = _profile_params(root, profile)
     if not lockfiles(root):
         raise StoreError(f"{root}: no dvc.lock; nothing has run there to store")
@@ -404,7 +409,7 @@ def save_claims(root: Path, profile: str, store: Path | None = None, out=sys.std
     if status.returncode or "up to date" not in status.stdout:
         raise StoreError(f"{root}: the claims stage is not current (`dvc status claims`); run "
                          f"the {profile} profile there first")
-    return _write_claims(root, profile, Path(store) if store is not None else root / STORE, out)
+    return _write_claims(root, profile, _store_dir(root, store), out)
 
 
 def _write_claims(root: Path, profile: str, store: Path, out) -> Path:
@@ -425,7 +430,7 @@ def restore(root: Path, profile: str, store: Path | None = None, out=sys.stdout)
     the stored lockfiles in place, the outputs pulled from the remote and checked out, the
     cost records written back. Returns what the store holds for the current code."""
     root = Path(root)
-    store = Path(store) if store is not None else root / STORE
+    store = _store_dir(root, store)
     records = records_dir(profile, store)
     if not (records / "locks").is_dir():
         raise StoreError(f"{records}: no stored results of the {profile} profile (stored: "
@@ -501,7 +506,7 @@ def rerecord(root: Path, profile: str, per_kind: int = 1, store: Path | None = N
     as stored) and the store updated; else nothing is stored and the differing outputs are named.
     Exit status 0 (re-recorded or nothing to do) or 1 (outputs changed)."""
     root = Path(root)
-    store = Path(store) if store is not None else root / STORE
+    store = _store_dir(root, store)
     report = restore(root, profile, store, out)
     stale = [s for s, st in report.state.items() if st == "stale"]
     if not stale:
