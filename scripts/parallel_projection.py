@@ -35,7 +35,7 @@ sys.path.insert(0, str(ROOT))
 from neatcomp.config import Params  # noqa: E402
 from scripts.paper_cost import measured, runs_of  # noqa: E402
 from stages.compose import compose  # noqa: E402
-from stages.store import NEAT_KINDS  # noqa: E402
+from stages.store import NEAT_KINDS, kind  # noqa: E402
 
 
 def stage_graph(params: dict) -> tuple[list[str], dict[str, list[str]]]:
@@ -58,10 +58,6 @@ def stage_graph(params: dict) -> tuple[list[str], dict[str, list[str]]]:
             order = list(reversed(list(nx.topological_sort(graph))))
             return ([s.name for s in order],
                     {s.name: [d.name for d in graph.successors(s)] for s in order})
-
-
-def kind(stage: str) -> str:
-    return stage.split("@", 1)[0]
 
 
 def timing_records(workspace: Path) -> dict[str, dict]:

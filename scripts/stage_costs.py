@@ -13,15 +13,18 @@ from pathlib import Path
 from statistics import median
 
 ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+from scripts.parallel_projection import recorded_seconds  # noqa: E402
+from stages.store import kind  # noqa: E402
 
 
 def main(argv=None) -> None:
     argv = sys.argv[1:] if argv is None else argv
     workspace, source = Path(argv[0]), argv[1]
     by_kind: dict[str, list[float]] = {}
-    for path in sorted((workspace / "results" / "timings").glob("*.json")):
-        record = json.loads(path.read_text())
-        by_kind.setdefault(record["stage"].split("@")[0], []).append(float(record["seconds"]))
+    for stage, seconds in recorded_seconds(workspace).items():
+        by_kind.setdefault(kind(stage), []).append(seconds)
     out = {"source": source,
            "seconds": {k: round(median(v), 1) for k, v in sorted(by_kind.items())}}
     (ROOT / "stages" / "stage_costs.json").write_text(json.dumps(out, indent=1) + "\n")

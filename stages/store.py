@@ -82,12 +82,13 @@ def composed_params(profile: str, root: Path) -> str:
         raise StoreError(str(err)) from err
 
 
-def _kind(stage: str) -> str:
+def kind(stage: str) -> str:
+    """A stage's kind: its name before any ``@`` of a foreach, without a ``file:`` address."""
     return stage.rsplit(":", 1)[-1].split("@")[0]
 
 
 def costly(stage: str) -> bool:
-    return _kind(stage).startswith(COSTLY_KINDS)
+    return kind(stage).startswith(COSTLY_KINDS)
 
 
 def _dvc(root: Path, *args: str, check: bool = True) -> subprocess.CompletedProcess:
@@ -493,7 +494,7 @@ def sample(stale: list[str], per_kind: int, root: Path) -> list[str]:
 
     by_kind: dict[str, list[str]] = {}
     for s in sorted(stale, key=lambda s: (seconds(s), s)):
-        by_kind.setdefault(_kind(s), []).append(s)
+        by_kind.setdefault(kind(s), []).append(s)
     return sorted(s for group in by_kind.values() for s in group[:per_kind])
 
 
