@@ -39,7 +39,6 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 from scripts.parallel_projection import (  # noqa: E402
-    kind,
     neat_run_seconds,
     price,
     recorded_seconds,
@@ -72,7 +71,7 @@ def measured_kinds(ws: Path) -> dict[str, list[float]]:
     cost here before the benchmarks' estimate, which the first batch found ~1.5x short."""
     out: dict[str, list[float]] = {}
     for stage, seconds in recorded_seconds(ws).items():
-        out.setdefault(kind(stage), []).append(seconds)
+        out.setdefault(store.kind(stage), []).append(seconds)
     return out
 
 
@@ -90,7 +89,7 @@ def choose(ws: Path, profile: str, seconds: float) -> tuple[list[str], float]:
         for stage in todo:
             if stage in groups[fid] and stage not in chosen:
                 name = stage_name(stage)
-                same = ran.get(kind(name))
+                same = ran.get(store.kind(name))
                 cost = mean(same) if same else price(name, prior, neat)
                 if chosen and total + cost > seconds:
                     return chosen, total
