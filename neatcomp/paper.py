@@ -324,7 +324,25 @@ def stage_group(stage: str) -> str:
     return "Other"
 
 
-def cost(m: Macros, timings: list[dict]) -> str:
+def batches_sentence(m: Macros, batches: list[dict], profile: str) -> str:
+    """The wall clock of a run made in batches (``scripts/paper_batch.py``'s log), which the
+    stage records cannot give: they count stages that ran side by side once each."""
+    if not batches:
+        return ""
+    wall = sum(b["wall_s"] for b in batches)
+    workers = sorted({b["workers"] for b in batches})
+    m["cost/batches"] = str(len(batches))
+    m["cost/batches/wall"] = seconds(wall)
+    return (f"These results were computed in {len(batches)} batches "
+            r"(\texttt{scripts/paper\_batch.py}) on "
+            f"{' or '.join(map(str, workers))} workers, from {batches[0]['started'][:10]} to "
+            f"{batches[-1]['started'][:10]}: {seconds(wall)} of wall-clock time in all, the "
+            "cheap stages run by hand between batches not included "
+            rf"(\texttt{{store/{tex_escape(profile)}/batches.json}}).\n\n")
+
+
+def cost(m: Macros, timings: list[dict], batches: list[dict] = (),
+         profile: str = "") -> str:
     groups = defaultdict(lambda: [0, 0.0, 0.0])
     for t in timings:
         g = groups[stage_group(t["stage"])]
@@ -342,13 +360,14 @@ def cost(m: Macros, timings: list[dict]) -> str:
     m["cost/wall"] = seconds(total[1])
     m["cost/cpu"] = seconds(total[2])
     m["cost/cpu/hours"] = hours(total[2])
-    return table(["Stage group", "Stages", "Wall clock", "CPU-hours"], rows, "lrrr",
-                 "Compute cost of the run that produced this paper, by experiment and stage "
-                 "group, as the pipeline recorded it (stages.timed: wall-clock time and CPU "
-                 "hours of each stage process, interpreter start and NEAT workers included), "
-                 "summed over the group's stages; stages that ran at the same time on "
-                 "different cores count once each. Stages restored from DVC's cache or the "
-                 "repository's store keep the cost of the run that computed them.", "tab:cost")
+    return batches_sentence(m, list(batches), profile) + table(
+        ["Stage group", "Stages", "Wall clock", "CPU-hours"], rows, "lrrr",
+        "Compute cost of the run that produced this paper, by experiment and stage "
+        "group, as the pipeline recorded it (stages.timed: wall-clock time and CPU "
+        "hours of each stage process, interpreter start and NEAT workers included), "
+        "summed over the group's stages; stages that ran at the same time on "
+        "different cores count once each. Stages restored from DVC's cache or the "
+        "repository's store keep the cost of the run that computed them.", "tab:cost")
 
 
 def params_table(params: dict) -> str:
@@ -558,8 +577,9 @@ def render(data: dict) -> dict[str, str]:
     the paper's order), stats and tidy ({table: DataFrame}), claims (list),
     reference_claims (a profile's stored claims.json to set beside them, or None),
     convergence ({env: dict}), symbolic (dict), boxman_wvf ({level: dict}), figures
-    ({Fk: DataFrame}), timings (list of dicts), protocol (F14's summaries in the study's
-    order). Returns {file name: LaTeX}."""
+    ({Fk: DataFrame}), timings (list of dicts), batches (the log of the batches that
+    computed a stored profile, or empty), protocol (F14's summaries in the study's order).
+    Returns {file name: LaTeX}."""
     params = data["params"]
     stats = {name: with_directions(df) for name, df in data["stats"].items()}
     m = Macros()
@@ -579,7 +599,7 @@ def render(data: dict) -> dict[str, str]:
                                    for name, fig, title in tables),
         "gen-params.tex": params_table(params),
         "gen-boxman.tex": boxman_table(m, data["boxman_wvf"]),
-        "gen-cost.tex": cost(m, data["timings"]),
+        "gen-cost.tex": cost(m, data["timings"], data.get("batches", []), params["profile_name"]),
     }
     files["gen-results.tex"] = m.render()
     return files

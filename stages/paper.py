@@ -39,6 +39,12 @@ INSTALL_HINT = (
 SOURCE_DATE_EPOCH = "1798761600"  # 2027-01-01
 
 
+def stored_batches(profile: str) -> Path:
+    """The wall-clock log of the batches (``scripts/paper_batch.py``) that computed a
+    profile's stored results, tracked by git; absent for a profile never run in batches."""
+    return Path("store") / profile / "batches.json"
+
+
 class PaperError(RuntimeError):
     pass
 
@@ -73,6 +79,10 @@ def read_data(params: dict, results: Path = RESULTS, figures: Path = FIGURES) ->
                      for d in params["protocol_study"]["definitions"]],
         # every stage but the paper, which is not timed
         "timings": [js(p) for p in sorted(paths.timings_dir(results).glob("*.json"))],
+        # the wall clock of the batches that computed a stored profile, read like the timing
+        # records (not a dependency: only a profile run in batches has one)
+        "batches": js(batches) if (batches := stored_batches(params["profile_name"])).exists()
+        else [],
     }
 
 

@@ -1,9 +1,10 @@
-"""The paper's claims at two scales (neatcomp.paper.scales_table)."""
+"""The paper's claims at two scales (neatcomp.paper.scales_table) and its cost section."""
 
 import json
 from pathlib import Path
 
-from neatcomp.paper import scales_table
+from neatcomp.paper import cost, scales_table
+from neatcomp.report import Macros
 
 REPO = Path(__file__).resolve().parents[1]
 
@@ -50,3 +51,23 @@ def test_the_reference_profile_itself_shows_no_table():
 def test_the_stored_default_claims_are_the_default_profiles():
     stored = json.loads((REPO / "store" / "claims" / "default.json").read_text())
     assert stored["profile"] == "default" and len(stored["claims"]) > 40
+
+
+def test_the_cost_section_gives_the_batches_wall_clock_beside_the_stage_sums():
+    timings = [{"stage": "operator_and_optimality@0.3-and-0", "seconds": 400.0,
+                "cpu_seconds": 1200.0},
+               {"stage": "operator_and_optimality@0.3-and-1", "seconds": 400.0,
+                "cpu_seconds": 1200.0}]
+    batches = [{"started": "2026-12-17T02:00:00Z", "wall_s": 3600.0, "workers": 2},
+               {"started": "2026-12-18T09:00:00Z", "wall_s": 5400.0, "workers": 2}]
+    m = Macros()
+    text = cost(m, timings, batches, "paper")
+    assert text.startswith("These results were computed in 2 batches")
+    assert r"\SI{2.5}{\hour} of wall-clock time" in text  # 3600 s + 5400 s
+    assert "on 2 workers, from 2026-12-17 to 2026-12-18" in text
+    assert r"\texttt{store/paper/batches.json}" in text
+    assert r"\resdef{cost/batches}{2}" in m.render()
+    assert r"\resdef{cost/cpu/hours}{0.67}" in m.render()  # 2400 CPU-seconds
+    # a run that was not made in batches says nothing of them
+    plain = Macros()
+    assert cost(plain, timings).startswith("\\begin") and "cost/batches" not in plain.render()
