@@ -143,11 +143,14 @@ def main(argv=None) -> int:
             proc.kill()
             proc.wait()
     wall = time.time() - start
-    store.save(ws, args.profile, args.store.resolve())
+    report = store.save(ws, args.profile, args.store.resolve())
     log = records / "batches.json"
     batches = json.loads(log.read_text()) if log.exists() else []
     batches.append({"started": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime(start)),
                     "wall_s": round(wall, 1), "workers": args.workers, "stages": len(stages),
+                    # planned stages stored when it ended (fewer when --stop-after cut it)
+                    "finished": sum(report.state.get(s) == "stored"
+                                    for s in stages),
                     "estimated_stage_s": round(estimate, 1), "exit": proc.returncode,
                     "commit": subprocess.run(["git", "rev-parse", "HEAD"], cwd=ws,
                                              capture_output=True, text=True).stdout.strip()})
