@@ -9,7 +9,7 @@ STAMP := $(VENV)/.installed
 # The paper stage needs LaTeX (latexmk, pdflatex, the packages below) and the tests read the
 # PDF with pdftotext; on Debian as root they are installed here, elsewhere a note says what to
 # install (the paper stage then stops with the same instructions).
-TEX_PACKAGES := latexmk texlive-latex-recommended texlive-latex-extra texlive-fonts-recommended \
+TEX_PACKAGES := latexmk texlive-latex-recommended texlive-fonts-recommended \
 	texlive-science poppler-utils
 
 .PHONY: test repro paper-results bench lint clean-venv tex lock
