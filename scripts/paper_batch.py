@@ -144,7 +144,7 @@ def main(argv=None) -> int:
             proc.wait()
     wall = time.time() - start
     report = store.save(ws, args.profile, args.store.resolve())
-    log = records / "batches.json"
+    log = records / store.BATCHES
     batches = json.loads(log.read_text()) if log.exists() else []
     batches.append({"started": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime(start)),
                     "wall_s": round(wall, 1), "workers": args.workers, "stages": len(stages),

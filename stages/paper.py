@@ -41,7 +41,9 @@ SOURCE_DATE_EPOCH = "1798761600"  # 2027-01-01
 
 def stored_batches(profile: str) -> Path:
     """The wall-clock log of the batches (``scripts/paper_batch.py``) that computed a
-    profile's stored results, tracked by git; absent for a profile never run in batches."""
+    profile's stored results, tracked by git; absent for a profile never run in batches.
+    (``stages.store`` names the file, BATCHES; not imported here, which would make the store's
+    code a dependency of the paper stage.)"""
     return Path("store") / profile / "batches.json"
 
 

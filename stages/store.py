@@ -40,7 +40,8 @@ from neatcomp.io import write_atomic
 STORE = Path("store")
 REMOTE = "store"
 LOCKFILES = ("dvc.lock", "pipelines/*/dvc.lock")
-KEPT = ("batches.json",)  # records that a save keeps as they were
+BATCHES = "batches.json"  # scripts/paper_batch.py's log of its batches (read by the paper)
+KEPT = (BATCHES,)  # records that a save keeps as they were
 #: the stage kinds that evolve NEAT networks
 NEAT_KINDS = ("operator_", "transfer_operator_", "fitness_curve")
 #: ... and those that train WVFs: restoring stored results must never run one of them
