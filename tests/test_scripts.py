@@ -1,0 +1,87 @@
+"""The planning helpers of scripts/: the batch planner's choice of stages and the
+projection's pricing and schedule, on small made-up graphs whose answers are known."""
+
+import json
+
+import pytest
+
+from scripts import paper_batch
+from scripts.parallel_projection import price, recorded_seconds, simulate
+from stages.parallel import Plan
+
+
+def test_simulate_runs_stages_as_workers_free_up_in_dependency_order():
+    needs = {"a": [], "b": [], "c": ["a", "b"], "d": []}
+    cost = {"a": 3.0, "b": 2.0, "c": 1.0, "d": 4.0}
+    order = ["a", "b", "c", "d"]
+    assert simulate(order, needs, cost, 1) == 10.0  # one after another
+    # two workers: a and b at 0; d at 2 (b ends); c at 3 (a ends) to 4; d ends at 6
+    assert simulate(order, needs, cost, 2) == 6.0
+    assert simulate(order, needs, cost, 8) == 4.0  # the longest chain, a then c
+
+
+def test_price_takes_neat_runs_from_the_benchmarks_and_the_rest_from_the_default_run():
+    neat = {"and_optimality": 400.0, "transfer or_neat": 90.0, "fitness_curve": 700.0}
+    default = {"wvf_exact@fr9": 2.0, "stats@and": 3.0, "stats@not": 5.0}
+    assert price("operator_and_optimality@0.3-and-1", default, neat) == 400.0
+    assert price("pipelines/t/dvc.yaml:transfer_operator_or@x", default, neat) == 90.0
+    assert price("fitness_curve@and", default, neat) == 700.0
+    assert price("wvf_exact@fr9", default, neat) == 2.0  # by name
+    assert price("stats@or", default, neat) == 4.0  # the mean of its kind ...
+    assert price("figure_F7", default, neat) == 0.0  # ... and nothing known: free
+    # without the benchmarks' runs (the default profile) a NEAT stage is priced like any
+    assert price("operator_and_optimality@0.3-and-1",
+                 {"operator_and_optimality@0.3-and-0": 12.0}, None) == 12.0
+
+
+def test_recorded_seconds_reads_each_stage_timing_record(tmp_path):
+    from stages.paths import timings_dir
+
+    folder = tmp_path / timings_dir()
+    folder.mkdir(parents=True)
+    for stage, s in [("figure_F4", 1.5), ("operator_x@a", 400.25)]:
+        (folder / f"{stage}.json").write_text(json.dumps({"stage": stage, "seconds": s}))
+    assert recorded_seconds(tmp_path) == {"figure_F4": 1.5, "operator_x@a": 400.25}
+
+
+@pytest.fixture
+def planner(monkeypatch):
+    """paper_batch.choose on a made-up workspace: F6's two NEAT runs, F4's one (shared with
+    F10), a figure stage for each, and the paper; AND runs cost 100 s by the benchmarks,
+    NOT runs 300 s on average in earlier batches, figure_F4 2 s in the default run."""
+    p = "pipelines/x/dvc.yaml:"
+    todo = [p + "operator_not@0", p + "operator_not@1", p + "operator_and@0", "figure_F6",
+            "figure_F4", "figure_F10", "paper"]
+    groups = {"F6": {p + "operator_not@0", p + "operator_not@1", "figure_F6"},
+              "F4": {p + "operator_and@0", "figure_F4"},
+              "F10": {p + "operator_and@0", "figure_F10"},
+              "F15": set(), "paper": set(todo)}
+    for fid in paper_batch.ORDER:
+        groups.setdefault(fid, set())
+    monkeypatch.setattr(paper_batch, "plan", lambda ws: Plan(todo))
+    monkeypatch.setattr(paper_batch, "closures", lambda ws: groups)
+    monkeypatch.setattr(paper_batch, "compose", lambda overrides, root: {})
+    monkeypatch.setattr(paper_batch, "neat_run_seconds", lambda params: {"and": 100.0})
+    monkeypatch.setattr(paper_batch, "_prior", lambda: {"figure_F4": 2.0})
+    monkeypatch.setattr(paper_batch, "measured_kinds",
+                        lambda ws: {"operator_not": [250.0, 350.0]})
+    return lambda seconds: paper_batch.choose(None, "paper", seconds)
+
+
+def test_a_batch_takes_figures_in_the_issue_order_each_with_what_it_needs(planner):
+    stages, total = planner(10_000.0)
+    p = "pipelines/x/dvc.yaml:"
+    assert stages == [p + "operator_and@0", "figure_F4", p + "operator_not@0",
+                      p + "operator_not@1", "figure_F6", "figure_F10", "paper"]
+    # a kind run before costs its measured mean, a NEAT run not yet run the benchmarks'
+    # price, any other stage its kind's default-run cost (none known here for F6, F10, paper)
+    assert total == pytest.approx(100 + 2 + 300 + 300)
+
+
+def test_a_batch_stops_before_the_first_stage_that_would_overfill_it(planner):
+    stages, total = planner(450.0)
+    assert [s.rsplit(":", 1)[-1] for s in stages] == ["operator_and@0", "figure_F4",
+                                                      "operator_not@0"]
+    assert total == pytest.approx(402.0)
+    # a batch too short for anything still takes the first stage, so every batch moves on
+    assert planner(1.0) == (["pipelines/x/dvc.yaml:operator_and@0"], 100.0)
