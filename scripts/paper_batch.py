@@ -15,7 +15,10 @@ records go to; its remote ``store`` is pointed at that store (``.dvc/config.loca
         [--stop-after H] [--profile paper] [--dry-run]
 
 Past ``--stop-after`` hours the run is stopped as by Ctrl-C (running stages end; DVC has
-recorded only finished ones) and what finished is stored all the same.
+recorded only finished ones); the planned stages that train and evolve nothing and need
+nothing that does (a figure whose runs all finished, say) then run to the end, and what
+finished is stored all the same. (``neatcomp repro`` starts the stages with the longest chain
+behind them first, so such a stage would otherwise wait behind every NEAT run of the batch.)
 
 A stage's estimate: the mean of what its kind took in this workspace so far (the timing
 records of earlier batches, restored with their results); for a kind not run yet, a NEAT run
@@ -51,6 +54,8 @@ ORDER = ["F4", "F6", "F7", "F10", "F9", "F11", "F12", "F8"]
 #: the share of the workers' time a batch plans to fill (DVC's own per-stage work, stages
 #: that wait for others)
 FILL = 0.8
+#: how long a stopped batch may take to finish its stages that evolve and train nothing
+FINISH_HOURS = 0.25
 
 
 def closures(ws: Path) -> dict[str, set[str]]:
@@ -98,6 +103,38 @@ def choose(ws: Path, profile: str, seconds: float) -> tuple[list[str], float]:
     return chosen, total
 
 
+def finishable(ws: Path, planned: list[str]) -> list[str]:
+    """The planned stages still to run that neither train nor evolve, nor need a stage still
+    to run that does: what a stopped batch can finish in moments."""
+    left = plan(ws)
+    cheap: dict[str, bool] = {}
+
+    def cheap_all_the_way(stage: str) -> bool:
+        if stage not in cheap:
+            cheap[stage] = (not store.costly(stage)
+                            and all(map(cheap_all_the_way, left.after[stage])))
+        return cheap[stage]
+
+    return [s for s in left.stages if s in planned and cheap_all_the_way(s)]
+
+
+def run(ws: Path, stages: list[str], workers: int, hours: float) -> int:
+    """``neatcomp repro`` of ``stages``, stopped as by Ctrl-C after ``hours`` (running stages
+    end, none half-recorded); its exit status."""
+    proc = subprocess.Popen([sys.executable, "-m", "neatcomp.cli", "repro", "--workers",
+                             str(workers), *stages], cwd=ws)
+    try:
+        return proc.wait(timeout=hours * 3600)
+    except subprocess.TimeoutExpired:
+        print(f"paper_batch: {hours} h are up; stopping the run", flush=True)
+        proc.send_signal(signal.SIGINT)
+        try:
+            return proc.wait(timeout=300)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+            return proc.wait()
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(prog="python scripts/paper_batch.py")
     ap.add_argument("workspace", type=Path)
@@ -130,18 +167,11 @@ def main(argv=None) -> int:
     if args.dry_run or not stages:
         return 0
     start = time.time()
-    proc = subprocess.Popen([sys.executable, "-m", "neatcomp.cli", "repro", "--workers",
-                             str(args.workers), *stages], cwd=ws)
-    try:
-        proc.wait(timeout=args.stop_after * 3600)
-    except subprocess.TimeoutExpired:  # as Ctrl-C: running stages end, none half-recorded
-        print(f"paper_batch: {args.stop_after} h are up; stopping the run", flush=True)
-        proc.send_signal(signal.SIGINT)
-        try:
-            proc.wait(timeout=300)
-        except subprocess.TimeoutExpired:
-            proc.kill()
-            proc.wait()
+    status = run(ws, stages, args.workers, args.stop_after)
+    if status and (rest := finishable(ws, stages)):
+        print(f"paper_batch: finishing {len(rest)} stages that evolve and train nothing",
+              flush=True)
+        run(ws, rest, args.workers, FINISH_HOURS)
     wall = time.time() - start
     report = store.save(ws, args.profile, args.store.resolve())
     log = records / store.BATCHES
@@ -151,13 +181,13 @@ def main(argv=None) -> int:
                     # planned stages stored when it ended (fewer when --stop-after cut it)
                     "finished": sum(report.state.get(s) == "stored"
                                     for s in stages),
-                    "estimated_stage_s": round(estimate, 1), "exit": proc.returncode,
+                    "estimated_stage_s": round(estimate, 1), "exit": status,
                     "commit": subprocess.run(["git", "rev-parse", "HEAD"], cwd=ws,
                                              capture_output=True, text=True).stdout.strip()})
     log.write_text(json.dumps(batches, indent=1) + "\n")
-    print(f"paper_batch: ran in {wall / 3600:.2f} h (exit {proc.returncode}); stored in "
+    print(f"paper_batch: ran in {wall / 3600:.2f} h (exit {status}); stored in "
           f"{records}", flush=True)
-    return proc.returncode
+    return status
 
 
 if __name__ == "__main__":

@@ -85,3 +85,17 @@ def test_a_batch_stops_before_the_first_stage_that_would_overfill_it(planner):
     assert total == pytest.approx(402.0)
     # a batch too short for anything still takes the first stage, so every batch moves on
     assert planner(1.0) == (["pipelines/x/dvc.yaml:operator_and@0"], 100.0)
+
+
+def test_a_stopped_batch_finishes_only_what_needs_no_neat_run_or_training(monkeypatch):
+    p = "pipelines/x/dvc.yaml:"
+    left = Plan([p + "operator_or@1", p + "wvf_optimal@slip", p + "test_or@a", "stats@or",
+                 "figure_F7", p + "test_or@b", "figure_F9", "figure_F10"],
+                {p + "operator_or@1": [], p + "wvf_optimal@slip": [], p + "test_or@a": [],
+                 "stats@or": [p + "test_or@a"], "figure_F7": ["stats@or"],
+                 p + "test_or@b": [p + "operator_or@1"], "figure_F9": [p + "wvf_optimal@slip"],
+                 "figure_F10": []})
+    monkeypatch.setattr(paper_batch, "plan", lambda ws: left)
+    planned = [s for s in left.stages if s != "figure_F10"]
+    # test_or@b waits for an OR run, figure_F9 for a WVF's training; figure_F10 was not planned
+    assert paper_batch.finishable(None, planned) == [p + "test_or@a", "stats@or", "figure_F7"]
