@@ -108,14 +108,9 @@ def finishable(ws: Path, planned: list[str]) -> list[str]:
     to run that does: what a stopped batch can finish in moments."""
     left = plan(ws)
     cheap: dict[str, bool] = {}
-
-    def cheap_all_the_way(stage: str) -> bool:
-        if stage not in cheap:
-            cheap[stage] = (not store.costly(stage)
-                            and all(map(cheap_all_the_way, left.after[stage])))
-        return cheap[stage]
-
-    return [s for s in left.stages if s in planned and cheap_all_the_way(s)]
+    for s in left.stages:  # dependency order: what a stage needs is settled before it
+        cheap[s] = not store.costly(s) and all(cheap[d] for d in left.after[s])
+    return [s for s in left.stages if s in planned and cheap[s]]
 
 
 def run(ws: Path, stages: list[str], workers: int, hours: float) -> int:

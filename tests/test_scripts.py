@@ -9,6 +9,8 @@ from scripts import paper_batch
 from scripts.parallel_projection import price, recorded_seconds, simulate
 from stages.parallel import Plan
 
+P = "pipelines/x/dvc.yaml:"  # how a stage outside the root dvc.yaml is addressed
+
 
 def test_simulate_runs_stages_as_workers_free_up_in_dependency_order():
     needs = {"a": [], "b": [], "c": ["a", "b"], "d": []}
@@ -49,12 +51,11 @@ def planner(monkeypatch):
     """paper_batch.choose on a made-up workspace: F6's two NEAT runs, F4's one (shared with
     F10), a figure stage for each, and the paper; AND runs cost 100 s by the benchmarks,
     NOT runs 300 s on average in earlier batches, figure_F4 2 s in the default run."""
-    p = "pipelines/x/dvc.yaml:"
-    todo = [p + "operator_not@0", p + "operator_not@1", p + "operator_and@0", "figure_F6",
+    todo = [P + "operator_not@0", P + "operator_not@1", P + "operator_and@0", "figure_F6",
             "figure_F4", "figure_F10", "paper"]
-    groups = {"F6": {p + "operator_not@0", p + "operator_not@1", "figure_F6"},
-              "F4": {p + "operator_and@0", "figure_F4"},
-              "F10": {p + "operator_and@0", "figure_F10"},
+    groups = {"F6": {P + "operator_not@0", P + "operator_not@1", "figure_F6"},
+              "F4": {P + "operator_and@0", "figure_F4"},
+              "F10": {P + "operator_and@0", "figure_F10"},
               "F15": set(), "paper": set(todo)}
     for fid in paper_batch.ORDER:
         groups.setdefault(fid, set())
@@ -70,9 +71,8 @@ def planner(monkeypatch):
 
 def test_a_batch_takes_figures_in_the_issue_order_each_with_what_it_needs(planner):
     stages, total = planner(10_000.0)
-    p = "pipelines/x/dvc.yaml:"
-    assert stages == [p + "operator_and@0", "figure_F4", p + "operator_not@0",
-                      p + "operator_not@1", "figure_F6", "figure_F10", "paper"]
+    assert stages == [P + "operator_and@0", "figure_F4", P + "operator_not@0",
+                      P + "operator_not@1", "figure_F6", "figure_F10", "paper"]
     # a kind run before costs its measured mean, a NEAT run not yet run the benchmarks'
     # price, any other stage its kind's default-run cost (none known here for F6, F10, paper)
     assert total == pytest.approx(100 + 2 + 300 + 300)
@@ -84,18 +84,17 @@ def test_a_batch_stops_before_the_first_stage_that_would_overfill_it(planner):
                                                       "operator_not@0"]
     assert total == pytest.approx(402.0)
     # a batch too short for anything still takes the first stage, so every batch moves on
-    assert planner(1.0) == (["pipelines/x/dvc.yaml:operator_and@0"], 100.0)
+    assert planner(1.0) == ([P + "operator_and@0"], 100.0)
 
 
 def test_a_stopped_batch_finishes_only_what_needs_no_neat_run_or_training(monkeypatch):
-    p = "pipelines/x/dvc.yaml:"
-    left = Plan([p + "operator_or@1", p + "wvf_optimal@slip", p + "test_or@a", "stats@or",
-                 "figure_F7", p + "test_or@b", "figure_F9", "figure_F10"],
-                {p + "operator_or@1": [], p + "wvf_optimal@slip": [], p + "test_or@a": [],
-                 "stats@or": [p + "test_or@a"], "figure_F7": ["stats@or"],
-                 p + "test_or@b": [p + "operator_or@1"], "figure_F9": [p + "wvf_optimal@slip"],
+    left = Plan([P + "operator_or@1", P + "wvf_optimal@slip", P + "test_or@a", "stats@or",
+                 "figure_F7", P + "test_or@b", "figure_F9", "figure_F10"],
+                {P + "operator_or@1": [], P + "wvf_optimal@slip": [], P + "test_or@a": [],
+                 "stats@or": [P + "test_or@a"], "figure_F7": ["stats@or"],
+                 P + "test_or@b": [P + "operator_or@1"], "figure_F9": [P + "wvf_optimal@slip"],
                  "figure_F10": []})
     monkeypatch.setattr(paper_batch, "plan", lambda ws: left)
     planned = [s for s in left.stages if s != "figure_F10"]
     # test_or@b waits for an OR run, figure_F9 for a WVF's training; figure_F10 was not planned
-    assert paper_batch.finishable(None, planned) == [p + "test_or@a", "stats@or", "figure_F7"]
+    assert paper_batch.finishable(None, planned) == [P + "test_or@a", "stats@or", "figure_F7"]
