@@ -10,7 +10,7 @@ STAMP := $(VENV)/.installed
 # PDF with pdftotext; on Debian as root they are installed here, elsewhere a note says what to
 # install (the paper stage then stops with the same instructions).
 TEX_PACKAGES := latexmk texlive-latex-recommended texlive-fonts-recommended \
-	texlive-science poppler-utils
+	poppler-utils
 
 .PHONY: test repro paper-results bench lint clean-venv tex lock
 

@@ -45,8 +45,8 @@ def _key(*parts) -> str:
 
 def setting_label(params: dict, experiment: str, setting: str, short: bool = False) -> str:
     """How the paper names a setting: "60\\%", "15\\% slip", "exact sampling, NEAT 300
-    $\\times$ 150" (the sampling axis), "the non-viable reward" (``short``: "non-viable",
-    for tables)."""
+    $\\times$ 150" (the sampling axis), "the non-viable reward" (``short``, for tables:
+    "exact, 300$\\times$150", "non-viable")."""
     if experiment in ("transfer", "boxman_pool"):
         return percent(float(setting))
     exp = params["experiments"][experiment]
@@ -54,8 +54,10 @@ def setting_label(params: dict, experiment: str, setting: str, short: bool = Fal
         return percent(float(setting))
     if exp["axis"] == "sampling":
         neat = exp.get("neat", params["neat"])
-        return (f"{tex_escape(setting)} sampling, NEAT {integer(neat['generations'])} "
-                rf"$\times$ {integer(neat['population'])}")
+        gens, pop = integer(neat["generations"]), integer(neat["population"])
+        if short:
+            return rf"{tex_escape(setting)}, {gens}{{$\times$}}{pop}"
+        return rf"{tex_escape(setting)} sampling, NEAT {gens} $\times$ {pop}"
     env = params["envs"][setting]
     if env.get("slip", 0):
         return percent(env["slip"]) + " slip"
@@ -165,7 +167,8 @@ def summary_table(params: dict, stats: dict[str, pd.DataFrame], tables: list) ->
                  r"$\Delta$ = alternative $-$ fixed with its bootstrap 95\% CI; $p$ of the "
                  "thesis' one-sided test (t: t-test, MW: Mann--Whitney U). Outcome: "
                  r"\emph{better} when $p \le 0.05$, \emph{worse} when the CI lies below 0, "
-                 "n.s. otherwise.", "tab:summary", long=True, size=r"\footnotesize")
+                 "n.s. otherwise.", "tab:summary", long=True, size=r"\footnotesize",
+                 colsep="2pt")
 
 
 def _setting_cell(params: dict, c: dict) -> str:

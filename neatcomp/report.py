@@ -34,16 +34,23 @@ def _missing(x) -> bool:
     return x is None or (isinstance(x, float) and math.isnan(x))
 
 
+def _math(text: str) -> str:
+    """``text`` typeset as math wherever it lands (a minus sign, not a hyphen)."""
+    return rf"\ensuremath{{{text}}}"
+
+
 def num(x, digits: int = 3) -> str:
-    """A number for siunitx, fixed to ``digits`` decimals; a dash when missing."""
+    """A number fixed to ``digits`` decimals (one that rounds to zero unsigned); a dash when
+    missing."""
     if _missing(x):
         return "--"
-    return rf"\num{{{float(x):.{digits}f}}}"
+    text = f"{float(x):.{digits}f}"
+    return _math(text.lstrip("-") if float(text) == 0 else text)
 
 
 def integer(x) -> str:
-    """An integer with siunitx digit grouping (22000 -> 22,000)."""
-    return rf"\num{{{int(round(float(x)))}}}"
+    """An integer with its thousands grouped (22000 -> 22,000)."""
+    return _math(f"{int(round(float(x))):,}".replace(",", "{,}"))
 
 
 def pvalue(p) -> str:
@@ -52,22 +59,22 @@ def pvalue(p) -> str:
         return "--"
     p = float(p)
     if p < 1e-3:
-        return r"$<$\num{0.001}"
-    return rf"\num{{{p:#.2g}}}"
+        return _math("<0.001")
+    return _math(f"{p:#.2g}")
 
 
 def percent(x, digits: int = 0) -> str:
-    return rf"\SI{{{100 * float(x):.{digits}f}}}{{\percent}}"
+    return _math(f"{100 * float(x):.{digits}f}") + r"\%"
 
 
 def seconds(s) -> str:
     """A duration in the unit a reader expects (s, min or h)."""
     s = float(s)
     if s < 120:
-        return rf"\SI{{{s:.1f}}}{{\second}}"
+        return _math(f"{s:.1f}") + r"\,s"
     if s < 7200:
-        return rf"\SI{{{s / 60:.1f}}}{{\minute}}"
-    return rf"\SI{{{s / 3600:.1f}}}{{\hour}}"
+        return _math(f"{s / 60:.1f}") + r"\,min"
+    return _math(f"{s / 3600:.1f}") + r"\,h"
 
 
 def direction(p, diff_ci_hi, alpha: float = ALPHA) -> str:

@@ -32,7 +32,7 @@ TOOLS = ("latexmk", "pdflatex", "bibtex")
 INSTALL_HINT = (
     "the paper needs LaTeX: on Debian/Ubuntu run (as root; `make repro` does it for you)\n"
     "  apt-get update && apt-get install -y --no-install-recommends latexmk "
-    "texlive-latex-recommended texlive-fonts-recommended texlive-science\n"
+    "texlive-latex-recommended texlive-fonts-recommended\n"
     "elsewhere install a TeX distribution with latexmk, pdflatex and bibtex "
     "(TeX Live, MacTeX, MiKTeX).")
 # Fixed PDF dates and ID, so the same results give the same PDF bytes.

@@ -1,9 +1,10 @@
-"""The paper's claims at two scales (neatcomp.paper.scales_table) and its cost section."""
+"""The paper's claims at two scales (neatcomp.paper.scales_table), its cost section and its
+setting labels."""
 
 import json
 from pathlib import Path
 
-from neatcomp.paper import cost, scales_table
+from neatcomp.paper import cost, scales_table, setting_label
 from neatcomp.report import Macros
 
 REPO = Path(__file__).resolve().parents[1]
@@ -29,8 +30,8 @@ def test_each_row_sits_beside_the_same_comparison_at_the_other_scale():
     assert len(rows) == 1
     cells = [c.strip() for c in rows[0].rstrip("\\ ").split("&")]
     # default's effect, p, verdict, then this run's: matched by claim and setting, not order
-    assert cells[3] == r"\num{-0.200}" and cells[5] == "not reproduced"
-    assert cells[6] == r"\num{0.500}" and cells[8] == r"\textbf{reproduced}"
+    assert cells[3] == r"\ensuremath{-0.200}" and cells[5] == "not reproduced"
+    assert cells[6] == r"\ensuremath{0.500}" and cells[8] == r"\textbf{reproduced}"
     assert r"\multicolumn{3}{c}{\texttt{default}}" in tex and r"\label{tab:scales}" in tex
     assert r"\multicolumn{3}{c}{\texttt{paper}}" in tex
 
@@ -63,7 +64,7 @@ def test_the_cost_section_gives_the_batches_wall_clock_beside_the_stage_sums():
     m = Macros()
     text = cost(m, timings, batches, "paper")
     assert text.startswith("These results were computed in 2 batches")
-    assert r"\SI{2.5}{\hour} of wall-clock time" in text  # 3600 s + 5400 s
+    assert r"\ensuremath{2.5}\,h of wall-clock time" in text  # 3600 s + 5400 s
     assert "on 2 workers, from 2026-12-17 to 2026-12-18" in text
     assert r"\texttt{store/paper/batches.json}" in text
     assert r"\resdef{cost/batches}{2}" in m.render()
@@ -71,3 +72,14 @@ def test_the_cost_section_gives_the_batches_wall_clock_beside_the_stage_sums():
     # a run that was not made in batches says nothing of them
     plain = Macros()
     assert cost(plain, timings).startswith("\\begin") and "cost/batches" not in plain.render()
+
+
+def test_a_table_names_a_setting_in_fewer_words_than_the_text():
+    params = {"neat": {"generations": 3000, "population": 300},
+              "experiments": {"budget": {"axis": "sampling"},
+                              "and_optimality": {"axis": "optimality"}}}
+    assert setting_label(params, "budget", "exact") == \
+        r"exact sampling, NEAT \ensuremath{3{,}000} $\times$ \ensuremath{300}"
+    assert setting_label(params, "budget", "exact", short=True) == \
+        r"exact, \ensuremath{3{,}000}{$\times$}\ensuremath{300}"
+    assert setting_label(params, "and_optimality", "0.15") == r"\ensuremath{15}\%"

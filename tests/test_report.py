@@ -7,8 +7,11 @@ from neatcomp.report import (
     comparison,
     direction,
     flatten,
+    integer,
     num,
+    percent,
     pvalue,
+    seconds,
     summary,
     table,
     tex_escape,
@@ -27,11 +30,14 @@ def test_direction_follows_the_test_and_the_interval():
 
 
 def test_numbers_and_pvalues():
-    assert num(-6.98516) == r"\num{-6.985}"
+    assert num(-6.98516) == r"\ensuremath{-6.985}"
     assert num(float("nan")) == "--"
-    assert pvalue(0.0004) == r"$<$\num{0.001}"
-    assert pvalue(0.0081) == r"\num{0.0081}"
-    assert pvalue(0.399) == r"\num{0.40}"
+    assert num(-0.0004) == num(0.0) == r"\ensuremath{0.000}"
+    assert integer(22000) == r"\ensuremath{22{,}000}" and integer(999) == r"\ensuremath{999}"
+    assert percent(0.15) == r"\ensuremath{15}\%" and seconds(7200) == r"\ensuremath{2.0}\,h"
+    assert pvalue(0.0004) == r"\ensuremath{<0.001}"
+    assert pvalue(0.0081) == r"\ensuremath{0.0081}"
+    assert pvalue(0.399) == r"\ensuremath{0.40}"
     assert pvalue(None) == "--"
 
 
@@ -56,7 +62,7 @@ def test_macros_refuse_duplicates_and_tex_in_keys():
         m["and/0.6/mean"] = "2"
     with pytest.raises(KeyError):
         m["bad{key}"] = "1"
-    assert r"\resdef{and/0.6/mean}{\num{1.500}}" in m.render()
+    assert r"\resdef{and/0.6/mean}{\ensuremath{1.500}}" in m.render()
 
 
 def test_escape_flatten_and_tables():

@@ -185,7 +185,7 @@ def test_neatcomp_repro_records_the_profile_and_plain_dvc_repro_gives_the_same_b
 
 
 def _pdf_text(pdf: Path) -> str:
-    """The PDF's words, one space apart, with siunitx's minus sign as '-'."""
+    """The PDF's words, one space apart, with math's minus sign as '-'."""
     if shutil.which("pdftotext") is None:
         pytest.fail("pdftotext not found (poppler-utils; `make test` installs it as root)")
     out = _sh(["pdftotext", str(pdf), "-"], pdf.parent).stdout
@@ -210,6 +210,7 @@ def test_smoke_profile_builds_the_paper(smoke_repo):
     log = (smoke_repo / "paper" / "build" / "main.log").read_text(errors="replace")
     assert "undefined" not in log.lower(), [line for line in log.splitlines()
                                             if "undefined" in line.lower()]
+    assert "Overfull" not in log  # every table fits the text width
     text = _pdf_text(pdf)
     missing = [n for n in _headline_numbers(smoke_repo / "results") if n not in text]
     assert not missing, missing
