@@ -32,8 +32,10 @@ tex:
 	  echo "note: latexmk/pdftotext not found; the paper needs: apt-get install $(TEX_PACKAGES)"; \
 	fi
 
+# Two pytest processes, each test file kept on one (a file's module fixtures, such as the smoke
+# run of the pipeline tests, are built once); the smoke-run file alone is most of the time.
 test: $(STAMP) tex
-	PATH="$(CURDIR)/$(VENV)/bin:$$PATH" $(PY) -m pytest
+	PATH="$(CURDIR)/$(VENV)/bin:$$PATH" $(PY) -m pytest -n 2 --dist loadfile
 
 repro: $(STAMP) tex
 	PATH="$(CURDIR)/$(VENV)/bin:$$PATH" $(VENV)/bin/neatcomp repro

@@ -618,8 +618,9 @@ def test_changing_each_param_stales_exactly_the_stages_that_track_it(smoke_repo)
     print(f"param tracking: {checked} keys checked, {len(whole)} through dvc status")
 
 
-def _processes(needle: str) -> list[int]:
-    """Live (not zombie) processes whose command line contains ``needle``."""
+def _processes(needle: str, repo: Path) -> list[int]:
+    """Live (not zombie) processes working in ``repo`` whose command line contains ``needle``
+    (tests running beside this one, in their own copies, have theirs)."""
     found = []
     for proc in Path("/proc").iterdir():
         if not proc.name.isdigit():
@@ -627,9 +628,11 @@ def _processes(needle: str) -> list[int]:
         try:
             cmd = (proc / "cmdline").read_bytes().replace(b"\0", b" ").decode()
             state = (proc / "stat").read_text().rsplit(")", 1)[1].split()[0]
+            cwd = (proc / "cwd").resolve()
         except OSError:
             continue
-        if needle in cmd and state != "Z" and int(proc.name) != os.getpid():
+        if needle in cmd and state != "Z" and int(proc.name) != os.getpid() \
+                and cwd.is_relative_to(repo.resolve()):
             found.append(int(proc.name))
     return found
 
@@ -652,10 +655,10 @@ def _kill_stage_after(repo: Path, stage: str, seconds: float):
                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     needle = f"stages.timed {stage}"
     deadline = time.time() + 120
-    while not _processes(needle) and time.time() < deadline and dvc.poll() is None:
+    while not _processes(needle, repo) and time.time() < deadline and dvc.poll() is None:
         time.sleep(0.1)
     time.sleep(seconds)
-    victims = [pid for pid in _processes(needle) if _parent(pid) == dvc.pid]
+    victims = [pid for pid in _processes(needle, repo) if _parent(pid) == dvc.pid]
     assert len(victims) == 1, f"{stage} did not start"
     os.kill(victims[0], signal.SIGKILL)
     return dvc.wait(timeout=60), needle
@@ -692,7 +695,7 @@ def test_a_killed_operator_stage_leaves_no_process_and_reruns_identically(smoke_
         status, needle = _kill_stage_after(smoke_repo, stage, 3.0)
         assert status != 0
         time.sleep(0.5)
-        assert not _processes(needle), "a process of the killed stage survived"
+        assert not _processes(needle, smoke_repo), "a process of the killed stage survived"
         _sh(_dvc("repro", "-s", _target(smoke_repo, stage)), smoke_repo)
         assert _run_files(out) == uninterrupted
     finally:
@@ -706,16 +709,16 @@ def test_a_killed_paper_stage_does_not_block_the_rerun(smoke_repo):
     dvc = subprocess.Popen(_dvc("repro", "-s", "--force", "paper"), cwd=smoke_repo, env=_env(),
                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     deadline = time.time() + 60
-    while not _processes("latexmk") and time.time() < deadline:
+    while not _processes("latexmk", smoke_repo) and time.time() < deadline:
         time.sleep(0.05)
     time.sleep(1.0)
-    stage = [p for p in _processes("stages.paper") if p != dvc.pid]
+    stage = [p for p in _processes("stages.paper", smoke_repo) if p != dvc.pid]
     assert stage, "the paper stage did not start latexmk"
     for pid in stage:
         os.kill(pid, signal.SIGKILL)
     assert dvc.wait(timeout=60) != 0
     time.sleep(1.0)
-    assert not _processes("latexmk"), "latexmk outlived the killed paper stage"
+    assert not _processes("latexmk", smoke_repo), "latexmk outlived the killed paper stage"
     _sh(_dvc("repro"), smoke_repo)
     assert (smoke_repo / "paper" / "main.pdf").read_bytes().startswith(b"%PDF")
     assert _stale(smoke_repo) == set()
