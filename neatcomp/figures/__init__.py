@@ -53,7 +53,8 @@ def _markers(stats: pd.DataFrame | None):
 def along_axis(tidy: pd.DataFrame, stats: pd.DataFrame | None, metric: str, x_values: dict,
                xlabel: str, title: str, ylabel: str = "mean return per episode"):
     """Operators' mean (95% CI over runs) against a setting axis, with the optimum dashed and
-    significance markers (vs fixed) above each alternative (F4, F6, F7, F9).
+    significance markers (vs fixed) above each alternative where its test is significant
+    (F4, F6, F7, F9); five operators' "ns" at one setting would print over each other.
 
     ``x_values`` maps setting strings to positions (e.g. "0.15" -> 15).
     """
@@ -76,18 +77,22 @@ def along_axis(tidy: pd.DataFrame, stats: pd.DataFrame | None, metric: str, x_va
         if op != "fixed":
             for r in d.itertuples():
                 mk = marks.get((r.setting, comp, op))
-                if mk:
+                if mk and mk != "ns":
                     ax.annotate(mk, (r.x + off, r.ci_hi), textcoords="offset points",
                                 xytext=(0, 3), ha="center", fontsize=7, color=COLOURS[op])
     opt = summ[summ.operator == "optimal"].sort_values("x")
     if len(opt):
         ax.plot(opt["x"], opt["mean"], "k--", lw=1, label="optimal")
+    handles, labels = ax.get_legend_handles_labels()
+    if marks:  # the key to the markers, last
+        handles.append(plt.Line2D([], [], ls="none"))
+        labels.append("* to ****: beats fixed\n(thesis test; unmarked: n.s.)")
     ax.set_xlabel(xlabel)
     ax.set_ylabel(ylabel)
     ax.set_title(title, fontsize=10)
     ax.set_xticks(xs)
-    ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=3,
-              frameon=False)
+    ax.legend(handles, labels, fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.16),
+              ncol=3, frameon=False)
     ax.grid(alpha=0.3)
     fig.tight_layout()
     return fig, summ

@@ -1,0 +1,34 @@
+"""The figure functions draw what their data say (neatcomp.figures)."""
+
+import numpy as np
+import pandas as pd
+
+from neatcomp.figures import along_axis
+
+
+def _along(markers: dict[tuple[str, str], str]):
+    rng = np.random.default_rng(0)
+    rows = [{"setting": s, "composition": "or", "operator": op, "metric": "mean_return",
+             "value": v + rng.normal(0, 0.01)}
+            for s, base in (("0.15", 0.5), ("0.3", 1.0)) for op in ("fixed", "learned",
+                                                                   "boltzmann")
+            for v in [base] * 5]
+    stats = pd.DataFrame([{"setting": s, "composition": "or", "operator": op, "marker": m}
+                          for (s, op), m in markers.items()])
+    fig, summ = along_axis(pd.DataFrame(rows), stats, "mean_return", {"0.15": 15, "0.3": 30},
+                           "optimality", "OR")
+    ax = fig.axes[0]
+    return [t.get_text() for t in ax.texts], [t.get_text() for t in ax.get_legend().texts], summ
+
+
+def test_only_significant_markers_are_drawn_and_the_legend_keys_them():
+    texts, legend, summ = _along({("0.15", "learned"): "**", ("0.15", "boltzmann"): "ns",
+                                  ("0.3", "learned"): "ns", ("0.3", "boltzmann"): "ns"})
+    assert texts == ["**"]  # five operators' "ns" at one level would print over each other
+    assert legend[-1].startswith("* to ****: beats fixed") and "n.s." in legend[-1]
+    assert len(summ) == 6 and set(summ["n"]) == {5}
+
+
+def test_without_statistics_there_is_no_key_to_markers():
+    texts, legend, _ = _along({})
+    assert texts == [] and not any("****" in label for label in legend)
