@@ -58,6 +58,26 @@ FILL = 0.8
 FINISH_HOURS = 0.25
 
 
+def running(ws: Path) -> list[str]:
+    """DVC commands still at work in ``ws`` ("PID: command"), from its stage locks
+    (.dvc/tmp/rwlock). Entries of processes that ended stay there; an entry counts while its
+    PID runs the same arguments (not a later process given the same PID)."""
+    import psutil
+
+    def alive(holder) -> bool:
+        args = holder["cmd"].split()[1:]  # after DVC's own path, which the PID spells as -m dvc
+        try:
+            return psutil.Process(holder["pid"]).cmdline()[-len(args):] == args
+        except psutil.Error:
+            return False
+
+    path = ws / ".dvc" / "tmp" / "rwlock"
+    locks = json.loads(path.read_text()) if path.exists() else {}
+    holders = [info for infos in locks.get("read", {}).values() for info in infos]
+    holders += list(locks.get("write", {}).values())
+    return sorted({f"{h['pid']}: {h['cmd']}" for h in holders if alive(h)})
+
+
 def closures(ws: Path) -> dict[str, set[str]]:
     """Each figure's stages (the paper's too: ``paper``), as ``dvc repro`` in ``ws`` names
     them, itself and all it needs."""
@@ -144,6 +164,10 @@ def main(argv=None) -> int:
     args = ap.parse_args(argv)
     args.stop_after = args.stop_after or 1.25 * args.hours
     ws, records = args.workspace.resolve(), store.records_dir(args.profile, args.store.resolve())
+    if busy := running(ws):
+        print(f"paper_batch: {ws} is busy: {len(busy)} DVC commands are running there "
+              f"(PID {busy[0]}); plan or run a batch once they end", file=sys.stderr)
+        return 2
 
     def sh(*cmd):
         subprocess.run(list(cmd), cwd=ws, check=True)

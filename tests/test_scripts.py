@@ -98,3 +98,32 @@ def test_a_stopped_batch_finishes_only_what_needs_no_neat_run_or_training(monkey
     planned = [s for s in left.stages if s != "figure_F10"]
     # test_or@b waits for an OR run, figure_F9 for a WVF's training; figure_F10 was not planned
     assert paper_batch.finishable(None, planned) == [P + "test_or@a", "stats@or", "figure_F7"]
+
+
+def test_a_busy_workspace_is_refused_before_anything_in_it_changes(tmp_path, capsys):
+    import subprocess
+
+    ended = subprocess.Popen(["true"])
+    ended.wait()
+    sleeper = subprocess.Popen(["sleep", "60"])
+    try:
+        (tmp_path / ".dvc" / "tmp").mkdir(parents=True)
+        lock = tmp_path / ".dvc" / "tmp" / "rwlock"
+
+        def write(*holders):
+            lock.write_text(json.dumps({"read": {"a": list(holders)}, "write": {}}))
+
+        write({"pid": ended.pid, "cmd": "/x/dvc repro a"},
+              {"pid": sleeper.pid, "cmd": "/x/dvc repro other"})  # ended; a reused PID
+        assert paper_batch.running(tmp_path) == []
+        write({"pid": sleeper.pid, "cmd": "/bin/sleep 60"})
+        assert paper_batch.running(tmp_path) == [f"{sleeper.pid}: /bin/sleep 60"]
+        before = sorted(p.relative_to(tmp_path) for p in tmp_path.rglob("*"))
+        assert paper_batch.main([str(tmp_path), "--store", str(tmp_path / "store"),
+                                 "--dry-run"]) == 2
+        err = capsys.readouterr().err.strip().splitlines()
+        assert len(err) == 1 and "is busy" in err[0] and str(sleeper.pid) in err[0]
+        assert sorted(p.relative_to(tmp_path) for p in tmp_path.rglob("*")) == before
+    finally:
+        sleeper.kill()
+        sleeper.wait()
