@@ -4,8 +4,8 @@ The paper profile costs ~25 CPU-hours of NEAT runs; on a small machine it runs a
 batches that each end with their results stored (``neatcomp store save``), so that nothing
 computed is lost when a session ends. A batch takes the stages that are not yet done in the
 order the figures need them (issue 18: F4, F6, F7, F10, F9, F11, F12, F8, then the rest and
-the paper), each with what it needs, until their estimated cost fills the time on the given
-workers; it runs them with ``neatcomp repro``, then stores the workspace's run and appends
+the paper), each with what it needs, while their estimated schedule on the given workers
+fits the time; it runs them with ``neatcomp repro``, then stores the workspace's run and appends
 the batch's wall time to the records (``batches.json``).
 
 The workspace is a clone of the repository at the same commit as the one whose store/ the
@@ -45,14 +45,15 @@ from scripts.parallel_projection import (  # noqa: E402
     neat_run_seconds,
     price,
     recorded_seconds,
+    simulate,
 )
 from stages import store  # noqa: E402
 from stages.compose import compose  # noqa: E402
 from stages.parallel import _prior, plan, stage_name  # noqa: E402
 
 ORDER = ["F4", "F6", "F7", "F10", "F9", "F11", "F12", "F8"]
-#: the share of the workers' time a batch plans to fill (DVC's own per-stage work, stages
-#: that wait for others)
+#: the share of the batch's time its planned schedule may take (DVC's own per-stage work,
+#: stages slower than their estimate)
 FILL = 0.8
 #: how long a stopped batch may take to finish its stages that evolve and train nothing
 FINISH_HOURS = 0.25
@@ -100,27 +101,36 @@ def measured_kinds(ws: Path) -> dict[str, list[float]]:
     return out
 
 
-def choose(ws: Path, profile: str, seconds: float) -> tuple[list[str], float]:
-    """The stages of the next batch, in dependency order, and their estimated seconds."""
-    todo = plan(ws).stages  # dependency order
+def choose(ws: Path, profile: str, seconds: float,
+           workers: int) -> tuple[list[str], float, float]:
+    """The stages of the next batch, in dependency order, whose schedule on ``workers`` is
+    estimated to end within ``seconds``; with their estimated stage-seconds and that wall
+    time. (Fitting the schedule, not the sum of stage-seconds, leaves no worker idle behind
+    an odd last run of equal ones.)"""
+    left = plan(ws)
+    todo = left.stages  # dependency order
     groups = closures(ws)
     figures = ORDER + sorted((f for f in groups if f not in ORDER and f != "paper"),
                              key=lambda f: int(f[1:])) + ["paper"]
     neat = neat_run_seconds(compose([f"profile={profile}"], ROOT / "conf"))
     prior = _prior()
     ran = measured_kinds(ws)
-    chosen, total = [], 0.0
+    chosen: list[str] = []
+    cost: dict[str, float] = {}
+    wall = 0.0
     for fid in figures:
         for stage in todo:
-            if stage in groups[fid] and stage not in chosen:
+            if stage in groups[fid] and stage not in cost:
                 name = stage_name(stage)
                 same = ran.get(store.kind(name))
-                cost = mean(same) if same else price(name, prior, neat)
-                if chosen and total + cost > seconds:
-                    return chosen, total
-                chosen.append(stage)
-                total += cost
-    return chosen, total
+                cost[stage] = mean(same) if same else price(name, prior, neat)
+                trial = [*chosen, stage]
+                needs = {s: [d for d in left.after.get(s, []) if d in cost] for s in trial}
+                after = simulate(trial, needs, cost, workers)
+                if chosen and after > seconds:
+                    return chosen, sum(cost[s] for s in chosen), wall
+                chosen, wall = trial, after
+    return chosen, sum(cost[s] for s in chosen), wall
 
 
 def finishable(ws: Path, planned: list[str]) -> list[str]:
@@ -177,10 +187,10 @@ def main(argv=None) -> int:
     if not store.lockfiles(ws) and (records / "locks").is_dir():
         store.restore(ws, args.profile, args.store.resolve())
     sh(sys.executable, "-m", "stages.compose", f"profile={args.profile}")
-    budget = args.hours * 3600 * args.workers * FILL
-    stages, estimate = choose(ws, args.profile, budget)
-    print(f"paper_batch: {len(stages)} stages, estimated {estimate / 3600:.2f} stage-hours "
-          f"for {args.hours} h on {args.workers} workers", flush=True)
+    stages, estimate, planned = choose(ws, args.profile, args.hours * 3600 * FILL,
+                                       args.workers)
+    print(f"paper_batch: {len(stages)} stages, estimated {estimate / 3600:.2f} stage-hours, "
+          f"{planned / 3600:.2f} h on {args.workers} workers (for {args.hours} h)", flush=True)
     for s in stages:
         print("  " + stage_name(s))
     if args.dry_run or not stages:
@@ -200,7 +210,8 @@ def main(argv=None) -> int:
                     # planned stages stored when it ended (fewer when --stop-after cut it)
                     "finished": sum(report.state.get(s) == "stored"
                                     for s in stages),
-                    "estimated_stage_s": round(estimate, 1), "exit": status,
+                    "estimated_stage_s": round(estimate, 1),
+                    "estimated_wall_s": round(planned, 1), "exit": status,
                     "commit": subprocess.run(["git", "rev-parse", "HEAD"], cwd=ws,
                                              capture_output=True, text=True).stdout.strip()})
     log.write_text(json.dumps(batches, indent=1) + "\n")

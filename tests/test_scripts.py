@@ -66,25 +66,34 @@ def planner(monkeypatch):
     monkeypatch.setattr(paper_batch, "_prior", lambda: {"figure_F4": 2.0})
     monkeypatch.setattr(paper_batch, "measured_kinds",
                         lambda ws: {"operator_not": [250.0, 350.0]})
-    return lambda seconds: paper_batch.choose(None, "paper", seconds)
+    return lambda seconds, workers=1: paper_batch.choose(None, "paper", seconds, workers)
 
 
 def test_a_batch_takes_figures_in_the_issue_order_each_with_what_it_needs(planner):
-    stages, total = planner(10_000.0)
+    stages, total, wall = planner(10_000.0)
     assert stages == [P + "operator_and@0", "figure_F4", P + "operator_not@0",
                       P + "operator_not@1", "figure_F6", "figure_F10", "paper"]
     # a kind run before costs its measured mean, a NEAT run not yet run the benchmarks'
     # price, any other stage its kind's default-run cost (none known here for F6, F10, paper)
-    assert total == pytest.approx(100 + 2 + 300 + 300)
+    assert total == wall == pytest.approx(100 + 2 + 300 + 300)  # on one worker
 
 
 def test_a_batch_stops_before_the_first_stage_that_would_overfill_it(planner):
-    stages, total = planner(450.0)
+    stages, total, _ = planner(450.0)
     assert [s.rsplit(":", 1)[-1] for s in stages] == ["operator_and@0", "figure_F4",
                                                       "operator_not@0"]
     assert total == pytest.approx(402.0)
     # a batch too short for anything still takes the first stage, so every batch moves on
-    assert planner(1.0) == ([P + "operator_and@0"], 100.0)
+    assert planner(1.0) == ([P + "operator_and@0"], 100.0, 100.0)
+
+
+def test_a_batch_fits_its_schedule_on_the_workers_not_the_sum_of_its_stages(planner):
+    # two workers: and@0 0-100, figure_F4 0-2, not@0 2-302, not@1 100-400; the rest free
+    stages, total, wall = planner(450.0, workers=2)
+    assert len(stages) == 7 and total == pytest.approx(702.0) and wall == pytest.approx(400.0)
+    # 350 s holds and@0 and one NOT run beside it, not the second (it would end at 400)
+    stages, _, wall = planner(350.0, workers=2)
+    assert stages[-1] == P + "operator_not@0" and wall == pytest.approx(302.0)
 
 
 def test_a_stopped_batch_finishes_only_what_needs_no_neat_run_or_training(monkeypatch):
