@@ -1,5 +1,6 @@
 """The figure functions draw what their data say (neatcomp.figures)."""
 
+import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 
@@ -7,18 +8,21 @@ from neatcomp.figures import along_axis
 
 
 def _along(markers: dict[tuple[str, str], str]):
+    """Texts drawn on the axes, legend labels and summary of an OR figure at two levels,
+    three operators and five runs each, with ``markers`` as its statistics."""
     rng = np.random.default_rng(0)
     rows = [{"setting": s, "composition": "or", "operator": op, "metric": "mean_return",
-             "value": v + rng.normal(0, 0.01)}
-            for s, base in (("0.15", 0.5), ("0.3", 1.0)) for op in ("fixed", "learned",
-                                                                   "boltzmann")
-            for v in [base] * 5]
+             "value": base + rng.normal(0, 0.01)}
+            for s, base in (("0.15", 0.5), ("0.3", 1.0))
+            for op in ("fixed", "learned", "boltzmann") for _ in range(5)]
     stats = pd.DataFrame([{"setting": s, "composition": "or", "operator": op, "marker": m}
                           for (s, op), m in markers.items()])
     fig, summ = along_axis(pd.DataFrame(rows), stats, "mean_return", {"0.15": 15, "0.3": 30},
                            "optimality", "OR")
     ax = fig.axes[0]
-    return [t.get_text() for t in ax.texts], [t.get_text() for t in ax.get_legend().texts], summ
+    texts, legend = [t.get_text() for t in ax.texts], [t.get_text() for t in ax.get_legend().texts]
+    plt.close(fig)
+    return texts, legend, summ
 
 
 def test_only_significant_markers_are_drawn_and_the_legend_keys_them():
