@@ -117,6 +117,7 @@ def choose(ws: Path, profile: str, seconds: float,
     ran = measured_kinds(ws)
     chosen: list[str] = []
     cost: dict[str, float] = {}
+    needs: dict[str, list[str]] = {}  # within the batch: a chosen stage's needs are chosen
     wall = 0.0
     for fid in figures:
         for stage in todo:
@@ -124,8 +125,8 @@ def choose(ws: Path, profile: str, seconds: float,
                 name = stage_name(stage)
                 same = ran.get(store.kind(name))
                 cost[stage] = mean(same) if same else price(name, prior, neat)
+                needs[stage] = [d for d in left.after.get(stage, []) if d in cost]
                 trial = [*chosen, stage]
-                needs = {s: [d for d in left.after.get(s, []) if d in cost] for s in trial}
                 after = simulate(trial, needs, cost, workers)
                 if chosen and after > seconds:
                     return chosen, sum(cost[s] for s in chosen), wall
