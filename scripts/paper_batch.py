@@ -49,7 +49,7 @@ from scripts.parallel_projection import (  # noqa: E402
 )
 from stages import store  # noqa: E402
 from stages.compose import compose  # noqa: E402
-from stages.parallel import _prior, plan, stage_name  # noqa: E402
+from stages.parallel import _prior, lock_holder_alive, plan, stage_name  # noqa: E402
 
 ORDER = ["F4", "F6", "F7", "F10", "F9", "F11", "F12", "F8"]
 #: the share of the batch's time its planned schedule may take (DVC's own per-stage work,
@@ -62,21 +62,14 @@ FINISH_HOURS = 0.25
 def running(ws: Path) -> list[str]:
     """DVC commands still at work in ``ws`` ("PID: command"), from its stage locks
     (.dvc/tmp/rwlock). Entries of processes that ended stay there; an entry counts while its
-    PID runs the same arguments (not a later process given the same PID)."""
-    import psutil
-
-    def alive(holder) -> bool:
-        args = holder["cmd"].split()[1:]  # after DVC's own path, which the PID spells as -m dvc
-        try:
-            return psutil.Process(holder["pid"]).cmdline()[-len(args):] == args
-        except psutil.Error:
-            return False
-
+    PID runs the same arguments (not a later process given the same PID); the command's first
+    word, DVC's own path, is left out of the match: the process spells it ``-m dvc``."""
     path = ws / ".dvc" / "tmp" / "rwlock"
     locks = json.loads(path.read_text()) if path.exists() else {}
     holders = [info for infos in locks.get("read", {}).values() for info in infos]
     holders += list(locks.get("write", {}).values())
-    return sorted({f"{h['pid']}: {h['cmd']}" for h in holders if alive(h)})
+    return sorted({f"{h['pid']}: {h['cmd']}" for h in holders
+                   if lock_holder_alive(h["pid"], h["cmd"].split()[1:])})
 
 
 def closures(ws: Path) -> dict[str, set[str]]:

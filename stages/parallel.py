@@ -190,21 +190,29 @@ class StageFailed(RuntimeError):
 REAP_WAIT_S = 120.0
 
 
+def lock_holder_alive(pid: int, args: list[str] | None = None) -> bool:
+    """Whether the process ``pid`` that holds a DVC lock still runs: it exists, is not a
+    zombie (DVC counts one as alive until it is reaped), and, when ``args`` are given, its
+    command line ends with them (so a later process given the same PID does not count)."""
+    import psutil
+
+    try:
+        proc = psutil.Process(pid)
+        if proc.status() == psutil.STATUS_ZOMBIE:
+            return False
+        return not args or proc.cmdline()[-len(args):] == args
+    except psutil.Error:  # ended, or reaped while we looked
+        return False
+
+
 def _dead_blockers(output: str) -> bool:
     """Whether DVC refused the stage only because of processes that are dead or zombies:
     those of an earlier attempt killed with its worker, whose entries in DVC's rwlock stand
-    until the system reaps them (DVC counts a zombie as alive)."""
-    import psutil
-
+    until the system reaps them."""
     if "is busy, it is being blocked by" not in output:
         return False
-    for pid in map(int, re.findall(r"\(PID (\d+)\)", output)):
-        try:
-            if psutil.Process(pid).status() != psutil.STATUS_ZOMBIE:
-                return False
-        except psutil.NoSuchProcess:
-            pass
-    return True
+    pids = map(int, re.findall(r"\(PID (\d+)\)", output))
+    return not any(lock_holder_alive(pid) for pid in pids)
 
 
 def _run(stage: str, cmd: list[str], root, n_jobs: int) -> dict:

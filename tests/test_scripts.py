@@ -2,6 +2,7 @@
 projection's pricing and schedule, on small made-up graphs whose answers are known."""
 
 import json
+import time
 
 import pytest
 
@@ -109,30 +110,69 @@ def test_a_stopped_batch_finishes_only_what_needs_no_neat_run_or_training(monkey
     assert paper_batch.finishable(None, planned) == [P + "test_or@a", "stats@or", "figure_F7"]
 
 
+def _child(tmp_path, seconds: float):
+    """A child process whose command line is ``python SCRIPT``, SCRIPT a path without spaces,
+    once the process shows it (so a lock entry can name it exactly)."""
+    import subprocess
+    import sys
+
+    import psutil
+
+    script = tmp_path / "wait.py"
+    script.write_text(f"import time\ntime.sleep({seconds})\n")
+    proc = subprocess.Popen([sys.executable, str(script)])
+    deadline = time.time() + 10
+    while psutil.Process(proc.pid).cmdline()[-1:] != [str(script)]:
+        assert time.time() < deadline, psutil.Process(proc.pid).cmdline()
+        time.sleep(0.05)
+    return proc, f"/x/python {script}"
+
+
+def test_a_lock_holder_counts_while_its_pid_runs_the_same_command(tmp_path):
+    import subprocess
+
+    from stages.parallel import lock_holder_alive
+
+    proc, cmd = _child(tmp_path, 60)
+    try:
+        assert lock_holder_alive(proc.pid)
+        assert lock_holder_alive(proc.pid, cmd.split()[1:])
+        assert not lock_holder_alive(proc.pid, ["repro", "other"])  # a reused PID
+    finally:
+        proc.kill()
+    time.sleep(0.2)  # killed, not yet reaped: a zombie
+    assert not lock_holder_alive(proc.pid)
+    proc.wait()
+    assert not lock_holder_alive(proc.pid)
+    ended = subprocess.Popen(["true"])
+    ended.wait()
+    assert not lock_holder_alive(ended.pid)
+
+
 def test_a_busy_workspace_is_refused_before_anything_in_it_changes(tmp_path, capsys):
     import subprocess
 
     ended = subprocess.Popen(["true"])
     ended.wait()
-    sleeper = subprocess.Popen(["sleep", "60"])
+    (tmp_path / "ws" / ".dvc" / "tmp").mkdir(parents=True)
+    ws = tmp_path / "ws"
+    waiting, cmd = _child(tmp_path, 60)
     try:
-        (tmp_path / ".dvc" / "tmp").mkdir(parents=True)
-        lock = tmp_path / ".dvc" / "tmp" / "rwlock"
+        lock = ws / ".dvc" / "tmp" / "rwlock"
 
         def write(*holders):
             lock.write_text(json.dumps({"read": {"a": list(holders)}, "write": {}}))
 
         write({"pid": ended.pid, "cmd": "/x/dvc repro a"},
-              {"pid": sleeper.pid, "cmd": "/x/dvc repro other"})  # ended; a reused PID
-        assert paper_batch.running(tmp_path) == []
-        write({"pid": sleeper.pid, "cmd": "/bin/sleep 60"})
-        assert paper_batch.running(tmp_path) == [f"{sleeper.pid}: /bin/sleep 60"]
-        before = sorted(p.relative_to(tmp_path) for p in tmp_path.rglob("*"))
-        assert paper_batch.main([str(tmp_path), "--store", str(tmp_path / "store"),
-                                 "--dry-run"]) == 2
+              {"pid": waiting.pid, "cmd": "/x/dvc repro other"})  # ended; a reused PID
+        assert paper_batch.running(ws) == []
+        write({"pid": waiting.pid, "cmd": cmd})
+        assert paper_batch.running(ws) == [f"{waiting.pid}: {cmd}"]
+        before = sorted(p.relative_to(ws) for p in ws.rglob("*"))
+        assert paper_batch.main([str(ws), "--store", str(ws / "store"), "--dry-run"]) == 2
         err = capsys.readouterr().err.strip().splitlines()
-        assert len(err) == 1 and "is busy" in err[0] and str(sleeper.pid) in err[0]
-        assert sorted(p.relative_to(tmp_path) for p in tmp_path.rglob("*")) == before
+        assert len(err) == 1 and "is busy" in err[0] and str(waiting.pid) in err[0]
+        assert sorted(p.relative_to(ws) for p in ws.rglob("*")) == before
     finally:
-        sleeper.kill()
-        sleeper.wait()
+        waiting.kill()
+        waiting.wait()
