@@ -193,7 +193,9 @@ REAP_WAIT_S = 120.0
 def lock_holder_alive(pid: int, args: list[str] | None = None) -> bool:
     """Whether the process ``pid`` that holds a DVC lock still runs: it exists, is not a
     zombie (DVC counts one as alive until it is reaped), and, when ``args`` are given, its
-    command line ends with them (so a later process given the same PID does not count)."""
+    command line ends with them (so a later process given the same PID does not count). A
+    process this user may not inspect counts as alive: it exists, and waiting is the safe
+    side."""
     import psutil
 
     try:
@@ -201,8 +203,10 @@ def lock_holder_alive(pid: int, args: list[str] | None = None) -> bool:
         if proc.status() == psutil.STATUS_ZOMBIE:
             return False
         return not args or proc.cmdline()[-len(args):] == args
-    except psutil.Error:  # ended, or reaped while we looked
+    except psutil.NoSuchProcess:  # ended, or became a zombie while we looked
         return False
+    except psutil.AccessDenied:
+        return True
 
 
 def _dead_blockers(output: str) -> bool:

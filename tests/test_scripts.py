@@ -149,6 +149,18 @@ def test_a_lock_holder_counts_while_its_pid_runs_the_same_command(tmp_path):
     assert not lock_holder_alive(ended.pid)
 
 
+
+def test_a_lock_holder_that_cannot_be_inspected_counts_as_alive(monkeypatch):
+    import psutil
+
+    from stages.parallel import lock_holder_alive
+
+    def denied(pid):
+        raise psutil.AccessDenied(pid)
+
+    monkeypatch.setattr(psutil, "Process", denied)
+    assert lock_holder_alive(12345, ["repro", "a"])
+
 def test_a_busy_workspace_is_refused_before_anything_in_it_changes(tmp_path, capsys):
     import subprocess
 
