@@ -110,6 +110,14 @@ def test_a_stopped_batch_finishes_only_what_needs_no_neat_run_or_training(monkey
     assert paper_batch.finishable(None, planned) == [P + "test_or@a", "stats@or", "figure_F7"]
 
 
+def _until(condition, what: str, seconds: float = 10.0) -> None:
+    """Wait for ``condition()`` to hold, failing with ``what()`` if it does not in time."""
+    deadline = time.time() + seconds
+    while not condition():
+        assert time.time() < deadline, what()
+        time.sleep(0.05)
+
+
 def _child(tmp_path, seconds: float):
     """A child process whose command line is ``python SCRIPT``, SCRIPT a path without spaces,
     once the process shows it (so a lock entry can name it exactly)."""
@@ -121,15 +129,22 @@ def _child(tmp_path, seconds: float):
     script = tmp_path / "wait.py"
     script.write_text(f"import time\ntime.sleep({seconds})\n")
     proc = subprocess.Popen([sys.executable, str(script)])
-    deadline = time.time() + 10
-    while psutil.Process(proc.pid).cmdline()[-1:] != [str(script)]:
-        assert time.time() < deadline, psutil.Process(proc.pid).cmdline()
-        time.sleep(0.05)
+    _until(lambda: psutil.Process(proc.pid).cmdline()[-1:] == [str(script)],
+           lambda: psutil.Process(proc.pid).cmdline())
     return proc, f"/x/python {script}"
 
 
-def test_a_lock_holder_counts_while_its_pid_runs_the_same_command(tmp_path):
+def _ended_pid() -> int:
+    """The PID of a process that has ended and been reaped."""
     import subprocess
+
+    ended = subprocess.Popen(["true"])
+    ended.wait()
+    return ended.pid
+
+
+def test_a_lock_holder_counts_while_its_pid_runs_the_same_command(tmp_path):
+    import psutil
 
     from stages.parallel import lock_holder_alive
 
@@ -140,14 +155,12 @@ def test_a_lock_holder_counts_while_its_pid_runs_the_same_command(tmp_path):
         assert not lock_holder_alive(proc.pid, ["repro", "other"])  # a reused PID
     finally:
         proc.kill()
-    time.sleep(0.2)  # killed, not yet reaped: a zombie
+    _until(lambda: psutil.Process(proc.pid).status() == psutil.STATUS_ZOMBIE,
+           lambda: psutil.Process(proc.pid).status())  # killed, not yet reaped
     assert not lock_holder_alive(proc.pid)
     proc.wait()
     assert not lock_holder_alive(proc.pid)
-    ended = subprocess.Popen(["true"])
-    ended.wait()
-    assert not lock_holder_alive(ended.pid)
-
+    assert not lock_holder_alive(_ended_pid())
 
 
 def test_a_lock_holder_that_cannot_be_inspected_counts_as_alive(monkeypatch):
@@ -161,21 +174,19 @@ def test_a_lock_holder_that_cannot_be_inspected_counts_as_alive(monkeypatch):
     monkeypatch.setattr(psutil, "Process", denied)
     assert lock_holder_alive(12345, ["repro", "a"])
 
-def test_a_busy_workspace_is_refused_before_anything_in_it_changes(tmp_path, capsys):
-    import subprocess
 
-    ended = subprocess.Popen(["true"])
-    ended.wait()
-    (tmp_path / "ws" / ".dvc" / "tmp").mkdir(parents=True)
+def test_a_busy_workspace_is_refused_before_anything_in_it_changes(tmp_path, capsys):
+    ended = _ended_pid()
     ws = tmp_path / "ws"
+    (ws / ".dvc" / "tmp").mkdir(parents=True)
+    lock = ws / ".dvc" / "tmp" / "rwlock"
+
+    def write(*holders):
+        lock.write_text(json.dumps({"read": {"a": list(holders)}, "write": {}}))
+
     waiting, cmd = _child(tmp_path, 60)
     try:
-        lock = ws / ".dvc" / "tmp" / "rwlock"
-
-        def write(*holders):
-            lock.write_text(json.dumps({"read": {"a": list(holders)}, "write": {}}))
-
-        write({"pid": ended.pid, "cmd": "/x/dvc repro a"},
+        write({"pid": ended, "cmd": "/x/dvc repro a"},
               {"pid": waiting.pid, "cmd": "/x/dvc repro other"})  # ended; a reused PID
         assert paper_batch.running(ws) == []
         write({"pid": waiting.pid, "cmd": cmd})
