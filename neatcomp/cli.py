@@ -210,9 +210,23 @@ def _workspace(command: str) -> Path:
     return root
 
 
+def _idle(root: Path, command: str) -> None:
+    """Refuse a workspace where DVC commands still run (another ``neatcomp repro``, a batch):
+    one line naming a holder, before anything in it changes, in place of DVC's lock error
+    midway through the run."""
+    from stages.parallel import busy
+
+    if holders := busy(root):
+        raise CLIError(f"{root} is busy: {len(holders)} DVC commands run there (PID "
+                       f"{holders[0]}); run `neatcomp {command}` once they end")
+
+
 def cmd_store(args) -> int:
     root = _workspace("store")
     from stages import store
+
+    if args.action in ("restore", "rerecord"):
+        _idle(root, f"store {args.action}")
 
     try:
         if args.action == "save":
@@ -246,6 +260,7 @@ def cmd_store(args) -> int:
 
 def cmd_repro(args) -> int:
     root = _workspace("repro")
+    _idle(root, "repro")
     if args.profile is not None:
         import subprocess
 

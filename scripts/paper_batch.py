@@ -49,7 +49,7 @@ from scripts.parallel_projection import (  # noqa: E402
 )
 from stages import store  # noqa: E402
 from stages.compose import compose  # noqa: E402
-from stages.parallel import _prior, lock_holder_alive, plan, stage_name  # noqa: E402
+from stages.parallel import _prior, busy, plan, stage_name  # noqa: E402
 
 ORDER = ["F4", "F6", "F7", "F10", "F9", "F11", "F12", "F8"]
 #: the share of the batch's time its planned schedule may take (DVC's own per-stage work,
@@ -57,19 +57,6 @@ ORDER = ["F4", "F6", "F7", "F10", "F9", "F11", "F12", "F8"]
 FILL = 0.8
 #: how long a stopped batch may take to finish its stages that evolve and train nothing
 FINISH_HOURS = 0.25
-
-
-def running(ws: Path) -> list[str]:
-    """DVC commands still at work in ``ws`` ("PID: command"), from its stage locks
-    (.dvc/tmp/rwlock). Entries of processes that ended stay there; an entry counts while its
-    PID runs the same arguments (not a later process given the same PID); the command's first
-    word, DVC's own path, is left out of the match: the process spells it ``-m dvc``."""
-    path = ws / ".dvc" / "tmp" / "rwlock"
-    locks = json.loads(path.read_text()) if path.exists() else {}
-    holders = [info for infos in locks.get("read", {}).values() for info in infos]
-    holders += list(locks.get("write", {}).values())
-    return sorted({f"{h['pid']}: {h['cmd']}" for h in holders
-                   if lock_holder_alive(h["pid"], h["cmd"].split()[1:])})
 
 
 def closures(ws: Path) -> dict[str, set[str]]:
@@ -154,6 +141,14 @@ def run(ws: Path, stages: list[str], workers: int, hours: float) -> int:
             return proc.wait()
 
 
+def settle(ws: Path, seconds: float = 120.0) -> None:
+    """Wait (up to ``seconds``) for the DVC commands of a stopped run to end: ``neatcomp
+    repro`` refuses a workspace where one still holds a lock."""
+    deadline = time.monotonic() + seconds
+    while busy(ws) and time.monotonic() < deadline:
+        time.sleep(1.0)
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(prog="python scripts/paper_batch.py")
     ap.add_argument("workspace", type=Path)
@@ -168,9 +163,9 @@ def main(argv=None) -> int:
     args = ap.parse_args(argv)
     args.stop_after = args.stop_after or 1.25 * args.hours
     ws, records = args.workspace.resolve(), store.records_dir(args.profile, args.store.resolve())
-    if busy := running(ws):
-        print(f"paper_batch: {ws} is busy: {len(busy)} DVC commands are running there "
-              f"(PID {busy[0]}); plan or run a batch once they end", file=sys.stderr)
+    if holders := busy(ws):
+        print(f"paper_batch: {ws} is busy: {len(holders)} DVC commands are running there "
+              f"(PID {holders[0]}); plan or run a batch once they end", file=sys.stderr)
         return 2
 
     def sh(*cmd):
@@ -194,6 +189,7 @@ def main(argv=None) -> int:
     if status and (rest := finishable(ws, stages)):
         print(f"paper_batch: finishing {len(rest)} stages that evolve and train nothing",
               flush=True)
+        settle(ws)
         run(ws, rest, args.workers, FINISH_HOURS)
     wall = time.time() - start
     report = store.save(ws, args.profile, args.store.resolve())

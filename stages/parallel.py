@@ -209,6 +209,19 @@ def lock_holder_alive(pid: int, args: list[str] | None = None) -> bool:
         return True
 
 
+def busy(root: Path) -> list[str]:
+    """DVC commands still at work in the workspace ``root`` ("PID: command"), from its stage
+    locks (.dvc/tmp/rwlock). Entries of processes that ended stay there; an entry counts while
+    its PID runs the same arguments (not a later process given the same PID); the command's
+    first word, DVC's own path, is left out of the match: the process spells it ``-m dvc``."""
+    path = Path(root) / ".dvc" / "tmp" / "rwlock"
+    locks = json.loads(path.read_text()) if path.exists() else {}
+    holders = [info for infos in locks.get("read", {}).values() for info in infos]
+    holders += list(locks.get("write", {}).values())
+    return sorted({f"{h['pid']}: {h['cmd']}" for h in holders
+                   if lock_holder_alive(h["pid"], h["cmd"].split()[1:])})
+
+
 def _dead_blockers(output: str) -> bool:
     """Whether DVC refused the stage only because of processes that are dead or zombies:
     those of an earlier attempt killed with its worker, whose entries in DVC's rwlock stand

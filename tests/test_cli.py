@@ -5,6 +5,8 @@ import pytest
 
 from neatcomp.cli import main
 from neatcomp.wvf.store import load_with_model
+from stages import parallel  # noqa: F401  (the repository's, not a test workspace's)
+from tests.locks import child, write_locks
 
 
 def run(capsys, *argv):
@@ -258,3 +260,27 @@ def test_evaluate_gives_the_testing_phase_numbers_of_the_same_seed(vi9, tmp_path
     assert out["mean_return"] == means[("fixed", "mean_return")]
     assert out["success_rate"] == means[("fixed", "success_rate")]
     assert out["optimal_mean_return"] == means[("optimal", "mean_return")]
+
+
+@pytest.mark.parametrize("argv", [["repro", "--profile", "paper"], ["repro", "figure_F7"],
+                                  ["store", "restore", "paper"],
+                                  ["store", "rerecord", "paper"]])
+def test_a_busy_workspace_is_refused_in_one_line_before_anything_changes(
+        argv, tmp_path, capsys, monkeypatch):
+    ws = tmp_path / "ws"
+    (ws / "stages").mkdir(parents=True)
+    (ws / "dvc.yaml").write_text("stages: {}\n")
+    (ws / "stages" / "parallel.py").write_text("")
+    holder, cmd = child(tmp_path, 60)
+    try:
+        write_locks(ws, {"pid": holder.pid, "cmd": cmd})
+        before = {p: p.read_bytes() for p in ws.rglob("*") if p.is_file()}
+        monkeypatch.chdir(ws)
+        code, _, err = run(capsys, *argv)
+        assert code == 2
+        assert len(err.strip().splitlines()) == 1
+        assert "is busy" in err and f"PID {holder.pid}: {cmd}" in err
+        assert {p: p.read_bytes() for p in ws.rglob("*") if p.is_file()} == before
+    finally:
+        holder.kill()
+        holder.wait()

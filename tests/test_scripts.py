@@ -2,13 +2,13 @@
 projection's pricing and schedule, on small made-up graphs whose answers are known."""
 
 import json
-import time
 
 import pytest
 
 from scripts import paper_batch
 from scripts.parallel_projection import price, recorded_seconds, simulate
-from stages.parallel import Plan
+from stages.parallel import Plan, busy
+from tests.locks import child, ended_pid, until, write_locks
 
 P = "pipelines/x/dvc.yaml:"  # how a stage outside the root dvc.yaml is addressed
 
@@ -110,57 +110,24 @@ def test_a_stopped_batch_finishes_only_what_needs_no_neat_run_or_training(monkey
     assert paper_batch.finishable(None, planned) == [P + "test_or@a", "stats@or", "figure_F7"]
 
 
-def _until(condition, what: str, seconds: float = 10.0) -> None:
-    """Wait for ``condition()`` to hold, failing with ``what()`` if it does not in time."""
-    deadline = time.time() + seconds
-    while not condition():
-        assert time.time() < deadline, what()
-        time.sleep(0.05)
-
-
-def _child(tmp_path, seconds: float):
-    """A child process whose command line is ``python SCRIPT``, SCRIPT a path without spaces,
-    once the process shows it (so a lock entry can name it exactly)."""
-    import subprocess
-    import sys
-
-    import psutil
-
-    script = tmp_path / "wait.py"
-    script.write_text(f"import time\ntime.sleep({seconds})\n")
-    proc = subprocess.Popen([sys.executable, str(script)])
-    _until(lambda: psutil.Process(proc.pid).cmdline()[-1:] == [str(script)],
-           lambda: psutil.Process(proc.pid).cmdline())
-    return proc, f"/x/python {script}"
-
-
-def _ended_pid() -> int:
-    """The PID of a process that has ended and been reaped."""
-    import subprocess
-
-    ended = subprocess.Popen(["true"])
-    ended.wait()
-    return ended.pid
-
-
 def test_a_lock_holder_counts_while_its_pid_runs_the_same_command(tmp_path):
     import psutil
 
     from stages.parallel import lock_holder_alive
 
-    proc, cmd = _child(tmp_path, 60)
+    proc, cmd = child(tmp_path, 60)
     try:
         assert lock_holder_alive(proc.pid)
         assert lock_holder_alive(proc.pid, cmd.split()[1:])
         assert not lock_holder_alive(proc.pid, ["repro", "other"])  # a reused PID
     finally:
         proc.kill()
-    _until(lambda: psutil.Process(proc.pid).status() == psutil.STATUS_ZOMBIE,
+    until(lambda: psutil.Process(proc.pid).status() == psutil.STATUS_ZOMBIE,
            lambda: psutil.Process(proc.pid).status())  # killed, not yet reaped
     assert not lock_holder_alive(proc.pid)
     proc.wait()
     assert not lock_holder_alive(proc.pid)
-    assert not lock_holder_alive(_ended_pid())
+    assert not lock_holder_alive(ended_pid())
 
 
 def test_a_lock_holder_that_cannot_be_inspected_counts_as_alive(monkeypatch):
@@ -176,21 +143,15 @@ def test_a_lock_holder_that_cannot_be_inspected_counts_as_alive(monkeypatch):
 
 
 def test_a_busy_workspace_is_refused_before_anything_in_it_changes(tmp_path, capsys):
-    ended = _ended_pid()
+    ended = ended_pid()
     ws = tmp_path / "ws"
-    (ws / ".dvc" / "tmp").mkdir(parents=True)
-    lock = ws / ".dvc" / "tmp" / "rwlock"
-
-    def write(*holders):
-        lock.write_text(json.dumps({"read": {"a": list(holders)}, "write": {}}))
-
-    waiting, cmd = _child(tmp_path, 60)
+    waiting, cmd = child(tmp_path, 60)
     try:
-        write({"pid": ended, "cmd": "/x/dvc repro a"},
-              {"pid": waiting.pid, "cmd": "/x/dvc repro other"})  # ended; a reused PID
-        assert paper_batch.running(ws) == []
-        write({"pid": waiting.pid, "cmd": cmd})
-        assert paper_batch.running(ws) == [f"{waiting.pid}: {cmd}"]
+        write_locks(ws, {"pid": ended, "cmd": "/x/dvc repro a"},
+                    {"pid": waiting.pid, "cmd": "/x/dvc repro other"})  # ended; a reused PID
+        assert busy(ws) == []
+        write_locks(ws, {"pid": waiting.pid, "cmd": cmd})
+        assert busy(ws) == [f"{waiting.pid}: {cmd}"]
         before = sorted(p.relative_to(ws) for p in ws.rglob("*"))
         assert paper_batch.main([str(ws), "--store", str(ws / "store"), "--dry-run"]) == 2
         err = capsys.readouterr().err.strip().splitlines()
