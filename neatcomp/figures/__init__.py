@@ -45,16 +45,30 @@ def _summaries(tidy: pd.DataFrame, metric: str, by: list[str]) -> pd.DataFrame:
 
 
 def _markers(stats: pd.DataFrame | None):
+    """The significance marker of each (setting, composition, operator) whose test is
+    significant: "ns" is not drawn (several at one place print over each other and over the
+    error bars' caps); the legend's key says that unmarked means not significant."""
     if stats is None or stats.empty:
         return {}
-    return {(str(r.setting), r.composition, r.operator): r.marker for r in stats.itertuples()}
+    return {(str(r.setting), r.composition, r.operator): r.marker for r in stats.itertuples()
+            if r.marker and r.marker != "ns"}
+
+
+def _legend_entries(ax, stats: pd.DataFrame | None, versus: str):
+    """The legend's handles and labels, with the key to the markers last when there are
+    statistics."""
+    handles, labels = ax.get_legend_handles_labels()
+    if stats is not None and not stats.empty:
+        handles.append(plt.Line2D([], [], ls="none"))
+        labels.append(f"* to ****: beats {versus}\n(thesis test; unmarked: n.s.)")
+    return handles, labels
 
 
 def along_axis(tidy: pd.DataFrame, stats: pd.DataFrame | None, metric: str, x_values: dict,
                xlabel: str, title: str, ylabel: str = "mean return per episode"):
     """Operators' mean (95% CI over runs) against a setting axis, with the optimum dashed and
     significance markers (vs fixed) above each alternative where its test is significant
-    (F4, F6, F7, F9); five operators' "ns" at one setting would print over each other.
+    (F4, F6, F7, F9).
 
     ``x_values`` maps setting strings to positions (e.g. "0.15" -> 15).
     """
@@ -76,17 +90,13 @@ def along_axis(tidy: pd.DataFrame, stats: pd.DataFrame | None, metric: str, x_va
                     fmt="o-", ms=4, capsize=3, lw=1.2, color=COLOURS[op], label=OPERATOR_LABEL[op])
         if op != "fixed":
             for r in d.itertuples():
-                mk = marks.get((r.setting, comp, op))
-                if mk and mk != "ns":
+                if mk := marks.get((r.setting, comp, op)):
                     ax.annotate(mk, (r.x + off, r.ci_hi), textcoords="offset points",
                                 xytext=(0, 3), ha="center", fontsize=7, color=COLOURS[op])
     opt = summ[summ.operator == "optimal"].sort_values("x")
     if len(opt):
         ax.plot(opt["x"], opt["mean"], "k--", lw=1, label="optimal")
-    handles, labels = ax.get_legend_handles_labels()
-    if marks:  # the key to the markers, last
-        handles.append(plt.Line2D([], [], ls="none"))
-        labels.append("* to ****: beats fixed\n(thesis test; unmarked: n.s.)")
+    handles, labels = _legend_entries(ax, stats, "fixed")
     ax.set_xlabel(xlabel)
     ax.set_ylabel(ylabel)
     ax.set_title(title, fontsize=10)
@@ -156,7 +166,7 @@ def grouped_bars(tidy: pd.DataFrame, stats: pd.DataFrame | None, metric: str, ti
             if mk and op != "fixed":
                 top = max(r["ci_hi"], 0) if r["mean"] >= 0 else r["ci_hi"]
                 ax.annotate(mk, (x, top), textcoords="offset points", xytext=(0, 3),
-                            ha="center", fontsize=7)
+                            ha="center", va="bottom", fontsize=7)
     for j, comp in enumerate(comps):
         d = summ[(summ.operator == "optimal") & (summ.composition == comp)]
         if len(d):
@@ -170,8 +180,9 @@ def grouped_bars(tidy: pd.DataFrame, stats: pd.DataFrame | None, metric: str, ti
     ax.set_xticklabels([c.upper() for c in comps])
     ax.set_ylabel(ylabel)
     ax.set_title(title, fontsize=10)
-    ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.08), ncol=3,
-              frameon=False)
+    handles, labels = _legend_entries(ax, stats, "fixed")
+    ax.legend(handles, labels, fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.08),
+              ncol=3, frameon=False)
     ax.grid(alpha=0.3, axis="y")
     fig.tight_layout()
     return fig, summ
@@ -424,14 +435,16 @@ def source_bars(tidy: pd.DataFrame, stats: pd.DataFrame | None, title: str):
         mk = marks.get((str(r["setting"]), "and", op))
         if mk and op != "fixed":
             ax.annotate(mk, (x, max(r["ci_hi"], 0)), textcoords="offset points",
-                        xytext=(0, 3), ha="center", fontsize=8)
+                        xytext=(0, 3), ha="center", va="bottom", fontsize=8)
     opt = summ[summ.operator == "optimal"]
     if len(opt):
         top = opt["mean"].iloc[0]
         ax.axhline(top, color="black", ls="--", lw=1, label="optimal")
         # Head room above the optimum for the legend, clear of bars and error bars.
         ax.set_ylim(top=max(top, float(summ["ci_hi"].max())) * 1.25)
-        ax.legend(fontsize=8, loc="upper right")
+    handles, labels = _legend_entries(ax, stats, SOURCE_LABEL["fixed"])
+    if handles:
+        ax.legend(handles, labels, fontsize=8, loc="upper right")
     ax.set_xticks(range(len(ops)))
     ax.set_xticklabels([f"{SOURCE_LABEL[o]}\n{int(round(steps.get(o, 0))):,} steps"
                         for o in ops], fontsize=8)
