@@ -770,6 +770,12 @@ def test_neatcomp_claims_reads_the_smoke_results(smoke_repo):
     assert sum(line.startswith("*    ") for line in lines) == 1
 
 
+def _flat_metrics(repo: Path) -> dict:
+    """The workspace's headline metrics as `dvc exp show` names them (nested keys dotted)."""
+    metrics = json.loads((repo / "results" / "headline.json").read_text())
+    return pd.json_normalize(metrics).iloc[0].to_dict()
+
+
 @pytest.mark.slow
 def test_exp_run_of_one_neat_param_reruns_only_what_it_reaches(smoke_repo):
     """`dvc exp run -S` of one experiment's own NEAT size reruns that experiment's runs and what
@@ -777,6 +783,7 @@ def test_exp_run_of_one_neat_param_reruns_only_what_it_reaches(smoke_repo):
     param-tracking test's), and `dvc exp show` and `dvc plots diff` say what moved."""
     _sh(["git", "add", "-A"], smoke_repo)
     _sh(["git", "commit", "-qm", "smoke results"], smoke_repo)
+    before = _flat_metrics(smoke_repo)
     key = "experiments.and_ceiling.neat.population"  # smoke: 10 (a new population, new results)
     out = _sh(_dvc("exp", "run", "-S", "profile=smoke", "-S", f"{key}=20"), smoke_repo).stdout
     assert _kinds(out) == {"operator_and_ceiling", "test_and_ceiling", "stats", "figure_F4",
@@ -787,11 +794,16 @@ def test_exp_run_of_one_neat_param_reruns_only_what_it_reaches(smoke_repo):
     assert params["experiments"]["and_ceiling"]["neat"]["population"] == 20
     assert params["profile_name"] == "smoke"
     # what moved reads in a 160-column terminal once the data dependencies' hashes are
-    # dropped (--only-changed lists every one that changed): the param and the headline
+    # dropped (--only-changed lists every one that changed): the param and each headline
+    # metric that moved (which ones is the run's: cpu_h, rounded, moves only with the timing)
+    after = _flat_metrics(smoke_repo)
+    moved = [name for name, value in after.items() if before.get(name) != value]
     table = _sh(_dvc("exp", "show", "--only-changed", "--drop", "^(results|figures|paper)",
                      "--no-pager"), smoke_repo, COLUMNS="160").stdout
     assert "\u2026" not in table and max(map(len, table.splitlines())) <= 160, table
-    assert key in table and "cpu_h" in table
+    header = table.splitlines()[1].split()
+    assert key in header and all(name in header for name in moved), (moved, table)
+    assert not set(header) & (set(after) - set(moved)), table
     # every figure (and the data plots) of the workspace and of HEAD side by side
     out = smoke_repo.parent / "plots"
     _sh(_dvc("plots", "diff", "HEAD", "--out", str(out)), smoke_repo)
