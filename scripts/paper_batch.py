@@ -20,17 +20,18 @@ nothing that does (a figure whose runs all finished, say) then run to the end, a
 finished is stored all the same. (``neatcomp repro`` starts the stages with the longest chain
 behind them first, so such a stage would otherwise wait behind every NEAT run of the batch.)
 
-A stage's estimate: the mean of what its kind took in this workspace so far (the timing
-records of earlier batches, restored with their results); for a kind not run yet, a NEAT run
-is priced from the measured whole runs of ``python -m benchmarks --only runs`` (as
-scripts/paper_cost.py does) and any other stage from the median of its kind in a measured
-default run (stages/stage_costs.json).
+A stage's estimate: the mean of what the runs of its setting took in this workspace so far
+(the timing records of earlier batches, restored with their results), else those of its kind;
+for a kind not run yet, a NEAT run is priced from the measured whole runs of ``python -m
+benchmarks --only runs`` (as scripts/paper_cost.py does) and any other stage from the median
+of its kind in a measured default run (stages/stage_costs.json).
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import re
 import signal
 import subprocess
 import sys
@@ -71,13 +72,23 @@ def closures(ws: Path) -> dict[str, set[str]]:
                 for fid, need in store.figure_stages(repo.index.graph).items()}
 
 
-def measured_kinds(ws: Path) -> dict[str, list[float]]:
-    """The seconds each stage kind took in this workspace's runs so far (its timing records,
-    those of earlier batches restored with them): a batch prices a stage by what its kind
-    cost here before the benchmarks' estimate, which the first batch found ~1.5x short."""
+def variant(stage: str) -> str:
+    """A stage's name without its run index (``operator_large@0.5-or-9`` ->
+    ``operator_large@0.5-or``): the runs of one setting, which do the same work at the same
+    sizes. Its kind mixes settings that cost differently (a 13x13 OR run took ~1.5x a NOT
+    run; exact sampling ~3x independent)."""
+    return re.sub(r"-\d+$", "", stage.rsplit(":", 1)[-1])
+
+
+def measured(ws: Path) -> dict[str, list[float]]:
+    """The seconds each stage variant and each stage kind took in this workspace's runs so
+    far (its timing records, those of earlier batches restored with them): a batch prices a
+    stage by what its variant, else its kind, cost here before the benchmarks' estimate,
+    which the first batch found ~1.5x short."""
     out: dict[str, list[float]] = {}
     for stage, seconds in recorded_seconds(ws).items():
-        out.setdefault(store.kind(stage), []).append(seconds)
+        for key in dict.fromkeys([variant(stage), store.kind(stage)]):
+            out.setdefault(key, []).append(seconds)
     return out
 
 
@@ -94,7 +105,7 @@ def choose(ws: Path, profile: str, seconds: float,
                              key=lambda f: int(f[1:])) + ["paper"]
     neat = neat_run_seconds(compose([f"profile={profile}"], ROOT / "conf"))
     prior = _prior()
-    ran = measured_kinds(ws)
+    ran = measured(ws)
     chosen: list[str] = []
     cost: dict[str, float] = {}
     needs: dict[str, list[str]] = {}  # within the batch: a chosen stage's needs are chosen
@@ -103,7 +114,7 @@ def choose(ws: Path, profile: str, seconds: float,
         for stage in todo:
             if stage in groups[fid] and stage not in cost:
                 name = stage_name(stage)
-                same = ran.get(store.kind(name))
+                same = ran.get(variant(name)) or ran.get(store.kind(name))
                 cost[stage] = mean(same) if same else price(name, prior, neat)
                 needs[stage] = [d for d in left.after.get(stage, []) if d in cost]
                 trial = [*chosen, stage]

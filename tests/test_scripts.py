@@ -65,7 +65,7 @@ def planner(monkeypatch):
     monkeypatch.setattr(paper_batch, "compose", lambda overrides, root: {})
     monkeypatch.setattr(paper_batch, "neat_run_seconds", lambda params: {"and": 100.0})
     monkeypatch.setattr(paper_batch, "_prior", lambda: {"figure_F4": 2.0})
-    monkeypatch.setattr(paper_batch, "measured_kinds",
+    monkeypatch.setattr(paper_batch, "measured",
                         lambda ws: {"operator_not": [250.0, 350.0]})
     return lambda seconds, workers=1: paper_batch.choose(None, "paper", seconds, workers)
 
@@ -95,6 +95,34 @@ def test_a_batch_fits_its_schedule_on_the_workers_not_the_sum_of_its_stages(plan
     # 350 s holds and@0 and one NOT run beside it, not the second (it would end at 400)
     stages, _, wall = planner(350.0, workers=2)
     assert stages[-1] == P + "operator_not@0" and wall == pytest.approx(302.0)
+
+
+def test_measured_seconds_are_grouped_by_the_runs_of_a_setting_and_by_kind(tmp_path):
+    from stages.paths import timings_dir
+
+    folder = tmp_path / timings_dir()
+    folder.mkdir(parents=True)
+    for stage, s in [("operator_x@0.5-or-9", 1300.0), ("operator_x@0.5-not-1", 800.0),
+                     ("operator_x@0.5-not-2", 900.0), ("figure_F4", 2.0)]:
+        (folder / f"{stage}.json").write_text(json.dumps({"stage": stage, "seconds": s}))
+    assert paper_batch.measured(tmp_path) == {
+        "operator_x@0.5-or": [1300.0], "operator_x@0.5-not": [800.0, 900.0],
+        "operator_x": [800.0, 900.0, 1300.0], "figure_F4": [2.0]}
+    assert paper_batch.variant(P + "operator_x@0.5-or-18") == "operator_x@0.5-or"
+    assert paper_batch.variant("figure_F4") == "figure_F4"
+
+
+def test_a_stage_is_priced_by_the_runs_of_its_setting_before_those_of_its_kind(
+        planner, monkeypatch):
+    todo = [P + "operator_x@0.5-or-8", P + "operator_x@0.5-and-0"]
+    monkeypatch.setattr(paper_batch, "plan", lambda ws: Plan(todo))
+    groups = {fid: set() for fid in paper_batch.ORDER} | {"F6": set(todo), "paper": set()}
+    monkeypatch.setattr(paper_batch, "closures", lambda ws: groups)
+    monkeypatch.setattr(paper_batch, "measured", lambda ws: {
+        "operator_x@0.5-or": [1300.0], "operator_x": [1300.0, 800.0, 900.0]})
+    # the OR run at its setting's 1300 s, the AND run (no run of its setting yet) at its
+    # kind's mean, 1000 s
+    assert planner(10_000.0)[1] == pytest.approx(2300.0)
 
 
 def test_a_stopped_batch_finishes_only_what_needs_no_neat_run_or_training(monkeypatch):
