@@ -23,8 +23,9 @@ behind them first, so such a stage would otherwise wait behind every NEAT run of
 A stage's estimate: the mean of what the runs of its setting took in this workspace so far
 (the timing records of earlier batches, restored with their results), else those of its kind;
 for a kind not run yet, a NEAT run is priced from the measured whole runs of ``python -m
-benchmarks --only runs`` (as scripts/paper_cost.py does) and any other stage from the median
-of its kind in a measured default run (stages/stage_costs.json).
+benchmarks --only runs`` (as scripts/paper_cost.py does), scaled by what the runs of its
+setting in other experiments took against their benchmark price, and any other stage from
+the median of its kind in a measured default run (stages/stage_costs.json).
 """
 
 from __future__ import annotations
@@ -92,6 +93,27 @@ def measured(ws: Path) -> dict[str, list[float]]:
     return out
 
 
+def calibrated(stage: str, ran: dict[str, list[float]], prior: dict[str, float],
+               neat: dict[str, float], envs: dict[str, str]) -> float:
+    """The benchmarks' price of a NEAT run whose setting has not run in its experiment, times
+    the mean ratio of measured to benchmark seconds of the runs of that setting in the other
+    experiments of its environment (``envs``: an operator kind's environment) that have
+    (``operator_budget_large@exact-and-0`` from the exact runs of the small and medium
+    budgets: the benchmarks price a run by its sizes alone, an exact run at an independent
+    one's cost, ~4.5x and ~1.4x short there); the price itself where no such run is known,
+    or the stage is no NEAT run of an environment's experiment."""
+    base = price(stage, prior, neat)
+    name = variant(stage)
+    env = envs.get(store.kind(name))
+    if "@" not in name or env is None:
+        return base
+    setting = name.split("@", 1)[1]
+    ratios = [mean(seconds) / p for key, seconds in ran.items()
+              if "@" in key and key.split("@", 1)[1] == setting
+              and envs.get(store.kind(key)) == env and (p := price(key, prior, neat)) > 0]
+    return base * mean(ratios) if ratios else base
+
+
 def choose(ws: Path, profile: str, seconds: float,
            workers: int) -> tuple[list[str], float, float]:
     """The stages of the next batch, in dependency order, whose schedule on ``workers`` is
@@ -103,7 +125,9 @@ def choose(ws: Path, profile: str, seconds: float,
     groups = closures(ws)
     figures = ORDER + sorted((f for f in groups if f not in ORDER and f != "paper"),
                              key=lambda f: int(f[1:])) + ["paper"]
-    neat = neat_run_seconds(compose([f"profile={profile}"], ROOT / "conf"))
+    params = compose([f"profile={profile}"], ROOT / "conf")
+    neat = neat_run_seconds(params)
+    envs = {f"operator_{name}": exp["env"] for name, exp in params["experiments"].items()}
     prior = _prior()
     ran = measured(ws)
     chosen: list[str] = []
@@ -115,7 +139,7 @@ def choose(ws: Path, profile: str, seconds: float,
             if stage in groups[fid] and stage not in cost:
                 name = stage_name(stage)
                 same = ran.get(variant(name)) or ran.get(store.kind(name))
-                cost[stage] = mean(same) if same else price(name, prior, neat)
+                cost[stage] = mean(same) if same else calibrated(name, ran, prior, neat, envs)
                 needs[stage] = [d for d in left.after.get(stage, []) if d in cost]
                 trial = [*chosen, stage]
                 after = simulate(trial, needs, cost, workers)

@@ -62,7 +62,7 @@ def planner(monkeypatch):
         groups.setdefault(fid, set())
     monkeypatch.setattr(paper_batch, "plan", lambda ws: Plan(todo))
     monkeypatch.setattr(paper_batch, "closures", lambda ws: groups)
-    monkeypatch.setattr(paper_batch, "compose", lambda overrides, root: {})
+    monkeypatch.setattr(paper_batch, "compose", lambda overrides, root: {"experiments": {}})
     monkeypatch.setattr(paper_batch, "neat_run_seconds", lambda params: {"and": 100.0})
     monkeypatch.setattr(paper_batch, "_prior", lambda: {"figure_F4": 2.0})
     monkeypatch.setattr(paper_batch, "measured",
@@ -123,6 +123,33 @@ def test_a_stage_is_priced_by_the_runs_of_its_setting_before_those_of_its_kind(
     # the OR run at its setting's 1300 s, the AND run (no run of its setting yet) at its
     # kind's mean, 1000 s
     assert planner(10_000.0)[1] == pytest.approx(2300.0)
+
+
+def test_a_setting_new_to_its_experiment_is_priced_by_its_runs_in_other_experiments(
+        planner, monkeypatch):
+    todo = [P + "operator_big@exact-and-0", P + "operator_big@indep-and-0",
+            P + "operator_big@other-and-0"]
+    monkeypatch.setattr(paper_batch, "plan", lambda ws: Plan(todo))
+    groups = {fid: set() for fid in paper_batch.ORDER} | {"F15": set(todo), "paper": set()}
+    monkeypatch.setattr(paper_batch, "closures", lambda ws: groups)
+    experiments = {"big": {"env": "fr9"}, "small": {"env": "fr9"}, "medium": {"env": "fr9"},
+                   "far": {"env": "fr13"}}
+    monkeypatch.setattr(paper_batch, "compose",
+                        lambda overrides, root: {"experiments": experiments})
+    neat = {"big": 300.0, "small": 10.0, "medium": 50.0, "far": 10.0}
+    monkeypatch.setattr(paper_batch, "neat_run_seconds", lambda params: neat)
+    ran = {"operator_small@exact-and": [40.0, 50.0], "operator_medium@exact-and": [250.0],
+           "operator_small@indep-and": [15.0], "operator_small": [40.0, 50.0, 15.0],
+           "operator_medium": [250.0], "operator_far@other-and": [90.0]}
+    monkeypatch.setattr(paper_batch, "measured", lambda ws: ran)
+    envs = {f"operator_{e}": x["env"] for e, x in experiments.items()}
+    # exact: the benchmarks' 300 s times the mean of 45/10 and 250/50; indep: x 15/10; a
+    # setting run only in another environment (far's 9x): the benchmarks' price as it is
+    assert paper_batch.calibrated("operator_big@exact-and-0", ran, {}, neat, envs) == \
+        pytest.approx(300 * 4.75)
+    assert planner(10_000.0)[1] == pytest.approx(300 * 4.75 + 300 * 1.5 + 300)
+    # a stage that is no NEAT run of an experiment keeps its default-run price
+    assert paper_batch.calibrated("figure_F4", ran, {"figure_F4": 2.0}, neat, envs) == 2.0
 
 
 def test_a_stopped_batch_finishes_only_what_needs_no_neat_run_or_training(monkeypatch):
