@@ -24,8 +24,9 @@ A stage's estimate: the mean of what the runs of its setting took in this worksp
 (the timing records of earlier batches, restored with their results), else those of its kind;
 for a kind not run yet, a NEAT run is priced from the measured whole runs of ``python -m
 benchmarks --only runs`` (as scripts/paper_cost.py does), scaled by what the runs of its
-setting in other experiments took against their benchmark price, and any other stage from
-the median of its kind in a measured default run (stages/stage_costs.json).
+setting in the other experiments of its environment took against their benchmark price, and
+any other stage from the median of its kind in a measured default run
+(stages/stage_costs.json).
 """
 
 from __future__ import annotations
