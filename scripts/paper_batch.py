@@ -20,13 +20,13 @@ nothing that does (a figure whose runs all finished, say) then run to the end, a
 finished is stored all the same. (``neatcomp repro`` starts the stages with the longest chain
 behind them first, so such a stage would otherwise wait behind every NEAT run of the batch.)
 
-A stage's estimate: the mean of what the runs of its setting took in this workspace so far
-(the timing records of earlier batches, restored with their results), else those of its kind;
-for a kind not run yet, a NEAT run is priced from the measured whole runs of ``python -m
-benchmarks --only runs`` (as scripts/paper_cost.py does), scaled by what the runs of its
-setting in the other experiments of its environment took against their benchmark price, and
-any other stage from the median of its kind in a measured default run
-(stages/stage_costs.json).
+A stage's estimate (``estimate``): the mean of what the runs of its setting took in this
+workspace so far (the timing records of earlier batches, restored with their results); else,
+for a NEAT run, the benchmark price (the measured whole runs of ``python -m benchmarks
+--only runs``, as scripts/paper_cost.py uses them) scaled by what the runs of its setting in
+the other experiments of its environment took against theirs; else the mean of its kind's
+runs here; else the benchmark price, or for any other stage the median of its kind in a
+measured default run (stages/stage_costs.json).
 """
 
 from __future__ import annotations
@@ -95,24 +95,39 @@ def measured(ws: Path) -> dict[str, list[float]]:
 
 
 def calibrated(stage: str, ran: dict[str, list[float]], prior: dict[str, float],
-               neat: dict[str, float], envs: dict[str, str]) -> float:
+               neat: dict[str, float], envs: dict[str, str]) -> float | None:
     """The benchmarks' price of a NEAT run whose setting has not run in its experiment, times
     the mean ratio of measured to benchmark seconds of the runs of that setting in the other
     experiments of its environment (``envs``: an operator kind's environment) that have
     (``operator_budget_large@exact-and-0`` from the exact runs of the small and medium
     budgets: the benchmarks price a run by its sizes alone, an exact run at an independent
-    one's cost, ~4.5x and ~1.4x short there); the price itself where no such run is known,
-    or the stage is no NEAT run of an environment's experiment."""
-    base = price(stage, prior, neat)
+    one's cost, ~4.5x and ~1.4x short there); None where no such run is known, or the stage
+    is no NEAT run of an environment's experiment."""
     name = variant(stage)
     env = envs.get(store.kind(name))
     if "@" not in name or env is None:
-        return base
+        return None
     setting = name.split("@", 1)[1]
     ratios = [mean(seconds) / p for key, seconds in ran.items()
               if "@" in key and key.split("@", 1)[1] == setting
               and envs.get(store.kind(key)) == env and (p := price(key, prior, neat)) > 0]
-    return base * mean(ratios) if ratios else base
+    return price(stage, prior, neat) * mean(ratios) if ratios else None
+
+
+def estimate(stage: str, ran: dict[str, list[float]], prior: dict[str, float],
+             neat: dict[str, float], envs: dict[str, str]) -> float:
+    """A stage's seconds: the mean of its setting's runs here; else the calibrated price of
+    its setting's runs in the other experiments of its environment; else the mean of its
+    kind's runs here (which mixes settings: F15's exact runs cost ~2.6x its others); else
+    the benchmarks' or the default run's price."""
+    same = ran.get(variant(stage))
+    if same:
+        return mean(same)
+    elsewhere = calibrated(stage, ran, prior, neat, envs)
+    if elsewhere is not None:
+        return elsewhere
+    of_kind = ran.get(store.kind(stage))
+    return mean(of_kind) if of_kind else price(stage, prior, neat)
 
 
 def choose(ws: Path, profile: str, seconds: float,
@@ -139,8 +154,7 @@ def choose(ws: Path, profile: str, seconds: float,
         for stage in todo:
             if stage in groups[fid] and stage not in cost:
                 name = stage_name(stage)
-                same = ran.get(variant(name)) or ran.get(store.kind(name))
-                cost[stage] = mean(same) if same else calibrated(name, ran, prior, neat, envs)
+                cost[stage] = estimate(name, ran, prior, neat, envs)
                 needs[stage] = [d for d in left.after.get(stage, []) if d in cost]
                 trial = [*chosen, stage]
                 after = simulate(trial, needs, cost, workers)

@@ -147,9 +147,14 @@ def test_a_setting_new_to_its_experiment_is_priced_by_its_runs_in_other_experime
     # setting run only in another environment (far's 9x): the benchmarks' price as it is
     assert paper_batch.calibrated("operator_big@exact-and-0", ran, {}, neat, envs) == \
         pytest.approx(300 * 4.75)
+    assert paper_batch.calibrated("operator_big@other-and-0", ran, {}, neat, envs) is None
     assert planner(10_000.0)[1] == pytest.approx(300 * 4.75 + 300 * 1.5 + 300)
-    # a stage that is no NEAT run of an experiment keeps its default-run price
-    assert paper_batch.calibrated("figure_F4", ran, {"figure_F4": 2.0}, neat, envs) == 2.0
+    # once a run of its kind is measured (an exact one, 1400 s), an indep run is still priced
+    # from its own setting elsewhere, the setting run nowhere at its kind's mean
+    ran["operator_big"] = [1400.0]
+    assert planner(10_000.0)[1] == pytest.approx(300 * 4.75 + 300 * 1.5 + 1400)
+    # a stage that is no NEAT run of an experiment is not calibrated
+    assert paper_batch.calibrated("figure_F4", ran, {"figure_F4": 2.0}, neat, envs) is None
 
 
 def test_a_stopped_batch_finishes_only_what_needs_no_neat_run_or_training(monkeypatch):
