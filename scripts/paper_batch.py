@@ -104,13 +104,12 @@ def calibrated(stage: str, ran: dict[str, list[float]], prior: dict[str, float],
     one's cost, ~4.5x and ~1.4x short there); None where no such run is known, or the stage
     is no NEAT run of an environment's experiment."""
     name = variant(stage)
-    env = envs.get(store.kind(name))
-    if "@" not in name or env is None:
+    setting, env = name.partition("@")[2], envs.get(store.kind(name))
+    if not setting or env is None:
         return None
-    setting = name.split("@", 1)[1]
-    ratios = [mean(seconds) / p for key, seconds in ran.items()
-              if "@" in key and key.split("@", 1)[1] == setting
-              and envs.get(store.kind(key)) == env and (p := price(key, prior, neat)) > 0]
+    ratios = [mean(seconds) / p for key, seconds in ran.items()  # kinds have no setting
+              if key.partition("@")[2] == setting and envs.get(store.kind(key)) == env
+              and (p := price(key, prior, neat)) > 0]
     return price(stage, prior, neat) * mean(ratios) if ratios else None
 
 
