@@ -341,7 +341,7 @@ def batches_sentence(m: Macros, batches: list[dict], profile: str) -> str:
             f"{' or '.join(map(str, workers))} workers, from {batches[0]['started'][:10]} to "
             f"{batches[-1]['started'][:10]}: {seconds(wall)} of wall-clock time in all, the "
             "cheap stages run by hand between batches not included "
-            rf"(\texttt{{store/{tex_escape(profile)}/batches.json}}).\n\n")
+            rf"(\texttt{{store/{tex_escape(profile)}/batches.json}})." "\n\n")
 
 
 def cost(m: Macros, timings: list[dict], batches: list[dict] = (),
