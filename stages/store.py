@@ -457,10 +457,11 @@ def restore(root: Path, profile: str, store: Path | None = None, out=sys.stdout)
 
 def _ignore_outputs(root: Path) -> None:
     """The .gitignore entries DVC writes for outputs when it runs a stage (a checkout does
-    not), so git sees the restored workspace as a run one."""
+    not), so git sees the restored workspace as a run one; quiet, without DVC's hint to
+    `git add` each of them."""
     from dvc.repo import Repo
 
-    with Repo(str(root)) as repo, repo.scm_context:
+    with Repo(str(root)) as repo, repo.scm_context(quiet=True):
         for stage in repo.index.stages:
             stage.ignore_outs()
 

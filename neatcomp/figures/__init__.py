@@ -109,8 +109,9 @@ def along_axis(tidy: pd.DataFrame, stats: pd.DataFrame | None, metric: str, x_va
 
 
 def budget_curve(stats: pd.DataFrame, title: str):
-    """F15: learned minus fixed (bootstrap 95% CI, each operator's runs resampled on their own) against the NEAT budget,
-    generations x population on a log axis, one line per sampling mode; zero dashed.
+    """F15: learned minus fixed (bootstrap 95% CI, each operator's runs resampled on their
+    own) against the NEAT budget, generations x population on a log axis, one line per
+    sampling mode; zero dashed.
     ``stats`` has the statistics table's ``diff``, ``diff_ci_lo``, ``diff_ci_hi`` with
     ``sampling``, ``generations``, ``population`` and ``runs``."""
     data = stats.assign(evaluations=stats["generations"] * stats["population"])
