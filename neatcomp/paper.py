@@ -214,7 +214,7 @@ def claims_table(params: dict, claims: list[dict]) -> str:
                  r"``matches'' claim when the bootstrap 95\% CI of the difference contains 0; "
                  "the symbolic claim when $R^2 \\ge 0.95$, the expression uses min and a plane "
                  "fits worse ($R^2 < 0.95$).",
-                 "tab:claims", long=True, size=r"\footnotesize", colsep="3pt")
+                 "tab:claims", long=True, size=r"\footnotesize", colsep="2.5pt")
 
 
 def _claim_key(c: dict) -> tuple:
