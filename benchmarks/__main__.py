@@ -11,7 +11,10 @@
    and 3000 with the genome sizes there, and the evaluation against a literal Algorithm 2
    timed on genomes of the same run (``--only runs``; ``--generations`` shortens them);
 5. two jobs at once against one at a time, NEAT runs and one-core work: what running stages
-   in parallel can gain on this machine (``--only pair``; benchmarks/pair.py).
+   in parallel can gain on this machine (``--only pair``; benchmarks/pair.py);
+6. ``dvc exp run`` against ``dvc repro`` on generated projects of N trivial stages, with the
+   recordings ``dvc exp save`` and ``dvc exp run`` once all is done, and a profile of where
+   ``dvc exp run``'s time goes (``--only exp``; benchmarks/exp_run.py; ``--exp-sizes``).
 
 Prints a table and writes ``benchmarks/results.json`` (or ``--out``).
 """
@@ -28,6 +31,7 @@ from pathlib import Path
 import numpy as np
 from neat.reporting import BaseReporter
 
+from benchmarks.exp_run import HEADER, SIZES, bench_exp_run, print_exp_run
 from benchmarks.pair import bench_pair, print_pair
 
 
@@ -605,11 +609,21 @@ def main(argv=None):
     parser.add_argument("--out", default=str(Path(__file__).parent / "results.json"))
     parser.add_argument("--generations", type=int, default=100)
     parser.add_argument("--quick", action="store_true", help="10^4 values only, 20 generations")
-    parser.add_argument("--only", choices=["dqn", "boxman", "runs", "pair"], default=None,
+    parser.add_argument("--only", choices=["dqn", "boxman", "runs", "pair", "exp"], default=None,
                         help="run one benchmark group and update its entry in --out")
     parser.add_argument("--run-generations", type=int, default=None,
                         help="whole runs: this many generations instead of the paper's")
+    parser.add_argument("--exp-sizes", type=int, nargs="+", default=list(SIZES),
+                        help="exp: the stage counts of the generated projects")
     args = parser.parse_args(argv)
+    if args.only == "exp":
+        out = Path(args.out)
+        results = json.loads(out.read_text()) if out.exists() else {}
+        print(HEADER, flush=True)
+        results.update({"exp_run": bench_exp_run(args.exp_sizes), "machine_exp": _machine()})
+        out.write_text(json.dumps(results, indent=2))
+        print_exp_run(results["exp_run"])
+        return None
     if args.only == "runs":
         out = Path(args.out)
         results = json.loads(out.read_text()) if out.exists() else {}
@@ -655,6 +669,7 @@ def main(argv=None):
     results["evaluation_paths"] = bench_evaluation_paths()
     results["whole_runs"] = bench_whole_runs(20 if args.quick else args.run_generations)
     results["pair"] = bench_pair()
+    results["exp_run"] = bench_exp_run(args.exp_sizes)
     Path(args.out).write_text(json.dumps(results, indent=2))
     print(f"machine: {results['machine']}")
     print("\ncompiled genome vs activate")
@@ -678,6 +693,7 @@ def main(argv=None):
     _print_dqn(None, results)
     _print_runs(results)
     print_pair(results["pair"])
+    print_exp_run(results["exp_run"])
     print(f"\nwrote {args.out}")
 
 

@@ -176,7 +176,21 @@ def build_parser() -> argparse.ArgumentParser:
                          "only this DVC remote (run-cache pushed and pulled)")
     rp.add_argument("--profile", default=None,
                     help="compose this profile into params.yaml first (conf/profile/NAME.yaml)"
-                         " and record the run as `dvc exp run -S profile=NAME` would")
+                         " as `dvc exp run -S profile=NAME` does, and record the run as an "
+                         "experiment (`dvc exp save`)")
+    ex = sub.add_parser("exp", help="`dvc exp run -S KEY=VALUE` at the speed of `neatcomp "
+                                    "repro`: compose the params, run the stale stages in "
+                                    "parallel, record an experiment (`dvc exp save`)")
+    ex.add_argument("action", choices=["run"])
+    ex.add_argument("-S", "--set-param", action="append", default=[], metavar="KEY=VALUE",
+                    dest="overrides",
+                    help="a Hydra override of params.yaml, as for `dvc exp run -S` (e.g. "
+                         "profile=smoke, neat.population=50); repeatable")
+    ex.add_argument("-n", "--name", default=None,
+                    help="the experiment's name (default: one DVC draws)")
+    ex.add_argument("--workers", type=_positive_int, default=None,
+                    help="local cluster: worker processes, one stage each (default: the "
+                         "machine's cores)")
     st = sub.add_parser("store", help="a profile's results stored with the repository "
                                       "(store/): save, restore, check, re-record")
     st.add_argument("action", choices=["save", "claims", "restore", "check", "rerecord"],
@@ -255,23 +269,47 @@ def cmd_store(args) -> int:
         return 1
     from stages.parallel import repro
 
-    return repro(root, [], profile=args.profile)
+    return repro(root, [], record=True, label=f"profile={args.profile}")
+
+
+def _validate(root: Path, overrides: list[str]) -> None:
+    """Refuse, before anything is written, overrides that are not KEY=VALUE or that compose
+    params the project's schema refuses."""
+    from neatcomp.config import ParamsError
+    from stages.compose import compose, params_text
+
+    for o in overrides:
+        if "=" not in o.lstrip("~") or ":" in o.partition("=")[0]:
+            raise CLIError(f"-S {o!r}: expected KEY=VALUE (a Hydra override of params.yaml, "
+                           "e.g. profile=smoke)")
+    try:
+        params_text(compose(overrides, root / "conf"))
+    except ParamsError as err:
+        raise CLIError(f"params: {err}") from err
 
 
 def cmd_repro(args) -> int:
     root = _workspace("repro")
     _idle(root, "repro")
     if args.profile is not None:
-        import subprocess
+        from stages.experiment import write_params
 
-        composed = subprocess.run([sys.executable, "-m", "stages.compose",
-                                   f"profile={args.profile}"], cwd=root)
-        if composed.returncode != 0:
-            return 2
+        _validate(root, [f"profile={args.profile}"])
+        write_params(root, [f"profile={args.profile}"])
     from stages.parallel import repro
 
     return repro(root, args.targets, workers=args.workers, scheduler=args.scheduler,
-                 remote=args.remote, profile=args.profile)
+                 remote=args.remote, record=args.profile is not None,
+                 label=f"profile={args.profile}" if args.profile else "")
+
+
+def cmd_exp(args) -> int:
+    root = _workspace("exp run")
+    _idle(root, "exp run")
+    _validate(root, args.overrides)
+    from stages.experiment import exp_run
+
+    return exp_run(root, args.overrides, name=args.name, workers=args.workers)
 
 
 def _claims_table(folder: str):
@@ -438,6 +476,8 @@ def main(argv=None) -> int:
     try:
         if args.command == "repro":
             return cmd_repro(args)
+        if args.command == "exp":
+            return cmd_exp(args)
         if args.command == "claims":
             return cmd_claims(args)
         if args.command == "store":

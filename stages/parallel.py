@@ -9,7 +9,9 @@ only so: without the lock wait they fail to acquire the lock, without ``--single
 stages sharing an up-to-date dependency find it busy). Every worker holds one ``stage``
 resource, and the scheduler's worker saturation is 1.0, so a worker runs one stage at a time
 and no stage queues behind another while a worker is idle. A final ``dvc repro`` must run
-nothing; it records nothing new and proves the workspace is complete.
+nothing (when the plan was not empty); it records nothing new and proves the workspace is
+complete. With a profile (or from ``neatcomp exp run``) the finished workspace is saved as a
+DVC experiment (stages.experiment).
 
 With ``--remote NAME`` the workers have clones of their own (one worker, one stage slot, per
 clone; the clone is the worker's ``NEATCOMP_WORKSPACE``, else its working directory) and share
@@ -55,6 +57,8 @@ class Plan:
     """The longest chain of estimated stage seconds from a stage to the end of the plan, the
     stage's own included: stages with more behind them start first."""
     targets: list[str] = field(default_factory=list)  # as dvc repro addresses them
+    #: a stage for ``dvc exp save`` to name (the root dvc.yaml's last plain stage)
+    record_target: str | None = None
 
     @property
     def levels(self) -> list[int]:
@@ -88,6 +92,10 @@ def plan(root: Path, targets: list[str] | None = None) -> Plan:
     from dvc.repo import Repo
 
     with Repo(str(root)) as repo:
+        if not targets:  # status first: with nothing stale, no graph is needed (DVC's
+            changed = repo.status()  # locked calls drop the index they built)
+            if not changed:
+                return Plan([], record_target=_record_target(root))
         graph = repo.index.graph  # an edge a -> b: stage a depends on stage b
         addr = {stage: address(stage, root) for stage in graph}
         by_addr = {a: s for s, a in addr.items()}
@@ -102,8 +110,9 @@ def plan(root: Path, targets: list[str] | None = None) -> Plan:
             for t in targets:
                 wanted |= {by_addr[t]} | nx.descendants(graph, by_addr[t])
         by_status = {s.addressing: s for s in graph}  # how repo.status names them
-        stale = {by_status[n] for n in repo.status(
-            targets=[s.addressing for s in wanted] if targets else None) if n in by_status}
+        if targets:
+            changed = repo.status(targets=[s.addressing for s in wanted])
+        stale = {by_status[n] for n in changed if n in by_status}
         run = set(stale)
         for stage in stale:
             run |= nx.ancestors(graph, stage)
@@ -116,7 +125,20 @@ def plan(root: Path, targets: list[str] | None = None) -> Plan:
                     {addr[s]: _travels(s) and all(map(_travels, nx.descendants(graph, s)))
                      for s in order},
                     _ranks(names, after, root),
-                    [addr[by_addr[t]] for t in targets or []])
+                    [addr[by_addr[t]] for t in targets or []],
+                    _record_target(root))
+
+
+def _record_target(root: Path) -> str | None:
+    """The last stage of the root dvc.yaml that is not a ``foreach``/``matrix`` one, read
+    without DVC (None if it has none)."""
+    import yaml
+
+    path = Path(root) / "dvc.yaml"
+    stages = (yaml.safe_load(path.read_text()) or {}).get("stages") or {} \
+        if path.exists() else {}
+    plain = [n for n, d in stages.items() if not {"foreach", "matrix"} & set(d or {})]
+    return plain[-1] if plain else None
 
 
 #: each stage kind's median seconds in a measured default run (scripts/stage_costs.py)
@@ -424,12 +446,6 @@ def _final_check(root: Path, targets: list[str], remote: str | None) -> str | No
                          ["stages.parallel", "--remote", remote, *targets])
 
 
-def record_experiment(root: Path, profile: str) -> str | None:
-    """``dvc exp run -S profile=PROFILE`` after the parallel run, which records the
-    experiment as DVC's own command would."""
-    return _runs_nothing(root, ["dvc", "exp", "run", "-S", f"profile={profile}"])
-
-
 def local_cluster(workers: int):
     """A local Dask cluster of ``workers`` single-threaded worker processes, one stage each."""
     import dask
@@ -468,10 +484,13 @@ def main_worker(root: Path, client) -> subprocess.Popen:
 
 def repro(root: Path, targets: list[str], workers: int | None = None,
           scheduler: str | None = None, out=sys.stdout, remote: str | None = None,
-          profile: str | None = None) -> int:
+          record: bool = False, name: str | None = None, label: str = "") -> int:
     """Run the workspace's stale stages in parallel; the exit status (0: all done and a
     final ``dvc repro`` ran nothing; 1: a stage failed or the check ran something). With
-    ``profile``, the run is then recorded as ``dvc exp run -S profile=PROFILE``."""
+    ``record``, the finished workspace is then saved as an experiment (``dvc exp save``,
+    named ``name`` or by DVC; ``label`` says in the message what it was run with)."""
+    from stages.experiment import save
+
     if remote is not None and scheduler is None:
         raise ValueError("--remote: needs --scheduler ADDRESS, whose workers run in clones "
                          "of their own")
@@ -509,19 +528,22 @@ def repro(root: Path, targets: list[str], workers: int | None = None,
             print(f"\n--- {stage_name(stage)} failed; its output ends:\n{output}", file=out)
         if summary.failed or summary.skipped:
             return 1
-    leftover = _final_check(root, the_plan.targets, remote)
+    # With nothing to run the plan's own status was the check; after a run, DVC must find
+    # nothing left to do.
+    leftover = _final_check(root, the_plan.targets, remote) if the_plan.stages or remote \
+        else None
     if leftover is not None:
         print(f"neatcomp repro: the final `dvc repro` did not find everything done:\n"
               f"{leftover}", file=out)
         return 1
-    if profile is not None:
-        leftover = record_experiment(root, profile)
-        if leftover is not None:
-            print(f"neatcomp repro: `dvc exp run -S profile={profile}` after the run did not "
-                  f"find everything done:\n{leftover}", file=out)
+    if record:
+        saved, text = save(root, name, the_plan.record_target)
+        if saved is None:
+            print(f"neatcomp repro: `dvc exp save` failed:\n{text}", file=out)
             return 1
-        print(f"neatcomp repro: recorded as `dvc exp run -S profile={profile}` (see `dvc exp "
-              "show`)", file=out)
+        print(f"neatcomp repro: recorded as experiment {saved}"
+              + (f" ({label})" if label else "") + " by `dvc exp save` (see `dvc exp show`)",
+              file=out)
     return 0
 
 

@@ -263,6 +263,7 @@ def test_evaluate_gives_the_testing_phase_numbers_of_the_same_seed(vi9, tmp_path
 
 
 @pytest.mark.parametrize("argv", [["repro", "--profile", "paper"], ["repro", "figure_F7"],
+                                  ["exp", "run", "-S", "profile=paper"],
                                   ["store", "restore", "paper"],
                                   ["store", "rerecord", "paper"]])
 def test_a_busy_workspace_is_refused_in_one_line_before_anything_changes(
@@ -284,3 +285,30 @@ def test_a_busy_workspace_is_refused_in_one_line_before_anything_changes(
     finally:
         holder.kill()
         holder.wait()
+
+
+@pytest.mark.parametrize("argv,needle", [
+    (["-S", "profile=nope"], "allowed: one of ['default', 'paper', 'smoke']"),
+    (["-S", "neat.population=-3"], "neat.population"),
+    (["-S", "neat.populaton=10"], "populaton"),
+    (["-S", "population"], "expected KEY=VALUE"),
+    (["-S", "params.yaml:neat.population=10"], "expected KEY=VALUE"),
+    (["-S", "neat.population=10", "--name", "a b"], "'a b' is not a valid experiment name"),
+])
+def test_exp_run_refuses_bad_overrides_in_one_line_before_params_change(
+        argv, needle, tmp_path, capsys, monkeypatch):
+    import shutil
+    from pathlib import Path
+
+    repo = Path(__file__).resolve().parents[1]
+    ws = tmp_path / "ws"
+    (ws / "stages").mkdir(parents=True)
+    shutil.copytree(repo / "conf", ws / "conf")
+    (ws / "dvc.yaml").write_text("stages: {}\n")
+    (ws / "stages" / "parallel.py").write_text("")
+    (ws / "params.yaml").write_text("untouched: true\n")
+    monkeypatch.chdir(ws)
+    code, _, err = run(capsys, "exp", "run", *argv)
+    assert code == 2
+    assert len(err.strip().splitlines()) == 1 and needle in err, err
+    assert (ws / "params.yaml").read_text() == "untouched: true\n"

@@ -17,6 +17,7 @@ import pytest
 import yaml
 
 from stages.pipeline import FIGURE_IDS, TABLES
+from tests.stages.exps import experiments
 
 REPO = Path(__file__).resolve().parents[2]
 READS = "reads"  # where each stage of the smoke run records the params keys it read
@@ -167,8 +168,8 @@ def test_neatcomp_repro_records_the_profile_and_plain_dvc_repro_gives_the_same_b
     out = (smoke_repo.parent / "repro.out").read_text()
     assert "0 failed, 0 not run" in out
     assert _stale(smoke_repo) == set()
-    # recorded as `dvc exp run -S profile=smoke` would, which found every stage done
-    assert "recorded as `dvc exp run -S profile=smoke`" in out
+    # recorded as an experiment of the profile by `dvc exp save`
+    assert re.search(r"recorded as experiment \S+ \(profile=smoke\) by `dvc exp save`", out)
     exps = _sh(_dvc("exp", "list", "--name-only"), smoke_repo).stdout.split()
     assert len(exps) == 1, exps
     (tmp_path / "serial").mkdir()
@@ -776,23 +777,44 @@ def _flat_metrics(repo: Path) -> dict:
     return pd.json_normalize(metrics).iloc[0].to_dict()
 
 
+def _ran_by_neatcomp(out: str) -> list[str]:
+    """The stages a `neatcomp repro` / `neatcomp exp run` output says it ran, by name."""
+    return re.findall(r"\] (\S+): ran in ", out)
+
+
+def _experiments(repo: Path) -> dict:
+    return experiments(_sh(_dvc("exp", "show", "--json"), repo).stdout)
+
+
 @pytest.mark.slow
 def test_exp_run_of_one_neat_param_reruns_only_what_it_reaches(smoke_repo):
-    """`dvc exp run -S` of one experiment's own NEAT size reruns that experiment's runs and what
-    reads them, nothing else (that every param reaches exactly the stages tracking it is the
-    param-tracking test's), and `dvc exp show` and `dvc plots diff` say what moved."""
+    """`neatcomp exp run -S` of one experiment's own NEAT size reruns that experiment's runs
+    and what reads them, nothing else (that every param reaches exactly the stages tracking it
+    is the param-tracking test's). It records the experiment `dvc exp run -S` records: a plain
+    `dvc exp run` of the same params afterwards runs nothing, and `dvc exp show` has the same
+    params and metrics for both; `dvc exp apply` of it leaves `dvc status` clean; `dvc exp
+    show` and `dvc plots diff` say what moved."""
     _sh(["git", "add", "-A"], smoke_repo)
     _sh(["git", "commit", "-qm", "smoke results"], smoke_repo)
     before = _flat_metrics(smoke_repo)
     key = "experiments.and_ceiling.neat.population"  # smoke: 10 (a new population, new results)
-    out = _sh(_dvc("exp", "run", "-S", "profile=smoke", "-S", f"{key}=20"), smoke_repo).stdout
-    assert _kinds(out) == {"operator_and_ceiling", "test_and_ceiling", "stats", "figure_F4",
-                           "claims", "headline", "paper"}, out
-    stats = [name for name in _ran(out) if name.startswith("stats@")]
+    sets = ["-S", "profile=smoke", "-S", f"{key}=20"]
+    out = _sh([sys.executable, "-m", "neatcomp.cli", "exp", "run", *sets, "--name", "fast",
+               "--workers", "2"], smoke_repo).stdout
+    ran = _ran_by_neatcomp(out)
+    assert {name.split("@")[0] for name in ran} == {
+        "operator_and_ceiling", "test_and_ceiling", "stats", "figure_F4", "claims",
+        "headline", "paper"}, out
+    stats = [name for name in ran if name.startswith("stats@")]
     assert stats == ["stats@and_ceiling"], stats
+    assert "recorded as experiment fast" in out, out
     params = yaml.safe_load((smoke_repo / "params.yaml").read_text())
     assert params["experiments"]["and_ceiling"]["neat"]["population"] == 20
     assert params["profile_name"] == "smoke"
+    plain = _sh(_dvc("exp", "run", *sets, "--name", "plain"), smoke_repo).stdout
+    assert _ran(plain) == [], plain
+    exps = _experiments(smoke_repo)
+    assert exps["fast"] == exps["plain"], (exps["fast"], exps["plain"])
     # what moved reads in a 160-column terminal once the data dependencies' hashes are
     # dropped (--only-changed lists every one that changed): the param and each headline
     # metric that moved (which ones is the run's: cpu_h, rounded, moves only with the timing)
@@ -805,14 +827,24 @@ def test_exp_run_of_one_neat_param_reruns_only_what_it_reaches(smoke_repo):
     assert key in header and all(name in header for name in moved), (moved, table)
     assert not set(header) & (set(after) - set(moved)), table
     # every figure (and the data plots) of the workspace and of HEAD side by side
-    out = smoke_repo.parent / "plots"
-    _sh(_dvc("plots", "diff", "HEAD", "--out", str(out)), smoke_repo)
-    html = (out / "index.html").read_text()
+    plots = smoke_repo.parent / "plots"
+    _sh(_dvc("plots", "diff", "HEAD", "--out", str(plots)), smoke_repo)
+    html = (plots / "index.html").read_text()
     for fid in FIGURE_IDS:
         assert re.search(rf"workspace[^\"']*figures[_/]{fid}\.png", html), fid
         assert re.search(rf"HEAD[^\"']*figures[_/]{fid}\.png", html), fid
     for fid in ("F1", "F2", "F4", "F6", "F7", "F9"):  # the data plots, by their titles
         assert f"{fid}: " in html, fid
+    # back to the committed smoke results, then the experiment applied: its params and
+    # results, every stage current
+    _sh(["git", "checkout", "-q", "--", "."], smoke_repo)
+    _sh(_dvc("checkout", "-q", "--force"), smoke_repo)
+    assert _flat_metrics(smoke_repo) == before
+    _sh(_dvc("exp", "apply", "fast"), smoke_repo)
+    params = yaml.safe_load((smoke_repo / "params.yaml").read_text())
+    assert params["experiments"]["and_ceiling"]["neat"]["population"] == 20
+    assert _flat_metrics(smoke_repo) == after
+    assert _stale(smoke_repo) == set()
 
 
 @pytest.mark.parametrize("change,needle", [

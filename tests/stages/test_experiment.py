@@ -1,0 +1,115 @@
+"""neatcomp exp run on a toy Hydra project: the experiment `dvc exp run -S` would record."""
+
+import io
+import json
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import yaml
+
+from stages.experiment import check_name, exp_run, write_params
+from tests.stages.exps import experiments
+
+
+def _sh(repo, *args, check=True):
+    proc = subprocess.run(list(args), cwd=repo, capture_output=True, text=True,
+                          env=dict(os.environ, DVC_NO_ANALYTICS="1"))
+    if check:
+        assert proc.returncode == 0, proc.stdout + proc.stderr
+    return proc
+
+
+def _dvc(repo, *args, check=True):
+    return _sh(repo, sys.executable, "-m", "dvc", *args, check=check)
+
+
+WRITE = ("python -c \"import json, yaml; p = yaml.safe_load(open('params.yaml')); "
+         "json.dump({{'{key}': p['{param}'] * 10}}, open('{out}', 'w'))\"")
+
+
+def _toy(tmp_path: Path) -> Path:
+    """A committed DVC project whose params.yaml Hydra composes from conf/ (x, y, and a
+    group ``size`` as the pipeline's profiles are), two stages and a metrics file."""
+    repo = tmp_path / "toy"
+    (repo / "conf" / "size").mkdir(parents=True)
+    (repo / "out").mkdir()
+    (repo / "out" / ".gitkeep").touch()
+    (repo / "conf" / "config.yaml").write_text("defaults:\n  - size: small\n  - _self_\nx: 1\n"
+                                               "y: 2\n")
+    (repo / "conf" / "size" / "small.yaml").write_text("# @package _global_\nz: 3\n")
+    (repo / "conf" / "size" / "large.yaml").write_text("# @package _global_\nz: 30\n")
+    _sh(repo, "git", "init", "-q")
+    _sh(repo, "git", "config", "user.email", "t@localhost")
+    _sh(repo, "git", "config", "user.name", "t")
+    _dvc(repo, "init", "-q")
+    _dvc(repo, "config", "hydra.enabled", "true")
+    stages = {
+        "a": {"cmd": WRITE.format(key="a", param="x", out="out/a.json"), "params": ["x"],
+              "outs": ["out/a.json"]},
+        "b": {"cmd": WRITE.format(key="b", param="z", out="out/m.json"), "params": ["z"],
+              "deps": ["out/a.json"], "metrics": [{"out/m.json": {"cache": False}}]},
+    }
+    (repo / "dvc.yaml").write_text(yaml.safe_dump({"stages": stages}))
+    write_params(repo, [])
+    _dvc(repo, "repro", "-q")
+    _sh(repo, "git", "add", "-A")
+    _sh(repo, "git", "commit", "-qm", "toy")
+    return repo
+
+
+def _experiments(repo) -> dict:
+    return experiments(_dvc(repo, "exp", "show", "--json").stdout)
+
+
+def _clean(repo) -> bool:
+    out = _dvc(repo, "status").stdout
+    return "changed" not in out and "new" not in out and "modified" not in out
+
+
+def test_exp_run_records_what_dvc_exp_run_records_and_applies_cleanly(tmp_path):
+    repo = _toy(tmp_path)
+    twin = tmp_path / "twin"
+    shutil.copytree(repo, twin, symlinks=True)
+    # dvc's own composition, in a copy: the same params.yaml bytes as ours
+    _dvc(twin, "exp", "run", "-S", "x=4", "-S", "size=large", "--name", "plain")
+    out = io.StringIO()
+    assert exp_run(repo, ["x=4", "size=large"], name="fast", workers=2, out=out) == 0, \
+        out.getvalue()
+    assert "2 stages to run" in out.getvalue() and "recorded as experiment fast" \
+        in out.getvalue(), out.getvalue()
+    assert (repo / "params.yaml").read_bytes() == (twin / "params.yaml").read_bytes()
+    # a plain `dvc exp run` of the same params after it runs nothing and records the same
+    plain = _dvc(repo, "exp", "run", "-S", "x=4", "-S", "size=large", "--name", "plain")
+    assert "Running stage" not in plain.stdout, plain.stdout
+    exps = _experiments(repo)
+    assert exps["fast"] == exps["plain"] == _experiments(twin)["plain"], exps
+    assert exps["fast"]["metrics"]["out/m.json"] == {"b": 300}
+    assert exps["fast"]["params"]["params.yaml"]["x"] == 4
+    # applied on a workspace moved elsewhere, it restores its params and results exactly
+    _sh(repo, "git", "checkout", "-q", "--", ".")
+    _dvc(repo, "checkout", "-q", "--force")
+    assert yaml.safe_load((repo / "params.yaml").read_text())["x"] == 1
+    _dvc(repo, "exp", "apply", "fast")
+    assert yaml.safe_load((repo / "params.yaml").read_text())["z"] == 30
+    assert json.loads((repo / "out" / "m.json").read_text()) == {"b": 300}
+    assert _clean(repo), _dvc(repo, "status").stdout
+    # nothing stale: recorded again without running anything
+    out = io.StringIO()
+    assert exp_run(repo, ["x=4", "size=large"], name="again", out=out) == 0, out.getvalue()
+    assert "0 stages to run" in out.getvalue()
+    assert _experiments(repo)["again"] == exps["fast"]
+
+
+def test_a_taken_or_invalid_name_is_refused_before_anything_runs(tmp_path):
+    repo = _toy(tmp_path)
+    assert exp_run(repo, ["x=2"], name="one", out=io.StringIO()) == 0
+    before = (repo / "params.yaml").read_bytes()
+    with pytest.raises(ValueError, match="exists already"):
+        exp_run(repo, ["x=3"], name="one", out=io.StringIO())
+    with pytest.raises(ValueError, match="not a valid experiment name"):
+        check_name(repo, "a b")
+    assert (repo / "params.yaml").read_bytes() == before  # refused before params changed
