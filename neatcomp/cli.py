@@ -13,6 +13,7 @@ import numpy as np
 
 from neatcomp.envs.fourrooms import LAYOUTS, REWARDS
 from neatcomp.hyper import capped_jobs
+from neatcomp.io import WorkerLost
 from neatcomp.operators.registry import parse_operator
 from neatcomp.wvf.defaults import (
     CONVERGENCE_DEFINITIONS,
@@ -212,6 +213,8 @@ def build_parser() -> argparse.ArgumentParser:
     st.add_argument("--per-kind", type=_positive_int, default=1,
                     help="rerecord: how many stale stages of each stage kind are rerun, the "
                          "cheapest (default 1)")
+    st.add_argument("--workers", type=_positive_int, default=None,
+                    help="rerecord: stages rerun at once (default: the machine's cores)")
     return parser
 
 
@@ -250,7 +253,8 @@ def cmd_store(args) -> int:
             store.save_claims(root, args.profile, args.store)
             return 0
         if args.action == "rerecord":
-            return store.rerecord(root, args.profile, args.per_kind, args.store)
+            return store.rerecord(root, args.profile, args.per_kind, args.store,
+                                  workers=args.workers)
         if args.action == "check":
             print(store.summary(store.check_profile(root, args.profile, args.store),
                                 args.profile))
@@ -493,6 +497,9 @@ def main(argv=None) -> int:
     except (CLIError, ValueError) as err:
         print(f"neatcomp {args.command}: error: {err}", file=sys.stderr)
         return 2
+    except WorkerLost as err:  # not the input's fault
+        print(f"neatcomp {args.command}: error: {err}", file=sys.stderr)
+        return 1
     if getattr(args, "json", False):
         print(json.dumps(out))
     elif args.command == "evaluate":

@@ -23,6 +23,7 @@ import os
 import pickle
 import random
 import shutil
+import signal
 import time
 from pathlib import Path
 
@@ -31,7 +32,7 @@ import numpy as np
 from neatcomp.evaluate import select_on_validation
 from neatcomp.fitness import OperatorProblem
 from neatcomp.hyper import NEATParams
-from neatcomp.io import die_with_parent, dvclive_logger, write_atomic
+from neatcomp.io import WorkerLost, die_with_parent, dvclive_logger, write_atomic
 from neatcomp.operators.genome import compile_genome
 from neatcomp.operators.registry import learned_candidates
 from neatcomp.provenance import versions
@@ -75,25 +76,48 @@ def _pickle_preserving_counters(obj, pop) -> bytes:
 
 # --- the run -------------------------------------------------------------------------------------
 class _WorkerPool:
-    """Fitness of genome chunks in worker processes; each worker holds its own problem."""
+    """Fitness of genome chunks in worker processes; each worker holds its own problem. A
+    worker that dies (killed, out of memory) fails the generation at once with
+    :class:`WorkerLost` naming it: its share would never come back."""
 
     def __init__(self, problem: OperatorProblem, n_jobs: int):
         import multiprocessing as mp
+        from concurrent.futures import ProcessPoolExecutor
 
         ctx = mp.get_context("fork") if hasattr(os, "fork") else mp.get_context("spawn")
-        self.pool = ctx.Pool(n_jobs, initializer=_worker_init, initargs=(problem, os.getpid()))
+        self.pool = ProcessPoolExecutor(n_jobs, mp_context=ctx, initializer=_worker_init,
+                                        initargs=(problem, os.getpid()))
         self.n_jobs = n_jobs
+        self.workers: dict = {}
 
     def fitness(self, specs, keys, generation):
+        from concurrent.futures.process import BrokenProcessPool
+
         chunks = np.array_split(np.arange(len(specs)), self.n_jobs)
-        jobs = [([specs[i] for i in c], [keys[i] for i in c], generation) for c in chunks
-                if len(c)]
-        parts = self.pool.starmap(_worker_fitness, jobs)
+        try:
+            futures = [self.pool.submit(_worker_fitness, [specs[i] for i in c],
+                                        [keys[i] for i in c], generation)
+                       for c in chunks if len(c)]
+            self.workers.update(getattr(self.pool, "_processes", None) or {})  # pid: Process
+            parts = [f.result() for f in futures]
+        except BrokenProcessPool as err:
+            self.close()  # every worker joined: their exit codes are known
+            dead = [f"pid {pid} ({_exit_text(p.exitcode)})" for pid, p in self.workers.items()
+                    if p.exitcode not in (None, 0, -signal.SIGTERM)]
+            raise WorkerLost(f"generation {generation}: fitness worker "
+                             f"{', '.join(dead) or 'process'} died before returning its "
+                             "genomes' fitness; the run stops (a rerun resumes from its last "
+                             "checkpoint)") from err
         return np.concatenate([f for f, _ in parts]), sum(n for _, n in parts)
 
     def close(self):
-        self.pool.close()
-        self.pool.join()
+        self.pool.shutdown(wait=True, cancel_futures=True)
+
+
+def _exit_text(code: int | None) -> str:
+    if code is not None and code < 0:
+        return f"killed by {signal.Signals(-code).name}"
+    return f"exit status {code}"
 
 
 _WORKER_PROBLEM: OperatorProblem | None = None
@@ -150,7 +174,7 @@ def run_neat(problem: OperatorProblem, params: NEATParams, seed: int, *, config_
         if initial_genomes:
             _seed_population(pop, config, initial_genomes)
         hall, rows = HallOfFame(), []
-        eval_s = neat_s = 0.0
+        eval_s = neat_s = wall_before = 0.0
     else:
         pop = neat.Population(config, initial_state=(state["population"], state["species"],
                                                      state["generation"]))
@@ -163,6 +187,8 @@ def run_neat(problem: OperatorProblem, params: NEATParams, seed: int, *, config_
         random.setstate(state["random"])
         hall, rows = state["hall_of_fame"], state["history"]
         eval_s, neat_s = state["eval_seconds"], state["neat_seconds"]
+        # the seconds of the calls before this one (older checkpoints kept only these two)
+        wall_before = state.get("wall_seconds", eval_s + neat_s)
         for listener in listeners:
             if hasattr(listener, "replay"):
                 listener.replay(rows)
@@ -222,7 +248,8 @@ def run_neat(problem: OperatorProblem, params: NEATParams, seed: int, *, config_
             neat_s += time.perf_counter() - t1
             done_here += 1
             if ckpt is not None and checkpoint_every and pop.generation % checkpoint_every == 0:
-                _write_checkpoint(ckpt, pop, seed, params, hall, history.rows, eval_s, neat_s)
+                _write_checkpoint(ckpt, pop, seed, params, hall, history.rows, eval_s, neat_s,
+                                  wall_before + time.perf_counter() - t_start)
             if stop_after is not None and done_here >= stop_after:
                 return None
     finally:
@@ -231,7 +258,7 @@ def run_neat(problem: OperatorProblem, params: NEATParams, seed: int, *, config_
             pool.close()
         if bar is not None:
             bar.close()
-    wall = time.perf_counter() - t_start
+    wall = wall_before + time.perf_counter() - t_start
     return RunResult(history=history.rows, hall_of_fame=hall.ranked(), final_best=final_best,
                      config=config, eval_seconds=eval_s, neat_seconds=neat_s, wall_seconds=wall)
 
@@ -276,14 +303,14 @@ def _seed_population(pop, config, genomes) -> None:
     pop.species.speciate(config, pop.population, pop.generation)
 
 
-def _write_checkpoint(path, pop, seed, params, hof, history, eval_s, neat_s) -> None:
+def _write_checkpoint(path, pop, seed, params, hof, history, eval_s, neat_s, wall_s) -> None:
     gc = pop.config.genome_config
     state = {"seed": seed, "params": params.to_dict(), "population": pop.population,
              "species": pop.species, "generation": pop.generation,
              "reproduction": pop.reproduction, "random": random.getstate(),
              "node_next": None if gc.node_indexer is None else _peek(gc.node_indexer),
              "hall_of_fame": hof, "history": history, "eval_seconds": eval_s,
-             "neat_seconds": neat_s}
+             "neat_seconds": neat_s, "wall_seconds": wall_s}
     reporters = pop.reproduction.reporters
     pop.reproduction.reporters = None
     pop.reproduction.stagnation.reporters = None
@@ -310,7 +337,8 @@ def learn_and_save(problem: OperatorProblem, params: NEATParams, seed: int, out:
     last, summary.json: a folder is complete once summary.json exists. A checkpoint in
     ``out/checkpoints`` is resumed from (and removed once the run is complete). A complete
     folder of the same run (the same run.json) is left as it is, and its summary returned
-    with ``already_complete``.
+    with ``already_complete``; one of another run is refused (RunFolderError), before any
+    work.
     """
     out = Path(out)
     meta = {**(meta or {}), "composition": problem.kind, "fitness": problem.fitness,
@@ -318,13 +346,19 @@ def learn_and_save(problem: OperatorProblem, params: NEATParams, seed: int, out:
             "neat": params.to_dict(), "versions": versions()}
     run_json = json.dumps(meta, indent=2)
     done = out / "summary.json"
-    if done.exists() and (out / "run.json").exists() \
-            and (out / "run.json").read_text() == run_json:
-        # the same run, finished: nothing to do, nothing rewritten
-        return {**json.loads(done.read_text()), **json.loads((out / TIMING).read_text()),
-                "already_complete": True}
+    if done.exists():
+        recorded = (out / "run.json").read_text() if (out / "run.json").exists() else "{}"
+        if recorded == run_json:  # the same run, finished: nothing to do, nothing rewritten
+            return {**json.loads(done.read_text()), **json.loads((out / TIMING).read_text()),
+                    "already_complete": True}
+        try:
+            differing = ", ".join(_differing(json.loads(recorded), json.loads(run_json)))
+        except ValueError:
+            differing = "its run.json is unreadable"
+        raise RunFolderError(f"{out}: holds a finished run with other arguments (differing: "
+                             f"{differing}); give another --out, or delete this folder to "
+                             "replace it")
     out.mkdir(parents=True, exist_ok=True)
-    done.unlink(missing_ok=True)
     write_atomic(out / "run.json", run_json.encode())
     live = dvclive_logger(out / "dvclive")
     result = run_neat(problem, params, seed, config_path=out / "config.ini", n_jobs=n_jobs,
@@ -351,6 +385,18 @@ def learn_and_save(problem: OperatorProblem, params: NEATParams, seed: int, out:
     shutil.rmtree(out / "checkpoints", ignore_errors=True)  # a finished run resumes nothing
     return {**summary, **json.loads((out / TIMING).read_text())}
 
+
+
+def _differing(a: dict, b: dict, prefix: str = "") -> list[str]:
+    """The dotted keys whose values differ between two run.json mappings."""
+    out = []
+    for k in sorted(set(a) | set(b)):
+        x, y = a.get(k), b.get(k)
+        if isinstance(x, dict) and isinstance(y, dict):
+            out += _differing(x, y, f"{prefix}{k}.")
+        elif x != y:
+            out.append(f"{prefix}{k}")
+    return out
 
 
 def learn_operator(wvf, model, composition: str, params: NEATParams, seed: int, out: Path, *,

@@ -24,7 +24,25 @@ class ParamsError(ValueError):
 
 
 def fail(key: str, value, allowed: str):
-    raise ParamsError(f"{key}: got {value!r}; allowed: {allowed}")
+    why = ""
+    if isinstance(value, str):
+        try:
+            float(value)
+            why = (" (YAML read it as text: a number in exponent form needs a dot and a "
+                   "signed exponent, e.g. 1.0e+9, or no exponent: 1000000000)")
+        except ValueError:
+            pass
+    raise ParamsError(f"{key}: got {value!r}{why}; allowed: {allowed}")
+
+
+def _range_text(lo, hi, lo_open: bool, hi_open: bool) -> str:
+    """'a number in [0, 1)', 'a number > 0', 'a number <= 5': half-open ranges without the
+    missing bound."""
+    if lo is not None and hi is not None:
+        return f"a number in {'(' if lo_open else '['}{lo:g}, {hi:g}{')' if hi_open else ']'}"
+    if lo is not None:
+        return f"a number {'>' if lo_open else '>='} {lo:g}"
+    return f"a number {'<' if hi_open else '<='} {hi:g}"
 
 
 def check_keys(d, key: str, required: set, optional: set = frozenset()):
@@ -53,9 +71,7 @@ def check_float(v, key, lo=None, hi=None, lo_open=False, hi_open=False):
     bad = ((lo is not None and (v <= lo if lo_open else v < lo))
            or (hi is not None and (v >= hi if hi_open else v > hi)))
     if bad:
-        lb = "(" if lo_open else "["
-        rb = ")" if hi_open else "]"
-        fail(key, v, f"a number in {lb}{lo}, {hi}{rb}")
+        fail(key, v, _range_text(lo, hi, lo_open, hi_open))
     return v
 
 

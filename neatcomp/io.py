@@ -36,6 +36,11 @@ def dvclive_logger(path):
     return Live(dir=str(path), save_dvc_exp=False, dvcyaml=None, report=None)
 
 
+class WorkerLost(RuntimeError):
+    """A worker process died before returning its share of the work (killed, or out of
+    memory): what it owed will never come, so the work stops with this error."""
+
+
 def die_with_parent(parent_pid: int | None = None) -> None:
     """Ask the kernel to kill this process when its parent dies (Linux; elsewhere a no-op):
     for worker processes, so that killing a stage leaves no process writing behind it.

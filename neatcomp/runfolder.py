@@ -212,23 +212,53 @@ def load_pickle(path: Path, what: str):
                              f"{type(err).__name__})") from err
 
 
+SELECTION = "selection.json"
+"""The genome a run's validation chose (``selected``) and every candidate's score."""
+
+
+def run_summary(run_dir: Path) -> dict:
+    """A complete run folder's summary.json; RunFolderError naming what is missing or bad."""
+    run_dir = Path(run_dir)
+    if not (run_dir / "config.ini").exists() or not (run_dir / "summary.json").exists():
+        raise RunFolderError(f"{run_dir}: not a complete NEAT run folder (needs config.ini "
+                             "and summary.json)")
+    try:
+        summary = json.loads((run_dir / "summary.json").read_text())
+        [e["name"] for e in summary["genomes"]]
+    except (ValueError, KeyError, TypeError) as err:
+        raise RunFolderError(f"{run_dir / 'summary.json'}: not a run summary "
+                             f"({type(err).__name__})") from err
+    return summary
+
+
+def run_selection(run_dir: Path, names) -> dict:
+    """A run folder's selection.json, whose ``selected`` is one of ``names``; a missing,
+    unreadable or foreign choice raises RunFolderError naming the file (a run folder
+    without its validation choice is incomplete: no other genome stands in for it)."""
+    path = Path(run_dir) / SELECTION
+    if not path.is_file():
+        raise RunFolderError(f"{path}: missing; it names the genome the run's validation "
+                             "chose (rerun the run to write it)")
+    try:
+        sel = json.loads(path.read_text())
+        chosen = sel["selected"]
+    except (ValueError, KeyError, TypeError) as err:
+        raise RunFolderError(f"{path}: not a validation choice (needs JSON with "
+                             f"\"selected\"; {type(err).__name__})") from err
+    if chosen not in names:
+        raise RunFolderError(f"{path}: selects {chosen!r}, which is not one of the run's "
+                             f"genomes ({', '.join(names)})")
+    return sel
+
+
 def load_run_genomes(run_dir: Path, summary: dict | None = None):
     """(config, [(name, genome)]) of a run folder, best_00..best_09 then final_best."""
     import neat
 
     run_dir = Path(run_dir)
     if summary is None:
-        if not (run_dir / "config.ini").exists() or not (run_dir / "summary.json").exists():
-            raise RunFolderError(f"{run_dir}: not a complete NEAT run folder (needs config.ini "
-                                 "and summary.json)")
-        try:
-            summary = json.loads((run_dir / "summary.json").read_text())
-            names = [e["name"] for e in summary["genomes"]]
-        except (ValueError, KeyError, TypeError) as err:
-            raise RunFolderError(f"{run_dir / 'summary.json'}: not a run summary "
-                                 f"({type(err).__name__})") from err
-    else:
-        names = [e["name"] for e in summary["genomes"]]
+        summary = run_summary(run_dir)
+    names = [e["name"] for e in summary["genomes"]]
     try:
         config = load_neat_config(run_dir / "config.ini")
     except Exception as err:  # neat-python raises many kinds on a bad INI

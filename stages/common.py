@@ -17,7 +17,7 @@ import yaml
 
 from neatcomp.config import Params, ParamsError, validate_params
 from neatcomp.hyper import SAMPLING_MODES
-from neatcomp.io import write_atomic
+from neatcomp.io import WorkerLost, write_atomic
 from neatcomp.runfolder import RunFolderError
 from neatcomp.wvf.store import WVFFormatError
 from stages import paths
@@ -101,11 +101,23 @@ def main(stage, **options) -> None:
         parser.add_argument(f"--{name}", type=kind, required=True)
     args = vars(parser.parse_args())
     params = load_params()
+    for folder in (paths.RESULTS, paths.FIGURES, paths.PAPER):  # before any long computation
+        if folder.is_dir() and not os.access(folder, os.W_OK | os.X_OK):
+            print(f"error: {folder}/: not writable; the stages write their outputs there",
+                  file=sys.stderr)
+            raise SystemExit(2)
     try:
         stage(params, **args)
     except (WVFFormatError, RunFolderError) as err:  # a bad input file: one line, exit 2
         print(f"error: {err}", file=sys.stderr)
         raise SystemExit(2) from err
+    except PermissionError as err:  # a read-only folder below those
+        print(f"error: {err.filename}: cannot write it ({err.strerror})", file=sys.stderr)
+        raise SystemExit(2) from err
+    except WorkerLost as err:  # not the input's fault: exit status 1
+        print(f"error: stage {os.environ.get(STAGE_ENV, Path(sys.argv[0]).stem)}: {err}",
+              file=sys.stderr)
+        raise SystemExit(1) from err
 
 
 def fresh_dir(path: Path) -> Path:

@@ -15,7 +15,7 @@ import pandas as pd
 from neatcomp import figures as F
 from neatcomp.mdp import evaluate_policy, greedy_actions
 from neatcomp.operators import fixed_operator
-from neatcomp.operators.registry import learned_candidates, parse_operator
+from neatcomp.operators.registry import parse_operator, selected_operator
 from neatcomp.wvf.store import WVFSet, load_with_model
 from stages import paths
 from stages.common import experiment_wvf_path, main, write_text
@@ -184,11 +184,9 @@ def draw_F12(params, fig):
 
 def draw_F13(params, fig):
     run_dir = paths.fitness_curve_dir()
-    cands = dict(learned_candidates(run_dir))
-    chosen = json.loads((run_dir / "selection.json").read_text())
-    c = cands[chosen["selected"]]
+    chosen, c = selected_operator(run_dir, "and")
     return F.network_diagram(c.structure, c.params, f"Evolved AND operator ({_optimal(params)} 9x9 "
-                             f"WVFs, {chosen['selected']})")
+                             f"WVFs, {chosen})")
 
 
 def draw(params, fid: str):

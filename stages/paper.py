@@ -102,11 +102,20 @@ def build(files: dict[str, str], source: Path, figures: Path, out: Path) -> Path
     (``run`` has checked for the TeX tools before reading any result.)"""
     source, figures, out = source.resolve(), figures.resolve(), out.resolve()
     out.mkdir(parents=True, exist_ok=True)
-    # A fresh build folder every time: a killed build (or a TeX process that outlived it)
-    # leaves nothing a rerun reads. It becomes out/build once latexmk has finished.
+    # A fresh build folder every time, outside the workspace: a killed build (or a TeX
+    # process that outlived it) leaves nothing in it, and nothing a rerun reads. It becomes
+    # out/build once latexmk has finished. (.build-* folders are what older versions left.)
     for stale in out.glob(".build-*"):
         shutil.rmtree(stale, ignore_errors=True)
-    staging = Path(tempfile.mkdtemp(dir=out, prefix=".build-"))
+    staging = Path(tempfile.mkdtemp(prefix="neatcomp-paper-"))
+    try:
+        return _compile(files, source, figures, out, staging)
+    finally:
+        shutil.rmtree(staging, ignore_errors=True)
+
+
+def _compile(files: dict[str, str], source: Path, figures: Path, out: Path,
+             staging: Path) -> Path:
     generated = staging / "generated"
     generated.mkdir()
     for name, text in files.items():
@@ -121,7 +130,7 @@ def build(files: dict[str, str], source: Path, figures: Path, out: Path) -> Path
                           preexec_fn=lambda: die_with_parent(parent))
     os.chmod(staging, 0o777 & ~current_umask())  # mkdtemp makes it private
     shutil.rmtree(out / "build", ignore_errors=True)
-    staging = staging.rename(out / "build")
+    staging = Path(shutil.move(staging, out / "build"))
     generated = staging / "generated"
     log_path = staging / "main.log"
     log = log_path.read_text(errors="replace") if log_path.exists() else ""

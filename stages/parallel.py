@@ -59,6 +59,7 @@ class Plan:
     targets: list[str] = field(default_factory=list)  # as dvc repro addresses them
     #: a stage for ``dvc exp save`` to name (the root dvc.yaml's last plain stage)
     record_target: str | None = None
+    force: bool = False  # run each stage even if DVC finds it up to date (a re-record)
 
     @property
     def levels(self) -> list[int]:
@@ -276,11 +277,11 @@ def _run(stage: str, cmd: list[str], root, n_jobs: int) -> dict:
             "ran": f"Running stage '{stage}'" in proc.stdout}
 
 
-def run_stage(root: str, stage: str, n_jobs: int, *upstream) -> dict:
+def run_stage(root: str, stage: str, n_jobs: int, *upstream, force: bool = False) -> dict:
     """Run one stage in the workspace ``root`` (a Dask task; ``upstream`` are the results of
-    the stages it waits for)."""
-    return _run(stage, ["dvc", "--wait-for-lock", "repro", "--single-item", stage], root,
-                n_jobs)
+    the stages it waits for); with ``force`` even if it is up to date."""
+    return _run(stage, ["dvc", "--wait-for-lock", "repro", "--single-item",
+                        *(["--force"] if force else []), stage], root, n_jobs)
 
 
 #: the environment variable naming a remote-mode worker's own clone (default: its cwd)
@@ -388,7 +389,8 @@ def execute(root: Path, the_plan: Plan, client, n_jobs: int = 1, out=sys.stdout,
         upstream = [futures[d] for d in the_plan.after[stage]]
         if remote is None:
             fut = client.submit(run_stage, str(root), stage, n_jobs, *upstream,
-                                key=f"stage-{stage}", pure=False, resources={"stage": 1},
+                                force=the_plan.force, key=f"stage-{stage}", pure=False,
+                                resources={"stage": 1},
                                 priority=the_plan.rank.get(stage, 0.0))
         else:
             fut = client.submit(run_stage_remote, stage, n_jobs, remote, commit, files,

@@ -6,13 +6,12 @@ CSV per pooled operator k (run = k), experiment ``boxman_pool``."""
 
 from __future__ import annotations
 
-import json
-
 import pandas as pd
 
 from neatcomp.evaluate import TIDY_COLUMNS, run_testing_phase
 from neatcomp.operators import fixed_operator
 from neatcomp.operators.registry import learned_candidates
+from neatcomp.runfolder import run_selection
 from neatcomp.wvf.store import load_with_model
 from stages.common import experiment_wvf_path, fresh_dir, main, parse_setting, write_text
 from stages.paths import POOL, operator_dir, test_csv, test_dir
@@ -29,8 +28,7 @@ def run(params, setting) -> list[pd.DataFrame]:
                    for r in exp.runs}
         ranked = []
         for r in exp.runs:
-            sel = json.loads((operator_dir("boxman", setting, comp, r) / "selection.json")
-                             .read_text())
+            sel = run_selection(operator_dir("boxman", setting, comp, r), list(genomes[r]))
             ranked += [(-score, r, name) for name, score in sel["scores"].items()]
         ranked.sort()
         for k, (_, r, name) in enumerate(ranked[:size]):

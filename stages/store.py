@@ -480,34 +480,37 @@ def summary(report: Report, profile: str) -> str:
 
 # --- re-record after a code change ----------------------------------------------------------
 
+def recorded_seconds(stage: str, root: Path) -> float:
+    """The seconds of ``stage``'s timing record in ``root`` (inf without one)."""
+    from stages.paths import timing_path
+
+    try:
+        record = json.loads((Path(root) / timing_path(stage.rsplit(":", 1)[-1])).read_text())
+        return float(record["seconds"])
+    except (OSError, ValueError, KeyError, TypeError):
+        return float("inf")
+
+
 def sample(stale: list[str], per_kind: int, root: Path) -> list[str]:
     """The ``per_kind`` cheapest stages of each stage kind among ``stale`` (by the seconds
     of their timing records in ``root``; a stage without one counts as costly), by name on
     ties."""
-    from stages.paths import timing_path
-
-    def seconds(stage):
-        try:
-            record = json.loads((Path(root) / timing_path(stage.rsplit(":", 1)[-1]))
-                                .read_text())
-            return float(record["seconds"])
-        except (OSError, ValueError, KeyError, TypeError):
-            return float("inf")
-
     by_kind: dict[str, list[str]] = {}
-    for s in sorted(stale, key=lambda s: (seconds(s), s)):
+    for s in sorted(stale, key=lambda s: (recorded_seconds(s, root), s)):
         by_kind.setdefault(kind(s), []).append(s)
     return sorted(s for group in by_kind.values() for s in group[:per_kind])
 
 
 def rerecord(root: Path, profile: str, per_kind: int = 1, store: Path | None = None,
-             out=sys.stdout) -> int:
+             out=sys.stdout, workers: int | None = None) -> int:
     """After a change to code that stored stages depend on: restore the stored results,
-    rerun the ``per_kind`` cheapest stale stages of each kind and compare every output's
-    bytes (DVC's hashes) with the stored ones. Only if all are equal are the stale stages
-    re-recorded (``dvc commit``: their lock entries and run-cache for the new code, outputs
-    as stored) and the store updated; else nothing is stored and the differing outputs are named.
-    Exit status 0 (re-recorded or nothing to do) or 1 (outputs changed)."""
+    rerun the ``per_kind`` cheapest stale stages of each kind (``workers`` at a time, on a
+    local Dask cluster as ``neatcomp repro`` runs stages; default: the machine's cores) and
+    compare every output's bytes (DVC's hashes) with the stored ones. Only if all are equal
+    are the stale stages re-recorded (``dvc commit``: their lock entries and run-cache for
+    the new code, outputs as stored) and the store updated; else nothing is stored and the
+    differing outputs are named. Exit status 0 (re-recorded or nothing to do) or 1 (outputs
+    changed)."""
     root = Path(root)
     store = _store_dir(root, store)
     report = restore(root, profile, store, out)
@@ -520,10 +523,8 @@ def rerecord(root: Path, profile: str, per_kind: int = 1, store: Path | None = N
     chosen = sample(stale, per_kind, root)
     print(f"neatcomp store: {len(stale)} stored stages are stale; rerunning {len(chosen)} "
           f"({per_kind} per kind) to compare their outputs", file=out, flush=True)
-    changed = []
-    for s in chosen:
-        _dvc(root, "repro", "--single-item", "--force", s)
-        changed += _changed_outputs(root, s, locks)
+    _rerun(root, chosen, workers, out)
+    changed = [o for s in chosen for o in _changed_outputs(root, s, locks)]
     if changed:
         print("neatcomp store: outputs changed, nothing re-recorded: "
               + ", ".join(changed[:10]), file=out)
@@ -533,6 +534,26 @@ def rerecord(root: Path, profile: str, per_kind: int = 1, store: Path | None = N
         _dvc(root, "commit", "--force", *rest[i:i + 50])
     save(root, profile, store, out)
     return 0
+
+
+def _rerun(root: Path, stages: list[str], workers: int | None, out) -> None:
+    """Run ``stages`` (independent of each other) with ``dvc repro --force``, longest first,
+    on a local Dask cluster; StoreError naming those that failed."""
+    from stages import parallel
+
+    cores = os.cpu_count() or 1
+    workers = max(1, min(workers or cores, len(stages)))
+    the_plan = parallel.Plan(stages=stages, after={s: [] for s in stages}, force=True,
+                             rank={s: min(recorded_seconds(s, root), 1e9) for s in stages})
+    cluster, client = parallel.local_cluster(workers)
+    try:
+        result = parallel.execute(root, the_plan, client, max(1, cores // workers), out)
+    finally:
+        client.close()
+        cluster.close()
+    if result.failed:
+        raise StoreError(f"re-record: {len(result.failed)} stages failed: "
+                         + ", ".join(sorted(result.failed)[:10]))
 
 
 def _changed_outputs(root: Path, stage: str, stored_locks: dict) -> list[str]:

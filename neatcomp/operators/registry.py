@@ -8,7 +8,7 @@ from pathlib import Path
 from neatcomp.operators.approx import APPROXIMATIONS, approximation
 from neatcomp.operators.fixed import fixed_operator
 from neatcomp.operators.genome import compile_genome
-from neatcomp.runfolder import load_run_genomes
+from neatcomp.runfolder import RunFolderError, load_run_genomes, run_selection, run_summary
 
 OPERATOR_FORMS = "fixed, boltzmann:ALPHA, logsumexp:ALPHA, mellowmax:ALPHA or a NEAT run folder"
 
@@ -19,12 +19,22 @@ def learned_candidates(run_dir, summary: dict | None = None) -> list[tuple[str, 
     return [(name, compile_genome(g, config)) for name, g in genomes]
 
 
-def parse_operator(spec: str, kind: str):
-    """An operator callable from its textual form (see :data:`OPERATOR_FORMS`).
+def selected_operator(run_dir, kind: str):
+    """(name, operator) of the genome a run folder's validation chose (its selection.json,
+    written by the testing phase), refused unless the run learned a ``kind`` operator."""
+    summary = run_summary(run_dir)
+    learned_for = summary.get("composition")
+    if learned_for != kind:
+        raise RunFolderError(f"{run_dir}: holds an operator learned for {learned_for!r} "
+                             f"(its summary.json), not for {kind!r}")
+    candidates = dict(learned_candidates(run_dir, summary))
+    chosen = run_selection(run_dir, list(candidates))["selected"]
+    return chosen, candidates[chosen]
 
-    A NEAT run folder yields the genome recorded in its ``selection.json`` (validation
-    choice, written by the testing phase) or, failing that, its highest-fitness genome.
-    """
+
+def parse_operator(spec: str, kind: str):
+    """An operator callable from its textual form (see :data:`OPERATOR_FORMS`); a NEAT run
+    folder yields its validation choice (:func:`selected_operator`)."""
     if spec == "fixed":
         return fixed_operator(kind)
     name, sep, arg = spec.partition(":")
@@ -39,10 +49,5 @@ def parse_operator(spec: str, kind: str):
         return approximation(name, alpha)
     path = Path(spec)
     if path.is_dir():
-        import json
-
-        candidates = dict(learned_candidates(path))
-        sel = path / "selection.json"
-        chosen = json.loads(sel.read_text())["selected"] if sel.exists() else "best_00"
-        return candidates[chosen]
+        return selected_operator(path, kind)[1]
     raise ValueError(f"--operator: unknown operator {spec!r}; allowed: {OPERATOR_FORMS}")
