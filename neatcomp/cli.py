@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import sys
 from pathlib import Path
 
@@ -43,6 +44,17 @@ def _int_at_least(lo: int, what: str):
 
 _positive_int = _int_at_least(1, "a positive integer")
 _nonnegative_int = _int_at_least(0, "an integer >= 0")
+_seed = _int_at_least(0, "a seed, an integer >= 0")
+
+
+def _positive_float(text: str) -> float:
+    try:
+        v = float(text)
+    except ValueError:
+        v = float("nan")
+    if not v > 0 or v == float("inf"):
+        raise argparse.ArgumentTypeError(f"expected a number > 0, got {text!r}")
+    return v
 
 
 def _optimality(text: str) -> float:
@@ -72,38 +84,42 @@ def build_parser() -> argparse.ArgumentParser:
     tw = sub.add_parser("train-wvf", help="train a WVF set at an optimality level (tabular "
                         "Q-learning in Four Rooms, a DQN from pixels in Boxman)")
     tw.add_argument("--env", choices=["fourrooms", "boxman"], default="fourrooms")
-    tw.add_argument("--layout", choices=sorted(LAYOUTS), default="9x9")
-    tw.add_argument("--reward", choices=sorted(REWARDS), default="standard")
-    tw.add_argument("--slip", type=_slip, default=0.0)
+    tw.add_argument("--layout", choices=sorted(LAYOUTS), default=None,
+                    help="Four Rooms (default 9x9)")
+    tw.add_argument("--reward", choices=sorted(REWARDS), default=None,
+                    help="Four Rooms (default standard)")
+    tw.add_argument("--slip", type=_slip, default=None, help="Four Rooms (default 0)")
     tw.add_argument("--optimality", type=_optimality, default=1.0,
                     help="fraction p of the convergence count N to train for (round(p*N))")
-    tw.add_argument("--seed", type=int, default=0)
+    tw.add_argument("--seed", type=_seed, default=0)
     tw.add_argument("--out", required=True, help="output .npz")
     tw.add_argument("--convergence-episodes", type=_positive_int, default=None,
-                    help="use this N instead of measuring it")
-    tw.add_argument("--convergence-seed", type=int, default=0)
-    tw.add_argument("--learner", choices=sorted(LEARNERS), default=DEFAULT_LEARNER,
+                    help="Four Rooms: use this N instead of measuring it")
+    tw.add_argument("--convergence-seed", type=_seed, default=0)
+    tw.add_argument("--learner", choices=sorted(LEARNERS), default=None,
                     help="Four Rooms: the WVF learner scheme (neatcomp.wvf.defaults.LEARNERS; "
                          "reference: the public reference code's, alpha 1 and epsilon 1; "
                          f"default {DEFAULT_LEARNER})")
-    tw.add_argument("--convergence", choices=list(CONVERGENCE_DEFINITIONS),
-                    default=DEFAULT_CONVERGENCE,
+    tw.add_argument("--convergence", choices=list(CONVERGENCE_DEFINITIONS), default=None,
                     help="Four Rooms: what N counts: every base task's greedy policy optimal "
                          "(policy), the fixed AND/OR/NOT optimal on every composition and "
                          "start (composition), or |Q - Q*| below --value-tolerance (values); "
                          f"default {DEFAULT_CONVERGENCE}; under slip always policy (as the "
                          "pipeline's optimal sets)")
-    tw.add_argument("--value-tolerance", type=float, default=VALUE_TOLERANCE)
+    tw.add_argument("--value-tolerance", type=_positive_float, default=None,
+                    help=f"Four Rooms, --convergence values: the bound on |Q - Q*| "
+                         f"(default {VALUE_TOLERANCE})")
     tw.add_argument("--max-episodes", type=_positive_int, default=None,
-                    help="budget of the convergence measurement (default: "
+                    help="Four Rooms: budget of the convergence measurement (default: "
                          "neatcomp.wvf.defaults.CONVERGENCE_BUDGETS, 10000 on 9x9)")
     tw.add_argument("--eval-every", type=_positive_int, default=None,
                     help="checkpoint spacing of the convergence measurement (default 50; 500 "
                          "on 13x13; 1000 steps in Boxman)")
     tw.add_argument("--convergence-steps", type=_positive_int, default=None,
                     help="Boxman: use this N (environment steps) instead of measuring it")
-    tw.add_argument("--max-steps", type=_positive_int, default=40_000,
-                    help="Boxman: budget of the convergence measurement in steps")
+    tw.add_argument("--max-steps", type=_positive_int, default=None,
+                    help="Boxman: budget of the convergence measurement in steps (default "
+                         "40000)")
     tw.add_argument("--dqn-params", default=None,
                     help="Boxman: JSON file of DQN hyperparameters (keys of DQNConfig)")
     tw.add_argument("--checkpoint-dir", default=None,
@@ -120,7 +136,7 @@ def build_parser() -> argparse.ArgumentParser:
     lo.add_argument("--population", type=int, required=True)
     lo.add_argument("--episodes", type=_positive_int, required=True,
                     help="evaluation episodes per fitness evaluation")
-    lo.add_argument("--seed", type=int, default=0)
+    lo.add_argument("--seed", type=_seed, default=0)
     lo.add_argument("--n-jobs", type=_positive_int, default=1,
                     help="worker processes for fitness (at most the machine's cores)")
     lo.add_argument("--checkpoint-every", type=_nonnegative_int, default=0,
@@ -141,7 +157,7 @@ def build_parser() -> argparse.ArgumentParser:
     sa.add_argument("--sampling", choices=["independent", "shared", "exact"],
                     default="independent")
     sa.add_argument("--episodes", type=_positive_int, default=25)
-    sa.add_argument("--seed", type=int, default=0)
+    sa.add_argument("--seed", type=_seed, default=0)
     sa.add_argument("--json", action="store_true")
 
     ev = sub.add_parser("evaluate", help="test an operator on a WVF set")
@@ -151,7 +167,7 @@ def build_parser() -> argparse.ArgumentParser:
                     help="fixed | boltzmann:ALPHA | logsumexp:ALPHA | mellowmax:ALPHA | a "
                          "learn-operator run folder")
     ev.add_argument("--episodes", type=_positive_int, default=10_000)
-    ev.add_argument("--seed", type=int, default=1,
+    ev.add_argument("--seed", type=_seed, default=1,
                     help="the test episodes of this seed: those the testing phase gives run "
                          "SEED")
     ev.add_argument("--json", action="store_true", help="print one JSON object")
@@ -263,7 +279,7 @@ def cmd_store(args) -> int:
     except store.StoreError as err:
         raise CLIError(str(err)) from err
     if not args.build:
-        return 0
+        return 1 if report.corrupt else 0  # what is stored could not all be restored
     todo = sorted(s for s, state in report.state.items() if state != "stored")
     costly = [s for s in todo if store.costly(s)]
     if costly:
@@ -273,7 +289,11 @@ def cmd_store(args) -> int:
         return 1
     from stages.parallel import repro
 
-    return repro(root, [], record=True, label=f"profile={args.profile}")
+    status = repro(root, [], record=True, label=f"profile={args.profile}")
+    if status == 0 and report.corrupt:
+        print(f"neatcomp store: the outputs of the {len(report.corrupt)} corrupt stored files "
+              "were recomputed; the store is as it was (`neatcomp store save` replaces them)")
+    return status
 
 
 def _validate(root: Path, overrides: list[str]) -> None:
@@ -346,14 +366,62 @@ def cmd_claims(args) -> int:
     try:
         print("\n".join(lines), flush=True)
     except BrokenPipeError:  # a pager or head that stopped reading
-        import os
-
         os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
     return 0
 
 
+#: train-wvf's flags of one env only, with their defaults there
+FOURROOMS_FLAGS = {"layout": "9x9", "reward": "standard", "slip": 0.0,
+                   "learner": DEFAULT_LEARNER, "convergence": DEFAULT_CONVERGENCE,
+                   "value_tolerance": None, "max_episodes": None, "convergence_episodes": None}
+BOXMAN_FLAGS = {"convergence_steps": None, "max_steps": 40_000, "dqn_params": None,
+                "checkpoint_dir": None}
+
+
+def _flag(key: str) -> str:
+    return "--" + key.replace("_", "-")
+
+
+def _env_flags(args) -> None:
+    """Refuse train-wvf's flags that would do nothing (those of the other env, and
+    --value-tolerance without --convergence values); give the others their defaults."""
+    mine, other, who = ((FOURROOMS_FLAGS, BOXMAN_FLAGS, "Boxman") if args.env == "fourrooms"
+                        else (BOXMAN_FLAGS, FOURROOMS_FLAGS, "Four Rooms"))
+    given = [_flag(k) for k in other if getattr(args, k) is not None]
+    if given:
+        raise CLIError(f"{', '.join(given)}: {who} only, not for --env {args.env}")
+    for key, default in mine.items():
+        if getattr(args, key) is None:
+            setattr(args, key, default)
+    if args.env == "fourrooms":
+        if args.value_tolerance is not None and args.convergence != "values":
+            raise CLIError("--value-tolerance: bounds |Q - Q*| for --convergence values only, "
+                           f"not {args.convergence}")
+        args.value_tolerance = args.value_tolerance or VALUE_TOLERANCE
+
+
+def _out_path(path: str, flag: str, kind: str) -> Path:
+    """An output path (``kind`` "file" or "folder") that can be written, checked before any
+    work: not a folder where a file goes (or the reverse), and the nearest existing folder
+    on its way writable."""
+    out = Path(os.path.abspath(path))
+    if kind == "file" and out.is_dir():
+        raise CLIError(f"{flag} {path}: is a folder; give the path of a file")
+    if kind == "folder" and out.exists() and not out.is_dir():
+        raise CLIError(f"{flag} {path}: is a file; give a folder")
+    start = out if kind == "folder" else out.parent
+    existing = next(p for p in (start, *start.parents) if p.exists())
+    if not existing.is_dir() or not os.access(existing, os.W_OK | os.X_OK):
+        raise CLIError(f"{flag} {path}: {existing} is not a writable folder")
+    return out
+
+
 def cmd_train_wvf(args) -> dict:
+    _env_flags(args)
+    _out_path(args.out, "--out", "file")
     if args.env == "boxman":
+        if args.checkpoint_dir is not None:
+            _out_path(args.checkpoint_dir, "--checkpoint-dir", "folder")
         return cmd_train_wvf_boxman(args)
     from neatcomp.envs import make_env
     from neatcomp.wvf.defaults import CONVERGENCE_BUDGETS
@@ -421,12 +489,21 @@ def cmd_train_wvf_boxman(args) -> dict:
 def cmd_learn_operator(args) -> dict:
     from neatcomp.evolve import NEATParams, learn_operator
 
+    _out_path(args.out, "--out", "folder")
     extra = {}
     if args.neat_params:
         try:
             extra = json.loads(Path(args.neat_params).read_text())
         except (OSError, json.JSONDecodeError) as err:
             raise CLIError(f"--neat-params: cannot read {args.neat_params}: {err}") from err
+        if not isinstance(extra, dict):
+            raise CLIError(f"--neat-params: {args.neat_params}: not a JSON object of NEAT "
+                           "params")
+        clash = [k for k in ("population", "generations") if k in extra]
+        if clash:
+            raise CLIError(f"--neat-params: {args.neat_params} sets {' and '.join(clash)}; "
+                           f"{' and '.join(_flag(k) for k in clash)} on the command line "
+                           "set them, leave them out of the file")
     params = NEATParams.from_dict({**extra, "population": args.population,
                                    "generations": args.generations})
     wvf, model = load_with_model(args.wvf)

@@ -32,6 +32,7 @@ them); DVC records a stage only once it completed, so a rerun does the rest.
 from __future__ import annotations
 
 import json
+import logging
 import os
 import re
 import subprocess
@@ -234,15 +235,44 @@ def lock_holder_alive(pid: int, args: list[str] | None = None) -> bool:
 
 def busy(root: Path) -> list[str]:
     """DVC commands still at work in the workspace ``root`` ("PID: command"), from its stage
-    locks (.dvc/tmp/rwlock). Entries of processes that ended stay there; an entry counts while
-    its PID runs the same arguments (not a later process given the same PID); the command's
-    first word, DVC's own path, is left out of the match: the process spells it ``-m dvc``."""
+    locks (.dvc/tmp/rwlock) and its repository lock (.dvc/tmp/lock). Stage-lock entries of
+    processes that ended stay there; an entry counts while its PID runs the same arguments
+    (not a later process given the same PID); the command's first word, DVC's own path, is
+    left out of the match: the process spells it ``-m dvc``."""
     path = Path(root) / ".dvc" / "tmp" / "rwlock"
     locks = json.loads(path.read_text()) if path.exists() else {}
     holders = [info for infos in locks.get("read", {}).values() for info in infos]
     holders += list(locks.get("write", {}).values())
-    return sorted({f"{h['pid']}: {h['cmd']}" for h in holders
-                   if lock_holder_alive(h["pid"], h["cmd"].split()[1:])})
+    found = {f"{h['pid']}: {h['cmd']}" for h in holders
+             if lock_holder_alive(h["pid"], h["cmd"].split()[1:])}
+    return sorted(found | set(filter(None, [repo_lock_holder(root)])))
+
+
+def repo_lock_holder(root: Path) -> str | None:
+    """"PID: command" of the process holding the DVC repository lock of ``root`` (what any
+    ``dvc repro`` holds between its stages' commands), or None. DVC takes it with
+    zc.lockfile, an exclusive flock on .dvc/tmp/lock with the holder's PID in the file;
+    probing takes a shared flock for an instant, which a DVC waiting for the lock outlasts."""
+    import fcntl
+
+    import psutil
+
+    try:
+        f = open(Path(root) / ".dvc" / "tmp" / "lock", "rb")
+    except OSError:
+        return None
+    with f:
+        try:
+            fcntl.flock(f.fileno(), fcntl.LOCK_SH | fcntl.LOCK_NB)
+        except BlockingIOError:
+            text = f.read().decode(errors="replace").strip()
+            try:
+                cmd = " ".join(psutil.Process(int(text)).cmdline())
+            except (ValueError, psutil.Error):
+                cmd = "(a DVC command)"
+            return f"{text or '?'}: {cmd}"
+        fcntl.flock(f.fileno(), fcntl.LOCK_UN)
+    return None
 
 
 def _dead_blockers(output: str) -> bool:
@@ -454,8 +484,11 @@ def local_cluster(workers: int):
     from distributed import Client, LocalCluster
 
     dask.config.set({"distributed.scheduler.worker-saturation": 1.0})
+    # silence_logs: a stage that fails is reported once, by execute's summary, not also by
+    # each worker's "Compute Failed" log with the traceback's newlines escaped
     cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
-                           resources={"stage": 1}, dashboard_address=None)
+                           resources={"stage": 1}, dashboard_address=None,
+                           silence_logs=logging.CRITICAL)
     return cluster, Client(cluster)
 
 
@@ -484,6 +517,24 @@ def main_worker(root: Path, client) -> subprocess.Popen:
                        f"log: {log}")
 
 
+SCHEDULER_TIMEOUT_S = 10
+
+
+def connect(address: str):
+    """A Dask client of the scheduler at ``address``; ValueError naming it if none answers
+    within SCHEDULER_TIMEOUT_S seconds."""
+    from distributed import Client
+
+    try:
+        return Client(address, timeout=SCHEDULER_TIMEOUT_S)
+    except (OSError, TimeoutError) as err:
+        raise ValueError(f"--scheduler {address}: no Dask scheduler answered within "
+                         f"{SCHEDULER_TIMEOUT_S} s") from err
+    except ValueError as err:
+        raise ValueError(f"--scheduler {address}: not a scheduler address (tcp://HOST:PORT)"
+                         ) from err
+
+
 def repro(root: Path, targets: list[str], workers: int | None = None,
           scheduler: str | None = None, out=sys.stdout, remote: str | None = None,
           record: bool = False, name: str | None = None, label: str = "") -> int:
@@ -497,15 +548,16 @@ def repro(root: Path, targets: list[str], workers: int | None = None,
         raise ValueError("--remote: needs --scheduler ADDRESS, whose workers run in clones "
                          "of their own")
     cores = os.cpu_count() or 1
+    client = connect(scheduler) if scheduler else None  # before any planning
     the_plan = plan(root, targets)
     print(f"neatcomp repro: {len(the_plan.stages)} stages to run, by dependency level "
           f"{the_plan.levels}", file=out, flush=True)
+    if not the_plan.stages and client is not None:
+        client.close()
     if the_plan.stages:
         home = None
         if scheduler:
-            from distributed import Client
-
-            cluster, client = None, Client(scheduler)
+            cluster = None
             n_jobs = int(os.environ.get(N_JOBS_ENV, "1"))
         else:
             workers = workers or cores

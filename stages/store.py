@@ -133,6 +133,7 @@ class Report:
     state: dict[str, str] = field(default_factory=dict)
     why: dict[str, str] = field(default_factory=dict)
     figures: dict[str, list[str]] = field(default_factory=dict)
+    corrupt: dict[str, str] = field(default_factory=dict)  # stored file: its output (restore)
 
     def complete(self) -> list[str]:
         return sorted((f for f, missing in self.figures.items() if not missing), key=_fig_key)
@@ -306,11 +307,13 @@ def _stage_differs(stage, e, wdir, lacking, dep_hash, known) -> str | None:
     return None
 
 
-def remote_odb(root: Path):
-    """The object database of the workspace's remote ``store``, as its DVC config has it."""
+def remote_odb(root: Path, url: Path | None = None):
+    """The object database of the workspace's remote ``store``, as its DVC config has it
+    (at ``url`` if given)."""
     from dvc.repo import Repo
 
-    with Repo(str(root)) as repo:
+    config = {"remote": {REMOTE: {"url": str(url)}}} if url is not None else None
+    with Repo(str(root), config=config) as repo:
         return repo.cloud.get_remote_odb(REMOTE, hash_name="md5")
 
 
@@ -447,12 +450,112 @@ def restore(root: Path, profile: str, store: Path | None = None, out=sys.stdout)
           f"'{REMOTE}'", file=out, flush=True)
     # a partial store (a profile run in batches) leaves stages with no lock entry, whose
     # outputs DVC counts as missing; what is stored but absent shows in the check below
-    _dvc(root, "pull", "-r", REMOTE, "--allow-missing")
+    folder = local_remote(root)
+    if folder is None:  # a remote elsewhere (s3, ...): DVC checks what it transfers
+        _dvc(root, "pull", "-r", REMOTE, "--allow-missing")
+        report = check(root, records)
+    else:
+        with sound_copy(root, folder) as (copy, corrupt):
+            _pull(root, copy)
+            report = check(root, records, remote_odb(root, copy))
+            report.corrupt = corrupt_outputs(corrupt, records, copy)
+        for stage, why in report.why.items():
+            lacking = why.removeprefix("the remote lacks files of ")
+            if any(p == lacking or p.startswith(lacking + "/") for p in report.corrupt.values()):
+                report.why[stage] = f"a stored file of {lacking} is corrupt"
     write_costs(root, json.loads((records / "costs.json").read_text()))
     _ignore_outputs(root)
-    report = check(root, records)
     print(summary(report, profile), file=out)
     return report
+
+
+# --- the store is read-only to a restore -----------------------------------------------------
+
+def local_remote(root: Path) -> Path | None:
+    """The folder of the workspace's remote ``store`` when it is one on this machine (as
+    the repository's own store/dvc), else None."""
+    odb = remote_odb(root)
+    if odb.fs.protocol != "local":
+        return None
+    return Path(odb.path).parents[1]  # odb.path is FOLDER/files/md5
+
+
+def corrupt_objects(folder: Path) -> dict[str, Path]:
+    """{md5: file} of the remote folder's objects whose bytes do not hash to their name
+    (files/md5/ab/cdef... holds the bytes of md5 abcdef..., a folder's manifest with .dir)."""
+    import hashlib
+
+    bad = {}
+    for f in sorted((Path(folder) / "files" / "md5").glob("*/*")):
+        oid = f.parent.name + f.name
+        if f.is_file() and hashlib.md5(f.read_bytes()).hexdigest() != oid.removesuffix(".dir"):
+            bad[oid] = f
+    return bad
+
+
+class sound_copy:
+    """A context: (copy, corrupt) where ``copy`` is a folder holding the remote ``folder``'s
+    sound objects as hard links (copies across file systems) in the workspace's .dvc/tmp,
+    and ``corrupt`` :func:`corrupt_objects`. A pull from the copy never reaches the remote
+    itself: DVC deletes an object it finds corrupt in a local remote, and store/dvc is
+    tracked by git. The copy is removed on exit."""
+
+    def __init__(self, root: Path, folder: Path):
+        self.root, self.folder = Path(root), Path(folder)
+
+    def __enter__(self):
+        self.corrupt = corrupt_objects(self.folder)
+        tmp = self.root / ".dvc" / "tmp"
+        tmp.mkdir(parents=True, exist_ok=True)
+        self.copy = Path(tempfile.mkdtemp(prefix="store-", dir=tmp))
+        bad = {str(f) for f in self.corrupt.values()}
+
+        def link(src, dst):
+            if src in bad:
+                return dst
+            try:
+                os.link(src, dst)
+            except OSError:
+                shutil.copy2(src, dst)
+            return dst
+
+        shutil.copytree(self.folder / "files", self.copy / "files", copy_function=link,
+                        dirs_exist_ok=True)
+        return self.copy, self.corrupt
+
+    def __exit__(self, *exc):
+        shutil.rmtree(self.copy, ignore_errors=True)
+
+
+def _pull(root: Path, folder: Path) -> None:
+    """``dvc pull --allow-missing`` of the workspace from the remote ``store`` at ``folder``."""
+    from dvc.exceptions import DvcException
+    from dvc.repo import Repo
+
+    try:
+        with Repo(str(root), config={"remote": {REMOTE: {"url": str(folder)}}}) as repo:
+            repo.pull(remote=REMOTE, allow_missing=True)
+    except DvcException as err:
+        raise StoreError(f"`dvc pull` from the remote '{REMOTE}' failed in {root}: {err}") \
+            from err
+
+
+def corrupt_outputs(corrupt: dict[str, Path], records: Path, folder: Path) -> dict[str, str]:
+    """{stored file: the output it holds} for each corrupt object the records use (an
+    output's file, a file in a stored folder, or a folder's manifest), the folders' manifests
+    read from the remote at ``folder``."""
+    if not corrupt:
+        return {}
+    from dvc.fs import LocalFileSystem
+    from dvc_data.hashfile.db.local import LocalHashFileDB
+
+    odb = LocalHashFileDB(LocalFileSystem(), str(Path(folder) / "files" / "md5"))
+    outs = [(os.path.dirname(lock), o) for lock, entries in _load_locks(records).items()
+            for e in entries.values() for o in e.get("outs", [])]
+    files, _ = _stored_files(outs, odb)
+    held = {md5: path for path, md5 in files.items()}
+    held.update({o["md5"]: _norm(w, o["path"]) for w, o in outs if o.get("md5")})
+    return {str(f): held[oid] for oid, f in sorted(corrupt.items()) if oid in held}
 
 
 def _ignore_outputs(root: Path) -> None:
@@ -468,9 +571,11 @@ def _ignore_outputs(root: Path) -> None:
 
 def summary(report: Report, profile: str) -> str:
     c = report.counts()
-    lines = [f"neatcomp store: {profile}: {c['stored']} stages stored and current, "
-             f"{c['stale']} stale, {c['missing']} not stored; figures complete: "
-             f"{', '.join(report.complete()) or 'none'}"]
+    lines = [f"neatcomp store: corrupt: {f} (its bytes do not hash to its name), which holds "
+             f"{path}; not restored, the store left as it is" for f, path in report.corrupt.items()]
+    lines += [f"neatcomp store: {profile}: {c['stored']} stages stored and current, "
+              f"{c['stale']} stale, {c['missing']} not stored; figures complete: "
+              f"{', '.join(report.complete()) or 'none'}"]
     for fid in report.incomplete():
         need = report.figures[fid]
         lines.append(f"  {fid}: {len(need)} stages not stored or stale, e.g. "

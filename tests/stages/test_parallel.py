@@ -6,6 +6,7 @@ import json
 import os
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 import pytest
@@ -414,3 +415,60 @@ def test_a_stage_waits_only_for_blockers_that_are_dead_or_zombies():
         assert not _dead_blockers("ERROR: failed to reproduce 'a0': exited with 1")
     finally:
         zombie.wait()
+
+
+def test_a_failing_stage_is_reported_once_not_also_by_dask(tmp_path, capfd):
+    stages = {"bad": {"cmd": "python -c 'raise SystemExit(3)'", "outs": ["out/bad.json"]}}
+    repo = _toy(tmp_path, stages)
+    status, log = _run(repo)
+    assert status == 1 and "bad: FAILED" in log
+    captured = capfd.readouterr()
+    assert "Compute Failed" not in captured.err + captured.out
+
+
+def test_a_scheduler_that_does_not_answer_is_named_before_any_planning(tmp_path):
+    from stages import parallel
+
+    repo = _toy(tmp_path, {"a": _sleeper("a", 0)})
+    start = time.monotonic()
+    with pytest.raises(ValueError, match=r"^--scheduler tcp://127.0.0.1:1: no Dask scheduler "
+                                         r"answered within 10 s$"):
+        repro(repo, [], scheduler="tcp://127.0.0.1:1", out=io.StringIO())
+    assert time.monotonic() - start < parallel.SCHEDULER_TIMEOUT_S + 15
+    with pytest.raises(ValueError, match="not a scheduler address"):
+        repro(repo, [], scheduler="nonsense", out=io.StringIO())
+
+
+def test_a_plain_dvc_repro_holding_the_workspace_makes_it_busy(tmp_path):
+    """Between its stages' commands a plain `dvc repro` holds only DVC's repository lock;
+    while one runs a stage it holds the stage locks. Either way the workspace is busy."""
+    import zc.lockfile
+
+    from stages.parallel import busy
+
+    repo = _toy(tmp_path, {"slow": _sleeper("slow", 30)})
+    assert busy(repo) == []
+    lock = zc.lockfile.LockFile(str(repo / ".dvc" / "tmp" / "lock"))
+    try:
+        holders = busy(repo)
+    finally:
+        lock.close()
+    assert len(holders) == 1 and holders[0].startswith(f"{os.getpid()}: ")
+    assert busy(repo) == []
+    plain = subprocess.Popen([sys.executable, "-m", "dvc", "repro"], cwd=repo,
+                             stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    try:
+        deadline = time.monotonic() + 60
+        while not busy(repo) and time.monotonic() < deadline:
+            time.sleep(0.2)
+        holders = busy(repo)
+        assert holders and all(h.startswith(f"{plain.pid}: ") for h in holders), holders
+        (repo / "stages").symlink_to(Path(__file__).parents[2] / "stages")  # a neatcomp one
+        cli = subprocess.run([sys.executable, "-m", "neatcomp.cli", "repro"], cwd=repo,
+                             capture_output=True, text=True,
+                             env=dict(os.environ, PYTHONPATH=str(Path(__file__).parents[2])))
+        assert cli.returncode == 2
+        assert cli.stderr.strip().startswith(f"neatcomp repro: error: {repo} is busy: ")
+    finally:
+        plain.kill()
+        plain.wait()

@@ -350,6 +350,53 @@ def test_a_partial_store_restores_what_it_holds_and_names_the_rest(stored, tmp_p
 
 
 @pytest.mark.slow
+def test_a_corrupt_stored_file_is_named_and_the_store_left_as_it_is(stored, tmp_path):
+    """One byte flipped in a stored figure and in a file of a stored folder: restore names
+    both with their outputs, restores neither, exits 1, and deletes nothing in the store."""
+    from stages import store
+
+    ws, folder, _ = stored
+    part = tmp_path / "store"
+    shutil.copytree(folder, part)
+    locks = store._load_locks(store.records_dir("smoke", part))
+    f1 = next(o for o in locks["pipelines/figures/dvc.lock"]["figure_F1"]["outs"]
+              if o["path"].endswith(".png"))
+    objects = part / "dvc" / "files" / "md5"
+    fc = next(o for o in locks["dvc.lock"]["fitness_curve"]["outs"]
+              if o["md5"].endswith(".dir"))
+    manifest = json.loads((objects / fc["md5"][:2] / fc["md5"][2:]).read_text())
+    inner = next(e for e in manifest if e["relpath"] == "history.csv")
+    flipped = {}
+    for md5, output in [(f1["md5"], "figures/F1.png"),
+                        (inner["md5"], f"{fc['path']}/history.csv")]:
+        obj = objects / md5[:2] / md5[2:]
+        data = bytearray(obj.read_bytes())
+        data[len(data) // 2] ^= 0xFF
+        obj.write_bytes(bytes(data))
+        flipped[str(obj)] = output
+    before = {p: p.read_bytes() for p in part.rglob("*") if p.is_file()}
+    fresh = _copy_repo(tmp_path / "fresh")
+    _point_store(fresh, part)
+    report = store.restore(fresh, "smoke", part)
+    assert report.corrupt == flipped
+    assert {p: p.read_bytes() for p in part.rglob("*") if p.is_file()} == before
+    assert not (fresh / "figures" / "F1.png").exists()
+    assert {"F1", "F2", "paper"} <= set(report.incomplete())
+    addr = {a.rsplit(":", 1)[-1]: a for a in report.state}
+    assert report.why[addr["figure_F1"]] == "a stored file of figures/F1.png is corrupt"
+    assert report.why[addr["fitness_curve"]] == f"a stored file of {fc['path']} is corrupt"
+    text = store.summary(report, "smoke")
+    for obj, output in flipped.items():
+        assert f"corrupt: {obj} (its bytes do not hash to its name), which holds {output}" \
+            in text
+    proc = _sh([sys.executable, "-m", "neatcomp.cli", "store", "restore", "smoke", "--store",
+                str(part)], fresh, check=False)
+    assert proc.returncode == 1, proc.stdout + proc.stderr
+    assert {p: p.read_bytes() for p in part.rglob("*") if p.is_file()} == before
+    assert not list((fresh / ".dvc" / "tmp").glob("store-*"))  # its sound copy is gone
+
+
+@pytest.mark.slow
 def test_the_store_check_names_what_a_change_makes_stale(stored, tmp_path):
     from stages import store
 
