@@ -501,9 +501,10 @@ def cmd_learn_operator(args) -> dict:
                            "params")
         clash = [k for k in ("population", "generations") if k in extra]
         if clash:
+            verb, it = ("set", "them") if len(clash) > 1 else ("sets", "it")
             raise CLIError(f"--neat-params: {args.neat_params} sets {' and '.join(clash)}; "
-                           f"{' and '.join(_flag(k) for k in clash)} on the command line "
-                           "set them, leave them out of the file")
+                           f"{' and '.join(_flag(k) for k in clash)} {verb} {it} on the "
+                           f"command line: leave {it} out of the file")
     params = NEATParams.from_dict({**extra, "population": args.population,
                                    "generations": args.generations})
     wvf, model = load_with_model(args.wvf)

@@ -245,6 +245,71 @@ PROBES = [
     ("files: permissions of written outputs", "follow the umask (0644), not 0600",
      lambda: "ok" if oct((WORK / "run" / "summary.json").stat().st_mode & 0o777) == "0o644"
      else "silent"),
+    # --- issue 43 -------------------------------------------------------------------------
+    ("cli: learn-operator, one fitness worker SIGKILLed", "ends within 60 s naming the worker",
+     lambda: _worker_kill_probe()),
+    ("cli: learn-operator --seed -1", "refused before any work, no folder",
+     lambda: classify(cli(*LEARN, "--seed", "-1", "--out", str(WORK / "neg")), "--seed",
+                      WORK / "neg")),
+    ("cli: evaluate --operator, selection.json deleted", "names the file, no best_00",
+     lambda: _evaluate_damaged("s1", lambda d: (d / "selection.json").unlink(),
+                               "selection.json")),
+    ("cli: evaluate --operator, selection.json garbage", "names the file",
+     lambda: _evaluate_damaged("s2", lambda d: (d / "selection.json").write_text("{"),
+                               "selection.json")),
+    ("cli: evaluate --operator, selection.json names best_99", "names the file and genome",
+     lambda: _evaluate_damaged("s3", lambda d: (d / "selection.json").write_text(
+         '{"selected": "best_99"}'), "best_99")),
+    ("cli: evaluate --composition or with an AND run folder", "names both compositions",
+     lambda: classify(cli("evaluate", "--wvf", str(WVF), "--composition", "or", "--operator",
+                          str(WORK / "run"), "--episodes", "10"), "not for 'or'")),
+    ("cli: evaluate --composition or with a NOT run folder", "names both compositions",
+     lambda: classify(cli("evaluate", "--wvf", str(WVF), "--composition", "or", "--operator",
+                          str(_not_run()), "--episodes", "10"), "not for 'or'")),
+    ("stage: test with selection.json naming best_99", "one line naming the file, exit 2",
+     lambda: _test_stage_probe()),
+    ("cli: train-wvf --env boxman --slip 0.2", "refused: Boxman has no slip",
+     lambda: classify(cli("train-wvf", "--env", "boxman", "--slip", "0.2", "--out",
+                          str(WORK / "b.npz")), "--slip", WORK / "b.npz")),
+    ("cli: train-wvf (Four Rooms) --convergence-steps 400", "refused: Boxman only",
+     lambda: classify(cli("train-wvf", "--convergence-steps", "400", "--out",
+                          str(WORK / "c.npz")), "--convergence-steps", WORK / "c.npz")),
+    ("cli: learn-operator --neat-params {population: 50}", "refused: --population sets it",
+     lambda: classify(cli(*LEARN, "--neat-params", str(_write("pop.json", '{"population": 50}')),
+                          "--out", str(WORK / "np")), "population", WORK / "np")),
+    ("cli: learn-operator on a finished run of other arguments", "refused, the run unchanged",
+     lambda: _other_arguments_probe()),
+    ("cli: train-wvf --value-tolerance -1", "refused by the parser",
+     lambda: classify(cli("train-wvf", "--convergence", "values", "--value-tolerance", "-1",
+                          "--out", str(WORK / "vt.npz")), "--value-tolerance",
+                      WORK / "vt.npz")),
+    ("cli: train-wvf --out an existing folder", "names --out",
+     lambda: classify(cli("train-wvf", "--convergence-episodes", "300", "--out",
+                          str(_empty("outdir"))), "--out")),
+    ("cli: learn-operator --out an existing file", "names --out",
+     lambda: classify(cli(*LEARN, "--out", str(_write("outfile", ""))), "--out")),
+    ("cli: train-wvf --out into a read-only folder", "names --out before training",
+     lambda: classify(_unprivileged(["-m", "neatcomp.cli", "train-wvf", "--out",
+                                     str(_read_only("ro1") / "w.npz")]), "--out")),
+    ("stage: claims into a read-only results folder", "names results/, exit 2",
+     lambda: _read_only_stage_probe()),
+    ("cli: repro --scheduler tcp://127.0.0.1:1", "one line naming the scheduler",
+     lambda: classify(sh(["-m", "neatcomp.cli", "repro", "--scheduler", "tcp://127.0.0.1:1"],
+                         cwd=_toy_workspace("sched")), "--scheduler")),
+    ("repro: neatcomp repro while a plain dvc repro runs", "refused: the workspace is busy",
+     lambda: _busy_probe()),
+    ("repro: a failing stage's output", "reported once, no Dask 'Compute Failed' log",
+     lambda: _dask_noise_probe()),
+    ("paper: build SIGKILLed during latexmk", "no private .build folder left in paper/",
+     lambda: _killed_paper_probe()),
+    ("cli: learn-operator killed and resumed: printed times", "evaluation time <= wall time",
+     lambda: _resumed_times_probe()),
+    ("params: neat.population 1e9 as YAML reads it (text)", "says why YAML read it as text",
+     lambda: _yaml_text_probe()),
+    ("params: wvf.value_tolerance -1", "names a one-sided bound without None",
+     lambda: _bound_probe()),
+    ("store: restore with one stored byte flipped", "names the file, exit != 0, store intact",
+     lambda: _corrupt_store_probe()),
 ]
 
 
@@ -291,6 +356,209 @@ def _truncated_ckpt() -> Path:
     ckpt.parent.mkdir(parents=True)
     ckpt.write_bytes(b"\x80\x05garbage")
     return out
+
+
+def _evaluate_damaged(name, damage, needle) -> str:
+    return classify(cli("evaluate", "--wvf", str(WVF), "--composition", "and", "--operator",
+                        str(damaged_run(name, damage)), "--episodes", "10"), needle)
+
+
+def _not_run() -> Path:
+    out = WORK / "notrun"
+    if not out.exists():
+        cli(*_with(LEARN, "--composition", "not"), "--out", str(out))
+    return out
+
+
+def _worker_kill_probe() -> str:
+    """A worker of learn-operator --n-jobs 2 killed mid-run: ``ok`` if the command ends
+    within 60 s with one line naming the worker (exit 1), ``hang`` if it is still running."""
+    import psutil
+
+    proc = subprocess.Popen([sys.executable, "-m", "neatcomp.cli",
+                             *_with(LEARN, "--generations", "100000"), "--n-jobs", "2",
+                             "--out", str(WORK / "killed")], cwd=WORK,
+                            env={**os.environ, "PYTHONPATH": str(REPO)},
+                            stderr=subprocess.PIPE, text=True)
+    me = psutil.Process(proc.pid)
+    deadline = time.time() + 60
+    workers = []
+    while len(workers) < 2 and time.time() < deadline:
+        workers = [c for c in me.children() if c.cmdline() == me.cmdline()]
+        time.sleep(0.1)
+    time.sleep(1.0)
+    os.kill(workers[0].pid, signal.SIGKILL)
+    try:
+        _, err = proc.communicate(timeout=60)
+    except subprocess.TimeoutExpired:
+        proc.kill()
+        proc.communicate()
+        return "hang"
+    lines = err.strip().splitlines()
+    ok = proc.returncode == 1 and len(lines) == 1 and str(workers[0].pid) in lines[0]
+    return "ok" if ok else "misleading"
+
+
+def _paths(code: str, cwd: Path) -> dict:
+    proc = sh(["-c", f"import json; from stages.common import *; from stages.paths import *; "
+                     f"p = load_params(); print(json.dumps({code}))"], cwd=cwd)
+    return json.loads(proc.stdout)
+
+
+def _test_stage_probe() -> str:
+    folder = _smoke_dir("teststage")
+    where = _paths("[str(experiment_wvf_path(p, 'and_optimality', 0.3, 0)), "
+                   "str(operator_dir('and_optimality', 0.3, 'and', 0))]", folder)
+    (folder / where[0]).parent.mkdir(parents=True)
+    shutil.copy(WVF, folder / where[0])
+    shutil.copytree(WORK / "run", folder / where[1])
+    (folder / where[1] / "selection.json").write_text('{"selected": "best_99"}')
+    return classify(sh(["-m", "stages.test", "--experiment", "and_optimality", "--setting",
+                        "0.3"], cwd=folder), "best_99")
+
+
+def _other_arguments_probe() -> str:
+    run = damaged_run("other", lambda d: None)
+    before = {str(f): f.read_bytes() for f in run.rglob("*") if f.is_file()}
+    proc = cli(*_with(LEARN, "--seed", "7"), "--out", str(run))
+    after = {str(f): f.read_bytes() for f in run.rglob("*") if f.is_file()}
+    if before != after:
+        return "silent" if proc.returncode == 0 else "lost"
+    return classify(proc, "other arguments")
+
+
+def _drop_root_override():
+    import ctypes
+
+    ctypes.CDLL(None, use_errno=True).prctl(24, 1, 0, 0, 0)  # PR_CAPBSET_DROP DAC_OVERRIDE
+
+
+def _unprivileged(args, cwd=WORK):
+    """``sh`` as a process that obeys file modes even as root."""
+    env = {**os.environ, "PYTHONPATH": str(REPO)}
+    return subprocess.run([sys.executable, *args], cwd=cwd, env=env, capture_output=True,
+                          text=True, timeout=120,
+                          preexec_fn=_drop_root_override if os.geteuid() == 0 else None)
+
+
+def _read_only(name) -> Path:
+    folder = _empty(name)
+    folder.chmod(0o555)
+    return folder
+
+
+def _read_only_stage_probe() -> str:
+    folder = _smoke_dir("rostage")
+    (folder / "results").mkdir()
+    (folder / "results").chmod(0o555)
+    proc = _unprivileged(["-m", "stages.claims"], cwd=folder)
+    (folder / "results").chmod(0o755)
+    return classify(proc, "results")
+
+
+def _toy_workspace(name) -> Path:
+    """A DVC project the CLI takes for a neatcomp workspace (dvc.yaml, stages/)."""
+    folder = _empty(name)
+    subprocess.run(["git", "init", "-q"], cwd=folder, check=True)
+    sh(["-m", "dvc", "init", "-q"], cwd=folder)
+    (folder / "stages").symlink_to(REPO / "stages")
+    (folder / "dvc.yaml").write_text(yaml.safe_dump({"stages": {
+        "slow": {"cmd": "sleep 30 && echo done > slow.txt", "outs": ["slow.txt"]},
+        "bad": {"cmd": "python -c 'raise SystemExit(3)'", "outs": ["bad.txt"]}}}))
+    return folder
+
+
+def _busy_probe() -> str:
+    folder = _toy_workspace("busy")
+    plain = subprocess.Popen([sys.executable, "-m", "dvc", "repro", "slow"], cwd=folder,
+                             stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    try:
+        time.sleep(5)  # past its start: it holds the workspace
+        proc = sh(["-m", "neatcomp.cli", "repro", "bad"], cwd=folder)
+    finally:
+        plain.kill()
+        plain.wait()
+    return classify(proc, "busy")
+
+
+def _dask_noise_probe() -> str:
+    proc = sh(["-m", "neatcomp.cli", "repro", "bad", "--workers", "1"],
+              cwd=_toy_workspace("noise"))
+    return "misleading" if "Compute Failed" in proc.stdout + proc.stderr else "ok"
+
+
+def _killed_paper_probe() -> str:
+    bin_dir = _empty("fakebin")
+    (bin_dir / "latexmk").write_text("#!/bin/sh\ntouch \"$(dirname \"$0\")/started\"\n"
+                                     "exec sleep 60\n")
+    (bin_dir / "latexmk").chmod(0o755)
+    out, src = WORK / "paperout", _empty("papersrc")
+    script = ("from pathlib import Path; from stages.paper import build\n"
+              f"build({{'a.tex': 'x'}}, Path({str(src)!r}), Path({str(src)!r}), "
+              f"Path({str(out)!r}))")
+    proc = subprocess.Popen([sys.executable, "-c", script], cwd=REPO,
+                            env={**os.environ, "PYTHONPATH": str(REPO),
+                                 "PATH": f"{bin_dir}:{os.environ['PATH']}"})
+    deadline = time.time() + 60
+    while not (bin_dir / "started").exists() and time.time() < deadline:
+        time.sleep(0.05)
+    os.kill(proc.pid, signal.SIGKILL)
+    proc.wait()
+    return "partial" if list(out.glob(".build-*")) else "ok"
+
+
+def _resumed_times_probe() -> str:
+    out = WORK / "times"
+    kill_after_checkpoint(out)
+    proc = cli(*LONG, "--out", str(out))
+    import re
+
+    m = re.search(r"; ([\d.]+)s \(evaluation ([\d.]+)s", proc.stdout)
+    if not m:
+        return "crash" if "Traceback" in proc.stderr else "misleading"
+    return "ok" if float(m.group(2)) <= float(m.group(1)) else "misleading"
+
+
+def _yaml_text_probe() -> str:
+    folder = _empty("params-1e9")
+    text = yaml.safe_dump(SMOKE).replace("population: 10", "population: 1e9", 1)
+    (folder / "params.yaml").write_text(text)
+    proc = sh(["-c", "from stages.common import load_params; load_params()"], cwd=folder)
+    return classify(proc, "YAML read it as text")
+
+
+def _bound_probe() -> str:
+    folder = _empty("params-bound")
+    params = json.loads(json.dumps(SMOKE))
+    params["wvf"]["value_tolerance"] = -1.0
+    (folder / "params.yaml").write_text(yaml.safe_dump(params))
+    proc = sh(["-c", "from stages.common import load_params; load_params()"], cwd=folder)
+    outcome = classify(proc, "wvf.value_tolerance")
+    return "misleading" if outcome == "clear" and "None" in proc.stderr else outcome
+
+
+def _corrupt_store_probe() -> str:
+    """A fresh clone of REPO with one stored object's byte flipped: ``clear`` if restore
+    names the file and exits non-zero, ``lost`` if git then finds the store changed."""
+    clone = WORK / "clone"
+    subprocess.run(["git", "clone", "-q", "--no-local", str(REPO), str(clone)], check=True)
+    for ext in (REPO / "neatcomp" / "operators").glob("_libm*.so"):  # built, not tracked
+        shutil.copy(ext, clone / "neatcomp" / "operators")
+    obj = sorted((clone / "store" / "dvc" / "files" / "md5").glob("*/*"))[100]
+    data = bytearray(obj.read_bytes())
+    data[len(data) // 2] ^= 0xFF
+    obj.write_bytes(bytes(data))
+    subprocess.run(["git", "update-index", "--refresh", "-q"], cwd=clone)
+    proc = subprocess.run([sys.executable, "-m", "neatcomp.cli", "store", "restore", "paper"],
+                          cwd=clone, env={**os.environ, "PYTHONPATH": str(clone)},
+                          capture_output=True, text=True, timeout=1800)
+    changed = subprocess.run(["git", "status", "--porcelain", "store"], cwd=clone,
+                             capture_output=True, text=True).stdout.splitlines()
+    rel = str(obj.relative_to(clone))
+    if any(not line.endswith(rel) for line in changed) or not obj.exists():
+        return "lost"
+    named = rel in proc.stdout + proc.stderr and "corrupt" in proc.stdout + proc.stderr
+    return "clear" if named and proc.returncode != 0 else "misleading"
 
 
 def main():

@@ -200,6 +200,159 @@ def test_a_damaged_file_gives_one_line_naming_it(run_folder, capsys, damage, nee
     assert code == 2 and needle in err and len(err.strip().splitlines()) == 1, err
 
 
+@pytest.mark.parametrize("damage,needle", [
+    (lambda d: (d / "run/selection.json").unlink(), "run/selection.json: missing"),
+    (lambda d: (d / "run/selection.json").write_text("[1"),
+     "run/selection.json: not a validation choice"),
+    (lambda d: (d / "run/selection.json").write_text('{"selected": "best_99"}'),
+     "run/selection.json: selects 'best_99', which is not one of the run's genomes"),
+])
+def test_a_damaged_selection_gives_one_line_naming_it(run_folder, capsys, damage, needle):
+    """Issue 43: no silent fallback to best_00, no KeyError, no bare JSON message."""
+    damage(run_folder)
+    capsys.readouterr()
+    code = main(["evaluate", "--wvf", str(run_folder / "w.npz"), "--composition", "and",
+                 "--operator", str(run_folder / "run"), "--episodes", "10"])
+    err = capsys.readouterr().err
+    assert code == 2 and needle in err and len(err.strip().splitlines()) == 1, err
+
+
+@pytest.mark.parametrize("composition", ["or", "not"])
+def test_an_and_operator_is_refused_for_another_composition(run_folder, capsys, composition):
+    capsys.readouterr()
+    code = main(["evaluate", "--wvf", str(run_folder / "w.npz"), "--composition", composition,
+                 "--operator", str(run_folder / "run"), "--episodes", "10"])
+    err = capsys.readouterr().err.strip()
+    assert code == 2
+    assert err == (f"neatcomp evaluate: error: {run_folder / 'run'}: holds an operator learned "
+                   f"for 'and' (its summary.json), not for {composition!r}")
+
+
+def test_a_finished_run_folder_is_not_replaced_by_other_arguments(run_folder, capsys):
+    before = _files(run_folder / "run")
+    capsys.readouterr()
+    code = main(["learn-operator", "--wvf", str(run_folder / "w.npz"), "--composition", "and",
+                 "--generations", "6", "--population", "10", "--episodes", "5", "--seed", "1",
+                 "--no-progress", "--out", str(run_folder / "run")])
+    err = capsys.readouterr().err.strip()
+    assert code == 2 and err.endswith("holds a finished run with other arguments (differing: "
+                                      "seed); give another --out, or delete this folder to "
+                                      "replace it"), err
+    assert _files(run_folder / "run") == before
+
+
+def _wvf_file(vi9, tmp_path):
+    _, wvf = vi9
+    wvf.save(tmp_path / "w.npz")
+    return str(tmp_path / "w.npz")
+
+
+LEARN = ["--composition", "and", "--generations", "2", "--population", "10", "--episodes",
+         "5", "--no-progress"]
+
+
+@pytest.mark.parametrize("argv,needle", [
+    (["train-wvf", "--env", "boxman", "--slip", "0.2"],
+     "--slip: Four Rooms only, not for --env boxman"),
+    (["train-wvf", "--env", "boxman", "--layout", "13x13", "--value-tolerance", "0.1"],
+     "--layout, --value-tolerance: Four Rooms only, not for --env boxman"),
+    (["train-wvf", "--convergence-steps", "400"],
+     "--convergence-steps: Boxman only, not for --env fourrooms"),
+    (["train-wvf", "--dqn-params", "d.json"],
+     "--dqn-params: Boxman only, not for --env fourrooms"),
+    (["train-wvf", "--value-tolerance", "0.1"],
+     "--value-tolerance: bounds |Q - Q*| for --convergence values only, not composition"),
+])
+def test_train_wvf_refuses_flags_that_would_do_nothing(tmp_path, capsys, argv, needle):
+    code = main([*argv, "--out", str(tmp_path / "x.npz")])
+    err = capsys.readouterr().err.strip()
+    assert code == 2 and err == f"neatcomp train-wvf: error: {needle}", err
+    assert not (tmp_path / "x.npz").exists()
+
+
+@pytest.mark.parametrize("argv,needle", [
+    (["train-wvf", "--seed", "-1", "--out", "x.npz"], "--seed: expected a seed, an integer"),
+    (["train-wvf", "--convergence-seed", "-2", "--out", "x.npz"], "--convergence-seed"),
+    (["train-wvf", "--value-tolerance", "-1", "--convergence", "values", "--out", "x.npz"],
+     "--value-tolerance: expected a number > 0, got '-1'"),
+    (["train-wvf", "--value-tolerance", "nan", "--convergence", "values", "--out", "x.npz"],
+     "--value-tolerance: expected a number > 0"),
+    (["learn-operator", "--wvf", "w.npz", *LEARN, "--seed", "-1", "--out", "r"], "--seed"),
+    (["evaluate", "--wvf", "w.npz", "--composition", "and", "--seed", "-3"], "--seed"),
+    (["select-alpha", "--wvf", "w.npz", "--composition", "and", "--approximation",
+      "boltzmann", "--seed", "-3"], "--seed"),
+])
+def test_negative_seeds_and_tolerances_are_refused_by_the_parser(capsys, argv, needle):
+    with pytest.raises(SystemExit) as exc:
+        main(argv)
+    assert exc.value.code == 2
+    assert needle in capsys.readouterr().err.strip().splitlines()[-1]
+
+
+def test_out_paths_are_checked_before_any_work(vi9, tmp_path, capsys):
+    import os
+
+    wvf = _wvf_file(vi9, tmp_path)
+    (tmp_path / "folder").mkdir()
+    (tmp_path / "file").write_text("")
+    cases = [
+        (["train-wvf", "--convergence-episodes", "300", "--out", str(tmp_path / "folder")],
+         f"--out {tmp_path / 'folder'}: is a folder; give the path of a file"),
+        (["learn-operator", "--wvf", wvf, *LEARN, "--out", str(tmp_path / "file")],
+         f"--out {tmp_path / 'file'}: is a file; give a folder"),
+        (["learn-operator", "--wvf", wvf, *LEARN, "--out", str(tmp_path / "file" / "run")],
+         f"--out {tmp_path / 'file' / 'run'}: {tmp_path / 'file'} is not a writable folder"),
+    ]
+    for argv, needle in cases:
+        code = main(argv)
+        err = capsys.readouterr().err.strip()
+        assert code == 2 and err.endswith(needle), err
+    if os.geteuid() != 0:  # root writes anywhere (tested in test_reliability with a stage)
+        (tmp_path / "ro").mkdir(mode=0o555)
+        code = main(["train-wvf", "--convergence-episodes", "300", "--out",
+                     str(tmp_path / "ro" / "w.npz")])
+        assert code == 2 and "is not a writable folder" in capsys.readouterr().err
+
+
+def test_out_into_a_read_only_folder_is_refused_before_training(tmp_path):
+    """As a process without root's override: one line, before any training."""
+    import os
+    import subprocess
+    import sys
+    import time
+
+    from tests.test_reliability import REPO, _without_root_overrides
+
+    (tmp_path / "ro").mkdir()
+    os.chmod(tmp_path / "ro", 0o555)
+    start = time.monotonic()
+    proc = subprocess.run([sys.executable, "-m", "neatcomp.cli", "train-wvf", "--out",
+                           str(tmp_path / "ro" / "w.npz")], cwd=REPO, capture_output=True,
+                          text=True,
+                          preexec_fn=_without_root_overrides if os.geteuid() == 0 else None)
+    assert proc.returncode == 2, proc.stderr
+    assert proc.stderr.strip() == (f"neatcomp train-wvf: error: --out {tmp_path / 'ro' / 'w.npz'}"
+                                   f": {tmp_path / 'ro'} is not a writable folder")
+    assert time.monotonic() - start < 20  # the default N (convergence measured) not begun
+
+
+def test_neat_params_may_not_set_what_flags_set(vi9, tmp_path, capsys):
+    wvf = _wvf_file(vi9, tmp_path)
+    extra = tmp_path / "n.json"
+    extra.write_text('{"population": 50, "conn_add_prob": 0.3}')
+    code = main(["learn-operator", "--wvf", wvf, *LEARN, "--neat-params", str(extra), "--out",
+                 str(tmp_path / "r")])
+    err = capsys.readouterr().err.strip()
+    assert code == 2 and err == (f"neatcomp learn-operator: error: --neat-params: {extra} sets "
+                                 "population; --population sets it on the command line: "
+                                 "leave it out of the file"), err
+    extra.write_text("[1, 2]")
+    assert main(["learn-operator", "--wvf", wvf, *LEARN, "--neat-params", str(extra), "--out",
+                 str(tmp_path / "r")]) == 2
+    assert "not a JSON object" in capsys.readouterr().err
+    assert not (tmp_path / "r").exists()
+
+
 def test_a_truncated_checkpoint_gives_one_line_naming_it(run_folder, capsys):
     ckpt = run_folder / "part" / "checkpoints" / "checkpoint.pkl"
     ckpt.parent.mkdir(parents=True)

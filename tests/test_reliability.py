@@ -137,19 +137,38 @@ def test_an_operator_is_refused_for_another_composition(runs, kind, other):
         parse_operator(str(runs / kind), other)
 
 
-def test_the_test_stage_refuses_a_run_folder_without_its_selection(runs, tmp_path):
-    """The stage's own message: one line naming the file, exit 2 (before: best_00 silently)."""
-    script = ("import sys; from stages.common import main\n"
-              "from neatcomp.operators.registry import parse_operator\n"
-              f"main(lambda params: parse_operator({str(tmp_path / 'and')!r}, 'and'))")
-    run = _copy(runs, tmp_path)
-    (run / "selection.json").unlink()
+@pytest.mark.parametrize(("damage", "needle"), [
+    (lambda sel: sel.unlink(), "missing; it names the genome the run's validation chose"),
+    (lambda sel: sel.write_text('{"selected": "best_99"}'), "selects 'best_99', which is not"),
+])
+def test_the_test_stage_refuses_a_run_folder_without_its_choice(vi9, runs, tmp_path, damage,
+                                                                needle):
+    """The test stage itself: one line naming selection.json, exit 2 (it tested best_00
+    without a word, or raised KeyError)."""
+    from stages.common import experiment_wvf_path
+    from stages.paths import operator_dir
+
     _smoke_params(tmp_path)
-    proc = subprocess.run([sys.executable, "-c", script], cwd=tmp_path, capture_output=True,
-                          text=True, env={**os.environ, "PYTHONPATH": str(REPO)})
-    assert proc.returncode == 2
-    assert proc.stderr.strip() == f"error: {run / 'selection.json'}: missing; it names the " \
-                                  "genome the run's validation chose (rerun the run to write it)"
+    cwd = os.getcwd()
+    os.chdir(tmp_path)
+    try:
+        from stages.common import load_params
+
+        wvf_path = experiment_wvf_path(load_params(), "and_optimality", 0.3, 0)
+    finally:
+        os.chdir(cwd)
+    (tmp_path / wvf_path).parent.mkdir(parents=True)
+    vi9[1].save(tmp_path / wvf_path)
+    run = tmp_path / operator_dir("and_optimality", 0.3, "and", 0)
+    shutil.copytree(runs / "and", run)
+    damage(run / "selection.json")
+    proc = subprocess.run([sys.executable, "-m", "stages.test", "--experiment",
+                           "and_optimality", "--setting", "0.3"], cwd=tmp_path,
+                          capture_output=True, text=True,
+                          env={**os.environ, "PYTHONPATH": str(REPO)})
+    assert proc.returncode == 2, proc.stderr
+    rel = operator_dir("and_optimality", 0.3, "and", 0) / "selection.json"
+    assert proc.stderr.strip().startswith(f"error: {rel}: {needle}"), proc.stderr
 
 
 # --- a finished run under other arguments ---------------------------------------------------
