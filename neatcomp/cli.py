@@ -279,7 +279,7 @@ def cmd_store(args) -> int:
     except store.StoreError as err:
         raise CLIError(str(err)) from err
     if not args.build:
-        return 1 if report.corrupt else 0  # what is stored could not all be restored
+        return 1 if report.corrupt else 0  # the store is damaged (and maybe not restored)
     todo = sorted(s for s, state in report.state.items() if state != "stored")
     costly = [s for s in todo if store.costly(s)]
     if costly:

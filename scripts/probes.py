@@ -1,12 +1,13 @@
 """Hostile but fair probes of the command line and the stage scripts, as a user would hit
-them (issue 13): ``python scripts/probes.py [REPO]`` runs each against the code at REPO
-(default: this checkout) and prints one table row per probe with what happened.
+them (issues 13 and 43): ``python scripts/probes.py [REPO [NAME ...]]`` runs each probe (or
+those whose names contain a NAME) against the code at REPO (default: this checkout) and
+prints one table row per probe with what happened.
 
 Outcomes: ``clear`` (one line naming the key or file, exit 2, nothing written), ``crash``
 (a traceback), ``silent`` (bad input accepted), ``misleading`` (an error that does not name
 what is wrong), ``partial`` (output left behind by a failure), ``lost`` (a rerun or resume
-lost or changed data), ``ok`` (a probe of expected behaviour that behaved).
-docs/probes.md holds the table of the last run.
+lost or changed data), ``hang`` (still running long after it should have ended), ``ok`` (a
+probe of expected behaviour that behaved). docs/probes.md holds the table of the last run.
 """
 
 from __future__ import annotations
@@ -25,6 +26,7 @@ from pathlib import Path
 import yaml
 
 REPO = Path(sys.argv[1]).resolve() if len(sys.argv) > 1 else Path(".").resolve()
+ONLY = sys.argv[2:]  # run only the probes whose names contain one of these
 WORK = Path(tempfile.mkdtemp(prefix="neatcomp-probes-"))
 
 
@@ -420,7 +422,7 @@ def _test_stage_probe() -> str:
 def _other_arguments_probe() -> str:
     run = damaged_run("other", lambda d: None)
     before = {str(f): f.read_bytes() for f in run.rglob("*") if f.is_file()}
-    proc = cli(*_with(LEARN, "--seed", "7"), "--out", str(run))
+    proc = cli(*LEARN, "--seed", "7", "--out", str(run))
     after = {str(f): f.read_bytes() for f in run.rglob("*") if f.is_file()}
     if before != after:
         return "silent" if proc.returncode == 0 else "lost"
@@ -508,8 +510,20 @@ def _killed_paper_probe() -> str:
 
 
 def _resumed_times_probe() -> str:
+    """Killed late (at 80% of an uninterrupted run's time), then resumed: the printed
+    evaluation seconds (of both attempts) against the printed wall seconds."""
     out = WORK / "times"
-    kill_after_checkpoint(out)
+    full = json.loads((WORK / "full" / "timing.json").read_text())["wall_seconds"]
+    proc = subprocess.Popen([sys.executable, "-m", "neatcomp.cli", *LONG, "--out", str(out)],
+                            cwd=WORK, env={**os.environ, "PYTHONPATH": str(REPO)},
+                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    ckpt = out / "checkpoints" / "checkpoint.pkl"
+    deadline = time.time() + 120
+    while not ckpt.exists() and time.time() < deadline:
+        time.sleep(0.05)
+    time.sleep(0.8 * full)
+    os.kill(proc.pid, signal.SIGKILL)
+    proc.wait()
     proc = cli(*LONG, "--out", str(out))
     import re
 
@@ -548,7 +562,7 @@ def _corrupt_store_probe() -> str:
     data = bytearray(obj.read_bytes())
     data[len(data) // 2] ^= 0xFF
     obj.write_bytes(bytes(data))
-    subprocess.run(["git", "update-index", "--refresh", "-q"], cwd=clone)
+    subprocess.run(["git", "update-index", "--refresh", "-q"], cwd=clone, capture_output=True)
     proc = subprocess.run([sys.executable, "-m", "neatcomp.cli", "store", "restore", "paper"],
                           cwd=clone, env={**os.environ, "PYTHONPATH": str(clone)},
                           capture_output=True, text=True, timeout=1800)
@@ -564,13 +578,15 @@ def _corrupt_store_probe() -> str:
 def main():
     rows, counts = [], Counter()
     for name, expected, probe in PROBES:
+        if ONLY and not any(part in name for part in ONLY):
+            continue
         try:
             outcome = probe()
         except Exception as err:  # the probe itself broke: count it as a crash
             outcome = f"crash ({type(err).__name__})"
         counts[outcome.split()[0]] += 1
         rows.append(f"| {name} | {expected} | {outcome} |")
-    print(f"Probes of {REPO} ({len(PROBES)}):\n")
+    print(f"Probes of {REPO} ({len(rows)}):\n")
     print("| probe | expected | outcome |\n|---|---|---|")
     print("\n".join(rows))
     print("\n" + ", ".join(f"{k}: {v}" for k, v in sorted(counts.items())))

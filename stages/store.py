@@ -133,7 +133,7 @@ class Report:
     state: dict[str, str] = field(default_factory=dict)
     why: dict[str, str] = field(default_factory=dict)
     figures: dict[str, list[str]] = field(default_factory=dict)
-    corrupt: dict[str, str] = field(default_factory=dict)  # stored file: its output (restore)
+    corrupt: dict[str, str | None] = field(default_factory=dict)  # restore: file: its output
 
     def complete(self) -> list[str]:
         return sorted((f for f, missing in self.figures.items() if not missing), key=_fig_key)
@@ -461,7 +461,8 @@ def restore(root: Path, profile: str, store: Path | None = None, out=sys.stdout)
             report.corrupt = corrupt_outputs(corrupt, records, copy)
         for stage, why in report.why.items():
             lacking = why.removeprefix("the remote lacks files of ")
-            if any(p == lacking or p.startswith(lacking + "/") for p in report.corrupt.values()):
+            if any(p == lacking or p.startswith(lacking + "/")
+                   for p in filter(None, report.corrupt.values())):
                 report.why[stage] = f"a stored file of {lacking} is corrupt"
     write_costs(root, json.loads((records / "costs.json").read_text()))
     _ignore_outputs(root)
@@ -541,21 +542,22 @@ def _pull(root: Path, folder: Path) -> None:
 
 
 def corrupt_outputs(corrupt: dict[str, Path], records: Path, folder: Path) -> dict[str, str]:
-    """{stored file: the output it holds} for each corrupt object the records use (an
-    output's file, a file in a stored folder, or a folder's manifest), the folders' manifests
-    read from the remote at ``folder``."""
+    """{stored file: the output it holds} for each corrupt object (an output's file, a file
+    in a stored folder, or a folder's manifest; None for one the records do not use), the
+    folders' manifests read from the remote at ``folder``."""
     if not corrupt:
         return {}
     from dvc.fs import LocalFileSystem
     from dvc_data.hashfile.db.local import LocalHashFileDB
 
     odb = LocalHashFileDB(LocalFileSystem(), str(Path(folder) / "files" / "md5"))
-    outs = [(os.path.dirname(lock), o) for lock, entries in _load_locks(records).items()
-            for e in entries.values() for o in e.get("outs", [])]
+    # every stage runs in the repository's root (stages.dvcgen writes wdir: ../.. below it)
+    outs = [(".", o) for entries in _load_locks(records).values() for e in entries.values()
+            for o in e.get("outs", [])]
     files, _ = _stored_files(outs, odb)
     held = {md5: path for path, md5 in files.items()}
     held.update({o["md5"]: _norm(w, o["path"]) for w, o in outs if o.get("md5")})
-    return {str(f): held[oid] for oid, f in sorted(corrupt.items()) if oid in held}
+    return {str(f): held.get(oid) for oid, f in sorted(corrupt.items())}
 
 
 def _ignore_outputs(root: Path) -> None:
@@ -572,7 +574,8 @@ def _ignore_outputs(root: Path) -> None:
 def summary(report: Report, profile: str) -> str:
     c = report.counts()
     lines = [f"neatcomp store: corrupt: {f} (its bytes do not hash to its name), which holds "
-             f"{path}; not restored, the store left as it is" for f, path in report.corrupt.items()]
+             + (f"{path}; not restored" if path else f"no output of {profile}")
+             + ", the store left as it is" for f, path in report.corrupt.items()]
     lines += [f"neatcomp store: {profile}: {c['stored']} stages stored and current, "
               f"{c['stale']} stale, {c['missing']} not stored; figures complete: "
               f"{', '.join(report.complete()) or 'none'}"]

@@ -103,6 +103,44 @@ def test_a_killed_fitness_worker_ends_the_cli_with_one_line(vi9, tmp_path):
     assert f"fitness worker pid {victim} (killed by SIGKILL)" in err
 
 
+def test_a_killed_fitness_worker_ends_the_operator_stage_within_60_s(vi9, tmp_path):
+    """The acceptance case: stages.operator with two fitness workers, one SIGKILLed
+    mid-run; the stage ends with the one-line error naming itself and the worker."""
+    from stages.compose import compose
+    from stages.paths import wvf_path
+
+    params = compose(["profile=smoke", "neat.generations=100000", "neat.population=40",
+                      "execution.n_jobs=2"])
+    (tmp_path / "params.yaml").write_text(yaml.safe_dump(params))
+    wvf = tmp_path / wvf_path("fr9", 0.3, 0)
+    wvf.parent.mkdir(parents=True)
+    vi9[1].save(wvf)
+    env = {**os.environ, "PYTHONPATH": str(REPO)}
+    proc = subprocess.Popen([sys.executable, "-m", "stages.timed", "op", "stages.operator",
+                             "--experiment", "and_optimality", "--setting", "0.3",
+                             "--composition", "and", "--run", "0"], cwd=tmp_path, env=env,
+                            stderr=subprocess.PIPE, text=True)
+    me = psutil.Process(proc.pid)
+    deadline = time.monotonic() + 60
+    workers = []
+    while len(workers) < 2 and time.monotonic() < deadline:
+        workers = [c for c in me.children() if c.cmdline() == me.cmdline()]
+        time.sleep(0.1)
+    time.sleep(1.0)
+    os.kill(workers[0].pid, signal.SIGKILL)
+    start = time.monotonic()
+    try:
+        _, err = proc.communicate(timeout=60)
+    finally:
+        proc.kill()
+    assert time.monotonic() - start < 60
+    assert proc.returncode == 1
+    assert err.strip().startswith("error: stage op: generation ") and \
+        f"fitness worker pid {workers[0].pid} (killed by SIGKILL) died" in err, err
+    assert len(err.strip().splitlines()) == 1, err
+    assert not (tmp_path / "results" / "timings" / "op.json").exists()  # not recorded
+
+
 # --- the run folder's choice and composition ------------------------------------------------
 def test_a_missing_selection_is_an_error_not_best_00(runs, tmp_path):
     run = _copy(runs, tmp_path)

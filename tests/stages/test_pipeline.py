@@ -387,8 +387,8 @@ def test_a_corrupt_stored_file_is_named_and_the_store_left_as_it_is(stored, tmp_
     assert report.why[addr["fitness_curve"]] == f"a stored file of {fc['path']} is corrupt"
     text = store.summary(report, "smoke")
     for obj, output in flipped.items():
-        assert f"corrupt: {obj} (its bytes do not hash to its name), which holds {output}" \
-            in text
+        assert f"corrupt: {obj} (its bytes do not hash to its name), which holds {output}; " \
+            "not restored, the store left as it is" in text
     proc = _sh([sys.executable, "-m", "neatcomp.cli", "store", "restore", "smoke", "--store",
                 str(part)], fresh, check=False)
     assert proc.returncode == 1, proc.stdout + proc.stderr
