@@ -456,7 +456,7 @@ def restore(root: Path, profile: str, store: Path | None = None, out=sys.stdout)
         report = check(root, records)
     else:
         with sound_copy(root, folder) as (copy, corrupt):
-            _pull(root, copy)
+            _pull(root, copy, holes=bool(corrupt))
             report = check(root, records, remote_odb(root, copy))
             report.corrupt = corrupt_outputs(corrupt, records, copy)
         for stage, why in report.why.items():
@@ -528,14 +528,21 @@ class sound_copy:
         shutil.rmtree(self.copy, ignore_errors=True)
 
 
-def _pull(root: Path, folder: Path) -> None:
-    """``dvc pull --allow-missing`` of the workspace from the remote ``store`` at ``folder``."""
-    from dvc.exceptions import DvcException
+def _pull(root: Path, folder: Path, holes: bool) -> None:
+    """``dvc pull --allow-missing`` of the workspace from the remote ``store`` at ``folder``.
+    With ``holes`` (objects left out of it), what fails to download is expected: what was
+    fetched is checked out all the same, and the check that follows names what is lacking."""
+    from dvc.exceptions import DownloadError, DvcException
     from dvc.repo import Repo
 
     try:
         with Repo(str(root), config={"remote": {REMOTE: {"url": str(folder)}}}) as repo:
-            repo.pull(remote=REMOTE, allow_missing=True)
+            try:
+                repo.pull(remote=REMOTE, allow_missing=True)
+            except DownloadError:
+                if not holes:
+                    raise
+                repo.checkout(allow_missing=True)
     except DvcException as err:
         raise StoreError(f"`dvc pull` from the remote '{REMOTE}' failed in {root}: {err}") \
             from err
