@@ -513,6 +513,8 @@ def _resumed_times_probe() -> str:
     """Killed late (at 80% of an uninterrupted run's time), then resumed: the printed
     evaluation seconds (of both attempts) against the printed wall seconds."""
     out = WORK / "times"
+    if not (WORK / "full" / "timing.json").exists():  # (resume_probe runs it otherwise)
+        cli(*LONG, "--out", str(WORK / "full"))
     full = json.loads((WORK / "full" / "timing.json").read_text())["wall_seconds"]
     proc = subprocess.Popen([sys.executable, "-m", "neatcomp.cli", *LONG, "--out", str(out)],
                             cwd=WORK, env={**os.environ, "PYTHONPATH": str(REPO)},
@@ -558,7 +560,11 @@ def _corrupt_store_probe() -> str:
     subprocess.run(["git", "clone", "-q", "--no-local", str(REPO), str(clone)], check=True)
     for ext in (REPO / "neatcomp" / "operators").glob("_libm*.so"):  # built, not tracked
         shutil.copy(ext, clone / "neatcomp" / "operators")
-    obj = sorted((clone / "store" / "dvc" / "files" / "md5").glob("*/*"))[100]
+    lock = yaml.safe_load((clone / "store" / "paper" / "locks" / "pipelines" / "stats" /
+                           "dvc.lock").read_text())
+    md5 = next(o["md5"] for e in lock["stages"].values() for o in e.get("outs", [])
+               if o["path"] == "results/stats/and_optimality.csv")  # the issue's own case
+    obj = clone / "store" / "dvc" / "files" / "md5" / md5[:2] / md5[2:]
     data = bytearray(obj.read_bytes())
     data[len(data) // 2] ^= 0xFF
     obj.write_bytes(bytes(data))
