@@ -30,6 +30,7 @@ import subprocess
 import sys
 import tempfile
 from collections import Counter
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path, PurePosixPath
 
@@ -494,38 +495,32 @@ def corrupt_objects(folder: Path) -> dict[str, Path]:
     return bad
 
 
-class sound_copy:
-    """A context: (copy, corrupt) where ``copy`` is a folder holding the remote ``folder``'s
-    sound objects as hard links (copies across file systems) in the workspace's .dvc/tmp,
-    and ``corrupt`` :func:`corrupt_objects`. A pull from the copy never reaches the remote
+@contextmanager
+def sound_copy(root: Path, folder: Path):
+    """(copy, corrupt): ``copy`` a folder holding the remote ``folder``'s sound objects as
+    hard links (copies across file systems) in the workspace's .dvc/tmp, removed on exit;
+    ``corrupt`` :func:`corrupt_objects`. A pull from the copy never reaches the remote
     itself: DVC deletes an object it finds corrupt in a local remote, and store/dvc is
-    tracked by git. The copy is removed on exit."""
+    tracked by git."""
+    corrupt = corrupt_objects(folder)
+    bad = {str(f) for f in corrupt.values()}
 
-    def __init__(self, root: Path, folder: Path):
-        self.root, self.folder = Path(root), Path(folder)
-
-    def __enter__(self):
-        self.corrupt = corrupt_objects(self.folder)
-        tmp = self.root / ".dvc" / "tmp"
-        tmp.mkdir(parents=True, exist_ok=True)
-        self.copy = Path(tempfile.mkdtemp(prefix="store-", dir=tmp))
-        bad = {str(f) for f in self.corrupt.values()}
-
-        def link(src, dst):
-            if src in bad:
-                return dst
+    def link(src, dst):
+        if src not in bad:
             try:
                 os.link(src, dst)
             except OSError:
                 shutil.copy2(src, dst)
-            return dst
+        return dst
 
-        shutil.copytree(self.folder / "files", self.copy / "files", copy_function=link,
-                        dirs_exist_ok=True)
-        return self.copy, self.corrupt
-
-    def __exit__(self, *exc):
-        shutil.rmtree(self.copy, ignore_errors=True)
+    tmp = Path(root) / ".dvc" / "tmp"
+    tmp.mkdir(parents=True, exist_ok=True)
+    copy = Path(tempfile.mkdtemp(prefix="store-", dir=tmp))
+    try:
+        shutil.copytree(Path(folder) / "files", copy / "files", copy_function=link)
+        yield copy, corrupt
+    finally:
+        shutil.rmtree(copy, ignore_errors=True)
 
 
 def _pull(root: Path, folder: Path, holes: bool) -> None:
@@ -548,7 +543,8 @@ def _pull(root: Path, folder: Path, holes: bool) -> None:
             from err
 
 
-def corrupt_outputs(corrupt: dict[str, Path], records: Path, folder: Path) -> dict[str, str]:
+def corrupt_outputs(corrupt: dict[str, Path], records: Path,
+                    folder: Path) -> dict[str, str | None]:
     """{stored file: the output it holds} for each corrupt object (an output's file, a file
     in a stored folder, or a folder's manifest; None for one the records do not use), the
     folders' manifests read from the remote at ``folder``."""
