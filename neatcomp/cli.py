@@ -291,8 +291,9 @@ def cmd_store(args) -> int:
 
     status = repro(root, [], record=True, label=f"profile={args.profile}")
     if status == 0 and report.corrupt:
-        print(f"neatcomp store: the outputs of the {len(report.corrupt)} corrupt stored files "
-              "were recomputed; the store is as it was (`neatcomp store save` replaces them)")
+        n = len(report.corrupt)
+        print(f"neatcomp store: recomputed what {n} corrupt stored file{'s' * (n != 1)} held; "
+              "the store is as it was (`neatcomp store save` replaces them)")
     return status
 
 

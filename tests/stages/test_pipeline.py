@@ -394,6 +394,16 @@ def test_a_corrupt_stored_file_is_named_and_the_store_left_as_it_is(stored, tmp_
     assert proc.returncode == 1, proc.stdout + proc.stderr
     assert {p: p.read_bytes() for p in part.rglob("*") if p.is_file()} == before
     assert not list((fresh / ".dvc" / "tmp").glob("store-*"))  # its sound copy is gone
+    # With only the figure's object corrupt, --build recomputes what it held, and says so
+    inner_obj = next(o for o, out in flipped.items() if out.endswith("history.csv"))
+    shutil.copy2(folder / Path(inner_obj).relative_to(part), inner_obj)
+    before = {p: p.read_bytes() for p in part.rglob("*") if p.is_file()}
+    proc = _sh([sys.executable, "-m", "neatcomp.cli", "store", "restore", "smoke", "--store",
+                str(part), "--build"], fresh, check=False)
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    assert "recomputed what 1 corrupt stored file held; the store is as it was" in proc.stdout
+    assert (fresh / "figures" / "F1.png").read_bytes() == (ws / "figures" / "F1.png").read_bytes()
+    assert {p: p.read_bytes() for p in part.rglob("*") if p.is_file()} == before
 
 
 @pytest.mark.slow
