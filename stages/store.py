@@ -648,13 +648,26 @@ def rerecord(root: Path, profile: str, per_kind: int = 1, store: Path | None = N
 
 
 def _rerun(root: Path, stages: list[str], workers: int | None, out) -> None:
-    """Run ``stages`` (independent of each other) with ``dvc repro --force``, longest first,
-    on a local Dask cluster; StoreError naming those that failed."""
+    """Run ``stages`` with ``dvc repro --force`` on a local Dask cluster, longest first, each
+    after those of them it depends on in DVC's graph (a sample holds stages of different
+    kinds, and DVC's locks refuse a stage that runs beside one it reads or feeds);
+    StoreError naming those that failed."""
+    import networkx as nx
+    from dvc.repo import Repo
+
     from stages import parallel
 
+    with Repo(str(root)) as repo:
+        graph = repo.index.graph  # an edge a -> b: stage a depends on stage b
+        by_addr = {parallel.address(st, root): st for st in graph}
+        order = [parallel.address(st, root) for st in reversed(list(nx.topological_sort(graph)))]
+        needs = {s: {parallel.address(d, root) for d in nx.descendants(graph, by_addr[s])}
+                 for s in stages}
+    stages = [s for s in order if s in needs]  # dependencies first
     cores = os.cpu_count() or 1
     workers = max(1, min(workers or cores, len(stages)))
-    the_plan = parallel.Plan(stages=stages, after={s: [] for s in stages}, force=True,
+    the_plan = parallel.Plan(stages=stages, force=True,
+                             after={s: sorted(needs[s] & set(stages)) for s in stages},
                              rank={s: min(recorded_seconds(s, root), 1e9) for s in stages})
     cluster, client = parallel.local_cluster(workers)
     try:

@@ -1,6 +1,7 @@
 """End to end: the smoke profile through DVC in a temporary copy of the repository."""
 
 import contextlib
+import io
 import json
 import os
 import re
@@ -478,6 +479,33 @@ def test_rerecord_keeps_results_only_when_a_sample_rerun_gives_the_same_bytes(st
     assert store.rerecord(work, "smoke", per_kind=1, store=folder) == 1
     after = {p: p.read_bytes() for p in sorted(records.rglob("*")) if p.is_file()}
     assert after == before
+
+
+@pytest.mark.slow
+def test_rerecord_reruns_a_sampled_stage_after_those_it_depends_on(stored, monkeypatch):
+    """A sample holds stages of several kinds, some upstream of others: run side by side,
+    DVC's locks refused one (the paper profile's re-record lost test_large beside
+    operator_large). The rerun waits for what it needs in DVC's graph."""
+    from dvc.repo import Repo
+
+    from stages import parallel, store
+
+    ws, _, _ = stored
+    with Repo(str(ws)) as repo:
+        addr = {st.name: parallel.address(st, ws) for st in repo.index.graph}
+    wvf, op, test = (addr["wvf_fr9@0.3"], addr["operator_and_optimality@0.3-and-0"],
+                     addr["test_and_optimality@0.3"])
+    seen = {}
+
+    def execute(root, the_plan, client, n_jobs=1, out=None, remote=None):
+        seen["plan"] = the_plan
+        return parallel.Summary()
+
+    monkeypatch.setattr(parallel, "execute", execute)
+    store._rerun(ws, [test, wvf, op], 2, io.StringIO())
+    the_plan = seen["plan"]
+    assert the_plan.stages == [wvf, op, test] and the_plan.force
+    assert the_plan.after == {wvf: [], op: [wvf], test: sorted([op, wvf])}
 
 
 def _leaves(value, prefix: str) -> set[str]:
