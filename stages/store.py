@@ -620,8 +620,9 @@ def rerecord(root: Path, profile: str, per_kind: int = 1, store: Path | None = N
     compare every output's bytes (DVC's hashes) with the stored ones. Only if all are equal
     are the stale stages re-recorded (``dvc commit``: their lock entries and run-cache for
     the new code, outputs as stored) and the store updated; else nothing is stored and the
-    differing outputs are named. Exit status 0 (re-recorded or nothing to do) or 1 (outputs
-    changed)."""
+    differing outputs are named. The stored costs (stage timing records, NEAT runs'
+    timing.json) stay as stored, and the stages that read them (COST_READERS) rerun last,
+    on them. Exit status 0 (re-recorded or nothing to do) or 1 (outputs changed)."""
     root = Path(root)
     store = _store_dir(root, store)
     report = restore(root, profile, store, out)
@@ -634,17 +635,55 @@ def rerecord(root: Path, profile: str, per_kind: int = 1, store: Path | None = N
     chosen = sample(stale, per_kind, root)
     print(f"neatcomp store: {len(stale)} stored stages are stale; rerunning {len(chosen)} "
           f"({per_kind} per kind) to compare their outputs", file=out, flush=True)
-    _rerun(root, chosen, workers, out)
+    readers = [s for s in chosen if s.rsplit(":", 1)[-1] in COST_READERS]
+    first = [s for s in chosen if s not in readers]
+    _rerun(root, first, workers, out)
+    # What the reruns cost is no result: the stored costs stay, and the stages that read
+    # them rerun on them.
+    _commit(root, _put_back_timings(root, first, locks))
+    write_costs(root, json.loads((records / "costs.json").read_text()))
+    if readers:
+        _rerun(root, readers, workers, out)
     changed = [o for s in chosen for o in _changed_outputs(root, s, locks)]
     if changed:
         print("neatcomp store: outputs changed, nothing re-recorded: "
               + ", ".join(changed[:10]), file=out)
         return 1
-    rest = [s for s in stale if s not in chosen]
-    for i in range(0, len(rest), 50):
-        _dvc(root, "commit", "--force", *rest[i:i + 50])
+    _commit(root, [s for s in stale if s not in chosen])
     save(root, profile, store, out)
     return 0
+
+
+#: stages that read the stage timing records without depending on them (the cost table and
+#: the headline's CPU-hours; stages.dvcgen): a re-record reruns them on the stored records
+COST_READERS = ("headline", "paper")
+
+
+def _commit(root: Path, stages: list[str]) -> None:
+    """``dvc commit --force`` of ``stages``, 50 at a time."""
+    for i in range(0, len(stages), 50):
+        _dvc(root, "commit", "--force", *stages[i:i + 50])
+
+
+def _put_back_timings(root: Path, stages: list[str], stored_locks: dict) -> list[str]:
+    """Write the stored timing records of ``stages`` (from DVC's cache, by their stored
+    hashes) over those their reruns wrote; the stages whose records were put back."""
+    from dvc.repo import Repo
+
+    from stages.paths import timings_dir
+
+    timings = f"{timings_dir()}/"
+    put = []
+    with Repo(str(root)) as repo:
+        for stage in stages:
+            lockfile, _, name = stage.rpartition(":")
+            lock = str(Path(lockfile or "dvc.yaml").with_suffix(".lock"))
+            for o in stored_locks[lock][name].get("outs", []):
+                if o["path"].startswith(timings) and o.get("md5"):
+                    cached = Path(repo.cache.local.oid_to_path(o["md5"]))
+                    write_atomic(root / o["path"], cached.read_bytes())
+                    put.append(stage)
+    return put
 
 
 def _rerun(root: Path, stages: list[str], workers: int | None, out) -> None:
@@ -657,6 +696,8 @@ def _rerun(root: Path, stages: list[str], workers: int | None, out) -> None:
 
     from stages import parallel
 
+    if not stages:
+        return
     with Repo(str(root)) as repo:
         graph = repo.index.graph  # an edge a -> b: stage a depends on stage b
         by_addr = {parallel.address(st, root): st for st in graph}
