@@ -639,11 +639,12 @@ def rerecord(root: Path, profile: str, per_kind: int = 1, store: Path | None = N
     first = [s for s in chosen if s not in readers]
     _rerun(root, first, workers, out)
     # What the reruns cost is no result: the stored costs stay, and the stages that read
-    # them rerun on them.
+    # them rerun on them, one at a time (each reads the others' records too).
     _commit(root, _put_back_timings(root, first, locks))
     write_costs(root, json.loads((records / "costs.json").read_text()))
-    if readers:
-        _rerun(root, readers, workers, out)
+    for reader in readers:
+        _rerun(root, [reader], workers, out)
+        _commit(root, _put_back_timings(root, [reader], locks))
     changed = [o for s in chosen for o in _changed_outputs(root, s, locks)]
     if changed:
         print("neatcomp store: outputs changed, nothing re-recorded: "
