@@ -426,13 +426,15 @@ def test_a_failing_stage_is_reported_once_not_also_by_dask(tmp_path, capfd):
     assert "Compute Failed" not in captured.err + captured.out
 
 
-def test_a_scheduler_that_does_not_answer_is_named_before_any_planning(tmp_path):
+def test_a_scheduler_that_does_not_answer_is_named_before_any_planning(tmp_path,
+                                                                       monkeypatch):
     from stages import parallel
 
+    monkeypatch.setattr(parallel, "SCHEDULER_TIMEOUT_S", 2)  # (10 s in use)
     repo = _toy(tmp_path, {"a": _sleeper("a", 0)})
     start = time.monotonic()
     with pytest.raises(ValueError, match=r"^--scheduler tcp://127.0.0.1:1: no Dask scheduler "
-                                         r"answered within 10 s$"):
+                                         r"answered within 2 s$"):
         repro(repo, [], scheduler="tcp://127.0.0.1:1", out=io.StringIO())
     assert time.monotonic() - start < parallel.SCHEDULER_TIMEOUT_S + 15
     with pytest.raises(ValueError, match="not a scheduler address"):
