@@ -94,7 +94,7 @@ def param_probe(name, change, needle, dvc_yaml=False):
     return classify(proc, needle, folder / "results")
 
 
-def kill_after_checkpoint(out: Path):
+def kill_after_checkpoint(out: Path, delay: float = 0.5):
     proc = subprocess.Popen([sys.executable, "-m", "neatcomp.cli", *LONG, "--out", str(out)],
                             cwd=WORK, env={**os.environ, "PYTHONPATH": str(REPO)},
                             stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
@@ -102,7 +102,7 @@ def kill_after_checkpoint(out: Path):
     deadline = time.time() + 120
     while not ckpt.exists() and time.time() < deadline:
         time.sleep(0.05)
-    time.sleep(0.5)
+    time.sleep(delay)
     os.kill(proc.pid, signal.SIGKILL)
     proc.wait()
 
@@ -516,16 +516,7 @@ def _resumed_times_probe() -> str:
     if not (WORK / "full" / "timing.json").exists():  # (resume_probe runs it otherwise)
         cli(*LONG, "--out", str(WORK / "full"))
     full = json.loads((WORK / "full" / "timing.json").read_text())["wall_seconds"]
-    proc = subprocess.Popen([sys.executable, "-m", "neatcomp.cli", *LONG, "--out", str(out)],
-                            cwd=WORK, env={**os.environ, "PYTHONPATH": str(REPO)},
-                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    ckpt = out / "checkpoints" / "checkpoint.pkl"
-    deadline = time.time() + 120
-    while not ckpt.exists() and time.time() < deadline:
-        time.sleep(0.05)
-    time.sleep(0.8 * full)
-    os.kill(proc.pid, signal.SIGKILL)
-    proc.wait()
+    kill_after_checkpoint(out, delay=0.8 * full)
     proc = cli(*LONG, "--out", str(out))
     import re
 
