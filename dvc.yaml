@@ -110,15 +110,31 @@ stages:
     - stages/__init__.py
     - stages/common.py
     - stages/paths.py
+    - stages/pipeline.py
     - stages/shape.py
     - stages/symbolic.py
     - results/fitness_curve
     - results/wvf_optimal/${fitness_curve.env}
+    - results/wvf/fr9/p1.0
+    - results/operators/and_optimality/1.0/and/run0
+    - results/operators/and_optimality/1.0/and/run1
+    - results/operators/and_optimality/1.0/and/run2
+    - results/operators/and_optimality/1.0/and/run3
+    - results/operators/and_optimality/1.0/and/run4
+    - results/operators/and_optimality/1.0/and/run5
+    - results/operators/and_optimality/1.0/and/run6
+    - results/operators/and_optimality/1.0/and/run7
+    - results/operators/and_optimality/1.0/and/run8
+    - results/operators/and_optimality/1.0/and/run9
     params:
     - symbolic
     - fitness_curve.env
     - fitness_curve.composition
     - wvf.optimal_seeds
+    - experiments.and_optimality.settings
+    - experiments.and_optimality.runs
+    - experiments.and_optimality.axis
+    - experiments.and_optimality.env
     outs:
     - results/symbolic.json
     - results/timings/symbolic.json
@@ -138,8 +154,8 @@ stages:
     - neatcomp/provenance.py
     - neatcomp/runfolder.py
     - neatcomp/stats.py
-    - neatcomp/symbolic.py
     - neatcomp/tasks.py
+    - neatcomp/verdicts.py
     - neatcomp/wvf/__init__.py
     - neatcomp/wvf/defaults.py
     - neatcomp/wvf/store.py
@@ -150,23 +166,37 @@ stages:
     - stages/paths.py
     - stages/pipeline.py
     - stages/shape.py
+    - stages/stats.py
     - results/stats/and_optimality.csv
+    - results/stats/and_optimality_tests.csv
     - results/stats/and_ceiling.csv
+    - results/stats/and_ceiling_tests.csv
     - results/stats/not_optimality.csv
+    - results/stats/not_optimality_tests.csv
     - results/stats/or_optimality.csv
+    - results/stats/or_optimality_tests.csv
     - results/stats/large.csv
+    - results/stats/large_tests.csv
     - results/stats/slip.csv
+    - results/stats/slip_tests.csv
     - results/stats/nonviable.csv
+    - results/stats/nonviable_tests.csv
     - results/stats/boxman.csv
-    - results/stats/boxman_pool.csv
+    - results/stats/boxman_tests.csv
     - results/stats/transfer.csv
-    - results/stats/budget_small.csv
-    - results/stats/budget_medium.csv
-    - results/stats/budget_large.csv
     - results/stats/transfer_tests.csv
+    - results/stats/budget_small.csv
+    - results/stats/budget_small_tests.csv
+    - results/stats/budget_medium.csv
+    - results/stats/budget_medium_tests.csv
+    - results/stats/budget_large.csv
+    - results/stats/budget_large_tests.csv
     - results/symbolic.json
     params:
     - profile_name
+    - boxman.seeds
+    - transfer.boxman_neat
+    - transfer.finetune_neat
     outs:
     - results/claims.csv
     - results/claims.json

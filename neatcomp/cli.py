@@ -172,8 +172,10 @@ def build_parser() -> argparse.ArgumentParser:
                          "SEED")
     ev.add_argument("--json", action="store_true", help="print one JSON object")
 
-    cl = sub.add_parser("claims", help="the thesis claims against a run's results, one line "
-                                        "per claim and setting")
+    cl = sub.add_parser("claims", help="the claims against a run's results: per claim and "
+                                        "setting its verdict (reproduced, contradicted, "
+                                        "inconclusive, untestable), why, and the thesis "
+                                        "test's verdict")
     cl.add_argument("--results", default="results", metavar="DIR",
                     help="the results folder with claims.csv (default: results)")
     cl.add_argument("--compare", default=None, metavar="DIR2",
@@ -337,6 +339,12 @@ def cmd_exp(args) -> int:
     return exp_run(root, args.overrides, name=args.name, workers=args.workers)
 
 
+CLAIMS_COLUMNS = ("claim", "ours", "figure", "statement", "setting", "operator", "kind",
+                  "verdict", "reason", "thesis_verdict", "mean_alt", "mean_ref", "diff",
+                  "diff_ci_lo", "diff_ci_hi", "p")
+"""What ``neatcomp claims`` reads of a claims table (the claims stage writes them)."""
+
+
 def _claims_table(folder: str):
     import pandas as pd
 
@@ -348,8 +356,10 @@ def _claims_table(folder: str):
         df = pd.read_csv(path, dtype={"setting": str})
     except (pd.errors.ParserError, UnicodeDecodeError) as err:
         raise CLIError(f"{path}: not a claims table ({err})") from err
-    missing = {"claim", "figure", "statement", "setting", "operator", "kind", "verdict",
-               "mean_alt", "mean_fixed", "diff", "p"} - set(df.columns)
+    if "verdict" in df.columns and "reason" not in df.columns and "mean_fixed" in df.columns:
+        raise CLIError(f"{path}: a claims table written before the four outcomes; rebuild "
+                       "it with `dvc repro claims` (or `neatcomp repro`)")
+    missing = set(CLAIMS_COLUMNS) - set(df.columns)
     if missing:
         raise CLIError(f"{path}: not a claims table (no column {sorted(missing)[0]!r})")
     return df

@@ -1,5 +1,6 @@
-"""The claims table for a terminal (``neatcomp claims``): one block per thesis claim, one line
-per setting, at most 100 columns; or two result sets side by side. Knows no paths: it takes
+"""The claims table for a terminal (``neatcomp claims``): one block per claim, two lines per
+setting (the numbers and the verdict, then its reason), at most 100 columns; or two result
+sets side by side. Knows no paths: it takes
 the claims tables (pandas DataFrames with the columns the claims stage writes)."""
 
 from __future__ import annotations
@@ -9,12 +10,14 @@ import math
 import pandas as pd
 
 WIDTH = 100
-SHORT = {"reproduced": "yes", "not reproduced": "no", "not measured": "n/a"}
+SHORT = {"reproduced": "yes", "contradicted": "no", "inconclusive": "?", "untestable": "n/t",
+         "not measured": "n/a"}
+"""The four outcomes (and "not measured") in a word, for side-by-side tables."""
 
 
 def _num(x, digits: int = 3, sign: bool = False) -> str:
     """``digits`` decimals, or a whole number with thousands grouped from 10,000 up."""
-    if x is None or (isinstance(x, float) and math.isnan(x)):
+    if x is None or (isinstance(x, float) and not math.isfinite(x)):
         return "-"
     if abs(float(x)) >= 1e4:
         return f"{float(x):+,.0f}" if sign else f"{float(x):,.0f}"
@@ -31,43 +34,44 @@ def _clip(text: str, width: int) -> str:
     return text if len(text) <= width else text[: width - 3] + "..."
 
 
-def _evidence(row) -> str:
-    """What decided the verdict: p for "better"/"no better" claims, the CI of the difference
-    for "equal" ones, R² against the best plane's for the symbolic fit."""
-    if row.kind == "fit":
-        return f"R² {_num(row.mean_alt, 4)} (plane {_num(row.mean_fixed, 4)})"
-    if row.kind == "equal":
-        return f"CI [{_num(row.diff_ci_lo, 3, True)}, {_num(row.diff_ci_hi, 3, True)}]"
-    if row.kind == "ratio":
-        return f"ratio {_num(row.diff)}"
-    return f"p {_p(row.p)}"
+def _ci(row, digits: int = 3) -> str:
+    return f"[{_num(row.diff_ci_lo, digits, True)}, {_num(row.diff_ci_hi, digits, True)}]"
 
 
-def _line(row) -> str:
-    """One setting of a claim: the alternative's mean against the fixed operator's, their
-    difference, the evidence and the verdict."""
+def _line(row) -> list[str]:
+    """One setting of a claim: the alternative's mean against its reference's, their
+    difference and its CI, the paired p, the verdict, the thesis test's verdict; then why."""
     setting = "" if pd.isna(row.setting) else str(row.setting)
     if row.verdict == "not measured":
-        return f"    {setting:<14} not measured"
-    if row.kind == "fit":
-        return f"    {setting:<14} {_evidence(row):<55} {row.verdict}"
-    diff = "" if row.kind == "ratio" else _num(row.diff, 3, True)
-    return (f"    {setting:<14} {_num(row.mean_alt):>9} vs {_num(row.mean_fixed):>9}  "
-            f"{diff:>7}  {_evidence(row):<22} {row.verdict}")
+        return [f"    {setting:<13} not measured"]
+    thesis = {"reproduced": "yes", "not reproduced": "no"}.get(row.thesis_verdict, "-")
+    head = (f"    {setting:<13} {_num(row.mean_alt):>8} {_num(row.mean_ref):>8} "
+            f"{_num(row.diff, 3, True):>7} {_ci(row):<18} {_p(row.p):>6} "
+            f"{row.verdict:<12} {thesis}")
+    return [head, f"      {row.reason}"]
 
 
 HEAD = ("claim  fig  statement\n"
-        f"    {'setting':<14} {'alt':>9} vs {'fixed':>9}  {'diff':>7}  {'evidence':<22} verdict")
+        f"    {'setting':<13} {'alt':>8} {'vs':>8} {'diff':>7} {'95% CI':<18} {'p':>6} "
+        f"{'verdict':<12} thesis test")
 
 
 def _header(row) -> str:
     return _clip(f"{row.claim:<6} {row.figure:<4} {row.statement}", WIDTH)
 
 
-def summary(df: pd.DataFrame) -> str:
+def _counts(df: pd.DataFrame) -> str:
     counts = df.verdict.value_counts()
-    parts = [f"{int(counts.get(v, 0))} {v}" for v in SHORT]
-    return f"{df.claim.nunique()} claims at {len(df)} settings: " + ", ".join(parts)
+    return (f"{df.claim.nunique()} claims at {len(df)} settings: "
+            + ", ".join(f"{int(counts.get(v, 0))} {v}" for v in SHORT))
+
+
+def summary(df: pd.DataFrame) -> str:
+    """The four outcomes counted, the thesis' claims apart from ours."""
+    ours = df.ours.astype(bool)
+    thesis = (df[~ours].thesis_verdict == "reproduced").sum()
+    return (f"thesis: {_counts(df[~ours])} (its own test alone: {thesis} reproduced); "
+            f"ours: {_counts(df[ours])}")
 
 
 def claims_lines(df: pd.DataFrame) -> list[str]:
@@ -75,27 +79,18 @@ def claims_lines(df: pd.DataFrame) -> list[str]:
     lines = HEAD.splitlines() + [""]
     for _, rows in df.groupby("claim", sort=False):
         lines.append(_header(rows.iloc[0]))
-        lines += [_line(r) for r in rows.itertuples()]
+        lines += [text for r in rows.itertuples() for text in _line(r)]
     return [_clip(line.rstrip(), WIDTH) for line in [*lines, "", summary(df)]]
 
 
 def _cell(row) -> str:
-    """One side of a comparison: the difference (R² for the fit, the ratio for a ratio),
-    the evidence in brief, the verdict in a word."""
+    """One side of a comparison: the difference (the fraction for a fit, the ratio for a
+    design), the paired p, the verdict in a word."""
     if row is None:
         return f"{'absent':>8}{'':19}"
     if row.verdict == "not measured":
         return f"{'not measured':>12}{'':15}"
-    if row.kind == "fit":
-        value, evidence = _num(row.mean_alt, 4), f"plane {_num(row.mean_fixed, 4)}"
-    elif row.kind == "ratio":
-        value, evidence = _num(row.diff), "ratio"
-    elif row.kind == "equal":
-        value = _num(row.diff, 3, True)
-        evidence = f"[{_num(row.diff_ci_lo, 2, True)},{_num(row.diff_ci_hi, 2, True)}]"
-    else:
-        value, evidence = _num(row.diff, 3, True), f"p {_p(row.p)}"
-    return f"{value:>8} {evidence:<14.14} {SHORT[row.verdict]:<3}"
+    return f"{_num(row.diff, 3, True):>8} {'p ' + _p(row.p):<14.14} {SHORT[row.verdict]:<3}"
 
 
 def compare_lines(a: pd.DataFrame, b: pd.DataFrame, labels: tuple[str, str]) -> list[str]:
@@ -106,7 +101,7 @@ def compare_lines(a: pd.DataFrame, b: pd.DataFrame, labels: tuple[str, str]) -> 
 
     rows_b = {key(r): r for r in b.itertuples()}
     head = f"{'':<4} {'setting':<14} {_clip(labels[0], 27):>27}  {_clip(labels[1], 27):>27}"
-    sub = f"{'':<4} {'':<14} {'diff evidence       ok':>27}  {'diff evidence       ok':>27}"
+    sub = f"{'':<4} {'':<14} {'diff paired p       ok':>27}  {'diff paired p       ok':>27}"
     lines = [head, sub]
     order = list(dict.fromkeys([r.claim for r in a.itertuples()] +
                                [r.claim for r in b.itertuples()]))

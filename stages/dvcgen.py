@@ -37,7 +37,8 @@ import yaml
 
 from neatcomp.config import learned_envs, neat_hyper_keys
 from stages import paths
-from stages.pipeline import FIGURES, POOL, REFERENCE_PROFILE, TRANSFER, stored_claims
+from stages.pipeline import (FIGURES, POOL, REFERENCE_PROFILE, SYMBOLIC_RUNS, TABLES,
+                             TRANSFER, stored_claims)
 from stages.shape import SHAPE_TAG, shape
 
 DVC_YAML = Path("dvc.yaml")
@@ -212,7 +213,7 @@ def stages(params: dict) -> dict:
         outs=[paths.stats_csv("${item}"), paths.stats_tests_csv("${item}"),
               paths.metrics_json("${item}")]))
     for view, keys in ((POOL, [f"{box}.settings", f"{box}.pool"]),
-                       (TRANSFER, ["transfer.level", "transfer.runs"])):
+                       (TRANSFER, ["transfer.level", "transfer.runs", "boxman.seeds"])):
         out[f"stats_{view}"] = _stage(
             "stats", f"--experiment {view}", deps=[paths.tests_root(view)],
             params=keys, outs=[paths.stats_csv(view), paths.stats_tests_csv(view),
@@ -224,10 +225,17 @@ def stages(params: dict) -> dict:
         params=["fitness_curve", "neat.sampling", "testing.validation_episodes",
                 "wvf.optimal_seeds"]
         + [f"neat.{k}" for k in neat_hyper_keys(params["neat"])], outs=[fc])
+    sym_exp, sym_setting = SYMBOLIC_RUNS
+    e = params["experiments"][sym_exp]
+    sym_runs = e["runs"] if sym_setting in [str(s) for s in e["settings"]] else []
     out["symbolic"] = _stage(
-        "symbolic", "", deps=[fc, fc_wvfs],
+        "symbolic", "", deps=[fc, fc_wvfs] + ([paths.experiment_wvfs(
+            e["axis"], e["env"], sym_setting, e.get("level"))] if sym_runs else [])
+        + [paths.operator_dir(sym_exp, sym_setting, "and", r) for r in sym_runs],
         params=["symbolic", "fitness_curve.env", "fitness_curve.composition",
-                "wvf.optimal_seeds"],
+                "wvf.optimal_seeds", f"experiments.{sym_exp}.settings",
+                f"experiments.{sym_exp}.runs", f"experiments.{sym_exp}.axis",
+                f"experiments.{sym_exp}.env"],
         outs=[paths.symbolic_json()])
     policy = params["policies"]["experiment"]
     names = {"policy_experiment": policy, "policy_env": params["experiments"][policy]["env"]}
@@ -240,9 +248,11 @@ def stages(params: dict) -> dict:
             params=[k.format(**names) for k in fig.params],
             outs=paths.figure_files(fig.id))
     out["claims"] = _stage(
-        "claims", "", deps=[paths.stats_csv(t.name) for f in FIGURES for t in f.tables]
-        + [paths.stats_tests_csv(TRANSFER), paths.symbolic_json()],
-        params=["profile_name"], outs=[paths.claims_csv(), paths.claims_json()])
+        "claims", "", deps=[p for t, _ in TABLES if t.name != POOL
+                            for p in (paths.stats_csv(t.name), paths.stats_tests_csv(t.name))]
+        + [paths.symbolic_json()],
+        params=["profile_name", "boxman.seeds"],
+        outs=[paths.claims_csv(), paths.claims_json()])
     out["headline"] = _stage(
         "headline", "", deps=[paths.stats_csv(f.tables[0].name) for f in FIGURES if f.headline]
         + [paths.claims_csv()], params=["profile_name", "wvf.learner", "wvf.convergence",
@@ -283,10 +293,8 @@ def _experiment(params: dict, name: str, e: dict) -> dict:
                                         "${item.run}")]))
     reads = [f"{key}.{k}" for k in ("axis", "env", "compositions", "runs", "approximations")]
     reads += ["testing.episodes"] + located
-    if e["approximations"]:  # alphas are chosen by the NEAT training fitness
-        sampling = [] if axis == "sampling" else [f"{own}.sampling"] if own_sampling else \
-            ["neat.sampling"]
-        reads += [f"{key}.fitness", *sampling, f"{own}.episodes" if own else "neat.episodes"]
+    if e["approximations"]:  # alphas are chosen on the genomes' validation episodes
+        reads += [f"{key}.fitness", "testing.validation_episodes"]
     test = _foreach(f"${{{key}.settings}}", _stage(
         "test", f"--experiment {name} --setting ${{item}}",
         deps=[paths.experiment_wvfs(axis, env, "${item}", level),

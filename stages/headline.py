@@ -3,7 +3,8 @@
 The few numbers a researcher compares across experiments (``dvc exp show``, ``dvc metrics
 diff``): the profile and WVF protocol; per figure with a learned-vs-fixed comparison, its key
 difference (alternative minus fixed, declared as the figure's ``headline`` in
-stages.pipeline) and verdict; how many thesis claims reproduce; and the compute spent. Keys
+stages.pipeline) and verdict; how many of the thesis' claim rows have each of the four
+outcomes (ours not counted); and the compute spent. Keys
 are short and stable so that the experiments table stays readable in a terminal; which
 comparison each figure's number is (the setting a profile has) says results/headline.txt.
 """
@@ -15,6 +16,7 @@ import json
 import pandas as pd
 
 from neatcomp.report import direction
+from neatcomp.verdicts import OUTCOMES
 from stages import paths
 from stages.common import main, write_json, write_text
 from stages.pipeline import FIGURES
@@ -31,7 +33,7 @@ def protocol(params) -> str:
     return f"{learner}/{n}"
 
 
-VERDICTS = ("reproduced", "not reproduced", "not measured")
+VERDICTS = (*OUTCOMES, "not measured")
 
 
 def nearest(wanted: str, available: list[str]) -> str:
@@ -71,7 +73,7 @@ def headline(params, results=paths.RESULTS) -> tuple[dict, list[str]]:
     """The metrics, and one line per figure saying which comparison its number is."""
     diffs, verdicts, compared = figure_comparisons(results)
     claims = pd.read_csv(paths.claims_csv(results))
-    counts = claims.verdict.value_counts()
+    counts = claims[~claims.ours.astype(bool)].verdict.value_counts()
     timings = [json.loads(p.read_text()) for p in sorted(paths.timings_dir(results).glob(
         "*.json"))]
     return {"profile": params.profile_name, "protocol": protocol(params),

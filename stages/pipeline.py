@@ -163,10 +163,14 @@ def figure_of(table: str) -> str:
 
 @dataclass(frozen=True)
 class Claim:
-    """A claim of the thesis: one comparison of a statistics table at some settings
-    (None: all). ``kind`` "better": reproduced when the thesis test is significant;
-    "no_better": when it is not; "equal": when the bootstrap 95% CI of the difference
-    contains 0."""
+    """A claim: one comparison of a statistics table at some settings (None: all).
+
+    ``operator`` is compared with ``versus`` (the fixed operator unless stated) on the same
+    runs. ``kind`` says how it is judged (:mod:`neatcomp.verdicts`): "better" by the paired
+    one-sided test, "no_better" (also the rows the thesis marks ns) by non-superiority at the
+    margin, "equal" by equivalence, "level" against a ceiling; "fit" and "by_design" are
+    judged in stages/claims.py. ``ours``: a claim of this project, not of the thesis, counted
+    apart from the thesis' claims."""
 
     id: str
     section: str
@@ -176,11 +180,25 @@ class Claim:
     settings: tuple | None
     kind: str
     statement: str
+    versus: str = "fixed"
+    ours: bool = False
 
     @property
     def figure(self) -> str:
         return figure_of(self.table)
 
+
+MARGINS = {"mean_return": 0.05, "success_rate": 0.01}
+"""The margin below which a difference does not count, per metric, fixed before the verdicts
+were read (docs/choices.md, "Four outcomes"): 0.05 return per episode (a twentieth of a step
+in Four Rooms, half a step in Boxman) and one point of success rate."""
+
+SYMBOLIC_RUNS = ("and_optimality", "1.0")
+"""C4.5 is judged on every run's learned AND of this experiment at this (100%) setting."""
+
+COINCIDENT = {"mellowmax": "logsumexp"}
+"""Approximations shown once: MellowMax is LogSumExp less log(2)/alpha, a constant, so both
+give the same greedy policy and the same results; its rows are LogSumExp's."""
 
 CLAIMS = (
     Claim("C4.6a", "4.6", "and_optimality", "and", "learned", (0.45, 0.6, 0.75, 0.9),
@@ -190,21 +208,31 @@ CLAIMS = (
     Claim("C4.6c", "4.6", "and_optimality", "and", "boltzmann", (0.15, 0.3), "better",
           "Approximations beat min at 15% and 30% optimality (Boltzmann)"),
     Claim("C4.6d", "4.6", "and_optimality", "and", "logsumexp", (0.15, 0.3), "better",
-          "Approximations beat min at 15% and 30% optimality (LogSumExp)"),
-    Claim("C4.6e", "4.6", "and_optimality", "and", "mellowmax", (0.15, 0.3), "better",
-          "Approximations beat min at 15% and 30% optimality (MellowMax)"),
+          "Approximations beat min at 15% and 30% optimality (LogSumExp = MellowMax)"),
+    Claim("C4.6j", "4.6", "and_optimality", "and", "boltzmann", (0.15, 0.3), "better",
+          "Approximations beat the learned AND too at 15% and 30% (Boltzmann)",
+          versus="learned"),
+    Claim("C4.6k", "4.6", "and_optimality", "and", "logsumexp", (0.15, 0.3), "better",
+          "Approximations beat the learned AND too at 15% and 30% (LogSumExp = MellowMax)",
+          versus="learned"),
     Claim("C4.6f", "4.6", "not_optimality", "not", "learned", None, "better",
           "Learned NOT beats the fixed negation across optimality levels"),
     Claim("C4.6g", "4.6", "or_optimality", "or", "learned", None, "no_better",
           "No significant OR advantage over max for learned operators"),
     Claim("C4.6h", "4.6", "or_optimality", "or", "boltzmann", None, "no_better",
           "No significant OR advantage over max for the approximations (Boltzmann)"),
+    Claim("C4.6m", "4.6", "or_optimality", "or", "boltzmann", (0.15,), "no_better",
+          "At low optimality the approximations outdo the learned OR, not significantly "
+          "(Boltzmann)", versus="learned"),
     Claim("C4.7a", "4.7", "large", "and", "learned", None, "better",
           "13x13 at 50%: learned AND beats min"),
     Claim("C4.7b", "4.7", "large", "or", "learned", None, "better",
           "13x13 at 50%: learned OR beats max"),
     Claim("C4.7c", "4.7", "large", "not", "learned", None, "better",
           "13x13 at 50%: learned NOT beats the fixed negation"),
+    Claim("C4.7d", "4.7", "large", "and", "boltzmann", None, "no_better",
+          "13x13 at 50%: the AND approximation is only competitive with min (Fig 4.9's ns; "
+          "Boltzmann)"),
     Claim("C4.8a", "4.8", "slip", "and", "learned", None, "better",
           "Under slip 5-25%, learned AND beats min at every level"),
     Claim("C4.9a", "4.9", "nonviable", "and", "learned", None, "better",
@@ -213,20 +241,32 @@ CLAIMS = (
           "Non-viable reward: learned NOT succeeds more often than the fixed negation"),
     Claim("C4.9c", "4.9", "nonviable", "and", "boltzmann", None, "better",
           "Non-viable reward: the AND approximation beats min (Boltzmann)"),
+    Claim("C4.9d", "4.9", "nonviable", "or", "fixed", None, "level",
+          "Non-viable reward: max composes OR with perfect success"),
+    Claim("C4.9e", "4.9", "nonviable", "or", "learned", None, "level",
+          "Non-viable reward: the learned OR composes with perfect success"),
+    Claim("C4.9f", "4.9", "nonviable", "or", "boltzmann", None, "level",
+          "Non-viable reward: the OR approximation composes with perfect success (Boltzmann)"),
     Claim("C4.6i", "4.6", "and_ceiling", "and", "learned", None, "better",
-          "(ours) With exact sampling, learned AND beats min at 45-90% optimality"),
+          "With exact sampling, learned AND beats min at 45-90% optimality", ours=True),
     Claim("C5.3a", "5.3", "boxman", "and", "learned", None, "better",
           "Boxman at 50%: learned AND beats min"),
-    Claim("C5.3b", "5.3", "boxman", "or", "learned", None, "better",
-          "Boxman at 50%: learned OR beats max"),
-    Claim("C5.3c", "5.3", "boxman", "not", "learned", None, "better",
-          "Boxman at 50%: learned NOT beats the fixed negation"),
+    Claim("C5.3b", "5.3", "boxman", "or", "learned", None, "no_better",
+          "Boxman at 50%: learned OR ahead of max, not significantly (Fig 5.2's ns)"),
+    Claim("C5.3c", "5.3", "boxman", "not", "learned", None, "no_better",
+          "Boxman at 50%: learned NOT ahead of the fixed negation, not significantly "
+          "(Fig 5.2's ns)"),
     Claim("C5.4a", "5.4", TRANSFER, "and", "zero_shot", None, "better",
           "Zero-shot AND from Four Rooms beats min in Boxman"),
     Claim("C5.4b", "5.4", TRANSFER, "and", "boxman", None, "better",
           "AND learned in Boxman beats min"),
     Claim("C5.4c", "5.4", TRANSFER, "and", "finetune", None, "better",
           "Fine-tuned AND beats min in Boxman"),
+    Claim("C5.4d", "5.4", TRANSFER, "and", "finetune", None, "equal",
+          "Fine-tuned AND returns about as much as AND learned in Boxman", versus="boxman"),
     Claim("C5.4e", "5.4", TRANSFER, "and", "zero_shot_scaled", None, "better",
-          "(ours) Zero-shot AND rescaled to Boxman's value range beats min"),
+          "Zero-shot AND rescaled to Boxman's value range beats min", ours=True),
 )
+"""The comparisons of the thesis' chapters 4 and 5 (and two of ours), in its order. The
+symbolic fit (C4.5), the sample ratio of fine-tuning (C5.4f) and the synthesis over every
+experiment (C6.1, ours) are judged in stages/claims.py."""

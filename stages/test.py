@@ -1,22 +1,33 @@
 """Stage test_EXP@SETTING: every operator of each run on the same test episodes (S6).
 
 Operators: fixed; learned (the validation choice of the run's NEAT folder); and, for AND / OR
-where the experiment asks, each approximation at the alpha chosen by the NEAT training
-fitness. Writes one tidy CSV per run (plus the chosen alphas as rows of metric ``alpha``).
+where the experiment asks, each approximation at the alpha of the grid that scores best on
+the same validation episodes the run's genomes were chosen on (never the test episodes).
+Writes one tidy CSV per run (plus the chosen alphas as rows of metric ``alpha``).
 """
 
 from __future__ import annotations
 
 import pandas as pd
 
-from neatcomp.evaluate import TIDY_COLUMNS, run_testing_phase
-from neatcomp.fitness import OperatorProblem
+from neatcomp.evaluate import TIDY_COLUMNS, run_testing_phase, select_on_validation
 from neatcomp.operators import fixed_operator
-from neatcomp.operators.approx import APPROXIMATIONS, approximation, select_alpha
+from neatcomp.operators.approx import APPROXIMATIONS, alpha_grid, approximation
 from neatcomp.operators.registry import parse_operator
 from neatcomp.wvf.store import load_with_model
 from stages.common import experiment_wvf_path, fresh_dir, main, parse_setting, write_text
 from stages.paths import operator_dir, test_csv, test_dir
+
+
+def select_alpha(model, q, comps, bounds, name: str, n_episodes: int, seed: int,
+                 metric: str) -> float:
+    """The alpha of approximation ``name`` whose composition scores best on run ``seed``'s
+    validation episodes, as the genomes are chosen (ties: the first, most negative)."""
+    grid = alpha_grid()
+    best, _ = select_on_validation(model, q, comps, bounds,
+                                   [(str(i), approximation(name, a)) for i, a in enumerate(grid)],
+                                   n_episodes, seed, metric)
+    return float(grid[int(best)])
 
 
 def run(params, experiment: str, setting, run_id: int) -> pd.DataFrame:
@@ -30,12 +41,10 @@ def run(params, experiment: str, setting, run_id: int) -> pd.DataFrame:
                                          comp)}
         alphas = {}
         if exp.approximations and comp in ("and", "or"):
-            problem = OperatorProblem(model, wvf.q, comps, wvf.bounds, comp,
-                                      fitness=exp.fitness,
-                                      sampling=params.sampling_for(experiment, setting),
-                                      episodes=params.episodes_for(experiment), seed=run_id)
             for name in APPROXIMATIONS:
-                alphas[name], _ = select_alpha(problem, name)
+                alphas[name] = select_alpha(model, wvf.q, comps, wvf.bounds, name,
+                                            n_episodes=params.testing.validation_episodes,
+                                            seed=run_id, metric=exp.fitness)
                 ops[name] = approximation(name, alphas[name])
         rows += run_testing_phase(model, wvf.q, comps, wvf.bounds, ops, seed=run_id,
                                   n_episodes=params.testing.episodes, experiment=experiment,

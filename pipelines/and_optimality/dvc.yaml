@@ -68,7 +68,6 @@ stages:
       - neatcomp/envs/fourrooms.py
       - neatcomp/envs/grid.py
       - neatcomp/evaluate.py
-      - neatcomp/fitness.py
       - neatcomp/hyper.py
       - neatcomp/io.py
       - neatcomp/mdp.py
@@ -101,8 +100,7 @@ stages:
       - experiments.and_optimality.approximations
       - testing.episodes
       - experiments.and_optimality.fitness
-      - neat.sampling
-      - neat.episodes
+      - testing.validation_episodes
       outs:
       - results/tests/and_optimality/${item}
       - results/timings/test_and_optimality@${item}.json

@@ -101,7 +101,6 @@ stages:
       - neatcomp/envs/fourrooms.py
       - neatcomp/envs/grid.py
       - neatcomp/evaluate.py
-      - neatcomp/fitness.py
       - neatcomp/hyper.py
       - neatcomp/io.py
       - neatcomp/mdp.py

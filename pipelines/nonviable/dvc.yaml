@@ -68,7 +68,6 @@ stages:
       - neatcomp/envs/fourrooms.py
       - neatcomp/envs/grid.py
       - neatcomp/evaluate.py
-      - neatcomp/fitness.py
       - neatcomp/hyper.py
       - neatcomp/io.py
       - neatcomp/mdp.py
@@ -101,8 +100,7 @@ stages:
       - experiments.nonviable.approximations
       - testing.episodes
       - experiments.nonviable.fitness
-      - neat.sampling
-      - neat.episodes
+      - testing.validation_episodes
       outs:
       - results/tests/nonviable/${item}
       - results/timings/test_nonviable@${item}.json

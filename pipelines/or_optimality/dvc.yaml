@@ -68,7 +68,6 @@ stages:
       - neatcomp/envs/fourrooms.py
       - neatcomp/envs/grid.py
       - neatcomp/evaluate.py
-      - neatcomp/fitness.py
       - neatcomp/hyper.py
       - neatcomp/io.py
       - neatcomp/mdp.py
@@ -101,8 +100,7 @@ stages:
       - experiments.or_optimality.approximations
       - testing.episodes
       - experiments.or_optimality.fitness
-      - neat.sampling
-      - neat.episodes
+      - testing.validation_episodes
       outs:
       - results/tests/or_optimality/${item}
       - results/timings/test_or_optimality@${item}.json

@@ -66,7 +66,6 @@ stages:
       - neatcomp/envs/fourrooms.py
       - neatcomp/envs/grid.py
       - neatcomp/evaluate.py
-      - neatcomp/fitness.py
       - neatcomp/hyper.py
       - neatcomp/io.py
       - neatcomp/mdp.py
@@ -99,8 +98,7 @@ stages:
       - experiments.slip.approximations
       - testing.episodes
       - experiments.slip.fitness
-      - neat.sampling
-      - neat.episodes
+      - testing.validation_episodes
       outs:
       - results/tests/slip/${item}
       - results/timings/test_slip@${item}.json

@@ -33,6 +33,7 @@ stages:
       - neatcomp/runfolder.py
       - neatcomp/stats.py
       - neatcomp/tasks.py
+      - neatcomp/verdicts.py
       - neatcomp/wvf/__init__.py
       - neatcomp/wvf/defaults.py
       - neatcomp/wvf/store.py
@@ -70,6 +71,7 @@ stages:
     - neatcomp/runfolder.py
     - neatcomp/stats.py
     - neatcomp/tasks.py
+    - neatcomp/verdicts.py
     - neatcomp/wvf/__init__.py
     - neatcomp/wvf/defaults.py
     - neatcomp/wvf/store.py
@@ -106,6 +108,7 @@ stages:
     - neatcomp/runfolder.py
     - neatcomp/stats.py
     - neatcomp/tasks.py
+    - neatcomp/verdicts.py
     - neatcomp/wvf/__init__.py
     - neatcomp/wvf/defaults.py
     - neatcomp/wvf/store.py
@@ -119,6 +122,7 @@ stages:
     params:
     - transfer.level
     - transfer.runs
+    - boxman.seeds
     outs:
     - results/stats/transfer.csv
     - results/stats/transfer_tests.csv
