@@ -195,8 +195,6 @@ stages:
     params:
     - profile_name
     - boxman.seeds
-    - transfer.boxman_neat
-    - transfer.finetune_neat
     outs:
     - results/claims.csv
     - results/claims.json
@@ -219,6 +217,7 @@ stages:
     - neatcomp/runfolder.py
     - neatcomp/stats.py
     - neatcomp/tasks.py
+    - neatcomp/verdicts.py
     - neatcomp/wvf/__init__.py
     - neatcomp/wvf/defaults.py
     - neatcomp/wvf/store.py
@@ -268,6 +267,7 @@ stages:
     - neatcomp/stats.py
     - neatcomp/symbolic.py
     - neatcomp/tasks.py
+    - neatcomp/verdicts.py
     - neatcomp/wvf/__init__.py
     - neatcomp/wvf/defaults.py
     - neatcomp/wvf/store.py
@@ -322,6 +322,7 @@ plots:
 - figures/F13.png: {}
 - figures/F14.png: {}
 - figures/F15.png: {}
+- figures/F16.png: {}
 - figures/F1.csv:
     x: episodes
     y: mean_return

@@ -21,6 +21,7 @@ from neatcomp.report import (
     flatten,
     integer,
     join_words,
+    missing,
     num,
     percent,
     pvalue,
@@ -31,6 +32,8 @@ from neatcomp.report import (
     value_text,
 )
 from neatcomp.symbolic import ACCURATE_R2
+from neatcomp.stats import ALPHA
+from neatcomp.verdicts import OUTCOMES
 
 # Order of operators in generated sentences.
 ORDER = ["learned", "zero_shot", "zero_shot_scaled", "boxman", "finetune", "boltzmann",
@@ -174,6 +177,8 @@ def summary_table(params: dict, stats: dict[str, pd.DataFrame], tables: list) ->
 def _setting_cell(params: dict, c: dict) -> str:
     if c.get("setting") in (None, ""):
         return ""
+    if c.get("experiment") == "all":  # the synthesis: every setting of every experiment
+        return "all"
     return setting_label(params, c["experiment"], c["setting"], short=True)
 
 
@@ -181,40 +186,59 @@ def _verdict(verdict: str) -> str:
     return r"\textbf{reproduced}" if verdict == "reproduced" else tex_escape(verdict)
 
 
-def claims_table(params: dict, claims: list[dict]) -> str:
+def _closed(c: dict) -> str:
+    x = c.get("regret_closed")
+    return "--" if missing(x) else percent(x)
+
+
+def _p_floor(c: dict) -> str:
+    """The paired p with the smallest p its n allows, in brackets."""
+    if missing(c.get("p")):
+        return "--"
+    return f"{pvalue(c['p'])} ({pvalue(c['p_floor'])})"
+
+
+def _effect(c: dict) -> str:
+    """The row's difference and its CI; for a fit the share of min-based runs, for a design
+    the ratio it fixes."""
+    kind = c.get("kind")
+    if kind == "fit":
+        return f"{percent(c['mean_alt'])} of runs"
+    if kind == "by_design":
+        return f"ratio {num(c['diff'], 2)}"
+    return f"{num(c['diff'])} {_ci(c['diff_ci_lo'], c['diff_ci_hi'])}"
+
+
+def claims_table(params: dict, claims: list[dict], margins: dict) -> str:
     rows, last = [], None
-    for c in sorted(claims, key=lambda c: c["section"]):  # stable: thesis order within
-        first = c["claim"] != last
+    for c in sorted(claims, key=lambda c: (bool(c.get("ours")), c["section"])):
+        first = c["claim"] != last  # stable: the registry's order within a section
         last = c["claim"]
-        verdict = _verdict(c["verdict"])
-        kind = c.get("kind")
         setting = _setting_cell(params, c)
-        if kind == "fit":
-            ours = f"$R^2$ = {num(c['mean_alt'])} (a plane: {num(c['mean_fixed'])})"
-            test, p = "gplearn", "--"
-        elif kind == "ratio":
-            ours = f"{integer(c['mean_alt'])} vs {integer(c['mean_fixed'])} samples"
-            test, p = f"ratio {num(c['diff'], 2)}", "--"
-        elif c["verdict"] == "not measured":
-            ours, test, p = "--", "--", "--"
+        statement = tex_escape(c["statement"]) + (" (ours)" if c.get("ours") else "")
+        if c["verdict"] == "not measured":
+            cells = ["--", "--", "--", "--", "not measured", "--"]
         else:
-            ours = f"{num(c['mean_alt'])} vs {num(c['mean_fixed'])}"
-            if kind == "equal":  # decided by the interval, not by a p-value
-                test, p = rf"$\Delta$ CI {_ci(c['diff_ci_lo'], c['diff_ci_hi'])}", "--"
-            else:
-                test, p = _test(c["test"]), pvalue(c["p"])
+            cells = [str(int(c["n"])) if not missing(c.get("n")) else "--", _effect(c),
+                     _closed(c), _p_floor(c), _verdict(c["verdict"]),
+                     tex_escape(c.get("thesis_verdict") or "--")]
         rows.append([tex_escape(c["claim"]) if first else "", c["figure"] if first else "",
-                     tex_escape(c["statement"]) if first else "", setting, ours, test, p,
-                     verdict])
-    return table(["Claim", "Fig.", "Thesis statement", "Setting", "Ours (alt.\\ vs fixed)",
-                  "Test", "$p$", "Verdict"], rows, r"ll>{\raggedright\arraybackslash}p{3.9cm}lllrl",
-                 "Each claim of the thesis' chapters 4 and 5 against our measurement. A "
-                 "``beats'' claim is reproduced when the thesis test is significant "
-                 r"($p \le 0.05$, one-sided), a ``no advantage'' claim when it is not, a "
-                 r"``matches'' claim when the bootstrap 95\% CI of the difference contains 0; "
-                 "the symbolic claim when $R^2 \\ge 0.95$, the expression uses min and a plane "
-                 "fits worse ($R^2 < 0.95$).",
-                 "tab:claims", long=True, size=r"\footnotesize", colsep="2.5pt")
+                     statement if first else "", setting] + cells)
+    return table(["Claim", "Fig.", "Statement", "Setting", "$n$", r"$\Delta$ [95\% CI]",
+                  "Closed", "$p$ (floor)", "Verdict", "Thesis test"], rows,
+                 r"ll>{\raggedright\arraybackslash}p{3.3cm}lrlrlll",
+                 "Each claim against our measurement: the thesis' chapters 4 and 5, then ours. "
+                 r"$n$: independent units (runs; transfer: Boxman WVF seeds); $\Delta$: the "
+                 "alternative minus its reference (min, max, the fixed negation, or the "
+                 r"operator the statement names), the mean paired difference with its t-based "
+                 r"95\% CI; closed: the share of the reference's regret (optimum $-$ "
+                 r"reference) that $\Delta$ closes; $p$: the exact one-sided paired sign-flip "
+                 "test, with the smallest $p$ its $n$ allows. Verdict: reproduced, "
+                 "contradicted (excluded at the margin), inconclusive (the test cannot reach "
+                 r"$\alpha = 0.05$, or the CI spans 0 and the margin) or untestable (no "
+                 "headroom, or it holds by design); margins " + margins_text(margins) + ". The "
+                 "thesis test column is the verdict the thesis' own unpaired test gives "
+                 "alone.", "tab:claims", long=True, size=r"\footnotesize", colsep="2pt")
 
 
 def _claim_key(c: dict) -> tuple:
@@ -223,17 +247,17 @@ def _claim_key(c: dict) -> tuple:
 
 
 def _scale_cells(c: dict | None) -> list[str]:
-    """A claim row's effect, p-value and verdict at one scale ("--" where not measured)."""
+    """A claim row's effect, paired p and verdict at one scale ("--" where not measured)."""
     if c is None or c["verdict"] == "not measured":
         return ["--", "--", "not run" if c is None else "not measured"]
     kind = c.get("kind")
     if kind == "fit":
-        effect, p = f"$R^2$ {num(c['mean_alt'])}", "--"
-    elif kind == "ratio":
-        effect, p = f"ratio {num(c['diff'], 2)}", "--"
+        effect = f"{percent(c['mean_alt'])} min"
+    elif kind in ("by_design", "ratio"):
+        effect = f"ratio {num(c['diff'], 2)}"
     else:
         effect = num(c["diff"])
-        p = "--" if kind == "equal" else pvalue(c["p"])
+    p = "--" if missing(c.get("p")) else pvalue(c["p"])
     return [effect, p, _verdict(c["verdict"])]
 
 
@@ -272,10 +296,10 @@ def scales_table(params: dict, claims: list[dict], reference: dict | None) -> st
                  "lllrrlrrl",
                  f"Each claim at two scales: the \\texttt{{{a}}} profile's stored verdict "
                  f"(store/claims/{a}.json) beside this run's (\\texttt{{{b}}}). "
-                 r"$\Delta$ = alternative $-$ fixed, the mean difference (for the "
-                 r"symbolic claim the fit's $R^2$, for the sample-count claim the ratio); $p$ "
-                 "of the thesis' one-sided test. Settings are this run's; a row the other "
-                 "profile did not measure reads ``not run''.",
+                 r"$\Delta$ = alternative $-$ reference, the mean paired difference (for the "
+                 r"symbolic claim the share of min-based fits, for the sample-count claim the "
+                 "ratio); $p$ of the paired one-sided test. Settings are this run's; a row "
+                 "the other profile did not measure reads ``not run''.",
                  "tab:scales", long=True, size=r"\footnotesize", colsep="2pt")
 
 
@@ -559,26 +583,97 @@ def figure_macros(m: Macros, data: dict) -> None:
         m["F12/samples/ratio"] = num(steps["finetune"] / steps["boxman"], 2)
 
 
-def claim_macros(m: Macros, claims: list[dict]) -> None:
-    verdicts = [c["verdict"] for c in claims]
-    ids = defaultdict(list)
-    for c in claims:
-        ids[c["claim"]].append(c["verdict"])
-    m["claims/rows"] = str(len(verdicts))
-    m["claims/reproduced"] = str(verdicts.count("reproduced"))
-    m["claims/ids"] = str(len(ids))
-    m["claims/ids/all"] = str(sum(all(v == "reproduced" for v in vs) for vs in ids.values()))
-    m["claims/ids/some"] = str(sum(any(v == "reproduced" for v in vs)
-                                   and not all(v == "reproduced" for v in vs)
-                                   for vs in ids.values()))
-    m["claims/ids/none"] = str(sum(not any(v == "reproduced" for v in vs)
-                                   for vs in ids.values()))
+def _ids(rows: list[dict]) -> str:
+    """"C4.6a (4 settings), C5.3a": the claims of some rows, in order."""
+    count = defaultdict(int)
+    for c in rows:
+        count[c["claim"]] += 1
+    return ", ".join(f"{k} ({n} settings)" if n > 1 else k for k, n in count.items())
+
+
+def why_claims_fail(params: dict, claims: list[dict], synthesis: list[dict],
+                    symbolic: dict) -> str:
+    """A paragraph that groups the thesis' rows that are not reproduced by why: no headroom,
+    too few runs, the affine learned AND, selection noise (F15), near-optimal Boxman sets, a
+    transfer source that loses where it was learned. Each sentence only where its rows are."""
+    thesis = [c for c in claims if not c.get("ours") and c["verdict"] != "reproduced"
+              and c["verdict"] != "not measured"]
+    out = []
+    room = [c for c in thesis if c["verdict"] == "untestable"
+            and c["kind"] in ("better", "no_better")]
+    if room:
+        out.append(rf"\emph{{No headroom}} ({len(room)} rows: {_ids(room)}): the reference "
+                   "is within the margin of the optimum, so nothing can beat it (and an "
+                   "``advantage'' claim there holds trivially).")
+    weak = [c for c in thesis if c["verdict"] == "inconclusive"
+            and not missing(c.get("p_floor")) and c["p_floor"] > ALPHA]
+    if weak:
+        n = min(int(c["n"]) for c in weak)
+        out.append(rf"\emph{{Too few independent units}} ({len(weak)} rows: {_ids(weak)}): "
+                   rf"at $n = {n}$ the paired test cannot go below $p = {0.5 ** n:g}$.")
+    and_rows = [c for c in thesis if c["composition"] == "and" and c["operator"] == "learned"
+                and c["verdict"] == "contradicted" and c["diff"] < 0]
+    fits = symbolic.get("runs", [])
+    if and_rows and fits:
+        planes = sum(f["linear_r2"] >= ACCURATE_R2 for f in fits)
+        out.append(rf"\emph{{The learned AND is nearly affine}} ({_ids(and_rows)}): a plane "
+                   rf"fits {planes} of the {len(fits)} learned ANDs at 100\% with "
+                   rf"$R^2 \ge {ACCURATE_R2}$, and an affine function of $q_1, q_2$ cannot "
+                   "be min, so it loses where min is optimal.")
+    noise = {p["setting"]: p for p in synthesis if p["experiment"] == "budget_large"}
+    if {"independent", "exact"} <= set(noise):
+        out.append(r"\emph{Selection noise}: at F15's largest budget the learned AND minus "
+                   rf"min is {num(noise['independent']['diff'])} with independent sampling "
+                   rf"and {num(noise['exact']['diff'])} with exact sampling, so part of a "
+                   "learned operator's shortfall is the noise of choosing genomes on few "
+                   "sampled episodes.")
+    box = [c for c in thesis if c["experiment"] in ("boxman", "transfer")
+           and not missing(c.get("regret"))]
+    if box:
+        lo, hi = min(c["regret"] for c in box), max(c["regret"] for c in box)
+        out.append(rf"\emph{{Near-optimal Boxman sets}} ({_ids(box)}): the fixed operators "
+                   rf"are only {num(lo)} to {num(hi)} below the optimum there, which leaves a "
+                   "small effect to find with three WVF seeds.")
+    src = params.get("transfer", {}).get("source", {})
+    source = next((c for c in claims if c["claim"] == "C4.6a" and c["verdict"] != "not measured"
+                   and c["experiment"] == src.get("experiment")
+                   and float(c["setting"]) == float(src.get("setting", -1))), None)
+    zero = next((c for c in thesis if c["claim"] == "C5.4a"), None)
+    if source is not None and zero is not None:
+        out.append(rf"\emph{{A transfer source that loses at its source}} (C5.4a): the "
+                   rf"zero-shot AND is the one learned at {percent(float(src['setting']))}, "
+                   rf"which is {num(source['diff'])} against min there.")
+    if not out:
+        return "Every claim row of the thesis is reproduced at this scale.\n"
+    return ("The thesis' rows that are not reproduced fall into these groups. "
+            + " ".join(out) + "\n")
+
+
+def margins_text(margins: dict) -> str:
+    """The verdicts' margins in words: "0.05 return and 0.01 success rate"."""
+    return (f"{num(margins['mean_return'], 2)} return and "
+            f"{num(margins['success_rate'], 2)} success rate")
+
+
+def claim_macros(m: Macros, claims: list[dict], margins: dict) -> None:
+    """Counts of the four outcomes over the thesis' claim rows and over ours."""
+    for group, rows in (("thesis", [c for c in claims if not c.get("ours")]),
+                        ("ours", [c for c in claims if c.get("ours")])):
+        verdicts = [c["verdict"] for c in rows]
+        m[_key("claims", group, "rows")] = str(len(verdicts))
+        m[_key("claims", group, "ids")] = str(len({c["claim"] for c in rows}))
+        for outcome in (*OUTCOMES, "not measured"):
+            m[_key("claims", group, outcome.replace(" ", "_"))] = str(verdicts.count(outcome))
+        m[_key("claims", group, "thesis_test")] = str(
+            sum(c.get("thesis_verdict") == "reproduced" for c in rows))
+    m["claims/margins"] = margins_text(margins)
 
 
 def render(data: dict) -> dict[str, str]:
     """``data``: params (dict), tables ([(name, figure, title)] of the statistics tables in
     the paper's order), stats and tidy ({table: DataFrame}), claims (list),
-    reference_claims (a profile's stored claims.json to set beside them, or None),
+    reference_claims (a profile's stored claims.json to set beside them, or None), margins
+    (the verdicts' margin per metric),
     convergence ({env: dict}), symbolic (dict), boxman_wvf ({level: dict}), figures
     ({Fk: DataFrame}), timings (list of dicts), batches (the log of the batches that
     computed a stored profile, or empty), protocol (F14's summaries in the study's order).
@@ -591,12 +686,14 @@ def render(data: dict) -> dict[str, str]:
     tables = data["tables"]
     for name, _fig, _title in tables:
         stats_macros(m, params, name, stats[name], data["tidy"][name])
-    claim_macros(m, data["claims"])
+    claim_macros(m, data["claims"], data["margins"])
     protocol_macros(m, params, data["protocol"])
     files = {
         "gen-protocol.tex": protocol_table(data["protocol"]),
         "gen-summary.tex": summary_table(params, stats, tables),
-        "gen-claims.tex": claims_table(params, data["claims"]),
+        "gen-claims.tex": claims_table(params, data["claims"], data["margins"]),
+        "gen-why.tex": why_claims_fail(params, data["claims"], data["synthesis"],
+                                       data["symbolic"]),
         "gen-scales.tex": scales_table(params, data["claims"], data.get("reference_claims")),
         "gen-stats.tex": "\n".join(stats_table(params, name, fig, title, data["stats"][name])
                                    for name, fig, title in tables),

@@ -30,7 +30,7 @@ def tex_escape(text) -> str:
     return "".join(_TEX_SPECIAL.get(c, c) for c in str(text))
 
 
-def _missing(x) -> bool:
+def missing(x) -> bool:
     return x is None or (isinstance(x, float) and math.isnan(x))
 
 
@@ -42,7 +42,7 @@ def _math(text: str) -> str:
 def num(x, digits: int = 3) -> str:
     """A number fixed to ``digits`` decimals (one that rounds to zero unsigned); a dash when
     missing."""
-    if _missing(x):
+    if missing(x):
         return "--"
     text = f"{float(x):.{digits}f}"
     return _math(text.lstrip("-") if float(text) == 0 else text)
@@ -55,7 +55,7 @@ def integer(x) -> str:
 
 def pvalue(p) -> str:
     """A p-value: two significant digits, or a bound below 0.001."""
-    if _missing(p):
+    if missing(p):
         return "--"
     p = float(p)
     if p < 1e-3:
@@ -80,9 +80,9 @@ def seconds(s) -> str:
 def direction(p, diff_ci_hi, alpha: float = ALPHA) -> str:
     """``better`` when the thesis' one-sided test is significant, ``worse`` when the bootstrap
     95% CI of the difference (alternative minus fixed) lies below 0, ``none`` otherwise."""
-    if not _missing(p) and float(p) <= alpha:
+    if not missing(p) and float(p) <= alpha:
         return "better"
-    if not _missing(diff_ci_hi) and float(diff_ci_hi) < 0:
+    if not missing(diff_ci_hi) and float(diff_ci_hi) < 0:
         return "worse"
     return "none"
 

@@ -60,18 +60,18 @@ def _header(row) -> str:
     return _clip(f"{row.claim:<6} {row.figure:<4} {row.statement}", WIDTH)
 
 
-def _counts(df: pd.DataFrame) -> str:
-    counts = df.verdict.value_counts()
-    return (f"{df.claim.nunique()} claims at {len(df)} settings: "
-            + ", ".join(f"{int(counts.get(v, 0))} {v}" for v in SHORT))
-
-
-def summary(df: pd.DataFrame) -> str:
-    """The four outcomes counted, the thesis' claims apart from ours."""
+def summary(df: pd.DataFrame) -> list[str]:
+    """The four outcomes counted, the thesis' claims apart from ours: four lines."""
     ours = df.ours.astype(bool)
-    thesis = (df[~ours].thesis_verdict == "reproduced").sum()
-    return (f"thesis: {_counts(df[~ours])} (its own test alone: {thesis} reproduced); "
-            f"ours: {_counts(df[ours])}")
+    lines = []
+    for name, part in (("thesis", df[~ours]), ("ours", df[ours])):
+        counts = part.verdict.value_counts()
+        head = f"{name}: {part.claim.nunique()} claims at {len(part)} settings"
+        if name == "thesis":
+            head += (f"; its own test alone: {int((part.thesis_verdict == 'reproduced').sum())}"
+                     " reproduced")
+        lines += [head, "  " + ", ".join(f"{int(counts.get(v, 0))} {v}" for v in SHORT)]
+    return lines
 
 
 def claims_lines(df: pd.DataFrame) -> list[str]:
@@ -80,7 +80,7 @@ def claims_lines(df: pd.DataFrame) -> list[str]:
     for _, rows in df.groupby("claim", sort=False):
         lines.append(_header(rows.iloc[0]))
         lines += [text for r in rows.itertuples() for text in _line(r)]
-    return [_clip(line.rstrip(), WIDTH) for line in [*lines, "", summary(df)]]
+    return [_clip(line.rstrip(), WIDTH) for line in [*lines, "", *summary(df)]]
 
 
 def _cell(row) -> str:
@@ -115,5 +115,8 @@ def compare_lines(a: pd.DataFrame, b: pd.DataFrame, labels: tuple[str, str]) -> 
             differs = (ra is None) != (rb is None) or (ra is not None and rb is not None
                                                        and ra.verdict != rb.verdict)
             lines.append(f"{'*' if differs else '':<4} {k[1]:<14} {_cell(ra)}  {_cell(rb)}")
-    lines += ["", "* the verdicts differ", f"left:  {summary(a)}", f"right: {summary(b)}"]
+    lines += ["", "* the verdicts differ"]
+    for side, df in (("left:  ", a), ("right: ", b)):
+        lines += [(side if k == 0 else " " * len(side)) + text
+                  for k, text in enumerate(summary(df))]
     return [_clip(line.rstrip(), WIDTH) for line in lines]

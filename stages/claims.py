@@ -113,9 +113,10 @@ def _claim_rows(params) -> list[dict]:
     samples, rows = {}, []
     for c in CLAIMS:
         if c.table not in samples:
-            samples[c.table] = _samples(params, c.table)
+            exists = paths.stats_tests_csv(c.table).exists()
+            samples[c.table] = _samples(params, c.table) if exists else {}
         settings = sorted({s for s, comp in samples[c.table] if comp == c.composition})
-        wanted = [str(s) for s in c.settings] if c.settings else settings
+        wanted = [str(s) for s in c.settings] if c.settings else settings or [""]
         for setting in wanted:
             base = {"claim": c.id, "ours": c.ours, "section": c.section, "figure": c.figure,
                     "statement": c.statement, "experiment": c.table, "setting": setting,

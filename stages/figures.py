@@ -20,6 +20,7 @@ from neatcomp.wvf.store import WVFSet, load_with_model
 from stages import paths
 from stages.common import experiment_wvf_path, main, write_text
 from stages.paths import POOL, TRANSFER
+from stages.pipeline import MARGINS, REFERENCE_PROFILE, stored_claims
 from stages.pipeline import figure as declared
 
 
@@ -187,6 +188,20 @@ def draw_F13(params, fig):
     chosen, c = selected_operator(run_dir, "and")
     return F.network_diagram(c.structure, c.params, f"Evolved AND operator ({_optimal(params)} 9x9 "
                              f"WVFs, {chosen})")
+
+
+def draw_F16(params, fig):
+    own = json.loads(paths.claims_json().read_text())
+    rows = [pd.DataFrame(own["synthesis"]).assign(scale=own["profile"])]
+    ref = json.loads(stored_claims(REFERENCE_PROFILE).read_text())
+    if ref["profile"] != own["profile"] and ref.get("synthesis"):
+        rows.append(pd.DataFrame(ref["synthesis"]).assign(scale=ref["profile"]))
+    points = pd.concat(rows, ignore_index=True)
+    scales = " (filled) and ".join(dict.fromkeys(points["scale"]))
+    return F.regret_synthesis(points, MARGINS, "Learned minus fixed against the fixed "
+                              f"operator's regret, every experiment; {scales}"
+                              + (" (hollow)" if len(rows) > 1 else "")
+                              + ";\n95% CI over independent runs, margins shaded")
 
 
 def draw(params, fid: str):

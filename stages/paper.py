@@ -26,7 +26,7 @@ from neatcomp.paper import render
 from stages import paths
 from stages.common import main
 from stages.paths import FIGURES, PAPER, RESULTS
-from stages.pipeline import REFERENCE_PROFILE, TABLES, stored_claims
+from stages.pipeline import MARGINS, REFERENCE_PROFILE, TABLES, stored_claims
 
 TOOLS = ("latexmk", "pdflatex", "bibtex")
 INSTALL_HINT = (
@@ -60,11 +60,13 @@ def read_data(params: dict, results: Path = RESULTS, figures: Path = FIGURES) ->
         return json.loads(Path(path).read_text())
 
     names = [t.name for t, _ in TABLES]
+    claims = js(paths.claims_json(results))
     return {
         "params": params, "tables": [(t.name, fid, t.title) for t, fid in TABLES],
         "stats": {name: csv(paths.stats_csv(name, results)) for name in names},
         "tidy": {name: csv(paths.stats_tests_csv(name, results)) for name in names},
-        "claims": js(paths.claims_json(results))["claims"],
+        "claims": claims["claims"], "synthesis": claims["synthesis"],
+        "margins": MARGINS,
         # the reference profile's stored claims, set beside this run's (a dependency of the
         # stage, tracked by git, so it always exists)
         "reference_claims": js(stored_claims(REFERENCE_PROFILE)),

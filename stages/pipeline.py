@@ -143,6 +143,9 @@ FIGURES = (
            params=tuple(k for size in BUDGETS for k in _exp_params(
                f"budget_{size}", "level", "runs", "neat.population", "neat.generations",
                "neat.episodes"))),
+    Figure("F16", "ours", "learned minus fixed against the fixed operator's regret, every "
+           "experiment, setting and composition, at this scale and the reference's", "F16",
+           inputs=(paths.claims_json(), stored_claims(REFERENCE_PROFILE))),
 )
 FIGURE_IDS = tuple(f.id for f in FIGURES)
 TABLES = tuple({t.name: (t, f.id) for f in reversed(FIGURES) for t in f.tables}[name]

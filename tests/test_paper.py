@@ -85,3 +85,74 @@ def test_a_table_names_a_setting_in_fewer_words_than_the_text():
     assert setting_label(params, "budget", "exact", short=True) == \
         r"exact, \ensuremath{3{,}000}{$\times$}\ensuremath{300}"
     assert setting_label(params, "and_optimality", "0.15") == r"\ensuremath{15}\%"
+
+
+MARGINS = {"mean_return": 0.05, "success_rate": 0.01}
+
+
+def _judged(claim, setting, verdict, **extra):
+    row = _claim(claim, setting, 0.5, 0.01, verdict)
+    row.update(ours=False, statement=f"statement {claim}", n=10, diff_ci_lo=0.3,
+               diff_ci_hi=0.7, p_floor=0.5 ** 10, regret=1.0, regret_closed=0.5,
+               thesis_verdict="not reproduced", reason="why")
+    row.update(extra)
+    return row
+
+
+def test_the_claims_table_shows_the_effect_its_share_of_regret_and_both_verdicts():
+    from neatcomp.paper import claims_table
+
+    rows = [_judged("C4.6a", "0.45", "reproduced"),
+            _judged("C6.1a", "0.45", "inconclusive", ours=True)]
+    tex = claims_table(PARAMS, rows, MARGINS)
+    line = next(t for t in tex.splitlines() if t.startswith("C4.6a"))
+    cells = [c.strip() for c in line.rstrip("\\ ").split("&")]
+    assert cells[4:] == ["10", r"\ensuremath{0.500} [\ensuremath{0.300}, \ensuremath{0.700}]",
+                         r"\ensuremath{50}\%", r"\ensuremath{0.010} (\ensuremath{<0.001})",
+                         r"\textbf{reproduced}", "not reproduced"]
+    assert "statement C6.1a (ours)" in tex  # ours after the thesis', marked
+    assert tex.index("C4.6a") < tex.index("C6.1a")
+    assert r"\ensuremath{0.05} return and \ensuremath{0.01} success rate" in tex
+
+
+def test_the_counts_are_of_the_thesis_claims_apart_from_ours():
+    from neatcomp.paper import claim_macros
+
+    rows = [_judged("C4.6a", "0.45", "reproduced"), _judged("C4.6a", "0.6", "untestable"),
+            _judged("C5.3a", "0.5", "inconclusive"), _judged("C4.6b", "1.0", "contradicted")]
+    ours = _judged("C6.1a", "all", "reproduced", ours=True)
+    m = Macros()
+    claim_macros(m, rows + [ours], MARGINS)
+    text = m.render()
+    for key, value in (("thesis/rows", 4), ("thesis/ids", 3), ("thesis/reproduced", 1),
+                       ("thesis/contradicted", 1), ("thesis/inconclusive", 1),
+                       ("thesis/untestable", 1), ("thesis/not_measured", 0),
+                       ("ours/rows", 1), ("ours/reproduced", 1)):
+        assert rf"\resdef{{claims/{key}}}{{{value}}}" in text, key
+
+
+def test_why_claims_fail_groups_the_rows_by_reason():
+    from neatcomp.paper import why_claims_fail
+
+    params = {**PARAMS, "transfer": {"source": {"experiment": "and_optimality",
+                                                "setting": 0.6}}}
+    rows = [_judged("C4.6a", "0.6", "untestable", diff=-0.22, composition="and"),
+            _judged("C4.6b", "1.0", "contradicted", diff=-0.12),
+            _judged("C5.3a", "0.5", "inconclusive", experiment="boxman"),
+            _judged("C5.4a", "0.5", "inconclusive", experiment="transfer")]
+    rows[2]["p_floor"] = rows[3]["p_floor"] = 0.125
+    rows[2]["n"] = rows[3]["n"] = 3
+    rows[2]["regret"], rows[3]["regret"] = 0.21, 0.2
+    synthesis = [{"experiment": "budget_large", "setting": "independent", "diff": -0.15},
+                 {"experiment": "budget_large", "setting": "exact", "diff": 0.0}]
+    fits = {"runs": [{"linear_r2": 0.99}, {"linear_r2": 0.97}, {"linear_r2": 0.5}]}
+    text = why_claims_fail(params, rows, synthesis, fits)
+    assert r"\emph{No headroom} (1 rows: C4.6a)" in text
+    assert r"\emph{Too few independent units} (2 rows: C5.3a, C5.4a)" in text
+    assert "$p = 0.125$" in text
+    assert "a plane fits 2 of the 3 learned ANDs" in text and "(C4.6b)" in text
+    assert r"\ensuremath{-0.150} with independent sampling" in text
+    assert r"\ensuremath{0.200} to \ensuremath{0.210} below the optimum" in text
+    assert r"which is \ensuremath{-0.220} against min there" in text
+    everything = [_judged("C4.6a", "0.45", "reproduced")]
+    assert why_claims_fail(params, everything, [], {"runs": []}).startswith("Every claim row")

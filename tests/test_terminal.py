@@ -10,11 +10,13 @@ NAN = float("nan")
 
 
 def _row(claim, setting, verdict, kind="better", diff=0.5, p=0.01, **extra):
-    row = {"claim": claim, "section": "4.6", "figure": "F4", "experiment": "and_optimality",
-           "statement": f"statement of {claim}", "setting": setting, "composition": "and",
-           "operator": "learned", "kind": kind, "metric": "mean_return", "mean_alt": -5.0 + diff,
-           "mean_fixed": -5.0, "diff": diff, "diff_ci_lo": diff - 0.2, "diff_ci_hi": diff + 0.2,
-           "test": "t", "p": p, "verdict": verdict}
+    row = {"claim": claim, "ours": False, "section": "4.6", "figure": "F4",
+           "experiment": "and_optimality", "statement": f"statement of {claim}",
+           "setting": setting, "composition": "and", "operator": "learned", "versus": "fixed",
+           "kind": kind, "metric": "mean_return", "mean_alt": -5.0 + diff, "mean_ref": -5.0,
+           "diff": diff, "diff_ci_lo": diff - 0.2, "diff_ci_hi": diff + 0.2, "p": p,
+           "p_floor": 0.001, "n": 10, "verdict": verdict, "reason": f"why {claim} {setting}",
+           "thesis_verdict": "reproduced" if verdict == "reproduced" else "not reproduced"}
     row.update(extra)
     return row
 
@@ -23,47 +25,51 @@ def _row(claim, setting, verdict, kind="better", diff=0.5, p=0.01, **extra):
 def claims():
     return pd.DataFrame([
         _row("C4.6a", "0.45", "reproduced"),
-        _row("C4.6a", "0.6", "not reproduced", diff=-1.25, p=0.99),
-        _row("C4.6b", "1.0", "reproduced", kind="equal", diff=0.01, p=NAN),
-        _row("C4.7a", "0.5", "not measured", diff=NAN, p=NAN, mean_alt=NAN, mean_fixed=NAN),
-        _row("C4.5", NAN, "not reproduced", kind="fit", diff=NAN, p=NAN, mean_alt=0.9998,
-             mean_fixed=1.0, statement="a very long statement " * 8),
-        _row("C5.4f", "0.5", "reproduced", kind="ratio", diff=0.274, p=NAN,
-             mean_alt=805486.5, mean_fixed=2943238.0),
+        _row("C4.6a", "0.6", "contradicted", diff=-1.25, p=0.99),
+        _row("C4.6b", "1.0", "inconclusive", kind="equal", diff=0.01, p=0.4),
+        _row("C4.7a", "0.5", "not measured", diff=NAN, p=NAN, mean_alt=NAN, mean_ref=NAN),
+        _row("C4.5", "1.0", "untestable", kind="fit", diff=0.3, p=NAN, mean_alt=0.3,
+             mean_ref=NAN, statement="a very long statement " * 8),
+        _row("C6.1a", "all", "reproduced", ours=True, diff=0.4),
     ])
 
 
-def test_one_line_per_claim_and_setting_within_100_columns(claims):
+def test_two_lines_per_claim_and_setting_within_100_columns(claims):
     lines = claims_lines(claims)
     assert max(map(len, lines)) <= WIDTH
     text = "\n".join(lines)
     for claim in claims.claim.unique():
         assert sum(line.startswith(claim + " ") for line in lines) == 1, claim
-    row = next(line for line in lines if line.strip().startswith("0.6 "))
-    assert "-6.250 vs" in row and "-1.250" in row and "p 0.990" in row
-    assert row.endswith("not reproduced")
-    assert "CI [-0.190, +0.210]" in text  # an "equal" claim is decided by its CI
-    assert "R² 0.9998 (plane 1.0000)" in text
-    assert "805,486 vs 2,943,238" in text and "ratio 0.274" in text
-    assert "not measured" in text
-    assert lines[-1] == ("5 claims at 6 settings: 3 reproduced, 2 not reproduced, "
-                         "1 not measured")
+    i = next(i for i, line in enumerate(lines) if line.strip().startswith("0.6 "))
+    row = lines[i]
+    assert "-6.250   -5.000  -1.250 [-1.450, -1.050]" in row and " 0.990 " in row
+    assert row.split()[-2:] == ["contradicted", "no"]  # our verdict, then the thesis test's
+    assert lines[i + 1].strip() == "why C4.6a 0.6"  # the reason under it
+    assert "inconclusive" in text and "untestable" in text and "not measured" in text
+    assert lines[-4:] == [
+        "thesis: 4 claims at 5 settings; its own test alone: 1 reproduced",
+        "  1 reproduced, 1 contradicted, 1 inconclusive, 1 untestable, 1 not measured",
+        "ours: 1 claims at 1 settings",
+        "  1 reproduced, 0 contradicted, 0 inconclusive, 0 untestable, 0 not measured"]
 
 
 def test_compare_marks_what_changed_and_what_is_absent(claims):
     other = claims.copy()
     other.loc[1, ["verdict", "diff", "p"]] = ["reproduced", 0.4, 0.02]
-    other = other[other.claim != "C5.4f"]
+    other = other[other.claim != "C6.1a"]
     lines = compare_lines(claims, other, ("results", "paper-results"))
     assert max(map(len, lines)) <= WIDTH
     assert "results" in lines[0] and "paper-results" in lines[0]
     marked = [line for line in lines if line.startswith("*    ")]
     assert len(marked) == 2
-    assert "-1.250 p 0.990" in marked[0] and "+0.400 p 0.020" in marked[0]
+    assert "-1.250 p 0.990" in marked[0] and "no" in marked[0]
+    assert "+0.400 p 0.020" in marked[0] and "yes" in marked[0]
     assert marked[1].rstrip().endswith("absent")
     unchanged = next(line for line in lines if line.strip().startswith("0.45"))
     assert not unchanged.startswith("*") and unchanged.count("+0.500 p 0.010") == 2
-    assert lines[-2].startswith("left:  5 claims") and lines[-1].startswith("right: 4 claims")
+    assert lines[-8].startswith("left:  thesis: 4 claims")
+    assert lines[-4].startswith("right: thesis: 4 claims")
+    assert lines[-2] == "       ours: 0 claims at 0 settings"
 
 
 def test_the_command_reads_a_results_folder(claims, tmp_path, capsys):
@@ -81,6 +87,8 @@ def test_the_command_reads_a_results_folder(claims, tmp_path, capsys):
 @pytest.mark.parametrize("setup,needle", [
     (lambda d: None, "no claims.csv there"),
     (lambda d: (d / "claims.csv").write_text("a,b\n1,2\n"), "not a claims table (no column"),
+    (lambda d: (d / "claims.csv").write_text("claim,verdict,mean_fixed\nC4.5,reproduced,1\n"),
+     "written before the four outcomes"),
 ])
 def test_a_missing_or_wrong_table_is_one_line_and_exit_2(tmp_path, capsys, setup, needle):
     setup(tmp_path)

@@ -143,6 +143,56 @@ def budget_curve(stats: pd.DataFrame, title: str):
                       "marker"]].reset_index(drop=True)
 
 
+SYNTHESIS_MARKERS = {"and": "o", "or": "s", "not": "^"}
+
+
+def regret_synthesis(points: pd.DataFrame, margins: dict, title: str):
+    """F16: per experiment, setting and composition, the learned operator minus the fixed
+    one (t-based 95% CI over independent units) against the fixed operator's regret, one
+    panel per metric; symlog axes (linear within ten margins), the margins shaded.
+    ``points``: the claims' synthesis rows with a ``scale`` column (the profile); the first
+    scale is drawn filled, the others hollow."""
+    metrics = [m for m in ("mean_return", "success_rate") if m in set(points["metric"])]
+    fig, axes = plt.subplots(1, len(metrics), figsize=(4.2 * len(metrics) + 1.6, 4.2),
+                             squeeze=False)
+    scales = list(dict.fromkeys(points["scale"]))
+    experiments = list(dict.fromkeys(points["experiment"]))
+    colours = {e: plt.get_cmap("tab20")(i % 20) for i, e in enumerate(experiments)}
+    for ax, metric in zip(axes[0], metrics, strict=True):
+        m = margins[metric]
+        d = points[points.metric == metric]
+        for (scale, exp, comp), g in d.groupby(["scale", "experiment", "composition"],
+                                               sort=False):
+            filled = scale == scales[0]
+            ax.errorbar(g["regret"].clip(lower=0.0), g["diff"],
+                        yerr=[g["diff"] - g["diff_ci_lo"], g["diff_ci_hi"] - g["diff"]],
+                        fmt=SYNTHESIS_MARKERS.get(comp, "o"), ms=5, capsize=2, lw=0.8,
+                        color=colours[exp], mfc=colours[exp] if filled else "white",
+                        label=f"{exp} {comp.upper()}" if filled else None)
+        ax.axhspan(-m, m, color="grey", alpha=0.2, lw=0)
+        ax.axvspan(0, m, color="grey", alpha=0.2, lw=0)
+        ax.axhline(0.0, color="black", lw=0.8)
+        # both axes span orders of magnitude (NOT gains of 20 beside AND gains of 0.1):
+        # linear within ten margins, logarithmic beyond
+        ax.set_xscale("symlog", linthresh=10 * m)
+        ax.set_yscale("symlog", linthresh=10 * m)
+        ax.set_xlim(left=0.0, right=max(float(d["regret"].max()) * 1.5, 20 * m))
+        name = metric.replace("_", " ")
+        ax.set_xlabel(f"regret of the fixed operator ({name})")
+        ax.set_ylabel(f"learned minus fixed ({name})")
+        ax.grid(alpha=0.3)
+    handles, labels = axes[0][0].get_legend_handles_labels()
+    for ax in axes[0][1:]:
+        more = ax.get_legend_handles_labels()
+        handles, labels = handles + more[0], labels + more[1]
+    keep = dict(zip(labels, handles, strict=True))
+    fig.legend(list(keep.values()), list(keep.keys()), fontsize=6, loc="center left",
+               bbox_to_anchor=(0.80, 0.5), frameon=False)
+    fig.suptitle(title, fontsize=10)
+    fig.tight_layout(rect=(0, 0, 0.80, 1))
+    return fig, points.reset_index(drop=True)
+
+
 def grouped_bars(tidy: pd.DataFrame, stats: pd.DataFrame | None, metric: str, title: str,
                  ylabel: str, reference: float | None = None, reference_label: str = ""):
     """Bars per composition and operator with 95% CIs and markers (F8, F10, F11)."""

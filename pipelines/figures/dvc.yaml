@@ -714,3 +714,45 @@ stages:
     - figures/F15.png
     - figures/F15.csv
     - results/timings/figure_F15.json
+  figure_F16:
+    wdir: ../..
+    cmd: exec python -m stages.timed figure_F16 stages.figures --figure F16
+    deps:
+    - neatcomp/__init__.py
+    - neatcomp/config.py
+    - neatcomp/envs/__init__.py
+    - neatcomp/envs/boxman.py
+    - neatcomp/envs/fourrooms.py
+    - neatcomp/envs/grid.py
+    - neatcomp/figures/__init__.py
+    - neatcomp/hyper.py
+    - neatcomp/io.py
+    - neatcomp/mdp.py
+    - neatcomp/neat_classes.py
+    - neatcomp/operators/__init__.py
+    - neatcomp/operators/_libm.c
+    - neatcomp/operators/approx.py
+    - neatcomp/operators/fixed.py
+    - neatcomp/operators/genome.py
+    - neatcomp/operators/registry.py
+    - neatcomp/provenance.py
+    - neatcomp/runfolder.py
+    - neatcomp/stats.py
+    - neatcomp/tasks.py
+    - neatcomp/wvf/__init__.py
+    - neatcomp/wvf/defaults.py
+    - neatcomp/wvf/store.py
+    - neatcomp/wvf/tabular.py
+    - stages/__init__.py
+    - stages/common.py
+    - stages/figures.py
+    - stages/paths.py
+    - stages/pipeline.py
+    - stages/shape.py
+    - results/claims.json
+    - store/claims/default.json
+    outs:
+    - figures/F16.pdf
+    - figures/F16.png
+    - figures/F16.csv
+    - results/timings/figure_F16.json

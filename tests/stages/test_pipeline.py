@@ -137,8 +137,17 @@ def test_smoke_profile_builds_every_figure_and_table(smoke_repo):
     assert tuned["env_steps"] == tuned["training_env_steps"] + tuned["validation_env_steps"]
     claims = pd.read_csv(smoke_repo / "results" / "claims.csv")
     assert {"C4.5", "C4.6a", "C4.7a", "C4.8a", "C4.9a", "C5.3a", "C5.4a", "C5.4d",
-            "C5.4f"} <= set(claims["claim"])
-    assert set(claims["verdict"]) <= {"reproduced", "not reproduced", "not measured"}
+            "C5.4f", "C6.1a"} <= set(claims["claim"])
+    assert set(claims["verdict"]) <= {"reproduced", "contradicted", "inconclusive",
+                                      "untestable", "not measured"}
+    assert set(claims["thesis_verdict"].dropna()) <= {"reproduced", "not reproduced", "--"}
+    # n counts independent units: transfer's runs share the Boxman WVF seeds
+    transfer = claims[claims.experiment == "transfer"]
+    assert (transfer.n <= 2).all() and transfer.unit.str.startswith("WVF seeds").all()
+    assert "mellowmax" not in set(claims.operator)  # shown once, as LogSumExp
+    assert (claims[claims.claim == "C5.4f"].verdict == "untestable").all()
+    fits = json.loads((smoke_repo / "results" / "symbolic.json").read_text())["runs"]
+    assert [f["run"] for f in fits] == [0, 1]  # C4.5 over every run of the 100% AND
 
 
 def _outputs(repo: Path) -> dict[str, bytes]:
@@ -222,7 +231,7 @@ def test_smoke_profile_builds_the_paper(smoke_repo):
     assert scales in text.replace("\u2019", "'")
     generated = {p.name for p in (smoke_repo / "paper" / "generated").iterdir()}
     assert {"gen-results.tex", "gen-claims.tex", "gen-scales.tex", "gen-summary.tex",
-            "gen-cost.tex", "gen-params.tex"} <= generated
+            "gen-cost.tex", "gen-params.tex", "gen-why.tex"} <= generated
     # every stage but the paper recorded its cost, and the paper's cost table adds them up
     timings = list((smoke_repo / "results" / "timings").glob("*.json"))
     stages = _sh(_dvc("stage", "list", "--all", "--name-only"), smoke_repo).stdout.split()
@@ -842,11 +851,13 @@ def test_neatcomp_claims_reads_the_smoke_results(smoke_repo):
     claims = pd.read_csv(smoke_repo / "results" / "claims.csv")
     for claim in claims.claim.unique():
         assert any(line.startswith(f"{claim} ") for line in lines), claim
-    assert lines[-1].startswith(f"{claims.claim.nunique()} claims at {len(claims)} settings")
+    thesis = claims[~claims.ours]
+    assert lines[-4].startswith(f"thesis: {thesis.claim.nunique()} claims at {len(thesis)} "
+                                "settings")
     other = smoke_repo.parent / "other_results"
     other.mkdir(exist_ok=True)
     changed = claims.copy()
-    changed.loc[0, "verdict"] = ("not reproduced" if changed.loc[0, "verdict"] == "reproduced"
+    changed.loc[0, "verdict"] = ("contradicted" if changed.loc[0, "verdict"] == "reproduced"
                                  else "reproduced")
     changed.to_csv(other / "claims.csv", index=False)
     out = _sh([sys.executable, "-m", "neatcomp.cli", "claims", "--compare", str(other)],
