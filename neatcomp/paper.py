@@ -31,8 +31,8 @@ from neatcomp.report import (
     tex_escape,
     value_text,
 )
-from neatcomp.symbolic import ACCURATE_R2
 from neatcomp.stats import ALPHA
+from neatcomp.symbolic import ACCURATE_R2
 from neatcomp.verdicts import OUTCOMES
 
 # Order of operators in generated sentences.
@@ -303,6 +303,20 @@ def scales_table(params: dict, claims: list[dict], reference: dict | None) -> st
                  "tab:scales", long=True, size=r"\footnotesize", colsep="2pt")
 
 
+def _sample_text(stats: pd.DataFrame) -> str:
+    """What a statistics table's means are over, and what its independent units are:
+    "10 runs"; "10 genomes from 3 NEAT runs"; "10 runs on 3 Boxman WVF seeds"."""
+    first = stats.iloc[0]
+    unit = first.get("unit", "runs")
+    if unit == "NEAT runs":
+        return (f"{int(first.n_samples)} genomes from {int(first.n_units)} NEAT runs (the "
+                "paired test is over the runs)")
+    if unit == "WVF seeds":
+        return (f"{int(first.n_runs)} runs on {int(first.n_units)} Boxman WVF seeds (the "
+                "paired test is over the seeds)")
+    return f"{int(first.n_runs)} runs"
+
+
 def stats_table(params: dict, name: str, fig: str, title: str, stats: pd.DataFrame) -> str:
     """Every comparison of one experiment, with the extra statistics (Holm, Wilcoxon,
     probability of improvement)."""
@@ -318,8 +332,8 @@ def stats_table(params: dict, name: str, fig: str, title: str, stats: pd.DataFra
                          pvalue(r.p_holm), pvalue(r.wilcoxon_p)])
     return table(["Setting", "Comp.", "Operator", "Mean", r"95\% CI", r"$\Delta$", "Test",
                   "$p$", "$p_\\text{Holm}$", "$p_\\text{W}$"], rows, "lllrrrlrrr",
-                 f"{fig}: {title}. Mean over {int(stats.n_runs.iloc[0])} "
-                 r"runs with its t-based 95\% CI; $p$: thesis test, $p_\text{Holm}$: "
+                 f"{fig}: {title}. Mean over {_sample_text(stats)} "
+                 r"with its t-based 95\% CI; $p$: thesis test, $p_\text{Holm}$: "
                  r"Holm--Bonferroni over the figure, $p_\text{W}$: Wilcoxon signed-rank paired by "
                  "run.", f"tab:stats-{name}", long=True, size=r"\footnotesize")
 

@@ -19,11 +19,10 @@ import numpy as np
 import pandas as pd
 
 from neatcomp.stats import ALPHA, compare
-from neatcomp.verdicts import Verdict, by_construction, judge, mann_whitney_floor, majority
+from neatcomp.verdicts import Verdict, by_construction, judge, majority, mann_whitney_floor
 from stages import paths
 from stages.common import main, write_json, write_text
-from stages.pipeline import (CLAIMS, COINCIDENT, MARGINS, POOL, SYMBOLIC_RUNS, TABLES,
-                             TRANSFER)
+from stages.pipeline import CLAIMS, COINCIDENT, MARGINS, POOL, SYMBOLIC_RUNS, TABLES, TRANSFER
 from stages.stats import clustered, units
 
 CEILING = {"success_rate": 1.0}

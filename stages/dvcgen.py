@@ -37,8 +37,15 @@ import yaml
 
 from neatcomp.config import learned_envs, neat_hyper_keys
 from stages import paths
-from stages.pipeline import (FIGURES, POOL, REFERENCE_PROFILE, SYMBOLIC_RUNS, TABLES,
-                             TRANSFER, stored_claims)
+from stages.pipeline import (
+    FIGURES,
+    POOL,
+    REFERENCE_PROFILE,
+    SYMBOLIC_RUNS,
+    TABLES,
+    TRANSFER,
+    stored_claims,
+)
 from stages.shape import SHAPE_TAG, shape
 
 DVC_YAML = Path("dvc.yaml")

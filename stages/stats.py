@@ -8,8 +8,8 @@ Per (setting, composition, operator): the thesis test over runs (Shapiro-Wilk, t
 Mann-Whitney, one-sided) with its marker, and beside it the exact paired sign-flip test over
 independent units (runs; the pooled view's NEAT runs; transfer's WVF seeds) with its p floor,
 the Wilcoxon signed-rank test paired by run, Holm-Bonferroni across the experiment's
-comparisons, a bootstrap CI of the difference and the probability of improvement. Writes results/stats/EXP.csv and a metrics
-JSON of means per (setting, composition, operator).
+comparisons, a bootstrap CI of the difference and the probability of improvement. Writes
+results/stats/EXP.csv and a metrics JSON of means per (setting, composition, operator).
 """
 
 from __future__ import annotations
@@ -75,7 +75,8 @@ def run(params, experiment: str) -> pd.DataFrame:
             rows.append({"experiment": experiment, "setting": setting, "composition": comp,
                          "operator": op, "metric": metric,
                          "n_runs": len(np.unique(clusters)) if experiment == POOL
-                         else len(wide), "unit": unit, "n_units": len(alt_u),
+                         else len(wide), "n_samples": len(wide), "unit": unit,
+                         "n_units": len(alt_u),
                          "paired_p": paired_test(alt_u, fixed_u),
                          "paired_p_floor": paired_floor(len(alt_u)),
                          "mean": res["mean_alt"], "ci_lo": res["ci_alt"][0],

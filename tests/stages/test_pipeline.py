@@ -1,7 +1,6 @@
 """End to end: the smoke profile through DVC in a temporary copy of the repository."""
 
 import contextlib
-import io
 import json
 import os
 import re
@@ -19,67 +18,21 @@ import yaml
 
 from stages.pipeline import FIGURE_IDS, TABLES
 from tests.stages.exps import experiments
-
-REPO = Path(__file__).resolve().parents[2]
-READS = "reads"  # where each stage of the smoke run records the params keys it read
-
-
-def _env(**extra):
-    env = dict(os.environ, **extra)
-    env["PATH"] = f"{Path(sys.executable).parent}{os.pathsep}{env.get('PATH', '')}"
-    env["DVC_NO_ANALYTICS"] = "1"
-    env["GIT_AUTHOR_NAME"] = env["GIT_COMMITTER_NAME"] = "neatcomp-test"
-    env["GIT_AUTHOR_EMAIL"] = env["GIT_COMMITTER_EMAIL"] = "test@example.invalid"
-    return env
-
-
-def _sh(args, cwd, check=True, timeout=900, **env):
-    proc = subprocess.run(args, cwd=cwd, env=_env(**env), capture_output=True, text=True,
-                          timeout=timeout)
-    if check and proc.returncode != 0:
-        raise AssertionError(f"{args} failed ({proc.returncode}):\n{proc.stdout[-4000:]}\n"
-                             f"{proc.stderr[-4000:]}")
-    return proc
-
-
-def _copy_repo(dst: Path) -> Path:
-    """The tracked files of the working tree (no results, no caches, not the stored results
-    of store/ but the stored claims the paper reads), composed as the smoke profile, in a
-    fresh git repo with one commit."""
-    from stages.store import tracked_copy
-
-    tracked_copy(REPO, dst)
-    for so in (REPO / "neatcomp" / "operators").glob("_libm*.so"):
-        shutil.copy2(so, dst / "neatcomp" / "operators" / so.name)
-    _sh([sys.executable, "-m", "stages.compose", "profile=smoke"], dst)
-    _sh(["git", "add", "-A"], dst)
-    _sh(["git", "commit", "-qm", "copy"], dst)
-    return dst
-
-
-def _dvc(*args):
-    return [sys.executable, "-m", "dvc", *args]
-
-
-def _ran(out: str) -> list[str]:
-    """The stages a `dvc repro` / `dvc exp run` output says it ran, by name (no file)."""
-    return [line.split("'")[1].rsplit(":", 1)[-1] for line in out.splitlines()
-            if line.startswith("Running stage")]
-
-
-def _kinds(out: str) -> set[str]:
-    return {name.split("@")[0] for name in _ran(out)}
-
-
-@pytest.fixture(scope="module")
-def smoke_repo(tmp_path_factory):
-    """The smoke profile as `make repro` runs the default: `neatcomp repro --workers 2
-    --profile smoke` in a fresh copy (its output in ../repro.out)."""
-    repo = _copy_repo(tmp_path_factory.mktemp("repo"))
-    proc = _sh([sys.executable, "-m", "neatcomp.cli", "repro", "--workers", "2", "--profile",
-                "smoke"], repo, NEATCOMP_PARAMS_READS=str(repo.parent / READS))
-    (repo.parent / "repro.out").write_text(proc.stdout)
-    return repo
+from tests.stages.smoke import (
+    READS,
+    REPO,
+    _copy_repo,
+    _dvc,
+    _env,
+    _kinds,
+    _leaves,
+    _outputs,
+    _ran,
+    _sh,
+    _stale,
+    _target,
+    _tracked,
+)
 
 
 @pytest.mark.slow
@@ -148,24 +101,6 @@ def test_smoke_profile_builds_every_figure_and_table(smoke_repo):
     assert (claims[claims.claim == "C5.4f"].verdict == "untestable").all()
     fits = json.loads((smoke_repo / "results" / "symbolic.json").read_text())["runs"]
     assert [f["run"] for f in fits] == [0, 1]  # C4.5 over every run of the 100% AND
-
-
-def _outputs(repo: Path) -> dict[str, bytes]:
-    """Every result file but what records cost (timings; the paper, whose cost table reads
-    them; the headline's CPU-hours) and DVC's .gitignore files (their lines follow the order
-    stages finished in)."""
-    files = {}
-    for top in ("results", "figures"):
-        for f in sorted((repo / top).rglob("*")):
-            rel = str(f.relative_to(repo))
-            if f.is_file() and not rel.startswith("results/timings/") \
-                    and f.name not in ("timing.json", ".gitignore"):
-                files[rel] = f.read_bytes()
-    if "results/headline.json" in files:
-        headline = json.loads(files.pop("results/headline.json"))
-        files["results/headline.json (without cpu_h)"] = json.dumps(
-            {k: v for k, v in headline.items() if k != "cpu_h"}).encode()
-    return files
 
 
 @pytest.mark.slow
@@ -280,279 +215,6 @@ def test_second_repro_runs_nothing_and_status_is_clean(smoke_repo):
     assert "Running stage" not in out
     status = _sh(_dvc("status"), smoke_repo).stdout
     assert "up to date" in status
-
-
-@pytest.fixture(scope="module")
-def stored(smoke_repo, tmp_path_factory):
-    """The smoke run stored as the paper profile is (`neatcomp store save smoke`) in a store
-    of its own: (a copy of the run's workspace, the store's folder, save's report)."""
-    from stages import store
-
-    base = tmp_path_factory.mktemp("stored")
-    ws = base / "run"
-    shutil.copytree(smoke_repo, ws, symlinks=True)
-    _point_store(ws, base / "store")
-    report = store.save(ws, "smoke", base / "store")
-    return ws, base / "store", report
-
-
-def _point_store(repo: Path, folder: Path) -> None:
-    _sh(_dvc("remote", "modify", "--local", "store", "url", str(folder / "dvc")), repo)
-
-
-@pytest.mark.slow
-def test_a_stored_run_restores_in_a_fresh_clone_with_nothing_to_run(stored, tmp_path):
-    from stages import store
-
-    ws, folder, report = stored
-    assert report.counts() == {"stored": len(report.state)}, report.why
-    assert report.complete() == [*FIGURE_IDS, "paper"]
-    records = folder / "smoke"
-    assert json.loads((records / "figures.json").read_text())["incomplete"] == []
-    # its claims are stored for papers to set beside their own, byte for byte
-    assert (folder / "claims" / "smoke.json").read_bytes() == \
-        (ws / "results" / "claims.json").read_bytes()
-    costs = json.loads((records / "costs.json").read_text())
-    assert costs and all(k.endswith("/timing.json") for k in costs)
-    fresh = _copy_repo(tmp_path)
-    _point_store(fresh, folder)
-    again = store.restore(fresh, "smoke", folder)
-    assert again.counts() == report.counts()
-    assert _outputs(fresh) == _outputs(ws)
-    assert (fresh / "paper" / "main.pdf").read_bytes() == (ws / "paper" / "main.pdf").read_bytes()
-    for rel in costs:  # what the NEAT runs cost is back (DVC does not store it)
-        assert (fresh / rel).read_text() == costs[rel] == (ws / rel).read_text()
-    assert sorted((fresh / "results" / "timings").glob("*.json")) != []
-    assert _stale(fresh) == set()
-    out = _sh(_dvc("exp", "run", "-S", "profile=smoke"), fresh).stdout
-    assert "Running stage" not in out
-    # git ignores the restored outputs as it does those of a run (DVC's .gitignore files)
-    untracked = [line for line in _sh(["git", "status", "--porcelain", "--untracked-files=all",
-                                       "results", "figures", "paper"], fresh).stdout.splitlines()
-                 if not line.endswith("/.gitignore")]
-    assert untracked == [], untracked[:10]
-
-
-@pytest.mark.slow
-def test_a_partial_store_restores_what_it_holds_and_names_the_rest(stored, tmp_path):
-    """As after a batch of a profile's run: some stages have no stored lock entry, so DVC
-    has no hash for their outputs; restore pulls the rest and names what is missing."""
-    from stages import store
-
-    ws, folder, _ = stored
-    part = tmp_path / "store"
-    shutil.copytree(folder, part)
-    locks = store.records_dir("smoke", part) / "locks"
-    for lockfile, name in [(locks / "pipelines" / "figures" / "dvc.lock", "figure_F1"),
-                           (locks / "dvc.lock", "paper")]:
-        lock = yaml.safe_load(lockfile.read_text())
-        del lock["stages"][name]
-        lockfile.write_text(yaml.safe_dump(lock, sort_keys=False))
-    fresh = _copy_repo(tmp_path / "fresh")
-    _point_store(fresh, part)
-    report = store.restore(fresh, "smoke", part)
-    missing = {s.rsplit(":", 1)[-1] for s, st in report.state.items() if st != "stored"}
-    assert missing == {"figure_F1", "paper"}, missing
-    assert report.incomplete() == ["F1", "paper"]
-    assert not (fresh / "figures" / "F1.png").exists()
-    assert (fresh / "figures" / "F2.png").read_bytes() == (ws / "figures" / "F2.png").read_bytes()
-    assert _stale(fresh) == {"figure_F1", "paper"}
-
-
-@pytest.mark.slow
-def test_a_corrupt_stored_file_is_named_and_the_store_left_as_it_is(stored, tmp_path):
-    """One byte flipped in a stored figure and in a file of a stored folder: restore names
-    both with their outputs, restores neither, exits 1, and deletes nothing in the store."""
-    from stages import store
-
-    ws, folder, _ = stored
-    part = tmp_path / "store"
-    shutil.copytree(folder, part)
-    locks = store._load_locks(store.records_dir("smoke", part))
-    f1 = next(o for o in locks["pipelines/figures/dvc.lock"]["figure_F1"]["outs"]
-              if o["path"].endswith(".png"))
-    objects = part / "dvc" / "files" / "md5"
-    fc = next(o for o in locks["dvc.lock"]["fitness_curve"]["outs"]
-              if o["md5"].endswith(".dir"))
-    manifest = json.loads((objects / fc["md5"][:2] / fc["md5"][2:]).read_text())
-    inner = next(e for e in manifest if e["relpath"] == "history.csv")
-    flipped = {}
-    for md5, output in [(f1["md5"], "figures/F1.png"),
-                        (inner["md5"], f"{fc['path']}/history.csv")]:
-        obj = objects / md5[:2] / md5[2:]
-        data = bytearray(obj.read_bytes())
-        data[len(data) // 2] ^= 0xFF
-        obj.write_bytes(bytes(data))
-        flipped[str(obj)] = output
-    before = {p: p.read_bytes() for p in part.rglob("*") if p.is_file()}
-    fresh = _copy_repo(tmp_path / "fresh")
-    _point_store(fresh, part)
-    report = store.restore(fresh, "smoke", part)
-    assert report.corrupt == flipped
-    assert {p: p.read_bytes() for p in part.rglob("*") if p.is_file()} == before
-    assert not (fresh / "figures" / "F1.png").exists()
-    assert {"F1", "F2", "paper"} <= set(report.incomplete())
-    addr = {a.rsplit(":", 1)[-1]: a for a in report.state}
-    assert report.why[addr["figure_F1"]] == "a stored file of figures/F1.png is corrupt"
-    assert report.why[addr["fitness_curve"]] == f"a stored file of {fc['path']} is corrupt"
-    text = store.summary(report, "smoke")
-    for obj, output in flipped.items():
-        assert f"corrupt: {obj} (its bytes do not hash to its name), which holds {output}; " \
-            "not restored, the store left as it is" in text
-    proc = _sh([sys.executable, "-m", "neatcomp.cli", "store", "restore", "smoke", "--store",
-                str(part)], fresh, check=False)
-    assert proc.returncode == 1, proc.stdout + proc.stderr
-    assert {p: p.read_bytes() for p in part.rglob("*") if p.is_file()} == before
-    assert not list((fresh / ".dvc" / "tmp").glob("store-*"))  # its sound copy is gone
-    # With only the figure's object corrupt, --build recomputes what it held, and says so
-    inner_obj = next(o for o, out in flipped.items() if out.endswith("history.csv"))
-    shutil.copy2(folder / Path(inner_obj).relative_to(part), inner_obj)
-    before = {p: p.read_bytes() for p in part.rglob("*") if p.is_file()}
-    proc = _sh([sys.executable, "-m", "neatcomp.cli", "store", "restore", "smoke", "--store",
-                str(part), "--build"], fresh, check=False)
-    assert proc.returncode == 0, proc.stdout + proc.stderr
-    assert "recomputed what 1 corrupt stored file held; the store is as it was" in proc.stdout
-    assert (fresh / "figures" / "F1.png").read_bytes() == (ws / "figures" / "F1.png").read_bytes()
-    assert {p: p.read_bytes() for p in part.rglob("*") if p.is_file()} == before
-
-
-@pytest.mark.slow
-def test_the_store_check_names_what_a_change_makes_stale(stored, tmp_path):
-    from stages import store
-
-    ws, folder, _ = stored
-    work = tmp_path / "w"
-    shutil.copytree(ws, work, symlinks=True)
-    odb = store.remote_odb(work)
-    records = store.records_dir("smoke", folder)
-    stats = work / "stages" / "stats.py"
-    stats.write_text(stats.read_text() + "\n# a change\n")
-    report = store.check(work, records, odb)
-    stale = {s.rsplit(":", 1)[-1] for s, st in report.state.items() if st == "stale"}
-    assert {s.split("@")[0] for s in stale} == {"stats", "stats_boxman_pool",
-                                                 "stats_transfer"}, stale
-    why = {report.why[s] for s in report.state if report.state[s] == "stale"}
-    assert why == {"stages/stats.py differs from what it ran with"}
-    assert "F4" in report.incomplete() and "F1" in report.complete()
-    stats.write_text(stats.read_text().removesuffix("\n# a change\n"))
-    params = yaml.safe_load((work / "params.yaml").read_text())
-    params["testing"]["episodes"] += 1
-    (work / "params.yaml").write_text(yaml.safe_dump(params, sort_keys=False))
-    report = store.check(work, records, odb)
-    stale = {s.rsplit(":", 1)[-1].split("@")[0] for s, st in report.state.items()
-             if st == "stale"}
-    assert {"test_and_optimality", "test_nonviable"} <= stale, stale  # and all that read it
-    whys = {report.why[s] for s in report.state if report.state[s] == "stale"}
-    assert "param testing.episodes differs from what it ran with" in whys
-    assert all(w.startswith("param testing") for w in whys), whys  # or the whole "testing"
-    shutil.copy2(ws / "params.yaml", work / "params.yaml")
-    lock = store._load_locks(records)["pipelines/figures/dvc.lock"]
-    md5 = next(o["md5"] for o in lock["figure_F1"]["outs"] if not o["md5"].endswith(".dir"))
-    remote = Path(odb.path)
-    shelf = tmp_path / "shelf"
-    shutil.move(remote / md5[:2] / md5[2:], shelf)
-    try:
-        report = store.check(work, records, odb)
-    finally:
-        shutil.move(shelf, remote / md5[:2] / md5[2:])
-    f1 = next(a for a in report.state if a.rsplit(":", 1)[-1] == "figure_F1")
-    assert report.state[f1] == "stale"
-    assert report.why[f1].startswith("the remote lacks files of figures/F1")
-    assert report.incomplete() == ["F1", "paper"]
-
-
-@pytest.mark.slow
-def test_rerecord_keeps_results_only_when_a_sample_rerun_gives_the_same_bytes(stored,
-                                                                           tmp_path):
-    from stages import store
-
-    ws, folder, _ = stored
-    shutil.copytree(folder, tmp_path / "store")
-    folder = tmp_path / "store"
-    work = _copy_repo(tmp_path / "w")
-    _point_store(work, folder)
-    records = store.records_dir("smoke", folder)
-    tabulate = work / "stages" / "tabulate_boxman.py"
-    tabulate.write_text(tabulate.read_text() + "\n# a change that computes the same\n")
-    _sh(["git", "commit", "-qam", "same"], work)
-    assert store.rerecord(work, "smoke", per_kind=1, store=folder) == 0
-    report = store.check_profile(work, "smoke", folder)
-    assert report.counts() == {"stored": len(report.state)}, report.why
-    # a change that computes something else: the sample shows it, nothing is re-recorded
-    before = {p: p.read_bytes() for p in sorted(records.rglob("*")) if p.is_file()}
-    head = work / "stages" / "headline.py"
-    text = head.read_text()
-    assert text.count("Each figure's headline number") == 1
-    head.write_text(text.replace("Each figure's headline number", "Each headline number"))
-    _sh(["git", "commit", "-qam", "different"], work)
-    assert store.rerecord(work, "smoke", per_kind=1, store=folder) == 1
-    after = {p: p.read_bytes() for p in sorted(records.rglob("*")) if p.is_file()}
-    assert after == before
-
-
-@pytest.mark.slow
-def test_rerecord_reruns_a_sampled_stage_after_those_it_depends_on(stored, monkeypatch):
-    """A sample holds stages of several kinds, some upstream of others: run side by side,
-    DVC's locks refused one (the paper profile's re-record lost test_large beside
-    operator_large). The rerun waits for what it needs in DVC's graph."""
-    from dvc.repo import Repo
-
-    from stages import parallel, store
-
-    ws, _, _ = stored
-    with Repo(str(ws)) as repo:
-        addr = {st.name: parallel.address(st, ws) for st in repo.index.graph}
-    wvf, op, test = (addr["wvf_fr9@0.3"], addr["operator_and_optimality@0.3-and-0"],
-                     addr["test_and_optimality@0.3"])
-    seen = {}
-
-    def execute(root, the_plan, client, n_jobs=1, out=None, remote=None):
-        seen["plan"] = the_plan
-        return parallel.Summary()
-
-    monkeypatch.setattr(parallel, "execute", execute)
-    store._rerun(ws, [test, wvf, op], 2, io.StringIO())
-    the_plan = seen["plan"]
-    assert the_plan.stages == [wvf, op, test] and the_plan.force
-    assert the_plan.after == {wvf: [], op: [wvf], test: sorted([op, wvf])}
-
-
-def _leaves(value, prefix: str) -> set[str]:
-    """Dotted keys of the values under ``prefix`` (a list is one value)."""
-    if isinstance(value, dict):
-        return set().union(*(_leaves(v, f"{prefix}.{k}") for k, v in value.items())) \
-            if value else set()
-    return {prefix}
-
-
-def _tracked(repo: Path) -> dict[str, set[str]]:
-    """Per stage of the dvc.lock files, the params leaves DVC hashes for it."""
-    lock = {}
-    for path in [repo / "dvc.lock", *sorted(repo.glob("pipelines/*/dvc.lock"))]:
-        lock.update(yaml.safe_load(path.read_text())["stages"])
-    return {name: set().union(set(), *(_leaves(v, k) for k, v in
-                                       spec.get("params", {}).get("params.yaml", {}).items()))
-            for name, spec in lock.items()}
-
-
-def _target(repo: Path, stage: str) -> str:
-    """How ``dvc repro`` names the stage ``stage``: PATH/dvc.yaml:NAME below the root."""
-    from stages.dvcgen import shard
-
-    path = shard(stage.split("@")[0], yaml.safe_load((repo / "params.yaml").read_text())
-                 ["experiments"])
-    return stage if path.parent == Path(".") else f"{path}:{stage}"
-
-
-def _stale(repo: Path, files: list[str] | None = None) -> set[str]:
-    """The stages ``dvc status`` lists (in this process: DVC's own API, as the command), of
-    the dvc.yaml ``files`` (relative to ``repo``) or of all."""
-    from dvc.repo import Repo
-
-    with Repo(str(repo)) as dvc_repo:
-        # the API names a stage PATH/dvc.yaml:NAME relative to the current folder
-        targets = [str(repo / f) for f in files] if files else None
-        return {name.rsplit(":", 1)[-1] for name in dvc_repo.status(targets=targets)}
 
 
 @pytest.mark.slow
