@@ -94,7 +94,7 @@ def _ci(lo, hi) -> str:
 def with_directions(stats: pd.DataFrame) -> pd.DataFrame:
     """``stats`` with the ``direction`` of each comparison (report.direction)."""
     return stats.assign(direction=[direction(p, hi) for p, hi in
-                                   zip(stats.p, stats.diff_ci_hi, strict=True)])
+                                   zip(stats.paired_p, stats.diff_ci_hi, strict=True)])
 
 
 def stats_macros(m: Macros, params: dict, name: str, stats: pd.DataFrame,
@@ -162,16 +162,18 @@ def summary_table(params: dict, stats: dict[str, pd.DataFrame], tables: list) ->
                 label = f"{_name(name, r.composition, op)} vs {_fixed(r.composition)}"
                 rows.append([fig, label, setting_label(params, name, r.setting, True), num(r.mean),
                              num(r.mean_fixed), num(r.diff), _ci(r.diff_ci_lo, r.diff_ci_hi),
-                             _test(r.test), pvalue(r.p), OUTCOME[r.direction]])
+                             pvalue(r.paired_p), f"{_test(r.test)} {pvalue(r.p)}",
+                             OUTCOME[r.direction]])
     return table(["Fig.", "Comparison", "Setting", "Alt.", "Fixed", r"$\Delta$",
-                  r"95\% CI of $\Delta$", "Test", "$p$", "Outcome"], rows,
-                 "lllrrrrlrl", "Results summary: the headline comparison of each figure "
+                  r"95\% CI of $\Delta$", "$p$", "Thesis test", "Outcome"], rows,
+                 "lllrrrrrll", "Results summary: the headline comparison of each figure "
                  "(mean over runs of the per-run mean return, or success rate for F10). "
-                 r"$\Delta$ = alternative $-$ fixed with its bootstrap 95\% CI; $p$ of the "
-                 "thesis' one-sided test (t: t-test, MW: Mann--Whitney U). Outcome: "
-                 r"\emph{better} when $p \le 0.05$, \emph{worse} when the CI lies below 0, "
-                 "n.s. otherwise.", "tab:summary", long=True, size=r"\footnotesize",
-                 colsep="2pt")
+                 r"$\Delta$ = alternative $-$ fixed, paired by run (transfer: by Boxman WVF "
+                 r"seed), with its t-based 95\% CI; $p$ of the exact one-sided paired "
+                 "sign-flip test; the thesis' unpaired test (t: t-test, MW: Mann--Whitney U) "
+                 r"beside it. Outcome: \emph{better} when $p \le 0.05$, \emph{worse} when the "
+                 "CI lies below 0, n.s. otherwise.", "tab:summary", long=True,
+                 size=r"\footnotesize", colsep="2pt")
 
 
 def _setting_cell(params: dict, c: dict) -> str:

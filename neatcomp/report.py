@@ -78,8 +78,9 @@ def seconds(s) -> str:
 
 
 def direction(p, diff_ci_hi, alpha: float = ALPHA) -> str:
-    """``better`` when the thesis' one-sided test is significant, ``worse`` when the bootstrap
-    95% CI of the difference (alternative minus fixed) lies below 0, ``none`` otherwise."""
+    """``better`` when the paired one-sided test is significant (``p``), ``worse`` when the
+    95% CI of the paired difference (alternative minus fixed) lies below 0, ``none``
+    otherwise."""
     if not missing(p) and float(p) <= alpha:
         return "better"
     if not missing(diff_ci_hi) and float(diff_ci_hi) < 0:

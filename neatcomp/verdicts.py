@@ -96,14 +96,6 @@ def t_interval(x, confidence: float = CONFIDENCE) -> tuple[float, float, float]:
     return m, m - half, m + half
 
 
-def welch_test(alt, ref) -> float:
-    """One-sided Welch t-test p that mean(alt) > mean(ref), for samples without pairing."""
-    a, r = np.asarray(alt, float), np.asarray(ref, float)
-    if a.size < 2 or r.size < 2 or (np.all(a == a[0]) and np.all(r == r[0])):
-        return 1.0 if a.mean() <= r.mean() else 0.0
-    return float(sps.ttest_ind(a, r, equal_var=False, alternative="greater").pvalue)
-
-
 @dataclass(frozen=True)
 class Verdict:
     """One claim row's decision and the evidence behind it."""

@@ -112,7 +112,7 @@ def draw_F15(params, fig):
     levels = sorted(set(data["level"]))
     return F.budget_curve(data, f"Learned AND minus min at {_percent_list(levels)} WVFs "
                           "(9x9) by NEAT budget,\n"
-                          f"{_runs(data)} runs per point, bootstrap 95% CI")
+                          f"{_runs(data)} runs per point, paired 95% CI")
 
 
 def _runs(data) -> str:

@@ -63,7 +63,7 @@ def figure_comparisons(results=paths.RESULTS) -> tuple[dict, dict, list[str]]:
         setting = nearest(h.setting, list(sel.setting))
         row = sel[sel.setting == setting].iloc[0]
         diffs[fig.id] = round(float(row["diff"]), 4)
-        verdicts[fig.id] = direction(row.p, row.diff_ci_hi)
+        verdicts[fig.id] = direction(row.paired_p, row.diff_ci_hi)
         compared.append(f"{fig.id} {h.composition.upper()} {h.operator} at {setting} "
                         f"({row.metric})")
     return diffs, verdicts, compared

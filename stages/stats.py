@@ -8,7 +8,8 @@ Per (setting, composition, operator): the thesis test over runs (Shapiro-Wilk, t
 Mann-Whitney, one-sided) with its marker, and beside it the exact paired sign-flip test over
 independent units (runs; the pooled view's NEAT runs; transfer's WVF seeds) with its p floor,
 the Wilcoxon signed-rank test paired by run, Holm-Bonferroni across the experiment's
-comparisons, a bootstrap CI of the difference and the probability of improvement. Writes
+comparisons, the paired difference over units with its t-based 95% CI, and the probability
+of improvement. Writes
 results/stats/EXP.csv and a metrics JSON of means per (setting, composition, operator).
 """
 
@@ -18,7 +19,7 @@ import numpy as np
 import pandas as pd
 
 from neatcomp.stats import compare, holm, mean_ci
-from neatcomp.verdicts import paired_floor, paired_test
+from neatcomp.verdicts import paired_floor, paired_test, t_interval
 from stages.common import main, write_json, write_text
 from stages.paths import POOL, TRANSFER, metrics_json, stats_csv, stats_tests_csv, test_csv
 
@@ -83,8 +84,9 @@ def run(params, experiment: str) -> pd.DataFrame:
                          "ci_hi": res["ci_alt"][1], "mean_fixed": res["mean_fixed"],
                          "fixed_ci_lo": res["ci_fixed"][0], "fixed_ci_hi": res["ci_fixed"][1],
                          "test": res["test"], "p": res["p"], "marker": res["marker"],
-                         "wilcoxon_p": res.get("wilcoxon_p", np.nan), "diff": res["diff"],
-                         "diff_ci_lo": res["diff_ci"][0], "diff_ci_hi": res["diff_ci"][1],
+                         "wilcoxon_p": res.get("wilcoxon_p", np.nan),
+                         **dict(zip(("diff", "diff_ci_lo", "diff_ci_hi"),
+                                    t_interval(alt_u - fixed_u), strict=True)),
                          "prob_improvement": res["prob_improvement"]})
     stats = pd.DataFrame(rows)
     if len(stats):

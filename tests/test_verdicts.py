@@ -19,7 +19,6 @@ from neatcomp.verdicts import (
     paired_floor,
     paired_test,
     t_interval,
-    welch_test,
 )
 
 
@@ -66,12 +65,6 @@ def test_the_interval_is_the_t_interval():
     assert (m, lo, hi) == pytest.approx((x.mean(), elo, ehi))
     assert t_interval([2.0, 2.0, 2.0]) == (2.0, 2.0, 2.0)
     assert t_interval([1.0])[1:] == (-math.inf, math.inf)
-
-
-def test_welch_is_scipys_unequal_variance_t_test():
-    a, b = [5.0, 6.0, 9.0, 4.0], [1.0, 1.1, 0.9, 1.0, 1.05]
-    assert welch_test(a, b) == pytest.approx(
-        sps.ttest_ind(a, b, equal_var=False, alternative="greater").pvalue)
 
 
 M = 0.05

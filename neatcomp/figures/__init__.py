@@ -109,11 +109,10 @@ def along_axis(tidy: pd.DataFrame, stats: pd.DataFrame | None, metric: str, x_va
 
 
 def budget_curve(stats: pd.DataFrame, title: str):
-    """F15: learned minus fixed (bootstrap 95% CI, each operator's runs resampled on their
-    own) against the NEAT budget, generations x population on a log axis, one line per
-    sampling mode; zero dashed.
-    ``stats`` has the statistics table's ``diff``, ``diff_ci_lo``, ``diff_ci_hi`` with
-    ``sampling``, ``generations``, ``population`` and ``runs``."""
+    """F15: learned minus fixed (t-based 95% CI of the difference paired by run) against the
+    NEAT budget, generations x population on a log axis, one line per sampling mode; zero
+    dashed. ``stats`` has the statistics table's ``diff``, ``diff_ci_lo``, ``diff_ci_hi``
+    with ``sampling``, ``generations``, ``population`` and ``runs``."""
     data = stats.assign(evaluations=stats["generations"] * stats["population"])
     data = data.sort_values("evaluations", kind="stable")
     fig, ax = plt.subplots(figsize=(6.4, 4.0))
