@@ -116,16 +116,7 @@ stages:
     - results/fitness_curve
     - results/wvf_optimal/${fitness_curve.env}
     - results/wvf/fr9/p1.0
-    - results/operators/and_optimality/1.0/and/run0
-    - results/operators/and_optimality/1.0/and/run1
-    - results/operators/and_optimality/1.0/and/run2
-    - results/operators/and_optimality/1.0/and/run3
-    - results/operators/and_optimality/1.0/and/run4
-    - results/operators/and_optimality/1.0/and/run5
-    - results/operators/and_optimality/1.0/and/run6
-    - results/operators/and_optimality/1.0/and/run7
-    - results/operators/and_optimality/1.0/and/run8
-    - results/operators/and_optimality/1.0/and/run9
+    - results/operators/and_optimality/1.0
     params:
     - symbolic
     - fitness_curve.env

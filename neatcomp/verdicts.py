@@ -72,6 +72,8 @@ def paired_test(alt, ref) -> float:
         raise ValueError("paired_test: alt and ref must be paired samples of one or more runs")
     if np.all(d == 0):
         return 1.0
+    if d.size == 1:  # two sign patterns; scipy needs two observations
+        return 0.5 if d[0] > 0 else 1.0
     exact = d.size <= EXACT_UP_TO
     res = sps.permutation_test((d,), lambda x, axis=-1: np.mean(x, axis=axis),
                                permutation_type="samples", alternative="greater",

@@ -234,11 +234,11 @@ def stages(params: dict) -> dict:
         + [f"neat.{k}" for k in neat_hyper_keys(params["neat"])], outs=[fc])
     sym_exp, sym_setting = SYMBOLIC_RUNS
     e = params["experiments"][sym_exp]
-    sym_runs = e["runs"] if sym_setting in [str(s) for s in e["settings"]] else []
+    sym_deps = ([paths.experiment_wvfs(e["axis"], e["env"], sym_setting, e.get("level")),
+                 paths.operator_setting_dir(sym_exp, sym_setting)]
+                if sym_setting in [str(s) for s in e["settings"]] else [])
     out["symbolic"] = _stage(
-        "symbolic", "", deps=[fc, fc_wvfs] + ([paths.experiment_wvfs(
-            e["axis"], e["env"], sym_setting, e.get("level"))] if sym_runs else [])
-        + [paths.operator_dir(sym_exp, sym_setting, "and", r) for r in sym_runs],
+        "symbolic", "", deps=[fc, fc_wvfs] + sym_deps,
         params=["symbolic", "fitness_curve.env", "fitness_curve.composition",
                 "wvf.optimal_seeds", f"experiments.{sym_exp}.settings",
                 f"experiments.{sym_exp}.runs", f"experiments.{sym_exp}.axis",

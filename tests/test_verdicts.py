@@ -54,6 +54,7 @@ def test_the_paired_test_is_scipys_and_the_enumeration_of_every_sign():
 
 def test_zero_differences_give_p_one_and_ties_are_kept():
     assert paired_test([1, 2], [1, 2]) == 1.0
+    assert paired_test([3.0], [1.0]) == 0.5 and paired_test([1.0], [3.0]) == 1.0  # one unit
     # two zeros and one positive: flipping a zero changes nothing, so p = 1/2, not 1/8
     assert paired_test([1, 1, 2], [1, 1, 1]) == pytest.approx(0.5)
 
