@@ -43,7 +43,7 @@ def test_smoke_profile_builds_every_figure_and_table(smoke_repo):
             assert path.exists() and path.stat().st_size > 5000, path
         data = pd.read_csv(smoke_repo / "figures" / f"{fid}.csv")
         assert len(data) > 1, fid
-    assert len(FIGURE_IDS) == 15
+    assert len(FIGURE_IDS) == 16
     params = yaml.safe_load((smoke_repo / "params.yaml").read_text())
     # F4's ceiling is its own labelled series at its own levels; F15 has a point per
     # (budget, sampling mode) with the budget from that experiment's own sizes
@@ -95,7 +95,7 @@ def test_smoke_profile_builds_every_figure_and_table(smoke_repo):
                                       "untestable", "not measured"}
     assert set(claims["thesis_verdict"].dropna()) <= {"reproduced", "not reproduced", "--"}
     # n counts independent units: transfer's runs share the Boxman WVF seeds
-    transfer = claims[claims.experiment == "transfer"]
+    transfer = claims[(claims.experiment == "transfer") & (claims.kind != "by_design")]
     assert (transfer.n <= 2).all() and transfer.unit.str.startswith("WVF seeds").all()
     assert "mellowmax" not in set(claims.operator)  # shown once, as LogSumExp
     assert (claims[claims.claim == "C5.4f"].verdict == "untestable").all()
@@ -494,8 +494,10 @@ def test_the_headline_is_the_one_metrics_file_and_reads_at_a_glance(smoke_repo):
     assert count(headline) <= 40
     assert headline["profile"] == "smoke" and headline["protocol"] == "reference/policy"
     claims = pd.read_csv(smoke_repo / "results" / "claims.csv")
-    assert sum(headline["claims"].values()) == len(claims)
-    assert headline["claims"]["reproduced"] == (claims.verdict == "reproduced").sum()
+    thesis = claims[~claims.ours]  # the headline counts the thesis' rows, not ours
+    assert sum(headline["claims"].values()) == len(thesis)
+    for outcome in ("reproduced", "contradicted", "inconclusive", "untestable"):
+        assert headline["claims"][outcome] == (thesis.verdict == outcome).sum()
     stats = pd.read_csv(smoke_repo / "results" / "stats" / "and_optimality.csv",
                         dtype={"setting": str})
     row = stats[(stats.operator == "learned") & (stats.setting == "0.3")].iloc[0]
