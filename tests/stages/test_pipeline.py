@@ -564,7 +564,7 @@ def test_exp_run_of_one_neat_param_reruns_only_what_it_reaches(smoke_repo):
     ran = _ran_by_neatcomp(out)
     assert {name.split("@")[0] for name in ran} == {
         "operator_and_ceiling", "test_and_ceiling", "stats", "figure_F4", "claims",
-        "headline", "paper"}, out
+        "figure_F16", "headline", "paper"}, out
     stats = [name for name in ran if name.startswith("stats@")]
     assert stats == ["stats@and_ceiling"], stats
     assert "recorded as experiment fast" in out, out
