@@ -1,3 +1,5 @@
+import shutil
+
 import pytest
 from filelock import FileLock
 
@@ -14,18 +16,12 @@ def smoke_built(tmp_path_factory, request):
         return folder
     folder = tmp_path_factory.getbasetemp().parent / "smoke-built"
     with FileLock(str(folder) + ".lock"):
-        if not (folder / "done").exists():
-            shutil_rmtree(folder)
+        if not (folder / "done").exists():  # none yet, or a build that failed: (re)build
+            shutil.rmtree(folder, ignore_errors=True)
             folder.mkdir()
             build_smoke(folder)
             (folder / "done").touch()
     return folder
-
-
-def shutil_rmtree(folder):
-    import shutil
-
-    shutil.rmtree(folder, ignore_errors=True)
 
 
 @pytest.fixture(scope="module")
