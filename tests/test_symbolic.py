@@ -27,7 +27,7 @@ def test_linear_fit_of_an_affine_operator_is_exact():
 
 
 def test_claim_c45_needs_the_min_to_matter():
-    from stages.claims import min_based
+    from neatcomp.symbolic import min_based
     assert min_based({"r2": 0.99, "expression": "min(X0, X1)", "linear_r2": 0.80})
     assert not min_based({"r2": 1.0, "expression": "add(X0, min(X1, 3.0))", "linear_r2": 0.999})
     assert not min_based({"r2": 0.90, "expression": "min(X0, X1)", "linear_r2": 0.5})
