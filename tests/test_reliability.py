@@ -5,6 +5,7 @@ the store's in tests/stages/test_store.py.)"""
 
 import json
 import os
+import re
 import shutil
 import signal
 import subprocess
@@ -70,8 +71,11 @@ def test_a_killed_fitness_worker_ends_the_run_at_once_naming_it(vi9, tmp_path):
         run_neat(problem(vi9), NEATParams(population=20, generations=30), 3,
                  config_path=tmp_path / "c.ini", n_jobs=2, listeners=[killer])
     assert time.monotonic() - start < 60
-    assert str(err.value).startswith(f"generation 1: fitness worker pid {killer.killed} "
-                                     "(killed by SIGKILL) died")
+    # the pool notices the death on its own thread: on a busy machine a generation or two
+    # may pass on the surviving worker first, never the run's 30
+    found = re.match(rf"generation (\d+): fitness worker pid {killer.killed} \(killed by "
+                     r"SIGKILL\) died", str(err.value))
+    assert found and 1 <= int(found.group(1)) < 10, str(err.value)
     assert not psutil.Process().children()  # the other worker ended with the pool
 
 

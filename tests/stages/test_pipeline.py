@@ -188,7 +188,8 @@ def test_changing_one_result_changes_the_paper(smoke_repo, tmp_path):
     path = results / "stats" / "transfer.csv"
     stats = pd.read_csv(path, dtype={"setting": str})
     row = stats.index[stats.operator == "finetune"][0]
-    stats.loc[row, ["mean", "p", "marker", "diff"]] = [9.876, 0.001, "***", 9.0]
+    stats.loc[row, ["mean", "p", "paired_p", "marker", "diff"]] = [9.876, 0.001, 0.001, "***",
+                                                                    9.0]
     stats.to_csv(path, index=False)
     changed = _pdf_text(run(params, results, smoke_repo / "figures", source, tmp_path / "new"))
     original = _pdf_text(source / "main.pdf")

@@ -14,6 +14,16 @@ from stages.pipeline import FIGURE_IDS
 from tests.stages.smoke import _copy_repo, _dvc, _outputs, _sh, _stale
 
 
+@pytest.fixture(autouse=True)
+def _dvc_logs_to_this_tests_streams():
+    """DVC's logger keeps the streams it was set up with; in a worker that ran other files
+    first those can be a finished test's captured (closed) streams, and DVC raises when it
+    logs to them. Set it up again on this test's."""
+    from dvc.logger import setup
+
+    setup()
+
+
 @pytest.fixture(scope="module")
 def stored(smoke_repo, tmp_path_factory):
     """The smoke run stored as the paper profile is (`neatcomp store save smoke`) in a store
