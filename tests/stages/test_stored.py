@@ -15,13 +15,19 @@ from tests.stages.smoke import _copy_repo, _dvc, _outputs, _sh, _stale
 
 
 @pytest.fixture(autouse=True)
-def _dvc_logs_to_this_tests_streams():
-    """DVC's logger keeps the streams it was set up with; in a worker that ran other files
-    first those can be a finished test's captured (closed) streams, and DVC raises when it
-    logs to them. Set it up again on this test's."""
-    from dvc.logger import setup
+def _dvc_logs_to_live_streams():
+    """These tests run DVC in this process. Its log handlers keep the stream they were set up
+    with; in a worker that ran other files first that can be a finished test's captured
+    stream, closed (behind colorama's wrapper), and DVC raises when it logs a warning to it.
+    Point every handler at the process's own stderr (pytest still captures it by fd)."""
+    import logging
 
-    setup()
+    loggers = [logging.getLogger(), *(lg for lg in logging.root.manager.loggerDict.values()
+                                      if isinstance(lg, logging.Logger))]
+    for lg in loggers:
+        for handler in lg.handlers:
+            if isinstance(handler, logging.StreamHandler):
+                handler.stream = sys.__stderr__  # not setStream: it flushes the closed one
 
 
 @pytest.fixture(scope="module")
