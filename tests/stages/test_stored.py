@@ -22,11 +22,13 @@ def _dvc_logs_to_live_streams():
     Point every handler at the process's own stderr (pytest still captures it by fd)."""
     import logging
 
-    loggers = [logging.getLogger(), *(lg for lg in logging.root.manager.loggerDict.values()
-                                      if isinstance(lg, logging.Logger))]
+    from dvc.logger import LoggerHandler
+
+    loggers = [lg for lg in logging.root.manager.loggerDict.values()
+               if isinstance(lg, logging.Logger)]
     for lg in loggers:
         for handler in lg.handlers:
-            if isinstance(handler, logging.StreamHandler):
+            if isinstance(handler, LoggerHandler):  # DVC's, not pytest's own capture
                 handler.stream = sys.__stderr__  # not setStream: it flushes the closed one
 
 
