@@ -89,6 +89,7 @@ stages:
     - neatcomp/envs/boxman.py
     - neatcomp/envs/fourrooms.py
     - neatcomp/envs/grid.py
+    - neatcomp/evaluate.py
     - neatcomp/hyper.py
     - neatcomp/io.py
     - neatcomp/mdp.py
@@ -186,6 +187,7 @@ stages:
     params:
     - profile_name
     - boxman.seeds
+    - verdict.margin
     outs:
     - results/claims.csv
     - results/claims.json
@@ -288,6 +290,7 @@ stages:
     - protocol_study
     - neat
     - testing
+    - verdict
     - experiments
     - fitness_curve
     - policies

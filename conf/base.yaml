@@ -99,6 +99,11 @@ neat:
 testing:
   episodes: 10000
   validation_episodes: 1000
+# How a claim row is judged (neatcomp.verdicts, docs/choices.md "Four outcomes"): the margin
+# of each metric within which two operators count as equal, fixed before the verdicts were
+# read and the same at every scale. 0.05 return is a twentieth of a Four Rooms step.
+verdict:
+  margin: {mean_return: 0.05, success_rate: 0.01}
 experiments:
   and_optimality:
     axis: optimality

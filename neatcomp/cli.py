@@ -148,15 +148,21 @@ def build_parser() -> argparse.ArgumentParser:
     lo.add_argument("--out", required=True, help="run folder")
 
     sa = sub.add_parser("select-alpha", help="choose an approximation's alpha on the grid "
-                        "[-20, 20] \\ {0} (step 0.5) by the NEAT training fitness")
+                        "[-20, 20] \\ {0} (step 0.5) by the NEAT training fitness, or on "
+                        "validation episodes")
     sa.add_argument("--wvf", required=True)
     sa.add_argument("--composition", choices=["and", "or"], required=True)
     sa.add_argument("--approximation", choices=["boltzmann", "logsumexp", "mellowmax"],
                     required=True)
     sa.add_argument("--fitness", choices=["return", "success"], default="return")
-    sa.add_argument("--sampling", choices=["independent", "shared", "exact"],
-                    default="independent")
-    sa.add_argument("--episodes", type=_positive_int, default=25)
+    sa.add_argument("--sampling", choices=["independent", "shared", "exact"], default=None,
+                    help="the training fitness' sampling (default independent)")
+    sa.add_argument("--episodes", type=_positive_int, default=None,
+                    help="the training fitness' episodes per genome (default 25)")
+    sa.add_argument("--validation-episodes", type=_positive_int, default=None,
+                    help="choose alpha instead on this many validation episodes of --seed, "
+                         "as the pipeline's testing stage does (the episodes a run's genomes "
+                         "are chosen on)")
     sa.add_argument("--seed", type=_seed, default=0)
     sa.add_argument("--json", action="store_true")
 
@@ -534,13 +540,23 @@ def cmd_learn_operator(args) -> dict:
 
 def cmd_select_alpha(args) -> dict:
     from neatcomp.fitness import OperatorProblem
-    from neatcomp.operators.approx import alpha_grid, select_alpha
+    from neatcomp.operators.approx import (alpha_grid, select_alpha,
+                                           select_alpha_on_validation)
 
+    if args.validation_episodes is not None and (args.sampling or args.episodes):
+        raise CLIError("--validation-episodes: chooses on validation episodes; --sampling and "
+                       "--episodes set the training fitness, give one or the other")
     wvf, model = load_with_model(args.wvf)
-    problem = OperatorProblem(model, wvf.q, wvf.compositions(args.composition), wvf.bounds,
-                              args.composition, fitness=args.fitness, sampling=args.sampling,
-                              episodes=args.episodes, seed=args.seed)
-    best, scores = select_alpha(problem, args.approximation)
+    comps = wvf.compositions(args.composition)
+    if args.validation_episodes is not None:
+        best, scores = select_alpha_on_validation(model, wvf.q, comps, wvf.bounds,
+                                                  args.approximation, args.validation_episodes,
+                                                  args.seed, args.fitness)
+    else:
+        problem = OperatorProblem(model, wvf.q, comps, wvf.bounds, args.composition,
+                                  fitness=args.fitness, sampling=args.sampling or "independent",
+                                  episodes=args.episodes or 25, seed=args.seed)
+        best, scores = select_alpha(problem, args.approximation)
     return {"approximation": args.approximation, "alpha": best,
             "operator": f"{args.approximation}:{best:g}", "fitness": float(scores.max()),
             "grid": alpha_grid().tolist(), "scores": scores.tolist()}

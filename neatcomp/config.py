@@ -174,6 +174,20 @@ class Testing(_View):
                                "episodes that choose a run's operator among its genomes")
 
 
+class Verdict(_View):
+    """How the claims stage judges a row (neatcomp.verdicts)."""
+
+    @property
+    def margins(self) -> dict[str, float]:
+        """The margin of each metric (``mean_return``, ``success_rate``) within which two
+        operators count as equal."""
+        m = self._raw["margin"]
+        return {k: float(m[k]) for k in VERDICT_METRICS}
+
+
+VERDICT_METRICS = ("mean_return", "success_rate")
+
+
 class ProtocolStudy(_View):
     """F14's study of the WVF protocol: N under each (learner, definition) on one env
     config, then the fixed operators at each level, several seeds."""
@@ -277,6 +291,7 @@ class Params:
     profile_name = _key("profile_name", str)
     convergence = _key("convergence", Convergence)
     testing = _key("testing", Testing)
+    verdict = _key("verdict", Verdict)
     fitness_curve = _key("fitness_curve", FitnessCurve)
     policies = _key("policies", Policies)
     symbolic = _key("symbolic", Symbolic)
@@ -397,9 +412,9 @@ def _plain(value):
     return value
 
 
-TOP = {"profile_name", "envs", "convergence", "wvf", "neat", "testing", "experiments",
-       "fitness_curve", "policies", "symbolic", "boxman", "transfer", "execution",
-       "protocol_study"}
+TOP = {"profile_name", "envs", "convergence", "wvf", "neat", "testing", "verdict",
+       "experiments", "fitness_curve", "policies", "symbolic", "boxman", "transfer",
+       "execution", "protocol_study"}
 
 
 WVF_SETTINGS = ("exact", "learner", "convergence", "value_tolerance", "optimal_wvfs",
@@ -496,6 +511,12 @@ def validate_params(p: dict) -> Params:
     check_keys(testing, "testing", {"episodes", "validation_episodes"})
     check_int(testing["episodes"], "testing.episodes", 1)
     check_int(testing["validation_episodes"], "testing.validation_episodes", 1)
+
+    verdict = p["verdict"]
+    check_keys(verdict, "verdict", {"margin"})
+    check_keys(verdict["margin"], "verdict.margin", set(VERDICT_METRICS))
+    for k in VERDICT_METRICS:
+        check_float(verdict["margin"][k], f"verdict.margin.{k}", 0.0, lo_open=True)
 
     box = _boxman(p["boxman"])
     exps = {}

@@ -52,22 +52,27 @@ def sample_episodes(rng: np.random.Generator, n: int, n_compositions: int,
 
 
 def operator_inputs(q: np.ndarray, comps: Compositions, which: np.ndarray,
-                    bounds: tuple[int, int] | None = None) -> tuple[np.ndarray, ...]:
-    """Operator arguments for compositions ``which``: a tuple of (C', S, G, A) arrays."""
+                    bounds: tuple[int, int] | None = None,
+                    states: np.ndarray | None = None) -> tuple[np.ndarray, ...]:
+    """Operator arguments for compositions ``which``: a tuple of (C', S, G, A) arrays, or,
+    with ``states`` (one per entry of ``which``), of (n, G, A) arrays at those states."""
     ops = comps.operands[which]
+    at = slice(None) if states is None else states
     if comps.kind == "not":
         if bounds is None:
             raise ValueError("NOT needs the Qmin and Qmax rows")
         lo, hi = bounds
-        return (q[ops[:, 0]], np.broadcast_to(q[lo], q[ops[:, 0]].shape),
-                np.broadcast_to(q[hi], q[ops[:, 0]].shape))
-    return (q[ops[:, 0]], q[ops[:, 1]])
+        x = q[ops[:, 0], at]
+        return (x, np.broadcast_to(q[lo, at], x.shape), np.broadcast_to(q[hi, at], x.shape))
+    return (q[ops[:, 0], at], q[ops[:, 1], at])
 
 
 def compose(q: np.ndarray, comps: Compositions, operator: Operator, which: np.ndarray,
-            bounds: tuple[int, int] | None = None) -> np.ndarray:
-    """Composed WVFs (C', S, G, A) of compositions ``which`` under ``operator``."""
-    args = operator_inputs(q, comps, which, bounds)
+            bounds: tuple[int, int] | None = None,
+            states: np.ndarray | None = None) -> np.ndarray:
+    """Composed WVFs (C', S, G, A) of compositions ``which`` under ``operator`` (with
+    ``states``: (n, G, A), at one state per entry of ``which``)."""
+    args = operator_inputs(q, comps, which, bounds, states)
     out = np.asarray(operator(*args), dtype=np.float64)
     if out.shape != args[0].shape:
         out = np.broadcast_to(out, args[0].shape)
@@ -249,6 +254,34 @@ def evaluate_on(model: TabularModel, q: np.ndarray, comps: Compositions, operato
                    episodes.start), uniforms=uniforms)
 
 
+def evaluate_many(model: TabularModel, q: np.ndarray, comps: Compositions,
+                  operators: list[Operator], bounds, episodes: Episodes,
+                  uniforms: np.ndarray | None) -> list[EpisodeResults]:
+    """:func:`evaluate_on` of every operator of ``operators`` on the same episodes, in one
+    lockstep rollout: each operator is applied only at the (composition, state) pairs its
+    episodes reach, not over every state. The results equal :func:`evaluate_on`'s, bit
+    for bit (the operators are pointwise; the rollout is :func:`rollout`'s, step by step)."""
+    used, inverse = np.unique(episodes.composition, return_inverse=True)
+    K, U, E = len(operators), len(used), len(episodes)
+
+    def actions(rows, states):
+        out = np.empty(len(rows), dtype=np.int64)
+        which, comp = np.divmod(rows, U)
+        order = np.argsort(which, kind="stable")
+        cuts = np.flatnonzero(np.diff(which[order])) + 1
+        for idx in np.split(order, cuts):
+            op = operators[int(which[idx[0]])]
+            out[idx] = greedy_actions(compose(q, comps, op, used[comp[idx]], bounds, states[idx]))
+        return out
+
+    rows = (np.arange(K)[:, None] * U + inverse.reshape(1, -1)).ravel()
+    res = rollout_on_demand(model, actions, K * U, np.tile(comps.target[used], (K, 1)),
+                            Episodes(rows, np.tile(episodes.start, K)),
+                            uniforms=None if uniforms is None else np.tile(uniforms, (K, 1)))
+    return [EpisodeResults(res.returns[k * E:(k + 1) * E], res.success[k * E:(k + 1) * E],
+                           res.lengths[k * E:(k + 1) * E]) for k in range(K)]
+
+
 def select_on_validation(model: TabularModel, q: np.ndarray, comps: Compositions, bounds,
                          candidates: list[tuple[str, Operator]], n_episodes: int, seed: int,
                          metric: str = "return", steps: list | None = None) -> tuple[str, dict]:
@@ -258,14 +291,11 @@ def select_on_validation(model: TabularModel, q: np.ndarray, comps: Compositions
     environment steps the validation episodes took are appended to ``steps`` if given.
     """
     eps, uni = draw_episodes(model, len(comps), n_episodes, seed, VALIDATION_STREAM)
-    scores = {}
-    total = 0
-    for name, op in candidates:
-        res = evaluate_on(model, q, comps, op, bounds, eps, uni)
-        scores[name] = float((res.returns if metric == "return" else res.success).mean())
-        total += int(res.lengths.sum())
+    results = evaluate_many(model, q, comps, [op for _, op in candidates], bounds, eps, uni)
+    scores = {name: float((res.returns if metric == "return" else res.success).mean())
+              for (name, _), res in zip(candidates, results, strict=True)}
     if steps is not None:
-        steps.append(total)
+        steps.append(sum(int(res.lengths.sum()) for res in results))
     best = max(scores, key=lambda k: (scores[k], -list(scores).index(k)))
     return best, scores
 

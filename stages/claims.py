@@ -3,7 +3,7 @@ few of ours, against our measurement.
 
 Each claim row gets one of four outcomes with its reason (neatcomp.verdicts): reproduced,
 contradicted, inconclusive, untestable; decided on the run-paired differences (the exact
-sign-flip test, the t interval, the margin of stages.pipeline.MARGINS, the reference's
+sign-flip test, the t interval, the margin of the params' verdict.margin, the reference's
 regret). Units that share a WVF set count once: transfer runs are clustered by their Boxman
 WVF seed. The thesis' own test (Shapiro-Wilk, then t or Mann-Whitney, unpaired) stays beside
 it with its own verdict. The synthesis (C6.1, F16): the learned operator minus the fixed one
@@ -22,7 +22,7 @@ from neatcomp.stats import ALPHA, compare
 from neatcomp.verdicts import Verdict, by_construction, judge, majority, mann_whitney_floor
 from stages import paths
 from stages.common import main, write_json, write_text
-from stages.pipeline import CLAIMS, COINCIDENT, MARGINS, POOL, SYMBOLIC_RUNS, TABLES, TRANSFER
+from stages.pipeline import CLAIMS, COINCIDENT, POOL, SYMBOLIC_RUNS, TABLES, TRANSFER
 from stages.stats import clustered, units
 
 CEILING = {"success_rate": 1.0}
@@ -89,15 +89,13 @@ def _thesis(kind: str, alt, ref) -> dict:
 
 
 def _row(base: dict, v: Verdict, **extra) -> dict:
-    return {**base, "verdict": v.outcome, "reason": v.reason, "n": v.n, "diff": v.diff,
-            "diff_ci_lo": v.diff_ci_lo, "diff_ci_hi": v.diff_ci_hi, "p": v.p,
-            "p_floor": v.p_floor, "regret": v.regret, "regret_closed": v.regret_closed,
-            **extra}
+    d = v.to_dict()
+    return {**base, "verdict": d.pop("outcome"), **d, **extra}
 
 
-def _comparison(c, setting: str, s: Sample) -> dict:
+def _comparison(c, setting: str, s: Sample, margins: dict) -> dict:
     base = {"metric": s.metric, "mean_alt": float(s.wide[c.operator].mean())}
-    margin = MARGINS[s.metric]
+    margin = margins[s.metric]
     if c.kind == "level":
         v = judge("level", s.units(s.wide[c.operator]), margin=margin,
                   ceiling=CEILING[s.metric])
@@ -126,7 +124,7 @@ def _claim_rows(params) -> list[dict]:
                     c.kind != "level" and c.versus not in s.wide):
                 rows.append({**base, "verdict": "not measured"})
                 continue
-            rows.append({**base, **_comparison(c, setting, s)})
+            rows.append({**base, **_comparison(c, setting, s, params.verdict.margins)})
     return rows
 
 
@@ -177,7 +175,7 @@ def synthesis(params) -> list[dict]:
                 if op not in s.wide:
                     continue
                 v = judge("better", s.units(s.wide[op]), s.units(s.wide["fixed"]),
-                          margin=MARGINS[s.metric], regret=s.regret("fixed"))
+                          margin=params.verdict.margins[s.metric], regret=s.regret("fixed"))
                 out.append({"experiment": table, "setting": setting, "composition": comp,
                             "operator": op, "metric": s.metric, "n": v.n, "unit": s.unit,
                             "diff": v.diff, "diff_ci_lo": v.diff_ci_lo,
@@ -186,7 +184,7 @@ def synthesis(params) -> list[dict]:
     return out
 
 
-def _synthesis_rows(points: list[dict]) -> list[dict]:
+def _synthesis_rows(points: list[dict], margins: dict) -> list[dict]:
     """C6.1 (ours), pre-stated: (a) where the fixed operator has regret (above the margin),
     the learned operator closes a positive fraction of it on average (the paired sign-flip
     test over those points); (b) where it has none, the learned operator's mean loss is
@@ -199,7 +197,7 @@ def _synthesis_rows(points: list[dict]) -> list[dict]:
     df = pd.DataFrame(points)
     if df.empty:
         return []
-    margin = df.metric.map(MARGINS)
+    margin = df.metric.map(margins)
     room = df[df.regret > margin]
     none = df[df.regret <= margin]
     rows = []
@@ -228,7 +226,7 @@ def run(params) -> pd.DataFrame:
     if paths.stats_tests_csv(TRANSFER).exists():
         rows += _sample_ratio_row()
     points = synthesis(params)
-    rows += _synthesis_rows(points)
+    rows += _synthesis_rows(points, params.verdict.margins)
     df = pd.DataFrame(rows)
     write_text(paths.claims_csv(), df.to_csv(index=False))
     write_json(paths.claims_json(), {"profile": params.profile_name,

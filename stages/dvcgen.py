@@ -258,7 +258,7 @@ def stages(params: dict) -> dict:
         "claims", "", deps=[p for t, _ in TABLES if t.name != POOL
                             for p in (paths.stats_csv(t.name), paths.stats_tests_csv(t.name))]
         + [paths.symbolic_json()],
-        params=["profile_name", "boxman.seeds"],
+        params=["profile_name", "boxman.seeds", "verdict.margin"],
         outs=[paths.claims_csv(), paths.claims_json()])
     out["headline"] = _stage(
         "headline", "", deps=[paths.stats_csv(f.tables[0].name) for f in FIGURES if f.headline]

@@ -20,7 +20,7 @@ from neatcomp.wvf.store import WVFSet, load_with_model
 from stages import paths
 from stages.common import experiment_wvf_path, main, write_text
 from stages.paths import POOL, TRANSFER
-from stages.pipeline import MARGINS, REFERENCE_PROFILE, stored_claims
+from stages.pipeline import REFERENCE_PROFILE, stored_claims
 from stages.pipeline import figure as declared
 
 
@@ -198,9 +198,9 @@ def draw_F16(params, fig):
         rows.append(pd.DataFrame(ref["synthesis"]).assign(scale=ref["profile"]))
     points = pd.concat(rows, ignore_index=True)
     scales = " (filled) and ".join(dict.fromkeys(points["scale"]))
-    return F.regret_synthesis(points, MARGINS, "Learned minus fixed against the fixed "
-                              f"operator's regret, every experiment; {scales}"
-                              + (" (hollow)" if len(rows) > 1 else "")
+    return F.regret_synthesis(points, params.verdict.margins,
+                              "Learned minus fixed against the fixed operator's regret, every "
+                              f"experiment; {scales}" + (" (hollow)" if len(rows) > 1 else "")
                               + ";\n95% CI over independent runs, margins shaded")
 
 

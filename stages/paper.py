@@ -26,7 +26,7 @@ from neatcomp.paper import render
 from stages import paths
 from stages.common import main
 from stages.paths import FIGURES, PAPER, RESULTS
-from stages.pipeline import MARGINS, REFERENCE_PROFILE, TABLES, stored_claims
+from stages.pipeline import REFERENCE_PROFILE, TABLES, stored_claims
 
 TOOLS = ("latexmk", "pdflatex", "bibtex")
 INSTALL_HINT = (
@@ -66,7 +66,7 @@ def read_data(params: dict, results: Path = RESULTS, figures: Path = FIGURES) ->
         "stats": {name: csv(paths.stats_csv(name, results)) for name in names},
         "tidy": {name: csv(paths.stats_tests_csv(name, results)) for name in names},
         "claims": claims["claims"], "synthesis": claims["synthesis"],
-        "margins": MARGINS,
+        "margins": params.verdict.margins,
         # the reference profile's stored claims, set beside this run's (a dependency of the
         # stage, tracked by git, so it always exists)
         "reference_claims": js(stored_claims(REFERENCE_PROFILE)),

@@ -145,7 +145,8 @@ FIGURES = (
                "neat.episodes"))),
     Figure("F16", "ours", "learned minus fixed against the fixed operator's regret, every "
            "experiment, setting and composition, at this scale and the reference's", "F16",
-           inputs=(paths.claims_json(), stored_claims(REFERENCE_PROFILE))),
+           inputs=(paths.claims_json(), stored_claims(REFERENCE_PROFILE)),
+           params=("verdict.margin",)),
 )
 FIGURE_IDS = tuple(f.id for f in FIGURES)
 TABLES = tuple({t.name: (t, f.id) for f in reversed(FIGURES) for t in f.tables}[name]
@@ -190,11 +191,6 @@ class Claim:
     def figure(self) -> str:
         return figure_of(self.table)
 
-
-MARGINS = {"mean_return": 0.05, "success_rate": 0.01}
-"""The margin below which a difference does not count, per metric, fixed before the verdicts
-were read (docs/choices.md, "Four outcomes"): 0.05 return per episode (a twentieth of a step
-in Four Rooms, half a step in Boxman) and one point of success rate."""
 
 SYMBOLIC_RUNS = ("and_optimality", "1.0")
 """C4.5 is judged on every run's learned AND of this experiment at this (100%) setting."""

@@ -10,24 +10,14 @@ from __future__ import annotations
 
 import pandas as pd
 
-from neatcomp.evaluate import TIDY_COLUMNS, run_testing_phase, select_on_validation
+from neatcomp.evaluate import TIDY_COLUMNS, run_testing_phase
 from neatcomp.operators import fixed_operator
-from neatcomp.operators.approx import APPROXIMATIONS, alpha_grid, approximation
+from neatcomp.operators.approx import (APPROXIMATIONS, approximation,
+                                       select_alpha_on_validation)
 from neatcomp.operators.registry import parse_operator
 from neatcomp.wvf.store import load_with_model
 from stages.common import experiment_wvf_path, fresh_dir, main, parse_setting, write_text
 from stages.paths import operator_dir, test_csv, test_dir
-
-
-def select_alpha(model, q, comps, bounds, name: str, n_episodes: int, seed: int,
-                 metric: str) -> float:
-    """The alpha of approximation ``name`` whose composition scores best on run ``seed``'s
-    validation episodes, as the genomes are chosen (ties: the first, most negative)."""
-    grid = alpha_grid()
-    best, _ = select_on_validation(model, q, comps, bounds,
-                                   [(str(i), approximation(name, a)) for i, a in enumerate(grid)],
-                                   n_episodes, seed, metric)
-    return float(grid[int(best)])
 
 
 def run(params, experiment: str, setting, run_id: int) -> pd.DataFrame:
@@ -42,9 +32,10 @@ def run(params, experiment: str, setting, run_id: int) -> pd.DataFrame:
         alphas = {}
         if exp.approximations and comp in ("and", "or"):
             for name in APPROXIMATIONS:
-                alphas[name] = select_alpha(model, wvf.q, comps, wvf.bounds, name,
-                                            n_episodes=params.testing.validation_episodes,
-                                            seed=run_id, metric=exp.fitness)
+                alphas[name], _ = select_alpha_on_validation(
+                    model, wvf.q, comps, wvf.bounds, name,
+                    n_episodes=params.testing.validation_episodes, seed=run_id,
+                    metric=exp.fitness)
                 ops[name] = approximation(name, alphas[name])
         rows += run_testing_phase(model, wvf.q, comps, wvf.bounds, ops, seed=run_id,
                                   n_episodes=params.testing.episodes, experiment=experiment,

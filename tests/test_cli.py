@@ -112,6 +112,23 @@ def test_select_alpha(vi9, tmp_path, capsys):
     assert code == 0
 
 
+def test_select_alpha_on_validation_episodes_as_the_pipeline(vi9, tmp_path, capsys):
+    from neatcomp.operators.approx import select_alpha_on_validation
+
+    model, wvf = vi9
+    wvf.save(tmp_path / "vi.npz")
+    args = ["select-alpha", "--wvf", str(tmp_path / "vi.npz"), "--composition", "and",
+            "--approximation", "boltzmann", "--seed", "3"]
+    code, text, _ = run(capsys, *args, "--validation-episodes", "150", "--json")
+    assert code == 0
+    res = json.loads(text)
+    best, scores = select_alpha_on_validation(model, wvf.q, wvf.compositions("and"),
+                                              wvf.bounds, "boltzmann", 150, 3)
+    assert res["alpha"] == best < 0 and res["scores"] == scores.tolist()
+    code, _, err = run(capsys, *args, "--validation-episodes", "150", "--episodes", "25")
+    assert code == 2 and "--validation-episodes" in err.strip().splitlines()[-1]
+
+
 def test_train_boxman_and_evaluate(tmp_path, capsys):
     pytest.importorskip("torch")
     out = tmp_path / "boxman.npz"

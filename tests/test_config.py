@@ -191,3 +191,25 @@ def test_bad_optimal_wvf_params_name_the_key(change, needle):
     change(p)
     with pytest.raises(ParamsError, match=needle):
         validate_params(p)
+
+
+@pytest.mark.parametrize("change,needle", [
+    (lambda v: v["margin"].update(mean_return=0.0), "verdict.margin.mean_return"),
+    (lambda v: v["margin"].update(success_rate=float("inf")), "verdict.margin.success_rate"),
+    (lambda v: v["margin"].update(success_rate="0.01"), "verdict.margin.success_rate"),
+    (lambda v: v["margin"].pop("success_rate"), r"verdict.margin: missing keys"),
+    (lambda v: v["margin"].update(return_=0.1), r"verdict.margin: unknown keys \['return_'\]"),
+    (lambda v: v.update(alpha=0.05), r"verdict: unknown keys \['alpha'\]"),
+])
+def test_bad_verdict_params_name_the_key(change, needle):
+    p = _profile("default")
+    change(p["verdict"])
+    with pytest.raises(ParamsError, match=needle):
+        validate_params(p)
+
+
+@pytest.mark.parametrize("profile", ["smoke", "default", "paper"])
+def test_the_margins_are_the_same_at_every_scale(profile):
+    """Fixed before the verdicts were read (docs/choices.md): 0.05 return, 0.01 success."""
+    assert validate_params(_profile(profile)).verdict.margins == {"mean_return": 0.05,
+                                                                  "success_rate": 0.01}

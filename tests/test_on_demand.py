@@ -108,3 +108,30 @@ def test_13x13_fitness_equals_stepping_the_env_with_each_composed_policy(q13, tm
                 if term or trunc:
                     break
         assert f == pytest.approx(total, abs=1e-9)
+
+
+@pytest.mark.parametrize("case", ["q13", "q9_slip", "vi9"])
+@pytest.mark.parametrize("kind", ["and", "or", "not"])
+def test_many_operators_in_one_rollout_equal_each_alone(case, kind, tmp_path, request):
+    """neatcomp.evaluate.evaluate_many (every candidate in one lockstep rollout, composed
+    only where episodes go) gives each candidate's evaluate_on results bit for bit, and so
+    the same validation choice and scores as candidate after candidate."""
+    from neatcomp.evaluate import (VALIDATION_STREAM, draw_episodes, evaluate_many,
+                                   evaluate_on)
+    from neatcomp.operators import fixed_operator
+    from neatcomp.operators.approx import alpha_grid, approximation
+
+    model, wvf = request.getfixturevalue(case)
+    comps = wvf.compositions(kind)
+    ops = [fixed_operator(kind)] + _compiled(tmp_path, 3 if kind == "not" else 2, 4)
+    if kind != "not":
+        ops += [approximation(name, a) for name in ("boltzmann", "mellowmax")
+                for a in alpha_grid()[::9]]
+    eps, uni = draw_episodes(model, len(comps), 300, 3, VALIDATION_STREAM)
+    many = evaluate_many(model, wvf.q, comps, ops, wvf.bounds, eps, uni)
+    assert len(many) == len(ops)
+    for op, got in zip(ops, many, strict=True):
+        alone = evaluate_on(model, wvf.q, comps, op, wvf.bounds, eps, uni)
+        for field in ("returns", "success", "lengths"):
+            np.testing.assert_array_equal(getattr(got, field), getattr(alone, field))
+            assert getattr(got, field).mean() == getattr(alone, field).mean()

@@ -9,6 +9,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from neatcomp.evaluate import select_on_validation
+
 APPROXIMATIONS = ("boltzmann", "logsumexp", "mellowmax")
 
 
@@ -77,3 +79,16 @@ def select_alpha(problem, name: str, grid: np.ndarray | None = None):
     scores = np.array([problem.fitness_of_callable(approximation(name, a), 0, 0) for a in grid])
     best = int(np.argmax(scores))  # ties: the first (most negative) alpha
     return float(grid[best]), scores
+
+
+def select_alpha_on_validation(model, q, comps, bounds, name: str, n_episodes: int, seed: int,
+                               metric: str = "return", grid: np.ndarray | None = None):
+    """Best alpha on ``grid`` by the mean ``metric`` on run ``seed``'s validation episodes,
+    the episodes its genomes are chosen on (neatcomp.evaluate.select_on_validation), so that
+    the approximations and the learned operator are chosen alike. Ties: the first (most
+    negative) alpha. Returns (best alpha, score per alpha)."""
+    grid = alpha_grid() if grid is None else np.asarray(grid, float)
+    best, scores = select_on_validation(
+        model, q, comps, bounds, [(str(i), approximation(name, a)) for i, a in enumerate(grid)],
+        n_episodes, seed, metric)
+    return float(grid[int(best)]), np.array(list(scores.values()))

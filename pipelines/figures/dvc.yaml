@@ -12,6 +12,7 @@ stages:
     - neatcomp/envs/boxman.py
     - neatcomp/envs/fourrooms.py
     - neatcomp/envs/grid.py
+    - neatcomp/evaluate.py
     - neatcomp/figures/__init__.py
     - neatcomp/hyper.py
     - neatcomp/io.py
@@ -53,6 +54,7 @@ stages:
     - neatcomp/envs/boxman.py
     - neatcomp/envs/fourrooms.py
     - neatcomp/envs/grid.py
+    - neatcomp/evaluate.py
     - neatcomp/figures/__init__.py
     - neatcomp/hyper.py
     - neatcomp/io.py
@@ -99,6 +101,7 @@ stages:
     - neatcomp/envs/boxman.py
     - neatcomp/envs/fourrooms.py
     - neatcomp/envs/grid.py
+    - neatcomp/evaluate.py
     - neatcomp/figures/__init__.py
     - neatcomp/hyper.py
     - neatcomp/io.py
@@ -143,6 +146,7 @@ stages:
     - neatcomp/envs/boxman.py
     - neatcomp/envs/fourrooms.py
     - neatcomp/envs/grid.py
+    - neatcomp/evaluate.py
     - neatcomp/figures/__init__.py
     - neatcomp/hyper.py
     - neatcomp/io.py
@@ -196,6 +200,7 @@ stages:
     - neatcomp/envs/boxman.py
     - neatcomp/envs/fourrooms.py
     - neatcomp/envs/grid.py
+    - neatcomp/evaluate.py
     - neatcomp/figures/__init__.py
     - neatcomp/hyper.py
     - neatcomp/io.py
@@ -246,6 +251,7 @@ stages:
     - neatcomp/envs/boxman.py
     - neatcomp/envs/fourrooms.py
     - neatcomp/envs/grid.py
+    - neatcomp/evaluate.py
     - neatcomp/figures/__init__.py
     - neatcomp/hyper.py
     - neatcomp/io.py
@@ -292,6 +298,7 @@ stages:
     - neatcomp/envs/boxman.py
     - neatcomp/envs/fourrooms.py
     - neatcomp/envs/grid.py
+    - neatcomp/evaluate.py
     - neatcomp/figures/__init__.py
     - neatcomp/hyper.py
     - neatcomp/io.py
@@ -338,6 +345,7 @@ stages:
     - neatcomp/envs/boxman.py
     - neatcomp/envs/fourrooms.py
     - neatcomp/envs/grid.py
+    - neatcomp/evaluate.py
     - neatcomp/figures/__init__.py
     - neatcomp/hyper.py
     - neatcomp/io.py
@@ -383,6 +391,7 @@ stages:
     - neatcomp/envs/boxman.py
     - neatcomp/envs/fourrooms.py
     - neatcomp/envs/grid.py
+    - neatcomp/evaluate.py
     - neatcomp/figures/__init__.py
     - neatcomp/hyper.py
     - neatcomp/io.py
@@ -430,6 +439,7 @@ stages:
     - neatcomp/envs/boxman.py
     - neatcomp/envs/fourrooms.py
     - neatcomp/envs/grid.py
+    - neatcomp/evaluate.py
     - neatcomp/figures/__init__.py
     - neatcomp/hyper.py
     - neatcomp/io.py
@@ -475,6 +485,7 @@ stages:
     - neatcomp/envs/boxman.py
     - neatcomp/envs/fourrooms.py
     - neatcomp/envs/grid.py
+    - neatcomp/evaluate.py
     - neatcomp/figures/__init__.py
     - neatcomp/hyper.py
     - neatcomp/io.py
@@ -526,6 +537,7 @@ stages:
     - neatcomp/envs/boxman.py
     - neatcomp/envs/fourrooms.py
     - neatcomp/envs/grid.py
+    - neatcomp/evaluate.py
     - neatcomp/figures/__init__.py
     - neatcomp/hyper.py
     - neatcomp/io.py
@@ -573,6 +585,7 @@ stages:
     - neatcomp/envs/boxman.py
     - neatcomp/envs/fourrooms.py
     - neatcomp/envs/grid.py
+    - neatcomp/evaluate.py
     - neatcomp/figures/__init__.py
     - neatcomp/hyper.py
     - neatcomp/io.py
@@ -616,6 +629,7 @@ stages:
     - neatcomp/envs/boxman.py
     - neatcomp/envs/fourrooms.py
     - neatcomp/envs/grid.py
+    - neatcomp/evaluate.py
     - neatcomp/figures/__init__.py
     - neatcomp/hyper.py
     - neatcomp/io.py
@@ -662,6 +676,7 @@ stages:
     - neatcomp/envs/boxman.py
     - neatcomp/envs/fourrooms.py
     - neatcomp/envs/grid.py
+    - neatcomp/evaluate.py
     - neatcomp/figures/__init__.py
     - neatcomp/hyper.py
     - neatcomp/io.py
@@ -724,6 +739,7 @@ stages:
     - neatcomp/envs/boxman.py
     - neatcomp/envs/fourrooms.py
     - neatcomp/envs/grid.py
+    - neatcomp/evaluate.py
     - neatcomp/figures/__init__.py
     - neatcomp/hyper.py
     - neatcomp/io.py
@@ -751,6 +767,8 @@ stages:
     - stages/shape.py
     - results/claims.json
     - store/claims/default.json
+    params:
+    - verdict.margin
     outs:
     - figures/F16.pdf
     - figures/F16.png

@@ -56,3 +56,24 @@ def test_select_alpha_prefers_min_for_and_on_optimal_wvfs(vi9):
     best, scores = select_alpha(prob, "boltzmann")
     assert best < 0  # AND wants the min side
     assert scores.max() == pytest.approx(scores[np.argmax(scores)])
+
+
+def test_alpha_on_validation_is_the_best_candidate_on_the_validation_episodes(vi9):
+    """The testing stage's alpha: each alpha of the grid scored on the run's validation
+    episodes as its genomes are (select_on_validation), the best kept, ties to the first."""
+    from neatcomp.evaluate import VALIDATION_STREAM, draw_episodes, evaluate_on
+    from neatcomp.operators.approx import select_alpha_on_validation
+
+    model, wvf = vi9
+    comps = wvf.compositions("and")
+    grid = alpha_grid()[::4]
+    best, scores = select_alpha_on_validation(model, wvf.q, comps, wvf.bounds, "boltzmann",
+                                              200, 4, grid=grid)
+    eps, uni = draw_episodes(model, len(comps), 200, 4, VALIDATION_STREAM)
+    each = [evaluate_on(model, wvf.q, comps, approximation("boltzmann", a), wvf.bounds, eps,
+                        uni).returns.mean() for a in grid]
+    np.testing.assert_array_equal(scores, each)
+    assert best == grid[int(np.argmax(each))] < 0  # the min side, on optimal WVFs
+    success = select_alpha_on_validation(model, wvf.q, comps, wvf.bounds, "boltzmann", 200, 4,
+                                         metric="success", grid=grid)[1]
+    assert success.max() <= 1.0 and len(success) == len(grid)
