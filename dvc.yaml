@@ -4,8 +4,11 @@
 # The WVF, NEAT and transfer stages are in pipelines/*/dvc.yaml.
 # shape: {"experiments": {"and_ceiling": {"approximations": false, "axis": "optimality", "env": "fr9", "own_neat": true, "own_sampling": true}, "and_optimality": {"approximations": true, "axis": "optimality", "env": "fr9", "own_neat": false, "own_sampling": false}, "boxman": {"approximations": false, "axis": "optimality", "env": "boxman", "own_neat": true, "own_sampling": false}, "budget_large": {"approximations": false, "axis": "sampling", "env": "fr9", "own_neat": true, "own_sampling": false}, "budget_medium": {"approximations": false, "axis": "sampling", "env": "fr9", "own_neat": true, "own_sampling": false}, "budget_small": {"approximations": false, "axis": "sampling", "env": "fr9", "own_neat": true, "own_sampling": false}, "large": {"approximations": true, "axis": "optimality", "env": "fr13", "own_neat": false, "own_sampling": false}, "nonviable": {"approximations": true, "axis": "env", "env": "fr9", "own_neat": false, "own_sampling": false}, "not_optimality": {"approximations": false, "axis": "optimality", "env": "fr9", "own_neat": false, "own_sampling": false}, "or_optimality": {"approximations": true, "axis": "optimality", "env": "fr9", "own_neat": false, "own_sampling": false}, "slip": {"approximations": true, "axis": "env", "env": "fr9", "own_neat": false, "own_sampling": false}}, "learned": ["fr13", "fr9"], "neat": ["activation_default", "activation_mutate_rate", "activations", "aggregation_mutate_rate", "aggregations", "bias_init_stdev", "bias_mutate_power", "bias_mutate_rate", "bias_replace_rate", "compatibility_disjoint_coefficient", "compatibility_threshold", "compatibility_weight_coefficient", "conn_add_prob", "conn_delete_prob", "elitism", "enabled_mutate_rate", "episodes", "generations", "initial_connection", "max_stagnation", "min_species_size", "node_add_prob", "node_delete_prob", "num_hidden", "population", "prune_dead_nodes", "response_mutate_power", "response_mutate_rate", "sampling", "species_elitism", "survival_threshold", "value_limit", "weight_init_stdev", "weight_mutate_power", "weight_mutate_rate", "weight_replace_rate"], "policies": "and_optimality"}
 stages:
-  fitness_curve:
-    cmd: exec python -m stages.timed fitness_curve stages.fitness_curve
+  code:
+    cmd: exec python -m stages.code stages.boxman_convergence stages.claims stages.convergence stages.figures
+      stages.fitness_curve stages.headline stages.operator stages.paper stages.pool_boxman stages.protocol_study
+      stages.stats stages.symbolic stages.tabulate_boxman stages.test stages.transfer_operator stages.transfer_test
+      stages.wvf stages.wvf_boxman stages.wvf_exact stages.wvf_optimal
     deps:
     - neatcomp/__init__.py
     - neatcomp/config.py
@@ -15,6 +18,7 @@ stages:
     - neatcomp/envs/grid.py
     - neatcomp/evaluate.py
     - neatcomp/evolve.py
+    - neatcomp/figures/__init__.py
     - neatcomp/fitness.py
     - neatcomp/hyper.py
     - neatcomp/io.py
@@ -26,19 +30,73 @@ stages:
     - neatcomp/operators/fixed.py
     - neatcomp/operators/genome.py
     - neatcomp/operators/registry.py
+    - neatcomp/paper.py
     - neatcomp/provenance.py
+    - neatcomp/report.py
     - neatcomp/reporters.py
     - neatcomp/runfolder.py
+    - neatcomp/stats.py
+    - neatcomp/symbolic.py
     - neatcomp/tasks.py
+    - neatcomp/transfer.py
+    - neatcomp/verdicts.py
     - neatcomp/wvf/__init__.py
+    - neatcomp/wvf/deep.py
     - neatcomp/wvf/defaults.py
+    - neatcomp/wvf/protocol.py
     - neatcomp/wvf/store.py
     - neatcomp/wvf/tabular.py
     - stages/__init__.py
+    - stages/boxman_convergence.py
+    - stages/claims.py
+    - stages/code.py
     - stages/common.py
+    - stages/convergence.py
+    - stages/figures.py
     - stages/fitness_curve.py
+    - stages/headline.py
+    - stages/operator.py
+    - stages/paper.py
     - stages/paths.py
+    - stages/pipeline.py
+    - stages/pool_boxman.py
+    - stages/protocol_study.py
     - stages/shape.py
+    - stages/stats.py
+    - stages/symbolic.py
+    - stages/tabulate_boxman.py
+    - stages/test.py
+    - stages/transfer_operator.py
+    - stages/transfer_test.py
+    - stages/wvf.py
+    - stages/wvf_boxman.py
+    - stages/wvf_exact.py
+    - stages/wvf_optimal.py
+    outs:
+    - results/code/stages.boxman_convergence.json
+    - results/code/stages.claims.json
+    - results/code/stages.convergence.json
+    - results/code/stages.figures.json
+    - results/code/stages.fitness_curve.json
+    - results/code/stages.headline.json
+    - results/code/stages.operator.json
+    - results/code/stages.paper.json
+    - results/code/stages.pool_boxman.json
+    - results/code/stages.protocol_study.json
+    - results/code/stages.stats.json
+    - results/code/stages.symbolic.json
+    - results/code/stages.tabulate_boxman.json
+    - results/code/stages.test.json
+    - results/code/stages.transfer_operator.json
+    - results/code/stages.transfer_test.json
+    - results/code/stages.wvf.json
+    - results/code/stages.wvf_boxman.json
+    - results/code/stages.wvf_exact.json
+    - results/code/stages.wvf_optimal.json
+  fitness_curve:
+    cmd: exec python -m stages.timed fitness_curve stages.fitness_curve
+    deps:
+    - results/code/stages.fitness_curve.json
     - results/wvf_optimal/${fitness_curve.env}
     params:
     - fitness_curve
@@ -83,37 +141,7 @@ stages:
   symbolic:
     cmd: exec python -m stages.timed symbolic stages.symbolic
     deps:
-    - neatcomp/__init__.py
-    - neatcomp/config.py
-    - neatcomp/envs/__init__.py
-    - neatcomp/envs/boxman.py
-    - neatcomp/envs/fourrooms.py
-    - neatcomp/envs/grid.py
-    - neatcomp/evaluate.py
-    - neatcomp/hyper.py
-    - neatcomp/io.py
-    - neatcomp/mdp.py
-    - neatcomp/neat_classes.py
-    - neatcomp/operators/__init__.py
-    - neatcomp/operators/_libm.c
-    - neatcomp/operators/approx.py
-    - neatcomp/operators/fixed.py
-    - neatcomp/operators/genome.py
-    - neatcomp/operators/registry.py
-    - neatcomp/provenance.py
-    - neatcomp/runfolder.py
-    - neatcomp/symbolic.py
-    - neatcomp/tasks.py
-    - neatcomp/wvf/__init__.py
-    - neatcomp/wvf/defaults.py
-    - neatcomp/wvf/store.py
-    - neatcomp/wvf/tabular.py
-    - stages/__init__.py
-    - stages/common.py
-    - stages/paths.py
-    - stages/pipeline.py
-    - stages/shape.py
-    - stages/symbolic.py
+    - results/code/stages.symbolic.json
     - results/fitness_curve
     - results/wvf_optimal/${fitness_curve.env}
     - results/wvf/fr9/p1.0
@@ -133,32 +161,7 @@ stages:
   claims:
     cmd: exec python -m stages.timed claims stages.claims
     deps:
-    - neatcomp/__init__.py
-    - neatcomp/config.py
-    - neatcomp/envs/__init__.py
-    - neatcomp/envs/boxman.py
-    - neatcomp/envs/fourrooms.py
-    - neatcomp/envs/grid.py
-    - neatcomp/hyper.py
-    - neatcomp/io.py
-    - neatcomp/mdp.py
-    - neatcomp/neat_classes.py
-    - neatcomp/provenance.py
-    - neatcomp/runfolder.py
-    - neatcomp/stats.py
-    - neatcomp/tasks.py
-    - neatcomp/verdicts.py
-    - neatcomp/wvf/__init__.py
-    - neatcomp/wvf/defaults.py
-    - neatcomp/wvf/store.py
-    - neatcomp/wvf/tabular.py
-    - stages/__init__.py
-    - stages/claims.py
-    - stages/common.py
-    - stages/paths.py
-    - stages/pipeline.py
-    - stages/shape.py
-    - stages/stats.py
+    - results/code/stages.claims.json
     - results/stats/and_optimality.csv
     - results/stats/and_optimality_tests.csv
     - results/stats/and_ceiling.csv
@@ -195,32 +198,7 @@ stages:
   headline:
     cmd: exec python -m stages.timed headline stages.headline
     deps:
-    - neatcomp/__init__.py
-    - neatcomp/config.py
-    - neatcomp/envs/__init__.py
-    - neatcomp/envs/boxman.py
-    - neatcomp/envs/fourrooms.py
-    - neatcomp/envs/grid.py
-    - neatcomp/hyper.py
-    - neatcomp/io.py
-    - neatcomp/mdp.py
-    - neatcomp/neat_classes.py
-    - neatcomp/provenance.py
-    - neatcomp/report.py
-    - neatcomp/runfolder.py
-    - neatcomp/stats.py
-    - neatcomp/tasks.py
-    - neatcomp/verdicts.py
-    - neatcomp/wvf/__init__.py
-    - neatcomp/wvf/defaults.py
-    - neatcomp/wvf/store.py
-    - neatcomp/wvf/tabular.py
-    - stages/__init__.py
-    - stages/common.py
-    - stages/headline.py
-    - stages/paths.py
-    - stages/pipeline.py
-    - stages/shape.py
+    - results/code/stages.headline.json
     - results/stats/and_optimality.csv
     - results/stats/not_optimality.csv
     - results/stats/or_optimality.csv
@@ -243,34 +221,7 @@ stages:
   paper:
     cmd: exec python -m stages.paper
     deps:
-    - neatcomp/__init__.py
-    - neatcomp/config.py
-    - neatcomp/envs/__init__.py
-    - neatcomp/envs/boxman.py
-    - neatcomp/envs/fourrooms.py
-    - neatcomp/envs/grid.py
-    - neatcomp/hyper.py
-    - neatcomp/io.py
-    - neatcomp/mdp.py
-    - neatcomp/neat_classes.py
-    - neatcomp/paper.py
-    - neatcomp/provenance.py
-    - neatcomp/report.py
-    - neatcomp/runfolder.py
-    - neatcomp/stats.py
-    - neatcomp/symbolic.py
-    - neatcomp/tasks.py
-    - neatcomp/verdicts.py
-    - neatcomp/wvf/__init__.py
-    - neatcomp/wvf/defaults.py
-    - neatcomp/wvf/store.py
-    - neatcomp/wvf/tabular.py
-    - stages/__init__.py
-    - stages/common.py
-    - stages/paper.py
-    - stages/paths.py
-    - stages/pipeline.py
-    - stages/shape.py
+    - results/code/stages.paper.json
     - paper/main.tex
     - paper/refs.bib
     - figures

@@ -540,8 +540,7 @@ def cmd_learn_operator(args) -> dict:
 
 def cmd_select_alpha(args) -> dict:
     from neatcomp.fitness import OperatorProblem
-    from neatcomp.operators.approx import (alpha_grid, select_alpha,
-                                           select_alpha_on_validation)
+    from neatcomp.operators.approx import alpha_grid, select_alpha, select_alpha_on_validation
 
     if args.validation_episodes is not None and (args.sampling or args.episodes):
         raise CLIError("--validation-episodes: chooses on validation episodes; --sampling and "

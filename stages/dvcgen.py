@@ -28,7 +28,6 @@ recorded in dvc.yaml's header.
 
 from __future__ import annotations
 
-import ast
 import json
 import sys
 from pathlib import Path
@@ -37,6 +36,8 @@ import yaml
 
 from neatcomp.config import learned_envs, neat_hyper_keys
 from stages import paths
+from stages.code import STAGE as CODE_STAGE
+from stages.code import code_deps
 from stages.pipeline import (
     FIGURES,
     POOL,
@@ -52,71 +53,16 @@ DVC_YAML = Path("dvc.yaml")
 SHARDS = Path("pipelines")
 #: stage groups with a dvc.yaml of their own that are not experiments
 GROUPS = ("wvf", "boxman_wvf", "protocol", "transfer", "stats", "figures")
-ROOT = Path(__file__).resolve().parents[1]
-PACKAGES = ("neatcomp", "stages")
 
 
 # --- code dependencies ---------------------------------------------------------------------
-def _module_file(name: str) -> Path | None:
-    base = ROOT.joinpath(*name.split("."))
-    for candidate in (base.with_suffix(".py"), base / "__init__.py", base.with_suffix(".c")):
-        if candidate.is_file():
-            return candidate
-    return None
-
-
-def _imports(path: Path) -> set[str]:
-    """Repository modules a file imports, lazily imported ones included; a C extension's
-    source stands for the compiled module."""
-    if path.suffix != ".py":
-        return set()
-    tree = ast.parse(path.read_text())
-    package = ".".join(path.relative_to(ROOT).with_suffix("").parts)
-    if path.name == "__init__.py":
-        package += ".__init__"
-    names = set()
-    for node in ast.walk(tree):
-        if isinstance(node, ast.Import):
-            names |= {a.name for a in node.names}
-        elif isinstance(node, ast.ImportFrom):
-            base = node.module or ""
-            if node.level:
-                parent = package.rsplit(".", node.level)[0]
-                base = f"{parent}.{base}" if base else parent
-            names.add(base)
-            names |= {f"{base}.{a.name}" for a in node.names}
-    out = set()
-    for n in names:
-        if n.split(".")[0] in PACKAGES:
-            # the packages above a module run their __init__ when it is imported
-            parts = n.split(".")
-            out |= {".".join(parts[:i]) for i in range(1, len(parts) + 1)}
-    return out
-
-
-def code_deps(module: str) -> list[str]:
-    """Every repository file the stage script ``module`` runs, as repository paths."""
-    seen, todo = set(), [module]
-    while todo:
-        name = todo.pop()
-        path = _module_file(name)
-        if path is None or path in seen:
-            continue
-        seen.add(path)
-        todo += sorted(_imports(path))
-        if path.name == "_libm.c":
-            continue
-        if path.stem == "genome":  # the optional C helper it loads, by its source
-            todo.append(f"{name.rsplit('.', 1)[0]}._libm")
-    return sorted(str(p.relative_to(ROOT)) for p in seen)
-
-
 # --- stages ----------------------------------------------------------------------------------
 def _stage(module: str, args: str, deps=(), params=(), outs=(), metrics=(), extra_code=()):
     # exec: the stage is the process DVC starts, whatever its shell, so that it dies with DVC
     # (a DVC killed with its Dask worker by neatcomp repro leaves no stage running behind it)
     body = {"cmd": f"exec python -m stages.{module} {args}".strip(),
-            "deps": code_deps(f"stages.{module}") + [str(d) for d in (*extra_code, *deps)]}
+            "deps": [str(paths.code_fingerprint(f"stages.{module}"))]
+            + [str(d) for d in (*extra_code, *deps)]}
     if params:
         body["params"] = list(params)
     if outs:
@@ -144,7 +90,21 @@ def _neat_params(params: dict, own: str | None, sampling: bool = True) -> list[s
         + [own]
 
 
+def _code_stage(modules: list[str]) -> dict:
+    """The stage that writes the fingerprint of each stage script's code (stages.code): it
+    depends on every file any of them runs, each once."""
+    files = sorted({f for m in [*modules, "stages.code"] for f in code_deps(m)})
+    return {"cmd": "exec python -m stages.code " + " ".join(modules), "deps": files,
+            "outs": [str(paths.code_fingerprint(m)) for m in modules]}
+
+
 def stages(params: dict) -> dict:
+    body = _stages(params)
+    modules = sorted({spec.get("do", spec)["cmd"].split()[3] for spec in body.values()})
+    return {CODE_STAGE: _code_stage(modules), **body}
+
+
+def _stages(params: dict) -> dict:
     out = {}
     learned = learned_envs(params)
     out["convergence"] = _foreach(learned, _stage(
@@ -314,8 +274,8 @@ def timed(doc: dict) -> dict:
     """Route every stage but the paper through ``stages.timed``, which records its cost in
     results/timings/NAME.json (NAME as DVC spells the stage), and declare that record."""
     for stage, spec in doc.items():
-        if stage == "paper":  # its cost cannot be in itself; latexmk's time is printed
-            continue
+        if stage in ("paper", CODE_STAGE):  # the paper's cost cannot be in itself
+            continue  # (latexmk's time is printed); reading the code costs nothing
         body = spec.get("do", spec)
         if "foreach" in spec:
             name = f"{stage}@${{item}}"

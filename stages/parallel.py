@@ -42,6 +42,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from neatcomp.io import die_with_parent
+from stages.code import STAGE as CODE_STAGE
 from stages.common import N_JOBS_ENV
 
 
@@ -96,6 +97,8 @@ def plan(root: Path, targets: list[str] | None = None) -> Plan:
     with Repo(str(root)) as repo:
         if not targets:  # status first: with nothing stale, no graph is needed (DVC's
             changed = repo.status()  # locked calls drop the index they built)
+            if CODE_STAGE in changed:
+                changed = _refreshed(root, repo, None)
             if not changed:
                 return Plan([], record_target=_record_target(root))
         graph = repo.index.graph  # an edge a -> b: stage a depends on stage b
@@ -114,6 +117,8 @@ def plan(root: Path, targets: list[str] | None = None) -> Plan:
         by_status = {s.addressing: s for s in graph}  # how repo.status names them
         if targets:
             changed = repo.status(targets=[s.addressing for s in wanted])
+            if CODE_STAGE in changed:
+                changed = _refreshed(root, repo, [s.addressing for s in wanted])
         stale = {by_status[n] for n in changed if n in by_status}
         run = set(stale)
         for stage in stale:
@@ -129,6 +134,17 @@ def plan(root: Path, targets: list[str] | None = None) -> Plan:
                     _ranks(names, after, root),
                     [addr[by_addr[t]] for t in targets or []],
                     _record_target(root))
+
+
+def _refreshed(root: Path, repo, targets: list[str] | None) -> dict:
+    """DVC's status after running the code stage. A change to the code shows in that stage
+    alone (the others depend on its fingerprints, which it has not rewritten yet), and every
+    stage depends on it; run first, it shows which stages the change reaches."""
+    proc = subprocess.run([sys.executable, "-m", "dvc", "repro", "--single-item", CODE_STAGE],
+                          cwd=root, env=_env(), capture_output=True, text=True)
+    if proc.returncode != 0:
+        raise StageFailed(CODE_STAGE, (proc.stdout + proc.stderr)[-4000:])
+    return repo.status(targets=targets) if targets else repo.status()
 
 
 def _record_target(root: Path) -> str | None:
@@ -549,7 +565,13 @@ def repro(root: Path, targets: list[str], workers: int | None = None,
                          "of their own")
     cores = os.cpu_count() or 1
     client = connect(scheduler) if scheduler else None  # before any planning
-    the_plan = plan(root, targets)
+    try:
+        the_plan = plan(root, targets)
+    except StageFailed as err:  # the code stage, run before the plan
+        if client is not None:
+            client.close()
+        print(f"neatcomp repro: stage {err}", file=out)
+        return 1
     print(f"neatcomp repro: {len(the_plan.stages)} stages to run, by dependency level "
           f"{the_plan.levels}", file=out, flush=True)
     if not the_plan.stages and client is not None:

@@ -21,6 +21,11 @@ PAPER = Path("paper")
 PARAMS = Path("params.yaml")
 
 
+def code_fingerprint(module: str) -> Path:
+    """The fingerprint of the code stage script ``module`` runs (stages.code)."""
+    return RESULTS / "code" / f"{module}.json"
+
+
 def convergence_path(env: str, root: Path = RESULTS) -> Path:
     """N of a Four Rooms env config, or of Boxman (``env`` "boxman")."""
     return root / "convergence" / f"{env}.json"

@@ -23,6 +23,7 @@ of them, rerun, gave the same bytes.
 
 from __future__ import annotations
 
+import hashlib
 import json
 import os
 import shutil
@@ -37,6 +38,8 @@ from pathlib import Path, PurePosixPath
 import yaml
 
 from neatcomp.io import write_atomic
+from stages import code
+from stages.paths import RESULTS
 
 STORE = Path("store")
 REMOTE = "store"
@@ -242,10 +245,23 @@ def check(workspace: Path, records: Path, odb=None) -> Report:
                        for p in produced)
 
         def dep_hash(dep, path):  # what the dependency at ``path`` hashes to now
+            module = fingerprinted(path)
+            if module:  # what the code stage writes for the code as it is now
+                return hashlib.md5(code.fingerprint(module, workspace).encode()).hexdigest()
             if made_by_stages(path):
                 return _expected_hash(path, files, ordered)
             hi = dep.get_hash()
             return hi.value if hi else None
+
+        def changed_code(path, ran):  # the first file of a fingerprint that changed
+            try:
+                with odb.fs.open(odb.oid_to_path(ran), "r") as f:
+                    before = f.read()
+            except (OSError, TypeError):
+                return None
+            changed = code.changed_files(before, code.fingerprint(fingerprinted(path),
+                                                                  workspace))
+            return changed[0] if changed else None
 
         known: dict[str, str | None] = {}  # dependency hashes, by path
         for s in graph:
@@ -253,7 +269,7 @@ def check(workspace: Path, records: Path, odb=None) -> Report:
             if e is None:
                 report.state[addr[s]], report.why[addr[s]] = "missing", "not stored"
                 continue
-            why = _stage_differs(s, e, wdir[s], lacking, dep_hash, known)
+            why = _stage_differs(s, e, wdir[s], lacking, dep_hash, known, changed_code)
             report.state[addr[s]] = "stale" if why else "stored"
             if why:
                 report.why[addr[s]] = why
@@ -272,9 +288,17 @@ def figure_stages(graph) -> dict:
             for s in graph if s.name.startswith("figure_") or s.name == "paper"}
 
 
-def _stage_differs(stage, e, wdir, lacking, dep_hash, known) -> str | None:
+def fingerprinted(path: str) -> str | None:
+    """The stage script whose code fingerprint (stages.code) is at ``path``, else None."""
+    p = PurePosixPath(path)
+    return p.stem if str(p.parent) == f"{RESULTS}/code" and p.suffix == ".json" else None
+
+
+def _stage_differs(stage, e, wdir, lacking, dep_hash, known,
+                   changed_code=lambda path, ran: None) -> str | None:
     """Why the stored lock entry ``e`` is not what ``stage`` computes now (None if it is);
-    ``dep_hash(dep, path)`` is a dependency's hash now, memoised in ``known``."""
+    ``dep_hash(dep, path)`` is a dependency's hash now, memoised in ``known``;
+    ``changed_code(path, ran)`` the file of a code fingerprint that changed since ``ran``."""
     from dvc.dependency.param import ParamsDependency as params_dep
 
     cmd = e.get("cmd")
@@ -290,7 +314,8 @@ def _stage_differs(stage, e, wdir, lacking, dep_hash, known) -> str | None:
         if path not in known:
             known[path] = dep_hash(d, path)
         if known[path] != stored_deps[path]:
-            return f"{path} differs from what it ran with"
+            changed = fingerprinted(path) and changed_code(path, stored_deps[path])
+            return f"{changed or path} differs from what it ran with"
     stored_params = e.get("params", {})
     for d in stage.deps:
         if isinstance(d, params_dep):
@@ -626,8 +651,17 @@ def rerecord(root: Path, profile: str, per_kind: int = 1, store: Path | None = N
     root = Path(root)
     store = _store_dir(root, store)
     report = restore(root, profile, store, out)
-    stale = [s for s, st in report.state.items() if st == "stale"]
+    # The code stage's outputs are the code's fingerprints: that they change is the point,
+    # and the other stages' records are checked against them, so it runs first, unsampled.
+    fingerprints = [s for s, st in report.state.items() if kind(s) == code.STAGE
+                    and st != "stored"]
+    if fingerprints:
+        _dvc(root, "repro", "--single-item", *fingerprints)
+    stale = [s for s, st in report.state.items() if st == "stale" and s not in fingerprints]
     if not stale:
+        if fingerprints:
+            save(root, profile, store, out)
+            return 0
         print("neatcomp store: nothing stale; nothing to re-record", file=out)
         return 0
     records = records_dir(profile, store)

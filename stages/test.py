@@ -12,8 +12,7 @@ import pandas as pd
 
 from neatcomp.evaluate import TIDY_COLUMNS, run_testing_phase
 from neatcomp.operators import fixed_operator
-from neatcomp.operators.approx import (APPROXIMATIONS, approximation,
-                                       select_alpha_on_validation)
+from neatcomp.operators.approx import APPROXIMATIONS, approximation, select_alpha_on_validation
 from neatcomp.operators.registry import parse_operator
 from neatcomp.wvf.store import load_with_model
 from stages.common import experiment_wvf_path, fresh_dir, main, parse_setting, write_text

@@ -116,8 +116,7 @@ def test_many_operators_in_one_rollout_equal_each_alone(case, kind, tmp_path, re
     """neatcomp.evaluate.evaluate_many (every candidate in one lockstep rollout, composed
     only where episodes go) gives each candidate's evaluate_on results bit for bit, and so
     the same validation choice and scores as candidate after candidate."""
-    from neatcomp.evaluate import (VALIDATION_STREAM, draw_episodes, evaluate_many,
-                                   evaluate_on)
+    from neatcomp.evaluate import VALIDATION_STREAM, draw_episodes, evaluate_many, evaluate_on
     from neatcomp.operators import fixed_operator
     from neatcomp.operators.approx import alpha_grid, approximation
 

@@ -12,38 +12,7 @@ stages:
       stages.operator --experiment and_ceiling --setting ${item.setting} --composition ${item.composition}
       --run ${item.run}
     deps:
-    - neatcomp/__init__.py
-    - neatcomp/config.py
-    - neatcomp/envs/__init__.py
-    - neatcomp/envs/boxman.py
-    - neatcomp/envs/fourrooms.py
-    - neatcomp/envs/grid.py
-    - neatcomp/evaluate.py
-    - neatcomp/evolve.py
-    - neatcomp/fitness.py
-    - neatcomp/hyper.py
-    - neatcomp/io.py
-    - neatcomp/mdp.py
-    - neatcomp/neat_classes.py
-    - neatcomp/operators/__init__.py
-    - neatcomp/operators/_libm.c
-    - neatcomp/operators/approx.py
-    - neatcomp/operators/fixed.py
-    - neatcomp/operators/genome.py
-    - neatcomp/operators/registry.py
-    - neatcomp/provenance.py
-    - neatcomp/reporters.py
-    - neatcomp/runfolder.py
-    - neatcomp/tasks.py
-    - neatcomp/wvf/__init__.py
-    - neatcomp/wvf/defaults.py
-    - neatcomp/wvf/store.py
-    - neatcomp/wvf/tabular.py
-    - stages/__init__.py
-    - stages/common.py
-    - stages/operator.py
-    - stages/paths.py
-    - stages/shape.py
+    - results/code/stages.operator.json
     - results/wvf/fr9/p${item.setting}/s${item.run}.npz
     params:
     - experiments.and_ceiling.axis
@@ -93,35 +62,7 @@ stages:
       cmd: exec python -m stages.timed test_and_ceiling@${item} stages.test --experiment and_ceiling --setting
         ${item}
       deps:
-      - neatcomp/__init__.py
-      - neatcomp/config.py
-      - neatcomp/envs/__init__.py
-      - neatcomp/envs/boxman.py
-      - neatcomp/envs/fourrooms.py
-      - neatcomp/envs/grid.py
-      - neatcomp/evaluate.py
-      - neatcomp/hyper.py
-      - neatcomp/io.py
-      - neatcomp/mdp.py
-      - neatcomp/neat_classes.py
-      - neatcomp/operators/__init__.py
-      - neatcomp/operators/_libm.c
-      - neatcomp/operators/approx.py
-      - neatcomp/operators/fixed.py
-      - neatcomp/operators/genome.py
-      - neatcomp/operators/registry.py
-      - neatcomp/provenance.py
-      - neatcomp/runfolder.py
-      - neatcomp/tasks.py
-      - neatcomp/wvf/__init__.py
-      - neatcomp/wvf/defaults.py
-      - neatcomp/wvf/store.py
-      - neatcomp/wvf/tabular.py
-      - stages/__init__.py
-      - stages/common.py
-      - stages/paths.py
-      - stages/shape.py
-      - stages/test.py
+      - results/code/stages.test.json
       - results/wvf/fr9/p${item}
       - results/operators/and_ceiling/${item}
       params:

@@ -11,38 +11,7 @@ stages:
     cmd: exec python -m stages.timed operator_boxman@${item.setting}-${item.composition}-${item.run} stages.operator
       --experiment boxman --setting ${item.setting} --composition ${item.composition} --run ${item.run}
     deps:
-    - neatcomp/__init__.py
-    - neatcomp/config.py
-    - neatcomp/envs/__init__.py
-    - neatcomp/envs/boxman.py
-    - neatcomp/envs/fourrooms.py
-    - neatcomp/envs/grid.py
-    - neatcomp/evaluate.py
-    - neatcomp/evolve.py
-    - neatcomp/fitness.py
-    - neatcomp/hyper.py
-    - neatcomp/io.py
-    - neatcomp/mdp.py
-    - neatcomp/neat_classes.py
-    - neatcomp/operators/__init__.py
-    - neatcomp/operators/_libm.c
-    - neatcomp/operators/approx.py
-    - neatcomp/operators/fixed.py
-    - neatcomp/operators/genome.py
-    - neatcomp/operators/registry.py
-    - neatcomp/provenance.py
-    - neatcomp/reporters.py
-    - neatcomp/runfolder.py
-    - neatcomp/tasks.py
-    - neatcomp/wvf/__init__.py
-    - neatcomp/wvf/defaults.py
-    - neatcomp/wvf/store.py
-    - neatcomp/wvf/tabular.py
-    - stages/__init__.py
-    - stages/common.py
-    - stages/operator.py
-    - stages/paths.py
-    - stages/shape.py
+    - results/code/stages.operator.json
     - results/wvf/boxman/p${item.setting}/s${item.run}.npz
     params:
     - experiments.boxman.axis
@@ -92,35 +61,7 @@ stages:
       wdir: ../..
       cmd: exec python -m stages.timed test_boxman@${item} stages.test --experiment boxman --setting ${item}
       deps:
-      - neatcomp/__init__.py
-      - neatcomp/config.py
-      - neatcomp/envs/__init__.py
-      - neatcomp/envs/boxman.py
-      - neatcomp/envs/fourrooms.py
-      - neatcomp/envs/grid.py
-      - neatcomp/evaluate.py
-      - neatcomp/hyper.py
-      - neatcomp/io.py
-      - neatcomp/mdp.py
-      - neatcomp/neat_classes.py
-      - neatcomp/operators/__init__.py
-      - neatcomp/operators/_libm.c
-      - neatcomp/operators/approx.py
-      - neatcomp/operators/fixed.py
-      - neatcomp/operators/genome.py
-      - neatcomp/operators/registry.py
-      - neatcomp/provenance.py
-      - neatcomp/runfolder.py
-      - neatcomp/tasks.py
-      - neatcomp/wvf/__init__.py
-      - neatcomp/wvf/defaults.py
-      - neatcomp/wvf/store.py
-      - neatcomp/wvf/tabular.py
-      - stages/__init__.py
-      - stages/common.py
-      - stages/paths.py
-      - stages/shape.py
-      - stages/test.py
+      - results/code/stages.test.json
       - results/wvf/boxman/p${item}
       - results/operators/boxman/${item}
       params:
@@ -139,35 +80,7 @@ stages:
       wdir: ../..
       cmd: exec python -m stages.timed pool_boxman@${item} stages.pool_boxman --setting ${item}
       deps:
-      - neatcomp/__init__.py
-      - neatcomp/config.py
-      - neatcomp/envs/__init__.py
-      - neatcomp/envs/boxman.py
-      - neatcomp/envs/fourrooms.py
-      - neatcomp/envs/grid.py
-      - neatcomp/evaluate.py
-      - neatcomp/hyper.py
-      - neatcomp/io.py
-      - neatcomp/mdp.py
-      - neatcomp/neat_classes.py
-      - neatcomp/operators/__init__.py
-      - neatcomp/operators/_libm.c
-      - neatcomp/operators/approx.py
-      - neatcomp/operators/fixed.py
-      - neatcomp/operators/genome.py
-      - neatcomp/operators/registry.py
-      - neatcomp/provenance.py
-      - neatcomp/runfolder.py
-      - neatcomp/tasks.py
-      - neatcomp/wvf/__init__.py
-      - neatcomp/wvf/defaults.py
-      - neatcomp/wvf/store.py
-      - neatcomp/wvf/tabular.py
-      - stages/__init__.py
-      - stages/common.py
-      - stages/paths.py
-      - stages/pool_boxman.py
-      - stages/shape.py
+      - results/code/stages.pool_boxman.json
       - results/wvf/boxman/p${item}
       - results/operators/boxman/${item}
       params:

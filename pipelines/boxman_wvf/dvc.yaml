@@ -6,29 +6,7 @@ stages:
     wdir: ../..
     cmd: exec python -m stages.timed boxman_convergence stages.boxman_convergence
     deps:
-    - neatcomp/__init__.py
-    - neatcomp/config.py
-    - neatcomp/envs/__init__.py
-    - neatcomp/envs/boxman.py
-    - neatcomp/envs/fourrooms.py
-    - neatcomp/envs/grid.py
-    - neatcomp/hyper.py
-    - neatcomp/io.py
-    - neatcomp/mdp.py
-    - neatcomp/neat_classes.py
-    - neatcomp/provenance.py
-    - neatcomp/runfolder.py
-    - neatcomp/tasks.py
-    - neatcomp/wvf/__init__.py
-    - neatcomp/wvf/deep.py
-    - neatcomp/wvf/defaults.py
-    - neatcomp/wvf/store.py
-    - neatcomp/wvf/tabular.py
-    - stages/__init__.py
-    - stages/boxman_convergence.py
-    - stages/common.py
-    - stages/paths.py
-    - stages/shape.py
+    - results/code/stages.boxman_convergence.json
     params:
     - boxman.dqn
     - boxman.convergence
@@ -41,29 +19,7 @@ stages:
       wdir: ../..
       cmd: exec python -m stages.timed wvf_boxman@${item} stages.wvf_boxman --level ${item}
       deps:
-      - neatcomp/__init__.py
-      - neatcomp/config.py
-      - neatcomp/envs/__init__.py
-      - neatcomp/envs/boxman.py
-      - neatcomp/envs/fourrooms.py
-      - neatcomp/envs/grid.py
-      - neatcomp/hyper.py
-      - neatcomp/io.py
-      - neatcomp/mdp.py
-      - neatcomp/neat_classes.py
-      - neatcomp/provenance.py
-      - neatcomp/runfolder.py
-      - neatcomp/tasks.py
-      - neatcomp/wvf/__init__.py
-      - neatcomp/wvf/deep.py
-      - neatcomp/wvf/defaults.py
-      - neatcomp/wvf/store.py
-      - neatcomp/wvf/tabular.py
-      - stages/__init__.py
-      - stages/common.py
-      - stages/paths.py
-      - stages/shape.py
-      - stages/wvf_boxman.py
+      - results/code/stages.wvf_boxman.json
       - results/convergence/boxman.json
       params:
       - boxman.dqn
@@ -77,29 +33,7 @@ stages:
       wdir: ../..
       cmd: exec python -m stages.timed tabulate_boxman@${item} stages.tabulate_boxman --level ${item}
       deps:
-      - neatcomp/__init__.py
-      - neatcomp/config.py
-      - neatcomp/envs/__init__.py
-      - neatcomp/envs/boxman.py
-      - neatcomp/envs/fourrooms.py
-      - neatcomp/envs/grid.py
-      - neatcomp/hyper.py
-      - neatcomp/io.py
-      - neatcomp/mdp.py
-      - neatcomp/neat_classes.py
-      - neatcomp/provenance.py
-      - neatcomp/runfolder.py
-      - neatcomp/tasks.py
-      - neatcomp/wvf/__init__.py
-      - neatcomp/wvf/deep.py
-      - neatcomp/wvf/defaults.py
-      - neatcomp/wvf/store.py
-      - neatcomp/wvf/tabular.py
-      - stages/__init__.py
-      - stages/common.py
-      - stages/paths.py
-      - stages/shape.py
-      - stages/tabulate_boxman.py
+      - results/code/stages.tabulate_boxman.json
       - results/boxman/nets/p${item}
       params:
       - boxman.seeds

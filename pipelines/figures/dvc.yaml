@@ -6,38 +6,7 @@ stages:
     wdir: ../..
     cmd: exec python -m stages.timed figure_F1 stages.figures --figure F1
     deps:
-    - neatcomp/__init__.py
-    - neatcomp/config.py
-    - neatcomp/envs/__init__.py
-    - neatcomp/envs/boxman.py
-    - neatcomp/envs/fourrooms.py
-    - neatcomp/envs/grid.py
-    - neatcomp/evaluate.py
-    - neatcomp/figures/__init__.py
-    - neatcomp/hyper.py
-    - neatcomp/io.py
-    - neatcomp/mdp.py
-    - neatcomp/neat_classes.py
-    - neatcomp/operators/__init__.py
-    - neatcomp/operators/_libm.c
-    - neatcomp/operators/approx.py
-    - neatcomp/operators/fixed.py
-    - neatcomp/operators/genome.py
-    - neatcomp/operators/registry.py
-    - neatcomp/provenance.py
-    - neatcomp/runfolder.py
-    - neatcomp/stats.py
-    - neatcomp/tasks.py
-    - neatcomp/wvf/__init__.py
-    - neatcomp/wvf/defaults.py
-    - neatcomp/wvf/store.py
-    - neatcomp/wvf/tabular.py
-    - stages/__init__.py
-    - stages/common.py
-    - stages/figures.py
-    - stages/paths.py
-    - stages/pipeline.py
-    - stages/shape.py
+    - results/code/stages.figures.json
     - results/convergence/fr9.json
     outs:
     - figures/F1.pdf
@@ -48,38 +17,7 @@ stages:
     wdir: ../..
     cmd: exec python -m stages.timed figure_F2 stages.figures --figure F2
     deps:
-    - neatcomp/__init__.py
-    - neatcomp/config.py
-    - neatcomp/envs/__init__.py
-    - neatcomp/envs/boxman.py
-    - neatcomp/envs/fourrooms.py
-    - neatcomp/envs/grid.py
-    - neatcomp/evaluate.py
-    - neatcomp/figures/__init__.py
-    - neatcomp/hyper.py
-    - neatcomp/io.py
-    - neatcomp/mdp.py
-    - neatcomp/neat_classes.py
-    - neatcomp/operators/__init__.py
-    - neatcomp/operators/_libm.c
-    - neatcomp/operators/approx.py
-    - neatcomp/operators/fixed.py
-    - neatcomp/operators/genome.py
-    - neatcomp/operators/registry.py
-    - neatcomp/provenance.py
-    - neatcomp/runfolder.py
-    - neatcomp/stats.py
-    - neatcomp/tasks.py
-    - neatcomp/wvf/__init__.py
-    - neatcomp/wvf/defaults.py
-    - neatcomp/wvf/store.py
-    - neatcomp/wvf/tabular.py
-    - stages/__init__.py
-    - stages/common.py
-    - stages/figures.py
-    - stages/paths.py
-    - stages/pipeline.py
-    - stages/shape.py
+    - results/code/stages.figures.json
     - results/fitness_curve
     params:
     - fitness_curve.composition
@@ -95,38 +33,7 @@ stages:
     wdir: ../..
     cmd: exec python -m stages.timed figure_F3 stages.figures --figure F3
     deps:
-    - neatcomp/__init__.py
-    - neatcomp/config.py
-    - neatcomp/envs/__init__.py
-    - neatcomp/envs/boxman.py
-    - neatcomp/envs/fourrooms.py
-    - neatcomp/envs/grid.py
-    - neatcomp/evaluate.py
-    - neatcomp/figures/__init__.py
-    - neatcomp/hyper.py
-    - neatcomp/io.py
-    - neatcomp/mdp.py
-    - neatcomp/neat_classes.py
-    - neatcomp/operators/__init__.py
-    - neatcomp/operators/_libm.c
-    - neatcomp/operators/approx.py
-    - neatcomp/operators/fixed.py
-    - neatcomp/operators/genome.py
-    - neatcomp/operators/registry.py
-    - neatcomp/provenance.py
-    - neatcomp/runfolder.py
-    - neatcomp/stats.py
-    - neatcomp/tasks.py
-    - neatcomp/wvf/__init__.py
-    - neatcomp/wvf/defaults.py
-    - neatcomp/wvf/store.py
-    - neatcomp/wvf/tabular.py
-    - stages/__init__.py
-    - stages/common.py
-    - stages/figures.py
-    - stages/paths.py
-    - stages/pipeline.py
-    - stages/shape.py
+    - results/code/stages.figures.json
     - results/fitness_curve
     - results/symbolic.json
     params:
@@ -140,38 +47,7 @@ stages:
     wdir: ../..
     cmd: exec python -m stages.timed figure_F4 stages.figures --figure F4
     deps:
-    - neatcomp/__init__.py
-    - neatcomp/config.py
-    - neatcomp/envs/__init__.py
-    - neatcomp/envs/boxman.py
-    - neatcomp/envs/fourrooms.py
-    - neatcomp/envs/grid.py
-    - neatcomp/evaluate.py
-    - neatcomp/figures/__init__.py
-    - neatcomp/hyper.py
-    - neatcomp/io.py
-    - neatcomp/mdp.py
-    - neatcomp/neat_classes.py
-    - neatcomp/operators/__init__.py
-    - neatcomp/operators/_libm.c
-    - neatcomp/operators/approx.py
-    - neatcomp/operators/fixed.py
-    - neatcomp/operators/genome.py
-    - neatcomp/operators/registry.py
-    - neatcomp/provenance.py
-    - neatcomp/runfolder.py
-    - neatcomp/stats.py
-    - neatcomp/tasks.py
-    - neatcomp/wvf/__init__.py
-    - neatcomp/wvf/defaults.py
-    - neatcomp/wvf/store.py
-    - neatcomp/wvf/tabular.py
-    - stages/__init__.py
-    - stages/common.py
-    - stages/figures.py
-    - stages/paths.py
-    - stages/pipeline.py
-    - stages/shape.py
+    - results/code/stages.figures.json
     - results/stats/and_optimality.csv
     - results/stats/and_optimality_tests.csv
     - results/stats/and_ceiling.csv
@@ -194,38 +70,7 @@ stages:
     wdir: ../..
     cmd: exec python -m stages.timed figure_F5 stages.figures --figure F5
     deps:
-    - neatcomp/__init__.py
-    - neatcomp/config.py
-    - neatcomp/envs/__init__.py
-    - neatcomp/envs/boxman.py
-    - neatcomp/envs/fourrooms.py
-    - neatcomp/envs/grid.py
-    - neatcomp/evaluate.py
-    - neatcomp/figures/__init__.py
-    - neatcomp/hyper.py
-    - neatcomp/io.py
-    - neatcomp/mdp.py
-    - neatcomp/neat_classes.py
-    - neatcomp/operators/__init__.py
-    - neatcomp/operators/_libm.c
-    - neatcomp/operators/approx.py
-    - neatcomp/operators/fixed.py
-    - neatcomp/operators/genome.py
-    - neatcomp/operators/registry.py
-    - neatcomp/provenance.py
-    - neatcomp/runfolder.py
-    - neatcomp/stats.py
-    - neatcomp/tasks.py
-    - neatcomp/wvf/__init__.py
-    - neatcomp/wvf/defaults.py
-    - neatcomp/wvf/store.py
-    - neatcomp/wvf/tabular.py
-    - stages/__init__.py
-    - stages/common.py
-    - stages/figures.py
-    - stages/paths.py
-    - stages/pipeline.py
-    - stages/shape.py
+    - results/code/stages.figures.json
     - results/operators/and_optimality
     - results/wvf/fr9
     - results/wvf_exact/fr9.npz
@@ -245,38 +90,7 @@ stages:
     wdir: ../..
     cmd: exec python -m stages.timed figure_F6 stages.figures --figure F6
     deps:
-    - neatcomp/__init__.py
-    - neatcomp/config.py
-    - neatcomp/envs/__init__.py
-    - neatcomp/envs/boxman.py
-    - neatcomp/envs/fourrooms.py
-    - neatcomp/envs/grid.py
-    - neatcomp/evaluate.py
-    - neatcomp/figures/__init__.py
-    - neatcomp/hyper.py
-    - neatcomp/io.py
-    - neatcomp/mdp.py
-    - neatcomp/neat_classes.py
-    - neatcomp/operators/__init__.py
-    - neatcomp/operators/_libm.c
-    - neatcomp/operators/approx.py
-    - neatcomp/operators/fixed.py
-    - neatcomp/operators/genome.py
-    - neatcomp/operators/registry.py
-    - neatcomp/provenance.py
-    - neatcomp/runfolder.py
-    - neatcomp/stats.py
-    - neatcomp/tasks.py
-    - neatcomp/wvf/__init__.py
-    - neatcomp/wvf/defaults.py
-    - neatcomp/wvf/store.py
-    - neatcomp/wvf/tabular.py
-    - stages/__init__.py
-    - stages/common.py
-    - stages/figures.py
-    - stages/paths.py
-    - stages/pipeline.py
-    - stages/shape.py
+    - results/code/stages.figures.json
     - results/stats/not_optimality.csv
     - results/stats/not_optimality_tests.csv
     params:
@@ -292,38 +106,7 @@ stages:
     wdir: ../..
     cmd: exec python -m stages.timed figure_F7 stages.figures --figure F7
     deps:
-    - neatcomp/__init__.py
-    - neatcomp/config.py
-    - neatcomp/envs/__init__.py
-    - neatcomp/envs/boxman.py
-    - neatcomp/envs/fourrooms.py
-    - neatcomp/envs/grid.py
-    - neatcomp/evaluate.py
-    - neatcomp/figures/__init__.py
-    - neatcomp/hyper.py
-    - neatcomp/io.py
-    - neatcomp/mdp.py
-    - neatcomp/neat_classes.py
-    - neatcomp/operators/__init__.py
-    - neatcomp/operators/_libm.c
-    - neatcomp/operators/approx.py
-    - neatcomp/operators/fixed.py
-    - neatcomp/operators/genome.py
-    - neatcomp/operators/registry.py
-    - neatcomp/provenance.py
-    - neatcomp/runfolder.py
-    - neatcomp/stats.py
-    - neatcomp/tasks.py
-    - neatcomp/wvf/__init__.py
-    - neatcomp/wvf/defaults.py
-    - neatcomp/wvf/store.py
-    - neatcomp/wvf/tabular.py
-    - stages/__init__.py
-    - stages/common.py
-    - stages/figures.py
-    - stages/paths.py
-    - stages/pipeline.py
-    - stages/shape.py
+    - results/code/stages.figures.json
     - results/stats/or_optimality.csv
     - results/stats/or_optimality_tests.csv
     params:
@@ -339,38 +122,7 @@ stages:
     wdir: ../..
     cmd: exec python -m stages.timed figure_F8 stages.figures --figure F8
     deps:
-    - neatcomp/__init__.py
-    - neatcomp/config.py
-    - neatcomp/envs/__init__.py
-    - neatcomp/envs/boxman.py
-    - neatcomp/envs/fourrooms.py
-    - neatcomp/envs/grid.py
-    - neatcomp/evaluate.py
-    - neatcomp/figures/__init__.py
-    - neatcomp/hyper.py
-    - neatcomp/io.py
-    - neatcomp/mdp.py
-    - neatcomp/neat_classes.py
-    - neatcomp/operators/__init__.py
-    - neatcomp/operators/_libm.c
-    - neatcomp/operators/approx.py
-    - neatcomp/operators/fixed.py
-    - neatcomp/operators/genome.py
-    - neatcomp/operators/registry.py
-    - neatcomp/provenance.py
-    - neatcomp/runfolder.py
-    - neatcomp/stats.py
-    - neatcomp/tasks.py
-    - neatcomp/wvf/__init__.py
-    - neatcomp/wvf/defaults.py
-    - neatcomp/wvf/store.py
-    - neatcomp/wvf/tabular.py
-    - stages/__init__.py
-    - stages/common.py
-    - stages/figures.py
-    - stages/paths.py
-    - stages/pipeline.py
-    - stages/shape.py
+    - results/code/stages.figures.json
     - results/stats/large.csv
     - results/stats/large_tests.csv
     params:
@@ -385,38 +137,7 @@ stages:
     wdir: ../..
     cmd: exec python -m stages.timed figure_F9 stages.figures --figure F9
     deps:
-    - neatcomp/__init__.py
-    - neatcomp/config.py
-    - neatcomp/envs/__init__.py
-    - neatcomp/envs/boxman.py
-    - neatcomp/envs/fourrooms.py
-    - neatcomp/envs/grid.py
-    - neatcomp/evaluate.py
-    - neatcomp/figures/__init__.py
-    - neatcomp/hyper.py
-    - neatcomp/io.py
-    - neatcomp/mdp.py
-    - neatcomp/neat_classes.py
-    - neatcomp/operators/__init__.py
-    - neatcomp/operators/_libm.c
-    - neatcomp/operators/approx.py
-    - neatcomp/operators/fixed.py
-    - neatcomp/operators/genome.py
-    - neatcomp/operators/registry.py
-    - neatcomp/provenance.py
-    - neatcomp/runfolder.py
-    - neatcomp/stats.py
-    - neatcomp/tasks.py
-    - neatcomp/wvf/__init__.py
-    - neatcomp/wvf/defaults.py
-    - neatcomp/wvf/store.py
-    - neatcomp/wvf/tabular.py
-    - stages/__init__.py
-    - stages/common.py
-    - stages/figures.py
-    - stages/paths.py
-    - stages/pipeline.py
-    - stages/shape.py
+    - results/code/stages.figures.json
     - results/stats/slip.csv
     - results/stats/slip_tests.csv
     - results/wvf_exact
@@ -433,38 +154,7 @@ stages:
     wdir: ../..
     cmd: exec python -m stages.timed figure_F10 stages.figures --figure F10
     deps:
-    - neatcomp/__init__.py
-    - neatcomp/config.py
-    - neatcomp/envs/__init__.py
-    - neatcomp/envs/boxman.py
-    - neatcomp/envs/fourrooms.py
-    - neatcomp/envs/grid.py
-    - neatcomp/evaluate.py
-    - neatcomp/figures/__init__.py
-    - neatcomp/hyper.py
-    - neatcomp/io.py
-    - neatcomp/mdp.py
-    - neatcomp/neat_classes.py
-    - neatcomp/operators/__init__.py
-    - neatcomp/operators/_libm.c
-    - neatcomp/operators/approx.py
-    - neatcomp/operators/fixed.py
-    - neatcomp/operators/genome.py
-    - neatcomp/operators/registry.py
-    - neatcomp/provenance.py
-    - neatcomp/runfolder.py
-    - neatcomp/stats.py
-    - neatcomp/tasks.py
-    - neatcomp/wvf/__init__.py
-    - neatcomp/wvf/defaults.py
-    - neatcomp/wvf/store.py
-    - neatcomp/wvf/tabular.py
-    - stages/__init__.py
-    - stages/common.py
-    - stages/figures.py
-    - stages/paths.py
-    - stages/pipeline.py
-    - stages/shape.py
+    - results/code/stages.figures.json
     - results/stats/nonviable.csv
     - results/stats/nonviable_tests.csv
     params:
@@ -479,38 +169,7 @@ stages:
     wdir: ../..
     cmd: exec python -m stages.timed figure_F11 stages.figures --figure F11
     deps:
-    - neatcomp/__init__.py
-    - neatcomp/config.py
-    - neatcomp/envs/__init__.py
-    - neatcomp/envs/boxman.py
-    - neatcomp/envs/fourrooms.py
-    - neatcomp/envs/grid.py
-    - neatcomp/evaluate.py
-    - neatcomp/figures/__init__.py
-    - neatcomp/hyper.py
-    - neatcomp/io.py
-    - neatcomp/mdp.py
-    - neatcomp/neat_classes.py
-    - neatcomp/operators/__init__.py
-    - neatcomp/operators/_libm.c
-    - neatcomp/operators/approx.py
-    - neatcomp/operators/fixed.py
-    - neatcomp/operators/genome.py
-    - neatcomp/operators/registry.py
-    - neatcomp/provenance.py
-    - neatcomp/runfolder.py
-    - neatcomp/stats.py
-    - neatcomp/tasks.py
-    - neatcomp/wvf/__init__.py
-    - neatcomp/wvf/defaults.py
-    - neatcomp/wvf/store.py
-    - neatcomp/wvf/tabular.py
-    - stages/__init__.py
-    - stages/common.py
-    - stages/figures.py
-    - stages/paths.py
-    - stages/pipeline.py
-    - stages/shape.py
+    - results/code/stages.figures.json
     - results/stats/boxman.csv
     - results/stats/boxman_tests.csv
     - results/stats/boxman_pool.csv
@@ -531,38 +190,7 @@ stages:
     wdir: ../..
     cmd: exec python -m stages.timed figure_F12 stages.figures --figure F12
     deps:
-    - neatcomp/__init__.py
-    - neatcomp/config.py
-    - neatcomp/envs/__init__.py
-    - neatcomp/envs/boxman.py
-    - neatcomp/envs/fourrooms.py
-    - neatcomp/envs/grid.py
-    - neatcomp/evaluate.py
-    - neatcomp/figures/__init__.py
-    - neatcomp/hyper.py
-    - neatcomp/io.py
-    - neatcomp/mdp.py
-    - neatcomp/neat_classes.py
-    - neatcomp/operators/__init__.py
-    - neatcomp/operators/_libm.c
-    - neatcomp/operators/approx.py
-    - neatcomp/operators/fixed.py
-    - neatcomp/operators/genome.py
-    - neatcomp/operators/registry.py
-    - neatcomp/provenance.py
-    - neatcomp/runfolder.py
-    - neatcomp/stats.py
-    - neatcomp/tasks.py
-    - neatcomp/wvf/__init__.py
-    - neatcomp/wvf/defaults.py
-    - neatcomp/wvf/store.py
-    - neatcomp/wvf/tabular.py
-    - stages/__init__.py
-    - stages/common.py
-    - stages/figures.py
-    - stages/paths.py
-    - stages/pipeline.py
-    - stages/shape.py
+    - results/code/stages.figures.json
     - results/stats/transfer.csv
     - results/stats/transfer_tests.csv
     params:
@@ -579,38 +207,7 @@ stages:
     wdir: ../..
     cmd: exec python -m stages.timed figure_F13 stages.figures --figure F13
     deps:
-    - neatcomp/__init__.py
-    - neatcomp/config.py
-    - neatcomp/envs/__init__.py
-    - neatcomp/envs/boxman.py
-    - neatcomp/envs/fourrooms.py
-    - neatcomp/envs/grid.py
-    - neatcomp/evaluate.py
-    - neatcomp/figures/__init__.py
-    - neatcomp/hyper.py
-    - neatcomp/io.py
-    - neatcomp/mdp.py
-    - neatcomp/neat_classes.py
-    - neatcomp/operators/__init__.py
-    - neatcomp/operators/_libm.c
-    - neatcomp/operators/approx.py
-    - neatcomp/operators/fixed.py
-    - neatcomp/operators/genome.py
-    - neatcomp/operators/registry.py
-    - neatcomp/provenance.py
-    - neatcomp/runfolder.py
-    - neatcomp/stats.py
-    - neatcomp/tasks.py
-    - neatcomp/wvf/__init__.py
-    - neatcomp/wvf/defaults.py
-    - neatcomp/wvf/store.py
-    - neatcomp/wvf/tabular.py
-    - stages/__init__.py
-    - stages/common.py
-    - stages/figures.py
-    - stages/paths.py
-    - stages/pipeline.py
-    - stages/shape.py
+    - results/code/stages.figures.json
     - results/fitness_curve
     params:
     - wvf.optimal_wvfs
@@ -623,38 +220,7 @@ stages:
     wdir: ../..
     cmd: exec python -m stages.timed figure_F14 stages.figures --figure F14
     deps:
-    - neatcomp/__init__.py
-    - neatcomp/config.py
-    - neatcomp/envs/__init__.py
-    - neatcomp/envs/boxman.py
-    - neatcomp/envs/fourrooms.py
-    - neatcomp/envs/grid.py
-    - neatcomp/evaluate.py
-    - neatcomp/figures/__init__.py
-    - neatcomp/hyper.py
-    - neatcomp/io.py
-    - neatcomp/mdp.py
-    - neatcomp/neat_classes.py
-    - neatcomp/operators/__init__.py
-    - neatcomp/operators/_libm.c
-    - neatcomp/operators/approx.py
-    - neatcomp/operators/fixed.py
-    - neatcomp/operators/genome.py
-    - neatcomp/operators/registry.py
-    - neatcomp/provenance.py
-    - neatcomp/runfolder.py
-    - neatcomp/stats.py
-    - neatcomp/tasks.py
-    - neatcomp/wvf/__init__.py
-    - neatcomp/wvf/defaults.py
-    - neatcomp/wvf/store.py
-    - neatcomp/wvf/tabular.py
-    - stages/__init__.py
-    - stages/common.py
-    - stages/figures.py
-    - stages/paths.py
-    - stages/pipeline.py
-    - stages/shape.py
+    - results/code/stages.figures.json
     - results/protocol
     params:
     - protocol_study.env
@@ -670,38 +236,7 @@ stages:
     wdir: ../..
     cmd: exec python -m stages.timed figure_F15 stages.figures --figure F15
     deps:
-    - neatcomp/__init__.py
-    - neatcomp/config.py
-    - neatcomp/envs/__init__.py
-    - neatcomp/envs/boxman.py
-    - neatcomp/envs/fourrooms.py
-    - neatcomp/envs/grid.py
-    - neatcomp/evaluate.py
-    - neatcomp/figures/__init__.py
-    - neatcomp/hyper.py
-    - neatcomp/io.py
-    - neatcomp/mdp.py
-    - neatcomp/neat_classes.py
-    - neatcomp/operators/__init__.py
-    - neatcomp/operators/_libm.c
-    - neatcomp/operators/approx.py
-    - neatcomp/operators/fixed.py
-    - neatcomp/operators/genome.py
-    - neatcomp/operators/registry.py
-    - neatcomp/provenance.py
-    - neatcomp/runfolder.py
-    - neatcomp/stats.py
-    - neatcomp/tasks.py
-    - neatcomp/wvf/__init__.py
-    - neatcomp/wvf/defaults.py
-    - neatcomp/wvf/store.py
-    - neatcomp/wvf/tabular.py
-    - stages/__init__.py
-    - stages/common.py
-    - stages/figures.py
-    - stages/paths.py
-    - stages/pipeline.py
-    - stages/shape.py
+    - results/code/stages.figures.json
     - results/stats/budget_small.csv
     - results/stats/budget_small_tests.csv
     - results/stats/budget_medium.csv
@@ -733,38 +268,7 @@ stages:
     wdir: ../..
     cmd: exec python -m stages.timed figure_F16 stages.figures --figure F16
     deps:
-    - neatcomp/__init__.py
-    - neatcomp/config.py
-    - neatcomp/envs/__init__.py
-    - neatcomp/envs/boxman.py
-    - neatcomp/envs/fourrooms.py
-    - neatcomp/envs/grid.py
-    - neatcomp/evaluate.py
-    - neatcomp/figures/__init__.py
-    - neatcomp/hyper.py
-    - neatcomp/io.py
-    - neatcomp/mdp.py
-    - neatcomp/neat_classes.py
-    - neatcomp/operators/__init__.py
-    - neatcomp/operators/_libm.c
-    - neatcomp/operators/approx.py
-    - neatcomp/operators/fixed.py
-    - neatcomp/operators/genome.py
-    - neatcomp/operators/registry.py
-    - neatcomp/provenance.py
-    - neatcomp/runfolder.py
-    - neatcomp/stats.py
-    - neatcomp/tasks.py
-    - neatcomp/wvf/__init__.py
-    - neatcomp/wvf/defaults.py
-    - neatcomp/wvf/store.py
-    - neatcomp/wvf/tabular.py
-    - stages/__init__.py
-    - stages/common.py
-    - stages/figures.py
-    - stages/paths.py
-    - stages/pipeline.py
-    - stages/shape.py
+    - results/code/stages.figures.json
     - results/claims.json
     - store/claims/default.json
     params:

@@ -19,30 +19,7 @@ stages:
       wdir: ../..
       cmd: exec python -m stages.timed stats@${item} stages.stats --experiment ${item}
       deps:
-      - neatcomp/__init__.py
-      - neatcomp/config.py
-      - neatcomp/envs/__init__.py
-      - neatcomp/envs/boxman.py
-      - neatcomp/envs/fourrooms.py
-      - neatcomp/envs/grid.py
-      - neatcomp/hyper.py
-      - neatcomp/io.py
-      - neatcomp/mdp.py
-      - neatcomp/neat_classes.py
-      - neatcomp/provenance.py
-      - neatcomp/runfolder.py
-      - neatcomp/stats.py
-      - neatcomp/tasks.py
-      - neatcomp/verdicts.py
-      - neatcomp/wvf/__init__.py
-      - neatcomp/wvf/defaults.py
-      - neatcomp/wvf/store.py
-      - neatcomp/wvf/tabular.py
-      - stages/__init__.py
-      - stages/common.py
-      - stages/paths.py
-      - stages/shape.py
-      - stages/stats.py
+      - results/code/stages.stats.json
       - results/tests/${item}
       params:
       - experiments.${item}.settings
@@ -57,30 +34,7 @@ stages:
     wdir: ../..
     cmd: exec python -m stages.timed stats_boxman_pool stages.stats --experiment boxman_pool
     deps:
-    - neatcomp/__init__.py
-    - neatcomp/config.py
-    - neatcomp/envs/__init__.py
-    - neatcomp/envs/boxman.py
-    - neatcomp/envs/fourrooms.py
-    - neatcomp/envs/grid.py
-    - neatcomp/hyper.py
-    - neatcomp/io.py
-    - neatcomp/mdp.py
-    - neatcomp/neat_classes.py
-    - neatcomp/provenance.py
-    - neatcomp/runfolder.py
-    - neatcomp/stats.py
-    - neatcomp/tasks.py
-    - neatcomp/verdicts.py
-    - neatcomp/wvf/__init__.py
-    - neatcomp/wvf/defaults.py
-    - neatcomp/wvf/store.py
-    - neatcomp/wvf/tabular.py
-    - stages/__init__.py
-    - stages/common.py
-    - stages/paths.py
-    - stages/shape.py
-    - stages/stats.py
+    - results/code/stages.stats.json
     - results/tests/boxman_pool
     params:
     - experiments.boxman.settings
@@ -94,30 +48,7 @@ stages:
     wdir: ../..
     cmd: exec python -m stages.timed stats_transfer stages.stats --experiment transfer
     deps:
-    - neatcomp/__init__.py
-    - neatcomp/config.py
-    - neatcomp/envs/__init__.py
-    - neatcomp/envs/boxman.py
-    - neatcomp/envs/fourrooms.py
-    - neatcomp/envs/grid.py
-    - neatcomp/hyper.py
-    - neatcomp/io.py
-    - neatcomp/mdp.py
-    - neatcomp/neat_classes.py
-    - neatcomp/provenance.py
-    - neatcomp/runfolder.py
-    - neatcomp/stats.py
-    - neatcomp/tasks.py
-    - neatcomp/verdicts.py
-    - neatcomp/wvf/__init__.py
-    - neatcomp/wvf/defaults.py
-    - neatcomp/wvf/store.py
-    - neatcomp/wvf/tabular.py
-    - stages/__init__.py
-    - stages/common.py
-    - stages/paths.py
-    - stages/shape.py
-    - stages/stats.py
+    - results/code/stages.stats.json
     - results/tests/transfer
     params:
     - transfer.level

@@ -6,38 +6,7 @@ stages:
     wdir: ../..
     cmd: exec python -m stages.timed transfer_operator_boxman stages.transfer_operator --kind boxman
     deps:
-    - neatcomp/__init__.py
-    - neatcomp/config.py
-    - neatcomp/envs/__init__.py
-    - neatcomp/envs/boxman.py
-    - neatcomp/envs/fourrooms.py
-    - neatcomp/envs/grid.py
-    - neatcomp/evaluate.py
-    - neatcomp/evolve.py
-    - neatcomp/fitness.py
-    - neatcomp/hyper.py
-    - neatcomp/io.py
-    - neatcomp/mdp.py
-    - neatcomp/neat_classes.py
-    - neatcomp/operators/__init__.py
-    - neatcomp/operators/_libm.c
-    - neatcomp/operators/approx.py
-    - neatcomp/operators/fixed.py
-    - neatcomp/operators/genome.py
-    - neatcomp/operators/registry.py
-    - neatcomp/provenance.py
-    - neatcomp/reporters.py
-    - neatcomp/runfolder.py
-    - neatcomp/tasks.py
-    - neatcomp/wvf/__init__.py
-    - neatcomp/wvf/defaults.py
-    - neatcomp/wvf/store.py
-    - neatcomp/wvf/tabular.py
-    - stages/__init__.py
-    - stages/common.py
-    - stages/paths.py
-    - stages/shape.py
-    - stages/transfer_operator.py
+    - results/code/stages.transfer_operator.json
     - results/wvf/boxman/p${transfer.level}
     params:
     - neat.sampling
@@ -85,38 +54,7 @@ stages:
     wdir: ../..
     cmd: exec python -m stages.timed transfer_operator_finetune stages.transfer_operator --kind finetune
     deps:
-    - neatcomp/__init__.py
-    - neatcomp/config.py
-    - neatcomp/envs/__init__.py
-    - neatcomp/envs/boxman.py
-    - neatcomp/envs/fourrooms.py
-    - neatcomp/envs/grid.py
-    - neatcomp/evaluate.py
-    - neatcomp/evolve.py
-    - neatcomp/fitness.py
-    - neatcomp/hyper.py
-    - neatcomp/io.py
-    - neatcomp/mdp.py
-    - neatcomp/neat_classes.py
-    - neatcomp/operators/__init__.py
-    - neatcomp/operators/_libm.c
-    - neatcomp/operators/approx.py
-    - neatcomp/operators/fixed.py
-    - neatcomp/operators/genome.py
-    - neatcomp/operators/registry.py
-    - neatcomp/provenance.py
-    - neatcomp/reporters.py
-    - neatcomp/runfolder.py
-    - neatcomp/tasks.py
-    - neatcomp/wvf/__init__.py
-    - neatcomp/wvf/defaults.py
-    - neatcomp/wvf/store.py
-    - neatcomp/wvf/tabular.py
-    - stages/__init__.py
-    - stages/common.py
-    - stages/paths.py
-    - stages/shape.py
-    - stages/transfer_operator.py
+    - results/code/stages.transfer_operator.json
     - results/wvf/boxman/p${transfer.level}
     - results/operators/${transfer.source.experiment}/${transfer.source.setting}/and
     params:
@@ -166,36 +104,7 @@ stages:
     wdir: ../..
     cmd: exec python -m stages.timed transfer_test stages.transfer_test
     deps:
-    - neatcomp/__init__.py
-    - neatcomp/config.py
-    - neatcomp/envs/__init__.py
-    - neatcomp/envs/boxman.py
-    - neatcomp/envs/fourrooms.py
-    - neatcomp/envs/grid.py
-    - neatcomp/evaluate.py
-    - neatcomp/hyper.py
-    - neatcomp/io.py
-    - neatcomp/mdp.py
-    - neatcomp/neat_classes.py
-    - neatcomp/operators/__init__.py
-    - neatcomp/operators/_libm.c
-    - neatcomp/operators/approx.py
-    - neatcomp/operators/fixed.py
-    - neatcomp/operators/genome.py
-    - neatcomp/operators/registry.py
-    - neatcomp/provenance.py
-    - neatcomp/runfolder.py
-    - neatcomp/tasks.py
-    - neatcomp/transfer.py
-    - neatcomp/wvf/__init__.py
-    - neatcomp/wvf/defaults.py
-    - neatcomp/wvf/store.py
-    - neatcomp/wvf/tabular.py
-    - stages/__init__.py
-    - stages/common.py
-    - stages/paths.py
-    - stages/shape.py
-    - stages/transfer_test.py
+    - results/code/stages.transfer_test.json
     - results/wvf/boxman/p${transfer.level}
     - results/transfer/boxman
     - results/transfer/finetune

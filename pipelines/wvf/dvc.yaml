@@ -10,32 +10,7 @@ stages:
       wdir: ../..
       cmd: exec python -m stages.timed convergence@${item} stages.convergence --env ${item}
       deps:
-      - neatcomp/__init__.py
-      - neatcomp/config.py
-      - neatcomp/envs/__init__.py
-      - neatcomp/envs/boxman.py
-      - neatcomp/envs/fourrooms.py
-      - neatcomp/envs/grid.py
-      - neatcomp/evaluate.py
-      - neatcomp/hyper.py
-      - neatcomp/io.py
-      - neatcomp/mdp.py
-      - neatcomp/neat_classes.py
-      - neatcomp/operators/__init__.py
-      - neatcomp/operators/fixed.py
-      - neatcomp/provenance.py
-      - neatcomp/runfolder.py
-      - neatcomp/tasks.py
-      - neatcomp/wvf/__init__.py
-      - neatcomp/wvf/defaults.py
-      - neatcomp/wvf/protocol.py
-      - neatcomp/wvf/store.py
-      - neatcomp/wvf/tabular.py
-      - stages/__init__.py
-      - stages/common.py
-      - stages/convergence.py
-      - stages/paths.py
-      - stages/shape.py
+      - results/code/stages.convergence.json
       params:
       - envs.${item}
       - convergence.seed
@@ -53,32 +28,7 @@ stages:
       level: ${wvf.fr9.levels}
     cmd: exec python -m stages.timed wvf_fr9@${item.level} stages.wvf --env fr9 --level ${item.level}
     deps:
-    - neatcomp/__init__.py
-    - neatcomp/config.py
-    - neatcomp/envs/__init__.py
-    - neatcomp/envs/boxman.py
-    - neatcomp/envs/fourrooms.py
-    - neatcomp/envs/grid.py
-    - neatcomp/evaluate.py
-    - neatcomp/hyper.py
-    - neatcomp/io.py
-    - neatcomp/mdp.py
-    - neatcomp/neat_classes.py
-    - neatcomp/operators/__init__.py
-    - neatcomp/operators/fixed.py
-    - neatcomp/provenance.py
-    - neatcomp/runfolder.py
-    - neatcomp/tasks.py
-    - neatcomp/wvf/__init__.py
-    - neatcomp/wvf/defaults.py
-    - neatcomp/wvf/protocol.py
-    - neatcomp/wvf/store.py
-    - neatcomp/wvf/tabular.py
-    - stages/__init__.py
-    - stages/common.py
-    - stages/paths.py
-    - stages/shape.py
-    - stages/wvf.py
+    - results/code/stages.wvf.json
     - results/convergence/fr9.json
     params:
     - envs.fr9
@@ -93,32 +43,7 @@ stages:
       level: ${wvf.fr13.levels}
     cmd: exec python -m stages.timed wvf_fr13@${item.level} stages.wvf --env fr13 --level ${item.level}
     deps:
-    - neatcomp/__init__.py
-    - neatcomp/config.py
-    - neatcomp/envs/__init__.py
-    - neatcomp/envs/boxman.py
-    - neatcomp/envs/fourrooms.py
-    - neatcomp/envs/grid.py
-    - neatcomp/evaluate.py
-    - neatcomp/hyper.py
-    - neatcomp/io.py
-    - neatcomp/mdp.py
-    - neatcomp/neat_classes.py
-    - neatcomp/operators/__init__.py
-    - neatcomp/operators/fixed.py
-    - neatcomp/provenance.py
-    - neatcomp/runfolder.py
-    - neatcomp/tasks.py
-    - neatcomp/wvf/__init__.py
-    - neatcomp/wvf/defaults.py
-    - neatcomp/wvf/protocol.py
-    - neatcomp/wvf/store.py
-    - neatcomp/wvf/tabular.py
-    - stages/__init__.py
-    - stages/common.py
-    - stages/paths.py
-    - stages/shape.py
-    - stages/wvf.py
+    - results/code/stages.wvf.json
     - results/convergence/fr13.json
     params:
     - envs.fr13
@@ -133,32 +58,7 @@ stages:
       wdir: ../..
       cmd: exec python -m stages.timed wvf_exact@${item} stages.wvf_exact --env ${item}
       deps:
-      - neatcomp/__init__.py
-      - neatcomp/config.py
-      - neatcomp/envs/__init__.py
-      - neatcomp/envs/boxman.py
-      - neatcomp/envs/fourrooms.py
-      - neatcomp/envs/grid.py
-      - neatcomp/evaluate.py
-      - neatcomp/hyper.py
-      - neatcomp/io.py
-      - neatcomp/mdp.py
-      - neatcomp/neat_classes.py
-      - neatcomp/operators/__init__.py
-      - neatcomp/operators/fixed.py
-      - neatcomp/provenance.py
-      - neatcomp/runfolder.py
-      - neatcomp/tasks.py
-      - neatcomp/wvf/__init__.py
-      - neatcomp/wvf/defaults.py
-      - neatcomp/wvf/protocol.py
-      - neatcomp/wvf/store.py
-      - neatcomp/wvf/tabular.py
-      - stages/__init__.py
-      - stages/common.py
-      - stages/paths.py
-      - stages/shape.py
-      - stages/wvf_exact.py
+      - results/code/stages.wvf_exact.json
       params:
       - envs.${item}
       outs:
@@ -170,32 +70,7 @@ stages:
       wdir: ../..
       cmd: exec python -m stages.timed wvf_optimal@${item} stages.wvf_optimal --env ${item}
       deps:
-      - neatcomp/__init__.py
-      - neatcomp/config.py
-      - neatcomp/envs/__init__.py
-      - neatcomp/envs/boxman.py
-      - neatcomp/envs/fourrooms.py
-      - neatcomp/envs/grid.py
-      - neatcomp/evaluate.py
-      - neatcomp/hyper.py
-      - neatcomp/io.py
-      - neatcomp/mdp.py
-      - neatcomp/neat_classes.py
-      - neatcomp/operators/__init__.py
-      - neatcomp/operators/fixed.py
-      - neatcomp/provenance.py
-      - neatcomp/runfolder.py
-      - neatcomp/tasks.py
-      - neatcomp/wvf/__init__.py
-      - neatcomp/wvf/defaults.py
-      - neatcomp/wvf/protocol.py
-      - neatcomp/wvf/store.py
-      - neatcomp/wvf/tabular.py
-      - stages/__init__.py
-      - stages/common.py
-      - stages/paths.py
-      - stages/shape.py
-      - stages/wvf_optimal.py
+      - results/code/stages.wvf_optimal.json
       params:
       - envs.${item}
       - wvf.optimal_wvfs
