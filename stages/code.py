@@ -15,6 +15,7 @@ stage's cache key stays explained: ``neatcomp store check`` names the file that 
 from __future__ import annotations
 
 import ast
+import functools
 import hashlib
 import json
 import sys
@@ -41,12 +42,17 @@ def _imports(path: Path, root: Path = ROOT) -> set[str]:
     source stands for the compiled module."""
     if path.suffix != ".py":
         return set()
-    tree = ast.parse(path.read_text())
     package = ".".join(path.relative_to(root).with_suffix("").parts)
     if path.name == "__init__.py":
         package += ".__init__"
+    return _imported(path.read_text(), package)
+
+
+@functools.lru_cache(maxsize=1024)
+def _imported(text: str, package: str) -> frozenset[str]:
+    """:func:`_imports` of a module's text (parsed once per text)."""
     names = set()
-    for node in ast.walk(tree):
+    for node in ast.walk(ast.parse(text)):
         if isinstance(node, ast.Import):
             names |= {a.name for a in node.names}
         elif isinstance(node, ast.ImportFrom):
@@ -62,7 +68,7 @@ def _imports(path: Path, root: Path = ROOT) -> set[str]:
             # the packages above a module run their __init__ when it is imported
             parts = n.split(".")
             out |= {".".join(parts[:i]) for i in range(1, len(parts) + 1)}
-    return out
+    return frozenset(out)
 
 
 def code_deps(module: str, root: Path = ROOT) -> list[str]:

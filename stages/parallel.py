@@ -87,18 +87,19 @@ def stage_name(addr: str) -> str:
     return addr.rsplit(":", 1)[-1]
 
 
-def plan(root: Path, targets: list[str] | None = None) -> Plan:
+def plan(root: Path, targets: list[str] | None = None, refresh: bool = True) -> Plan:
     """The stale stages of the workspace ``root`` (for ``targets``, given by name or as
     ``dvc repro`` addresses them: those they need) and everything downstream of them, from
-    DVC's graph and status."""
+    DVC's graph and status. With ``refresh``, a stale code stage runs first (its new
+    fingerprints decide what else is stale)."""
     import networkx as nx
     from dvc.repo import Repo
 
     with Repo(str(root)) as repo:
         if not targets:  # status first: with nothing stale, no graph is needed (DVC's
             changed = repo.status()  # locked calls drop the index they built)
-            if CODE_STAGE in changed:
-                changed = _refreshed(root, repo, None)
+            if refresh and _code_changed(changed):
+                return _refreshed(root, targets)
             if not changed:
                 return Plan([], record_target=_record_target(root))
         graph = repo.index.graph  # an edge a -> b: stage a depends on stage b
@@ -117,8 +118,8 @@ def plan(root: Path, targets: list[str] | None = None) -> Plan:
         by_status = {s.addressing: s for s in graph}  # how repo.status names them
         if targets:
             changed = repo.status(targets=[s.addressing for s in wanted])
-            if CODE_STAGE in changed:
-                changed = _refreshed(root, repo, [s.addressing for s in wanted])
+            if refresh and _code_changed(changed):
+                return _refreshed(root, targets)
         stale = {by_status[n] for n in changed if n in by_status}
         run = set(stale)
         for stage in stale:
@@ -136,15 +137,21 @@ def plan(root: Path, targets: list[str] | None = None) -> Plan:
                     _record_target(root))
 
 
-def _refreshed(root: Path, repo, targets: list[str] | None) -> dict:
-    """DVC's status after running the code stage. A change to the code shows in that stage
+def _code_changed(changed: dict) -> bool:
+    """Whether DVC's status (stages by their address from the current folder) holds the
+    code stage."""
+    return any(name.rsplit(":", 1)[-1] == CODE_STAGE for name in changed)
+
+
+def _refreshed(root: Path, targets: list[str] | None) -> Plan:
+    """The plan after running the code stage. A change to the code shows in that stage
     alone (the others depend on its fingerprints, which it has not rewritten yet), and every
     stage depends on it; run first, it shows which stages the change reaches."""
     proc = subprocess.run([sys.executable, "-m", "dvc", "repro", "--single-item", CODE_STAGE],
                           cwd=root, env=_env(), capture_output=True, text=True)
     if proc.returncode != 0:
         raise StageFailed(CODE_STAGE, (proc.stdout + proc.stderr)[-4000:])
-    return repo.status(targets=targets) if targets else repo.status()
+    return plan(root, targets, refresh=False)
 
 
 def _record_target(root: Path) -> str | None:

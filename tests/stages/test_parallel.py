@@ -135,6 +135,29 @@ def test_only_stale_stages_and_what_follows_them_are_planned(tmp_path):
         plan(repo, ["nope"])
 
 
+def test_a_code_change_is_planned_by_what_the_code_stage_rewrites(tmp_path):
+    """The code stage (stages.code's role): every stage depends on one fingerprint it
+    writes. A change to a source file makes only it stale in DVC's status; the plan runs it
+    first and then holds only the stages whose fingerprint changed."""
+    fingerprint = ("python -c \"import hashlib, sys; [open(f'out/fp_{n}.json', 'w').write("
+                   "hashlib.md5(open(f'src/{n}.py', 'rb').read()).hexdigest()) "
+                   "for n in sys.argv[1:]]\" x y")
+    stages = {"code": {"cmd": fingerprint, "deps": ["src/x.py", "src/y.py"],
+                       "outs": ["out/fp_x.json", "out/fp_y.json"]},
+              "a": _sleeper("a", 0, deps=["fp_x"]), "b": _sleeper("b", 0, deps=["fp_y"]),
+              "c": _sleeper("c", 0, deps=["a", "b"])}
+    repo = _toy(tmp_path, stages)
+    (repo / "src").mkdir()
+    for n in ("x", "y"):
+        (repo / "src" / f"{n}.py").write_text(f"{n} = 1\n")
+    assert _run(repo)[0] == 0 and plan(repo).stages == []
+    (repo / "src" / "y.py").write_text("y = 2\n")
+    p = plan(repo)
+    assert p.stages == ["b", "c"], p.stages  # code ran first; a's fingerprint is the same
+    status, log = _run(repo)
+    assert status == 0 and _clean(repo), log
+
+
 def _wait_for_workers(address, n, timeout=60):
     from distributed import Client
 

@@ -179,8 +179,9 @@ def test_the_store_check_names_what_a_change_makes_stale(stored, tmp_path):
     stats.write_text(stats.read_text() + "\n# a change\n")
     report = store.check(work, records, odb)
     stale = {s.rsplit(":", 1)[-1] for s, st in report.state.items() if st == "stale"}
-    # the claims stage counts units as the statistics do (stages.stats.units)
-    assert {s.split("@")[0] for s in stale} == {"stats", "stats_boxman_pool",
+    # the claims stage counts units as the statistics do (stages.stats.units); the code
+    # stage reads every file, and the others' fingerprints name the file that changed
+    assert {s.split("@")[0] for s in stale} == {"code", "stats", "stats_boxman_pool",
                                                  "stats_transfer", "claims"}, stale
     why = {report.why[s] for s in report.state if report.state[s] == "stale"}
     assert why == {"stages/stats.py differs from what it ran with"}
