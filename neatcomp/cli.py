@@ -239,6 +239,11 @@ def build_parser() -> argparse.ArgumentParser:
                          "cheapest (default 1)")
     st.add_argument("--workers", type=_positive_int, default=None,
                     help="rerecord: stages rerun at once (default: the machine's cores)")
+    st.add_argument("--rebuild", action="append", default=[], metavar="KIND",
+                    help="rerecord: a stage kind whose outputs the change is meant to alter "
+                         "(e.g. paper): its stale stages and what follows them are rerun and "
+                         "stored anew, after the sample of the others is proven the same; "
+                         "never a NEAT or WVF kind (repeatable)")
     return parser
 
 
@@ -263,6 +268,8 @@ def _idle(root: Path, command: str) -> None:
 
 
 def cmd_store(args) -> int:
+    if args.rebuild and args.action != "rerecord":
+        raise CLIError(f"--rebuild: only for `store rerecord`, not `store {args.action}`")
     root = _workspace("store")
     from stages import store
 
@@ -278,7 +285,7 @@ def cmd_store(args) -> int:
             return 0
         if args.action == "rerecord":
             return store.rerecord(root, args.profile, args.per_kind, args.store,
-                                  workers=args.workers)
+                                  workers=args.workers, rebuild=tuple(args.rebuild))
         if args.action == "check":
             print(store.summary(store.check_profile(root, args.profile, args.store),
                                 args.profile))

@@ -157,8 +157,10 @@ def probability_of_improvement(alt, fixed) -> float:
     return float(np.mean((a > f) + 0.5 * (a == f)))
 
 
-def compare(alt, fixed, paired: bool = True, seed: int = 0) -> dict:
-    """Every statistic of one comparison, for a results table."""
+def compare(alt, fixed, paired: bool = True, seed: int = 0, bootstrap: bool = True) -> dict:
+    """Every statistic of one comparison, for a results table; the difference of means with
+    its percentile bootstrap CI only with ``bootstrap`` (a caller with its own interval,
+    e.g. over paired units, skips its 10,000 resamples)."""
     out = thesis_test(alt, fixed).to_dict()
     m_a, lo_a, hi_a = mean_ci(alt)
     m_f, lo_f, hi_f = mean_ci(fixed)
@@ -166,7 +168,8 @@ def compare(alt, fixed, paired: bool = True, seed: int = 0) -> dict:
                 "ci_fixed": [lo_f, hi_f]})
     if paired and len(alt) == len(fixed):
         out["wilcoxon_statistic"], out["wilcoxon_p"] = wilcoxon_paired(alt, fixed)
-    diff, lo, hi = bootstrap_diff_ci(alt, fixed, seed=seed)
-    out.update({"diff": diff, "diff_ci": [lo, hi],
-                "prob_improvement": probability_of_improvement(alt, fixed)})
+    if bootstrap:
+        diff, lo, hi = bootstrap_diff_ci(alt, fixed, seed=seed)
+        out.update({"diff": diff, "diff_ci": [lo, hi]})
+    out["prob_improvement"] = probability_of_improvement(alt, fixed)
     return out

@@ -66,7 +66,7 @@ def read_data(params: dict, results: Path = RESULTS, figures: Path = FIGURES) ->
         "stats": {name: csv(paths.stats_csv(name, results)) for name in names},
         "tidy": {name: csv(paths.stats_tests_csv(name, results)) for name in names},
         "claims": claims["claims"], "synthesis": claims["synthesis"],
-        "margins": params.verdict.margins,
+        "margins": {k: float(v) for k, v in params["verdict"]["margin"].items()},
         # the reference profile's stored claims, set beside this run's (a dependency of the
         # stage, tracked by git, so it always exists)
         "reference_claims": js(stored_claims(REFERENCE_PROFILE)),

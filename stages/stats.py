@@ -71,7 +71,7 @@ def run(params, experiment: str) -> pd.DataFrame:
         unit, clusters = units(params, experiment, tidy[(tidy.setting == setting)
                                                         & (tidy.composition == comp)], wide)
         for op in [c for c in wide.columns if c not in ("fixed", "optimal")]:
-            res = compare(wide[op].to_numpy(), fixed, paired=True)
+            res = compare(wide[op].to_numpy(), fixed, paired=True, bootstrap=False)
             alt_u, fixed_u = (clustered(wide[op], clusters), clustered(wide["fixed"], clusters))
             rows.append({"experiment": experiment, "setting": setting, "composition": comp,
                          "operator": op, "metric": metric,

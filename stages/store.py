@@ -638,7 +638,7 @@ def sample(stale: list[str], per_kind: int, root: Path) -> list[str]:
 
 
 def rerecord(root: Path, profile: str, per_kind: int = 1, store: Path | None = None,
-             out=sys.stdout, workers: int | None = None) -> int:
+             out=sys.stdout, workers: int | None = None, rebuild: tuple[str, ...] = ()) -> int:
     """After a change to code that stored stages depend on: restore the stored results,
     rerun the ``per_kind`` cheapest stale stages of each kind (``workers`` at a time, on a
     local Dask cluster as ``neatcomp repro`` runs stages; default: the machine's cores) and
@@ -647,7 +647,17 @@ def rerecord(root: Path, profile: str, per_kind: int = 1, store: Path | None = N
     the new code, outputs as stored) and the store updated; else nothing is stored and the
     differing outputs are named. The stored costs (stage timing records, NEAT runs'
     timing.json) stay as stored, and the stages that read them (COST_READERS) rerun last,
-    on them. Exit status 0 (re-recorded or nothing to do) or 1 (outputs changed)."""
+    on them. ``rebuild``: stage kinds whose outputs the change is meant to alter (e.g. the
+    paper, when a new param enters its table): their stale stages, and every stage
+    downstream of them, are not compared but rerun in full after the sample passed, and
+    stored with their new outputs; never a costly kind (NEAT, WVF, ...), which a re-record
+    only proves the same. Exit status 0 (re-recorded or nothing to do) or 1 (outputs
+    changed)."""
+    costly_kinds = [k for k in rebuild if costly(k) or k == code.STAGE]
+    if costly_kinds:
+        raise StoreError(f"--rebuild {costly_kinds[0]}: a re-record proves the costly stages "
+                         "(NEAT, WVF, convergence, protocol study) and the code stage "
+                         "unchanged, it never rebuilds them")
     root = Path(root)
     store = _store_dir(root, store)
     report = restore(root, profile, store, out)
@@ -666,9 +676,13 @@ def rerecord(root: Path, profile: str, per_kind: int = 1, store: Path | None = N
         return 0
     records = records_dir(profile, store)
     locks = _load_locks(records)
-    chosen = sample(stale, per_kind, root)
+    rebuilt = _to_rebuild(root, stale, rebuild)
+    compared = [s for s in stale if s not in rebuilt]
+    chosen = sample(compared, per_kind, root)
     print(f"neatcomp store: {len(stale)} stored stages are stale; rerunning {len(chosen)} "
-          f"({per_kind} per kind) to compare their outputs", file=out, flush=True)
+          f"({per_kind} per kind) to compare their outputs"
+          + (f", then rebuilding {len(rebuilt)} ({', '.join(sorted(set(map(kind, rebuilt))))})"
+             if rebuilt else ""), file=out, flush=True)
     readers = [s for s in chosen if s.rsplit(":", 1)[-1] in COST_READERS]
     first = [s for s in chosen if s not in readers]
     _rerun(root, first, workers, out)
@@ -684,9 +698,46 @@ def rerecord(root: Path, profile: str, per_kind: int = 1, store: Path | None = N
         print("neatcomp store: outputs changed, nothing re-recorded: "
               + ", ".join(changed[:10]), file=out)
         return 1
-    _commit(root, [s for s in stale if s not in chosen])
+    _commit(root, [s for s in compared if s not in chosen])
+    if rebuilt:  # what the change is meant to alter, on the outputs just proven the same
+        readers = [s for s in rebuilt if s.rsplit(":", 1)[-1] in COST_READERS]
+        _rerun(root, [s for s in rebuilt if s not in readers], workers, out)
+        for reader in readers:
+            _rerun(root, [reader], workers, out)
+        print(f"neatcomp store: rebuilt {len(rebuilt)} stage{'s' * (len(rebuilt) != 1)} "
+              "with their new outputs: "
+              + ", ".join(s.rsplit(":", 1)[-1] for s in rebuilt[:10]), file=out)
     save(root, profile, store, out)
     return 0
+
+
+def _to_rebuild(root: Path, stale: list[str], kinds: tuple[str, ...]) -> list[str]:
+    """The stale stages of ``kinds`` and every stage downstream of them, in DVC's graph, in
+    the order they run; StoreError if a kind has no stale stage or a costly stage would be
+    among them."""
+    import networkx as nx
+    from dvc.repo import Repo
+
+    from stages import parallel
+
+    if not kinds:
+        return []
+    missing = sorted(set(kinds) - {kind(s) for s in stale})
+    if missing:
+        raise StoreError(f"--rebuild {missing[0]}: no stale stage of that kind; stale kinds: "
+                         + ", ".join(sorted({kind(s) for s in stale})))
+    with Repo(str(root)) as repo:
+        graph = repo.index.graph  # an edge a -> b: stage a depends on stage b
+        addr = {st: parallel.address(st, root) for st in graph}
+        named = [st for st in graph if addr[st] in stale and kind(addr[st]) in kinds]
+        below = set(named).union(*(nx.ancestors(graph, st) for st in named))
+        order = [addr[st] for st in reversed(list(nx.topological_sort(graph))) if st in below]
+    out = order  # what follows a rebuilt stage reads its new outputs: stale or not, it reruns
+    costly_ones = [s for s in out if costly(s)]
+    if costly_ones:
+        raise StoreError(f"--rebuild: {costly_ones[0]} follows what would be rebuilt; a "
+                         "re-record never rebuilds a costly stage")
+    return out
 
 
 #: stages that read the stage timing records without depending on them (the cost table and

@@ -482,3 +482,24 @@ def test_exp_run_refuses_bad_overrides_in_one_line_before_params_change(
     assert code == 2
     assert len(err.strip().splitlines()) == 1 and needle in err, err
     assert (ws / "params.yaml").read_text() == "untouched: true\n"
+
+
+@pytest.mark.parametrize("argv, needle", [
+    (["store", "rerecord", "paper", "--rebuild", "operator_large"],
+     "--rebuild operator_large: a re-record proves the costly stages"),
+    (["store", "rerecord", "paper", "--rebuild", "wvf_fr9"], "--rebuild wvf_fr9"),
+    (["store", "rerecord", "paper", "--rebuild", "code"], "--rebuild code"),
+    (["store", "check", "paper", "--rebuild", "paper"],
+     "--rebuild: only for `store rerecord`, not `store check`"),
+])
+def test_rerecord_never_rebuilds_a_costly_stage_and_says_so_before_any_work(
+        argv, needle, tmp_path, capsys, monkeypatch):
+    ws = tmp_path / "ws"
+    (ws / "stages").mkdir(parents=True)
+    (ws / "dvc.yaml").write_text("stages: {}\n")
+    (ws / "stages" / "parallel.py").write_text("")
+    before = {p: p.read_bytes() for p in ws.rglob("*") if p.is_file()}
+    monkeypatch.chdir(ws)
+    code, _, err = run(capsys, *argv)
+    assert code == 2 and needle in err.strip().splitlines()[-1], err
+    assert {p: p.read_bytes() for p in ws.rglob("*") if p.is_file()} == before

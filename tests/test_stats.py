@@ -68,6 +68,7 @@ def test_degenerate_samples_have_defined_answers():
     assert bootstrap_diff_ci([3.0, 3.0], [1.0, 1.0]) == (2.0, 2.0, 2.0)
     out = compare([1.0], [1.0])
     assert all(np.isfinite(v) for v in (out["p"], out["diff"], out["prob_improvement"]))
+    assert "diff" not in compare([1.0, 2.0], [0.5, 1.0], bootstrap=False)
 
 
 def test_wilcoxon_against_scipy():

@@ -240,6 +240,18 @@ def test_rerecord_keeps_results_only_when_a_sample_rerun_gives_the_same_bytes(st
     assert store.rerecord(work, "smoke", per_kind=1, store=folder) == 1
     after = {p: p.read_bytes() for p in sorted(records.rglob("*")) if p.is_file()}
     assert after == before
+    # named as meant to change, the headline and what follows it (the paper) are rebuilt
+    # and stored anew once the sample of the rest is proven the same
+    out = io.StringIO()
+    assert store.rerecord(work, "smoke", per_kind=1, store=folder, rebuild=("headline",),
+                          out=out) == 0, out.getvalue()
+    # (the paper reads the headline's numbers: it reruns, stale or not)
+    assert "rebuilt 2 stages with their new outputs: headline, paper" in out.getvalue()
+    report = store.check_profile(work, "smoke", folder)
+    assert report.counts() == {"stored": len(report.state)}, report.why
+    assert "Each headline number" in (work / "results" / "headline.txt").read_text()
+    with pytest.raises(store.StoreError, match="no stale stage of that kind"):
+        store.rerecord(work, "smoke", per_kind=1, store=folder, rebuild=("claims",))
 
 
 @pytest.mark.slow
