@@ -95,14 +95,6 @@ def fingerprint(module: str, root: Path = ROOT) -> str:
     return json.dumps({"module": module, "files": files}, indent=1) + "\n"
 
 
-def stale(modules: list[str], root: Path = ROOT) -> list[str]:
-    """The modules of ``modules`` whose fingerprint in ``root`` is missing or not what the
-    code there gives now (read without DVC: a file's bytes against the code)."""
-    return [m for m in modules
-            if not (root / paths.code_fingerprint(m)).is_file()
-            or (root / paths.code_fingerprint(m)).read_text() != fingerprint(m, root)]
-
-
 def changed_files(before: str, after: str) -> list[str]:
     """The files whose MD5 differs between two fingerprint texts (or that one lacks)."""
     a, b = (json.loads(t)["files"] for t in (before, after))

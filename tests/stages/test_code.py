@@ -40,22 +40,21 @@ def test_a_change_to_a_file_changes_exactly_the_fingerprints_of_the_scripts_that
     modules = sorted({m for m in (f"stages.{p.stem}" for p in (REPO / "stages").glob("*.py"))
                       if m in _dvc_modules()})
     before = {m: code.fingerprint(m, root) for m in modules}
-    for m in modules:
-        (root / paths.code_fingerprint(m)).parent.mkdir(parents=True, exist_ok=True)
-        (root / paths.code_fingerprint(m)).write_text(before[m])
-    assert code.stale(modules, root) == []
-    for changed in ("neatcomp/verdicts.py", "neatcomp/operators/approx.py", "stages/stats.py"):
-        target = root / changed
+
+    def changed():
+        return [m for m in modules if code.fingerprint(m, root) != before[m]]
+
+    assert changed() == []
+    for path in ("neatcomp/verdicts.py", "neatcomp/operators/approx.py", "stages/stats.py"):
+        target = root / path
         text = target.read_text()
         target.write_text(text + "\n# a change\n")
-        runs_it = sorted(m for m in modules if changed in code.code_deps(m, root))
-        assert runs_it and code.stale(modules, root) == runs_it, changed
+        runs_it = sorted(m for m in modules if path in code.code_deps(m, root))
+        assert runs_it and changed() == runs_it, path
         for m in runs_it:
-            assert code.changed_files(before[m], code.fingerprint(m, root)) == [changed]
+            assert code.changed_files(before[m], code.fingerprint(m, root)) == [path]
         target.write_text(text)
-        assert code.stale(modules, root) == []
-    (root / paths.code_fingerprint(modules[0])).unlink()
-    assert code.stale(modules, root) == [modules[0]]
+        assert changed() == []
 
 
 def _dvc_modules() -> set[str]:
