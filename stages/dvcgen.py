@@ -17,8 +17,9 @@ params.yaml, the registry of figures and tables (stages.pipeline) and the layout
 (stages.paths). DVC's own templating expands what varies with the profile: ``foreach`` over
 levels, env configs and figures, ``matrix`` over (setting, composition, run). The generator
 writes what templating cannot: one block per experiment (its axis decides its inputs), each
-stage's code dependencies (every repository module its script imports, found from the
-imports, so they cannot drift) and the exact params each stage reads.
+stage's code dependency (the fingerprint of every repository module its script imports,
+found from the imports so that it cannot drift, written by the first stage, ``code``:
+stages.code) and the exact params each stage reads.
 
 Which params a stage reads may depend on an experiment's shape (its axis, env, own NEAT
 sizes, whether it tests approximations) and on which experiments and env configs exist; a
