@@ -274,8 +274,9 @@ def check(workspace: Path, records: Path, odb=None) -> Report:
             if why:
                 report.why[addr[s]] = why
         for fid, need in figure_stages(graph).items():
-            report.figures[fid] = sorted(addr[n] for n in need
-                                         if report.state[addr[n]] != "stored")
+            # the code stage counts through the fingerprints each stage is checked on
+            report.figures[fid] = sorted(addr[n] for n in need if n.name != code.STAGE
+                                         and report.state[addr[n]] != "stored")
     return report
 
 
@@ -668,6 +669,10 @@ def rerecord(root: Path, profile: str, per_kind: int = 1, store: Path | None = N
     if fingerprints:
         _dvc(root, "repro", "--single-item", *fingerprints)
     stale = [s for s, st in report.state.items() if st == "stale" and s not in fingerprints]
+    missing = sorted(set(rebuild) - {kind(s) for s in stale})
+    if missing:
+        raise StoreError(f"--rebuild {missing[0]}: no stale stage of that kind; stale kinds: "
+                         + (", ".join(sorted({kind(s) for s in stale})) or "none"))
     if not stale:
         if fingerprints:
             save(root, profile, store, out)
@@ -713,8 +718,7 @@ def rerecord(root: Path, profile: str, per_kind: int = 1, store: Path | None = N
 
 def _to_rebuild(root: Path, stale: list[str], kinds: tuple[str, ...]) -> list[str]:
     """The stale stages of ``kinds`` and every stage downstream of them, in DVC's graph, in
-    the order they run; StoreError if a kind has no stale stage or a costly stage would be
-    among them."""
+    the order they run; StoreError if a costly stage would be among them."""
     import networkx as nx
     from dvc.repo import Repo
 
@@ -722,10 +726,6 @@ def _to_rebuild(root: Path, stale: list[str], kinds: tuple[str, ...]) -> list[st
 
     if not kinds:
         return []
-    missing = sorted(set(kinds) - {kind(s) for s in stale})
-    if missing:
-        raise StoreError(f"--rebuild {missing[0]}: no stale stage of that kind; stale kinds: "
-                         + ", ".join(sorted({kind(s) for s in stale})))
     with Repo(str(root)) as repo:
         graph = repo.index.graph  # an edge a -> b: stage a depends on stage b
         addr = {st: parallel.address(st, root) for st in graph}

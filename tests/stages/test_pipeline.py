@@ -121,8 +121,9 @@ def test_neatcomp_repro_records_the_profile_and_plain_dvc_repro_gives_the_same_b
     repo = _copy_repo(tmp_path / "serial")
     targets = [_target(repo, f"stats@{e}") for e in ("and_optimality", "nonviable")]
     ran = _sh(_dvc("repro", *targets), repo).stdout
-    assert _kinds(ran) == {"convergence", "wvf_fr9", "wvf_optimal", "operator_and_optimality",
-                     "test_and_optimality", "operator_nonviable", "test_nonviable", "stats"}
+    assert _kinds(ran) == {"code", "convergence", "wvf_fr9", "wvf_optimal",
+                           "operator_and_optimality", "test_and_optimality",
+                           "operator_nonviable", "test_nonviable", "stats"}
     parallel, serial = _outputs(smoke_repo), _outputs(repo)
     assert set(serial) <= set(parallel)
     differ = [f for f in serial if serial[f] != parallel[f]]
@@ -167,10 +168,11 @@ def test_smoke_profile_builds_the_paper(smoke_repo):
     generated = {p.name for p in (smoke_repo / "paper" / "generated").iterdir()}
     assert {"gen-results.tex", "gen-claims.tex", "gen-scales.tex", "gen-summary.tex",
             "gen-cost.tex", "gen-params.tex", "gen-why.tex"} <= generated
-    # every stage but the paper recorded its cost, and the paper's cost table adds them up
+    # every stage but the paper and the code fingerprints recorded its cost, and the
+    # paper's cost table adds them up
     timings = list((smoke_repo / "results" / "timings").glob("*.json"))
     stages = _sh(_dvc("stage", "list", "--all", "--name-only"), smoke_repo).stdout.split()
-    assert len(timings) == len(stages) - 1
+    assert len(timings) == len(stages) - 2
 
 
 @pytest.mark.slow
@@ -227,6 +229,9 @@ def test_every_stage_tracks_exactly_the_params_it_reads(smoke_repo):
     for stage, keys in tracked.items():
         if stage == "paper":  # not timed, so not recorded: it reads every section
             assert {k.split(".")[0] for k in keys} == set(params) - {"execution"}
+            continue
+        if stage == "code":  # the code fingerprints read no params
+            assert keys == set()
             continue
         # execution settings are read but deliberately not tracked
         read = {k for k in json.loads((reads_dir / f"{stage}.json").read_text())

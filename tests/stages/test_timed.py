@@ -47,8 +47,8 @@ def test_every_stage_is_timed():
     assert len({stage.name for stage in stages}) == len(stages)  # unique over the files
     for stage in stages:
         assert Path(stage.wdir) == ROOT  # every dvc.yaml's stages run in the root
-        if stage.name == "paper":  # cannot report its own cost; it prints its time
-            continue
+        if stage.name in ("paper", "code"):  # the paper cannot report its own cost (it
+            continue  # prints its time); the code fingerprints cost nothing
         assert stage.cmd.startswith(f"exec python -m stages.timed {stage.name} stages."), \
             stage.cmd
         outs = [str(out.def_path) for out in stage.outs]
