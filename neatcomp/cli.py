@@ -25,6 +25,9 @@ from neatcomp.wvf.defaults import (
 )
 from neatcomp.wvf.store import load_with_model
 
+ALPHA_SAMPLING, ALPHA_EPISODES = "independent", 25
+"""select-alpha's training fitness when neither --sampling nor --episodes is given."""
+
 
 class CLIError(Exception):
     """A user error: printed as one line, exit status 2."""
@@ -156,9 +159,9 @@ def build_parser() -> argparse.ArgumentParser:
                     required=True)
     sa.add_argument("--fitness", choices=["return", "success"], default="return")
     sa.add_argument("--sampling", choices=["independent", "shared", "exact"], default=None,
-                    help="the training fitness' sampling (default independent)")
+                    help=f"the training fitness' sampling (default {ALPHA_SAMPLING})")
     sa.add_argument("--episodes", type=_positive_int, default=None,
-                    help="the training fitness' episodes per genome (default 25)")
+                    help=f"the training fitness' episodes per genome (default {ALPHA_EPISODES})")
     sa.add_argument("--validation-episodes", type=_positive_int, default=None,
                     help="choose alpha instead on this many validation episodes of --seed, "
                          "as the pipeline's testing stage does (the episodes a run's genomes "
@@ -560,8 +563,8 @@ def cmd_select_alpha(args) -> dict:
                                                   args.seed, args.fitness)
     else:
         problem = OperatorProblem(model, wvf.q, comps, wvf.bounds, args.composition,
-                                  fitness=args.fitness, sampling=args.sampling or "independent",
-                                  episodes=args.episodes or 25, seed=args.seed)
+                                  fitness=args.fitness, sampling=args.sampling or ALPHA_SAMPLING,
+                                  episodes=args.episodes or ALPHA_EPISODES, seed=args.seed)
         best, scores = select_alpha(problem, args.approximation)
     return {"approximation": args.approximation, "alpha": best,
             "operator": f"{args.approximation}:{best:g}", "fitness": float(scores.max()),
