@@ -54,6 +54,37 @@ def test_the_stored_default_claims_are_the_default_profiles():
     assert stored["profile"] == "default" and len(stored["claims"]) > 40
 
 
+def _stored_claims(profile):
+    return json.loads((REPO / "store" / "claims" / f"{profile}.json").read_text())["claims"]
+
+
+def test_the_stored_paper_claims_leave_unwinnable_rows_untestable():
+    """Where the fixed operator is already optimal (min at 45-90%, NOT at 100%) nothing can
+    beat it, and C5.4f's sample ratio follows from the run sizes: none of them can be
+    reproduced or contradicted."""
+    rows = _stored_claims("paper")
+    outcome = {(r["claim"], r["setting"]): r["verdict"] for r in rows}
+    for setting in ("0.45", "0.6", "0.75", "0.9"):
+        assert outcome[("C4.6a", setting)] == "untestable", setting
+    assert outcome[("C4.6f", "1.0")] == "untestable"
+    assert {r["verdict"] for r in rows if r["claim"] == "C5.4f"} == {"untestable"}
+
+
+def test_no_stored_claim_is_contradicted_by_a_test_that_cannot_reach_alpha():
+    """A row whose paired test floors above alpha at its n (Boxman's 3 runs: 0.125) is
+    inconclusive or, when judged by its interval, reproduced; never contradicted, at either
+    stored scale."""
+    from neatcomp.stats import ALPHA
+
+    for profile in ("default", "paper"):
+        rows = _stored_claims(profile)
+        assert any(r["n"] == 3 for r in rows), profile
+        unreachable = [r for r in rows if r["p_floor"] is not None and r["p_floor"] > ALPHA]
+        assert unreachable, profile
+        assert not [(r["claim"], r["setting"]) for r in unreachable
+                    if r["verdict"] == "contradicted"], profile
+
+
 def test_the_cost_section_gives_the_batches_wall_clock_beside_the_stage_sums():
     timings = [{"stage": "operator_and_optimality@0.3-and-0", "seconds": 400.0,
                 "cpu_seconds": 1200.0},
