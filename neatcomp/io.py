@@ -30,10 +30,21 @@ def write_atomic(path, data: bytes) -> None:
 
 
 def dvclive_logger(path):
-    """A dvclive logger under ``path`` without git or DVC-experiment side effects."""
+    """A dvclive logger under ``path`` without git, DVC-experiment or DVC Studio side
+    effects.
+
+    It never posts live data to Studio: dvclive (3.49) gathers that data on every
+    ``next_step`` even when Studio is off, reading every metric's whole history back from
+    its files, so a NEAT run of 3000 generations spent ~90 ms a generation on it by its end
+    (quadratic in the run's length). The files it writes are the same.
+    """
     from dvclive import Live
 
-    return Live(dir=str(path), save_dvc_exp=False, dvcyaml=None, report=None)
+    class _OfflineLive(Live):
+        def post_data_to_studio(self):
+            pass
+
+    return _OfflineLive(dir=str(path), save_dvc_exp=False, dvcyaml=None, report=None)
 
 
 class WorkerLost(RuntimeError):

@@ -349,3 +349,34 @@ def test_a_resumed_run_folder_equals_an_uninterrupted_one(vi9, tmp_path):
     for name in ("history.csv", "selection.json", "genomes/best_00.json",
                  "genomes/final_best.json", "config.ini"):
         assert (part / name).read_bytes() == (tmp_path / "full" / name).read_bytes(), name
+
+
+def test_the_dvclive_logger_writes_dvclives_files_without_reading_them_back(tmp_path,
+                                                                           monkeypatch):
+    """The same files as a plain dvclive Live, and no step reads a metric's history back
+    (dvclive does so for Studio, on every step: quadratic in a run's generations)."""
+    import dvclive.live
+    from dvclive import Live
+
+    from neatcomp.io import dvclive_logger
+
+    def log(live):
+        for step in range(30):
+            live.log_metric("max_fitness", -30.0 + step)
+            live.log_metric("species", 3 + step % 4)
+            live.next_step()
+        live.end()
+
+    log(Live(dir=str(tmp_path / "plain"), save_dvc_exp=False, dvcyaml=None, report=None))
+
+    def no_read_back(*args):
+        raise AssertionError("a step read the metrics' history back")
+
+    monkeypatch.setattr(dvclive.live, "parse_metrics", no_read_back)
+    log(dvclive_logger(tmp_path / "ours"))
+    files = sorted(p.relative_to(tmp_path / "ours") for p in (tmp_path / "ours").rglob("*")
+                   if p.is_file())
+    assert files and files == sorted(p.relative_to(tmp_path / "plain")
+                                     for p in (tmp_path / "plain").rglob("*") if p.is_file())
+    for f in files:
+        assert (tmp_path / "ours" / f).read_bytes() == (tmp_path / "plain" / f).read_bytes(), f
