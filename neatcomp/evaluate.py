@@ -119,6 +119,59 @@ def rollout_on_demand(model: TabularModel, actions: Callable, n_rows: int, targe
     return _lockstep(model, table, actions, target, goal_r, comp, s, None, uniforms)
 
 
+def rollout_networks(model: TabularModel, q: np.ndarray, table, row_genome: np.ndarray,
+                     row_inputs: np.ndarray, target: np.ndarray, episodes: Episodes,
+                     uniforms: np.ndarray | None = None) -> EpisodeResults | None:
+    """:func:`rollout_on_demand` in one C call, for policies that act greedily on networks.
+
+    Policy row r acts on the outputs of network ``row_genome[r]`` of ``table`` (a
+    :class:`~neatcomp.operators.genome.NetworkTable` whose networks all have a fused spec,
+    or spec_at -1 for one whose output is never evaluated, i.e. 0.0), fed at state s with
+    ``q[row_inputs[r, i], s]`` for each network input i. Each (row, state) an episode
+    reaches is evaluated once; episodes step one by one, not in lockstep (every action is a
+    pure function of its pair, so the results are those of :func:`rollout_on_demand`, float
+    for float). None where the C helper is not built.
+    """
+    from neatcomp.operators.genome import _libm
+
+    if not hasattr(_libm, "rollout_networks"):
+        return None
+    if not model.deterministic and uniforms is None:
+        raise ValueError("stochastic dynamics need uniforms for the rollout")
+    T, S, G, A = q.shape
+    rows = np.ascontiguousarray(row_inputs, dtype=np.int64)
+    E = len(episodes)
+    H = int(model.max_steps)
+    if model.deterministic:
+        dynamics = np.ascontiguousarray(model.next_state, dtype=np.int64)
+        u = np.zeros(0)
+    else:
+        dynamics = _cdf(model)
+        u = np.ascontiguousarray(uniforms[:, :H], dtype=np.float64)
+    policy = np.full(len(rows) * S, -1, dtype=np.int64)
+    ret, success, length = np.zeros(E), np.zeros(E, dtype=np.uint8), np.zeros(E, np.int64)
+    _libm.rollout_networks(
+        table.specs, np.ascontiguousarray(table.spec_at, dtype=np.int64), table.params,
+        np.ascontiguousarray(table.param_at, dtype=np.int64),
+        np.ascontiguousarray(q, dtype=np.float64),
+        np.ascontiguousarray(row_genome, dtype=np.int64), rows,
+        np.ascontiguousarray(target, dtype=np.uint8),
+        np.ascontiguousarray(model.terminal_goal, dtype=np.int64), dynamics, u,
+        np.ascontiguousarray(episodes.composition, dtype=np.int64),
+        np.ascontiguousarray(episodes.start, dtype=np.int64), policy, ret, success, length,
+        S, G, A, rows.shape[1], H, bool(model.deterministic), float(model.step_reward),
+        float(model.desired_reward), float(model.undesired_reward))
+    return EpisodeResults(ret, success.astype(bool), length)
+
+
+def _cdf(model: TabularModel) -> np.ndarray:
+    """(S, A, S) cumulative next-state probabilities, the last column exactly 1: a uniform
+    u picks the number of entries below it."""
+    cdf = np.cumsum(model.P, axis=2)
+    cdf[..., -1] = 1.0
+    return np.ascontiguousarray(cdf, dtype=np.float64)
+
+
 def _lockstep(model, table, actions, target, goal_r, comp, s, rng, uniforms):
     """Step every live episode once per round. ``table`` is the flat (row, state) policy;
     with ``actions``, its -1 entries are filled on demand. Rewards add in time order."""
@@ -130,8 +183,7 @@ def _lockstep(model, table, actions, target, goal_r, comp, s, rng, uniforms):
     length = np.zeros(E, dtype=np.int64)
     deterministic = model.deterministic
     if not deterministic:
-        cdf = np.cumsum(model.P, axis=2)
-        cdf[..., -1] = 1.0
+        cdf = _cdf(model)
     for step in range(model.max_steps):
         idx = np.flatnonzero(alive)
         if len(idx) == 0:

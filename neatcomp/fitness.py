@@ -25,14 +25,22 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from neatcomp.evaluate import Episodes, operator_inputs, rollout, rollout_on_demand
+from neatcomp.evaluate import (
+    Episodes,
+    operator_inputs,
+    rollout,
+    rollout_networks,
+    rollout_on_demand,
+)
 from neatcomp.hyper import FITNESS_KINDS, SAMPLING_MODES
 from neatcomp.mdp import TabularModel, evaluate_policy, greedy_actions
 from neatcomp.operators.genome import (
     CompiledGenome,
     evaluate_structure,
+    fused_spec,
     network_outputs,
     network_table,
+    output_evaluated,
     table_outputs,
 )
 from neatcomp.tasks import Compositions, check_composition
@@ -289,9 +297,7 @@ class OperatorProblem:
         uniforms = None if draws[0][1] is None else np.concatenate([d[1] for d in draws])
         res = rollout(self.model, policy, target, Episodes(comp_rows, starts),
                       uniforms=uniforms)
-        self.last_steps = int(res.lengths.sum())
-        vals = res.returns if self.fitness == "return" else res.success.astype(float)
-        return vals.reshape(P, E).sum(axis=1)
+        return self._fitness_from(res, P, E)
 
     def _fitness_on_demand(self, specs, draws) -> np.ndarray:
         """Fitness from one lockstep rollout of every genome's episodes, each genome's
@@ -306,16 +312,31 @@ class OperatorProblem:
         structures: dict[tuple, list[int]] = {}
         for i, (structure, _) in enumerate(specs):
             structures.setdefault(structure, []).append(i)
+        ops = self.comps.operands
+        lo, hi = self.bounds
+        starts = np.concatenate([d[0].start for d in draws])
+        uniforms = None if draws[0][1] is None else np.concatenate([d[1] for d in draws])
+        episodes = Episodes(row, starts)
+
+        table = network_table(specs)  # every genome's network for one C call
+        if table is not None and all(fused_spec(s) is not None or not output_evaluated(s)
+                                     for s in structures):
+            # Every network runs in C (or is constant): the whole rollout in one call.
+            if self.kind == "not":
+                inputs = np.column_stack([ops[row_comp, 0], np.full(len(pairs), lo),
+                                          np.full(len(pairs), hi)])
+            else:
+                inputs = ops[row_comp, :2]
+            res = rollout_networks(self.model, self.q, table, row_genome, inputs,
+                                   self.comps.target[row_comp], episodes, uniforms)
+            if res is not None:
+                return self._fitness_from(res, P, E)
         group = np.empty(P, dtype=np.int64)  # each genome's structure group ...
         member = np.empty(P, dtype=np.int64)  # ... and its row in the group's parameters
         groups = []
         for g, (structure, idx) in enumerate(structures.items()):
             group[idx], member[idx] = g, np.arange(len(idx))
             groups.append((structure, np.stack([specs[i][1] for i in idx])))
-        ops = self.comps.operands
-        lo, hi = self.bounds
-
-        table = network_table(specs)  # every genome's network for one C call per step
         fused = np.zeros(P, dtype=bool) if table is None else table.spec_at >= 0
 
         def by_structure(genomes, inputs):
@@ -354,10 +375,12 @@ class OperatorProblem:
                 values[rest] = by_structure(genomes[rest], inputs[:, rest])
             return greedy_actions(values.reshape(len(rows), G, A))
 
-        starts = np.concatenate([d[0].start for d in draws])
-        uniforms = None if draws[0][1] is None else np.concatenate([d[1] for d in draws])
         res = rollout_on_demand(self.model, actions, len(pairs), self.comps.target[row_comp],
-                                Episodes(row, starts), uniforms=uniforms)
+                                episodes, uniforms=uniforms)
+        return self._fitness_from(res, P, E)
+
+    def _fitness_from(self, res, P: int, E: int) -> np.ndarray:
+        """Each of P genomes' fitness from the results of its E episodes (in genome order)."""
         self.last_steps = int(res.lengths.sum())
         vals = res.returns if self.fitness == "return" else res.success.astype(float)
         return vals.reshape(P, E).sum(axis=1)

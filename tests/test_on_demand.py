@@ -134,3 +134,63 @@ def test_many_operators_in_one_rollout_equal_each_alone(case, kind, tmp_path, re
         for field in ("returns", "success", "lengths"):
             np.testing.assert_array_equal(getattr(got, field), getattr(alone, field))
             assert getattr(got, field).mean() == getattr(alone, field).mean()
+
+
+@pytest.mark.parametrize("case", ["q13", "q9_slip", "boxman_q", "vi9"])
+@pytest.mark.parametrize("kind, fitness", [("and", "return"), ("or", "success"),
+                                           ("not", "return")])
+def test_the_rollout_in_c_equals_the_lockstep_rollout_in_numpy(case, kind, fitness, tmp_path,
+                                                               request, monkeypatch):
+    """Sum-aggregated networks (and one whose output no input reaches) roll out in one C
+    call (neatcomp.evaluate.rollout_networks): the same fitness and steps as the numpy
+    lockstep, and as the full tables."""
+    import neatcomp.fitness as fitness_module
+    from neatcomp.operators.genome import CompiledGenome
+
+    wvfs = request.getfixturevalue(case)
+    n_in = 3 if kind == "not" else 2
+    compiled = _compiled(tmp_path, n_in, 14)[:14]  # the sum-aggregated ones
+    compiled += [compiled[0], CompiledGenome((tuple(range(-1, -n_in - 1, -1)), 0, ()),
+                                             np.zeros(0))]
+    keys = list(range(7, 7 + len(compiled)))
+
+    def fitness_of(evaluation):
+        prob = _problem(wvfs, kind, fitness=fitness, episodes=20, evaluation=evaluation)
+        return prob.fitness_of(compiled, keys, generation=2), prob.last_steps
+
+    def numpy_lockstep_only(*args, **kwargs):
+        raise AssertionError("the numpy lockstep ran where the C rollout should")
+
+    with monkeypatch.context() as m:
+        m.setattr(fitness_module, "rollout_on_demand", numpy_lockstep_only)
+        in_c = fitness_of("on_demand")
+    with monkeypatch.context() as m:
+        m.setattr(fitness_module, "rollout_networks", lambda *args, **kwargs: None)
+        in_numpy = fitness_of("on_demand")
+    table = fitness_of("table")
+    for other in (in_numpy, table):
+        np.testing.assert_array_equal(in_c[0], other[0])
+        assert in_c[1] == other[1] > 0
+
+
+def test_the_rollout_in_c_refuses_arrays_that_disagree(vi9, tmp_path):
+    from neatcomp.evaluate import Episodes, rollout_networks
+    from neatcomp.operators.genome import network_table
+
+    model, wvf = vi9
+    c = _compiled(tmp_path, 2, 2)[0]
+    table = network_table([(c.structure, c.params)])
+    comps = wvf.compositions("and")
+    good = dict(row_genome=np.array([0]), row_inputs=comps.operands[:1],
+                target=comps.target[:1])
+    episodes = Episodes(np.array([0, 0]), model.start_states[:2])
+    assert len(rollout_networks(model, wvf.q, table, episodes=episodes, **good).returns) == 2
+    bad = [{**good, "row_genome": np.array([1])},  # no such network
+           {**good, "row_inputs": np.array([[0, len(wvf.q)]])},  # no such WVF row
+           {**good, "target": comps.target[:1, :-1]}]  # too few goals
+    for args in bad:
+        with pytest.raises(ValueError, match="rollout_networks"):
+            rollout_networks(model, wvf.q, table, episodes=episodes, **args)
+    with pytest.raises(ValueError, match="rollout_networks"):
+        rollout_networks(model, wvf.q, table, episodes=Episodes(np.array([1]),
+                                                                model.start_states[:1]), **good)

@@ -282,6 +282,161 @@ static PyObject *py_networks(PyObject *self, PyObject *args) {
     return finish(b, 6, buf, slot, 1, bad);
 }
 
+/* argmax_a max_g v[g * A + a] as numpy's ``v.max(axis=-2).argmax(axis=-1)`` gives it: a NaN
+ * in a column makes that column's max NaN, and argmax takes the first NaN column, else the
+ * first column of the largest max. */
+static long long greedy_action(const double *v, int G, int A) {
+    long long best = 0;
+    double best_v = 0.0;
+    for (int a = 0; a < A; a++) {
+        double m = v[a];
+        int nan = isnan(m);
+        for (int g = 1; g < G && !nan; g++) {
+            double x = v[(Py_ssize_t)g * A + a];
+            if (isnan(x)) nan = 1;
+            else if (x > m) m = x;
+        }
+        if (nan) return a;
+        if (a == 0 || m > best_v) {
+            best = a;
+            best_v = m;
+        }
+    }
+    return best;
+}
+
+/* Sampled episodes whose greedy actions come from networks, each network asked only at the
+ * (policy row, state) pairs its episodes reach (neatcomp.evaluate.rollout_networks). Row r
+ * belongs to network row_genome[r], whose inputs at state s are q[row_inputs[r, i], s] (G*A
+ * values each); spec_at -1 is a network whose output is never evaluated (all 0.0). The
+ * action of each pair is cached in table (R * S, -1 where unknown). Each episode steps until
+ * it terminates or reaches H steps, its return the left-to-right sum of its rewards. The
+ * networks' arithmetic is ``networks``', value for value. */
+static PyObject *py_rollout_networks(PyObject *self, PyObject *args) {
+    Py_buffer b[17];
+    Py_buffer *spec_b = &b[0], *sat_b = &b[1], *par_b = &b[2], *pat_b = &b[3], *q_b = &b[4],
+              *rg_b = &b[5], *ri_b = &b[6], *tgt_b = &b[7], *term_b = &b[8], *dyn_b = &b[9],
+              *u_b = &b[10], *er_b = &b[11], *st_b = &b[12], *tab_b = &b[13], *ret_b = &b[14],
+              *suc_b = &b[15], *len_b = &b[16];
+    Py_ssize_t S, G, A, n_in, H;
+    int deterministic;
+    double step_r, desired_r, undesired_r;
+    if (!PyArg_ParseTuple(args, "y*y*y*y*y*y*y*y*y*y*y*y*y*w*w*w*w*nnnnnpddd", spec_b, sat_b,
+                          par_b, pat_b, q_b, rg_b, ri_b, tgt_b, term_b, dyn_b, u_b, er_b, st_b,
+                          tab_b, ret_b, suc_b, len_b, &S, &G, &A, &n_in, &H, &deterministic,
+                          &step_r, &desired_r, &undesired_r))
+        return NULL;
+    const int *specs = (const int *)spec_b->buf;
+    const long long *spec_at = (const long long *)sat_b->buf;
+    const long long *param_at = (const long long *)pat_b->buf;
+    const double *params = (const double *)par_b->buf, *q = (const double *)q_b->buf;
+    const long long *row_genome = (const long long *)rg_b->buf;
+    const long long *row_inputs = (const long long *)ri_b->buf;
+    const unsigned char *target = (const unsigned char *)tgt_b->buf;
+    const long long *terminal = (const long long *)term_b->buf;
+    const long long *next_state = (const long long *)dyn_b->buf;
+    const double *cdf = (const double *)dyn_b->buf, *uni = (const double *)u_b->buf;
+    const long long *ep_row = (const long long *)er_b->buf, *start = (const long long *)st_b->buf;
+    long long *table = (long long *)tab_b->buf, *length = (long long *)len_b->buf;
+    double *ret = (double *)ret_b->buf;
+    unsigned char *success = (unsigned char *)suc_b->buf;
+    const Py_ssize_t M = G * A, L = (Py_ssize_t)sizeof(long long), D = (Py_ssize_t)sizeof(double);
+    const Py_ssize_t P = sat_b->len / L, R = rg_b->len / L, E = er_b->len / L;
+    const Py_ssize_t T = (M > 0 && S > 0) ? q_b->len / (D * S * M) : 0;
+    const Py_ssize_t n_spec = spec_b->len / (Py_ssize_t)sizeof(int), n_par = par_b->len / D;
+    int ok = S > 0 && G > 0 && A > 0 && n_in > 0 && H >= 0 && T > 0
+             && q_b->len == D * T * S * M && pat_b->len == L * P && ri_b->len == L * R * n_in
+             && tgt_b->len == R * G && term_b->len == L * S * A
+             && dyn_b->len == (deterministic ? L * S * A : D * S * A * S)
+             && (deterministic || u_b->len == D * E * H) && st_b->len == L * E
+             && tab_b->len == L * R * S && ret_b->len == D * E && suc_b->len == E
+             && len_b->len == L * E;
+    int max_slots = 0;
+    for (Py_ssize_t p = 0; ok && p < P; p++) {  /* every network's spec and parameters */
+        if (spec_at[p] < 0) continue;
+        int n_slots = 0;
+        Py_ssize_t n_params = 0;
+        ok = spec_at[p] < n_spec && param_at[p] >= 0
+             && check_spec(specs + spec_at[p], n_spec - spec_at[p], &n_slots, &n_params) > 0
+             && specs[spec_at[p]] == n_in && param_at[p] + n_params <= n_par;
+        if (n_slots > max_slots) max_slots = n_slots;
+    }
+    for (Py_ssize_t r = 0; ok && r < R; r++) {
+        ok = row_genome[r] >= 0 && row_genome[r] < P;
+        for (Py_ssize_t i = 0; ok && i < n_in; i++)
+            ok = row_inputs[r * n_in + i] >= 0 && row_inputs[r * n_in + i] < T;
+    }
+    for (Py_ssize_t k = 0; ok && k < S * A; k++)
+        ok = terminal[k] >= -1 && terminal[k] < G
+             && (!deterministic || (next_state[k] >= 0 && next_state[k] < S));
+    for (Py_ssize_t k = 0; ok && !deterministic && k < S * A; k++)
+        ok = cdf[k * S + S - 1] == 1.0;  /* so that a uniform in [0, 1) picks a state */
+    for (Py_ssize_t k = 0; ok && !deterministic && k < E * H; k++) ok = uni[k] >= 0.0 && uni[k] < 1.0;
+    for (Py_ssize_t e = 0; ok && e < E; e++)
+        ok = ep_row[e] >= 0 && ep_row[e] < R && start[e] >= 0 && start[e] < S;
+    for (Py_ssize_t k = 0; ok && k < R * S; k++) ok = table[k] < A;
+    double **slot = NULL;
+    double *buf = ok ? work_buffers(max_slots, &slot) : NULL;
+    const char *bad = "rollout_networks: the arrays disagree";
+    double *xin = buf ? (double *)PyMem_Malloc(sizeof(double) * (size_t)(M * (n_in + 1))) : NULL;
+    if (buf == NULL || xin == NULL) {
+        PyMem_Free(xin);
+        if (xin == NULL && buf != NULL) {
+            PyMem_Free(buf);
+            buf = NULL;
+        }
+        return finish(b, 17, buf, slot, ok, bad);
+    }
+    double *s_buf = buf + (Py_ssize_t)max_slots * BLOCK, *comp = s_buf + BLOCK;
+    double *values = xin + M * n_in;
+    Py_BEGIN_ALLOW_THREADS
+    for (Py_ssize_t e = 0; e < E; e++) {
+        const long long r = ep_row[e];
+        long long s = start[e], len = 0;
+        double acc = 0.0;
+        unsigned char hit = 0;
+        for (Py_ssize_t step = 0; step < H; step++) {
+            long long a = table[r * S + s];
+            if (a < 0) {  /* this network's greedy action at s, once */
+                const long long p = row_genome[r];
+                if (spec_at[p] < 0) {
+                    memset(values, 0, sizeof(double) * (size_t)M);
+                } else {
+                    for (Py_ssize_t i = 0; i < n_in; i++)
+                        memcpy(xin + i * M, q + (row_inputs[r * n_in + i] * S + s) * M,
+                               sizeof(double) * (size_t)M);
+                    run_network(specs + spec_at[p], params + param_at[p], xin, M, values, M,
+                                slot, s_buf, comp);
+                }
+                a = greedy_action(values, (int)G, (int)A);
+                table[r * S + s] = a;
+            }
+            len++;
+            const long long g = terminal[s * A + a];
+            if (g >= 0) {
+                hit = target[r * G + g];
+                acc += hit ? desired_r : undesired_r;
+                break;
+            }
+            acc += step_r;
+            if (deterministic) {
+                s = next_state[s * A + a];
+            } else {
+                const double u = uni[e * H + step], *row = cdf + (s * A + a) * S;
+                long long n = 0;
+                for (Py_ssize_t k = 0; k < S; k++) n += row[k] < u;
+                s = n;
+            }
+        }
+        ret[e] = acc;
+        success[e] = hit;
+        length[e] = len;
+    }
+    Py_END_ALLOW_THREADS
+    PyMem_Free(xin);
+    return finish(b, 17, buf, slot, 1, bad);
+}
+
 static PyMethodDef methods[] = {
     {"exp", py_exp, METH_VARARGS, "exp(src, dst): dst[i] = libm exp(src[i])"},
     {"tanh", py_tanh, METH_VARARGS, "tanh(src, dst): dst[i] = libm tanh(src[i])"},
@@ -295,6 +450,8 @@ static PyMethodDef methods[] = {
      "network(spec, params, inputs, out, R, K, Rin, M): whole sum-aggregated networks"},
     {"networks", py_networks, METH_VARARGS,
      "networks(specs, spec_at, params, param_at, inputs, out, R, M, n_in): a network per row"},
+    {"rollout_networks", py_rollout_networks, METH_VARARGS,
+     "rollout_networks(...): sampled episodes acting greedily on networks (see evaluate.py)"},
     {NULL, NULL, 0, NULL}};
 
 static struct PyModuleDef module = {PyModuleDef_HEAD_INIT, "_libm", NULL, -1, methods};

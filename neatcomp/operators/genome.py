@@ -318,6 +318,13 @@ _FUSED_CODES = {name: code for code, name in enumerate(
 _specs: dict[tuple, np.ndarray | None] = {}
 
 
+def output_evaluated(structure: tuple) -> bool:
+    """Whether the output node is one of the network's nodes: else no input reaches it and
+    it keeps neat-python's initial 0.0."""
+    _, output_key, nodes = structure
+    return any(key == output_key for key, *_ in nodes)
+
+
 def fused_spec(structure: tuple) -> np.ndarray | None:
     """The C helper's description of ``structure`` (see ``network`` in _libm.c), or None
     where it cannot evaluate it: an aggregation other than ``sum``, or an output node that
@@ -327,7 +334,7 @@ def fused_spec(structure: tuple) -> np.ndarray | None:
     spec = None
     input_keys, output_key, nodes = structure
     if (all(agg == "sum" and act in _FUSED_CODES for _, act, agg, _ in nodes)
-            and any(key == output_key for key, *_ in nodes)):
+            and output_evaluated(structure)):
         n_in = len(input_keys)
         slot = {k: i for i, k in enumerate(input_keys)}
         slot.update({key: n_in + pos for pos, (key, *_) in enumerate(nodes)})
