@@ -258,29 +258,64 @@ def compile_genome(genome, config) -> CompiledGenome:
     the same expressed (enabled) connections, the same nodes (those neat-python's
     ``required_for_output`` keeps), and each node's links in the genome's connection order,
     which fixes the order of summation. Nodes are listed in a topological order; within
-    that, any order gives the same values.
+    that, any order gives the same values. The order and links follow from the enabled
+    connections' keys alone, so they are worked out once per distinct list of them (most
+    genomes of a generation share theirs with others).
     """
-    from neat.graphs import required_for_output
-
     gc = config.genome_config
-    inputs = list(gc.input_keys)
-    outputs = list(gc.output_keys)
+    inputs = tuple(gc.input_keys)
+    outputs = tuple(gc.output_keys)
     if len(outputs) != 1:
         raise GenomeCompileError("operators have exactly one output")
-    enabled = [key for key, cg in genome.connections.items() if cg.enabled]
-    required = required_for_output(inputs, outputs, enabled)
+    enabled = [(key, cg.weight) for key, cg in genome.connections.items() if cg.enabled]
+    topology_key = (inputs, outputs, tuple(key for key, _ in enabled))
+    topology = _topologies.get(topology_key)
+    if topology is None:
+        topology = _topology(inputs, outputs, topology_key[2])
+        if len(_topologies) >= 65536:
+            _topologies.clear()
+        _topologies[topology_key] = topology
+    order, links, sources, output_name = topology
+    nodes = []
+    params: list[float] = []
+    for key, at, names in zip(order, links, sources, strict=True):
+        ng = genome.nodes[key]
+        if ng.activation not in ACTIVATIONS:
+            raise GenomeCompileError(f"activation {ng.activation!r} of node {key} is not "
+                                     f"supported; supported: {list(SUPPORTED_ACTIVATIONS)}")
+        if ng.aggregation not in AGGREGATIONS:
+            raise GenomeCompileError(f"aggregation {ng.aggregation!r} of node {key} is not "
+                                     f"supported; supported: {list(SUPPORTED_AGGREGATIONS)}")
+        nodes.append((len(nodes), ng.activation, ng.aggregation, names))
+        params.extend([float(ng.bias), float(ng.response)] + [float(enabled[j][1]) for j in at])
+    structure = (tuple(int(k) for k in inputs), output_name, tuple(nodes))
+    return CompiledGenome(structure, np.array(params, dtype=np.float64))
+
+
+_topologies: dict[tuple, tuple] = {}
+
+
+def _topology(inputs: tuple, outputs: tuple, enabled: tuple) -> tuple:
+    """What :func:`compile_genome` needs of a network's enabled connection keys (in the
+    genome's order): the required nodes in topological order (Kahn, ties by node key), for
+    each the positions in ``enabled`` of its links and its sources' canonical names, and
+    the output's name. A node is named by its position in the order, an input by its key,
+    so genomes that differ only in hidden-node ids share a structure (and are evaluated in
+    one batch)."""
+    from neat.graphs import required_for_output
+
+    required = required_for_output(list(inputs), list(outputs), list(enabled))
     usable = required | set(inputs)
-    incoming: dict[int, list[tuple[int, float]]] = {n: [] for n in required}
-    for (i, o) in enabled:
+    incoming: dict[int, list[int]] = {n: [] for n in required}
+    for j, (i, o) in enumerate(enabled):
         if o in required and i in usable:
-            incoming[o].append((i, genome.connections[(i, o)].weight))
-    # Topological order (Kahn) over required nodes, ties by node key for determinism.
-    pending = {n: sum(1 for i, _ in incoming[n] if i in required) for n in required}
+            incoming[o].append(j)
+    pending = {n: sum(1 for j in incoming[n] if enabled[j][0] in required) for n in required}
     succ: dict[int, list[int]] = {n: [] for n in required}
     for n in required:
-        for i, _ in incoming[n]:
-            if i in required:
-                succ[i].append(n)
+        for j in incoming[n]:
+            if enabled[j][0] in required:
+                succ[enabled[j][0]].append(n)
     ready = sorted(n for n, k in pending.items() if k == 0)
     order = []
     while ready:
@@ -291,25 +326,11 @@ def compile_genome(genome, config) -> CompiledGenome:
             if pending[m] == 0:
                 ready.append(m)
         ready.sort()
-    # Canonical names: a node is known by its position in ``order``, so genomes that differ
-    # only in hidden-node ids share a structure (and are evaluated in one batch).
     name = {k: pos for pos, k in enumerate(order)}
     name.update({k: k for k in inputs})
-    nodes = []
-    params: list[float] = []
-    for key in order:
-        ng = genome.nodes[key]
-        if ng.activation not in ACTIVATIONS:
-            raise GenomeCompileError(f"activation {ng.activation!r} of node {key} is not "
-                                     f"supported; supported: {list(SUPPORTED_ACTIVATIONS)}")
-        if ng.aggregation not in AGGREGATIONS:
-            raise GenomeCompileError(f"aggregation {ng.aggregation!r} of node {key} is not "
-                                     f"supported; supported: {list(SUPPORTED_AGGREGATIONS)}")
-        links = incoming[key]
-        nodes.append((name[key], ng.activation, ng.aggregation, tuple(name[i] for i, _ in links)))
-        params.extend([float(ng.bias), float(ng.response)] + [float(w) for _, w in links])
-    structure = (tuple(int(k) for k in inputs), name[outputs[0]], tuple(nodes))
-    return CompiledGenome(structure, np.array(params, dtype=np.float64))
+    links = tuple(tuple(incoming[key]) for key in order)
+    sources = tuple(tuple(name[enabled[j][0]] for j in at) for at in links)
+    return tuple(order), links, sources, name[outputs[0]]
 
 
 # --- whole networks in one C call --------------------------------------------------------------
