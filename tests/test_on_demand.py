@@ -1,5 +1,7 @@
 """Greedy actions computed only where episodes go give the fitness of the full tables."""
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -194,3 +196,34 @@ def test_the_rollout_in_c_refuses_arrays_that_disagree(vi9, tmp_path):
     with pytest.raises(ValueError, match="rollout_networks"):
         rollout_networks(model, wvf.q, table, episodes=Episodes(np.array([1]),
                                                                 model.start_states[:1]), **good)
+
+
+@pytest.mark.parametrize("case, kind", [("q9_slip", "and"), ("vi9", "not")])
+def test_a_production_run_is_the_same_on_the_fast_paths_and_the_old_ones(case, kind, tmp_path,
+                                                                         request, monkeypatch):
+    """A run folder at the paper profile's NEAT settings (population 300, 25 independent
+    episodes, lean genomes), a few generations: the C rollout and the offline dvclive logger
+    give the files of the numpy lockstep and dvclive's own Live, byte for byte."""
+    import dvclive
+
+    import neatcomp.evolve as evolve_module
+    import neatcomp.fitness as fitness_module
+    from neatcomp.evolve import NEATParams, learn_and_save
+
+    params = NEATParams(population=300, generations=4, prune_dead_nodes=True)
+
+    def run(out):
+        prob = _problem(request.getfixturevalue(case), kind, episodes=25)
+        learn_and_save(prob, params, 3, out, validation_episodes=200)
+        return {p.relative_to(out): p.read_bytes() for p in sorted(out.rglob("*"))
+                if p.is_file() and p.name != "timing.json"}
+
+    fast = run(tmp_path / "fast")
+    with monkeypatch.context() as m:
+        m.setattr(fitness_module, "rollout_networks", lambda *args, **kwargs: None)
+        m.setattr(evolve_module, "dvclive_logger", lambda path: dvclive.Live(
+            dir=str(path), save_dvc_exp=False, dvcyaml=None, report=None))
+        old = run(tmp_path / "old")
+    assert Path("history.csv") in fast and Path("genomes/final_best.json") in fast
+    assert fast.keys() == old.keys()
+    assert [f for f in fast if fast[f] != old[f]] == []
