@@ -22,6 +22,7 @@ Prints a table and writes ``benchmarks/results.json`` (or ``--out``).
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import platform
 import random
@@ -287,31 +288,98 @@ def _boxman_wvf():
     return model, wvf
 
 
+@contextlib.contextmanager
+def _old_paths():
+    """The evaluation and logging of a NEAT stage before issue 42: the numpy lockstep
+    rollout, and dvclive's own Live (which reads every metric's history back on each step).
+    Results are the same on both (tests/test_on_demand.py)."""
+    import dvclive
+
+    import neatcomp.evolve as evolve_module
+    import neatcomp.fitness as fitness_module
+
+    saved = fitness_module.rollout_networks, evolve_module.dvclive_logger
+    fitness_module.rollout_networks = lambda *args, **kwargs: None
+    evolve_module.dvclive_logger = lambda path: dvclive.Live(
+        dir=str(path), save_dvc_exp=False, dvcyaml=None, report=None)
+    try:
+        yield
+    finally:
+        fitness_module.rollout_networks, evolve_module.dvclive_logger = saved
+
+
+def _busy(stop, run):
+    """Keep one core busy with NEAT runs (another stage beside the measured one) until
+    ``stop`` is set."""
+    while not stop.is_set():
+        run()
+
+
+@contextlib.contextmanager
+def _beside(run):
+    """Another job on the second core while the body runs, as the batches run stages two at
+    a time (a forked process, ended by its PID when the body is done)."""
+    import multiprocessing
+
+    ctx = multiprocessing.get_context("fork")
+    stop = ctx.Event()
+    other = ctx.Process(target=_busy, args=(stop, run), daemon=True)
+    other.start()
+    try:
+        yield
+    finally:
+        stop.set()
+        other.terminate()
+        other.join()
+
+
 def bench_whole_run(label: str, env_key: str, model, wvf, experiment: str,
                     generations: int | None = None, literal_sample: int = 10,
-                    extra: dict | None = None) -> dict:
-    """One AND run at the paper profile's NEAT params for ``experiment`` on one core,
-    measured throughout."""
+                    extra: dict | None = None, baseline: bool = True,
+                    beside: bool = False) -> dict:
+    """One AND run as the paper profile's stage runs it (neatcomp.evolve.learn_and_save:
+    the stage's NEAT params, dvclive curves, validation), on one core, measured
+    throughout; with ``baseline``, the same run on the paths before issue 42 too (the same
+    files but timing.json), and with ``beside``, both beside another such run."""
     import neat
 
     from neatcomp.config import Params
-    from neatcomp.evolve import run_neat
+    from neatcomp.evolve import learn_and_save
     from neatcomp.fitness import OperatorProblem
+    from neatcomp.runfolder import load_run_genomes
     from stages.compose import compose
 
-    params, episodes = Params(compose(["profile=paper"])).neat_for(experiment)
+    paper = Params(compose(["profile=paper"]))
+    params, episodes = paper.neat_for(experiment)
     if generations:
         params = type(params).from_dict({**params.to_dict(), "generations": generations})
-    prob = OperatorProblem(model, wvf.q, wvf.compositions("and"), wvf.bounds, "and",
-                           episodes=episodes, seed=0)
-    clock = _GenerationClock()
+
+    def problem():
+        return OperatorProblem(model, wvf.q, wvf.compositions("and"), wvf.bounds, "and",
+                               episodes=episodes, seed=0,
+                               sampling=paper.sampling_for(experiment, None))
+
+    def one(folder: Path, clock=None):
+        t = time.perf_counter()
+        summary = learn_and_save(problem(), params, 0, folder,
+                                 validation_episodes=paper.testing.validation_episodes,
+                                 reporters=[clock] if clock else [])
+        return time.perf_counter() - t, summary
+
     import tempfile
 
-    with tempfile.TemporaryDirectory() as tmp:
-        t = time.perf_counter()
-        res = run_neat(prob, params, seed=0, config_path=Path(tmp) / "run.ini",
-                       reporters=[clock])
-        wall = time.perf_counter() - t
+    with tempfile.TemporaryDirectory() as tmp, \
+            (_beside(lambda: one(Path(tempfile.mkdtemp(dir=tmp))))
+             if beside else contextlib.nullcontext()):
+        tmp = Path(tmp)
+        clock = _GenerationClock()
+        wall, summary = one(tmp / "now", clock)
+        config, named = load_run_genomes(tmp / "now", summary)
+        best = [g for name, g in named if name != "final_best"][:literal_sample]
+        if baseline:
+            with _old_paths():
+                wall_before, before = one(tmp / "before")
+            same = _folder_bytes(tmp / "now") == _folder_bytes(tmp / "before")
     rows = clock.rows
     G = len(rows)
 
@@ -327,31 +395,43 @@ def bench_whole_run(label: str, env_key: str, model, wvf, experiment: str,
     marks = sorted({min(m, G - 2) for m in (1, 1000, 3000) if m <= G or m == 3000})
     out = {"benchmark": f"whole run, {label}", "env": env_key, **(extra or {}),
            "generations": G, "population": params.population, "episodes": episodes,
-           "prune_dead_nodes": params.prune_dead_nodes, "wall_s": wall,
-           "eval_s": res.eval_seconds, "neat_s": res.neat_seconds,
-           "at": [window(m) for m in marks], "final_best_fitness": res.final_best[1]}
+           "prune_dead_nodes": params.prune_dead_nodes, "beside_another_run": beside,
+           "wall_s": wall, "eval_s": summary["eval_seconds"],
+           "neat_s": summary["neat_seconds"], "at": [window(m) for m in marks],
+           "final_best_fitness": summary["genomes"][-1]["fitness"]}
+    if baseline:
+        out.update({"before_wall_s": wall_before, "before_eval_s": before["eval_seconds"],
+                    "before_neat_s": before["neat_seconds"], "speedup": wall_before / wall,
+                    "same_files": same})
     if literal_sample:
         # Literal Algorithm 2 on genomes of the last generation (a seeded sample), each on its
         # own training episodes of that generation, against ours per genome over the run's
         # last 100 generations: both sides price a late generation. The run's best genomes
         # on one draw are timed too, for comparison with earlier results (they usually end
         # their episodes sooner than the average genome of a generation).
+        prob = problem()
+
         def literal_s(genomes, draw_key):
             return float(np.mean([_timeit(lambda g=g: _literal_fitness(
-                neat.nn.FeedForwardNetwork.create(g, res.config), prob,
+                neat.nn.FeedForwardNetwork.create(g, config), prob,
                 prob.draw(G - 1, draw_key(g))[0]), repeat=1) for g in genomes]))
 
         last = clock.genomes
         pick = np.random.default_rng(0).choice(len(last), min(literal_sample, len(last)),
                                                replace=False)
         t_lit = literal_s([last[i] for i in pick], lambda g: g.key)
-        best = [g for _, _, _, g in res.hall_of_fame][:literal_sample]
         late = rows[-min(100, G):]
         ours = float(np.mean([r["eval_s"] for r in late])) / params.population
         out.update({"literal_s_per_genome": t_lit, "ours_s_per_genome_late": ours,
                     "ratio_eval_late": t_lit / ours,
                     "literal_s_per_genome_hall_of_fame": literal_s(best, lambda g: 1)})
     return out
+
+
+def _folder_bytes(folder: Path) -> dict:
+    """Every file of a run folder but its timings, by path."""
+    return {p.relative_to(folder): p.read_bytes() for p in sorted(folder.rglob("*"))
+            if p.is_file() and p.name != "timing.json"}
 
 
 def bench_evaluation_paths(generations: int = 30, repeat: int = 3) -> list[dict]:
@@ -397,7 +477,9 @@ def bench_evaluation_paths(generations: int = 30, repeat: int = 3) -> list[dict]
     return rows
 
 
-def bench_whole_runs(generations: int | None = None) -> list[dict]:
+def bench_whole_runs(generations: int | None = None, beside: bool = False) -> list[dict]:
+    """The whole runs, each as its stage runs it and on the paths before issue 42 (the
+    baseline, timed in the same call); with ``beside``, each beside another run."""
     runs = []
     for label, env_key, level, experiment in (("9x9 AND, 60% optimality", "fr9", 0.6,
                                                "and_optimality"),
@@ -405,10 +487,11 @@ def bench_whole_runs(generations: int | None = None) -> list[dict]:
                                                "large")):
         model, wvf, n = _protocol_wvf(env_key, level)
         runs.append(bench_whole_run(label, env_key, model, wvf, experiment, generations,
-                                    extra={"optimality": level, "convergence_n": n}))
+                                    extra={"optimality": level, "convergence_n": n},
+                                    beside=beside))
     model, wvf = _boxman_wvf()
     runs.append(bench_whole_run("Boxman AND, tabulated 2000-step DQN WVFs", "boxman", model,
-                                wvf, "boxman", generations, literal_sample=0))
+                                wvf, "boxman", generations, literal_sample=0, beside=beside))
     return runs
 
 
@@ -418,10 +501,16 @@ def _print_runs(results) -> None:
               f"{r['table_s'] * 1e3:.1f} ms, on demand {r['on_demand_s'] * 1e3:.1f} ms; "
               f"auto takes {r['auto']}")
     for r in results.get("whole_runs", []):
+        where = "beside another run" if r.get("beside_another_run") else "one core"
         print(f"\n{r['benchmark']}: {r['generations']} x {r['population']} x {r['episodes']}, "
-              f"one core, prune_dead_nodes {r['prune_dead_nodes']}: {r['wall_s']:.0f} s "
+              f"{where}, prune_dead_nodes {r['prune_dead_nodes']}: {r['wall_s']:.0f} s "
               f"(evaluation {r['eval_s']:.0f} s, neat-python {r['neat_s']:.0f} s); "
               f"final best {r['final_best_fitness']:.1f}")
+        if "before_wall_s" in r:
+            print(f"  before issue 42 (numpy lockstep, dvclive's Live), same call: "
+                  f"{r['before_wall_s']:.0f} s (evaluation {r['before_eval_s']:.0f} s, "
+                  f"neat-python {r['before_neat_s']:.0f} s): {r['speedup']:.2f}x; "
+                  f"same files: {r['same_files']}")
         for w in r["at"]:
             print(f"  generation {w['generation']:>4}: bookkeeping {w['neat_ms']:.1f} ms, "
                   f"evaluation {w['eval_ms']:.1f} ms; mean nodes {w['mean_nodes']:.1f}, "
@@ -613,6 +702,8 @@ def main(argv=None):
                         help="run one benchmark group and update its entry in --out")
     parser.add_argument("--run-generations", type=int, default=None,
                         help="whole runs: this many generations instead of the paper's")
+    parser.add_argument("--beside", action="store_true",
+                        help="whole runs: each beside another run (as the batches run stages)")
     parser.add_argument("--exp-sizes", type=int, nargs="+", default=list(SIZES),
                         help="exp: the stage counts of the generated projects")
     args = parser.parse_args(argv)
@@ -628,7 +719,7 @@ def main(argv=None):
         out = Path(args.out)
         results = json.loads(out.read_text()) if out.exists() else {}
         results.update({"evaluation_paths": bench_evaluation_paths(),
-                        "whole_runs": bench_whole_runs(args.run_generations),
+                        "whole_runs": bench_whole_runs(args.run_generations, args.beside),
                         "machine_runs": _machine()})
         out.write_text(json.dumps(results, indent=2))
         _print_runs(results)

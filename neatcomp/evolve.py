@@ -328,7 +328,7 @@ def _write_checkpoint(path, pop, seed, params, hof, history, eval_s, neat_s, wal
 def learn_and_save(problem: OperatorProblem, params: NEATParams, seed: int, out: Path, *,
                    n_jobs: int = 1, checkpoint_every: int = 0, validation_episodes: int = 1000,
                    progress: bool = False, meta: dict | None = None,
-                   initial_genomes: list | None = None) -> dict:
+                   initial_genomes: list | None = None, reporters=()) -> dict:
     """Run NEAT and write a complete run folder ``out`` (spec S5, S6).
 
     ``out`` gets config.ini, run.json, genomes/ (best_00..09, final_best; pickle and
@@ -338,7 +338,7 @@ def learn_and_save(problem: OperatorProblem, params: NEATParams, seed: int, out:
     ``out/checkpoints`` is resumed from (and removed once the run is complete). A complete
     folder of the same run (the same run.json) is left as it is, and its summary returned
     with ``already_complete``; one of another run is refused (RunFolderError), before any
-    work.
+    work. ``reporters``: neat-python reporters added to the run (see :func:`run_neat`).
     """
     out = Path(out)
     meta = {**(meta or {}), "composition": problem.kind, "fitness": problem.fitness,
@@ -364,7 +364,7 @@ def learn_and_save(problem: OperatorProblem, params: NEATParams, seed: int, out:
     result = run_neat(problem, params, seed, config_path=out / "config.ini", n_jobs=n_jobs,
                       checkpoint_dir=out / "checkpoints", checkpoint_every=checkpoint_every,
                       listeners=[DvcliveReporter(live)], progress=progress,
-                      initial_genomes=initial_genomes)
+                      initial_genomes=initial_genomes, reporters=reporters)
     live.end()
     summary = save_run(out, result, meta)
     (out / "summary.json").unlink(missing_ok=True)

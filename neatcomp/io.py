@@ -30,17 +30,26 @@ def write_atomic(path, data: bytes) -> None:
 
 
 def dvclive_logger(path):
-    """A dvclive logger under ``path`` without git, DVC-experiment or DVC Studio side
-    effects.
+    """A dvclive logger that writes its files under ``path`` and does nothing else: no git,
+    no DVC repository or experiment, no DVC Studio.
 
-    It never posts live data to Studio: dvclive (3.49) gathers that data on every
-    ``next_step`` even when Studio is off, reading every metric's whole history back from
-    its files, so a NEAT run of 3000 generations spent ~90 ms a generation on it by its end
-    (quadratic in the run's length). The files it writes are the same.
+    dvclive (3.49) would otherwise open the DVC repository it runs in (seconds in a
+    workspace of 400 stages, and inside ``dvc exp run`` it makes sure its folder is tracked
+    when it ends), send events to Studio where a token is set, and on every ``next_step``
+    gather Studio's data even when Studio is off: it reads every metric's whole history
+    back from its files, which cost a NEAT run of 3000 generations ~90 ms a generation by
+    its end (quadratic in the run's length). The files it writes are the same
+    (tests/test_evolve.py).
     """
     from dvclive import Live
 
     class _OfflineLive(Live):
+        def _init_dvc(self):
+            self._dvc_file = None  # read only with a dvc.yaml, which this logger never writes
+
+        def _init_studio(self):
+            self._studio_events_to_skip = {"start", "data", "done"}
+
         def post_data_to_studio(self):
             pass
 

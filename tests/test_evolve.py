@@ -1,4 +1,5 @@
 import json
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -17,6 +18,8 @@ from neatcomp.mdp import greedy_actions
 from neatcomp.operators import fixed_operator
 from neatcomp.operators.genome import compile_genome
 from tests.operators.test_genome import grown_genomes, make_config
+
+REPO = Path(__file__).resolve().parents[1]
 
 
 def problem(vi, kind="and", **kw):
@@ -353,12 +356,19 @@ def test_a_resumed_run_folder_equals_an_uninterrupted_one(vi9, tmp_path):
 
 def test_the_dvclive_logger_writes_dvclives_files_without_reading_them_back(tmp_path,
                                                                            monkeypatch):
-    """The same files as a plain dvclive Live, and no step reads a metric's history back
-    (dvclive does so for Studio, on every step: quadratic in a run's generations)."""
+    """The same files as a plain dvclive Live, inside a DVC pipeline and with a Studio token
+    set, and yet no step reads a metric's history back (dvclive does so for Studio, on every
+    step: quadratic in a run's generations), no DVC repository is opened and nothing is
+    sent to Studio."""
     import dvclive.live
+    import dvclive.studio
     from dvclive import Live
 
     from neatcomp.io import dvclive_logger
+
+    monkeypatch.setenv("DVC_ROOT", str(REPO))
+    monkeypatch.setenv("DVC_STUDIO_TOKEN", "not-a-token")
+    monkeypatch.setenv("DVC_STUDIO_OFFLINE", "true")  # the plain Live must not reach out
 
     def log(live):
         for step in range(30):
@@ -369,10 +379,15 @@ def test_the_dvclive_logger_writes_dvclives_files_without_reading_them_back(tmp_
 
     log(Live(dir=str(tmp_path / "plain"), save_dvc_exp=False, dvcyaml=None, report=None))
 
-    def no_read_back(*args):
-        raise AssertionError("a step read the metrics' history back")
+    def never(what):
+        def called(*args, **kwargs):
+            raise AssertionError(f"the logger {what}")
+        return called
 
-    monkeypatch.setattr(dvclive.live, "parse_metrics", no_read_back)
+    monkeypatch.setattr(dvclive.live, "parse_metrics", never("read the metrics back"))
+    monkeypatch.setattr(dvclive.live, "get_dvc_repo", never("opened the DVC repository"))
+    monkeypatch.setattr(dvclive.studio, "post_live_metrics", never("posted to Studio"))
+    monkeypatch.delenv("DVC_STUDIO_OFFLINE")
     log(dvclive_logger(tmp_path / "ours"))
     files = sorted(p.relative_to(tmp_path / "ours") for p in (tmp_path / "ours").rglob("*")
                    if p.is_file())
