@@ -300,8 +300,9 @@ class OperatorProblem:
         return self._fitness_from(res, P, E)
 
     def _fitness_on_demand(self, specs, draws) -> np.ndarray:
-        """Fitness from one lockstep rollout of every genome's episodes, each genome's
-        network evaluated only at the (composition, state) pairs its episodes reach."""
+        """Fitness from one rollout of every genome's episodes, each genome's network
+        evaluated only at the (composition, state) pairs its episodes reach: in one C call
+        where every network can run there, else in numpy's lockstep (the same floats)."""
         P, E, C = len(specs), int(self.episodes), len(self.comps)
         G, A = self._sga[1:]
         comp = np.concatenate([d[0].composition for d in draws])

@@ -278,7 +278,7 @@ def compile_genome(genome, config) -> CompiledGenome:
     order, links, sources, output_name = topology
     nodes = []
     params: list[float] = []
-    for key, at, names in zip(order, links, sources, strict=True):
+    for pos, (key, at, names) in enumerate(zip(order, links, sources, strict=True)):
         ng = genome.nodes[key]
         if ng.activation not in ACTIVATIONS:
             raise GenomeCompileError(f"activation {ng.activation!r} of node {key} is not "
@@ -286,7 +286,7 @@ def compile_genome(genome, config) -> CompiledGenome:
         if ng.aggregation not in AGGREGATIONS:
             raise GenomeCompileError(f"aggregation {ng.aggregation!r} of node {key} is not "
                                      f"supported; supported: {list(SUPPORTED_AGGREGATIONS)}")
-        nodes.append((len(nodes), ng.activation, ng.aggregation, names))
+        nodes.append((pos, ng.activation, ng.aggregation, names))
         params.extend([float(ng.bias), float(ng.response)] + [float(enabled[j][1]) for j in at])
     structure = (tuple(int(k) for k in inputs), output_name, tuple(nodes))
     return CompiledGenome(structure, np.array(params, dtype=np.float64))
