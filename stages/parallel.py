@@ -102,8 +102,7 @@ def plan(root: Path, targets: list[str] | None = None, refresh: bool = True) -> 
                 return _refreshed(root, targets)
             if not changed:
                 return Plan([], record_target=_record_target(root))
-        graph = repo.index.graph  # an edge a -> b: stage a depends on stage b
-        addr = {stage: address(stage, root) for stage in graph}
+        graph, addr, topological = stage_order(repo, root)
         by_addr = {a: s for s, a in addr.items()}
         by_addr.update({s.name: s for s in graph if s.name not in by_addr})
         wanted = set(graph)
@@ -125,7 +124,7 @@ def plan(root: Path, targets: list[str] | None = None, refresh: bool = True) -> 
         for stage in stale:
             run |= nx.ancestors(graph, stage)
         run &= wanted
-        order = [s for s in reversed(list(nx.topological_sort(graph))) if s in run]
+        order = [s for s in topological if s in run]
         after = {addr[s]: sorted(addr[d] for d in graph.successors(s) if d in run)
                  for s in order}
         names = [addr[s] for s in order]
@@ -135,6 +134,22 @@ def plan(root: Path, targets: list[str] | None = None, refresh: bool = True) -> 
                     _ranks(names, after, root),
                     [addr[by_addr[t]] for t in targets or []],
                     _record_target(root))
+
+
+def run_dvc(root: Path, *args: str) -> subprocess.CompletedProcess:
+    """``dvc ARGS`` in ``root`` in its own process (the stages' environment), output kept."""
+    return subprocess.run([sys.executable, "-m", "dvc", *args], cwd=root, env=_env(),
+                          capture_output=True, text=True)
+
+
+def stage_order(repo, root: Path) -> tuple:
+    """DVC's stage graph of ``repo`` (an edge a -> b: stage a depends on stage b), each
+    stage's address, and the stages in an order that runs each after what it needs."""
+    import networkx as nx
+
+    graph = repo.index.graph
+    addr = {stage: address(stage, root) for stage in graph}
+    return graph, addr, list(reversed(list(nx.topological_sort(graph))))
 
 
 def _code_changed(changed: dict) -> bool:
@@ -147,8 +162,7 @@ def _refreshed(root: Path, targets: list[str] | None) -> Plan:
     """The plan after running the code stage. A change to the code shows in that stage
     alone (the others depend on its fingerprints, which it has not rewritten yet), and every
     stage depends on it; run first, it shows which stages the change reaches."""
-    proc = subprocess.run([sys.executable, "-m", "dvc", "repro", "--single-item", CODE_STAGE],
-                          cwd=root, env=_env(), capture_output=True, text=True)
+    proc = run_dvc(root, "repro", "--single-item", CODE_STAGE)
     if proc.returncode != 0:
         raise StageFailed(CODE_STAGE, (proc.stdout + proc.stderr)[-4000:])
     return plan(root, targets, refresh=False)

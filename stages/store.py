@@ -23,6 +23,7 @@ of them, rerun, gave the same bytes.
 
 from __future__ import annotations
 
+import functools
 import hashlib
 import json
 import os
@@ -97,10 +98,9 @@ def costly(stage: str) -> bool:
 
 
 def _dvc(root: Path, *args: str, check: bool = True) -> subprocess.CompletedProcess:
-    from stages.parallel import _env
+    from stages.parallel import run_dvc
 
-    proc = subprocess.run([sys.executable, "-m", "dvc", *args], cwd=root, env=_env(),
-                          capture_output=True, text=True)
+    proc = run_dvc(root, *args)
     if check and proc.returncode != 0:
         tail = (proc.stdout + proc.stderr).strip().splitlines()[-1:] or ["(no output)"]
         raise StoreError(f"`dvc {' '.join(args)}` failed in {root}: {tail[0]}")
@@ -244,10 +244,14 @@ def check(workspace: Path, records: Path, odb=None) -> Report:
             return any(p == path or p.startswith(path + "/") or path.startswith(p + "/")
                        for p in produced)
 
+        @functools.cache
+        def current(module):  # what the code stage writes for the code as it is now
+            return code.fingerprint(module, workspace)
+
         def dep_hash(dep, path):  # what the dependency at ``path`` hashes to now
             module = fingerprinted(path)
-            if module:  # what the code stage writes for the code as it is now
-                return hashlib.md5(code.fingerprint(module, workspace).encode()).hexdigest()
+            if module:
+                return hashlib.md5(current(module).encode()).hexdigest()
             if made_by_stages(path):
                 return _expected_hash(path, files, ordered)
             hi = dep.get_hash()
@@ -259,8 +263,7 @@ def check(workspace: Path, records: Path, odb=None) -> Report:
                     before = f.read()
             except (OSError, TypeError):
                 return None
-            changed = code.changed_files(before, code.fingerprint(fingerprinted(path),
-                                                                  workspace))
+            changed = code.changed_files(before, current(fingerprinted(path)))
             return changed[0] if changed else None
 
         known: dict[str, str | None] = {}  # dependency hashes, by path
@@ -727,17 +730,16 @@ def _to_rebuild(root: Path, stale: list[str], kinds: tuple[str, ...]) -> list[st
     if not kinds:
         return []
     with Repo(str(root)) as repo:
-        graph = repo.index.graph  # an edge a -> b: stage a depends on stage b
-        addr = {st: parallel.address(st, root) for st in graph}
+        graph, addr, topological = parallel.stage_order(repo, root)
         named = [st for st in graph if addr[st] in stale and kind(addr[st]) in kinds]
+        # what follows a rebuilt stage reads its new outputs: stale or not, it reruns
         below = set(named).union(*(nx.ancestors(graph, st) for st in named))
-        order = [addr[st] for st in reversed(list(nx.topological_sort(graph))) if st in below]
-    out = order  # what follows a rebuilt stage reads its new outputs: stale or not, it reruns
-    costly_ones = [s for s in out if costly(s)]
+        order = [addr[st] for st in topological if st in below]
+    costly_ones = [s for s in order if costly(s)]
     if costly_ones:
         raise StoreError(f"--rebuild: {costly_ones[0]} follows what would be rebuilt; a "
                          "re-record never rebuilds a costly stage")
-    return out
+    return order
 
 
 #: stages that read the stage timing records without depending on them (the cost table and
@@ -751,6 +753,12 @@ def _commit(root: Path, stages: list[str]) -> None:
         _dvc(root, "commit", "--force", *stages[i:i + 50])
 
 
+def _lock_of(stage: str) -> tuple[str, str]:
+    """(its lockfile, its name) of a stage address ``[dvcfile:]name``."""
+    lockfile, _, name = stage.rpartition(":")
+    return str(Path(lockfile or "dvc.yaml").with_suffix(".lock")), name
+
+
 def _put_back_timings(root: Path, stages: list[str], stored_locks: dict) -> list[str]:
     """Write the stored timing records of ``stages`` (from DVC's cache, by their stored
     hashes) over those their reruns wrote; the stages whose records were put back."""
@@ -762,8 +770,7 @@ def _put_back_timings(root: Path, stages: list[str], stored_locks: dict) -> list
     put = []
     with Repo(str(root)) as repo:
         for stage in stages:
-            lockfile, _, name = stage.rpartition(":")
-            lock = str(Path(lockfile or "dvc.yaml").with_suffix(".lock"))
+            lock, name = _lock_of(stage)
             for o in stored_locks[lock][name].get("outs", []):
                 if o["path"].startswith(timings) and o.get("md5"):
                     cached = Path(repo.cache.local.oid_to_path(o["md5"]))
@@ -785,12 +792,10 @@ def _rerun(root: Path, stages: list[str], workers: int | None, out) -> None:
     if not stages:
         return
     with Repo(str(root)) as repo:
-        graph = repo.index.graph  # an edge a -> b: stage a depends on stage b
-        by_addr = {parallel.address(st, root): st for st in graph}
-        order = [parallel.address(st, root) for st in reversed(list(nx.topological_sort(graph)))]
-        needs = {s: {parallel.address(d, root) for d in nx.descendants(graph, by_addr[s])}
-                 for s in stages}
-    stages = [s for s in order if s in needs]  # dependencies first
+        graph, addr, topological = parallel.stage_order(repo, root)
+        by_addr = {a: st for st, a in addr.items()}
+        needs = {s: {addr[d] for d in nx.descendants(graph, by_addr[s])} for s in stages}
+    stages = [addr[st] for st in topological if addr[st] in needs]  # dependencies first
     cores = os.cpu_count() or 1
     workers = max(1, min(workers or cores, len(stages)))
     the_plan = parallel.Plan(stages=stages, force=True,
@@ -812,8 +817,7 @@ def _changed_outputs(root: Path, stage: str, stored_locks: dict) -> list[str]:
     (its timing record aside)."""
     from stages.paths import timings_dir
 
-    lockfile, _, name = stage.rpartition(":")
-    lock = str(Path(lockfile or "dvc.yaml").with_suffix(".lock"))
+    lock, name = _lock_of(stage)
     now = (yaml.safe_load((root / lock).read_text()) or {})["stages"][name]
     ran = stored_locks[lock][name]
     before = {o["path"]: o.get("md5") for o in ran.get("outs", [])}
