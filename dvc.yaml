@@ -2,7 +2,7 @@
 # stages/pipeline.py (figures, tables, claims) and stages/paths.py; edit those, not this file.
 # Stage names: KIND_EXPERIMENT@SETTING-...; outputs under results/, figures/ and paper/.
 # The WVF, NEAT and transfer stages are in pipelines/*/dvc.yaml.
-# shape: {"experiments": {"and_ceiling": {"approximations": false, "axis": "optimality", "env": "fr9", "own_neat": true, "own_sampling": true}, "and_optimality": {"approximations": true, "axis": "optimality", "env": "fr9", "own_neat": false, "own_sampling": false}, "boxman": {"approximations": false, "axis": "optimality", "env": "boxman", "own_neat": true, "own_sampling": false}, "budget_large": {"approximations": false, "axis": "sampling", "env": "fr9", "own_neat": true, "own_sampling": false}, "budget_medium": {"approximations": false, "axis": "sampling", "env": "fr9", "own_neat": true, "own_sampling": false}, "budget_small": {"approximations": false, "axis": "sampling", "env": "fr9", "own_neat": true, "own_sampling": false}, "large": {"approximations": true, "axis": "optimality", "env": "fr13", "own_neat": false, "own_sampling": false}, "nonviable": {"approximations": true, "axis": "env", "env": "fr9", "own_neat": false, "own_sampling": false}, "not_optimality": {"approximations": false, "axis": "optimality", "env": "fr9", "own_neat": false, "own_sampling": false}, "or_optimality": {"approximations": true, "axis": "optimality", "env": "fr9", "own_neat": false, "own_sampling": false}, "slip": {"approximations": true, "axis": "env", "env": "fr9", "own_neat": false, "own_sampling": false}}, "learned": ["fr13", "fr9"], "neat": ["activation_default", "activation_mutate_rate", "activations", "aggregation_mutate_rate", "aggregations", "bias_init_stdev", "bias_mutate_power", "bias_mutate_rate", "bias_replace_rate", "compatibility_disjoint_coefficient", "compatibility_threshold", "compatibility_weight_coefficient", "conn_add_prob", "conn_delete_prob", "elitism", "enabled_mutate_rate", "episodes", "generations", "initial_connection", "max_stagnation", "min_species_size", "node_add_prob", "node_delete_prob", "num_hidden", "population", "prune_dead_nodes", "response_mutate_power", "response_mutate_rate", "sampling", "species_elitism", "survival_threshold", "value_limit", "weight_init_stdev", "weight_mutate_power", "weight_mutate_rate", "weight_replace_rate"], "policies": "and_optimality"}
+# shape: {"experiments": {"and_ceiling": {"approximations": false, "axis": "optimality", "env": "fr9", "own_neat": true, "own_sampling": true}, "and_ceiling_plateau": {"approximations": false, "axis": "optimality", "env": "fr9_plateau", "own_neat": true, "own_sampling": true}, "and_optimality": {"approximations": true, "axis": "optimality", "env": "fr9", "own_neat": false, "own_sampling": false}, "and_plateau": {"approximations": true, "axis": "optimality", "env": "fr9_plateau", "own_neat": false, "own_sampling": false}, "boxman": {"approximations": false, "axis": "optimality", "env": "boxman", "own_neat": true, "own_sampling": false}, "budget_large": {"approximations": false, "axis": "sampling", "env": "fr9", "own_neat": true, "own_sampling": false}, "budget_large_plateau": {"approximations": false, "axis": "sampling", "env": "fr9_plateau", "own_neat": true, "own_sampling": false}, "budget_medium": {"approximations": false, "axis": "sampling", "env": "fr9", "own_neat": true, "own_sampling": false}, "budget_medium_plateau": {"approximations": false, "axis": "sampling", "env": "fr9_plateau", "own_neat": true, "own_sampling": false}, "budget_small": {"approximations": false, "axis": "sampling", "env": "fr9", "own_neat": true, "own_sampling": false}, "budget_small_plateau": {"approximations": false, "axis": "sampling", "env": "fr9_plateau", "own_neat": true, "own_sampling": false}, "large": {"approximations": true, "axis": "optimality", "env": "fr13", "own_neat": false, "own_sampling": false}, "nonviable": {"approximations": true, "axis": "env", "env": "fr9", "own_neat": false, "own_sampling": false}, "not_optimality": {"approximations": false, "axis": "optimality", "env": "fr9", "own_neat": false, "own_sampling": false}, "not_plateau": {"approximations": false, "axis": "optimality", "env": "fr9_plateau", "own_neat": false, "own_sampling": false}, "or_optimality": {"approximations": true, "axis": "optimality", "env": "fr9", "own_neat": false, "own_sampling": false}, "or_plateau": {"approximations": true, "axis": "optimality", "env": "fr9_plateau", "own_neat": false, "own_sampling": false}, "slip": {"approximations": true, "axis": "env", "env": "fr9", "own_neat": false, "own_sampling": false}}, "learned": ["fr13", "fr9", "fr9_plateau"], "neat": ["activation_default", "activation_mutate_rate", "activations", "aggregation_mutate_rate", "aggregations", "bias_init_stdev", "bias_mutate_power", "bias_mutate_rate", "bias_replace_rate", "compatibility_disjoint_coefficient", "compatibility_threshold", "compatibility_weight_coefficient", "conn_add_prob", "conn_delete_prob", "elitism", "enabled_mutate_rate", "episodes", "generations", "initial_connection", "max_stagnation", "min_species_size", "node_add_prob", "node_delete_prob", "num_hidden", "population", "prune_dead_nodes", "response_mutate_power", "response_mutate_rate", "sampling", "species_elitism", "survival_threshold", "value_limit", "weight_init_stdev", "weight_mutate_power", "weight_mutate_rate", "weight_replace_rate"], "own_convergence": ["fr9_plateau"], "policies": ["and_optimality", "and_plateau"]}
 stages:
   code:
     cmd: exec python -m stages.code stages.boxman_convergence stages.claims stages.convergence stages.figures
@@ -166,10 +166,18 @@ stages:
     - results/stats/and_optimality_tests.csv
     - results/stats/and_ceiling.csv
     - results/stats/and_ceiling_tests.csv
+    - results/stats/and_plateau.csv
+    - results/stats/and_plateau_tests.csv
+    - results/stats/and_ceiling_plateau.csv
+    - results/stats/and_ceiling_plateau_tests.csv
     - results/stats/not_optimality.csv
     - results/stats/not_optimality_tests.csv
+    - results/stats/not_plateau.csv
+    - results/stats/not_plateau_tests.csv
     - results/stats/or_optimality.csv
     - results/stats/or_optimality_tests.csv
+    - results/stats/or_plateau.csv
+    - results/stats/or_plateau_tests.csv
     - results/stats/large.csv
     - results/stats/large_tests.csv
     - results/stats/slip.csv
@@ -186,6 +194,12 @@ stages:
     - results/stats/budget_medium_tests.csv
     - results/stats/budget_large.csv
     - results/stats/budget_large_tests.csv
+    - results/stats/budget_small_plateau.csv
+    - results/stats/budget_small_plateau_tests.csv
+    - results/stats/budget_medium_plateau.csv
+    - results/stats/budget_medium_plateau_tests.csv
+    - results/stats/budget_large_plateau.csv
+    - results/stats/budget_large_plateau_tests.csv
     - results/symbolic.json
     params:
     - profile_name

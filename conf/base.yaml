@@ -11,6 +11,9 @@ envs:
   fr9_slip20: {layout: 9x9, reward: standard, slip: 0.2}
   fr9_slip25: {layout: 9x9, reward: standard, slip: 0.25}
   fr9_nonviable: {layout: 9x9, reward: nonviable, slip: 0.0}
+  # the thesis protocol's 9x9 (issue 38): Four Rooms as fr9, its WVF levels counted from
+  # the base tasks' return plateau (wvf.fr9_plateau.convergence: policy)
+  fr9_plateau: {layout: 9x9, reward: standard, slip: 0.0}
 convergence:
   seed: 0
   # per env config: its learned grid's N (fr9, fr13) and its converged optimal sets
@@ -19,9 +22,11 @@ convergence:
   # slip 5-25% 1200, 1700, 1800, 1700, 3100, non-viable 500; a budget of at least 3 N
   # checks that it lasts (today's learner needs fr13 40000, slip 40000).
   max_episodes: {fr9: 10000, fr13: 10000, fr9_slip05: 10000, fr9_slip10: 10000,
-                 fr9_slip15: 10000, fr9_slip20: 10000, fr9_slip25: 10000, fr9_nonviable: 10000}
+                 fr9_slip15: 10000, fr9_slip20: 10000, fr9_slip25: 10000, fr9_nonviable: 10000,
+                 fr9_plateau: 10000}
   eval_every: {fr9: 50, fr13: 500, fr9_slip05: 100, fr9_slip10: 100, fr9_slip15: 100,
-               fr9_slip20: 100, fr9_slip25: 100, fr9_nonviable: 50}
+               fr9_slip20: 100, fr9_slip25: 100, fr9_nonviable: 50,
+               fr9_plateau: 50}
 wvf:
   # How WVFs are learned and what N counts (neatcomp.wvf.defaults, docs/choices.md):
   # learner: today | reference | {alpha, alpha_decay, epsilon, q_init, discover_goals};
@@ -37,6 +42,14 @@ wvf:
   fr13:
     levels: [0.5]
     seeds: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9]
+  # The thesis protocol (its §4.2 and Fig 4.2; issue 38): N is the return plateau of the base
+  # tasks (`policy`: 400 on 9x9 with the reference learner, against composition's 1,500);
+  # its "converged" anchor is fr9's 100% set (composition N), which every figure of this
+  # protocol draws from the experiments above beside its own 100%.
+  fr9_plateau:
+    levels: [0.15, 0.3, 0.45, 0.6, 0.75, 0.9, 1.0]
+    seeds: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9]
+    convergence: policy
   exact: [fr9, fr9_slip05, fr9_slip10, fr9_slip15, fr9_slip20, fr9_slip25, fr9_nonviable]
   # Where the thesis says "optimal" (F2, F3, F9, F10): exact (value iteration) or learned
   # (the learner above, trained to 100% of N under wvf.convergence; under slip N counts
@@ -198,6 +211,70 @@ experiments:
     fitness: return
     approximations: false
     neat: {population: 150, generations: 1000, episodes: 25}
+  # The same experiments under the thesis protocol (issue 38): levels of the return-plateau N
+  and_plateau:
+    axis: optimality
+    env: fr9_plateau
+    compositions: [and]
+    settings: [0.15, 0.3, 0.45, 0.6, 0.75, 0.9, 1.0]
+    runs: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9]
+    fitness: return
+    approximations: true
+  not_plateau:
+    axis: optimality
+    env: fr9_plateau
+    compositions: [not]
+    settings: [0.15, 0.3, 0.45, 0.6, 0.75, 0.9, 1.0]
+    runs: [0, 1, 2, 3, 4]
+    fitness: return
+    approximations: false
+  or_plateau:
+    axis: optimality
+    env: fr9_plateau
+    compositions: [or]
+    settings: [0.15, 0.3, 0.45, 0.6, 0.75, 0.9, 1.0]
+    runs: [0, 1, 2, 3, 4]
+    fitness: return
+    approximations: true
+  and_ceiling_plateau:
+    axis: optimality
+    env: fr9_plateau
+    compositions: [and]
+    settings: [0.45, 0.6, 0.9]
+    runs: [0, 1, 2, 3, 4]
+    fitness: return
+    approximations: false
+    neat: {population: 150, generations: 300, episodes: 25, sampling: exact}
+  budget_small_plateau:
+    axis: sampling
+    env: fr9_plateau
+    level: 0.6
+    compositions: [and]
+    settings: [independent, shared, exact]
+    runs: [0, 1, 2]
+    fitness: return
+    approximations: false
+    neat: {population: 60, generations: 60, episodes: 25}
+  budget_medium_plateau:
+    axis: sampling
+    env: fr9_plateau
+    level: 0.6
+    compositions: [and]
+    settings: [independent, shared, exact]
+    runs: [0, 1, 2]
+    fitness: return
+    approximations: false
+    neat: {population: 150, generations: 300, episodes: 25}
+  budget_large_plateau:
+    axis: sampling
+    env: fr9_plateau
+    level: 0.6
+    compositions: [and]
+    settings: [independent, shared, exact]
+    runs: [0, 1, 2]
+    fitness: return
+    approximations: false
+    neat: {population: 150, generations: 1000, episodes: 25}
   boxman:
     axis: optimality
     env: boxman
@@ -216,7 +293,9 @@ fitness_curve:
   episodes: 15
   seed: 0
 policies:
-  experiment: and_optimality
+  # F5 draws each experiment's run (one per WVF protocol; the thesis' 12 and 3 stuck
+  # states at about 60% are its Fig 4.6)
+  experiments: [and_optimality, and_plateau]
   setting: 0.6
   run: 0
   operands: [[0, 1], [1, 3]]

@@ -160,7 +160,9 @@ class Convergence(_View):
 
 
 class WVFGrid(_View):
-    """The Q-learned WVF sets of one env config: optimality levels x seeds."""
+    """The Q-learned WVF sets of one env config: optimality levels x seeds, the levels as
+    fractions of N; N counts ``convergence`` where the grid names it (the thesis protocol's
+    return plateau, ``policy``), else ``wvf.convergence``."""
 
     levels = _key("levels", _list)
     seeds = _key("seeds", _list)
@@ -213,9 +215,10 @@ class FitnessCurve(_View):
 
 
 class Policies(_View):
-    """F5: the composition and run whose greedy policies are drawn."""
+    """F5: the composition and run whose greedy policies are drawn, in each experiment (one
+    per WVF protocol)."""
 
-    experiment = _key("experiment", str)
+    experiments = _key("experiments", _list)
     setting = _key("setting")
     run = _key("run", int)
     operands = _key("operands", _list, "the base tasks composed, as goal lists")
@@ -345,6 +348,14 @@ class Params:
         """What N counts (``wvf.convergence``) and, for ``values``, its tolerance."""
         wvf = self._raw["wvf"]
         return wvf["convergence"], float(wvf["value_tolerance"])
+
+    def grid_convergence(self, env: str) -> tuple[str, float]:
+        """What N counts for the learned sets of env config ``env``: its grid's own
+        ``convergence`` where it names one, else ``wvf.convergence``; and the tolerance."""
+        wvf = self._raw["wvf"]
+        definition = wvf[env]["convergence"] if "convergence" in wvf[env] else \
+            wvf["convergence"]
+        return definition, float(wvf["value_tolerance"])
 
     @property
     def neat(self) -> NEATParams:
@@ -484,7 +495,9 @@ def validate_params(p: dict) -> Params:
     for k, grid in wvf.items():
         if k in WVF_SETTINGS:
             continue
-        check_keys(grid, f"wvf.{k}", {"levels", "seeds"})
+        check_keys(grid, f"wvf.{k}", {"levels", "seeds"}, {"convergence"})
+        if "convergence" in grid:
+            check_choice(grid["convergence"], f"wvf.{k}.convergence", CONVERGENCE_DEFINITIONS)
         check_list(grid["levels"], f"wvf.{k}.levels",
                    lambda v, kk: check_float(v, kk, 0.0, 1.0, lo_open=True), unique=True)
         check_list(grid["seeds"], f"wvf.{k}.seeds", lambda v, kk: check_int(v, kk, 0),
@@ -574,11 +587,20 @@ def validate_params(p: dict) -> Params:
     check_int(fc["seed"], "fitness_curve.seed", 0)
 
     pol = p["policies"]
-    check_keys(pol, "policies", {"experiment", "setting", "run", "operands"})
-    check_choice(pol["experiment"], "policies.experiment", sorted(exps))
-    ex = exps[pol["experiment"]]
-    check_choice(pol["setting"], "policies.setting", ex.settings)
-    check_choice(pol["run"], "policies.run", ex.runs)
+    check_keys(pol, "policies", {"experiments", "setting", "run", "operands"})
+    policy_exps = check_list(pol["experiments"], "policies.experiments",
+                             lambda v, kk: check_choice(v, kk, sorted(exps)), unique=True)
+    if not policy_exps:
+        fail("policies.experiments", pol["experiments"], "at least one experiment")
+    for name in policy_exps:
+        ex = exps[name]
+        if ex.env == "boxman" or "and" not in ex.compositions:
+            fail("policies.experiments", name, "Four Rooms experiments that learn AND")
+        check_choice(pol["setting"], "policies.setting", ex.settings)
+        check_choice(pol["run"], "policies.run", ex.runs)
+    if exps[policy_exps[0]].env not in wvf["exact"]:
+        fail("policies.experiments", policy_exps[0], "first an experiment whose env has exact "
+             "WVFs (wvf.exact), which F5 draws beside it")
 
     sym = p["symbolic"]
     check_keys(sym, "symbolic", {"population", "generations", "points", "seed"})

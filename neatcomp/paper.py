@@ -217,7 +217,8 @@ def claims_table(params: dict, claims: list[dict], margins: dict) -> str:
         first = c["claim"] != last  # stable: the registry's order within a section
         last = c["claim"]
         setting = _setting_cell(params, c)
-        statement = tex_escape(c["statement"]) + (" (ours)" if c.get("ours") else "")
+        statement = tex_escape(c["statement"]) + (" (ours)" if c.get("ours") else "") \
+            + (" [thesis protocol]" if under_thesis_protocol(c) else "")
         if c["verdict"] == "not measured":
             cells = ["--", "--", "--", "--", "not measured", "--"]
         else:
@@ -489,20 +490,47 @@ def protocol_macros(m: Macros, params: dict, protocol: list[dict]) -> None:
     most = max(count for count, _ in ranked)
     m["protocol/most"] = _pairs([s for count, s in ranked if count == most])
     m["protocol/most/facts"] = str(most)
+    thesis = protocol_rank(anchored(protocol))
+    m["protocol/thesis"] = (tex_escape(thesis[0][1]["learner"]) if thesis and
+                            _composes(thesis[0][1]) else "none of the learners")
     m["protocol/env"] = tex_escape(params["protocol_study"]["env"])
     m["protocol/seeds"] = str(len(params["protocol_study"]["seeds"]))
     m["protocol/budget"] = integer(params["protocol_study"]["max_episodes"])
 
 
+def anchored(protocol: list[dict]) -> list[dict]:
+    """The thesis protocol of each learner the study ran with both ``policy`` and
+    ``composition``: its levels of the policy N (facts a, c, d) with the sets it calls
+    converged trained to composition N (fact b at that N's 100%); where composition N is not
+    reached, fact b cannot hold (there is no anchor)."""
+    by = {(s["learner"], s["definition"]): s for s in protocol}
+    out = []
+    for learner in dict.fromkeys(s["learner"] for s in protocol):
+        policy, comp = by.get((learner, "policy")), by.get((learner, "composition"))
+        if policy is None or comp is None:
+            continue
+        b = comp["facts"]["b"] if comp["n"] > 0 else {**comp["facts"]["b"], "holds": False,
+                                                      "no_anchor": True}
+        out.append({"learner": learner, "definition": "policy, converged anchor",
+                    "n": policy["n"], "anchor_n": comp["n"],
+                    "facts": {**policy["facts"], "b": b}})
+    return out
+
+
 def protocol_table(protocol: list[dict]) -> str:
-    """F14's facts: per (learner, N definition), its N and whether each fact holds."""
+    """F14's facts: per (learner, N definition), its N and whether each fact holds; then the
+    thesis protocol of each learner (:func:`anchored`)."""
     rows = []
-    for s in protocol:
+    for i, s in enumerate([*protocol, *anchored(protocol)]):
         facts = s["facts"]
         n = integer(s["n"]) if s["n"] > 0 else "not reached"
-        rows.append([tex_escape(s["learner"]), tex_escape(s["definition"]), n,
-                     *(_fact_cell(facts[k], FACT_VALUE[k]) for k in "abcd"),
-                     str(_facts_shown(s))])
+        if "anchor_n" in s:
+            n += " / " + (integer(s["anchor_n"]) if s["anchor_n"] > 0 else "not reached")
+        b = facts["b"]
+        cells = [_fact_cell(facts[k], FACT_VALUE[k]) if not (k == "b" and b.get("no_anchor"))
+                 else "no anchor" for k in "abcd"]
+        rows.append([(r"\midrule " if i == len(protocol) else "") + tex_escape(s["learner"]),
+                     tex_escape(s["definition"]), n, *cells, str(_facts_shown(s))])
     texts = "; ".join(f"({k}) {tex_escape(v['text'])}"
                       for k, v in protocol[0]["facts"].items())
     return table(["Learner", "$N$ counts", "$N$", "(a)", "(b)", "(c)", "(d)", "Facts"], rows,
@@ -515,8 +543,20 @@ def protocol_table(protocol: list[dict]) -> str:
                  "(at most 0.5). (b), (d): the fraction of (composition, start) pairs on which "
                  "the fixed operator is optimal: the smallest of AND, OR and NOT at 100\\% (at "
                  "least 0.95); AND's largest at 45--90\\% (below 0.95). --: $N$ not reached "
-                 "within the budget.", "tab:protocol",
+                 "within the budget. Below the rule, the thesis protocol of each learner: "
+                 "levels of its policy $N$, with (b) on the sets it calls converged, trained "
+                 "to composition $N$ ($N$: policy / composition; no anchor: composition $N$ "
+                 "not reached).", "tab:protocol",
                  size=r"\footnotesize")
+
+
+N_TEXT = {"composition": "the episodes after which the fixed AND, OR and NOT are optimal on "
+                          "every composition and start and stay so",
+          "policy": "the episodes after which every base task's greedy policy is optimal and "
+                     "stays so (the thesis' return plateau)",
+          "values": "the episodes after which every $|Q - Q^*|$ is within "
+                    "\\texttt{wvf.value\\_tolerance} and stays so"}
+"""What N counts under each definition (``wvf.convergence``), for §3."""
 
 
 def setup_macros(m: Macros, params: dict) -> None:
@@ -549,6 +589,7 @@ def setup_macros(m: Macros, params: dict) -> None:
         "100\\% of the env's $N$ (under slip, $N$ of policy convergence), one set per run "
         "(\\texttt{wvf.optimal\\_wvfs: learned}); value iteration stays the reference of "
         "the tests and of F5")
+    m["wvf/n/text"] = N_TEXT[params["wvf"]["convergence"]]
     fr9 = params["wvf"]["fr9"]
     m["wvf/fr9/levels"] = ", ".join(percent(x) for x in fr9["levels"])
     m["wvf/fr9/seeds"] = str(len(fr9["seeds"]))
@@ -613,7 +654,7 @@ def why_claims_fail(params: dict, claims: list[dict], synthesis: list[dict],
     too few runs, the affine learned AND, selection noise (F15), near-optimal Boxman sets, a
     transfer source that loses where it was learned. Each sentence only where its rows are."""
     thesis = [c for c in claims if not c.get("ours") and c["verdict"] != "reproduced"
-              and c["verdict"] != "not measured"]
+              and c["verdict"] != "not measured" and not under_thesis_protocol(c)]
     out = []
     room = [c for c in thesis if c["verdict"] == "untestable"
             and c["kind"] in ("better", "no_better")]
@@ -671,10 +712,52 @@ def margins_text(margins: dict) -> str:
             f"{num(margins['success_rate'], 2)} success rate")
 
 
+def under_thesis_protocol(c: dict) -> bool:
+    """Whether a claim row is judged again under the thesis' WVF protocol (N at the return
+    plateau); rows written before there were two protocols are not."""
+    return c.get("protocol") == "thesis"
+
+
+def _outcomes(rows: list[dict]) -> str:
+    """"untestable at 4 settings" or "reproduced at 2 settings and inconclusive at 2"."""
+    count = defaultdict(int)
+    for c in rows:
+        count[c["verdict"]] += 1
+    parts = [f"{v} at {n} setting{'s' if n > 1 else ''}" for v, n in count.items()]
+    return " and ".join(parts) if len(parts) < 3 else ", ".join(parts[:-1]) + " and " + parts[-1]
+
+
+def headline_dependence(claims: list[dict], convergence: dict) -> str:
+    """One sentence: the headline claim's (C4.6a's) verdicts under each WVF protocol, with
+    the N each counts and how far min is from the optimum there."""
+    def part(protocol: bool, env: str, what: str) -> str | None:
+        rows = [c for c in claims if c["claim"] == "C4.6a" and under_thesis_protocol(c) ==
+                protocol and c["verdict"] != "not measured"]
+        if not rows or env not in convergence:
+            return None
+        regrets = [c["regret"] for c in rows if not missing(c.get("regret"))]
+        room = (f"min {num(min(regrets))} to {num(max(regrets))} below the optimum"
+                if regrets else "min's regret not measured")
+        return (f"with $N$ {what} ($N = {integer(convergence[env]['n'])}$ episodes; {room}) "
+                f"it is {_outcomes(rows)}")
+
+    parts = [p for p in (part(False, "fr9", "the episodes after which every composition is "
+                              "optimal, ours"),
+                         part(True, "fr9_plateau", "the base tasks' return plateau, the "
+                              "thesis'")) if p]
+    if not parts:
+        return ""
+    return (r"The headline claim, that a learned AND beats min at 45--90\% optimality "
+            r"(C4.6a), depends on what 100\% means: " + "; ".join(parts) + ".")
+
+
 def claim_macros(m: Macros, claims: list[dict], margins: dict) -> None:
-    """Counts of the four outcomes over the thesis' claim rows and over ours."""
-    for group, rows in (("thesis", [c for c in claims if not c.get("ours")]),
-                        ("ours", [c for c in claims if c.get("ours")])):
+    """Counts of the four outcomes over the thesis' claim rows, over ours, and over the
+    rows judged again under the thesis' WVF protocol."""
+    today = [c for c in claims if not under_thesis_protocol(c)]
+    for group, rows in (("thesis", [c for c in today if not c.get("ours")]),
+                        ("ours", [c for c in today if c.get("ours")]),
+                        ("plateau", [c for c in claims if under_thesis_protocol(c)])):
         verdicts = [c["verdict"] for c in rows]
         m[_key("claims", group, "rows")] = str(len(verdicts))
         m[_key("claims", group, "ids")] = str(len({c["claim"] for c in rows}))
@@ -703,6 +786,7 @@ def render(data: dict) -> dict[str, str]:
     for name, _fig, _title in tables:
         stats_macros(m, params, name, stats[name], data["tidy"][name])
     claim_macros(m, data["claims"], data["margins"])
+    m["claims/headline/dependence"] = headline_dependence(data["claims"], data["convergence"])
     protocol_macros(m, params, data["protocol"])
     files = {
         "gen-protocol.tex": protocol_table(data["protocol"]),

@@ -56,15 +56,24 @@ HEAD = ("claim  fig  statement\n"
         f"{'verdict':<12} thesis test")
 
 
+THESIS_PROTOCOL = "[thesis protocol: N = the return plateau]"
+
+
 def _header(row) -> str:
-    return _clip(f"{row.claim:<6} {row.figure:<4} {row.statement}", WIDTH)
+    protocol = f" {THESIS_PROTOCOL}" if getattr(row, "protocol", "ours") == "thesis" else ""
+    return _clip(f"{row.claim:<6} {row.figure:<4} {row.statement}{protocol}", WIDTH)
 
 
 def summary(df: pd.DataFrame) -> list[str]:
-    """The four outcomes counted, the thesis' claims apart from ours: four lines."""
-    ours = df.ours.astype(bool)
+    """The four outcomes counted, the thesis' claims apart from ours, and those judged
+    again under the thesis' WVF protocol apart from both: two lines each."""
+    df = _with_protocol(df)
+    ours, again = df.ours.astype(bool), df.protocol == "thesis"
     lines = []
-    for name, part in (("thesis", df[~ours]), ("ours", df[ours])):
+    parts = [("thesis", df[~ours & ~again]), ("ours", df[ours & ~again])]
+    if again.any():
+        parts.append(("under the thesis protocol", df[again]))
+    for name, part in parts:
         counts = part.verdict.value_counts()
         head = f"{name}: {part.claim.nunique()} claims at {len(part)} settings"
         if name == "thesis":
@@ -74,10 +83,19 @@ def summary(df: pd.DataFrame) -> list[str]:
     return lines
 
 
+def _with_protocol(df: pd.DataFrame) -> pd.DataFrame:
+    """The claims with their WVF protocol ("ours", or "thesis": N at the base tasks' return
+    plateau); a table written before there were two reads "ours" throughout."""
+    if "protocol" in df.columns:
+        return df.assign(protocol=df["protocol"].fillna("ours"))
+    return df.assign(protocol="ours")
+
+
 def claims_lines(df: pd.DataFrame) -> list[str]:
-    """The claims of one result set."""
+    """The claims of one result set, each claim under each WVF protocol it is judged on."""
+    df = _with_protocol(df)
     lines = HEAD.splitlines() + [""]
-    for _, rows in df.groupby("claim", sort=False):
+    for _, rows in df.groupby(["claim", "protocol"], sort=False):
         lines.append(_header(rows.iloc[0]))
         lines += [text for r in rows.itertuples() for text in _line(r)]
     return [_clip(line.rstrip(), WIDTH) for line in [*lines, "", *summary(df)]]
@@ -97,24 +115,25 @@ def compare_lines(a: pd.DataFrame, b: pd.DataFrame, labels: tuple[str, str]) -> 
     """Two result sets side by side, claim by claim and setting by setting: the difference
     (or R²), the evidence and the verdict of each; ``*`` marks a verdict that differs."""
     def key(r):
-        return (r.claim, "" if pd.isna(r.setting) else str(r.setting))
+        return (r.claim, r.protocol, "" if pd.isna(r.setting) else str(r.setting))
 
+    a, b = _with_protocol(a), _with_protocol(b)
     rows_b = {key(r): r for r in b.itertuples()}
     head = f"{'':<4} {'setting':<14} {_clip(labels[0], 27):>27}  {_clip(labels[1], 27):>27}"
     sub = f"{'':<4} {'':<14} {'diff paired p       ok':>27}  {'diff paired p       ok':>27}"
     lines = [head, sub]
-    order = list(dict.fromkeys([r.claim for r in a.itertuples()] +
-                               [r.claim for r in b.itertuples()]))
+    order = list(dict.fromkeys([key(r)[:2] for r in a.itertuples()] +
+                               [key(r)[:2] for r in b.itertuples()]))
     rows_a = {key(r): r for r in a.itertuples()}
     for claim in order:
-        keys = [k for k in {**rows_a, **rows_b} if k[0] == claim]
+        keys = [k for k in {**rows_a, **rows_b} if k[:2] == claim]
         first = rows_a.get(keys[0]) or rows_b.get(keys[0])
         lines.append(_header(first))
         for k in keys:
             ra, rb = rows_a.get(k), rows_b.get(k)
             differs = (ra is None) != (rb is None) or (ra is not None and rb is not None
                                                        and ra.verdict != rb.verdict)
-            lines.append(f"{'*' if differs else '':<4} {k[1]:<14} {_cell(ra)}  {_cell(rb)}")
+            lines.append(f"{'*' if differs else '':<4} {k[2]:<14} {_cell(ra)}  {_cell(rb)}")
     lines += ["", "* the verdicts differ"]
     for side, df in (("left:  ", a), ("right: ", b)):
         lines += [(side if k == 0 else " " * len(side)) + text

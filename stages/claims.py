@@ -118,7 +118,7 @@ def _claim_rows(params) -> list[dict]:
             base = {"claim": c.id, "ours": c.ours, "section": c.section, "figure": c.figure,
                     "statement": c.statement, "experiment": c.table, "setting": setting,
                     "composition": c.composition, "operator": c.operator,
-                    "versus": c.versus, "kind": c.kind}
+                    "versus": c.versus, "kind": c.kind, "protocol": c.protocol}
             s = samples[c.table].get((setting, c.composition))
             if s is None or c.operator not in s.wide or (
                     c.kind != "level" and c.versus not in s.wide):

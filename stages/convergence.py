@@ -1,4 +1,5 @@
-"""Stage convergence@ENV: the convergence count N of one env config (spec S3)."""
+"""Stage convergence@ENV: the convergence count N of one env config (spec S3), by its WVF
+grid's definition of N (``wvf.ENV.convergence``, else ``wvf.convergence``)."""
 
 from __future__ import annotations
 
@@ -11,7 +12,7 @@ from stages.paths import convergence_path
 def run(params, env: str) -> dict:
     cfg = params.env_config(env)
     conv_p = params.convergence
-    definition, value_tolerance = params.wvf_convergence
+    definition, value_tolerance = params.grid_convergence(env)
     conv = convergence_count(make_env(cfg), conv_p.max_episodes[env], conv_p.eval_every[env],
                              conv_p.seed, params.wvf_learner, definition, value_tolerance)
     if conv.n < 0:

@@ -108,12 +108,16 @@ def stages(params: dict) -> dict:
 def _stages(params: dict) -> dict:
     out = {}
     learned = learned_envs(params)
-    out["convergence"] = _foreach(learned, _stage(
-        "convergence", "--env ${item}",
-        params=["envs.${item}", "convergence.seed", "convergence.max_episodes.${item}",
-                "convergence.eval_every.${item}", "wvf.learner", "wvf.convergence",
+    # N's definition: a grid's own (the thesis protocol's return plateau) or wvf.convergence
+    definition = {env: {"definition": f"wvf.{env}.convergence"
+                        if "convergence" in params["wvf"][env] else "wvf.convergence"}
+                  for env in learned}
+    out["convergence"] = _foreach(definition, _stage(
+        "convergence", "--env ${key}",
+        params=["envs.${key}", "convergence.seed", "convergence.max_episodes.${key}",
+                "convergence.eval_every.${key}", "wvf.learner", "${item.definition}",
                 "wvf.value_tolerance"],
-        outs=[paths.convergence_path("${item}")]))
+        outs=[paths.convergence_path("${key}")]))
     for env in learned:
         out[f"wvf_{env}"] = _matrix({"level": f"${{wvf.{env}.levels}}"}, _stage(
             "wvf", f"--env {env} --level ${{item.level}}",
@@ -205,15 +209,21 @@ def _stages(params: dict) -> dict:
                 f"experiments.{sym_exp}.runs", f"experiments.{sym_exp}.axis",
                 f"experiments.{sym_exp}.env"],
         outs=[paths.symbolic_json()])
-    policy = params["policies"]["experiment"]
-    names = {"policy_experiment": policy, "policy_env": params["experiments"][policy]["env"]}
+    policy_exps = params["policies"]["experiments"]
+    policy_names = [{"policy_experiment": e, "policy_env": params["experiments"][e]["env"],
+                     "exact_env": params["experiments"][policy_exps[0]]["env"]}
+                    for e in policy_exps]
+
+    def each_policy(templates) -> list[str]:  # one per F5 experiment, each once
+        return list(dict.fromkeys(str(t).format(**names) for t in templates
+                                  for names in policy_names))
+
     for fig in FIGURES:
         deps = [p for t in fig.tables for p in (paths.stats_csv(t.name),
                                                  paths.stats_tests_csv(t.name))]
-        deps += [str(p).format(**names) for p in fig.inputs]
+        deps += each_policy(fig.inputs)
         out[f"figure_{fig.id}"] = _stage(
-            "figures", f"--figure {fig.id}", deps=deps,
-            params=[k.format(**names) for k in fig.params],
+            "figures", f"--figure {fig.id}", deps=deps, params=each_policy(fig.params),
             outs=paths.figure_files(fig.id))
     out["claims"] = _stage(
         "claims", "", deps=[p for t, _ in TABLES if t.name != POOL
@@ -278,8 +288,8 @@ def timed(doc: dict) -> dict:
         if stage in ("paper", CODE_STAGE):  # the paper's cost cannot be in itself
             continue  # (latexmk's time is printed); reading the code costs nothing
         body = spec.get("do", spec)
-        if "foreach" in spec:
-            name = f"{stage}@${{item}}"
+        if "foreach" in spec:  # a dict's items are named by their key
+            name = f"{stage}@${{{'key' if isinstance(spec['foreach'], dict) else 'item'}}}"
         elif "matrix" in spec:
             name = f"{stage}@" + "-".join(f"${{item.{k}}}" for k in spec["matrix"])
         else:

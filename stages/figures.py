@@ -40,8 +40,14 @@ def _levels(exp):
 
 
 def draw_F1(params, fig):
-    conv = json.loads(paths.convergence_path("fr9").read_text())
-    return F.convergence_curve(conv, 0, "G1 OR G2")
+    """One base task's Q-learning on 9x9 (ours: the first record's run), with N under each
+    WVF protocol (each from its own convergence run: the same learner and seed)."""
+    records = [json.loads(p.read_text()) for p in fig.inputs]
+    conv = records[0]
+    labels = {}
+    for r in records:
+        labels.setdefault(int(r["n"]), N_SHORT[r["definition"]])
+    return F.convergence_curve(conv, 0, "G1 OR G2", labels)
 
 
 def draw_F2(params, fig):
@@ -77,42 +83,103 @@ def draw_F14(params, fig):
                            f"optimality, {len(ps.seeds)} seeds, 95% CI")
 
 
+N_DEFINITION = {"composition": "every composition optimal (ours)",
+                "policy": "the base tasks' return plateau (the thesis')",
+                "values": "every |Q - Q*| within the tolerance"}
+"""How a panel's title names what its N counts (neatcomp.wvf.defaults)."""
+
+N_SHORT = {"composition": "every composition optimal, ours",
+           "policy": "return plateau, the thesis'", "values": "values within the tolerance"}
+"""F1's names of what each N counts."""
+
+CONVERGED = "converged"
+"""The setting of a protocol's anchor: the sets trained to composition convergence."""
+
+
+def _with_learned_exact(tidy, stats, levels, title, params, extra: str):
+    """F4's ceiling (an experiment with exact sampling): its learned operator as a series
+    of its own, ``learned_exact``."""
+    more, more_stats = _table(extra)
+    generations, population, _ = params.sizes_for(extra)
+    tidy = pd.concat([tidy, more[more.operator == "learned"].assign(operator="learned_exact")],
+                     ignore_index=True)
+    stats = pd.concat([stats, more_stats[more_stats.operator == "learned"].assign(
+        operator="learned_exact")], ignore_index=True)
+    exp = params.experiments[extra]
+    return tidy, stats, {**levels, **_levels(exp)}, \
+        title + f"; exact sampling: NEAT {generations} x {population}, {len(exp.runs)} runs"
+
+
+def _anchor(env: str, convs: dict) -> str | None:
+    """The env among ``convs`` (env -> its convergence record) whose 100% sets are the
+    converged anchor of ``env``'s protocol: the same Four Rooms and learner, N counted by
+    composition, where ``env``'s N counts something else."""
+    own = convs[env]
+    if own["definition"] == "composition":
+        return None
+    return next((e for e, c in convs.items() if c["definition"] == "composition"
+                 and c["env"] == own["env"] and c["learner"] == own["learner"]), None)
+
+
 def draw_along_optimality(params, fig):
-    name = fig.tables[0].name
-    tidy, stats = _table(name)
-    exp = params.experiments[name]
-    levels, title = _levels(exp), (f"{exp.compositions[0].upper()} in 9x9 Four Rooms, "
-                                   f"{len(exp.runs)} runs, 95% CI")
-    for extra in fig.tables[1:]:  # F4's ceiling: its learned operator as a series of its own
-        more, more_stats = _table(extra.name)
-        ceiling = params.experiments[extra.name]
-        generations, population, _ = params.sizes_for(extra.name)
-        tidy = pd.concat([tidy, more[more.operator == "learned"].assign(
-            operator="learned_exact")], ignore_index=True)
-        stats = pd.concat([stats, more_stats[more_stats.operator == "learned"].assign(
-            operator="learned_exact")], ignore_index=True)
-        levels = {**levels, **_levels(ceiling)}
-        title += (f";\nexact sampling: NEAT {generations} x {population}, "
-                  f"{len(ceiling.runs)} runs")
-    return F.along_axis(tidy, stats, "mean_return", levels,
-                        "WVF optimality (% of convergence episodes N)", title)
+    """F4, F6, F7: the fixed and learned operators against WVF optimality, one panel per
+    WVF protocol (the env configs of the figure's experiments); a protocol whose N is not
+    composition convergence shows its converged anchor (the other protocol's 100% sets and
+    runs) as a last point, "conv."."""
+    groups: dict[str, list[str]] = {}
+    for t in fig.tables:
+        groups.setdefault(params.experiments[t.name].env, []).append(t.name)
+    convs = {env: json.loads(paths.convergence_path(env).read_text()) for env in groups}
+    panels = []
+    for env, (name, *extras) in groups.items():
+        tidy, stats = _table(name)
+        exp = params.experiments[name]
+        levels = _levels(exp)
+        title = f"{exp.compositions[0].upper()}, {len(exp.runs)} runs"
+        for extra in extras:
+            tidy, stats, levels, title = _with_learned_exact(tidy, stats, levels, title,
+                                                             params, extra)
+        ticks = {}
+        anchor = _anchor(env, convs)
+        if anchor is not None:
+            a_tidy, a_stats = _table(groups[anchor][0])
+            at = max(levels.values()) + 15
+            tidy = pd.concat([tidy, a_tidy[a_tidy.setting == "1.0"].assign(setting=CONVERGED)],
+                             ignore_index=True)
+            stats = pd.concat([stats, a_stats[a_stats.setting == "1.0"].assign(
+                setting=CONVERGED)], ignore_index=True)
+            levels, ticks = {**levels, CONVERGED: at}, {at: "conv."}
+            title += f"; conv.: N = {convs[anchor]['n']} (composition)"
+        c = convs[env]
+        panels.append(F.Panel(tidy, stats, levels, f"N = {c['n']} episodes: "
+                              f"{N_DEFINITION[c['definition']]}\n{title}", ticks))
+    first = params.experiments[fig.tables[0].name]
+    return F.along_axis_panels(panels, "mean_return",
+                               "WVF optimality (% of convergence episodes N)",
+                               f"{first.compositions[0].upper()} in 9x9 Four Rooms against WVF "
+                               "optimality, 95% CI over runs")
 
 
 def draw_F15(params, fig):
-    rows = []
+    rows, envs = [], {}
     for t in fig.tables:
         _, stats = _table(t.name)
         generations, population, _ = params.sizes_for(t.name)
         exp = params.experiments[t.name]
         learned = stats[(stats.operator == "learned") & (stats.composition == "and")]
+        env = envs.setdefault(exp.env, len(envs))
         rows.append(learned.assign(sampling=learned["setting"], generations=generations,
                                    population=population, runs=len(exp.runs),
-                                   level=float(exp.level)))
+                                   level=float(exp.level), panel=env))
     data = pd.concat(rows, ignore_index=True)
+    titles = []
+    for env in envs:
+        c = json.loads(paths.convergence_path(env).read_text())
+        titles.append(f"N = {c['n']} episodes: {N_DEFINITION[c['definition']]}")
     levels = sorted(set(data["level"]))
     return F.budget_curve(data, f"Learned AND minus min at {_percent_list(levels)} WVFs "
-                          "(9x9) by NEAT budget,\n"
-                          f"{_runs(data)} runs per point, paired 95% CI")
+                          "(9x9) by NEAT budget, "
+                          f"{_runs(data)} runs per point, paired 95% CI", titles)
 
 
 def _runs(data) -> str:
@@ -215,36 +282,47 @@ def draw(params, fid: str):
 
 
 def draw_F5(params, fig):
+    """The greedy policies of one composition at one level, learned and min, for each of
+    F5's experiments (one per WVF protocol), and min on the exact WVFs of the first one's
+    env; a stuck state is one whose episode never ends."""
     pol = params.policies
-    name, setting, run_id = pol.experiment, pol.setting, pol.run
-    wvf, model = load_with_model(experiment_wvf_path(params, name, setting, run_id))
-    exact, _ = load_with_model(paths.exact_wvf_path(params.experiments[name].env))
-    comps = wvf.compositions("and")
-    base = [tuple(np.flatnonzero(wvf.desired[r])) for r in range(len(wvf.desired))]
-    want = tuple(base.index(tuple(o)) for o in pol.operands)
-    k = [tuple(o) for o in comps.operands].index(want)
-    target = int(np.flatnonzero(comps.target[k])[0])
-    learned = parse_operator(str(paths.operator_dir(name, setting, "and", run_id)), "and")
-    level = (f"{round(100 * float(setting))}% WVFs"
-             if params.experiments[name].axis == "optimality" else str(setting))
+    setting, run_id = pol.setting, pol.run
     panels, stuck = [], []
-    for label, q, op in ((f"learned, {level}", wvf.q, learned),
-                         (f"min, {level}", wvf.q, fixed_operator("and")),
-                         ("min, exact WVFs", exact.q, fixed_operator("and"))):
+
+    def add(label, q, op, k, comps, model):
         i, j = comps.operands[k]
         qc = op(q[i], q[j])
         policy = greedy_actions(qc)
-        value = qc.max(axis=(1, 2))
-        # A state is stuck when its episode never terminates (stays put or loops).
         _, p_end = evaluate_policy(model, policy, np.ones(model.n_goals, bool))
-        panels.append((label, policy, value))
+        panels.append((label, policy, qc.max(axis=(1, 2))))
         stuck.append(int(np.sum(p_end < 0.5)))
+
+    for n, name in enumerate(pol.experiments):
+        wvf, model = load_with_model(experiment_wvf_path(params, name, setting, run_id))
+        comps = wvf.compositions("and")
+        base = [tuple(np.flatnonzero(wvf.desired[r])) for r in range(len(wvf.desired))]
+        want = tuple(base.index(tuple(o)) for o in pol.operands)
+        k = [tuple(o) for o in comps.operands].index(want)
+        if n == 0:
+            first = (wvf, model, comps, k)
+        exp = params.experiments[name]
+        level = (f"{round(100 * float(setting))}%" if exp.axis == "optimality"
+                 else str(setting))
+        protocol = f" ({name})" if len(pol.experiments) > 1 else " WVFs"
+        learned = parse_operator(str(paths.operator_dir(name, setting, "and", run_id)), "and")
+        add(f"learned, {level}{protocol}", wvf.q, learned, k, comps, model)
+        add(f"min, {level}{protocol}", wvf.q, fixed_operator("and"), k, comps, model)
+        if n == 0:
+            exact, _ = load_with_model(paths.exact_wvf_path(exp.env))
+            add("min, exact WVFs", exact.q, fixed_operator("and"), k, comps, model)
+    wvf, model, comps, k = first
+    target = int(np.flatnonzero(comps.target[k])[0])
     from neatcomp.envs import make_env
 
     world = make_env(wvf.meta["env"]).world
     ops = " AND ".join("(" + " OR ".join(f"G{g + 1}" for g in o) + ")" for o in pol.operands)
     fig, df = F.policy_panels(world, model.goals, target, panels, stuck,
-                              f"{ops} = G{target + 1}: greedy policies (run {run_id})")
+                              f"{ops} = G{target + 1}: greedy policies (run {run_id})", ncols=3)
     df["stuck_states"] = df["panel"].map(dict(zip([p[0] for p in panels], stuck, strict=True)))
     return fig, df
 

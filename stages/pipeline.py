@@ -8,7 +8,7 @@ figure: an entry in FIGURES and its draw function in stages/figures.py.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 from stages import paths
@@ -43,7 +43,8 @@ class Figure:
     ``tables``: the statistics tables it draws (their CSVs are its inputs); ``inputs``:
     other result paths it reads; ``params``: the params keys its draw function reads
     (the tracking test checks them against its reads). ``{policy_experiment}`` and
-    ``{policy_env}`` in either stand for F5's experiment (``policies.experiment``) and its env.
+    ``{policy_env}`` in either stand for each of F5's experiments (``policies.experiments``)
+    and its env, ``{exact_env}`` for the first one's env (whose exact WVFs F5 draws).
     """
 
     id: str
@@ -70,12 +71,18 @@ def stored_claims(profile: str) -> Path:
     return Path("store") / "claims" / f"{profile}.json"
 
 
+PROTOCOLS = (paths.convergence_path("fr9"), paths.convergence_path("fr9_plateau"))
+"""The N of each WVF protocol's 9x9 sets (ours: composition; the thesis': return plateau),
+which F4, F6 and F7 set side by side."""
+
 BUDGETS = ("small", "medium", "large")
-"""F15's experiments, ``budget_SIZE``, in order of budget."""
+"""F15's experiments, ``budget_SIZE`` (and ``budget_SIZE_plateau``), in order of budget."""
+BUDGET_PROTOCOLS = (("", ""), ("_plateau", ", the thesis protocol"))
+"""F15's experiment-name suffix of each WVF protocol, and how the appendix names it."""
 
 FIGURES = (
-    Figure("F1", "Fig 4.2", "Q-learning episodes vs mean return, one base task, 9x9", "F1",
-           inputs=(paths.convergence_path("fr9"),)),
+    Figure("F1", "Fig 4.2", "Q-learning episodes vs mean return, one base task, 9x9, with N "
+           "under both WVF protocols", "F1", inputs=PROTOCOLS),
     Figure("F2", "Fig 4.3", "NEAT mean and max fitness per generation (AND, optimal WVFs)",
            "F2", inputs=(paths.fitness_curve_dir(),),
            params=("fitness_curve.composition", "fitness_curve.population",
@@ -83,28 +90,45 @@ FIGURES = (
     Figure("F3", "Fig 4.4", "learned AND vs min over (q1, q2), with the symbolic fit", "F3",
            inputs=(paths.fitness_curve_dir(), paths.symbolic_json()),
            params=("wvf.optimal_wvfs",)),
-    Figure("F4", "Fig 4.5", "AND vs optimality, with the exact-sampling ceiling (ours)",
-           "along_optimality",
+    Figure("F4", "Fig 4.5", "AND vs optimality, with the exact-sampling ceiling (ours), "
+           "under both WVF protocols", "along_optimality",
            (Table("and_optimality", "AND against WVF optimality (9x9)"),
             Table("and_ceiling", "AND against WVF optimality, NEAT with exact sampling: the "
-                  "noise-free ceiling (9x9)")),
-           params=_exp_params("and_optimality", "settings", "compositions", "runs")
+                  "noise-free ceiling (9x9)"),
+            Table("and_plateau", "AND against WVF optimality, the thesis protocol (9x9)"),
+            Table("and_ceiling_plateau", "AND against WVF optimality, NEAT with exact "
+                  "sampling, the thesis protocol (9x9)")),
+           inputs=PROTOCOLS,
+           params=_exp_params("and_optimality", "settings", "compositions", "runs", "env")
            + _exp_params("and_ceiling", "settings", "runs", "neat.population",
-                         "neat.generations", "neat.episodes"),
+                         "neat.generations", "neat.episodes", "env")
+           + _exp_params("and_plateau", "settings", "compositions", "runs", "env")
+           + _exp_params("and_ceiling_plateau", "settings", "runs", "neat.population",
+                         "neat.generations", "neat.episodes", "env"),
            headline=Headline("and", "learned", "0.6")),
     Figure("F5", "Fig 4.6", "policies for (G1 OR G2) AND (G2 OR G4) at 60%", "F5",
            inputs=(paths.RESULTS / "operators" / "{policy_experiment}",
-                   paths.RESULTS / "wvf" / "{policy_env}", paths.exact_wvf_path("{policy_env}")),
-           params=("policies.experiment", "policies.setting", "policies.run",
+                   paths.RESULTS / "wvf" / "{policy_env}", paths.exact_wvf_path("{exact_env}")),
+           params=("policies.experiments", "policies.setting", "policies.run",
                    "policies.operands", "experiments.{policy_experiment}.axis",
                    "experiments.{policy_experiment}.env")),
-    Figure("F6", "Fig 4.7", "NOT vs optimality", "along_optimality",
-           (Table("not_optimality", "NOT against WVF optimality (9x9)"),),
-           params=_exp_params("not_optimality", "settings", "compositions", "runs"),
+    Figure("F6", "Fig 4.7", "NOT vs optimality, under both WVF protocols",
+           "along_optimality",
+           (Table("not_optimality", "NOT against WVF optimality (9x9)"),
+            Table("not_plateau", "NOT against WVF optimality, the thesis protocol "
+                  "(9x9)")),
+           inputs=PROTOCOLS,
+           params=_exp_params("not_optimality", "settings", "compositions", "runs", "env")
+           + _exp_params("not_plateau", "settings", "compositions", "runs", "env"),
            headline=Headline("not", "learned", "0.6")),
-    Figure("F7", "Fig 4.8", "OR vs optimality", "along_optimality",
-           (Table("or_optimality", "OR against WVF optimality (9x9)"),),
-           params=_exp_params("or_optimality", "settings", "compositions", "runs"),
+    Figure("F7", "Fig 4.8", "OR vs optimality, under both WVF protocols",
+           "along_optimality",
+           (Table("or_optimality", "OR against WVF optimality (9x9)"),
+            Table("or_plateau", "OR against WVF optimality, the thesis protocol "
+                  "(9x9)")),
+           inputs=PROTOCOLS,
+           params=_exp_params("or_optimality", "settings", "compositions", "runs", "env")
+           + _exp_params("or_plateau", "settings", "compositions", "runs", "env"),
            headline=Headline("or", "learned", "0.6")),
     Figure("F8", "Fig 4.9", "13x13, 12 goals, AND / OR / NOT at 50%", "F8",
            (Table("large", "13x13, 12 goals, 50\\% WVFs"),),
@@ -137,12 +161,15 @@ FIGURES = (
            params=("protocol_study.env", "protocol_study.learners", "protocol_study.definitions",
                    "protocol_study.seeds")),
     Figure("F15", "ours", "learned AND minus min at one WVF level against the NEAT budget, "
-           "per sampling mode", "F15",
-           tuple(Table(f"budget_{size}", f"NEAT budget curve, {size} budget: AND at one WVF "
-                       "level by sampling mode (9x9)") for size in BUDGETS),
-           params=tuple(k for size in BUDGETS for k in _exp_params(
-               f"budget_{size}", "level", "runs", "neat.population", "neat.generations",
-               "neat.episodes"))),
+           "per sampling mode, under both WVF protocols", "F15",
+           tuple(Table(f"budget_{size}{p}", f"NEAT budget curve, {size} budget: AND at one WVF "
+                       f"level by sampling mode{t} (9x9)") for p, t in BUDGET_PROTOCOLS
+                 for size in BUDGETS),
+           inputs=PROTOCOLS,
+           params=tuple(k for p, _ in BUDGET_PROTOCOLS for size in BUDGETS
+                        for k in _exp_params(f"budget_{size}{p}", "env", "level", "runs",
+                                             "neat.population", "neat.generations",
+                                             "neat.episodes"))),
     Figure("F16", "ours", "learned minus fixed against the fixed operator's regret, every "
            "experiment, setting and composition, at this scale and the reference's", "F16",
            inputs=(paths.claims_json(), stored_claims(REFERENCE_PROFILE)),
@@ -186,11 +213,20 @@ class Claim:
     statement: str
     versus: str = "fixed"
     ours: bool = False
+    protocol: str = "ours"
+    """The WVF protocol of its table: "ours" (N counts composition convergence) or "thesis"
+    (the return plateau, :data:`THESIS_PROTOCOL`)."""
 
     @property
     def figure(self) -> str:
         return figure_of(self.table)
 
+
+THESIS_PROTOCOL = {"and_optimality": "and_plateau", "not_optimality": "not_plateau",
+                   "or_optimality": "or_plateau", "and_ceiling": "and_ceiling_plateau",
+                   **{f"budget_{size}": f"budget_{size}_plateau" for size in BUDGETS}}
+"""Each 9x9 experiment on today's WVF protocol and its twin on the thesis' (issue 38): the
+same experiment, its levels counted from the base tasks' return plateau."""
 
 SYMBOLIC_RUNS = ("and_optimality", "1.0")
 """C4.5 is judged on every run's learned AND of this experiment at this (100%) setting."""
@@ -269,3 +305,14 @@ CLAIMS = (
 """The comparisons of the thesis' chapters 4 and 5 (and two of ours), in its order. The
 symbolic fit (C4.5), the sample ratio of fine-tuning (C5.4f) and the synthesis over every
 experiment (C6.1, ours) are judged in stages/claims.py."""
+
+UNDER_BOTH = {"C4.6a", "C4.6c", "C4.6d", "C4.6f", "C4.6g", "C4.6h", "C4.6i", "C4.6j",
+              "C4.6k", "C4.6m"}
+"""The claims of §4.6 judged under each WVF protocol. C4.6b (learned AND on optimal WVFs)
+is one row: under both protocols its sets are the converged ones (the thesis protocol's
+anchor is today's 100%)."""
+
+CLAIMS = CLAIMS + tuple(replace(c, table=THESIS_PROTOCOL[c.table], protocol="thesis")
+                        for c in CLAIMS if c.id in UNDER_BOTH)
+"""Every claim row's comparison: the thesis' claims under today's protocol, then those of
+§4.6 again under the thesis' protocol."""

@@ -14,16 +14,19 @@ SHAPE_TAG = "# shape: "
 
 def shape(params: dict) -> dict:
     """What dvc.yaml is generated from: the experiments with their axis, env, own NEAT
-    sizes (and sampling) and approximations; the learned WVF grids; the NEAT keys; F5's
-    experiment."""
+    sizes (and sampling) and approximations; the learned WVF grids and which define N their
+    own way; the NEAT keys; F5's experiments."""
     return {
         "experiments": {name: {"axis": e["axis"], "env": e["env"], "own_neat": "neat" in e,
                                "own_sampling": "sampling" in e.get("neat", {}),
                                "approximations": e["approximations"]}
                         for name, e in params["experiments"].items()},
         "learned": sorted(learned_envs(params)),
+        # the grids whose N has a definition of its own (which key convergence@ENV reads)
+        "own_convergence": sorted(e for e in learned_envs(params)
+                                  if "convergence" in params["wvf"][e]),
         "neat": sorted(params["neat"]),
-        "policies": params["policies"]["experiment"],
+        "policies": list(params["policies"]["experiments"]),
     }
 
 

@@ -54,6 +54,42 @@ def test_default_protocol_composes_at_100_percent(tmp_path, capsys):
     assert fixed_composition_optimal(model, wvf.q, wvf.desired, 1e-6) >= 0.95
 
 
+def test_thesis_protocol_counts_levels_from_the_return_plateau(tmp_path, capsys):
+    """Issue 38: the thesis protocol's sets (wvf.fr9_plateau) are levels of the policy N (the
+    base tasks' return plateau) of the same Four Rooms and learner as fr9's, N is the
+    plateau's (400 with the reference learner, against composition's 1,500), and its
+    converged anchor, fr9's 100% set, composes on at least 95% of the pairs."""
+    import yaml
+
+    from neatcomp.config import validate_params
+    from neatcomp.wvf.protocol import fixed_composition_optimal
+
+    params = validate_params(yaml.safe_load(open("params.yaml")))
+    raw = yaml.safe_load(open("conf/base.yaml"))
+    assert raw["envs"]["fr9_plateau"] == raw["envs"]["fr9"]
+    assert params.grid_convergence("fr9_plateau")[0] == "policy"
+    assert params.grid_convergence("fr9")[0] == raw["wvf"]["convergence"] == "composition"
+    assert raw["wvf"]["fr9_plateau"]["levels"] == raw["wvf"]["fr9"]["levels"]
+    sets = {}
+    for name, level, definition in (("plateau", "0.6", "policy"), ("plateau_full", "1.0", "policy"),
+                                    ("anchor", "1.0", "composition")):
+        out = tmp_path / f"{name}.npz"
+        code, _, _ = run(capsys, "train-wvf", "--layout", "9x9", "--optimality", level,
+                         "--seed", "0", "--convergence", definition, "--out", str(out))
+        assert code == 0
+        sets[name] = load_with_model(out)
+    n_plateau = sets["plateau"][0].meta["convergence_episodes"]
+    n_anchor = sets["anchor"][0].meta["convergence_episodes"]
+    assert n_plateau == 400 and n_anchor == 1500
+    assert sets["plateau"][0].meta["episodes"] == round(0.6 * n_plateau)
+    assert sets["plateau_full"][0].meta["episodes"] == n_plateau
+    # the plateau's 100% set does not compose (NOT's bounds lag), its anchor does
+    wvf, model = sets["plateau_full"]
+    assert fixed_composition_optimal(model, wvf.q, wvf.desired, 1e-6) < 0.95
+    wvf, model = sets["anchor"]
+    assert fixed_composition_optimal(model, wvf.q, wvf.desired, 1e-6) >= 0.95
+
+
 @pytest.mark.parametrize("argv,needle", [
     (["train-wvf", "--layout", "7x7", "--out", "x.npz"], "--layout"),
     (["train-wvf", "--slip", "1.2", "--out", "x.npz"], "slip"),

@@ -13,6 +13,12 @@ experiments:
     neat: {generations: 1000}
   budget_large:
     neat: {population: 300, generations: 3000}
+  budget_small_plateau:
+    neat: {population: 150, generations: 300}
+  budget_medium_plateau:
+    neat: {generations: 1000}
+  budget_large_plateau:
+    neat: {population: 300, generations: 3000}
 fitness_curve: {generations: 1500}
 boxman:
   # Multi-head layout (base.yaml): measured to converge in 22k shared steps where one network

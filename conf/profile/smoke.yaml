@@ -3,7 +3,8 @@
 # Only what differs from base.yaml.
 profile_name: smoke
 convergence:
-  max_episodes: {fr9: 2000, fr13: 4000, fr9_slip05: 4000, fr9_slip25: 4000, fr9_nonviable: 2000}
+  max_episodes: {fr9: 2000, fr13: 4000, fr9_slip05: 4000, fr9_slip25: 4000, fr9_nonviable: 2000,
+                 fr9_plateau: 2000}
 wvf:
   # policy N (reference learner, the default's) is a fraction of the default's composition N
   # (9x9: 400 vs 1500; 13x13: 2000), which keeps the Q-learning stages short; the protocol
@@ -11,6 +12,7 @@ wvf:
   convergence: policy
   fr9: {levels: [0.3, 1.0], seeds: [0, 1]}
   fr13: {seeds: [0, 1]}
+  fr9_plateau: {levels: [0.3, 1.0], seeds: [0, 1]}
   exact: [fr9, fr9_slip05, fr9_slip25, fr9_nonviable]
   # (the default's learned optimal sets; 9x9 slip 25% N 3050)
   optimal_seeds: [0, 1]
@@ -32,6 +34,17 @@ experiments:
                   neat: {population: 10, generations: 3, episodes: 10}}
   budget_large: {level: 0.3, settings: [exact], runs: [0, 1],
                  neat: {population: 10, generations: 4, episodes: 10}}
+  and_plateau: {settings: [0.3, 1.0], runs: [0, 1]}
+  not_plateau: {settings: [0.3, 1.0], runs: [0, 1]}
+  or_plateau: {settings: [0.3, 1.0], runs: [0, 1]}
+  and_ceiling_plateau: {settings: [0.3], runs: [0, 1],
+                        neat: {population: 10, generations: 3, episodes: 10}}
+  budget_small_plateau: {level: 0.3, settings: [independent, exact], runs: [0, 1],
+                         neat: {population: 10, generations: 2, episodes: 10}}
+  budget_medium_plateau: {level: 0.3, settings: [shared], runs: [0, 1],
+                          neat: {population: 10, generations: 3, episodes: 10}}
+  budget_large_plateau: {level: 0.3, settings: [exact], runs: [0, 1],
+                         neat: {population: 10, generations: 4, episodes: 10}}
   boxman:
     runs: [0, 1]
     neat: {population: 10, generations: 3, episodes: 5}

@@ -6,6 +6,8 @@ operators are fixed across figures.
 
 from __future__ import annotations
 
+from dataclasses import dataclass, field
+
 import matplotlib
 
 matplotlib.use("Agg")
@@ -72,14 +74,62 @@ def along_axis(tidy: pd.DataFrame, stats: pd.DataFrame | None, metric: str, x_va
 
     ``x_values`` maps setting strings to positions (e.g. "0.15" -> 15).
     """
-    tidy = tidy.copy()
+    return along_axis_panels([Panel(tidy, stats, x_values, title)], metric, xlabel, ylabel=ylabel)
+
+
+@dataclass(frozen=True)
+class Panel:
+    """One panel of :func:`along_axis_panels`: a statistics table's tidy rows and tests,
+    setting -> x position, its title, and tick labels for positions that are not numbers
+    (e.g. {115: "conv."})."""
+
+    tidy: pd.DataFrame
+    stats: pd.DataFrame | None
+    x_values: dict
+    title: str
+    tick_labels: dict = field(default_factory=dict)
+
+
+def along_axis_panels(panels: list[Panel], metric: str, xlabel: str, suptitle: str = "",
+                      ylabel: str = "mean return per episode"):
+    """:func:`along_axis` side by side, one panel per table (F4 and F6: one per WVF
+    protocol), on one y axis and one legend; the tidy frame gains a ``panel`` column (its
+    index) when there are several."""
+    fig, axes = plt.subplots(1, len(panels), figsize=(6.4 if len(panels) == 1 else 5.2 *
+                                                      len(panels), 4.0 if len(panels) == 1
+                                                      else 4.4), sharey=True, squeeze=False)
+    frames, entries = [], {}
+    for k, (ax, panel) in enumerate(zip(axes[0], panels, strict=True)):
+        summ = _along_axis_on(ax, panel, metric)
+        frames.append(summ.assign(panel=k) if len(panels) > 1 else summ)
+        ax.set_xlabel(xlabel)
+        handles, labels = _legend_entries(ax, panel.stats, "fixed")
+        entries.update({lab: h for h, lab in zip(handles, labels, strict=True)
+                        if lab not in entries})
+    axes[0][0].set_ylabel(ylabel)
+    key = [lab for lab in entries if lab.startswith("* to")]
+    labels = [lab for lab in entries if lab not in key] + key
+    if len(panels) == 1:
+        axes[0][0].legend([entries[lab] for lab in labels], labels, fontsize=7,
+                          loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=3,
+                          frameon=False)
+    else:
+        fig.legend([entries[lab] for lab in labels], labels, fontsize=7, loc="lower center",
+                   ncol=min(len(labels), 5), frameon=False)
+    if suptitle:
+        fig.suptitle(suptitle, fontsize=10)
+    fig.tight_layout(rect=(0, 0.1, 1, 1) if len(panels) > 1 else None)
+    return fig, pd.concat(frames, ignore_index=True)
+
+
+def _along_axis_on(ax, panel: Panel, metric: str) -> pd.DataFrame:
+    tidy = panel.tidy.copy()
     tidy["setting"] = tidy["setting"].astype(str)
     summ = _summaries(tidy, metric, ["setting", "operator"])
-    summ["x"] = summ["setting"].map(x_values)
-    marks = _markers(stats)
+    summ["x"] = summ["setting"].map(panel.x_values)
+    marks = _markers(panel.stats)
     comp = tidy["composition"].iloc[0]
     ops = [o for o in OPERATOR_ORDER if o in set(summ["operator"])]
-    fig, ax = plt.subplots(figsize=(6.4, 4.0))
     xs = sorted(set(summ["x"]))
     span = (xs[-1] - xs[0]) if len(xs) > 1 else 10.0
     width = 0.012 * span  # a small horizontal dodge so the error bars do not overlap
@@ -96,26 +146,49 @@ def along_axis(tidy: pd.DataFrame, stats: pd.DataFrame | None, metric: str, x_va
     opt = summ[summ.operator == "optimal"].sort_values("x")
     if len(opt):
         ax.plot(opt["x"], opt["mean"], "k--", lw=1, label="optimal")
-    handles, labels = _legend_entries(ax, stats, "fixed")
-    ax.set_xlabel(xlabel)
-    ax.set_ylabel(ylabel)
-    ax.set_title(title, fontsize=10)
+    ax.set_title(panel.title, fontsize=10)
     ax.set_xticks(xs)
-    ax.legend(handles, labels, fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.16),
-              ncol=3, frameon=False)
+    if panel.tick_labels:
+        ax.set_xticklabels([panel.tick_labels.get(x, f"{x:g}") for x in xs])
     ax.grid(alpha=0.3)
-    fig.tight_layout()
-    return fig, summ
+    return summ
 
 
-def budget_curve(stats: pd.DataFrame, title: str):
+def budget_curve(stats: pd.DataFrame, title: str, panel_titles: list[str] | None = None):
     """F15: learned minus fixed (t-based 95% CI of the difference paired by run) against the
     NEAT budget, generations x population on a log axis, one line per sampling mode; zero
     dashed. ``stats`` has the statistics table's ``diff``, ``diff_ci_lo``, ``diff_ci_hi``
-    with ``sampling``, ``generations``, ``population`` and ``runs``."""
+    with ``sampling``, ``generations``, ``population`` and ``runs``; with a ``panel``
+    column (0, 1, ...: one per WVF protocol) each panel is drawn side by side, titled by
+    ``panel_titles``, on one y axis."""
     data = stats.assign(evaluations=stats["generations"] * stats["population"])
     data = data.sort_values("evaluations", kind="stable")
-    fig, ax = plt.subplots(figsize=(6.4, 4.0))
+    if "panel" not in data:
+        data = data.assign(panel=0)
+    n = int(data["panel"].max()) + 1
+    fig, axes = plt.subplots(1, n, figsize=(6.4 if n == 1 else 5.2 * n, 4.0 if n == 1 else 4.4),
+                             sharey=True, squeeze=False)
+    for p, ax in enumerate(axes[0]):
+        _budget_panel(ax, data[data.panel == p])
+        if panel_titles:
+            ax.set_title(panel_titles[p], fontsize=9)
+    axes[0][0].set_ylabel("learned AND minus min (mean return)")
+    if n == 1:
+        axes[0][0].set_title(title, fontsize=10)
+        axes[0][0].legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=4,
+                          frameon=False)
+        fig.tight_layout()
+    else:
+        handles, labels = axes[0][0].get_legend_handles_labels()
+        fig.legend(handles, labels, fontsize=7, loc="lower center", ncol=4, frameon=False)
+        fig.suptitle(title, fontsize=10)
+        fig.tight_layout(rect=(0, 0.08, 1, 1))
+    cols = ["sampling", "generations", "population", "evaluations", "level", "runs", "diff",
+            "diff_ci_lo", "diff_ci_hi", "mean", "mean_fixed", "p", "marker"]
+    return fig, data[(["panel"] if n > 1 else []) + cols].reset_index(drop=True)
+
+
+def _budget_panel(ax, data: pd.DataFrame) -> None:
     modes = [m for m in SAMPLING_COLOURS if m in set(data["sampling"])]
     for k, mode in enumerate(modes):
         d = data[data.sampling == mode]
@@ -131,15 +204,7 @@ def budget_curve(stats: pd.DataFrame, title: str):
                                                      strict=True)])
     ax.minorticks_off()
     ax.set_xlabel("NEAT budget (generations x population)")
-    ax.set_ylabel("learned AND minus min (mean return)")
-    ax.set_title(title, fontsize=10)
-    ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=4,
-              frameon=False)
     ax.grid(alpha=0.3)
-    fig.tight_layout()
-    return fig, data[["sampling", "generations", "population", "evaluations", "level", "runs",
-                      "diff", "diff_ci_lo", "diff_ci_hi", "mean", "mean_fixed", "p",
-                      "marker"]].reset_index(drop=True)
 
 
 SYNTHESIS_MARKERS = {"and": "o", "or": "s", "not": "^"}
@@ -238,8 +303,11 @@ def grouped_bars(tidy: pd.DataFrame, stats: pd.DataFrame | None, metric: str, ti
     return fig, summ
 
 
-def convergence_curve(conv: dict, task: int = 0, task_label: str = "G1 OR G2"):
-    """F1: exact mean return of one base task's greedy policy against training episodes."""
+def convergence_curve(conv: dict, task: int = 0, task_label: str = "G1 OR G2",
+                      n_labels: dict | None = None):
+    """F1: exact mean return of one base task's greedy policy against training episodes,
+    with this task's N and the set's; ``n_labels`` ({N: label}) names the set's N and any
+    other protocol's (default: the record's own N, "all base tasks")."""
     cps = np.asarray(conv["checkpoints"])
     ret = np.asarray(conv["returns"])[:, task]
     opt = float(conv["optimal"][task])
@@ -248,8 +316,10 @@ def convergence_curve(conv: dict, task: int = 0, task_label: str = "G1 OR G2"):
     ax.plot(cps, ret, color=COLOURS["learned"], lw=1.2, label="greedy policy (exact)")
     ax.axhline(opt, color="black", ls="--", lw=1, label=f"optimum {opt:.2f}")
     ax.axvline(n, color="grey", ls=":", lw=1, label=f"N = {n} (this task)")
-    ax.axvline(conv["n"], color=COLOURS["fixed"], ls=":", lw=1,
-               label=f"N = {conv['n']} (all base tasks)")
+    n_labels = n_labels or {conv["n"]: "all base tasks"}
+    for k, (value, label) in enumerate(sorted(n_labels.items())):
+        ax.axvline(value, color=(COLOURS["fixed"], COLOURS["boltzmann"])[k % 2],
+                   ls=(":", "-.")[k % 2], lw=1, label=f"N = {value} ({label})")
     ax.set_xlabel("Q-learning episodes")
     ax.set_ylabel("mean return over start states")
     ax.set_title(f"Q-learning of base task {task_label}, 9x9 Four Rooms", fontsize=10)
@@ -358,15 +428,21 @@ ARROWS = {0: (0, -1), 1: (1, 0), 2: (0, 1), 3: (-1, 0)}  # action -> (dx, dy) in
 
 def policy_panels(world, goals, target_goal: int, panels: list[tuple[str, np.ndarray,
                                                                        np.ndarray]],
-                  stuck: list[int], title: str):
+                  stuck: list[int], title: str, ncols: int | None = None):
     """F5: greedy policies drawn over their value maps; circles mark stay actions.
 
-    ``panels``: (name, policy (S,), value (S,)); ``stuck`` counts per panel.
+    ``panels``: (name, policy (S,), value (S,)); ``stuck`` counts per panel; ``ncols``
+    panels a row (default: all in one).
     """
-    fig, axes = plt.subplots(1, len(panels), figsize=(3.4 * len(panels), 3.6))
+    ncols = min(ncols or len(panels), len(panels))
+    nrows = -(-len(panels) // ncols)
+    fig, axes = plt.subplots(nrows, ncols, figsize=(3.4 * ncols, 3.6 * nrows), squeeze=False)
+    for ax in axes.flat[len(panels):]:
+        ax.set_visible(False)
     rows = []
     H, W = world.shape
-    for ax, (name, policy, value), n_stuck in zip(axes, panels, stuck, strict=True):
+    for ax, (name, policy, value), n_stuck in zip(axes.flat[:len(panels)], panels, stuck,
+                                                 strict=True):
         grid = np.full((H, W), np.nan)
         for s, (r, c) in enumerate(world.cells):
             grid[r, c] = value[s]

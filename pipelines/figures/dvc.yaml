@@ -8,6 +8,7 @@ stages:
     deps:
     - results/code/stages.figures.json
     - results/convergence/fr9.json
+    - results/convergence/fr9_plateau.json
     outs:
     - figures/F1.pdf
     - figures/F1.png
@@ -52,15 +53,33 @@ stages:
     - results/stats/and_optimality_tests.csv
     - results/stats/and_ceiling.csv
     - results/stats/and_ceiling_tests.csv
+    - results/stats/and_plateau.csv
+    - results/stats/and_plateau_tests.csv
+    - results/stats/and_ceiling_plateau.csv
+    - results/stats/and_ceiling_plateau_tests.csv
+    - results/convergence/fr9.json
+    - results/convergence/fr9_plateau.json
     params:
     - experiments.and_optimality.settings
     - experiments.and_optimality.compositions
     - experiments.and_optimality.runs
+    - experiments.and_optimality.env
     - experiments.and_ceiling.settings
     - experiments.and_ceiling.runs
     - experiments.and_ceiling.neat.population
     - experiments.and_ceiling.neat.generations
     - experiments.and_ceiling.neat.episodes
+    - experiments.and_ceiling.env
+    - experiments.and_plateau.settings
+    - experiments.and_plateau.compositions
+    - experiments.and_plateau.runs
+    - experiments.and_plateau.env
+    - experiments.and_ceiling_plateau.settings
+    - experiments.and_ceiling_plateau.runs
+    - experiments.and_ceiling_plateau.neat.population
+    - experiments.and_ceiling_plateau.neat.generations
+    - experiments.and_ceiling_plateau.neat.episodes
+    - experiments.and_ceiling_plateau.env
     outs:
     - figures/F4.pdf
     - figures/F4.png
@@ -72,15 +91,19 @@ stages:
     deps:
     - results/code/stages.figures.json
     - results/operators/and_optimality
+    - results/operators/and_plateau
     - results/wvf/fr9
+    - results/wvf/fr9_plateau
     - results/wvf_exact/fr9.npz
     params:
-    - policies.experiment
+    - policies.experiments
     - policies.setting
     - policies.run
     - policies.operands
     - experiments.and_optimality.axis
+    - experiments.and_plateau.axis
     - experiments.and_optimality.env
+    - experiments.and_plateau.env
     outs:
     - figures/F5.pdf
     - figures/F5.png
@@ -93,10 +116,19 @@ stages:
     - results/code/stages.figures.json
     - results/stats/not_optimality.csv
     - results/stats/not_optimality_tests.csv
+    - results/stats/not_plateau.csv
+    - results/stats/not_plateau_tests.csv
+    - results/convergence/fr9.json
+    - results/convergence/fr9_plateau.json
     params:
     - experiments.not_optimality.settings
     - experiments.not_optimality.compositions
     - experiments.not_optimality.runs
+    - experiments.not_optimality.env
+    - experiments.not_plateau.settings
+    - experiments.not_plateau.compositions
+    - experiments.not_plateau.runs
+    - experiments.not_plateau.env
     outs:
     - figures/F6.pdf
     - figures/F6.png
@@ -109,10 +141,19 @@ stages:
     - results/code/stages.figures.json
     - results/stats/or_optimality.csv
     - results/stats/or_optimality_tests.csv
+    - results/stats/or_plateau.csv
+    - results/stats/or_plateau_tests.csv
+    - results/convergence/fr9.json
+    - results/convergence/fr9_plateau.json
     params:
     - experiments.or_optimality.settings
     - experiments.or_optimality.compositions
     - experiments.or_optimality.runs
+    - experiments.or_optimality.env
+    - experiments.or_plateau.settings
+    - experiments.or_plateau.compositions
+    - experiments.or_plateau.runs
+    - experiments.or_plateau.env
     outs:
     - figures/F7.pdf
     - figures/F7.png
@@ -243,22 +284,51 @@ stages:
     - results/stats/budget_medium_tests.csv
     - results/stats/budget_large.csv
     - results/stats/budget_large_tests.csv
+    - results/stats/budget_small_plateau.csv
+    - results/stats/budget_small_plateau_tests.csv
+    - results/stats/budget_medium_plateau.csv
+    - results/stats/budget_medium_plateau_tests.csv
+    - results/stats/budget_large_plateau.csv
+    - results/stats/budget_large_plateau_tests.csv
+    - results/convergence/fr9.json
+    - results/convergence/fr9_plateau.json
     params:
+    - experiments.budget_small.env
     - experiments.budget_small.level
     - experiments.budget_small.runs
     - experiments.budget_small.neat.population
     - experiments.budget_small.neat.generations
     - experiments.budget_small.neat.episodes
+    - experiments.budget_medium.env
     - experiments.budget_medium.level
     - experiments.budget_medium.runs
     - experiments.budget_medium.neat.population
     - experiments.budget_medium.neat.generations
     - experiments.budget_medium.neat.episodes
+    - experiments.budget_large.env
     - experiments.budget_large.level
     - experiments.budget_large.runs
     - experiments.budget_large.neat.population
     - experiments.budget_large.neat.generations
     - experiments.budget_large.neat.episodes
+    - experiments.budget_small_plateau.env
+    - experiments.budget_small_plateau.level
+    - experiments.budget_small_plateau.runs
+    - experiments.budget_small_plateau.neat.population
+    - experiments.budget_small_plateau.neat.generations
+    - experiments.budget_small_plateau.neat.episodes
+    - experiments.budget_medium_plateau.env
+    - experiments.budget_medium_plateau.level
+    - experiments.budget_medium_plateau.runs
+    - experiments.budget_medium_plateau.neat.population
+    - experiments.budget_medium_plateau.neat.generations
+    - experiments.budget_medium_plateau.neat.episodes
+    - experiments.budget_large_plateau.env
+    - experiments.budget_large_plateau.level
+    - experiments.budget_large_plateau.runs
+    - experiments.budget_large_plateau.neat.population
+    - experiments.budget_large_plateau.neat.generations
+    - experiments.budget_large_plateau.neat.episodes
     outs:
     - figures/F15.pdf
     - figures/F15.png

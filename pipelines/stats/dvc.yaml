@@ -14,6 +14,13 @@ stages:
     - budget_small
     - budget_medium
     - budget_large
+    - and_plateau
+    - not_plateau
+    - or_plateau
+    - and_ceiling_plateau
+    - budget_small_plateau
+    - budget_medium_plateau
+    - budget_large_plateau
     - boxman
     do:
       wdir: ../..

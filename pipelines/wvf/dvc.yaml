@@ -4,24 +4,28 @@ vars:
 stages:
   convergence:
     foreach:
-    - fr9
-    - fr13
+      fr9:
+        definition: wvf.convergence
+      fr13:
+        definition: wvf.convergence
+      fr9_plateau:
+        definition: wvf.fr9_plateau.convergence
     do:
       wdir: ../..
-      cmd: exec python -m stages.timed convergence@${item} stages.convergence --env ${item}
+      cmd: exec python -m stages.timed convergence@${key} stages.convergence --env ${key}
       deps:
       - results/code/stages.convergence.json
       params:
-      - envs.${item}
+      - envs.${key}
       - convergence.seed
-      - convergence.max_episodes.${item}
-      - convergence.eval_every.${item}
+      - convergence.max_episodes.${key}
+      - convergence.eval_every.${key}
       - wvf.learner
-      - wvf.convergence
+      - ${item.definition}
       - wvf.value_tolerance
       outs:
-      - results/convergence/${item}.json
-      - results/timings/convergence@${item}.json
+      - results/convergence/${key}.json
+      - results/timings/convergence@${key}.json
   wvf_fr9:
     wdir: ../..
     matrix:
@@ -52,6 +56,22 @@ stages:
     outs:
     - results/wvf/fr13/p${item.level}
     - results/timings/wvf_fr13@${item.level}.json
+  wvf_fr9_plateau:
+    wdir: ../..
+    matrix:
+      level: ${wvf.fr9_plateau.levels}
+    cmd: exec python -m stages.timed wvf_fr9_plateau@${item.level} stages.wvf --env fr9_plateau --level
+      ${item.level}
+    deps:
+    - results/code/stages.wvf.json
+    - results/convergence/fr9_plateau.json
+    params:
+    - envs.fr9_plateau
+    - wvf.fr9_plateau.seeds
+    - wvf.learner
+    outs:
+    - results/wvf/fr9_plateau/p${item.level}
+    - results/timings/wvf_fr9_plateau@${item.level}.json
   wvf_exact:
     foreach: ${wvf.exact}
     do:
