@@ -214,8 +214,9 @@ def _effect(c: dict) -> str:
 def claims_table(params: dict, claims: list[dict], margins: dict) -> str:
     rows, last = [], None
     for c in sorted(claims, key=lambda c: (bool(c.get("ours")), c["section"])):
-        first = c["claim"] != last  # stable: the registry's order within a section
-        last = c["claim"]
+        # stable: the registry's order within a section; a claim again per WVF protocol
+        first = (c["claim"], under_thesis_protocol(c)) != last
+        last = (c["claim"], under_thesis_protocol(c))
         setting = _setting_cell(params, c)
         statement = tex_escape(c["statement"]) + (" (ours)" if c.get("ours") else "") \
             + (" [thesis protocol]" if under_thesis_protocol(c) else "")
@@ -279,8 +280,8 @@ def scales_table(params: dict, claims: list[dict], reference: dict | None) -> st
     ref = {_claim_key(c): c for c in reference["claims"]}
     rows, last = [], None
     for c in sorted(claims, key=lambda c: c["section"]):
-        first = c["claim"] != last
-        last = c["claim"]
+        first = (c["claim"], under_thesis_protocol(c)) != last
+        last = (c["claim"], under_thesis_protocol(c))
         setting = _setting_cell(params, c)
         rows.append([tex_escape(c["claim"]) if first else "", c["figure"] if first else "",
                      setting] + _scale_cells(ref.get(_claim_key(c))) + _scale_cells(c))

@@ -194,6 +194,38 @@ def test_bad_optimal_wvf_params_name_the_key(change, needle):
 
 
 @pytest.mark.parametrize("change,needle", [
+    (lambda p: p["wvf"]["fr9_plateau"].update(convergence="plateau"),
+     "wvf.fr9_plateau.convergence: got 'plateau'"),
+    (lambda p: p["wvf"]["fr9"].update(anchor="fr9"), r"wvf.fr9: unknown keys \['anchor'\]"),
+    (lambda p: p["policies"].update(experiments=[]), "policies.experiments: got \\[\\]"),
+    (lambda p: p["policies"].update(experiments=["and_plateau", "and_plateau"]),
+     "policies.experiments"),
+    (lambda p: p["policies"].update(experiments=["not_optimality"]),
+     "policies.experiments: got 'not_optimality'.*learn AND"),
+    (lambda p: p["policies"].update(experiments=["and_plateau", "and_optimality"]),
+     "policies.experiments: got 'and_plateau'.*exact WVFs"),
+    (lambda p: p["policies"].update(experiments=["and_optimality", "boxman"]),
+     "policies.experiments: got 'boxman'"),
+    (lambda p: p["policies"].update(experiment="and_optimality"),
+     r"policies: unknown keys \['experiment'\]"),
+])
+def test_bad_thesis_protocol_or_policies_params_name_the_key(change, needle):
+    p = _profile("smoke")
+    change(p)
+    with pytest.raises(ParamsError, match=needle):
+        validate_params(p)
+
+
+def test_a_grid_counts_n_its_own_way_or_the_default_way():
+    p = _profile("default")
+    params = validate_params(p)
+    assert params.grid_convergence("fr9_plateau") == ("policy", 0.01)
+    assert params.grid_convergence("fr9") == params.wvf_convergence == ("composition", 0.01)
+    p["wvf"]["fr9"]["convergence"] = "values"
+    assert validate_params(p).grid_convergence("fr9") == ("values", 0.01)
+
+
+@pytest.mark.parametrize("change,needle", [
     (lambda v: v["margin"].update(mean_return=0.0), "verdict.margin.mean_return"),
     (lambda v: v["margin"].update(success_rate=float("inf")), "verdict.margin.success_rate"),
     (lambda v: v["margin"].update(success_rate="0.01"), "verdict.margin.success_rate"),

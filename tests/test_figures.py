@@ -4,7 +4,15 @@ import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 
-from neatcomp.figures import along_axis, grouped_bars, source_bars
+from neatcomp.figures import (
+    Panel,
+    along_axis,
+    along_axis_panels,
+    budget_curve,
+    grouped_bars,
+    policy_panels,
+    source_bars,
+)
 
 
 def _along(markers: dict[tuple[str, str], str]):
@@ -71,3 +79,57 @@ def test_bars_draw_only_significant_markers_and_key_them():
     texts, legend = _drawn(source_bars(pd.DataFrame(rows), stats, "t")[0])
     assert texts == ["*"]
     assert legend[0] == "optimal" and legend[-1].startswith("* to ****: beats min")
+
+
+def test_panels_share_one_y_axis_and_one_legend_and_name_their_ticks():
+    """F4/F6/F7 under two WVF protocols: a panel each, the second with its "conv." point."""
+    rng = np.random.default_rng(2)
+    rows = pd.DataFrame([{"setting": s, "composition": "and", "operator": op,
+                          "metric": "mean_return", "value": -3 + rng.normal(0, 0.1)}
+                         for s in ("0.3", "1.0", "converged") for op in ("fixed", "learned")
+                         for _ in range(4)])
+    stats = pd.DataFrame([{"setting": "0.3", "composition": "and", "operator": "learned",
+                           "marker": "*"}])
+    left = Panel(rows[rows.setting != "converged"], stats, {"0.3": 30, "1.0": 100}, "ours")
+    right = Panel(rows, stats, {"0.3": 30, "1.0": 100, "converged": 115}, "thesis",
+                  {115: "conv."})
+    fig, summ = along_axis_panels([left, right], "mean_return", "optimality", "AND")
+    a, b = fig.axes[:2]
+    assert a.get_shared_y_axes().joined(a, b)
+    assert [t.get_text() for t in b.get_xticklabels()] == ["30", "100", "conv."]
+    assert a.get_legend() is None and len(fig.legends) == 1
+    labels = [t.get_text() for t in fig.legends[0].texts]
+    assert labels.count("learned (NEAT)") == 1 and labels[-1].startswith("* to ****")
+    assert [t.get_text() for t in a.texts] == ["*"] == [t.get_text() for t in b.texts]
+    assert sorted(set(summ["panel"])) == [0, 1] and len(summ) == 2 * 2 + 3 * 2
+    plt.close(fig)
+
+
+def test_the_budget_curve_draws_a_panel_per_protocol():
+    rows = pd.DataFrame([{"sampling": m, "generations": g, "population": 10, "runs": 3,
+                          "level": 0.6, "diff": d, "diff_ci_lo": d - 0.1, "diff_ci_hi": d + 0.1,
+                          "mean": d, "mean_fixed": 0.0, "p": 0.5, "marker": "ns", "panel": p}
+                         for p, d in ((0, 0.0), (1, 0.4)) for m in ("independent", "exact")
+                         for g in (10, 100)])
+    fig, data = budget_curve(rows, "F15", ["ours", "thesis"])
+    assert [ax.get_title() for ax in fig.axes[:2]] == ["ours", "thesis"]
+    assert list(data["panel"]) == [0, 0, 1, 1, 0, 0, 1, 1]  # by budget, each panel's rows
+    assert len(fig.legends) == 1
+    plt.close(fig)
+    one, data = budget_curve(rows[rows.panel == 0].drop(columns="panel"), "F15")
+    assert "panel" not in data and one.axes[0].get_legend() is not None
+    plt.close(one)
+
+
+def test_policy_panels_wrap_into_rows_and_hide_the_spare_axes():
+    from neatcomp.envs import make_env
+
+    world = make_env({"env": "fourrooms", "layout": "9x9", "reward": "standard",
+                      "slip": 0.0}).world
+    S = len(world.cells)
+    panels = [(f"p{k}", np.zeros(S, int), np.arange(S, dtype=float)) for k in range(5)]
+    fig, df = policy_panels(world, [0, 1, 2, 3], 0, panels, [0, 1, 2, 3, 4], "t", ncols=3)
+    shown = [ax for ax in fig.axes if ax.get_visible() and ax.get_title()]
+    assert len(shown) == 5 and sum(not ax.get_visible() for ax in fig.axes) == 1
+    assert shown[3].get_title() == "p3: 3 stuck states" and df["panel"].nunique() == 5
+    plt.close(fig)

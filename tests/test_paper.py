@@ -187,3 +187,70 @@ def test_why_claims_fail_groups_the_rows_by_reason():
     assert r"which is \ensuremath{-0.220} against min there" in text
     everything = [_judged("C4.6a", "0.45", "reproduced")]
     assert why_claims_fail(params, everything, [], {"runs": []}).startswith("Every claim row")
+
+
+def test_the_thesis_protocol_rows_are_counted_apart_and_named_in_the_table():
+    """Issue 38: the rows judged again under the thesis' WVF protocol do not change the
+    counts of the thesis' claims; they have counts of their own and are marked."""
+    from neatcomp.paper import claim_macros, claims_table
+
+    params = {**PARAMS, "experiments": {**PARAMS["experiments"],
+                                        "and_plateau": {"axis": "optimality"}}}
+    rows = [_judged("C4.6a", "0.45", "untestable"),
+            _judged("C4.6a", "0.45", "reproduced", protocol="thesis",
+                    experiment="and_plateau")]
+    m = Macros()
+    claim_macros(m, rows, MARGINS)
+    text = m.render()
+    for key, value in (("thesis/rows", 1), ("thesis/untestable", 1), ("thesis/reproduced", 0),
+                       ("plateau/rows", 1), ("plateau/reproduced", 1)):
+        assert rf"\resdef{{claims/{key}}}{{{value}}}" in text, key
+    tex = claims_table(params, rows, MARGINS)
+    assert tex.count("statement C4.6a [thesis protocol]") == 1
+    assert tex.index("statement C4.6a &") < tex.index("[thesis protocol]")
+
+
+def test_the_headline_sentence_gives_each_protocols_verdicts_and_room():
+    from neatcomp.paper import headline_dependence
+
+    rows = [_judged("C4.6a", s, "untestable", regret=r) for s, r in (("0.45", 0.002),
+                                                                     ("0.6", 0.0))]
+    rows += [_judged("C4.6a", s, v, protocol="thesis", regret=r)
+             for s, v, r in (("0.45", "reproduced", 4.3), ("0.6", "inconclusive", 2.6))]
+    conv = {"fr9": {"n": 1500}, "fr9_plateau": {"n": 400}}
+    text = headline_dependence(rows, conv)
+    ours, thesis = text.split("; with")
+    assert "$N = \\ensuremath{1{,}500}$ episodes" in ours
+    assert "untestable at 2 settings" in ours and "0.000} to \\ensuremath{0.002" in ours
+    assert "return plateau" in thesis and "400" in thesis
+    assert "reproduced at 1 setting and inconclusive at 1 setting" in thesis
+    assert headline_dependence(rows[:2], conv).count("; with") == 0  # one protocol measured
+    assert headline_dependence([], conv) == ""
+
+
+def test_the_protocol_table_adds_each_learners_thesis_protocol_with_its_anchor():
+    """F14's rows for the thesis protocol: facts (a), (c), (d) of the policy N, (b) of the
+    composition-converged anchor; a learner that never reaches composition N has none."""
+    from neatcomp.paper import anchored, protocol_table
+
+    def fact(holds):
+        return {"holds": holds, "value": {"rise": 0.5, "plateau_spread": 0.0,
+                                          "worst_optimal_fraction": 0.5, "base_score": 0.4,
+                                          "and_optimal_fraction_max": 0.8}, "text": "t"}
+
+    def summary(learner, definition, n, holds):
+        return {"learner": learner, "definition": definition, "n": n,
+                "facts": {k: fact(h) for k, h in zip("abcd", holds, strict=True)}}
+
+    study = [summary("today", "policy", 2350, (True, False, False, True)),
+             summary("today", "composition", -1, (None, None, None, None)),
+             summary("reference", "policy", 400, (True, False, True, True)),
+             summary("reference", "composition", 1500, (False, True, False, False))]
+    rows = anchored(study)
+    assert [(r["learner"], r["n"], r["anchor_n"]) for r in rows] == [
+        ("today", 2350, -1), ("reference", 400, 1500)]
+    assert [r["facts"]["b"]["holds"] for r in rows] == [False, True]
+    assert [sum(bool(f["holds"]) for f in r["facts"].values()) for r in rows] == [2, 4]
+    tex = protocol_table(study)
+    assert "no anchor" in tex and r"\ensuremath{400} / \ensuremath{1{,}500}" in tex
+    assert "not reached / " not in tex.split(r"\midrule")[0]

@@ -53,6 +53,26 @@ def test_two_lines_per_claim_and_setting_within_100_columns(claims):
         "  1 reproduced, 0 contradicted, 0 inconclusive, 0 untestable, 0 not measured"]
 
 
+def test_a_claim_under_the_thesis_protocol_is_a_block_of_its_own(claims):
+    """Issue 38: C4.6a judged again under the thesis' WVF protocol gets its own header and
+    counts, and the comparison keys each protocol's row apart."""
+    again = claims[claims.claim == "C4.6a"].assign(protocol="thesis", verdict="reproduced")
+    both = pd.concat([claims.assign(protocol="ours"), again], ignore_index=True)
+    lines = claims_lines(both)
+    heads = [line for line in lines if line.startswith("C4.6a ")]
+    assert len(heads) == 2 and heads[1].endswith("[thesis protocol: N = the return plateau]")
+    assert lines[-6:-4] == ["thesis: 4 claims at 5 settings; its own test alone: 1 reproduced",
+                            "  1 reproduced, 1 contradicted, 1 inconclusive, 1 untestable, "
+                            "1 not measured"]
+    assert lines[-2:] == ["under the thesis protocol: 1 claims at 2 settings",
+                          "  2 reproduced, 0 contradicted, 0 inconclusive, 0 untestable, "
+                          "0 not measured"]
+    compared = compare_lines(both, claims, ("two protocols", "one"))
+    assert sum(line.startswith("C4.6a ") for line in compared) == 2
+    absent = [line for line in compared if line.startswith("*") and "absent" in line]
+    assert len(absent) == 2  # the thesis protocol's two settings, absent on the right
+
+
 def test_compare_marks_what_changed_and_what_is_absent(claims):
     other = claims.copy()
     other.loc[1, ["verdict", "diff", "p"]] = ["reproduced", 0.4, 0.02]
