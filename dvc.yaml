@@ -222,6 +222,7 @@ stages:
     - results/stats/boxman.csv
     - results/stats/transfer.csv
     - results/claims.csv
+    - figures
     params:
     - profile_name
     - wvf.learner

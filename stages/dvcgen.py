@@ -231,10 +231,13 @@ def _stages(params: dict) -> dict:
         + [paths.symbolic_json()],
         params=["profile_name", "boxman.seeds", "verdict.margin"],
         outs=[paths.claims_csv(), paths.claims_json()])
+    # The headline's cpu_h adds up every stage's timing record, so it runs after every timed
+    # stage but itself: the figures are downstream of all the others. (Without them a
+    # parallel build could finish a figure after it, and a rerun on the same records differ.)
     out["headline"] = _stage(
         "headline", "", deps=[paths.stats_csv(f.tables[0].name) for f in FIGURES if f.headline]
-        + [paths.claims_csv()], params=["profile_name", "wvf.learner", "wvf.convergence",
-                                        "wvf.value_tolerance"],
+        + [paths.claims_csv(), paths.FIGURES],
+        params=["profile_name", "wvf.learner", "wvf.convergence", "wvf.value_tolerance"],
         outs=[paths.headline_json().with_suffix(".txt")], metrics=[paths.headline_json()])
     sections = [k for k in params if k != "execution"]
     # the paper's cost table reads every stage's timing record, so it runs last: after the
