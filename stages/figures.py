@@ -141,8 +141,8 @@ def draw_along_optimality(params, fig):
                                                              params, extra)
         ticks = {}
         anchor = _anchor(env, convs)
-        if anchor is not None:
-            a_tidy, a_stats = _table(groups[anchor][0])
+        a_tidy, a_stats = _table(groups[anchor][0]) if anchor is not None else (None, None)
+        if a_tidy is not None and (a_tidy.setting == "1.0").any():
             at = max(levels.values()) + 15
             tidy = pd.concat([tidy, a_tidy[a_tidy.setting == "1.0"].assign(setting=CONVERGED)],
                              ignore_index=True)
