@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
+from fractions import Fraction
 
 import numpy as np
 
@@ -53,10 +54,38 @@ def fit_operator(operator, q_values: np.ndarray, n_inputs: int = 2, points: int 
     reg.fit(X, y)
     pred = reg.predict(X)
     r2 = r_squared(y, pred)
-    design = np.column_stack([X, np.ones(len(X))])
-    coef, *_ = np.linalg.lstsq(design, y, rcond=None)
+    coef = affine_fit(X, y)
+    plane = (X * np.array(coef[:-1])).sum(axis=1) + coef[-1]
     return SymbolicFit(str(reg._program), r2, (axis,) * n_inputs, y, pred,
-                       r_squared(y, design @ coef), tuple(float(c) for c in coef))
+                       r_squared(y, plane), coef)
+
+
+def affine_fit(X: np.ndarray, y: np.ndarray) -> tuple[float, ...]:
+    """The least-squares coefficients (w_1 .. w_k, b) of ``y ~ X @ w + b``.
+
+    Solved in exact rational arithmetic on the float inputs and rounded once at the end, so
+    the result is the same on every machine: LAPACK's least squares (``np.linalg.lstsq``)
+    differs in the last bits between OpenBLAS's CPU kernels, which made the stored symbolic
+    fits of one machine unreproducible on another.
+    """
+    rows = [[Fraction(v) for v in row] + [Fraction(1)] for row in np.asarray(X).tolist()]
+    target = [Fraction(v) for v in np.asarray(y, dtype=float).tolist()]
+    k = len(rows[0])
+    # the normal equations [A | b], then Gauss-Jordan elimination with exact pivots
+    system = [[sum(r[i] * r[j] for r in rows) for j in range(k)]
+              + [sum(r[i] * t for r, t in zip(rows, target, strict=True))] for i in range(k)]
+    for col in range(k):
+        pivot = next((i for i in range(col, k) if system[i][col] != 0), None)
+        if pivot is None:
+            raise ValueError("affine_fit: the inputs do not span an affine function "
+                             "(a constant column)")
+        system[col], system[pivot] = system[pivot], system[col]
+        head = system[col]
+        for i in range(k):
+            if i != col and system[i][col] != 0:
+                factor = system[i][col] / head[col]
+                system[i] = [a - factor * h for a, h in zip(system[i], head, strict=True)]
+    return tuple(float(system[i][k] / system[i][i]) for i in range(k))
 
 
 def min_based(fit: dict) -> bool:

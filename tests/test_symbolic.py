@@ -1,4 +1,5 @@
 import numpy as np
+import pytest
 
 from neatcomp.symbolic import fit_operator, operator_grid
 
@@ -31,3 +32,21 @@ def test_claim_c45_needs_the_min_to_matter():
     assert min_based({"r2": 0.99, "expression": "min(X0, X1)", "linear_r2": 0.80})
     assert not min_based({"r2": 1.0, "expression": "add(X0, min(X1, 3.0))", "linear_r2": 0.999})
     assert not min_based({"r2": 0.90, "expression": "min(X0, X1)", "linear_r2": 0.5})
+
+
+def test_the_affine_fit_is_exact_and_agrees_with_lapack():
+    """affine_fit solves the least squares in rational arithmetic: an exactly affine target
+    gives its coefficients to the bit (LAPACK's need not), a kinked one LAPACK's to rounding."""
+    from neatcomp.symbolic import affine_fit
+
+    X, _ = operator_grid(np.arange(-7.0, 5.0), 2, points=12)  # integer grid
+    y = 3.25 * X[:, 0] - 1.5 * X[:, 1] + 0.125  # every value exact in binary
+    assert affine_fit(X, y) == (3.25, -1.5, 0.125)
+
+    kinked = np.minimum(2.0 * X[:, 1], 3.0 * X[:, 0] - 0.5 * X[:, 1])
+    lapack, *_ = np.linalg.lstsq(np.column_stack([X, np.ones(len(X))]), kinked, rcond=None)
+    assert np.allclose(affine_fit(X, kinked), lapack, rtol=1e-12, atol=1e-12)
+    assert affine_fit(X[:, :1], kinked)[0] == affine_fit(X, kinked)[0]  # orthogonal design
+
+    with pytest.raises(ValueError, match="constant column"):
+        affine_fit(np.ones((5, 1)), np.arange(5.0))
