@@ -21,6 +21,7 @@ from pathlib import Path
 
 import pandas as pd
 
+from neatcomp.config import learned_envs
 from neatcomp.io import current_umask, die_with_parent, write_atomic
 from neatcomp.paper import render
 from stages import paths
@@ -70,8 +71,9 @@ def read_data(params: dict, results: Path = RESULTS, figures: Path = FIGURES) ->
         # the reference profile's stored claims, set beside this run's (a dependency of the
         # stage, tracked by git, so it always exists)
         "reference_claims": js(stored_claims(REFERENCE_PROFILE)),
+        # every grid with Q-learned sets (each has its own N) and Boxman
         "convergence": {env: js(paths.convergence_path(env, results))
-                        for env in ("fr9", "fr13", "boxman")},
+                        for env in (*sorted(learned_envs(params)), "boxman")},
         "symbolic": js(paths.symbolic_json(results)),
         "boxman_wvf": {float(level): js(paths.boxman_wvf_metrics(level, results))
                        for level in params["boxman"]["levels"]},
