@@ -73,6 +73,8 @@ neat:
   min_species_size: 2
   prune_dead_nodes: true
 testing: {episodes: 10000, validation_episodes: 1000}
+verdict:
+  margin: {mean_return: 0.05, success_rate: 0.01}
 experiments:
   and_optimality:
     axis: optimality
