@@ -25,6 +25,9 @@ from neatcomp.wvf.defaults import (
 )
 from neatcomp.wvf.store import load_with_model
 
+ALPHA_SAMPLING, ALPHA_EPISODES = "independent", 25
+"""select-alpha's training fitness when neither --sampling nor --episodes is given."""
+
 
 class CLIError(Exception):
     """A user error: printed as one line, exit status 2."""
@@ -148,15 +151,21 @@ def build_parser() -> argparse.ArgumentParser:
     lo.add_argument("--out", required=True, help="run folder")
 
     sa = sub.add_parser("select-alpha", help="choose an approximation's alpha on the grid "
-                        "[-20, 20] \\ {0} (step 0.5) by the NEAT training fitness")
+                        "[-20, 20] \\ {0} (step 0.5) by the NEAT training fitness, or on "
+                        "validation episodes")
     sa.add_argument("--wvf", required=True)
     sa.add_argument("--composition", choices=["and", "or"], required=True)
     sa.add_argument("--approximation", choices=["boltzmann", "logsumexp", "mellowmax"],
                     required=True)
     sa.add_argument("--fitness", choices=["return", "success"], default="return")
-    sa.add_argument("--sampling", choices=["independent", "shared", "exact"],
-                    default="independent")
-    sa.add_argument("--episodes", type=_positive_int, default=25)
+    sa.add_argument("--sampling", choices=["independent", "shared", "exact"], default=None,
+                    help=f"the training fitness' sampling (default {ALPHA_SAMPLING})")
+    sa.add_argument("--episodes", type=_positive_int, default=None,
+                    help=f"the training fitness' episodes per genome (default {ALPHA_EPISODES})")
+    sa.add_argument("--validation-episodes", type=_positive_int, default=None,
+                    help="choose alpha instead on this many validation episodes of --seed, "
+                         "as the pipeline's testing stage does (the episodes a run's genomes "
+                         "are chosen on)")
     sa.add_argument("--seed", type=_seed, default=0)
     sa.add_argument("--json", action="store_true")
 
@@ -233,6 +242,11 @@ def build_parser() -> argparse.ArgumentParser:
                          "cheapest (default 1)")
     st.add_argument("--workers", type=_positive_int, default=None,
                     help="rerecord: stages rerun at once (default: the machine's cores)")
+    st.add_argument("--rebuild", action="append", default=[], metavar="KIND",
+                    help="rerecord: a stage kind whose outputs the change is meant to alter "
+                         "(e.g. paper): its stale stages and what follows them are rerun and "
+                         "stored anew, after the sample of the others is proven the same; "
+                         "never a NEAT or WVF kind (repeatable)")
     return parser
 
 
@@ -257,6 +271,8 @@ def _idle(root: Path, command: str) -> None:
 
 
 def cmd_store(args) -> int:
+    if args.rebuild and args.action != "rerecord":
+        raise CLIError(f"--rebuild: only for `store rerecord`, not `store {args.action}`")
     root = _workspace("store")
     from stages import store
 
@@ -272,7 +288,7 @@ def cmd_store(args) -> int:
             return 0
         if args.action == "rerecord":
             return store.rerecord(root, args.profile, args.per_kind, args.store,
-                                  workers=args.workers)
+                                  workers=args.workers, rebuild=tuple(args.rebuild))
         if args.action == "check":
             print(store.summary(store.check_profile(root, args.profile, args.store),
                                 args.profile))
@@ -534,13 +550,22 @@ def cmd_learn_operator(args) -> dict:
 
 def cmd_select_alpha(args) -> dict:
     from neatcomp.fitness import OperatorProblem
-    from neatcomp.operators.approx import alpha_grid, select_alpha
+    from neatcomp.operators.approx import alpha_grid, select_alpha, select_alpha_on_validation
 
+    if args.validation_episodes is not None and (args.sampling or args.episodes):
+        raise CLIError("--validation-episodes: chooses on validation episodes; --sampling and "
+                       "--episodes set the training fitness, give one or the other")
     wvf, model = load_with_model(args.wvf)
-    problem = OperatorProblem(model, wvf.q, wvf.compositions(args.composition), wvf.bounds,
-                              args.composition, fitness=args.fitness, sampling=args.sampling,
-                              episodes=args.episodes, seed=args.seed)
-    best, scores = select_alpha(problem, args.approximation)
+    comps = wvf.compositions(args.composition)
+    if args.validation_episodes is not None:
+        best, scores = select_alpha_on_validation(model, wvf.q, comps, wvf.bounds,
+                                                  args.approximation, args.validation_episodes,
+                                                  args.seed, args.fitness)
+    else:
+        problem = OperatorProblem(model, wvf.q, comps, wvf.bounds, args.composition,
+                                  fitness=args.fitness, sampling=args.sampling or ALPHA_SAMPLING,
+                                  episodes=args.episodes or ALPHA_EPISODES, seed=args.seed)
+        best, scores = select_alpha(problem, args.approximation)
     return {"approximation": args.approximation, "alpha": best,
             "operator": f"{args.approximation}:{best:g}", "fitness": float(scores.max()),
             "grid": alpha_grid().tolist(), "scores": scores.tolist()}

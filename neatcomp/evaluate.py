@@ -52,22 +52,27 @@ def sample_episodes(rng: np.random.Generator, n: int, n_compositions: int,
 
 
 def operator_inputs(q: np.ndarray, comps: Compositions, which: np.ndarray,
-                    bounds: tuple[int, int] | None = None) -> tuple[np.ndarray, ...]:
-    """Operator arguments for compositions ``which``: a tuple of (C', S, G, A) arrays."""
+                    bounds: tuple[int, int] | None = None,
+                    states: np.ndarray | None = None) -> tuple[np.ndarray, ...]:
+    """Operator arguments for compositions ``which``: a tuple of (C', S, G, A) arrays, or,
+    with ``states`` (one per entry of ``which``), of (n, G, A) arrays at those states."""
     ops = comps.operands[which]
+    at = slice(None) if states is None else states
     if comps.kind == "not":
         if bounds is None:
             raise ValueError("NOT needs the Qmin and Qmax rows")
         lo, hi = bounds
-        return (q[ops[:, 0]], np.broadcast_to(q[lo], q[ops[:, 0]].shape),
-                np.broadcast_to(q[hi], q[ops[:, 0]].shape))
-    return (q[ops[:, 0]], q[ops[:, 1]])
+        x = q[ops[:, 0], at]
+        return (x, np.broadcast_to(q[lo, at], x.shape), np.broadcast_to(q[hi, at], x.shape))
+    return (q[ops[:, 0], at], q[ops[:, 1], at])
 
 
 def compose(q: np.ndarray, comps: Compositions, operator: Operator, which: np.ndarray,
-            bounds: tuple[int, int] | None = None) -> np.ndarray:
-    """Composed WVFs (C', S, G, A) of compositions ``which`` under ``operator``."""
-    args = operator_inputs(q, comps, which, bounds)
+            bounds: tuple[int, int] | None = None,
+            states: np.ndarray | None = None) -> np.ndarray:
+    """Composed WVFs (C', S, G, A) of compositions ``which`` under ``operator`` (with
+    ``states``: (n, G, A), at one state per entry of ``which``)."""
+    args = operator_inputs(q, comps, which, bounds, states)
     out = np.asarray(operator(*args), dtype=np.float64)
     if out.shape != args[0].shape:
         out = np.broadcast_to(out, args[0].shape)
@@ -114,6 +119,59 @@ def rollout_on_demand(model: TabularModel, actions: Callable, n_rows: int, targe
     return _lockstep(model, table, actions, target, goal_r, comp, s, None, uniforms)
 
 
+def rollout_networks(model: TabularModel, q: np.ndarray, table, row_genome: np.ndarray,
+                     row_inputs: np.ndarray, target: np.ndarray, episodes: Episodes,
+                     uniforms: np.ndarray | None = None) -> EpisodeResults | None:
+    """:func:`rollout_on_demand` in one C call, for policies that act greedily on networks.
+
+    Policy row r acts on the outputs of network ``row_genome[r]`` of ``table`` (a
+    :class:`~neatcomp.operators.genome.NetworkTable` whose networks all have a fused spec,
+    or spec_at -1 for one whose output is never evaluated, i.e. 0.0), fed at state s with
+    ``q[row_inputs[r, i], s]`` for each network input i. Each (row, state) an episode
+    reaches is evaluated once; episodes step one by one, not in lockstep (every action is a
+    pure function of its pair, so the results are those of :func:`rollout_on_demand`, float
+    for float). None where the C helper is not built.
+    """
+    from neatcomp.operators.genome import _libm
+
+    if not hasattr(_libm, "rollout_networks"):
+        return None
+    if not model.deterministic and uniforms is None:
+        raise ValueError("stochastic dynamics need uniforms for the rollout")
+    T, S, G, A = q.shape
+    rows = np.ascontiguousarray(row_inputs, dtype=np.int64)
+    E = len(episodes)
+    H = int(model.max_steps)
+    if model.deterministic:
+        dynamics = np.ascontiguousarray(model.next_state, dtype=np.int64)
+        u = np.zeros(0)
+    else:
+        dynamics = _cdf(model)
+        u = np.ascontiguousarray(uniforms[:, :H], dtype=np.float64)
+    policy = np.full(len(rows) * S, -1, dtype=np.int64)
+    ret, success, length = np.zeros(E), np.zeros(E, dtype=np.uint8), np.zeros(E, np.int64)
+    _libm.rollout_networks(
+        table.specs, np.ascontiguousarray(table.spec_at, dtype=np.int64), table.params,
+        np.ascontiguousarray(table.param_at, dtype=np.int64),
+        np.ascontiguousarray(q, dtype=np.float64),
+        np.ascontiguousarray(row_genome, dtype=np.int64), rows,
+        np.ascontiguousarray(target, dtype=np.uint8),
+        np.ascontiguousarray(model.terminal_goal, dtype=np.int64), dynamics, u,
+        np.ascontiguousarray(episodes.composition, dtype=np.int64),
+        np.ascontiguousarray(episodes.start, dtype=np.int64), policy, ret, success, length,
+        S, G, A, rows.shape[1], H, bool(model.deterministic), float(model.step_reward),
+        float(model.desired_reward), float(model.undesired_reward))
+    return EpisodeResults(ret, success.astype(bool), length)
+
+
+def _cdf(model: TabularModel) -> np.ndarray:
+    """(S, A, S) cumulative next-state probabilities, the last column exactly 1: a uniform
+    u picks the number of entries below it."""
+    cdf = np.cumsum(model.P, axis=2)
+    cdf[..., -1] = 1.0
+    return np.ascontiguousarray(cdf, dtype=np.float64)
+
+
 def _lockstep(model, table, actions, target, goal_r, comp, s, rng, uniforms):
     """Step every live episode once per round. ``table`` is the flat (row, state) policy;
     with ``actions``, its -1 entries are filled on demand. Rewards add in time order."""
@@ -125,8 +183,7 @@ def _lockstep(model, table, actions, target, goal_r, comp, s, rng, uniforms):
     length = np.zeros(E, dtype=np.int64)
     deterministic = model.deterministic
     if not deterministic:
-        cdf = np.cumsum(model.P, axis=2)
-        cdf[..., -1] = 1.0
+        cdf = _cdf(model)
     for step in range(model.max_steps):
         idx = np.flatnonzero(alive)
         if len(idx) == 0:
@@ -249,6 +306,34 @@ def evaluate_on(model: TabularModel, q: np.ndarray, comps: Compositions, operato
                    episodes.start), uniforms=uniforms)
 
 
+def evaluate_many(model: TabularModel, q: np.ndarray, comps: Compositions,
+                  operators: list[Operator], bounds, episodes: Episodes,
+                  uniforms: np.ndarray | None) -> list[EpisodeResults]:
+    """:func:`evaluate_on` of every operator of ``operators`` on the same episodes, in one
+    lockstep rollout: each operator is applied only at the (composition, state) pairs its
+    episodes reach, not over every state. The results equal :func:`evaluate_on`'s, bit
+    for bit (the operators are pointwise; the rollout is :func:`rollout`'s, step by step)."""
+    used, inverse = np.unique(episodes.composition, return_inverse=True)
+    K, U, E = len(operators), len(used), len(episodes)
+
+    def actions(rows, states):
+        out = np.empty(len(rows), dtype=np.int64)
+        which, comp = np.divmod(rows, U)
+        order = np.argsort(which, kind="stable")
+        cuts = np.flatnonzero(np.diff(which[order])) + 1
+        for idx in np.split(order, cuts):
+            op = operators[int(which[idx[0]])]
+            out[idx] = greedy_actions(compose(q, comps, op, used[comp[idx]], bounds, states[idx]))
+        return out
+
+    rows = (np.arange(K)[:, None] * U + inverse.reshape(1, -1)).ravel()
+    res = rollout_on_demand(model, actions, K * U, np.tile(comps.target[used], (K, 1)),
+                            Episodes(rows, np.tile(episodes.start, K)),
+                            uniforms=None if uniforms is None else np.tile(uniforms, (K, 1)))
+    return [EpisodeResults(res.returns[k * E:(k + 1) * E], res.success[k * E:(k + 1) * E],
+                           res.lengths[k * E:(k + 1) * E]) for k in range(K)]
+
+
 def select_on_validation(model: TabularModel, q: np.ndarray, comps: Compositions, bounds,
                          candidates: list[tuple[str, Operator]], n_episodes: int, seed: int,
                          metric: str = "return", steps: list | None = None) -> tuple[str, dict]:
@@ -258,14 +343,11 @@ def select_on_validation(model: TabularModel, q: np.ndarray, comps: Compositions
     environment steps the validation episodes took are appended to ``steps`` if given.
     """
     eps, uni = draw_episodes(model, len(comps), n_episodes, seed, VALIDATION_STREAM)
-    scores = {}
-    total = 0
-    for name, op in candidates:
-        res = evaluate_on(model, q, comps, op, bounds, eps, uni)
-        scores[name] = float((res.returns if metric == "return" else res.success).mean())
-        total += int(res.lengths.sum())
+    results = evaluate_many(model, q, comps, [op for _, op in candidates], bounds, eps, uni)
+    scores = {name: float((res.returns if metric == "return" else res.success).mean())
+              for (name, _), res in zip(candidates, results, strict=True)}
     if steps is not None:
-        steps.append(total)
+        steps.append(sum(int(res.lengths.sum()) for res in results))
     best = max(scores, key=lambda k: (scores[k], -list(scores).index(k)))
     return best, scores
 

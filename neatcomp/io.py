@@ -30,10 +30,30 @@ def write_atomic(path, data: bytes) -> None:
 
 
 def dvclive_logger(path):
-    """A dvclive logger under ``path`` without git or DVC-experiment side effects."""
+    """A dvclive logger that writes its files under ``path`` and does nothing else: no git,
+    no DVC repository or experiment, no DVC Studio.
+
+    dvclive (3.49) would otherwise open the DVC repository it runs in (seconds in a
+    workspace of 400 stages, and inside ``dvc exp run`` it makes sure its folder is tracked
+    when it ends), send events to Studio where a token is set, and on every ``next_step``
+    gather Studio's data even when Studio is off: it reads every metric's whole history
+    back from its files, which cost a NEAT run of 3000 generations ~90 ms a generation by
+    its end (quadratic in the run's length). The files it writes are the same
+    (tests/test_evolve.py).
+    """
     from dvclive import Live
 
-    return Live(dir=str(path), save_dvc_exp=False, dvcyaml=None, report=None)
+    class _OfflineLive(Live):
+        def _init_dvc(self):
+            self._dvc_file = None  # read only with a dvc.yaml, which this logger never writes
+
+        def _init_studio(self):
+            self._studio_events_to_skip = {"start", "data", "done"}
+
+        def post_data_to_studio(self):
+            pass
+
+    return _OfflineLive(dir=str(path), save_dvc_exp=False, dvcyaml=None, report=None)
 
 
 class WorkerLost(RuntimeError):

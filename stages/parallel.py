@@ -42,6 +42,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from neatcomp.io import die_with_parent
+from stages.code import STAGE as CODE_STAGE
 from stages.common import N_JOBS_ENV
 
 
@@ -86,20 +87,22 @@ def stage_name(addr: str) -> str:
     return addr.rsplit(":", 1)[-1]
 
 
-def plan(root: Path, targets: list[str] | None = None) -> Plan:
+def plan(root: Path, targets: list[str] | None = None, refresh: bool = True) -> Plan:
     """The stale stages of the workspace ``root`` (for ``targets``, given by name or as
     ``dvc repro`` addresses them: those they need) and everything downstream of them, from
-    DVC's graph and status."""
+    DVC's graph and status. With ``refresh``, a stale code stage runs first (its new
+    fingerprints decide what else is stale)."""
     import networkx as nx
     from dvc.repo import Repo
 
     with Repo(str(root)) as repo:
         if not targets:  # status first: with nothing stale, no graph is needed (DVC's
             changed = repo.status()  # locked calls drop the index they built)
+            if refresh and _code_changed(changed):
+                return _refreshed(root, targets)
             if not changed:
                 return Plan([], record_target=_record_target(root))
-        graph = repo.index.graph  # an edge a -> b: stage a depends on stage b
-        addr = {stage: address(stage, root) for stage in graph}
+        graph, addr, topological = stage_order(repo, root)
         by_addr = {a: s for s, a in addr.items()}
         by_addr.update({s.name: s for s in graph if s.name not in by_addr})
         wanted = set(graph)
@@ -114,12 +117,14 @@ def plan(root: Path, targets: list[str] | None = None) -> Plan:
         by_status = {s.addressing: s for s in graph}  # how repo.status names them
         if targets:
             changed = repo.status(targets=[s.addressing for s in wanted])
+            if refresh and _code_changed(changed):
+                return _refreshed(root, targets)
         stale = {by_status[n] for n in changed if n in by_status}
         run = set(stale)
         for stage in stale:
             run |= nx.ancestors(graph, stage)
         run &= wanted
-        order = [s for s in reversed(list(nx.topological_sort(graph))) if s in run]
+        order = [s for s in topological if s in run]
         after = {addr[s]: sorted(addr[d] for d in graph.successors(s) if d in run)
                  for s in order}
         names = [addr[s] for s in order]
@@ -129,6 +134,38 @@ def plan(root: Path, targets: list[str] | None = None) -> Plan:
                     _ranks(names, after, root),
                     [addr[by_addr[t]] for t in targets or []],
                     _record_target(root))
+
+
+def run_dvc(root: Path, *args: str) -> subprocess.CompletedProcess:
+    """``dvc ARGS`` in ``root`` in its own process (the stages' environment), output kept."""
+    return subprocess.run([sys.executable, "-m", "dvc", *args], cwd=root, env=_env(),
+                          capture_output=True, text=True)
+
+
+def stage_order(repo, root: Path) -> tuple:
+    """DVC's stage graph of ``repo`` (an edge a -> b: stage a depends on stage b), each
+    stage's address, and the stages in an order that runs each after what it needs."""
+    import networkx as nx
+
+    graph = repo.index.graph
+    addr = {stage: address(stage, root) for stage in graph}
+    return graph, addr, list(reversed(list(nx.topological_sort(graph))))
+
+
+def _code_changed(changed: dict) -> bool:
+    """Whether DVC's status (stages by their address from the current folder) holds the
+    code stage."""
+    return any(name.rsplit(":", 1)[-1] == CODE_STAGE for name in changed)
+
+
+def _refreshed(root: Path, targets: list[str] | None) -> Plan:
+    """The plan after running the code stage. A change to the code shows in that stage
+    alone (the others depend on its fingerprints, which it has not rewritten yet), and every
+    stage depends on it; run first, it shows which stages the change reaches."""
+    proc = run_dvc(root, "repro", "--single-item", CODE_STAGE)
+    if proc.returncode != 0:
+        raise StageFailed(CODE_STAGE, (proc.stdout + proc.stderr)[-4000:])
+    return plan(root, targets, refresh=False)
 
 
 def _record_target(root: Path) -> str | None:
@@ -549,7 +586,13 @@ def repro(root: Path, targets: list[str], workers: int | None = None,
                          "of their own")
     cores = os.cpu_count() or 1
     client = connect(scheduler) if scheduler else None  # before any planning
-    the_plan = plan(root, targets)
+    try:
+        the_plan = plan(root, targets)
+    except StageFailed as err:  # the code stage, run before the plan
+        if client is not None:
+            client.close()
+        print(f"neatcomp repro: stage {err}", file=out)
+        return 1
     print(f"neatcomp repro: {len(the_plan.stages)} stages to run, by dependency level "
           f"{the_plan.levels}", file=out, flush=True)
     if not the_plan.stages and client is not None:

@@ -23,6 +23,8 @@ of them, rerun, gave the same bytes.
 
 from __future__ import annotations
 
+import functools
+import hashlib
 import json
 import os
 import shutil
@@ -37,6 +39,8 @@ from pathlib import Path, PurePosixPath
 import yaml
 
 from neatcomp.io import write_atomic
+from stages import code
+from stages.paths import RESULTS
 
 STORE = Path("store")
 REMOTE = "store"
@@ -94,10 +98,9 @@ def costly(stage: str) -> bool:
 
 
 def _dvc(root: Path, *args: str, check: bool = True) -> subprocess.CompletedProcess:
-    from stages.parallel import _env
+    from stages.parallel import run_dvc
 
-    proc = subprocess.run([sys.executable, "-m", "dvc", *args], cwd=root, env=_env(),
-                          capture_output=True, text=True)
+    proc = run_dvc(root, *args)
     if check and proc.returncode != 0:
         tail = (proc.stdout + proc.stderr).strip().splitlines()[-1:] or ["(no output)"]
         raise StoreError(f"`dvc {' '.join(args)}` failed in {root}: {tail[0]}")
@@ -241,11 +244,27 @@ def check(workspace: Path, records: Path, odb=None) -> Report:
             return any(p == path or p.startswith(path + "/") or path.startswith(p + "/")
                        for p in produced)
 
+        @functools.cache
+        def current(module):  # what the code stage writes for the code as it is now
+            return code.fingerprint(module, workspace)
+
         def dep_hash(dep, path):  # what the dependency at ``path`` hashes to now
+            module = fingerprinted(path)
+            if module:
+                return hashlib.md5(current(module).encode()).hexdigest()
             if made_by_stages(path):
                 return _expected_hash(path, files, ordered)
             hi = dep.get_hash()
             return hi.value if hi else None
+
+        def changed_code(path, ran):  # the first file of a fingerprint that changed
+            try:
+                with odb.fs.open(odb.oid_to_path(ran), "r") as f:
+                    before = f.read()
+            except (OSError, TypeError):
+                return None
+            changed = code.changed_files(before, current(fingerprinted(path)))
+            return changed[0] if changed else None
 
         known: dict[str, str | None] = {}  # dependency hashes, by path
         for s in graph:
@@ -253,13 +272,14 @@ def check(workspace: Path, records: Path, odb=None) -> Report:
             if e is None:
                 report.state[addr[s]], report.why[addr[s]] = "missing", "not stored"
                 continue
-            why = _stage_differs(s, e, wdir[s], lacking, dep_hash, known)
+            why = _stage_differs(s, e, wdir[s], lacking, dep_hash, known, changed_code)
             report.state[addr[s]] = "stale" if why else "stored"
             if why:
                 report.why[addr[s]] = why
         for fid, need in figure_stages(graph).items():
-            report.figures[fid] = sorted(addr[n] for n in need
-                                         if report.state[addr[n]] != "stored")
+            # the code stage counts through the fingerprints each stage is checked on
+            report.figures[fid] = sorted(addr[n] for n in need if n.name != code.STAGE
+                                         and report.state[addr[n]] != "stored")
     return report
 
 
@@ -272,9 +292,17 @@ def figure_stages(graph) -> dict:
             for s in graph if s.name.startswith("figure_") or s.name == "paper"}
 
 
-def _stage_differs(stage, e, wdir, lacking, dep_hash, known) -> str | None:
+def fingerprinted(path: str) -> str | None:
+    """The stage script whose code fingerprint (stages.code) is at ``path``, else None."""
+    p = PurePosixPath(path)
+    return p.stem if str(p.parent) == f"{RESULTS}/code" and p.suffix == ".json" else None
+
+
+def _stage_differs(stage, e, wdir, lacking, dep_hash, known,
+                   changed_code=lambda path, ran: None) -> str | None:
     """Why the stored lock entry ``e`` is not what ``stage`` computes now (None if it is);
-    ``dep_hash(dep, path)`` is a dependency's hash now, memoised in ``known``."""
+    ``dep_hash(dep, path)`` is a dependency's hash now, memoised in ``known``;
+    ``changed_code(path, ran)`` the file of a code fingerprint that changed since ``ran``."""
     from dvc.dependency.param import ParamsDependency as params_dep
 
     cmd = e.get("cmd")
@@ -290,7 +318,8 @@ def _stage_differs(stage, e, wdir, lacking, dep_hash, known) -> str | None:
         if path not in known:
             known[path] = dep_hash(d, path)
         if known[path] != stored_deps[path]:
-            return f"{path} differs from what it ran with"
+            changed = fingerprinted(path) and changed_code(path, stored_deps[path])
+            return f"{changed or path} differs from what it ran with"
     stored_params = e.get("params", {})
     for d in stage.deps:
         if isinstance(d, params_dep):
@@ -613,7 +642,7 @@ def sample(stale: list[str], per_kind: int, root: Path) -> list[str]:
 
 
 def rerecord(root: Path, profile: str, per_kind: int = 1, store: Path | None = None,
-             out=sys.stdout, workers: int | None = None) -> int:
+             out=sys.stdout, workers: int | None = None, rebuild: tuple[str, ...] = ()) -> int:
     """After a change to code that stored stages depend on: restore the stored results,
     rerun the ``per_kind`` cheapest stale stages of each kind (``workers`` at a time, on a
     local Dask cluster as ``neatcomp repro`` runs stages; default: the machine's cores) and
@@ -622,19 +651,46 @@ def rerecord(root: Path, profile: str, per_kind: int = 1, store: Path | None = N
     the new code, outputs as stored) and the store updated; else nothing is stored and the
     differing outputs are named. The stored costs (stage timing records, NEAT runs'
     timing.json) stay as stored, and the stages that read them (COST_READERS) rerun last,
-    on them. Exit status 0 (re-recorded or nothing to do) or 1 (outputs changed)."""
+    on them. ``rebuild``: stage kinds whose outputs the change is meant to alter (e.g. the
+    paper, when a new param enters its table): their stale stages, and every stage
+    downstream of them, are not compared but rerun in full after the sample passed, and
+    stored with their new outputs; never a costly kind (NEAT, WVF, ...), which a re-record
+    only proves the same. Exit status 0 (re-recorded or nothing to do) or 1 (outputs
+    changed)."""
+    costly_kinds = [k for k in rebuild if costly(k) or k == code.STAGE]
+    if costly_kinds:
+        raise StoreError(f"--rebuild {costly_kinds[0]}: a re-record proves the costly stages "
+                         "(NEAT, WVF, convergence, protocol study) and the code stage "
+                         "unchanged, it never rebuilds them")
     root = Path(root)
     store = _store_dir(root, store)
     report = restore(root, profile, store, out)
-    stale = [s for s, st in report.state.items() if st == "stale"]
+    # The code stage's outputs are the code's fingerprints: that they change is the point,
+    # and the other stages' records are checked against them, so it runs first, unsampled.
+    fingerprints = [s for s, st in report.state.items() if kind(s) == code.STAGE
+                    and st != "stored"]
+    if fingerprints:
+        _dvc(root, "repro", "--single-item", *fingerprints)
+    stale = [s for s, st in report.state.items() if st == "stale" and s not in fingerprints]
+    missing = sorted(set(rebuild) - {kind(s) for s in stale})
+    if missing:
+        raise StoreError(f"--rebuild {missing[0]}: no stale stage of that kind; stale kinds: "
+                         + (", ".join(sorted({kind(s) for s in stale})) or "none"))
     if not stale:
+        if fingerprints:
+            save(root, profile, store, out)
+            return 0
         print("neatcomp store: nothing stale; nothing to re-record", file=out)
         return 0
     records = records_dir(profile, store)
     locks = _load_locks(records)
-    chosen = sample(stale, per_kind, root)
+    rebuilt = _to_rebuild(root, stale, rebuild)
+    compared = [s for s in stale if s not in rebuilt]
+    chosen = sample(compared, per_kind, root)
     print(f"neatcomp store: {len(stale)} stored stages are stale; rerunning {len(chosen)} "
-          f"({per_kind} per kind) to compare their outputs", file=out, flush=True)
+          f"({per_kind} per kind) to compare their outputs"
+          + (f", then rebuilding {len(rebuilt)} ({', '.join(sorted(set(map(kind, rebuilt))))})"
+             if rebuilt else ""), file=out, flush=True)
     readers = [s for s in chosen if s.rsplit(":", 1)[-1] in COST_READERS]
     first = [s for s in chosen if s not in readers]
     _rerun(root, first, workers, out)
@@ -650,9 +706,40 @@ def rerecord(root: Path, profile: str, per_kind: int = 1, store: Path | None = N
         print("neatcomp store: outputs changed, nothing re-recorded: "
               + ", ".join(changed[:10]), file=out)
         return 1
-    _commit(root, [s for s in stale if s not in chosen])
+    _commit(root, [s for s in compared if s not in chosen])
+    if rebuilt:  # what the change is meant to alter, on the outputs just proven the same
+        readers = [s for s in rebuilt if s.rsplit(":", 1)[-1] in COST_READERS]
+        _rerun(root, [s for s in rebuilt if s not in readers], workers, out)
+        for reader in readers:
+            _rerun(root, [reader], workers, out)
+        print(f"neatcomp store: rebuilt {len(rebuilt)} stage{'s' * (len(rebuilt) != 1)} "
+              "with their new outputs: "
+              + ", ".join(s.rsplit(":", 1)[-1] for s in rebuilt[:10]), file=out)
     save(root, profile, store, out)
     return 0
+
+
+def _to_rebuild(root: Path, stale: list[str], kinds: tuple[str, ...]) -> list[str]:
+    """The stale stages of ``kinds`` and every stage downstream of them, in DVC's graph, in
+    the order they run; StoreError if a costly stage would be among them."""
+    import networkx as nx
+    from dvc.repo import Repo
+
+    from stages import parallel
+
+    if not kinds:
+        return []
+    with Repo(str(root)) as repo:
+        graph, addr, topological = parallel.stage_order(repo, root)
+        named = [st for st in graph if addr[st] in stale and kind(addr[st]) in kinds]
+        # what follows a rebuilt stage reads its new outputs: stale or not, it reruns
+        below = set(named).union(*(nx.ancestors(graph, st) for st in named))
+        order = [addr[st] for st in topological if st in below]
+    costly_ones = [s for s in order if costly(s)]
+    if costly_ones:
+        raise StoreError(f"--rebuild: {costly_ones[0]} follows what would be rebuilt; a "
+                         "re-record never rebuilds a costly stage")
+    return order
 
 
 #: stages that read the stage timing records without depending on them (the cost table and
@@ -666,6 +753,12 @@ def _commit(root: Path, stages: list[str]) -> None:
         _dvc(root, "commit", "--force", *stages[i:i + 50])
 
 
+def _lock_of(stage: str) -> tuple[str, str]:
+    """(its lockfile, its name) of a stage address ``[dvcfile:]name``."""
+    lockfile, _, name = stage.rpartition(":")
+    return str(Path(lockfile or "dvc.yaml").with_suffix(".lock")), name
+
+
 def _put_back_timings(root: Path, stages: list[str], stored_locks: dict) -> list[str]:
     """Write the stored timing records of ``stages`` (from DVC's cache, by their stored
     hashes) over those their reruns wrote; the stages whose records were put back."""
@@ -677,8 +770,7 @@ def _put_back_timings(root: Path, stages: list[str], stored_locks: dict) -> list
     put = []
     with Repo(str(root)) as repo:
         for stage in stages:
-            lockfile, _, name = stage.rpartition(":")
-            lock = str(Path(lockfile or "dvc.yaml").with_suffix(".lock"))
+            lock, name = _lock_of(stage)
             for o in stored_locks[lock][name].get("outs", []):
                 if o["path"].startswith(timings) and o.get("md5"):
                     cached = Path(repo.cache.local.oid_to_path(o["md5"]))
@@ -700,12 +792,10 @@ def _rerun(root: Path, stages: list[str], workers: int | None, out) -> None:
     if not stages:
         return
     with Repo(str(root)) as repo:
-        graph = repo.index.graph  # an edge a -> b: stage a depends on stage b
-        by_addr = {parallel.address(st, root): st for st in graph}
-        order = [parallel.address(st, root) for st in reversed(list(nx.topological_sort(graph)))]
-        needs = {s: {parallel.address(d, root) for d in nx.descendants(graph, by_addr[s])}
-                 for s in stages}
-    stages = [s for s in order if s in needs]  # dependencies first
+        graph, addr, topological = parallel.stage_order(repo, root)
+        by_addr = {a: st for st, a in addr.items()}
+        needs = {s: {addr[d] for d in nx.descendants(graph, by_addr[s])} for s in stages}
+    stages = [addr[st] for st in topological if addr[st] in needs]  # dependencies first
     cores = os.cpu_count() or 1
     workers = max(1, min(workers or cores, len(stages)))
     the_plan = parallel.Plan(stages=stages, force=True,
@@ -727,8 +817,7 @@ def _changed_outputs(root: Path, stage: str, stored_locks: dict) -> list[str]:
     (its timing record aside)."""
     from stages.paths import timings_dir
 
-    lockfile, _, name = stage.rpartition(":")
-    lock = str(Path(lockfile or "dvc.yaml").with_suffix(".lock"))
+    lock, name = _lock_of(stage)
     now = (yaml.safe_load((root / lock).read_text()) or {})["stages"][name]
     ran = stored_locks[lock][name]
     before = {o["path"]: o.get("md5") for o in ran.get("outs", [])}

@@ -1,5 +1,7 @@
 """Greedy actions computed only where episodes go give the fitness of the full tables."""
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -108,3 +110,120 @@ def test_13x13_fitness_equals_stepping_the_env_with_each_composed_policy(q13, tm
                 if term or trunc:
                     break
         assert f == pytest.approx(total, abs=1e-9)
+
+
+@pytest.mark.parametrize("case", ["q13", "q9_slip", "vi9"])
+@pytest.mark.parametrize("kind", ["and", "or", "not"])
+def test_many_operators_in_one_rollout_equal_each_alone(case, kind, tmp_path, request):
+    """neatcomp.evaluate.evaluate_many (every candidate in one lockstep rollout, composed
+    only where episodes go) gives each candidate's evaluate_on results bit for bit, and so
+    the same validation choice and scores as candidate after candidate."""
+    from neatcomp.evaluate import VALIDATION_STREAM, draw_episodes, evaluate_many, evaluate_on
+    from neatcomp.operators import fixed_operator
+    from neatcomp.operators.approx import alpha_grid, approximation
+
+    model, wvf = request.getfixturevalue(case)
+    comps = wvf.compositions(kind)
+    ops = [fixed_operator(kind)] + _compiled(tmp_path, 3 if kind == "not" else 2, 4)
+    if kind != "not":
+        ops += [approximation(name, a) for name in ("boltzmann", "mellowmax")
+                for a in alpha_grid()[::9]]
+    eps, uni = draw_episodes(model, len(comps), 300, 3, VALIDATION_STREAM)
+    many = evaluate_many(model, wvf.q, comps, ops, wvf.bounds, eps, uni)
+    assert len(many) == len(ops)
+    for op, got in zip(ops, many, strict=True):
+        alone = evaluate_on(model, wvf.q, comps, op, wvf.bounds, eps, uni)
+        for field in ("returns", "success", "lengths"):
+            np.testing.assert_array_equal(getattr(got, field), getattr(alone, field))
+            assert getattr(got, field).mean() == getattr(alone, field).mean()
+
+
+@pytest.mark.parametrize("case", ["q13", "q9_slip", "boxman_q", "vi9"])
+@pytest.mark.parametrize("kind, fitness", [("and", "return"), ("or", "success"),
+                                           ("not", "return")])
+def test_the_rollout_in_c_equals_the_lockstep_rollout_in_numpy(case, kind, fitness, tmp_path,
+                                                               request, monkeypatch):
+    """Sum-aggregated networks (and one whose output no input reaches) roll out in one C
+    call (neatcomp.evaluate.rollout_networks): the same fitness and steps as the numpy
+    lockstep, and as the full tables."""
+    import neatcomp.fitness as fitness_module
+    from neatcomp.operators.genome import CompiledGenome
+
+    wvfs = request.getfixturevalue(case)
+    n_in = 3 if kind == "not" else 2
+    compiled = _compiled(tmp_path, n_in, 14)[:14]  # the sum-aggregated ones
+    compiled += [compiled[0], CompiledGenome((tuple(range(-1, -n_in - 1, -1)), 0, ()),
+                                             np.zeros(0))]
+    keys = list(range(7, 7 + len(compiled)))
+
+    def fitness_of(evaluation):
+        prob = _problem(wvfs, kind, fitness=fitness, episodes=20, evaluation=evaluation)
+        return prob.fitness_of(compiled, keys, generation=2), prob.last_steps
+
+    def numpy_lockstep_only(*args, **kwargs):
+        raise AssertionError("the numpy lockstep ran where the C rollout should")
+
+    with monkeypatch.context() as m:
+        m.setattr(fitness_module, "rollout_on_demand", numpy_lockstep_only)
+        in_c = fitness_of("on_demand")
+    with monkeypatch.context() as m:
+        m.setattr(fitness_module, "rollout_networks", lambda *args, **kwargs: None)
+        in_numpy = fitness_of("on_demand")
+    table = fitness_of("table")
+    for other in (in_numpy, table):
+        np.testing.assert_array_equal(in_c[0], other[0])
+        assert in_c[1] == other[1] > 0
+
+
+def test_the_rollout_in_c_refuses_arrays_that_disagree(vi9, tmp_path):
+    from neatcomp.evaluate import Episodes, rollout_networks
+    from neatcomp.operators.genome import network_table
+
+    model, wvf = vi9
+    c = _compiled(tmp_path, 2, 2)[0]
+    table = network_table([(c.structure, c.params)])
+    comps = wvf.compositions("and")
+    good = dict(row_genome=np.array([0]), row_inputs=comps.operands[:1],
+                target=comps.target[:1])
+    episodes = Episodes(np.array([0, 0]), model.start_states[:2])
+    assert len(rollout_networks(model, wvf.q, table, episodes=episodes, **good).returns) == 2
+    bad = [{**good, "row_genome": np.array([1])},  # no such network
+           {**good, "row_inputs": np.array([[0, len(wvf.q)]])},  # no such WVF row
+           {**good, "target": comps.target[:1, :-1]}]  # too few goals
+    for args in bad:
+        with pytest.raises(ValueError, match="rollout_networks"):
+            rollout_networks(model, wvf.q, table, episodes=episodes, **args)
+    with pytest.raises(ValueError, match="rollout_networks"):
+        rollout_networks(model, wvf.q, table, episodes=Episodes(np.array([1]),
+                                                                model.start_states[:1]), **good)
+
+
+@pytest.mark.parametrize("case, kind", [("q9_slip", "and"), ("vi9", "not")])
+def test_a_production_run_is_the_same_on_the_fast_paths_and_the_old_ones(case, kind, tmp_path,
+                                                                         request, monkeypatch):
+    """A run folder at the paper profile's NEAT settings (population 300, 25 independent
+    episodes, lean genomes), a few generations: the C rollout and the offline dvclive logger
+    give the files of the numpy lockstep and dvclive's own Live, byte for byte."""
+    import dvclive
+
+    import neatcomp.evolve as evolve_module
+    import neatcomp.fitness as fitness_module
+    from neatcomp.evolve import NEATParams, learn_and_save
+
+    params = NEATParams(population=300, generations=4, prune_dead_nodes=True)
+
+    def run(out):
+        prob = _problem(request.getfixturevalue(case), kind, episodes=25)
+        learn_and_save(prob, params, 3, out, validation_episodes=200)
+        return {p.relative_to(out): p.read_bytes() for p in sorted(out.rglob("*"))
+                if p.is_file() and p.name != "timing.json"}
+
+    fast = run(tmp_path / "fast")
+    with monkeypatch.context() as m:
+        m.setattr(fitness_module, "rollout_networks", lambda *args, **kwargs: None)
+        m.setattr(evolve_module, "dvclive_logger", lambda path: dvclive.Live(
+            dir=str(path), save_dvc_exp=False, dvcyaml=None, report=None))
+        old = run(tmp_path / "old")
+    assert Path("history.csv") in fast and Path("genomes/final_best.json") in fast
+    assert fast.keys() == old.keys()
+    assert [f for f in fast if fast[f] != old[f]] == []

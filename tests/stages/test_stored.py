@@ -179,8 +179,9 @@ def test_the_store_check_names_what_a_change_makes_stale(stored, tmp_path):
     stats.write_text(stats.read_text() + "\n# a change\n")
     report = store.check(work, records, odb)
     stale = {s.rsplit(":", 1)[-1] for s, st in report.state.items() if st == "stale"}
-    # the claims stage counts units as the statistics do (stages.stats.units)
-    assert {s.split("@")[0] for s in stale} == {"stats", "stats_boxman_pool",
+    # the claims stage counts units as the statistics do (stages.stats.units); the code
+    # stage reads every file, and the others' fingerprints name the file that changed
+    assert {s.split("@")[0] for s in stale} == {"code", "stats", "stats_boxman_pool",
                                                  "stats_transfer", "claims"}, stale
     why = {report.why[s] for s in report.state if report.state[s] == "stale"}
     assert why == {"stages/stats.py differs from what it ran with"}
@@ -239,6 +240,18 @@ def test_rerecord_keeps_results_only_when_a_sample_rerun_gives_the_same_bytes(st
     assert store.rerecord(work, "smoke", per_kind=1, store=folder) == 1
     after = {p: p.read_bytes() for p in sorted(records.rglob("*")) if p.is_file()}
     assert after == before
+    # named as meant to change, the headline and what follows it (the paper) are rebuilt
+    # and stored anew once the sample of the rest is proven the same
+    out = io.StringIO()
+    assert store.rerecord(work, "smoke", per_kind=1, store=folder, rebuild=("headline",),
+                          out=out) == 0, out.getvalue()
+    # (the paper reads the headline's numbers: it reruns, stale or not)
+    assert "rebuilt 2 stages with their new outputs: headline, paper" in out.getvalue()
+    report = store.check_profile(work, "smoke", folder)
+    assert report.counts() == {"stored": len(report.state)}, report.why
+    assert "Each headline number" in (work / "results" / "headline.txt").read_text()
+    with pytest.raises(store.StoreError, match="no stale stage of that kind"):
+        store.rerecord(work, "smoke", per_kind=1, store=folder, rebuild=("claims",))
 
 
 @pytest.mark.slow
