@@ -764,6 +764,10 @@ def claim_macros(m: Macros, claims: list[dict], margins: dict) -> None:
         m[_key("claims", group, "ids")] = str(len({c["claim"] for c in rows}))
         for outcome in (*OUTCOMES, "not measured"):
             m[_key("claims", group, outcome.replace(" ", "_"))] = str(verdicts.count(outcome))
+        unmeasured = verdicts.count("not measured")
+        m[_key("claims", group, "not_measured", "text")] = "" if not unmeasured else (
+            f"; {unmeasured} comparison{' is' if unmeasured == 1 else 's are'} not measured "
+            "at this scale")
         m[_key("claims", group, "thesis_test")] = str(
             sum(c.get("thesis_verdict") == "reproduced" for c in rows))
     m["claims/margins"] = margins_text(margins)

@@ -160,6 +160,14 @@ def test_the_counts_are_of_the_thesis_claims_apart_from_ours():
                        ("thesis/untestable", 1), ("thesis/not_measured", 0),
                        ("ours/rows", 1), ("ours/reproduced", 1)):
         assert rf"\resdef{{claims/{key}}}{{{value}}}" in text, key
+    # no clause for what does not exist; the right number agreement where it does
+    assert r"\resdef{claims/thesis/not_measured/text}{}" in text
+    for count, clause in ((1, "; 1 comparison is not measured at this scale"),
+                          (2, "; 2 comparisons are not measured at this scale")):
+        m = Macros()
+        claim_macros(m, rows + [_judged("C4.7a", str(i), "not measured")
+                                for i in range(count)], MARGINS)
+        assert rf"\resdef{{claims/thesis/not_measured/text}}{{{clause}}}" in m.render()
 
 
 def test_why_claims_fail_groups_the_rows_by_reason():
