@@ -655,7 +655,9 @@ def rerecord(root: Path, profile: str, per_kind: int = 1, store: Path | None = N
     paper, when a new param enters its table): their stale stages, and every stage
     downstream of them, are not compared but rerun in full after the sample passed, and
     stored with their new outputs; never a costly kind (NEAT, WVF, ...), which a re-record
-    only proves the same. Exit status 0 (re-recorded or nothing to do) or 1 (outputs
+    only proves the same. A stale stage that reads a stage not stored yet (a new
+    experiment's, before its batches) is neither compared nor rebuilt: it waits, as stored,
+    for what it reads. Exit status 0 (re-recorded or nothing to do) or 1 (outputs
     changed)."""
     costly_kinds = [k for k in rebuild if costly(k) or k == code.STAGE]
     if costly_kinds:
@@ -672,6 +674,15 @@ def rerecord(root: Path, profile: str, per_kind: int = 1, store: Path | None = N
     if fingerprints:
         _dvc(root, "repro", "--single-item", *fingerprints)
     stale = [s for s, st in report.state.items() if st == "stale" and s not in fingerprints]
+    # A stage that reads a stage not stored yet (a new experiment's) cannot be rerun here:
+    # it waits, as stored, for the batches that run what it reads.
+    waiting = _waiting(root, stale, [s for s, st in report.state.items() if st == "missing"])
+    if waiting:
+        print(f"neatcomp store: {len(waiting)} stale stage{'s' * (len(waiting) != 1)} read "
+              "stages not stored yet and wait for them, left as stored: "
+              + ", ".join(s.rsplit(":", 1)[-1] for s in waiting[:10])
+              + (" ..." if len(waiting) > 10 else ""), file=out, flush=True)
+        stale = [s for s in stale if s not in waiting]
     missing = sorted(set(rebuild) - {kind(s) for s in stale})
     if missing:
         raise StoreError(f"--rebuild {missing[0]}: no stale stage of that kind; stale kinds: "
@@ -684,7 +695,7 @@ def rerecord(root: Path, profile: str, per_kind: int = 1, store: Path | None = N
         return 0
     records = records_dir(profile, store)
     locks = _load_locks(records)
-    rebuilt = _to_rebuild(root, stale, rebuild)
+    rebuilt = [s for s in _to_rebuild(root, stale, rebuild) if s not in waiting]
     compared = [s for s in stale if s not in rebuilt]
     chosen = sample(compared, per_kind, root)
     print(f"neatcomp store: {len(stale)} stored stages are stale; rerunning {len(chosen)} "
@@ -717,6 +728,23 @@ def rerecord(root: Path, profile: str, per_kind: int = 1, store: Path | None = N
               + ", ".join(s.rsplit(":", 1)[-1] for s in rebuilt[:10]), file=out)
     save(root, profile, store, out)
     return 0
+
+
+def _waiting(root: Path, stale: list[str], missing: list[str]) -> list[str]:
+    """The ``stale`` stages downstream of a ``missing`` (not stored) one in DVC's graph,
+    in the order they run."""
+    import networkx as nx
+    from dvc.repo import Repo
+
+    from stages import parallel
+
+    if not stale or not missing:
+        return []
+    with Repo(str(root)) as repo:
+        graph, addr, topological = parallel.stage_order(repo, root)
+        absent, stale_set = [st for st in graph if addr[st] in set(missing)], set(stale)
+        below = set().union(*(nx.ancestors(graph, st) for st in absent))
+        return [addr[st] for st in topological if st in below and addr[st] in stale_set]
 
 
 def _to_rebuild(root: Path, stale: list[str], kinds: tuple[str, ...]) -> list[str]:

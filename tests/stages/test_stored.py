@@ -281,3 +281,32 @@ def test_rerecord_reruns_a_sampled_stage_after_those_it_depends_on(stored, monke
     assert the_plan.after == {wvf: [], op: [wvf], test: sorted([op, wvf])}
 
 
+
+
+@pytest.mark.slow
+def test_rerecord_leaves_the_stages_that_read_unstored_ones_waiting(stored, tmp_path):
+    """A new experiment's stages are not stored yet (here or_plateau's, taken out of the
+    records) when a code change stales stored stages: those that read the new ones cannot
+    rerun without them and wait, as stored; the rest are proven the same and re-recorded."""
+    from stages import store
+
+    _, folder, _ = stored
+    shutil.copytree(folder, tmp_path / "store")
+    folder = tmp_path / "store"
+    records = store.records_dir("smoke", folder)
+    (records / "locks" / "pipelines" / "or_plateau" / "dvc.lock").unlink()
+    work = _copy_repo(tmp_path / "w")
+    _point_store(work, folder)
+    figures = work / "stages" / "figures.py"
+    figures.write_text(figures.read_text() + "\n# a change that computes the same\n")
+    _sh(["git", "commit", "-qam", "same"], work)
+    out = io.StringIO()
+    assert store.rerecord(work, "smoke", per_kind=1, store=folder, out=out) == 0, out.getvalue()
+    assert "read stages not stored yet and wait for them" in out.getvalue()
+    report = store.check_profile(work, "smoke", folder)
+    missing = [s for s, st in report.state.items() if st == "missing"]
+    stale = {s.rsplit(":", 1)[-1] for s, st in report.state.items() if st == "stale"}
+    assert missing and all(s.startswith("pipelines/or_plateau/") for s in missing), missing
+    # F7 draws OR under the thesis protocol; every other figure was re-recorded
+    assert "figure_F7" in stale and stale <= {f"figure_{fid}" for fid in FIGURE_IDS}, stale
+    assert report.state[next(s for s in report.state if s.endswith("figure_F1"))] == "stored"
