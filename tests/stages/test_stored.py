@@ -307,6 +307,7 @@ def test_rerecord_leaves_the_stages_that_read_unstored_ones_waiting(stored, tmp_
     missing = [s for s, st in report.state.items() if st == "missing"]
     stale = {s.rsplit(":", 1)[-1] for s, st in report.state.items() if st == "stale"}
     assert missing and all(s.startswith("pipelines/or_plateau/") for s in missing), missing
-    # F7 draws OR under the thesis protocol; every other figure was re-recorded
-    assert "figure_F7" in stale and stale <= {f"figure_{fid}" for fid in FIGURE_IDS}, stale
+    # what reads or_plateau's runs waits: its statistics, F7 (OR under the thesis protocol)
+    # and F16 (every experiment); every other figure was proven the same and re-recorded
+    assert stale == {"stats@or_plateau", "figure_F7", "figure_F16"}, stale
     assert report.state[next(s for s in report.state if s.endswith("figure_F1"))] == "stored"
