@@ -230,7 +230,9 @@ def claims_table(params: dict, claims: list[dict], margins: dict) -> str:
                      statement if first else "", setting] + cells)
     return table(["Claim", "Fig.", "Statement", "Setting", "$n$", r"$\Delta$ [95\% CI]",
                   "Closed", "$p$ (floor)", "Verdict", "Thesis test"], rows,
-                 r"ll>{\raggedright\arraybackslash}p{3.3cm}lrlrlll",
+                 # the statement and the CI wrap, so that no value widens the table past the page
+                 r"ll>{\raggedright\arraybackslash}p{3.3cm}lr>{\raggedright\arraybackslash}p{2.5cm}"
+                 "rlll",
                  "Each claim against our measurement: the thesis' chapters 4 and 5, then ours. "
                  r"$n$: independent units (runs; transfer: Boxman WVF seeds); $\Delta$: the "
                  "alternative minus its reference (min, max, the fixed negation, or the "
@@ -426,7 +428,7 @@ def params_table(params: dict) -> str:
         else:
             rows.append([r"\texttt{" + tex_escape(section) + "}",
                          r"\texttt{" + tex_escape(value_text(value)) + "}"])
-    return table(["Parameter", "Value"], rows, "lp{9.5cm}",
+    return table(["Parameter", "Value"], rows, "lp{8.5cm}",
                  "Every parameter of the profile that produced this paper (params.yaml: "
                  "conf/base.yaml with the profile's changes from conf/profile/).", "tab:params",
                  long=True, size=r"\footnotesize")

@@ -522,8 +522,9 @@ def test_neatcomp_claims_reads_the_smoke_results(smoke_repo):
     for claim in claims.claim.unique():
         assert any(line.startswith(f"{claim} ") for line in lines), claim
     thesis = claims[~claims.ours]
-    assert lines[-4].startswith(f"thesis: {thesis.claim.nunique()} claims at {len(thesis)} "
-                                "settings")
+    counts = [line for line in lines if line.startswith("thesis: ")]
+    assert len(counts) == 1 and counts[0].startswith(
+        f"thesis: {thesis.claim.nunique()} claims at {len(thesis)} settings"), counts
     other = smoke_repo.parent / "other_results"
     other.mkdir(exist_ok=True)
     changed = claims.copy()

@@ -102,11 +102,12 @@ def test_a_partial_store_restores_what_it_holds_and_names_the_rest(stored, tmp_p
     _point_store(fresh, part)
     report = store.restore(fresh, "smoke", part)
     missing = {s.rsplit(":", 1)[-1] for s, st in report.state.items() if st != "stored"}
-    assert missing == {"figure_F1", "paper"}, missing
+    # the headline sums every stage's timing record, so it reads the figures too
+    assert missing == {"figure_F1", "headline", "paper"}, missing
     assert report.incomplete() == ["F1", "paper"]
     assert not (fresh / "figures" / "F1.png").exists()
     assert (fresh / "figures" / "F2.png").read_bytes() == (ws / "figures" / "F2.png").read_bytes()
-    assert _stale(fresh) == {"figure_F1", "paper"}
+    assert _stale(fresh) == {"figure_F1", "headline", "paper"}
 
 
 @pytest.mark.slow
