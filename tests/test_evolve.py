@@ -358,10 +358,11 @@ def test_the_dvclive_logger_writes_dvclives_files_without_reading_them_back(tmp_
                                                                            monkeypatch):
     """The same files as a plain dvclive Live, inside a DVC pipeline and with a Studio token
     set, and yet no step reads a metric's history back (dvclive does so for Studio, on every
-    step: quadratic in a run's generations), no DVC repository is opened and nothing is
-    sent to Studio."""
+    step: quadratic in a run's generations) or writes a file, no DVC repository is opened
+    and nothing is sent to Studio or VS Code."""
     import dvclive.live
     import dvclive.studio
+    import dvclive.vscode
     from dvclive import Live
 
     from neatcomp.io import dvclive_logger
@@ -370,11 +371,12 @@ def test_the_dvclive_logger_writes_dvclives_files_without_reading_them_back(tmp_
     monkeypatch.setenv("DVC_STUDIO_TOKEN", "not-a-token")
     monkeypatch.setenv("DVC_STUDIO_OFFLINE", "true")  # the plain Live must not reach out
 
-    def log(live):
+    def log(live, before_end=lambda: None):
         for step in range(30):
             live.log_metric("max_fitness", -30.0 + step)
             live.log_metric("species", 3 + step % 4)
             live.next_step()
+        before_end()
         live.end()
 
     log(Live(dir=str(tmp_path / "plain"), save_dvc_exp=False, dvcyaml=None, report=None))
@@ -387,8 +389,14 @@ def test_the_dvclive_logger_writes_dvclives_files_without_reading_them_back(tmp_
     monkeypatch.setattr(dvclive.live, "parse_metrics", never("read the metrics back"))
     monkeypatch.setattr(dvclive.live, "get_dvc_repo", never("opened the DVC repository"))
     monkeypatch.setattr(dvclive.studio, "post_live_metrics", never("posted to Studio"))
+    monkeypatch.setattr(dvclive.vscode, "_write_file", never("signalled VS Code"))
     monkeypatch.delenv("DVC_STUDIO_OFFLINE")
-    log(dvclive_logger(tmp_path / "ours"))
+
+    def nothing_written_per_step():  # each file is written once, when the logger ends
+        assert not (tmp_path / "ours" / "plots").exists()
+        assert not (tmp_path / "ours" / "metrics.json").exists()
+
+    log(dvclive_logger(tmp_path / "ours"), nothing_written_per_step)
     files = sorted(p.relative_to(tmp_path / "ours") for p in (tmp_path / "ours").rglob("*")
                    if p.is_file())
     assert files and files == sorted(p.relative_to(tmp_path / "plain")

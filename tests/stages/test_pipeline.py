@@ -521,10 +521,13 @@ def test_neatcomp_claims_reads_the_smoke_results(smoke_repo):
     claims = pd.read_csv(smoke_repo / "results" / "claims.csv")
     for claim in claims.claim.unique():
         assert any(line.startswith(f"{claim} ") for line in lines), claim
-    thesis = claims[~claims.ours]
-    counts = [line for line in lines if line.startswith("thesis: ")]
-    assert len(counts) == 1 and counts[0].startswith(
-        f"thesis: {thesis.claim.nunique()} claims at {len(thesis)} settings"), counts
+    again = claims.protocol == "thesis"  # judged again under the thesis' WVF protocol
+    assert again.any()
+    for name, part in [("thesis", claims[~claims.ours & ~again]),
+                       ("under the thesis protocol", claims[again])]:
+        counts = [line for line in lines if line.startswith(f"{name}: ")]
+        assert len(counts) == 1 and counts[0].startswith(
+            f"{name}: {part.claim.nunique()} claims at {len(part)} settings"), counts
     other = smoke_repo.parent / "other_results"
     other.mkdir(exist_ok=True)
     changed = claims.copy()
