@@ -21,17 +21,23 @@ class HallOfFame:
 
     size: int = 10
     entries: dict = field(default_factory=dict)  # key -> (fitness, generation, genome)
+    # the key of the lowest-ranked entry, kept until the entries change (a generation
+    # offers 300 genomes, nearly all below it)
+    _worst: int | None = field(default=None, repr=False, compare=False)
 
     def offer(self, key: int, fitness: float, generation: int, genome) -> None:
         old = self.entries.get(key)
         if old is not None and old[0] >= fitness:
             return
         if old is None and len(self.entries) >= self.size:
-            worst = min(self.entries, key=lambda k: self._rank(k))
+            worst = self._worst
+            if worst is None:
+                worst = self._worst = min(self.entries, key=self._rank)
             if self._rank_of(fitness, generation, key) <= self._rank(worst):
                 return
             del self.entries[worst]
         self.entries[key] = (float(fitness), int(generation), copy.deepcopy(genome))
+        self._worst = None
 
     def _rank(self, key):
         f, g, _ = self.entries[key]
