@@ -249,10 +249,18 @@ class FastGenome(DefaultGenome):
         aggregation and time constant, as the genes' ``mutate`` does."""
         rules = _GeneRules.of(config)
         self._mutate_structure(config)
-        weight, rate = rules.weight.mutate, rules.enabled_rate
+        # the weights' rule (_FloatRule.mutate) written out: a call less per connection
+        weight = rules.weight
+        w_rate, w_replace, w_power, w_low, w_high = weight.rate, weight.replace, weight.power, \
+            weight.low, weight.high
+        rate = rules.enabled_rate
         to_false, to_true = rate + rules.to_false, rate + rules.to_true
         for cg in self.connections.values():
-            cg.weight = weight(cg.weight)
+            r = random()
+            if r < w_rate:
+                cg.weight = max(min(cg.weight + gauss(0.0, w_power), w_high), w_low)
+            elif r < w_replace:
+                cg.weight = weight.init()
             flip = to_false if cg.enabled else to_true
             if flip > 0 and random() < flip:
                 cg.enabled = random() < 0.5

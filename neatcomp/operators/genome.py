@@ -267,8 +267,12 @@ def compile_genome(genome, config) -> CompiledGenome:
     outputs = tuple(gc.output_keys)
     if len(outputs) != 1:
         raise GenomeCompileError("operators have exactly one output")
-    enabled = [(key, cg.weight) for key, cg in genome.connections.items() if cg.enabled]
-    topology_key = (inputs, outputs, tuple(key for key, _ in enabled))
+    keys, weights = [], []
+    for key, cg in genome.connections.items():
+        if cg.enabled:
+            keys.append(key)
+            weights.append(cg.weight)
+    topology_key = (inputs, outputs, tuple(keys))
     topology = _topologies.get(topology_key)
     if topology is None:
         topology = _topology(inputs, outputs, topology_key[2])
@@ -280,15 +284,19 @@ def compile_genome(genome, config) -> CompiledGenome:
     params: list[float] = []
     for pos, (key, at, names) in enumerate(zip(order, links, sources, strict=True)):
         ng = genome.nodes[key]
-        if ng.activation not in ACTIVATIONS:
-            raise GenomeCompileError(f"activation {ng.activation!r} of node {key} is not "
+        activation, aggregation = ng.activation, ng.aggregation
+        if activation not in ACTIVATIONS:
+            raise GenomeCompileError(f"activation {activation!r} of node {key} is not "
                                      f"supported; supported: {list(SUPPORTED_ACTIVATIONS)}")
-        if ng.aggregation not in AGGREGATIONS:
-            raise GenomeCompileError(f"aggregation {ng.aggregation!r} of node {key} is not "
+        if aggregation not in AGGREGATIONS:
+            raise GenomeCompileError(f"aggregation {aggregation!r} of node {key} is not "
                                      f"supported; supported: {list(SUPPORTED_AGGREGATIONS)}")
-        nodes.append((pos, ng.activation, ng.aggregation, names))
-        params.extend([float(ng.bias), float(ng.response)] + [float(enabled[j][1]) for j in at])
+        nodes.append((pos, activation, aggregation, names))
+        params.append(ng.bias)
+        params.append(ng.response)
+        params.extend([weights[j] for j in at])
     structure = (tuple(int(k) for k in inputs), output_name, tuple(nodes))
+    # float64 of each value, as float() gives it
     return CompiledGenome(structure, np.array(params, dtype=np.float64))
 
 
