@@ -32,6 +32,16 @@ def measured(results: dict) -> dict[str, dict]:
     return out
 
 
+def priced_by(raw: dict, env: str, cost: dict) -> str | None:
+    """The measured run's environment a run in ``env`` is priced by: its own, else one of
+    the same grid and reward (the thesis protocol's fr9_plateau is fr9's Four Rooms); None
+    where there is none."""
+    if env in cost:
+        return env
+    config = raw["envs"].get(env)
+    return next((k for k in cost if k in raw["envs"] and raw["envs"][k] == config), None)
+
+
 def runs_of(params: Params, raw: dict):
     """(label, environment, count, (generations, population, episodes), composition note)."""
     for name, exp in raw["experiments"].items():
@@ -64,9 +74,9 @@ def main(argv=None) -> None:
     print("| experiment | runs | sizes | priced from | CPU-hours |")
     print("|---|---|---|---|---|")
     for label, env, count, sizes, note in runs_of(params, raw):
-        env_key = "boxman" if env == "boxman" else env
-        if env_key not in cost:
-            raise SystemExit(f"{path}: no measured run for {env_key}")
+        env_key = priced_by(raw, env, cost)
+        if env_key is None:
+            raise SystemExit(f"{path}: no measured run for {env} or its grid")
         base = cost[env_key]
         g, p, e = sizes
         bg, bp, be = base["sizes"]

@@ -33,7 +33,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 from neatcomp.config import Params  # noqa: E402
-from scripts.paper_cost import measured, runs_of  # noqa: E402
+from scripts.paper_cost import measured, priced_by, runs_of  # noqa: E402
 from stages.compose import compose  # noqa: E402
 from stages.store import NEAT_KINDS, kind  # noqa: E402
 
@@ -91,7 +91,7 @@ def neat_run_seconds(params: dict) -> dict[str, float]:
     cost = measured(json.loads((ROOT / "benchmarks" / "results.json").read_text()))
     out = {}
     for label, env, _, (g, p, e), _ in runs_of(Params(params), params):
-        base = cost["boxman" if env == "boxman" else env]
+        base = cost[priced_by(params, env, cost)]
         bg, bp, be = base["sizes"]
         out[label] = base["seconds"] * (g * p * e) / (bg * bp * be)
     return out
