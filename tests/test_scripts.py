@@ -23,6 +23,22 @@ def test_simulate_runs_stages_as_workers_free_up_in_dependency_order():
     assert simulate(order, needs, cost, 8) == 4.0  # the longest chain, a then c
 
 
+def test_a_run_without_a_measured_environment_is_priced_by_its_grid():
+    """The thesis protocol's fr9_plateau is fr9's Four Rooms: its runs cost what fr9's do
+    (the batch planner raised KeyError on them); a grid nothing measured has no price."""
+    from scripts.paper_cost import priced_by
+    from scripts.parallel_projection import neat_run_seconds
+    from stages.compose import compose
+
+    raw = compose(["profile=paper"])
+    cost = {"fr9": {}, "fr13": {}, "boxman": {}}
+    assert priced_by(raw, "fr9_plateau", cost) == "fr9"
+    assert priced_by(raw, "fr13", cost) == "fr13" and priced_by(raw, "boxman", cost) == "boxman"
+    assert priced_by(raw, "fr9_plateau", {"fr13": {}}) is None
+    seconds = neat_run_seconds(raw)
+    assert seconds["and_plateau"] == seconds["and_optimality"] > 0
+
+
 def test_price_takes_neat_runs_from_the_benchmarks_and_the_rest_from_the_default_run():
     neat = {"and_optimality": 400.0, "transfer or_neat": 90.0, "fitness_curve": 700.0}
     default = {"wvf_exact@fr9": 2.0, "stats@and": 3.0, "stats@not": 5.0}
