@@ -48,8 +48,9 @@ def test_default_protocol_composes_at_100_percent(tmp_path, capsys):
                      "--seed", "0", "--out", str(out))
     assert code == 0
     wvf, model = load_with_model(out)
-    # trained to the N it measured, and every base task's return optimal there
-    assert wvf.meta["episodes"] == wvf.meta["convergence_episodes"] > 100
+    # trained to the N it measured (1,500 with the reference learner: the thesis protocol's
+    # converged anchor), and every base task's return optimal there
+    assert wvf.meta["episodes"] == wvf.meta["convergence_episodes"] == 1500
     assert np.allclose(wvf.meta["quality"]["quality"][:6], 1.0, atol=0.05)
     assert fixed_composition_optimal(model, wvf.q, wvf.desired, 1e-6) >= 0.95
 
@@ -57,8 +58,8 @@ def test_default_protocol_composes_at_100_percent(tmp_path, capsys):
 def test_thesis_protocol_counts_levels_from_the_return_plateau(tmp_path, capsys):
     """Issue 38: the thesis protocol's sets (wvf.fr9_plateau) are levels of the policy N (the
     base tasks' return plateau) of the same Four Rooms and learner as fr9's, N is the
-    plateau's (400 with the reference learner, against composition's 1,500), and its
-    converged anchor, fr9's 100% set, composes on at least 95% of the pairs."""
+    plateau's (400 with the reference learner, against composition's 1,500), and its 100%
+    set, unlike its converged anchor (fr9's 100% set), does not compose."""
     import yaml
 
     from neatcomp.config import validate_params
@@ -71,23 +72,22 @@ def test_thesis_protocol_counts_levels_from_the_return_plateau(tmp_path, capsys)
     assert params.grid_convergence("fr9")[0] == raw["wvf"]["convergence"] == "composition"
     assert raw["wvf"]["fr9_plateau"]["levels"] == raw["wvf"]["fr9"]["levels"]
     sets = {}
-    for name, level, definition in (("plateau", "0.6", "policy"), ("plateau_full", "1.0", "policy"),
-                                    ("anchor", "1.0", "composition")):
+    # N measured once, at 60%; the 100% set is trained to that N, given
+    flags = {"plateau": ("0.6",), "plateau_full": ("1.0", "--convergence-episodes", "400")}
+    for name, (level, *n) in flags.items():
         out = tmp_path / f"{name}.npz"
         code, _, _ = run(capsys, "train-wvf", "--layout", "9x9", "--optimality", level,
-                         "--seed", "0", "--convergence", definition, "--out", str(out))
+                         "--seed", "0", "--convergence", "policy", *n, "--out", str(out))
         assert code == 0
         sets[name] = load_with_model(out)
     n_plateau = sets["plateau"][0].meta["convergence_episodes"]
-    n_anchor = sets["anchor"][0].meta["convergence_episodes"]
-    assert n_plateau == 400 and n_anchor == 1500
+    assert n_plateau == 400
     assert sets["plateau"][0].meta["episodes"] == round(0.6 * n_plateau)
     assert sets["plateau_full"][0].meta["episodes"] == n_plateau
-    # the plateau's 100% set does not compose (NOT's bounds lag), its anchor does
+    # the plateau's 100% set does not compose (NOT's bounds lag); its anchor, the default
+    # protocol's 100% set (N = 1,500), does (test_default_protocol_composes_at_100_percent)
     wvf, model = sets["plateau_full"]
     assert fixed_composition_optimal(model, wvf.q, wvf.desired, 1e-6) < 0.95
-    wvf, model = sets["anchor"]
-    assert fixed_composition_optimal(model, wvf.q, wvf.desired, 1e-6) >= 0.95
 
 
 @pytest.mark.parametrize("argv,needle", [

@@ -34,12 +34,13 @@ experiments:
                   neat: {population: 10, generations: 3, episodes: 10}}
   budget_large: {level: 0.3, settings: [exact], runs: [0, 1],
                  neat: {population: 10, generations: 4, episodes: 10}}
+  # the thesis protocol's: AND at both levels (F5 draws 100%), NOT and OR at one
   and_plateau: {settings: [0.3, 1.0], runs: [0, 1]}
-  not_plateau: {settings: [0.3, 1.0], runs: [0, 1]}
-  or_plateau: {settings: [0.3, 1.0], runs: [0, 1]}
+  not_plateau: {settings: [0.3], runs: [0, 1]}
+  or_plateau: {settings: [0.3], runs: [0, 1]}
   and_ceiling_plateau: {settings: [0.3], runs: [0, 1],
                         neat: {population: 10, generations: 3, episodes: 10}}
-  budget_small_plateau: {level: 0.3, settings: [independent, exact], runs: [0, 1],
+  budget_small_plateau: {level: 0.3, settings: [independent], runs: [0, 1],
                          neat: {population: 10, generations: 2, episodes: 10}}
   budget_medium_plateau: {level: 0.3, settings: [shared], runs: [0, 1],
                           neat: {population: 10, generations: 3, episodes: 10}}

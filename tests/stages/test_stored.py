@@ -217,6 +217,10 @@ def test_the_store_check_names_what_a_change_makes_stale(stored, tmp_path):
 @pytest.mark.slow
 def test_rerecord_keeps_results_only_when_a_sample_rerun_gives_the_same_bytes(stored,
                                                                            tmp_path):
+    """A change that computes the same is re-recorded from a sample of each stale kind,
+    while a new experiment's stages are not stored yet (here or_plateau's, taken out of the
+    records): the stages that read them cannot rerun without them and wait, as stored. A
+    change that computes something else is refused until it is named as meant to change."""
     from stages import store
 
     ws, folder, _ = stored
@@ -225,12 +229,28 @@ def test_rerecord_keeps_results_only_when_a_sample_rerun_gives_the_same_bytes(st
     work = _copy_repo(tmp_path / "w")
     _point_store(work, folder)
     records = store.records_dir("smoke", folder)
-    tabulate = work / "stages" / "tabulate_boxman.py"
-    tabulate.write_text(tabulate.read_text() + "\n# a change that computes the same\n")
+    or_lock = records / "locks" / "pipelines" / "or_plateau" / "dvc.lock"
+    or_lock_bytes = or_lock.read_bytes()
+    or_lock.unlink()
+    figures = work / "stages" / "figures.py"
+    figures.write_text(figures.read_text() + "\n# a change that computes the same\n")
     _sh(["git", "commit", "-qam", "same"], work)
-    assert store.rerecord(work, "smoke", per_kind=1, store=folder) == 0
+    out = io.StringIO()
+    assert store.rerecord(work, "smoke", per_kind=1, store=folder, out=out) == 0, out.getvalue()
+    assert "read stages not stored yet and wait for them" in out.getvalue()
     report = store.check_profile(work, "smoke", folder)
-    assert report.counts() == {"stored": len(report.state)}, report.why
+    missing = [s for s, st in report.state.items() if st == "missing"]
+    stale = {s.rsplit(":", 1)[-1] for s, st in report.state.items() if st == "stale"}
+    assert missing and all(s.startswith("pipelines/or_plateau/") for s in missing), missing
+    # what reads or_plateau's runs waits: its statistics, F7 (OR under the thesis protocol)
+    # and F16 (every experiment); every other figure was proven the same and re-recorded
+    assert stale == {"stats@or_plateau", "figure_F7", "figure_F16"}, stale
+    assert report.state[next(s for s in report.state if s.endswith("figure_F1"))] == "stored"
+    # the new experiment stored: only the stages that waited are stale
+    or_lock.write_bytes(or_lock_bytes)
+    report = store.check_profile(work, "smoke", folder)
+    stale = {s.rsplit(":", 1)[-1] for s, st in report.state.items() if st != "stored"}
+    assert stale == {"stats@or_plateau", "figure_F7", "figure_F16"}, report.why
     # a change that computes something else: the sample shows it, nothing is re-recorded
     before = {p: p.read_bytes() for p in sorted(records.rglob("*")) if p.is_file()}
     head = work / "stages" / "headline.py"
@@ -242,7 +262,8 @@ def test_rerecord_keeps_results_only_when_a_sample_rerun_gives_the_same_bytes(st
     after = {p: p.read_bytes() for p in sorted(records.rglob("*")) if p.is_file()}
     assert after == before
     # named as meant to change, the headline and what follows it (the paper) are rebuilt
-    # and stored anew once the sample of the rest is proven the same
+    # and stored anew once the sample of the rest (the stages that waited among it) is
+    # proven the same
     out = io.StringIO()
     assert store.rerecord(work, "smoke", per_kind=1, store=folder, rebuild=("headline",),
                           out=out) == 0, out.getvalue()
@@ -280,35 +301,3 @@ def test_rerecord_reruns_a_sampled_stage_after_those_it_depends_on(stored, monke
     the_plan = seen["plan"]
     assert the_plan.stages == [wvf, op, test] and the_plan.force
     assert the_plan.after == {wvf: [], op: [wvf], test: sorted([op, wvf])}
-
-
-
-
-@pytest.mark.slow
-def test_rerecord_leaves_the_stages_that_read_unstored_ones_waiting(stored, tmp_path):
-    """A new experiment's stages are not stored yet (here or_plateau's, taken out of the
-    records) when a code change stales stored stages: those that read the new ones cannot
-    rerun without them and wait, as stored; the rest are proven the same and re-recorded."""
-    from stages import store
-
-    _, folder, _ = stored
-    shutil.copytree(folder, tmp_path / "store")
-    folder = tmp_path / "store"
-    records = store.records_dir("smoke", folder)
-    (records / "locks" / "pipelines" / "or_plateau" / "dvc.lock").unlink()
-    work = _copy_repo(tmp_path / "w")
-    _point_store(work, folder)
-    figures = work / "stages" / "figures.py"
-    figures.write_text(figures.read_text() + "\n# a change that computes the same\n")
-    _sh(["git", "commit", "-qam", "same"], work)
-    out = io.StringIO()
-    assert store.rerecord(work, "smoke", per_kind=1, store=folder, out=out) == 0, out.getvalue()
-    assert "read stages not stored yet and wait for them" in out.getvalue()
-    report = store.check_profile(work, "smoke", folder)
-    missing = [s for s, st in report.state.items() if st == "missing"]
-    stale = {s.rsplit(":", 1)[-1] for s, st in report.state.items() if st == "stale"}
-    assert missing and all(s.startswith("pipelines/or_plateau/") for s in missing), missing
-    # what reads or_plateau's runs waits: its statistics, F7 (OR under the thesis protocol)
-    # and F16 (every experiment); every other figure was proven the same and re-recorded
-    assert stale == {"stats@or_plateau", "figure_F7", "figure_F16"}, stale
-    assert report.state[next(s for s in report.state if s.endswith("figure_F1"))] == "stored"
