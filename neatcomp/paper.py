@@ -10,6 +10,7 @@ from __future__ import annotations
 
 from collections import defaultdict
 
+import numpy as np
 import pandas as pd
 
 from neatcomp.report import (
@@ -17,6 +18,7 @@ from neatcomp.report import (
     OPERATOR_NAMES,
     Macros,
     comparison,
+    counted,
     direction,
     flatten,
     integer,
@@ -73,10 +75,17 @@ def _operator(op: str) -> str:
     return OPERATOR_NAMES.get(op, tex_escape(op))
 
 
-def _name(experiment: str, composition: str, op: str) -> str:
-    """"learned AND", "pooled learned NOT", "fine-tuned AND"."""
-    pooled = "pooled " if experiment == "boxman_pool" else ""
-    return f"{pooled}{_operator(op)} {composition.upper()}"
+def _name(params: dict, experiment: str, composition: str, op: str) -> str:
+    """"learned AND", "pooled learned NOT", "fine-tuned AND", "exact-sampling learned AND"
+    (an optimality experiment, such as F4's ceiling, that samples exactly where the
+    profile's NEAT does not)."""
+    prefix = "pooled " if experiment == "boxman_pool" else ""
+    exp = params["experiments"].get(experiment)
+    if exp is not None and exp["axis"] == "optimality":
+        sampling = exp.get("neat", {}).get("sampling", params["neat"]["sampling"])
+        if sampling == "exact" != params["neat"]["sampling"]:
+            prefix = "exact-sampling "
+    return f"{prefix}{_operator(op)} {composition.upper()}"
 
 
 def _fixed(composition: str) -> str:
@@ -124,8 +133,8 @@ def stats_macros(m: Macros, params: dict, name: str, stats: pd.DataFrame,
                          for r in group.itertuples()]
                     for op, group in rows.groupby("operator", sort=False)}
         for op, pairs in outcomes.items():
-            m[_key(name, comp, op, "summary")] = summary("The " + _name(name, comp, op),
-                                                         _fixed(comp), pairs, unit, prep)
+            m[_key(name, comp, op, "summary")] = summary(
+                "The " + _name(params, name, comp, op), _fixed(comp), pairs, unit, prep)
         ops = sorted(outcomes, key=lambda op: ORDER.index(op) if op in ORDER else len(ORDER))
         sentences, done = [], set()
         for op in ops:
@@ -149,6 +158,36 @@ def stats_macros(m: Macros, params: dict, name: str, stats: pd.DataFrame,
         m[_key(name, setting, comp, "optimal")] = num(rows.value.mean())
 
 
+def budget_macros(m: Macros, params: dict, stats: dict[str, pd.DataFrame]) -> None:
+    """F15's paragraph, per env (one per WVF protocol): the learned operator against the
+    fixed one at each NEAT budget of the sampling-axis experiments, smallest budget first,
+    budgets with the same outcome for every sampling mode in one sentence ("At NEAT 60
+    $\\times$ 60 and 1,000 $\\times$ 150 alike, the learned AND ...")."""
+    by_env = defaultdict(list)
+    for name, exp in params["experiments"].items():
+        if exp["axis"] == "sampling" and name in stats:
+            neat = exp.get("neat", params["neat"])
+            by_env[exp["env"]].append((neat["generations"] * neat["population"],
+                                       rf"{integer(neat['generations'])} $\times$ "
+                                       f"{integer(neat['population'])}", name))
+    for env, budgets in by_env.items():
+        sentences = []
+        for comp in dict.fromkeys(c for _, _, n in budgets for c in stats[n].composition):
+            same: dict[tuple, list[str]] = {}
+            for _, label, name in sorted(budgets):
+                rows = stats[name][(stats[name].composition == comp)
+                                   & (stats[name].operator == "learned")]
+                outcome = tuple((f"{tex_escape(r.setting)} sampling", r.direction)
+                                for r in rows.itertuples())
+                same.setdefault(outcome, []).append(label)
+            for outcome, labels in same.items():
+                alike = " alike" if len(labels) > 1 else ""
+                sentences.append(summary(f"At NEAT {join_words(labels)}{alike}, the learned "
+                                         f"{comp.upper()}", _fixed(comp), outcome,
+                                         "sampling mode", "with"))
+        m[_key("budget", env, "text")] = " ".join(sentences)
+
+
 def summary_table(params: dict, stats: dict[str, pd.DataFrame], tables: list) -> str:
     """The headline comparisons of every figure: each learned (or transferred) operator
     against the fixed one at every setting (``stats`` with directions)."""
@@ -159,7 +198,8 @@ def summary_table(params: dict, stats: dict[str, pd.DataFrame], tables: list) ->
                else ["learned"])
         for op in ops:
             for r in df[df.operator == op].itertuples():
-                label = f"{_name(name, r.composition, op)} vs {_fixed(r.composition)}"
+                label = (f"{_name(params, name, r.composition, op)} vs "
+                         f"{_fixed(r.composition)}")
                 rows.append([fig, label, setting_label(params, name, r.setting, True), num(r.mean),
                              num(r.mean_fixed), num(r.diff), _ci(r.diff_ci_lo, r.diff_ci_hi),
                              pvalue(r.paired_p), f"{_test(r.test)} {pvalue(r.p)}",
@@ -562,6 +602,26 @@ N_TEXT = {"composition": "the episodes after which the fixed AND, OR and NOT are
 """What N counts under each definition (``wvf.convergence``), for §3."""
 
 
+THESIS_NEAT = {"fr9": (3000, 300), "boxman": (800, 80)}
+"""The thesis' NEAT budgets, (generations, population): Four Rooms and Boxman (its §4)."""
+
+
+def scale_text(params: dict) -> str:
+    """§6's scale item for this document's profile: whether its NEAT budgets are the
+    thesis' (the paper profile's) or, if not, what they are."""
+    own = (params["neat"]["generations"], params["neat"]["population"])
+    box = params["experiments"]["boxman"].get("neat", params["neat"])
+    box = (box["generations"], box.get("population", params["neat"]["population"]))
+    name = tex_escape(params["profile_name"])
+    if (own, box) == (THESIS_NEAT["fr9"], THESIS_NEAT["boxman"]):
+        return (rf"This document's profile, \texttt{{{name}}}, uses the thesis' sizes "
+                r"(Table~\ref{tab:params}).")
+    return (rf"This document's profile, \texttt{{{name}}}, evolves for {integer(own[0])} "
+            f"generations of {integer(own[1])} in Four Rooms and {integer(box[0])} of "
+            rf"{integer(box[1])} in Boxman (Table~\ref{{tab:params}}); the \texttt{{paper}} "
+            "profile uses the thesis' sizes.")
+
+
 def setup_macros(m: Macros, params: dict) -> None:
     m["profile"] = tex_escape(params["profile_name"])
     neat, testing = params["neat"], params["testing"]
@@ -593,6 +653,7 @@ def setup_macros(m: Macros, params: dict) -> None:
         "(\\texttt{wvf.optimal\\_wvfs: learned}); value iteration stays the reference of "
         "the tests and of F5")
     m["wvf/n/text"] = N_TEXT[params["wvf"]["convergence"]]
+    m["scale/text"] = scale_text(params)
     fr9 = params["wvf"]["fr9"]
     m["wvf/fr9/levels"] = ", ".join(percent(x) for x in fr9["levels"])
     m["wvf/fr9/seeds"] = str(len(fr9["seeds"]))
@@ -628,19 +689,60 @@ def figure_macros(m: Macros, data: dict) -> None:
                      "leaves clearly more of the variance unexplained than the expression, so "
                      "the operator's kink matters")
     m["F3/thesis"] = r"\texttt{" + tex_escape(sym["thesis_expression"]) + "}"
-    f5 = data["figures"]["F5"].groupby("panel", sort=False).stuck_states.first()
-    for i, (panel, stuck) in enumerate(f5.items()):
-        m[_key("F5/panel", i)] = tex_escape(panel)
-        m[_key("F5/stuck", i)] = str(int(stuck))
+    m["F5/ours"], m["F5/thesis"] = f5_sentences(data["figures"]["F5"])
     f13 = data["figures"]["F13"]
-    m["F13/nodes"] = str(int(f13["from"].isna().sum()))
-    m["F13/connections"] = str(int(f13["from"].notna().sum()))
+    m["F13/nodes"] = counted(int(f13["from"].isna().sum()), "node")
+    m["F13/connections"] = counted(int(f13["from"].notna().sum()), "enabled connection")
     f12 = data["figures"]["F12"]
     steps = dict(zip(f12.operator, f12.env_steps, strict=True))
     for op, s in steps.items():
         m[_key("F12/samples", op)] = integer(s)
     if steps.get("boxman"):
         m["F12/samples/ratio"] = num(steps["finetune"] / steps["boxman"], 2)
+
+
+THESIS_STUCK = {"learned": 3, "min": 12}
+"""The states from which the greedy policy never ends its episode, in the thesis' Fig 4.6
+(one AND composition at about 60% optimality): its learned operator's and min's."""
+
+
+def _relative(a: int, b: int, less: str, more: str, same: str) -> str:
+    return less if a < b else more if a > b else same
+
+
+def f5_sentences(f5: pd.DataFrame) -> tuple[str, str]:
+    """F5's counts in words, one sentence per experiment: (those under a protocol of ours,
+    those under the thesis' (N at the return plateau), compared with the thesis' counts).
+    Either is empty where F5 draws no such experiment."""
+    ours, thesis = [], []
+    for _exp, rows in f5.groupby("experiment", sort=False):
+        learned = rows[(rows.operator == "learned") & (rows.wvfs == "learned")]
+        fixed = rows[(rows.operator == "min") & (rows.wvfs == "learned")]
+        exact = rows[rows.wvfs == "exact"]
+        n_l, n_m = int(learned.stuck_states.iloc[0]), int(fixed.stuck_states.iloc[0])
+        where = tex_escape(learned.panel.iloc[0].removeprefix("learned, "))
+        where = where[:-1] + "$N$" if where.endswith(" N") else where
+        text = (f"At {where}, the greedy policy of the learned AND never ends its episode from "
+                f"{counted(n_l, 'state')} and min's from {integer(n_m)}")
+        if not exact.empty:
+            text += (f" (min on the exact WVFs: {integer(int(exact.stuck_states.iloc[0]))}, "
+                     "as the Boolean algebra's optimality requires)")
+        same = np.array_equal(learned.sort_values("state").action.to_numpy(),
+                              fixed.sort_values("state").action.to_numpy())
+        text += "; the two policies are identical." if same else "."
+        if rows.convergence.iloc[0] == "policy":
+            t_l, t_m = THESIS_STUCK["learned"], THESIS_STUCK["min"]
+            agree = "as in the thesis" if (n_l < n_m) == (t_l < t_m) else "unlike the thesis"
+            text += (f" The thesis counts {t_l} for its learned AND and {t_m} for min at about "
+                     "60\\% (its Fig.~4.6): min's count here is "
+                     f"{_relative(n_m, t_m, 'lower than', 'higher than', 'the same as')} the "
+                     f"thesis' and, {agree}, the learned AND is stuck in "
+                     + _relative(n_l, n_m, "fewer states than", "more states than",
+                                 "as many states as") + " min.")
+            thesis.append(text)
+        else:
+            ours.append(text)
+    return " ".join(ours), " ".join(thesis)
 
 
 def _ids(rows: list[dict]) -> str:
@@ -792,6 +894,7 @@ def render(data: dict) -> dict[str, str]:
     tables = data["tables"]
     for name, _fig, _title in tables:
         stats_macros(m, params, name, stats[name], data["tidy"][name])
+    budget_macros(m, params, stats)
     claim_macros(m, data["claims"], data["margins"])
     m["claims/headline/dependence"] = headline_dependence(data["claims"], data["convergence"])
     protocol_macros(m, params, data["protocol"])

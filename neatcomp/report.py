@@ -100,6 +100,11 @@ def comparison(direction_: str, fixed: str, plural: bool = False, unit: str = ""
     return (_PLURAL if plural else _PHRASES)[direction_].format(fixed, unit)
 
 
+def counted(n: int, noun: str) -> str:
+    """"1 node", "0 nodes", "1,200 states": a count with its noun in the right number."""
+    return f"{integer(n)} {noun}" + ("" if n == 1 else "s")
+
+
 def join_words(items: Sequence[str]) -> str:
     items = list(items)
     if len(items) <= 1:

@@ -88,6 +88,29 @@ N_DEFINITION = {"composition": "every composition optimal (ours)",
                 "values": "every |Q - Q*| within the tolerance"}
 """How a panel's title names what its N counts (neatcomp.wvf.defaults)."""
 
+N_OWNER = {"composition": "our", "policy": "the thesis'", "values": "the value-tolerance"}
+"""Whose N a level counts from, by what N counts (F5's panels: "60% of the thesis' N")."""
+
+def level_name(params, experiment: str, setting) -> str:
+    """A setting as a reader names it: "60% of the thesis' N" (an optimality level, by whose
+    N it counts from), else the setting itself."""
+    exp = params.experiments[experiment]
+    if exp.axis != "optimality":
+        return str(setting)
+    return f"{round(100 * float(setting))}% of {N_OWNER[params.grid_convergence(exp.env)[0]]} N"
+
+
+GENOME_WORDS = {"final_best": "the last generation's best genome", "best_00": "its best genome"}
+"""How F13 names the stored genome a run's validation chose (the others: "its 4th best")."""
+
+
+def genome_words(name: str) -> str:
+    if name in GENOME_WORDS:
+        return GENOME_WORDS[name]
+    k = int(name.removeprefix("best_")) + 1
+    return f"its {k}{'nd' if k == 2 else 'rd' if k == 3 else 'th'} best genome"
+
+
 N_SHORT = {"composition": "every composition optimal, ours",
            "policy": "return plateau, the thesis'", "values": "values within the tolerance"}
 """F1's names of what each N counts."""
@@ -246,15 +269,16 @@ def draw_F12(params, fig):
     src = t.source
     return F.source_bars(tidy, stats, f"AND in Boxman ({round(100 * float(t.level))}% "
                          f"WVFs) by source, {len(t.runs)} runs, 95% CI;\nFour Rooms "
-                         f"operators from {src.experiment} at {src.setting}; markers "
-                         "vs min")
+                         f"operators: the AND runs at "
+                         f"{level_name(params, src.experiment, src.setting)}; markers vs min")
 
 
 def draw_F13(params, fig):
     run_dir = paths.fitness_curve_dir()
     chosen, c = selected_operator(run_dir, "and")
     return F.network_diagram(c.structure, c.params, f"Evolved AND operator ({_optimal(params)} 9x9 "
-                             f"WVFs, {chosen})")
+                             f"WVFs; the run's validation chose {genome_words(chosen)});\n"
+                             "each node computes activation(b + r * sum of w * input)")
 
 
 def draw_F16(params, fig):
@@ -287,15 +311,16 @@ def draw_F5(params, fig):
     env; a stuck state is one whose episode never ends."""
     pol = params.policies
     setting, run_id = pol.setting, pol.run
-    panels, stuck = [], []
+    panels, stuck, about = [], [], []
 
-    def add(label, q, op, k, comps, model):
+    def add(label, q, op, k, comps, model, **what):
         i, j = comps.operands[k]
         qc = op(q[i], q[j])
         policy = greedy_actions(qc)
         _, p_end = evaluate_policy(model, policy, np.ones(model.n_goals, bool))
         panels.append((label, policy, qc.max(axis=(1, 2))))
         stuck.append(int(np.sum(p_end < 0.5)))
+        about.append(what)
 
     for n, name in enumerate(pol.experiments):
         wvf, model = load_with_model(experiment_wvf_path(params, name, setting, run_id))
@@ -306,15 +331,17 @@ def draw_F5(params, fig):
         if n == 0:
             first = (wvf, model, comps, k)
         exp = params.experiments[name]
-        level = (f"{round(100 * float(setting))}%" if exp.axis == "optimality"
-                 else str(setting))
-        protocol = f" ({name})" if len(pol.experiments) > 1 else " WVFs"
+        level = level_name(params, name, setting)
         learned = parse_operator(str(paths.operator_dir(name, setting, "and", run_id)), "and")
-        add(f"learned, {level}{protocol}", wvf.q, learned, k, comps, model)
-        add(f"min, {level}{protocol}", wvf.q, fixed_operator("and"), k, comps, model)
+        what = dict(experiment=name, convergence=params.grid_convergence(exp.env)[0],
+                    wvfs="learned")
+        add(f"learned, {level}", wvf.q, learned, k, comps, model, operator="learned", **what)
+        add(f"min, {level}", wvf.q, fixed_operator("and"), k, comps, model, operator="min",
+            **what)
         if n == 0:
             exact, _ = load_with_model(paths.exact_wvf_path(exp.env))
-            add("min, exact WVFs", exact.q, fixed_operator("and"), k, comps, model)
+            add("min, exact WVFs", exact.q, fixed_operator("and"), k, comps, model,
+                **dict(what, operator="min", wvfs="exact"))
     wvf, model, comps, k = first
     target = int(np.flatnonzero(comps.target[k])[0])
     from neatcomp.envs import make_env
@@ -323,7 +350,10 @@ def draw_F5(params, fig):
     ops = " AND ".join("(" + " OR ".join(f"G{g + 1}" for g in o) + ")" for o in pol.operands)
     fig, df = F.policy_panels(world, model.goals, target, panels, stuck,
                               f"{ops} = G{target + 1}: greedy policies (run {run_id})", ncols=3)
-    df["stuck_states"] = df["panel"].map(dict(zip([p[0] for p in panels], stuck, strict=True)))
+    names = [p[0] for p in panels]
+    df["stuck_states"] = df["panel"].map(dict(zip(names, stuck, strict=True)))
+    for key in ("experiment", "convergence", "operator", "wvfs"):
+        df[key] = df["panel"].map({name: a[key] for name, a in zip(names, about, strict=True)})
     return fig, df
 
 

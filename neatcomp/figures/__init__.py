@@ -432,13 +432,17 @@ def policy_panels(world, goals, target_goal: int, panels: list[tuple[str, np.nda
     """F5: greedy policies drawn over their value maps; circles mark stay actions.
 
     ``panels``: (name, policy (S,), value (S,)); ``stuck`` counts per panel; ``ncols``
-    panels a row (default: all in one).
+    panels a row (default: all in one). Every panel's values share one colour scale and
+    one labelled colourbar.
     """
     ncols = min(ncols or len(panels), len(panels))
     nrows = -(-len(panels) // ncols)
-    fig, axes = plt.subplots(nrows, ncols, figsize=(3.4 * ncols, 3.6 * nrows), squeeze=False)
+    fig, axes = plt.subplots(nrows, ncols, figsize=(3.4 * ncols, 3.4 * nrows + 0.6),
+                             squeeze=False)
     for ax in axes.flat[len(panels):]:
         ax.set_visible(False)
+    finite = np.concatenate([v[np.isfinite(v)] for _, _, v in panels])
+    norm = matplotlib.colors.Normalize(float(finite.min()), float(finite.max()))
     rows = []
     H, W = world.shape
     for ax, (name, policy, value), n_stuck in zip(axes.flat[:len(panels)], panels, stuck,
@@ -446,7 +450,7 @@ def policy_panels(world, goals, target_goal: int, panels: list[tuple[str, np.nda
         grid = np.full((H, W), np.nan)
         for s, (r, c) in enumerate(world.cells):
             grid[r, c] = value[s]
-        im = ax.imshow(grid, cmap="viridis")
+        im = ax.imshow(grid, cmap="viridis", norm=norm)
         ax.imshow(np.where(world.wall, 1.0, np.nan), cmap="Greys", vmin=0, vmax=1.2)
         for s, (r, c) in enumerate(world.cells):
             a = int(policy[s])
@@ -460,12 +464,15 @@ def policy_panels(world, goals, target_goal: int, panels: list[tuple[str, np.nda
                          "value": value[s]})
         gr, gc = world.cells[goals[target_goal]]
         ax.add_patch(plt.Rectangle((gc - 0.5, gr - 0.5), 1, 1, fill=False, color="red", lw=2))
-        ax.set_title(f"{name}: {n_stuck} stuck states", fontsize=9)
+        ax.set_title(f"{name}: {n_stuck} stuck state{'' if n_stuck == 1 else 's'}",
+                     fontsize=9)
         ax.set_xticks([])
         ax.set_yticks([])
-        fig.colorbar(im, ax=ax, fraction=0.046, pad=0.02)
     fig.suptitle(title, fontsize=10)
-    fig.tight_layout()
+    fig.tight_layout(rect=(0, 0.09, 1, 1))
+    bar = fig.add_axes((0.25, 0.05, 0.5, 0.02))
+    fig.colorbar(im, cax=bar, orientation="horizontal",
+                 label="greedy value: the composed Q's maximum over goals and actions")
     return fig, pd.DataFrame(rows)
 
 
@@ -509,7 +516,8 @@ def network_diagram(structure: tuple, params: np.ndarray, title: str,
         label = "out" if name == output else f"h{name}"
         ax.scatter([x], [y], s=node_size, color="#eeeeee", edgecolors="black", zorder=3)
         ax.text(x, y, label, fontsize=9, ha="center", va="center", zorder=5)
-        ax.text(x, y - 0.22, f"{act}\nb = {bias:.2f}", fontsize=8, ha="center", va="top")
+        ax.text(x, y - 0.22, f"{act}\nb = {bias:.2f}, r = {resp:.3f}", fontsize=8,
+                ha="center", va="top")
         rows.append({"from": None, "to": name, "activation": act, "aggregation": agg,
                      "bias": float(bias), "response": float(resp)})
     for i, k in enumerate(input_keys):

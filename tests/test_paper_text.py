@@ -1,0 +1,130 @@
+"""The paper's generated sentences read right for any result and any profile (issue 39):
+counts agree with their nouns, F5's counts are compared with the thesis', F15's budgets are
+said once each, the ceiling's operator is named apart, §6 names this profile's scale."""
+
+import numpy as np
+import pandas as pd
+import pytest
+import yaml
+
+from neatcomp.config import validate_params
+from neatcomp.paper import budget_macros, f5_sentences, scale_text, stats_macros
+from neatcomp.report import Macros, counted
+from stages.compose import compose
+from stages.figures import genome_words, level_name
+
+
+def test_a_count_agrees_with_its_noun():
+    assert counted(1, "node") == r"\ensuremath{1} node"
+    assert counted(0, "node") == r"\ensuremath{0} nodes"
+    assert counted(2, "enabled connection").endswith("enabled connections")
+
+
+def _panel(name, experiment, convergence, operator, wvfs, stuck, actions):
+    return pd.DataFrame({"panel": name, "state": np.arange(len(actions)), "action": actions,
+                         "stuck_states": stuck, "experiment": experiment,
+                         "convergence": convergence, "operator": operator, "wvfs": wvfs})
+
+
+def _f5(learned_stuck, min_stuck, same_policy=False, thesis=True):
+    a, b = [0, 1, 2, 3], [0, 1, 2, 3] if same_policy else [0, 1, 2, 4]
+    parts = [_panel("learned, 60% of our N", "and_optimality", "composition", "learned",
+                    "learned", 0, a),
+             _panel("min, 60% of our N", "and_optimality", "composition", "min", "learned", 1,
+                    b),
+             _panel("min, exact WVFs", "and_optimality", "composition", "min", "exact", 0, b)]
+    if thesis:
+        parts += [_panel("learned, 60% of the thesis' N", "and_plateau", "policy", "learned",
+                         "learned", learned_stuck, a),
+                  _panel("min, 60% of the thesis' N", "and_plateau", "policy", "min", "learned",
+                         min_stuck, b)]
+    return pd.concat(parts, ignore_index=True)
+
+
+def test_f5_counts_are_said_per_protocol_and_compared_with_the_thesis():
+    ours, thesis = f5_sentences(_f5(20, 12))
+    assert ours.startswith(r"At 60\% of our $N$, the greedy policy")
+    assert r"from \ensuremath{0} states and min's from \ensuremath{1} (min on the exact WVFs: " \
+           r"\ensuremath{0}" in ours
+    assert thesis.startswith(r"At 60\% of the thesis' $N$")
+    assert "The thesis counts 3 for its learned AND and 12 for min" in thesis
+    assert "min's count here is the same as the thesis'" in thesis
+    assert "unlike the thesis, the learned AND is stuck in more states than min." in thesis
+    _, thesis = f5_sentences(_f5(1, 30))
+    assert r"from \ensuremath{1} state and" in thesis
+    assert "higher than the thesis' and, as in the thesis, the learned AND is stuck in fewer " \
+           "states than min." in thesis
+    _, thesis = f5_sentences(_f5(4, 4, same_policy=True))
+    assert "the two policies are identical." in thesis and "as many states as min" in thesis
+    ours, thesis = f5_sentences(_f5(0, 0, thesis=False))
+    assert ours and thesis == ""
+
+
+def _stats(rows, metric="mean_return"):
+    return pd.DataFrame([{"composition": "and", "operator": op, "setting": s, "direction": d,
+                          "metric": metric} for op, s, d in rows])
+
+
+def _budget_params():
+    exps = {f"budget_{k}": {"axis": "sampling", "env": "fr9",
+                            "neat": {"generations": g, "population": p}}
+            for k, g, p in (("small", 60, 60), ("medium", 300, 150), ("large", 1000, 150))}
+    return {"neat": {"generations": 60, "population": 60, "sampling": "independent"},
+            "experiments": exps}
+
+
+def test_f15_says_each_budget_once_and_joins_those_alike():
+    none = _stats([("learned", "independent", "none"), ("learned", "exact", "none")])
+    mixed = _stats([("learned", "independent", "worse"), ("learned", "exact", "none")])
+    m = Macros()
+    budget_macros(m, _budget_params(), {"budget_small": none, "budget_medium": mixed,
+                                        "budget_large": none})
+    text = m["budget/fr9/text"]
+    sentences = [s for s in text.split(". ") if s]
+    assert len(sentences) == 2, text
+    assert sentences[0].startswith(r"At NEAT \ensuremath{60} $\times$ \ensuremath{60} and "
+                                   r"\ensuremath{1{,}000} $\times$ \ensuremath{150} alike, "
+                                   "the learned AND does not differ significantly from min")
+    assert sentences[1].startswith(r"At NEAT \ensuremath{300} $\times$ \ensuremath{150}, the "
+                                   "learned AND")
+    assert "worse than min with independent sampling" in sentences[1]
+    assert text.count("the learned AND") == 2 and ": The" not in text
+
+
+def test_the_exact_sampling_ceiling_is_named_apart_from_the_main_series():
+    params = {"neat": {"sampling": "independent"},
+              "experiments": {"and_ceiling": {"axis": "optimality",
+                                              "neat": {"sampling": "exact"}},
+                              "and_optimality": {"axis": "optimality"}}}
+    tidy = pd.DataFrame({"operator": ["optimal"], "metric": ["mean_return"],
+                         "setting": ["0.6"], "composition": ["and"], "value": [-2.0]})
+    stats = _stats([("learned", "0.6", "better")]).assign(
+        mean=1.0, mean_fixed=0.5, diff=0.5, diff_ci_lo=0.1, diff_ci_hi=0.9, test="t-test",
+        p=0.01)
+    for name, subject in (("and_ceiling", "The exact-sampling learned AND beats"),
+                          ("and_optimality", "The learned AND beats")):
+        m = Macros()
+        stats_macros(m, params, name, stats, tidy)
+        assert m[f"{name}/and/text"].startswith(subject), m[f"{name}/and/text"]
+
+
+@pytest.mark.parametrize("profile,expected", [
+    ("paper", r"This document's profile, \texttt{paper}, uses the thesis' sizes"),
+    ("default", r"evolves for \ensuremath{60} generations of \ensuremath{60} in Four Rooms"),
+])
+def test_section_6_names_this_profiles_scale(profile, expected):
+    params = compose([f"profile={profile}"])
+    text = scale_text(params)
+    assert expected in text
+    assert ("the \\texttt{paper} profile uses the thesis' sizes" in text) == (profile != "paper")
+
+
+def test_a_level_says_whose_n_it_counts_from_and_a_genome_is_named_in_words():
+    params = validate_params(yaml.safe_load(open("params.yaml")))
+    assert level_name(params, "and_optimality", "0.6") == "60% of our N"
+    assert level_name(params, "and_plateau", "0.6") == "60% of the thesis' N"
+    assert level_name(params, "slip", "fr9_slip05") == "fr9_slip05"
+    assert genome_words("final_best") == "the last generation's best genome"
+    assert genome_words("best_00") == "its best genome"
+    assert [genome_words(f"best_{k:02d}") for k in (1, 2, 9)] == [
+        "its 2nd best genome", "its 3rd best genome", "its 10th best genome"]
