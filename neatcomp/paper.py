@@ -420,7 +420,7 @@ def batches_sentence(m: Macros, batches: list[dict], profile: str) -> str:
     workers = sorted({b["workers"] for b in batches})
     m["cost/batches"] = str(len(batches))
     m["cost/batches/wall"] = seconds(wall)
-    return (f"These results were computed in {len(batches)} batches "
+    return (f"These results were computed in {counted(len(batches), 'batch')} "
             r"(\texttt{scripts/paper\_batch.py}) on "
             f"{' or '.join(map(str, workers))} workers, from {batches[0]['started'][:10]} to "
             f"{batches[-1]['started'][:10]}: {seconds(wall)} of wall-clock time in all, the "
@@ -539,6 +539,12 @@ def protocol_macros(m: Macros, params: dict, protocol: list[dict]) -> None:
     m["protocol/env"] = tex_escape(params["protocol_study"]["env"])
     m["protocol/seeds"] = str(len(params["protocol_study"]["seeds"]))
     m["protocol/budget"] = integer(params["protocol_study"]["max_episodes"])
+    unreached = [s for s in protocol if s["n"] < 0]
+    many = len(unreached) > 1
+    m["protocol/unreached"] = "" if not unreached else (
+        f"The empty panel{'s' if many else ''}: {_pairs(unreached)} never reached "
+        f"{'their' if many else 'its'} $N$ within {m['protocol/budget']} episodes, so "
+        f"{'they have' if many else 'it has'} no levels.")
 
 
 def anchored(protocol: list[dict]) -> list[dict]:
@@ -629,6 +635,8 @@ def setup_macros(m: Macros, params: dict) -> None:
         m[_key("neat", k)] = integer(neat[k])
     m["neat/sampling"] = tex_escape(neat["sampling"])
     m["testing/episodes"] = integer(testing["episodes"])
+    for k in ("population", "episodes"):
+        m[_key("fitness_curve", k)] = integer(params["fitness_curve"][k])
     m["testing/validation"] = integer(testing["validation_episodes"])
     for name, exp in params["experiments"].items():
         m[_key(name, "runs")] = str(len(exp["runs"]))
@@ -679,6 +687,7 @@ def figure_macros(m: Macros, data: dict) -> None:
     breakable = tex_escape(sym["expression"]).replace(",", r",\allowbreak{}").replace(
         "(", r"(\allowbreak{}")
     m["F3/expression"] = r"\texttt{" + breakable + "}"
+    m["F3/length"] = counted(len(sym["expression"]), "character")
     m["F3/linear_r2"] = num(sym["linear_r2"])
     a, b, c = sym["linear_coef"]
     m["F3/linear"] = rf"${a:.3f}\,\mathrm{{X0}} {'+' if b >= 0 else '-'} {abs(b):.3f}\," \

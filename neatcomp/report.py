@@ -101,8 +101,10 @@ def comparison(direction_: str, fixed: str, plural: bool = False, unit: str = ""
 
 
 def counted(n: int, noun: str) -> str:
-    """"1 node", "0 nodes", "1,200 states": a count with its noun in the right number."""
-    return f"{integer(n)} {noun}" + ("" if n == 1 else "s")
+    """"1 node", "0 nodes", "2 batches": a count with its noun in the right number."""
+    if n == 1:
+        return f"{integer(n)} {noun}"
+    return f"{integer(n)} {noun}" + ("es" if noun.endswith(("ch", "sh", "s", "x")) else "s")
 
 
 def join_words(items: Sequence[str]) -> str:

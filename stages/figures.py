@@ -63,10 +63,13 @@ def draw_F3(params, fig):
     op = parse_operator(str(paths.fitness_curve_dir()), "and")
     axis = np.linspace(sym["grid_min"], sym["grid_max"], 40)
     X, Y = np.meshgrid(axis, axis, indexing="ij")
-    return F.operator_surface(axis, op(X, Y), np.minimum(X, Y), sym["expression"],
-                              sym["r2"], f"Learned AND vs min ({_optimal(params)} 9x9 "
-                              "WVFs); the best "
-                              f"plane fits it with R² = {sym['linear_r2']:.4f}")
+    a, b, c = sym["linear_coef"]
+    plane = f"{a:.3f} q1 {'+' if b >= 0 else '-'} {abs(b):.3f} q2 {'+' if c >= 0 else '-'} " \
+            f"{abs(c):.3f}"
+    return F.operator_surface(axis, op(X, Y), np.minimum(X, Y),
+                              f"best plane: {plane} (R² = {sym['linear_r2']:.4f}; symbolic "
+                              f"fit R² = {sym['r2']:.4f}, in the text)",
+                              f"Learned AND vs min ({_optimal(params)} 9x9 WVFs)")
 
 
 def draw_F14(params, fig):
@@ -130,7 +133,7 @@ def _with_learned_exact(tidy, stats, levels, title, params, extra: str):
         operator="learned_exact")], ignore_index=True)
     exp = params.experiments[extra]
     return tidy, stats, {**levels, **_levels(exp)}, \
-        title + f"; exact sampling: NEAT {generations} x {population}, {len(exp.runs)} runs"
+        title + f"; exact sampling (NEAT {generations} x {population}): {len(exp.runs)} runs"
 
 
 def _anchor(env: str, convs: dict) -> str | None:
@@ -172,7 +175,7 @@ def draw_along_optimality(params, fig):
             stats = pd.concat([stats, a_stats[a_stats.setting == "1.0"].assign(
                 setting=CONVERGED)], ignore_index=True)
             levels, ticks = {**levels, CONVERGED: at}, {at: "conv."}
-            title += f"; conv.: N = {convs[anchor]['n']} (composition)"
+            title += f"\nconv.: the sets trained to N = {convs[anchor]['n']} (composition)"
         c = convs[env]
         panels.append(F.Panel(tidy, stats, levels, f"N = {c['n']} episodes: "
                               f"{N_DEFINITION[c['definition']]}\n{title}", ticks))
@@ -276,9 +279,9 @@ def draw_F12(params, fig):
 def draw_F13(params, fig):
     run_dir = paths.fitness_curve_dir()
     chosen, c = selected_operator(run_dir, "and")
-    return F.network_diagram(c.structure, c.params, f"Evolved AND operator ({_optimal(params)} 9x9 "
-                             f"WVFs; the run's validation chose {genome_words(chosen)});\n"
-                             "each node computes activation(b + r * sum of w * input)")
+    return F.network_diagram(c.structure, c.params, f"Evolved AND operator, {_optimal(params)} 9x9 "
+                             f"WVFs\n(the run's validation chose {genome_words(chosen)})\n"
+                             "each node computes activation(b + r · Σ w · input)")
 
 
 def draw_F16(params, fig):

@@ -21,6 +21,7 @@ from pathlib import Path
 
 import pandas as pd
 
+from neatcomp import readcheck
 from neatcomp.config import learned_envs
 from neatcomp.io import current_umask, die_with_parent, write_atomic
 from neatcomp.paper import render
@@ -29,13 +30,18 @@ from stages.common import main
 from stages.paths import FIGURES, PAPER, RESULTS
 from stages.pipeline import REFERENCE_PROFILE, TABLES, stored_claims
 
-TOOLS = ("latexmk", "pdflatex", "bibtex")
+TOOLS = ("latexmk", "pdflatex", "bibtex", "pdftotext")
 INSTALL_HINT = (
-    "the paper needs LaTeX: on Debian/Ubuntu run (as root; `make repro` does it for you)\n"
+    "the paper needs LaTeX and poppler: on Debian/Ubuntu run (as root; `make repro` does it "
+    "for you)\n"
     "  apt-get update && apt-get install -y --no-install-recommends latexmk "
-    "texlive-latex-recommended texlive-fonts-recommended\n"
+    "texlive-latex-recommended texlive-fonts-recommended poppler-utils\n"
     "elsewhere install a TeX distribution with latexmk, pdflatex and bibtex "
-    "(TeX Live, MacTeX, MiKTeX).")
+    "(TeX Live, MacTeX, MiKTeX) and poppler's pdftotext.")
+READCHECK = "readcheck.txt"
+"""The reader's checks of the built paper (neatcomp.readcheck), written into generated/:
+one problem a line, or the line CLEAN."""
+CLEAN = "no problems found"
 # Fixed PDF dates and ID, so the same results give the same PDF bytes.
 SOURCE_DATE_EPOCH = "1798761600"  # 2027-01-01
 
@@ -100,9 +106,12 @@ def check_log(log: str) -> None:
         raise PaperError("undefined references or citations:\n  " + "\n  ".join(bad))
 
 
-def build(files: dict[str, str], source: Path, figures: Path, out: Path) -> Path:
+def build(files: dict[str, str], source: Path, figures: Path, out: Path,
+          profile: str | None = None) -> Path:
     """Compile source/main.tex with ``files`` as its generated inputs; on success they
-    replace out/generated and the PDF replaces out/main.pdf. Returns the PDF's path.
+    replace out/generated and the PDF replaces out/main.pdf, and generated/readcheck.txt
+    says what a reader of it would trip on (the profile named as the document's checked
+    against ``profile``). Returns the PDF's path.
     (``run`` has checked for the TeX tools before reading any result.)"""
     source, figures, out = source.resolve(), figures.resolve(), out.resolve()
     out.mkdir(parents=True, exist_ok=True)
@@ -113,13 +122,13 @@ def build(files: dict[str, str], source: Path, figures: Path, out: Path) -> Path
         shutil.rmtree(stale, ignore_errors=True)
     staging = Path(tempfile.mkdtemp(prefix="neatcomp-paper-"))
     try:
-        return _compile(files, source, figures, out, staging)
+        return _compile(files, source, figures, out, staging, profile)
     finally:
         shutil.rmtree(staging, ignore_errors=True)
 
 
 def _compile(files: dict[str, str], source: Path, figures: Path, out: Path,
-             staging: Path) -> Path:
+             staging: Path, profile: str | None) -> Path:
     generated = staging / "generated"
     generated.mkdir()
     for name, text in files.items():
@@ -144,9 +153,11 @@ def _compile(files: dict[str, str], source: Path, figures: Path, out: Path,
         raise PaperError("latexmk failed (log: {}):\n{}".format(
             log_path, "\n".join(errors[:20]) or proc.stdout[-3000:]))
     check_log(log)
-    overfull = len(re.findall(r"^Overfull \\hbox", log, flags=re.M))
-    if overfull:
-        print(f"paper: {overfull} overfull boxes (see {log_path})", file=sys.stderr)
+    problems = reader_problems(files, log, staging / "main.pdf", profile)
+    (generated / READCHECK).write_text("\n".join(problems or [CLEAN]) + "\n")
+    if problems:
+        print(f"paper: {len(problems)} problems a reader would see (generated/{READCHECK}):\n  "
+              + "\n  ".join(problems[:10]), file=sys.stderr)
     final = out / "generated"
     old = out / ".generated.old"
     shutil.rmtree(old, ignore_errors=True)
@@ -157,6 +168,19 @@ def _compile(files: dict[str, str], source: Path, figures: Path, out: Path,
     pdf = out / "main.pdf"
     write_atomic(pdf, (staging / "main.pdf").read_bytes())
     return pdf
+
+
+def reader_problems(files: dict[str, str], log: str, pdf: Path,
+                    profile: str | None) -> list[str]:
+    """What a reader of the PDF would trip on (neatcomp.readcheck): the log's overfull boxes,
+    generated tables with no rows, and the problems of its text."""
+    text = subprocess.run(["pdftotext", str(pdf), "-"], capture_output=True, text=True,
+                          check=True).stdout
+    words = " ".join(text.replace("\u2212", "-").split())
+    return (readcheck.overfull(log)
+            + [f"{name}: table {label} has no rows" for name, tex in sorted(files.items())
+               for label in readcheck.empty_tables(tex)]
+            + readcheck.text_problems(words, profile))
 
 
 def check_tools() -> None:
@@ -170,7 +194,8 @@ def run(params: dict, results: Path = RESULTS, figures: Path = FIGURES, source: 
     check_tools()
     # what the results were computed from: every section but how the stages ran (untracked)
     params = {k: v for k, v in params.items() if k != "execution"}
-    return build(render(read_data(params, results, figures)), source, figures, out)
+    return build(render(read_data(params, results, figures)), source, figures, out,
+                 params["profile_name"])
 
 
 def stage(params) -> None:

@@ -347,6 +347,18 @@ def remote_odb(root: Path, url: Path | None = None):
         return repo.cloud.get_remote_odb(REMOTE, hash_name="md5")
 
 
+def stored_output(root: Path, profile: str, path: str, store: Path | None = None) -> bytes | None:
+    """One file of a profile's stored outputs (``path`` from the repository root, inside an
+    output folder or an output itself), read from its records and the store's objects with
+    nothing restored; None if no stored output holds it."""
+    folder = _store_dir(root, store)
+    outs = [(".", out) for stages in _load_locks(records_dir(profile, folder)).values()
+            for entry in stages.values() for out in entry.get("outs", [])]
+    odb = remote_odb(root, folder / "dvc")
+    md5 = _stored_files(outs, odb)[0].get(path)
+    return None if md5 is None or not odb.exists(md5) else Path(odb.oid_to_path(md5)).read_bytes()
+
+
 def _store_dir(root: Path, store: Path | None) -> Path:
     """The store's folder: ``store`` if given, else the workspace's own store/."""
     return Path(store) if store is not None else Path(root) / STORE

@@ -47,11 +47,12 @@ def test_without_statistics_there_is_no_key_to_markers():
 
 
 def _drawn(fig):
-    ax = fig.axes[0]
-    texts = [t.get_text() for t in ax.texts]
-    legend = [t.get_text() for t in ax.get_legend().texts]
+    """The texts drawn on every panel, and the legend's entries (the figure's own legend
+    where the panels share one)."""
+    texts = [t.get_text() for ax in fig.axes for t in ax.texts]
+    legend = fig.axes[0].get_legend() or fig.legends[0]
     plt.close(fig)
-    return texts, legend
+    return texts, [t.get_text() for t in legend.texts]
 
 
 def test_bars_draw_only_significant_markers_and_key_them():
@@ -79,6 +80,24 @@ def test_bars_draw_only_significant_markers_and_key_them():
     texts, legend = _drawn(source_bars(pd.DataFrame(rows), stats, "t")[0])
     assert texts == ["*"]
     assert legend[0] == "optimal" and legend[-1].startswith("* to ****: beats min")
+
+
+def test_bars_get_a_panel_per_composition_each_on_its_own_scale_and_centred():
+    """F8: a fixed NOT far below AND and OR gets its own y scale, and NOT's two bars (no
+    approximations) sit centred in its panel, not where five operators would put them."""
+    rows = [{"setting": "0.5", "composition": comp, "operator": op, "metric": "mean_return",
+             "value": value}
+            for comp, ops in (("and", ("fixed", "learned", "boltzmann", "logsumexp",
+                                       "mellowmax")), ("not", ("fixed", "learned")))
+            for op in ops
+            for value in ((-19.0, -19.5) if comp == "not" and op == "fixed" else (-2.0, -2.1))]
+    fig, _ = grouped_bars(pd.DataFrame(rows), None, "mean_return", "t", "y")
+    and_ax, not_ax = fig.axes
+    assert [ax.get_title() for ax in fig.axes] == ["AND", "NOT"]
+    centres = [p.get_x() + p.get_width() / 2 for p in not_ax.patches]
+    assert np.isclose(np.mean(centres), np.mean(not_ax.get_xlim()), atol=0.05)
+    assert and_ax.get_ylim()[0] > -5 and not_ax.get_ylim()[0] < -19
+    plt.close(fig)
 
 
 def test_panels_share_one_y_axis_and_one_legend_and_name_their_ticks():
@@ -132,4 +151,35 @@ def test_policy_panels_wrap_into_rows_and_hide_the_spare_axes():
     shown = [ax for ax in fig.axes if ax.get_visible() and ax.get_title()]
     assert len(shown) == 5 and sum(not ax.get_visible() for ax in fig.axes) == 1
     assert shown[3].get_title() == "p3: 3 stuck states" and df["panel"].nunique() == 5
+    assert shown[1].get_title() == "p1: 1 stuck state"
+    plt.close(fig)
+
+
+def test_policy_panels_share_one_labelled_colour_scale():
+    """F5: one value scale for every panel (a panel's colours compare with another's), and
+    one colourbar that says what the colour is."""
+    from neatcomp.envs import make_env
+
+    world = make_env({"env": "fourrooms", "layout": "9x9", "reward": "standard",
+                      "slip": 0.0}).world
+    S = len(world.cells)
+    panels = [("a", np.zeros(S, int), np.linspace(-8, 0, S)),
+              ("b", np.zeros(S, int), np.linspace(0, 7, S))]
+    fig, _ = policy_panels(world, [0, 1, 2, 3], 0, panels, [0, 0], "t")
+    limits = {im.get_clim() for ax in fig.axes for im in ax.images if im.get_array().ndim == 2
+              and im.get_cmap().name == "viridis"}
+    assert limits == {(-8.0, 7.0)}
+    bars = [ax for ax in fig.axes if ax.get_xlabel().startswith("greedy value")]
+    assert len(bars) == 1
+    plt.close(fig)
+
+
+def test_the_convergence_curve_shows_its_ns_not_the_whole_budget():
+    from neatcomp.figures import convergence_curve
+
+    cps = np.arange(0, 10_001, 50)
+    conv = {"checkpoints": cps.tolist(), "returns": np.minimum(-0.4, -15 + cps / 15)[:, None]
+            .tolist(), "optimal": [-0.4], "per_task": [250], "n": 1500}
+    fig, _ = convergence_curve(conv, 0, "G1", {400: "plateau", 1500: "composition"})
+    assert fig.axes[0].get_xlim() == (0.0, 3750.0)
     plt.close(fig)

@@ -94,7 +94,9 @@ def test_the_cost_section_gives_the_batches_wall_clock_beside_the_stage_sums():
                {"started": "2026-12-18T09:00:00Z", "wall_s": 5400.0, "workers": 2}]
     m = Macros()
     text = cost(m, timings, batches, "paper")
-    assert text.startswith("These results were computed in 2 batches")
+    assert text.startswith(r"These results were computed in \ensuremath{2} batches")
+    one = cost(Macros(), timings, batches[:1], "paper")
+    assert one.startswith(r"These results were computed in \ensuremath{1} batch ")
     assert r"\ensuremath{2.5}\,h of wall-clock time" in text  # 3600 s + 5400 s
     assert "on 2 workers, from 2026-12-17 to 2026-12-18" in text
     assert r"\texttt{store/paper/batches.json}" in text

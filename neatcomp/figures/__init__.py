@@ -12,6 +12,8 @@ import matplotlib
 
 matplotlib.use("Agg")
 
+import matplotlib.colors  # noqa: E402
+import matplotlib.patches  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
@@ -59,7 +61,10 @@ def _markers(stats: pd.DataFrame | None):
 def _legend_entries(ax, stats: pd.DataFrame | None, versus: str):
     """The legend's handles and labels, with the key to the markers last when there are
     statistics."""
-    handles, labels = ax.get_legend_handles_labels()
+    return _with_marker_key(*ax.get_legend_handles_labels(), stats, versus)
+
+
+def _with_marker_key(handles: list, labels: list, stats: pd.DataFrame | None, versus: str):
     if stats is not None and not stats.empty:
         handles.append(plt.Line2D([], [], ls="none"))
         labels.append(f"* to ****: beats {versus}\n(thesis test; unmarked: n.s.)")
@@ -133,19 +138,25 @@ def _along_axis_on(ax, panel: Panel, metric: str) -> pd.DataFrame:
     xs = sorted(set(summ["x"]))
     span = (xs[-1] - xs[0]) if len(xs) > 1 else 10.0
     width = 0.012 * span  # a small horizontal dodge so the error bars do not overlap
+    # the optimum as a wide pale band under every series, so that a fixed operator on it
+    # leaves it visible; the exact-sampling ceiling dotted and hollow, beneath the others
+    opt = summ[summ.operator == "optimal"].sort_values("x")
+    if len(opt):
+        ax.plot(opt["x"], opt["mean"], color="0.6", lw=6, alpha=0.45, zorder=1,
+                solid_capstyle="round", label="optimal")
     for k, op in enumerate(ops):
         d = summ[summ.operator == op].sort_values("x")
         off = (k - (len(ops) - 1) / 2) * width
+        ceiling = op == "learned_exact"
         ax.errorbar(d["x"] + off, d["mean"], yerr=[d["mean"] - d["ci_lo"], d["ci_hi"] - d["mean"]],
-                    fmt="o-", ms=4, capsize=3, lw=1.2, color=COLOURS[op], label=OPERATOR_LABEL[op])
+                    fmt="o:" if ceiling else "o-", ms=4, capsize=3, lw=1.2, color=COLOURS[op],
+                    mfc="white" if ceiling else COLOURS[op], zorder=2 if ceiling else 3,
+                    label=OPERATOR_LABEL[op])
         if op != "fixed":
             for r in d.itertuples():
                 if mk := marks.get((r.setting, comp, op)):
                     ax.annotate(mk, (r.x + off, r.ci_hi), textcoords="offset points",
                                 xytext=(0, 3), ha="center", fontsize=7, color=COLOURS[op])
-    opt = summ[summ.operator == "optimal"].sort_values("x")
-    if len(opt):
-        ax.plot(opt["x"], opt["mean"], "k--", lw=1, label="optimal")
     ax.set_title(panel.title, fontsize=10)
     ax.set_xticks(xs)
     if panel.tick_labels:
@@ -259,47 +270,46 @@ def regret_synthesis(points: pd.DataFrame, margins: dict, title: str):
 
 def grouped_bars(tidy: pd.DataFrame, stats: pd.DataFrame | None, metric: str, title: str,
                  ylabel: str, reference: float | None = None, reference_label: str = ""):
-    """Bars per composition and operator with 95% CIs and markers (F8, F10, F11)."""
+    """Bars per operator with 95% CIs and markers, one panel per composition, each on its
+    own y scale (F8, F10, F11: a fixed NOT far below AND and OR would flatten them), each
+    panel's bars centred on it."""
     summ = _summaries(tidy, metric, ["setting", "composition", "operator"])
     marks = _markers(stats)
     comps = [c for c in ("and", "or", "not") if c in set(summ["composition"])]
-    ops = [o for o in OPERATOR_ORDER if o in set(summ["operator"])]
-    fig, ax = plt.subplots(figsize=(6.4, 4.0))
-    width = 0.8 / max(1, len(ops))
-    for k, op in enumerate(ops):
-        for j, comp in enumerate(comps):
-            d = summ[(summ.operator == op) & (summ.composition == comp)]
-            if d.empty:
-                continue
-            r = d.iloc[0]
-            x = j + (k - (len(ops) - 1) / 2) * width
-            ax.bar(x, r["mean"], width * 0.95, color=COLOURS[op],
-                   label=OPERATOR_LABEL[op] if j == 0 else None)
-            ax.errorbar(x, r["mean"], yerr=[[r["mean"] - r["ci_lo"]], [r["ci_hi"] - r["mean"]]],
+    fig, axes = plt.subplots(1, len(comps), figsize=(2.6 + 1.9 * len(comps), 4.0),
+                             squeeze=False)
+    for ax, comp in zip(axes[0], comps, strict=True):
+        here = summ[summ.composition == comp]
+        ops = [o for o in OPERATOR_ORDER if o in set(here["operator"])]
+        for k, op in enumerate(ops):
+            r = here[here.operator == op].iloc[0]
+            ax.bar(k, r["mean"], 0.8, color=COLOURS[op], label=OPERATOR_LABEL[op])
+            ax.errorbar(k, r["mean"], yerr=[[r["mean"] - r["ci_lo"]], [r["ci_hi"] - r["mean"]]],
                         color="black", capsize=3, lw=1)
             mk = marks.get((str(r["setting"]), comp, op))
             if mk and op != "fixed":
                 top = max(r["ci_hi"], 0) if r["mean"] >= 0 else r["ci_hi"]
-                ax.annotate(mk, (x, top), textcoords="offset points", xytext=(0, 3),
+                ax.annotate(mk, (k, top), textcoords="offset points", xytext=(0, 3),
                             ha="center", va="bottom", fontsize=7)
-    for j, comp in enumerate(comps):
-        d = summ[(summ.operator == "optimal") & (summ.composition == comp)]
-        if len(d):
-            ax.hlines(d["mean"].iloc[0], j - 0.45, j + 0.45, colors="black", linestyles="--",
-                      lw=1, label="optimal" if j == 0 else None)
-    if reference is not None:
-        ax.axhline(reference, color="black", ls=":", lw=1, label=reference_label)
-    if metric == "success_rate":
-        ax.set_ylim(0.0, 1.15)
-    ax.set_xticks(range(len(comps)))
-    ax.set_xticklabels([c.upper() for c in comps])
-    ax.set_ylabel(ylabel)
-    ax.set_title(title, fontsize=10)
-    handles, labels = _legend_entries(ax, stats, "fixed")
-    ax.legend(handles, labels, fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.08),
-              ncol=3, frameon=False)
-    ax.grid(alpha=0.3, axis="y")
-    fig.tight_layout()
+        best = here[here.operator == "optimal"]
+        if len(best):
+            ax.axhline(best["mean"].iloc[0], color="black", ls="--", lw=1, label="optimal")
+        if reference is not None:
+            ax.axhline(reference, color="black", ls=":", lw=1, label=reference_label)
+        if metric == "success_rate":
+            ax.set_ylim(0.0, 1.15)
+        ax.set_xticks([])
+        ax.set_title(comp.upper(), fontsize=10)
+        ax.grid(alpha=0.3, axis="y")
+    axes[0][0].set_ylabel(ylabel)
+    fig.suptitle(title, fontsize=10)
+    entries = {}  # every panel's operators, each once
+    for ax in axes[0]:
+        for h, label in zip(*ax.get_legend_handles_labels(), strict=True):
+            entries.setdefault(label, h)
+    handles, labels = _with_marker_key(list(entries.values()), list(entries), stats, "fixed")
+    fig.legend(handles, labels, fontsize=7, loc="lower center", ncol=4, frameon=False)
+    fig.tight_layout(rect=(0, 0.12, 1, 1))
     return fig, summ
 
 
@@ -320,6 +330,8 @@ def convergence_curve(conv: dict, task: int = 0, task_label: str = "G1 OR G2",
     for k, (value, label) in enumerate(sorted(n_labels.items())):
         ax.axvline(value, color=(COLOURS["fixed"], COLOURS["boltzmann"])[k % 2],
                    ls=(":", "-.")[k % 2], lw=1, label=f"N = {value} ({label})")
+    # the curve and every N drawn, not the measurement's whole budget
+    ax.set_xlim(0, min(float(cps[-1]), 2.5 * max(n, *n_labels)))
     ax.set_xlabel("Q-learning episodes")
     ax.set_ylabel("mean return over start states")
     ax.set_title(f"Q-learning of base task {task_label}, 9x9 Four Rooms", fontsize=10)
@@ -402,21 +414,35 @@ def fitness_curve(history: pd.DataFrame, title: str):
 
 
 def operator_surface(axis: np.ndarray, learned: np.ndarray, reference: np.ndarray,
-                     fit_expr: str, r2: float, title: str):
-    """F3: a learned AND over (q1, q2) against min, with the symbolic fit in the caption."""
-    fig, axes = plt.subplots(1, 2, figsize=(8.4, 3.6), subplot_kw={"projection": "3d"})
+                     fit: str, title: str):
+    """F3: a learned AND over (q1, q2) and min on one set of axes (min as a wireframe), and
+    their difference as a map; ``fit`` (the best plane and its R²) under the title."""
+    fig = plt.figure(figsize=(8.8, 3.8))
     X, Y = np.meshgrid(axis, axis, indexing="ij")
-    for ax, Z, name, c in ((axes[0], learned, "learned AND", COLOURS["learned"]),
-                           (axes[1], reference, "min", COLOURS["fixed"])):
-        ax.plot_surface(X, Y, Z, color=c, alpha=0.7, linewidth=0)
-        ax.set_xlabel("q1", fontsize=8)
-        ax.set_ylabel("q2", fontsize=8)
-        ax.set_title(name, fontsize=9)
-        ax.tick_params(labelsize=6)
-    import textwrap
-
-    wrapped = "\n".join(textwrap.wrap(f"symbolic fit (R² = {r2:.4f}): {fit_expr}", 95))
-    fig.suptitle(f"{title}\n{wrapped}", fontsize=8)
+    ax = fig.add_subplot(1, 2, 1, projection="3d")
+    ax.plot_surface(X, Y, learned, color=COLOURS["learned"], alpha=0.6, linewidth=0)
+    step = max(1, len(axis) // 10)
+    ax.plot_wireframe(X, Y, reference, rstride=step, cstride=step, color=COLOURS["fixed"],
+                      lw=0.7)
+    ax.set_xlabel("q1", fontsize=8)
+    ax.set_ylabel("q2", fontsize=8)
+    ax.tick_params(labelsize=6)
+    ax.legend(handles=[matplotlib.patches.Patch(color=COLOURS["learned"], alpha=0.6,
+                                                label="learned AND"),
+                       plt.Line2D([], [], color=COLOURS["fixed"], lw=0.7, label="min")],
+              fontsize=7, loc="upper left")
+    ax2 = fig.add_subplot(1, 2, 2)
+    diff = learned - reference
+    bound = float(np.nanmax(np.abs(diff))) or 1.0
+    im = ax2.imshow(diff.T, origin="lower", cmap="RdBu", vmin=-bound, vmax=bound,
+                    extent=(axis[0], axis[-1], axis[0], axis[-1]), aspect="auto")
+    ax2.plot([axis[0], axis[-1]], [axis[0], axis[-1]], color="black", lw=0.6, ls=":")
+    ax2.set_xlabel("q1", fontsize=8)
+    ax2.set_ylabel("q2", fontsize=8)
+    ax2.tick_params(labelsize=7)
+    ax2.set_title("learned AND minus min (dotted: q1 = q2)", fontsize=9)
+    fig.colorbar(im, ax=ax2, fraction=0.05, pad=0.03)
+    fig.suptitle(f"{title}\n{fit}", fontsize=9)
     fig.tight_layout()
     df = pd.DataFrame({"q1": X.ravel(), "q2": Y.ravel(), "learned": learned.ravel(),
                        "min": reference.ravel()})
@@ -437,8 +463,8 @@ def policy_panels(world, goals, target_goal: int, panels: list[tuple[str, np.nda
     """
     ncols = min(ncols or len(panels), len(panels))
     nrows = -(-len(panels) // ncols)
-    fig, axes = plt.subplots(nrows, ncols, figsize=(3.4 * ncols, 3.4 * nrows + 0.6),
-                             squeeze=False)
+    height = 3.5 * nrows + 1.35  # the panels, the title above, the colourbar below
+    fig, axes = plt.subplots(nrows, ncols, figsize=(3.4 * ncols, height), squeeze=False)
     for ax in axes.flat[len(panels):]:
         ax.set_visible(False)
     finite = np.concatenate([v[np.isfinite(v)] for _, _, v in panels])
@@ -469,8 +495,9 @@ def policy_panels(world, goals, target_goal: int, panels: list[tuple[str, np.nda
         ax.set_xticks([])
         ax.set_yticks([])
     fig.suptitle(title, fontsize=10)
-    fig.tight_layout(rect=(0, 0.09, 1, 1))
-    bar = fig.add_axes((0.25, 0.05, 0.5, 0.02))
+    fig.subplots_adjust(left=0.02, right=0.98, top=1 - 0.7 / height, bottom=1.0 / height,
+                        wspace=0.08, hspace=0.18)
+    bar = fig.add_axes((0.25, 0.55 / height, 0.5, 0.15 / height))
     fig.colorbar(im, cax=bar, orientation="horizontal",
                  label="greedy value: the composed Q's maximum over goals and actions")
     return fig, pd.DataFrame(rows)

@@ -158,6 +158,11 @@ def test_smoke_profile_builds_the_paper(smoke_repo):
     assert "undefined" not in log.lower(), [line for line in log.splitlines()
                                             if "undefined" in line.lower()]
     assert "Overfull" not in log  # every table fits the text width
+    # nothing a reader would trip on (issue 39): the paper stage's own reading of its PDF
+    from stages.paper import CLEAN, READCHECK
+
+    readcheck = smoke_repo / "paper" / "generated" / READCHECK
+    assert readcheck.read_text().strip() == CLEAN, readcheck.read_text()
     text = _pdf_text(pdf)
     missing = [n for n in _headline_numbers(smoke_repo / "results") if n not in text]
     assert not missing, missing
@@ -745,6 +750,20 @@ def test_each_experiments_statistics_depend_on_its_own_stages_only():
         assert not foreign, (name, sorted(foreign)[:5])
         assert {u.split("@")[0] for u in upstream} >= {f"operator_{name}", f"test_{name}"}
 
+
+
+@pytest.mark.parametrize("profile", ["default", "paper"])
+def test_each_stored_paper_reads_clean(profile):
+    """Issue 39: the paper stage's reading of each stored profile's PDF (overfull boxes,
+    empty tables, TeX printed as text, counts that disagree with their noun, missing values,
+    another profile named as the document's) found nothing; read from the store's objects,
+    with nothing restored."""
+    from stages import store
+    from stages.paper import CLEAN, READCHECK
+
+    text = store.stored_output(REPO, profile, f"paper/generated/{READCHECK}")
+    assert text is not None, f"{profile}: the stored paper was built before its reader's check"
+    assert text.decode().strip() == CLEAN, text.decode()
 
 
 def test_the_stored_paper_results_hold_every_figure_they_call_complete():
