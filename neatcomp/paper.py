@@ -13,6 +13,8 @@ from collections import defaultdict
 import numpy as np
 import pandas as pd
 
+from neatcomp.param_sources import THESIS
+from neatcomp.param_sources import source as param_source
 from neatcomp.report import (
     FIXED_NAMES,
     OPERATOR_NAMES,
@@ -206,7 +208,7 @@ def summary_table(params: dict, stats: dict[str, pd.DataFrame], tables: list) ->
                              OUTCOME[r.direction]])
     return table(["Fig.", "Comparison", "Setting", "Alt.", "Fixed", r"$\Delta$",
                   r"95\% CI of $\Delta$", "$p$", "Thesis test", "Outcome"], rows,
-                 "lllrrrrrll", "Results summary: the headline comparison of each figure "
+                 "lp{3.2cm}lrrrrrll", "Results summary: the headline comparison of each figure "
                  "(mean over runs of the per-run mean return, or success rate for F10). "
                  r"$\Delta$ = alternative $-$ fixed, paired by run (transfer: by Boxman WVF "
                  r"seed), with its t-based 95\% CI; $p$ of the exact one-sided paired "
@@ -425,7 +427,8 @@ def batches_sentence(m: Macros, batches: list[dict], profile: str) -> str:
             f"{' or '.join(map(str, workers))} workers, from {batches[0]['started'][:10]} to "
             f"{batches[-1]['started'][:10]}: {seconds(wall)} of wall-clock time in all, the "
             "cheap stages run by hand between batches not included "
-            rf"(\texttt{{store/{tex_escape(profile)}/batches.json}})." "\n\n")
+            rf"(\texttt{{store/\allowbreak{{}}{tex_escape(profile)}/\allowbreak{{}}"
+            r"batches.json})." "\n\n")
 
 
 def cost(m: Macros, timings: list[dict], batches: list[dict] = (),
@@ -457,20 +460,37 @@ def cost(m: Macros, timings: list[dict], batches: list[dict] = (),
         "repository's store keep the cost of the run that computed them.", "tab:cost")
 
 
+def _source_cell(key: str, value) -> str:
+    found = param_source(key, value)
+    if found is None:
+        raise ValueError(f"params key {key}: no entry of neatcomp.param_sources.SOURCES says "
+                         "where its value comes from")
+    kind, note = found
+    return rf"\textbf{{{kind}}}: {tex_escape(note)}" if kind == THESIS else \
+        f"{kind}: {tex_escape(note)}"
+
+
 def params_table(params: dict) -> str:
+    """Every param with its value and where the value comes from (neatcomp.param_sources):
+    the thesis (bold, with its passage), ours (with the reason's place), or neat-python."""
     rows = []
     for section, value in params.items():
         if isinstance(value, dict):
-            rows.append([rf"\multicolumn{{2}}{{l}}{{\textbf{{{tex_escape(section)}}}}}"])
+            rows.append([rf"\multicolumn{{3}}{{l}}{{\textbf{{{tex_escape(section)}}}}}"])
             for key, leaf in flatten(value):
                 rows.append([r"\quad\texttt{" + tex_escape(key) + "}",
-                             r"\texttt{" + tex_escape(value_text(leaf)) + "}"])
+                             r"\texttt{" + tex_escape(value_text(leaf)) + "}",
+                             _source_cell(f"{section}.{key}", leaf)])
         else:
             rows.append([r"\texttt{" + tex_escape(section) + "}",
-                         r"\texttt{" + tex_escape(value_text(value)) + "}"])
-    return table(["Parameter", "Value"], rows, "lp{8.5cm}",
+                         r"\texttt{" + tex_escape(value_text(value)) + "}",
+                         _source_cell(section, value)])
+    return table(["Parameter", "Value", "Source"], rows, "lp{4.2cm}p{5.6cm}",
                  "Every parameter of the profile that produced this paper (params.yaml: "
-                 "conf/base.yaml with the profile's changes from conf/profile/).", "tab:params",
+                 "conf/base.yaml with the profile's changes from conf/profile/), and where its "
+                 "value comes from: the thesis (with its passage; where this profile's value "
+                 "differs from the thesis', it is ours), our choice (the reason in "
+                 "docs/choices.md), or neat-python's default.", "tab:params",
                  long=True, size=r"\footnotesize")
 
 
@@ -886,6 +906,55 @@ def claim_macros(m: Macros, claims: list[dict], margins: dict) -> None:
     m["claims/margins"] = margins_text(margins)
 
 
+def threats_section(params: dict, data: dict) -> str:
+    """§ Threats to validity: what could make this document's verdicts wrong about the
+    thesis' claims, each with this run's own numbers."""
+    from neatcomp.envs import make_env
+
+    conv = data["convergence"]
+    box = conv["boxman"]
+    world = make_env(box["env"])
+    budget = params["boxman"]["convergence"]["max_steps"]
+    ratio = box["n_steps"] / budget
+    censored = ("did not converge within the budget, so its $N$ is the budget itself"
+                if not box["converged"] else
+                f"converged at {integer(box['n_steps'])} steps, "
+                f"{percent(ratio)} of the {integer(budget)}-step measuring budget"
+                + ("; that close to the budget, a later plateau would not have been seen"
+                   if ratio > 0.8 else ""))
+    t, seeds = params["transfer"], params["boxman"]["seeds"]
+    shared = len(t["runs"]) > len(seeds)
+    items = [
+        r"\textbf{Which $N$, which ``optimal''.} The thesis defines neither the learner of its "
+        r"WVFs nor what its $N$ counts. This document's levels count from "
+        rf"\res{{protocol/default}} ($N = {integer(conv['fr9']['n'])}$ on 9x9), and the "
+        r"thesis protocol's from the base tasks' return plateau ($N = "
+        + integer(conv["fr9_plateau"]["n"]) + r"$), with its converged sets trained to "
+        r"composition convergence. The two readings give the fixed operators different "
+        r"room, so a verdict under one says nothing of the other; both are reported.",
+        rf"\textbf{{neat-python {tex_escape(data['neat_version'])} and our NEAT choices.}} "
+        r"The thesis names neither its NEAT library's version nor the settings §3.3 leaves "
+        r"open; ours (Table~\ref{tab:params}, \texttt{docs/choices.md}) may search "
+        r"differently from its own.",
+        rf"\textbf{{Boxman is small.}} Its grid has {counted(world.world.n_states, 'state')} "
+        rf"({integer(len(world.start_states))} start states): the pixels reach the operators "
+        r"only through the DQN's value estimates, so Boxman tests composition on WVFs that "
+        r"function approximation has degraded, not composition in a large state space.",
+        rf"\textbf{{Censored $N$.}} Boxman's DQN {censored}.",
+        r"\textbf{Seed reuse.} Run $r$ of every Four Rooms experiment uses WVF seed $r$, so "
+        r"experiments at one level share their sets and are not independent of each other"
+        + (rf"; the {integer(len(t['runs']))} transfer runs share "
+           rf"{counted(len(seeds), 'Boxman WVF seed')}, and the paired test counts each "
+           r"shared set once" if shared else "") + ".",
+        r"\textbf{Selection.} A run's operator is chosen on validation episodes and tested on "
+        r"others. The thesis (its §4.4) reports the best-performing network of each run on "
+        r"the configurations it tests on; the best of several candidates on the same episodes "
+        r"is biased upwards by their noise, which may explain part of its stronger results.",
+    ]
+    return ("\\section{Threats to validity}\n\\label{sec:threats}\n\n\\begin{itemize}\n"
+            + "\n".join(rf"\item {item}" for item in items) + "\n\\end{itemize}\n")
+
+
 def render(data: dict) -> dict[str, str]:
     """``data``: params (dict), tables ([(name, figure, title)] of the statistics tables in
     the paper's order), stats and tidy ({table: DataFrame}), claims (list),
@@ -919,6 +988,7 @@ def render(data: dict) -> dict[str, str]:
         "gen-params.tex": params_table(params),
         "gen-boxman.tex": boxman_table(m, data["boxman_wvf"]),
         "gen-cost.tex": cost(m, data["timings"], data.get("batches", []), params["profile_name"]),
+        "gen-threats.tex": threats_section(params, data),
     }
     files["gen-results.tex"] = m.render()
     return files

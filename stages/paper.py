@@ -9,6 +9,7 @@ Without TeX the stage stops and says what to install.
 
 from __future__ import annotations
 
+import importlib.metadata
 import json
 import os
 import re
@@ -81,6 +82,8 @@ def read_data(params: dict, results: Path = RESULTS, figures: Path = FIGURES) ->
         "convergence": {env: js(paths.convergence_path(env, results))
                         for env in (*sorted(learned_envs(params)), "boxman")},
         "symbolic": js(paths.symbolic_json(results)),
+        # the locked NEAT library the runs used (constraints.txt)
+        "neat_version": importlib.metadata.version("neat-python"),
         "boxman_wvf": {float(level): js(paths.boxman_wvf_metrics(level, results))
                        for level in params["boxman"]["levels"]},
         "figures": {fid: pd.read_csv(paths.figure_base(fid, figures).with_suffix(".csv"))

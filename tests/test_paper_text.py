@@ -128,3 +128,21 @@ def test_a_level_says_whose_n_it_counts_from_and_a_genome_is_named_in_words():
     assert genome_words("best_00") == "its best genome"
     assert [genome_words(f"best_{k:02d}") for k in (1, 2, 9)] == [
         "its 2nd best genome", "its 3rd best genome", "its 10th best genome"]
+
+
+@pytest.mark.parametrize("converged,n_steps,needle", [
+    (True, 22_000, r"converged at \ensuremath{22{,}000} steps, \ensuremath{37}\% of the"),
+    (True, 59_000, "that close to the budget, a later plateau would not have been seen"),
+    (False, 60_000, "did not converge within the budget, so its $N$ is the budget itself"),
+])
+def test_the_threats_name_this_runs_own_numbers(converged, n_steps, needle):
+    from neatcomp.paper import threats_section
+
+    params = compose(["profile=paper"])
+    box = {"env": {"env": "boxman"}, "converged": converged, "n_steps": n_steps}
+    data = {"convergence": {"fr9": {"n": 1500}, "fr9_plateau": {"n": 400}, "boxman": box},
+            "neat_version": "2.0.0"}
+    text = threats_section(params, data)
+    assert needle in text
+    assert r"\ensuremath{58} states" in text and "neat-python 2.0.0" in text
+    assert r"transfer runs share \ensuremath{3} Boxman WVF seeds" in text
