@@ -31,7 +31,9 @@ stages:
     - neatcomp/operators/genome.py
     - neatcomp/operators/registry.py
     - neatcomp/paper.py
+    - neatcomp/param_sources.py
     - neatcomp/provenance.py
+    - neatcomp/readcheck.py
     - neatcomp/report.py
     - neatcomp/reporters.py
     - neatcomp/runfolder.py
@@ -239,6 +241,7 @@ stages:
     - results/code/stages.paper.json
     - paper/main.tex
     - paper/refs.bib
+    - constraints.txt
     - figures
     - results/stats
     - results/claims.json

@@ -906,6 +906,30 @@ def claim_macros(m: Macros, claims: list[dict], margins: dict) -> None:
     m["claims/margins"] = margins_text(margins)
 
 
+def provenance_text(prov: dict, profile: str) -> str:
+    """The code behind the document: the commits of the batches that computed a stored
+    profile (or that it was computed in its workspace), the lock file's MD5, and the
+    fingerprint of the code that built it (the MD5 of the code stage's record of the paper
+    stage's files)."""
+    commits = prov["commits"]
+    shown = [rf"\texttt{{{c[:10]}}}" for c in commits[:3]]
+    listed = join_words(shown) if len(commits) <= 3 else ", ".join(shown) + ", ..."
+    where = (rf"\texttt{{store/\allowbreak{{}}{tex_escape(profile)}/\allowbreak{{}}"
+             r"batches.json}")
+    if not commits:
+        ran = ("These results were computed in this document's workspace, not in stored "
+               r"batches (\texttt{results/code/} names every stage's files and their MD5s)")
+    elif len(commits) == 1:
+        ran = f"These results were computed in batches at commit {listed} ({where})"
+    else:
+        ran = (f"These results were computed in batches at {len(commits)} commits ({listed}; "
+               f"{where})")
+    return (rf"{ran}, in the environment locked by \texttt{{constraints.txt}} (MD5 "
+            rf"\texttt{{{prov['lock'][:12]}}}). The code that built this document has the "
+            rf"fingerprint \texttt{{{prov['built'][:12]}}} (the MD5 of "
+            r"\texttt{results/code/stages.paper.json}).")
+
+
 def threats_section(params: dict, data: dict) -> str:
     """§ Threats to validity: what could make this document's verdicts wrong about the
     thesis' claims, each with this run's own numbers."""
@@ -975,6 +999,7 @@ def render(data: dict) -> dict[str, str]:
     budget_macros(m, params, stats)
     claim_macros(m, data["claims"], data["margins"])
     m["claims/headline/dependence"] = headline_dependence(data["claims"], data["convergence"])
+    m["provenance/text"] = provenance_text(data["provenance"], params["profile_name"])
     protocol_macros(m, params, data["protocol"])
     files = {
         "gen-protocol.tex": protocol_table(data["protocol"]),

@@ -243,8 +243,10 @@ def _stages(params: dict) -> dict:
     # the paper's cost table reads every stage's timing record, so it runs last: after the
     # headline too (whose file it does not read), else a parallel run could build it before
     # the headline's record exists and a rebuild from the same results would differ
+    # (and the lock file: the code provenance it prints)
     out["paper"] = _stage(
-        "paper", "", extra_code=[paths.PAPER / "main.tex", paths.PAPER / "refs.bib"],
+        "paper", "", extra_code=[paths.PAPER / "main.tex", paths.PAPER / "refs.bib",
+                                 Path("constraints.txt")],
         deps=[paths.FIGURES, paths.RESULTS / "stats", paths.claims_json(),
               paths.RESULTS / "convergence", paths.symbolic_json(), paths.RESULTS / "metrics",
               paths.protocol_dir(), paths.headline_json(), stored_claims(REFERENCE_PROFILE)],

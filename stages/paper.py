@@ -9,7 +9,7 @@ Without TeX the stage stops and says what to install.
 
 from __future__ import annotations
 
-import importlib.metadata
+import hashlib
 import json
 import os
 import re
@@ -26,6 +26,7 @@ from neatcomp import readcheck
 from neatcomp.config import learned_envs
 from neatcomp.io import current_umask, die_with_parent, write_atomic
 from neatcomp.paper import render
+from neatcomp.provenance import versions
 from stages import paths
 from stages.common import main
 from stages.paths import FIGURES, PAPER, RESULTS
@@ -83,7 +84,8 @@ def read_data(params: dict, results: Path = RESULTS, figures: Path = FIGURES) ->
                         for env in (*sorted(learned_envs(params)), "boxman")},
         "symbolic": js(paths.symbolic_json(results)),
         # the locked NEAT library the runs used (constraints.txt)
-        "neat_version": importlib.metadata.version("neat-python"),
+        "neat_version": versions()["neat-python"],
+        "provenance": code_provenance(stored_batches(params["profile_name"])),
         "boxman_wvf": {float(level): js(paths.boxman_wvf_metrics(level, results))
                        for level in params["boxman"]["levels"]},
         "figures": {fid: pd.read_csv(paths.figure_base(fid, figures).with_suffix(".csv"))
@@ -99,6 +101,17 @@ def read_data(params: dict, results: Path = RESULTS, figures: Path = FIGURES) ->
         "batches": js(batches) if (batches := stored_batches(params["profile_name"])).exists()
         else [],
     }
+
+
+def code_provenance(batches: Path) -> dict:
+    """What the document's numbers were computed and built with: the commits the stored
+    batches ran (none for a run not made in batches), the MD5 of the lock file, and of the
+    paper stage's own code fingerprint."""
+    commits = list(dict.fromkeys(b["commit"] for b in json.loads(batches.read_text())
+                                 if b.get("commit"))) if batches.exists() else []
+    own = paths.code_fingerprint("stages.paper")
+    return {"commits": commits, "built": hashlib.md5(own.read_bytes()).hexdigest(),
+            "lock": hashlib.md5(Path("constraints.txt").read_bytes()).hexdigest()}
 
 
 def check_log(log: str) -> None:

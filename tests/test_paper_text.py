@@ -146,3 +146,17 @@ def test_the_threats_name_this_runs_own_numbers(converged, n_steps, needle):
     assert needle in text
     assert r"\ensuremath{58} states" in text and "neat-python 2.0.0" in text
     assert r"transfer runs share \ensuremath{3} Boxman WVF seeds" in text
+
+
+def test_the_code_provenance_names_the_batches_commits_the_lock_and_the_builder():
+    from neatcomp.paper import provenance_text
+
+    prov = {"lock": "a" * 32, "built": "b" * 32, "commits": []}
+    text = provenance_text(prov, "default")
+    assert "computed in this document's workspace" in text
+    assert r"\texttt{aaaaaaaaaaaa}" in text and r"\texttt{bbbbbbbbbbbb}" in text
+    one = provenance_text({**prov, "commits": ["c" * 40]}, "paper")
+    assert r"at commit \texttt{cccccccccc} (\texttt{store/" in one
+    many = provenance_text({**prov, "commits": [f"{k}" * 40 for k in range(5)]}, "paper")
+    assert r"at 5 commits (\texttt{0000000000}, \texttt{1111111111}, \texttt{2222222222}, ...;" \
+        in many
