@@ -334,7 +334,8 @@ def scales_table(params: dict, claims: list[dict], reference: dict | None) -> st
              rf"\texttt{{{a}}} profile's scale, from its stored claims "
              r"(\texttt{store/claims/}), so that what changes with the NEAT budget and the "
              "run counts shows row by row: the effect (alternative minus fixed), its "
-             "$p$-value and the verdict at each scale.\n\n")
+             "$p$-value and the verdict at each scale. "
+             + scale_flips(params, claims, reference) + "\n\n")
     # two header rows: each scale's three columns under its profile's name
     scales = (rf" & & & \multicolumn{{3}}{{c}}{{\texttt{{{a}}}}} & "
               rf"\multicolumn{{3}}{{c}}{{\texttt{{{b}}}}} \\ \cmidrule(lr){{4-6}}"
@@ -349,6 +350,38 @@ def scales_table(params: dict, claims: list[dict], reference: dict | None) -> st
                  "ratio); $p$ of the paired one-sided test. Settings are this run's; a row "
                  "the other profile did not measure reads ``not run''.",
                  "tab:scales", long=True, size=r"\footnotesize", colsep="2pt")
+
+
+def scale_flips(params: dict, claims: list[dict], reference: dict) -> str:
+    """Which verdicts differ between this run and the reference profile's stored claims, per
+    claim, with the effect at each scale (the same WVF sets and runs meet a different NEAT
+    budget, so a moved effect is the budget's), in words."""
+    ref = {_claim_key(c): c for c in reference["claims"]}
+    a, b = tex_escape(reference["profile"]), tex_escape(params["profile_name"])
+    flips = defaultdict(list)
+    for c in sorted(claims, key=lambda c: c["section"]):
+        other = ref.get(_claim_key(c))
+        if other is None or "not measured" in (c["verdict"], other["verdict"]) \
+                or c["verdict"] == other["verdict"]:
+            continue
+        flips[c["claim"]].append(
+            f"{_setting_cell(params, c)}: {tex_escape(other['verdict'])} at \\texttt{{{a}}} "
+            f"($\\Delta = {_plain(other.get('diff'))}$), {tex_escape(c['verdict'])} at "
+            f"\\texttt{{{b}}} ($\\Delta = {_plain(c.get('diff'))}$)")
+    if not flips:
+        return "No verdict differs between the two scales."
+    rows = sum(len(v) for v in flips.values())
+    listed = "; ".join(f"{tex_escape(k)} ({', '.join(v)})" for k, v in flips.items())
+    verb = "differs" if rows == 1 else "differ"
+    return (f"{counted(rows, 'verdict')} of {counted(len(flips), 'claim')} {verb} between the "
+            f"two scales: {listed}. A verdict moves with the effect (a larger NEAT budget "
+            "finds a different operator) or, at the same effect, with the interval's width "
+            "(the run counts) against zero and the margin; the two $\\Delta$s above say "
+            "which.")
+
+
+def _plain(x) -> str:
+    return "--" if missing(x) else f"{float(x):.3f}"
 
 
 def _sample_text(stats: pd.DataFrame) -> str:

@@ -160,3 +160,22 @@ def test_the_code_provenance_names_the_batches_commits_the_lock_and_the_builder(
     many = provenance_text({**prov, "commits": [f"{k}" * 40 for k in range(5)]}, "paper")
     assert r"at 5 commits (\texttt{0000000000}, \texttt{1111111111}, \texttt{2222222222}, ...;" \
         in many
+
+
+def test_the_verdicts_that_differ_between_scales_are_named_with_both_effects():
+    from neatcomp.paper import scale_flips
+
+    def claim(verdict, diff, setting="0.6"):
+        return {"claim": "C4.6a", "section": "4.6", "experiment": "and_optimality",
+                "setting": setting, "composition": "and", "operator": "learned",
+                "verdict": verdict, "diff": diff}
+
+    params = {"profile_name": "paper", "experiments": {"and_optimality": {"axis": "optimality"}}}
+    ref = {"profile": "default", "claims": [claim("inconclusive", 0.01),
+                                            claim("reproduced", 0.2, "0.3")]}
+    text = scale_flips(params, [claim("reproduced", 0.4), claim("reproduced", 0.3, "0.3")], ref)
+    assert text.startswith(r"\ensuremath{1} verdict of \ensuremath{1} claim differs between")
+    assert r"inconclusive at \texttt{default} ($\Delta = 0.010$), reproduced at " \
+           r"\texttt{paper} ($\Delta = 0.400$)" in text and "0.300" not in text
+    assert scale_flips(params, [claim("inconclusive", 0.0)], ref) == \
+        "No verdict differs between the two scales."
