@@ -231,8 +231,14 @@ def _verdict(verdict: str) -> str:
 
 
 def _closed(c: dict) -> str:
+    """The share of the reference's regret that the effect closes; a loss of more than the
+    whole regret (a small regret, a large loss: -639% in the paper profile) reads as such."""
     x = c.get("regret_closed")
-    return "--" if missing(x) else percent(x)
+    if missing(x):
+        return "--"
+    if x < -1:
+        return r"$<{-}100\%$"
+    return r"$>100\%$" if x > 1 else percent(x)
 
 
 def _p_floor(c: dict) -> str:

@@ -26,8 +26,15 @@ ALPHA = 0.05
 """Significance level of the thesis test: a comparison is significant when p <= ALPHA."""
 
 
-def mean_ci(x, confidence: float = 0.95) -> tuple[float, float, float]:
-    """Mean and t-based confidence interval (lo, hi) of the mean of ``x``.
+METRIC_BOUNDS = {"success_rate": (0.0, 1.0)}
+"""The range a metric's mean cannot leave; its intervals are cut to it."""
+
+
+def mean_ci(x, confidence: float = 0.95, bounds: tuple[float, float] | None = None
+            ) -> tuple[float, float, float]:
+    """Mean and t-based confidence interval (lo, hi) of the mean of ``x``, cut to
+    ``bounds`` where given (a success rate's interval ends at 1: the mean cannot pass it,
+    so the cut interval covers it as often as the uncut one).
 
     A sample of one value, or of equal values, has a zero-width interval.
     """
@@ -38,7 +45,9 @@ def mean_ci(x, confidence: float = 0.95) -> tuple[float, float, float]:
     if x.size < 2 or np.all(x == x[0]):
         return m, m, m
     half = float(sps.t.ppf(0.5 + confidence / 2, x.size - 1) * x.std(ddof=1) / np.sqrt(x.size))
-    return m, m - half, m + half
+    if bounds is None:
+        return m, m - half, m + half
+    return m, max(bounds[0], m - half), min(bounds[1], m + half)
 
 
 def marker(p: float) -> str:
@@ -157,13 +166,15 @@ def probability_of_improvement(alt, fixed) -> float:
     return float(np.mean((a > f) + 0.5 * (a == f)))
 
 
-def compare(alt, fixed, paired: bool = True, seed: int = 0, bootstrap: bool = True) -> dict:
+def compare(alt, fixed, paired: bool = True, seed: int = 0, bootstrap: bool = True,
+            bounds: tuple[float, float] | None = None) -> dict:
     """Every statistic of one comparison, for a results table; the difference of means with
     its percentile bootstrap CI only with ``bootstrap`` (a caller with its own interval,
-    e.g. over paired units, skips its 10,000 resamples)."""
+    e.g. over paired units, skips its 10,000 resamples); each mean's interval cut to the
+    metric's ``bounds``."""
     out = thesis_test(alt, fixed).to_dict()
-    m_a, lo_a, hi_a = mean_ci(alt)
-    m_f, lo_f, hi_f = mean_ci(fixed)
+    m_a, lo_a, hi_a = mean_ci(alt, bounds=bounds)
+    m_f, lo_f, hi_f = mean_ci(fixed, bounds=bounds)
     out.update({"mean_alt": m_a, "ci_alt": [lo_a, hi_a], "mean_fixed": m_f,
                 "ci_fixed": [lo_f, hi_f]})
     if paired and len(alt) == len(fixed):

@@ -18,7 +18,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from neatcomp.stats import compare, holm, mean_ci
+from neatcomp.stats import METRIC_BOUNDS, compare, holm, mean_ci
 from neatcomp.verdicts import paired_floor, paired_test, t_interval
 from stages.common import main, write_json, write_text
 from stages.paths import POOL, TRANSFER, metrics_json, stats_csv, stats_tests_csv, test_csv
@@ -71,7 +71,8 @@ def run(params, experiment: str) -> pd.DataFrame:
         unit, clusters = units(params, experiment, tidy[(tidy.setting == setting)
                                                         & (tidy.composition == comp)], wide)
         for op in [c for c in wide.columns if c not in ("fixed", "optimal")]:
-            res = compare(wide[op].to_numpy(), fixed, paired=True, bootstrap=False)
+            res = compare(wide[op].to_numpy(), fixed, paired=True, bootstrap=False,
+                          bounds=METRIC_BOUNDS.get(metric))
             alt_u, fixed_u = (clustered(wide[op], clusters), clustered(wide["fixed"], clusters))
             rows.append({"experiment": experiment, "setting": setting, "composition": comp,
                          "operator": op, "metric": metric,
@@ -95,7 +96,7 @@ def run(params, experiment: str) -> pd.DataFrame:
     write_text(stats_csv(experiment), stats.to_csv(index=False))
     summary = {}
     for (setting, comp, op), g in data.groupby(["setting", "composition", "operator"]):
-        m, lo, hi = mean_ci(g["value"].to_numpy())
+        m, lo, hi = mean_ci(g["value"].to_numpy(), bounds=METRIC_BOUNDS.get(metric))
         summary.setdefault(f"{comp}@{setting}", {})[op] = {"mean": m, "ci": [lo, hi]}
     write_json(metrics_json(experiment), {"metric": metric, **summary})
     return stats

@@ -97,3 +97,14 @@ def test_bootstrap_ci_covers_difference():
     diff, lo, hi = bootstrap_diff_ci(a, f)
     assert lo < diff < hi and lo > 0.5
     assert bootstrap_diff_ci(a, f) == (diff, lo, hi)  # seeded
+
+
+def test_a_success_rates_interval_ends_at_its_bounds():
+    from neatcomp.stats import METRIC_BOUNDS, mean_ci
+
+    x = [1.0, 1.0, 1.0, 0.9, 1.0]
+    m, lo, hi = mean_ci(x)
+    assert hi > 1.0  # the t interval passes the largest possible rate
+    mb, lob, hib = mean_ci(x, bounds=METRIC_BOUNDS["success_rate"])
+    assert (mb, lob, hib) == (m, lo, 1.0)
+    assert mean_ci([0.0, 0.1, 0.0], bounds=(0.0, 1.0))[1] == 0.0

@@ -18,7 +18,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
-from neatcomp.stats import mean_ci  # noqa: E402
+from neatcomp.stats import METRIC_BOUNDS, mean_ci  # noqa: E402
 
 OPERATOR_ORDER = ["fixed", "learned", "learned_exact", "fixed_pool", "learned_pool", "boltzmann",
                   "logsumexp", "mellowmax"]
@@ -42,7 +42,7 @@ SOURCE_LABEL = {"zero_shot": "Four Rooms,\nzero-shot", "zero_shot_scaled":
 def _summaries(tidy: pd.DataFrame, metric: str, by: list[str]) -> pd.DataFrame:
     rows = []
     for key, g in tidy[tidy.metric == metric].groupby(by, sort=False):
-        m, lo, hi = mean_ci(g["value"].to_numpy())
+        m, lo, hi = mean_ci(g["value"].to_numpy(), bounds=METRIC_BOUNDS.get(metric))
         rows.append(dict(zip(by, key if isinstance(key, tuple) else (key,), strict=True),
                          mean=m, ci_lo=lo, ci_hi=hi, n=len(g)))
     return pd.DataFrame(rows)
