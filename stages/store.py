@@ -351,12 +351,18 @@ def stored_output(root: Path, profile: str, path: str, store: Path | None = None
     """One file of a profile's stored outputs (``path`` from the repository root, inside an
     output folder or an output itself), read from its records and the store's objects with
     nothing restored; None if no stored output holds it."""
-    folder = _store_dir(root, store)
+    files, odb = _stored_index(Path(root), profile, _store_dir(root, store))
+    md5 = files.get(path)
+    return None if md5 is None or not odb.exists(md5) else Path(odb.oid_to_path(md5)).read_bytes()
+
+
+@functools.lru_cache(maxsize=4)
+def _stored_index(root: Path, profile: str, folder: Path):
+    """(every stored file's md5 by path, the store's object database) of a profile."""
     outs = [(".", out) for stages in _load_locks(records_dir(profile, folder)).values()
             for entry in stages.values() for out in entry.get("outs", [])]
     odb = remote_odb(root, folder / "dvc")
-    md5 = _stored_files(outs, odb)[0].get(path)
-    return None if md5 is None or not odb.exists(md5) else Path(odb.oid_to_path(md5)).read_bytes()
+    return _stored_files(outs, odb)[0], odb
 
 
 def _store_dir(root: Path, store: Path | None) -> Path:
