@@ -466,8 +466,7 @@ def batches_sentence(m: Macros, batches: list[dict], profile: str) -> str:
             f"{' or '.join(map(str, workers))} workers, from {batches[0]['started'][:10]} to "
             f"{batches[-1]['started'][:10]}: {seconds(wall)} of wall-clock time in all, the "
             "cheap stages run by hand between batches not included "
-            rf"(\texttt{{store/\allowbreak{{}}{tex_escape(profile)}/\allowbreak{{}}"
-            r"batches.json})." "\n\n")
+            f"({_path(f'store/{profile}/batches.json')})." "\n\n")
 
 
 def cost(m: Macros, timings: list[dict], batches: list[dict] = (),
@@ -524,7 +523,7 @@ def params_table(params: dict) -> str:
             rows.append([r"\texttt{" + tex_escape(section) + "}",
                          r"\texttt{" + tex_escape(value_text(value)) + "}",
                          _source_cell(section, value)])
-    return table(["Parameter", "Value", "Source"], rows, "lp{4.2cm}p{5.6cm}",
+    return table(["Parameter", "Value", "Source"], rows, "lp{3.6cm}p{5.0cm}",
                  "Every parameter of the profile that produced this paper (params.yaml: "
                  "conf/base.yaml with the profile's changes from conf/profile/), and where its "
                  "value comes from: the thesis (with its passage; where this profile's value "
@@ -945,6 +944,12 @@ def claim_macros(m: Macros, claims: list[dict], margins: dict) -> None:
     m["claims/margins"] = margins_text(margins)
 
 
+def _path(path: str) -> str:
+    """A file path in typewriter type that may break after each slash or dot."""
+    return r"\texttt{" + tex_escape(path).replace("/", r"/\allowbreak{}").replace(
+        ".", r".\allowbreak{}") + "}"
+
+
 def provenance_text(prov: dict, profile: str) -> str:
     """The code behind the document: the commits of the batches that computed a stored
     profile (or that it was computed in its workspace), the lock file's MD5, and the
@@ -953,11 +958,10 @@ def provenance_text(prov: dict, profile: str) -> str:
     commits = prov["commits"]
     shown = [rf"\texttt{{{c[:10]}}}" for c in commits[:3]]
     listed = join_words(shown) if len(commits) <= 3 else ", ".join(shown) + ", ..."
-    where = (rf"\texttt{{store/\allowbreak{{}}{tex_escape(profile)}/\allowbreak{{}}"
-             r"batches.json}")
+    where = _path(f"store/{profile}/batches.json")
     if not commits:
         ran = ("These results were computed in this document's workspace, not in stored "
-               r"batches (\texttt{results/code/} names every stage's files and their MD5s)")
+               f"batches ({_path('results/code/')} names every stage's files and their MD5s)")
     elif len(commits) == 1:
         ran = f"These results were computed in batches at commit {listed} ({where})"
     else:
@@ -966,7 +970,7 @@ def provenance_text(prov: dict, profile: str) -> str:
     return (rf"{ran}, in the environment locked by \texttt{{constraints.txt}} (MD5 "
             rf"\texttt{{{prov['lock'][:12]}}}). The code that built this document has the "
             rf"fingerprint \texttt{{{prov['built'][:12]}}} (the MD5 of "
-            r"\texttt{results/code/stages.paper.json}).")
+            f"{_path('results/code/stages.paper.json')}).")
 
 
 def threats_section(params: dict, data: dict) -> str:

@@ -99,9 +99,9 @@ def test_the_cost_section_gives_the_batches_wall_clock_beside_the_stage_sums():
     assert one.startswith(r"These results were computed in \ensuremath{1} batch ")
     assert r"\ensuremath{2.5}\,h of wall-clock time" in text  # 3600 s + 5400 s
     assert "on 2 workers, from 2026-12-17 to 2026-12-18" in text
-    assert r"\texttt{store/\allowbreak{}paper/\allowbreak{}batches.json}" in text
+    assert r"\texttt{store/\allowbreak{}paper/\allowbreak{}batches.\allowbreak{}json}" in text
     # a paragraph break before the table, not the two characters "\n" (LaTeX stops there)
-    assert "batches.json}).\n\n\\begin{table}" in text and r"\n" not in text
+    assert "json}).\n\n\\begin{table}" in text and r"\n" not in text
     assert r"\resdef{cost/batches}{2}" in m.render()
     assert r"\resdef{cost/cpu/hours}{0.67}" in m.render()  # 2400 CPU-seconds
     # a run that was not made in batches says nothing of them
