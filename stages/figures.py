@@ -20,7 +20,7 @@ from neatcomp.wvf.store import WVFSet, load_with_model
 from stages import paths
 from stages.common import experiment_wvf_path, main, write_text
 from stages.paths import POOL, TRANSFER
-from stages.pipeline import REFERENCE_PROFILE, stored_claims
+from stages.pipeline import REFERENCE_PROFILE, TABLES, stored_claims
 from stages.pipeline import figure as declared
 
 
@@ -284,6 +284,24 @@ def draw_F13(params, fig):
                              "each node computes activation(b + r · Σ w · input)")
 
 
+def experiment_words(params, name: str) -> str:
+    """How F16's legend names an experiment: the figure that draws it, and what sets it apart
+    from the others of that figure ("F4 (thesis' N)", "F15 (NEAT 300x150)")."""
+    fid = {t.name: f for t, f in TABLES}.get(name, name)
+    if name not in params.experiments:
+        return fid
+    exp = params.experiments[name]
+    parts = []
+    if exp.axis == "sampling":
+        generations, population, _ = params.sizes_for(name)
+        parts.append(f"NEAT {generations}x{population}")
+    elif params.sampling_for(name) == "exact" != params.neat_sampling:
+        parts.append("exact sampling")
+    if exp.env != "boxman" and params.grid_convergence(exp.env)[0] == "policy":
+        parts.append("thesis' N")
+    return fid + (f" ({', '.join(parts)})" if parts else "")
+
+
 def draw_F16(params, fig):
     own = json.loads(paths.claims_json().read_text())
     rows = [pd.DataFrame(own["synthesis"]).assign(scale=own["profile"])]
@@ -292,7 +310,8 @@ def draw_F16(params, fig):
         rows.append(pd.DataFrame(ref["synthesis"]).assign(scale=ref["profile"]))
     points = pd.concat(rows, ignore_index=True)
     scales = " (filled) and ".join(dict.fromkeys(points["scale"]))
-    return F.regret_synthesis(points, params.verdict.margins,
+    names = {e: experiment_words(params, e) for e in points["experiment"].unique()}
+    return F.regret_synthesis(points, params.verdict.margins, names,
                               "Learned minus fixed against the fixed operator's regret, every "
                               f"experiment; {scales}" + (" (hollow)" if len(rows) > 1 else "")
                               + ";\n95% CI over independent runs, margins shaded")

@@ -183,3 +183,22 @@ def test_the_convergence_curve_shows_its_ns_not_the_whole_budget():
     fig, _ = convergence_curve(conv, 0, "G1", {400: "plateau", 1500: "composition"})
     assert fig.axes[0].get_xlim() == (0.0, 3750.0)
     plt.close(fig)
+
+
+def test_the_regret_synthesis_names_experiments_and_ticks_only_beyond_the_linear_part():
+    from neatcomp.figures import regret_synthesis
+
+    points = pd.DataFrame([{"scale": "default", "experiment": e, "composition": "and",
+                            "metric": "mean_return", "regret": r, "diff": d,
+                            "diff_ci_lo": d - 0.1, "diff_ci_hi": d + 0.1}
+                           for e, r, d in (("and_optimality", 0.02, 0.0),
+                                           ("and_plateau", 3.0, 0.8),
+                                           ("not_plateau", 12.0, 9.0))])
+    names = {"and_optimality": "F4", "and_plateau": "F4 (thesis' N)", "not_plateau": "F6"}
+    fig, _ = regret_synthesis(points, {"mean_return": 0.05}, names, "t")
+    ax = fig.axes[0]
+    ticks = [t for t in ax.get_yticks() if ax.get_ylim()[0] <= t <= ax.get_ylim()[1]]
+    assert 0.0 in ticks and all(t == 0 or abs(t) >= 0.5 for t in ticks), ticks
+    assert [t.get_text() for t in fig.legends[0].texts] == ["F4: AND", "F4 (thesis' N): AND",
+                                                           "F6: AND"]
+    plt.close(fig)

@@ -15,6 +15,7 @@ matplotlib.use("Agg")
 import matplotlib.colors  # noqa: E402
 import matplotlib.patches  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
+import matplotlib.ticker  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
@@ -221,12 +222,23 @@ def _budget_panel(ax, data: pd.DataFrame) -> None:
 SYNTHESIS_MARKERS = {"and": "o", "or": "s", "not": "^"}
 
 
-def regret_synthesis(points: pd.DataFrame, margins: dict, title: str):
+def _symlog_ticks(axis, linthresh: float, low: float, high: float) -> None:
+    """Ticks of a symlog axis at 0 and at the powers of ten beyond its linear part only:
+    inside it the axis is compressed, and ticks there print over the one at 0."""
+    powers = [10.0 ** k for k in range(-6, 7) if linthresh <= 10.0 ** k <= max(abs(low),
+                                                                               abs(high))]
+    ticks = sorted({0.0, *powers, *(-t for t in powers if -t >= low)})
+    axis.set_major_locator(matplotlib.ticker.FixedLocator(ticks))
+    axis.set_minor_locator(matplotlib.ticker.NullLocator())
+
+
+def regret_synthesis(points: pd.DataFrame, margins: dict, names: dict, title: str):
     """F16: per experiment, setting and composition, the learned operator minus the fixed
     one (t-based 95% CI over independent units) against the fixed operator's regret, one
     panel per metric; symlog axes (linear within ten margins), the margins shaded.
     ``points``: the claims' synthesis rows with a ``scale`` column (the profile); the first
-    scale is drawn filled, the others hollow."""
+    scale is drawn filled, the others hollow. ``names``: the legend's name of each
+    experiment."""
     metrics = [m for m in ("mean_return", "success_rate") if m in set(points["metric"])]
     fig, axes = plt.subplots(1, len(metrics), figsize=(4.2 * len(metrics) + 1.6, 4.2),
                              squeeze=False)
@@ -243,7 +255,7 @@ def regret_synthesis(points: pd.DataFrame, margins: dict, title: str):
                         yerr=[g["diff"] - g["diff_ci_lo"], g["diff_ci_hi"] - g["diff"]],
                         fmt=SYNTHESIS_MARKERS.get(comp, "o"), ms=5, capsize=2, lw=0.8,
                         color=colours[exp], mfc=colours[exp] if filled else "white",
-                        label=f"{exp} {comp.upper()}" if filled else None)
+                        label=f"{names.get(exp, exp)}: {comp.upper()}" if filled else None)
         ax.axhspan(-m, m, color="grey", alpha=0.2, lw=0)
         ax.axvspan(0, m, color="grey", alpha=0.2, lw=0)
         ax.axhline(0.0, color="black", lw=0.8)
@@ -252,6 +264,8 @@ def regret_synthesis(points: pd.DataFrame, margins: dict, title: str):
         ax.set_xscale("symlog", linthresh=10 * m)
         ax.set_yscale("symlog", linthresh=10 * m)
         ax.set_xlim(left=0.0, right=max(float(d["regret"].max()) * 1.5, 20 * m))
+        _symlog_ticks(ax.xaxis, 10 * m, 0.0, ax.get_xlim()[1])
+        _symlog_ticks(ax.yaxis, 10 * m, *ax.get_ylim())
         name = metric.replace("_", " ")
         ax.set_xlabel(f"regret of the fixed operator ({name})")
         ax.set_ylabel(f"learned minus fixed ({name})")
