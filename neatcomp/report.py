@@ -169,6 +169,7 @@ def table(columns: Sequence[str], rows: Sequence[Sequence[str]], align: str, cap
     body = "\n".join(" & ".join(r) + r" \\" for r in rows)
     if long:
         return "\n".join([
+            r"\keepspace{8}",  # not the caption and header alone at a page's foot
             "{" + size, rf"\setlength{{\tabcolsep}}{{{colsep}}}",
             rf"\begin{{longtable}}{{{align}}}",
             rf"\caption{{{caption}}}\label{{{label}}}\\", r"\toprule", head, r"\midrule",
