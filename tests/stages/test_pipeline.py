@@ -761,6 +761,10 @@ def test_each_stored_paper_reads_clean(profile):
     from stages import store
     from stages.paper import CLEAN, READCHECK
 
+    listed = store.records_dir(profile, REPO / store.STORE) / "figures.json"
+    if "paper" not in json.loads(listed.read_text())["complete"]:
+        pytest.skip(f"{profile}: the stored paper is not complete (it waits for stages not "
+                    "stored yet)")
     text = store.stored_output(REPO, profile, f"paper/generated/{READCHECK}")
     assert text is not None, f"{profile}: the stored paper was built before its reader's check"
     assert text.decode().strip() == CLEAN, text.decode()
