@@ -960,13 +960,14 @@ def provenance_text(prov: dict, profile: str) -> str:
     listed = join_words(shown) if len(commits) <= 3 else ", ".join(shown) + ", ..."
     where = _path(f"store/{profile}/batches.json")
     if not commits:
-        ran = ("These results were computed in this document's workspace, not in stored "
-               f"batches ({_path('results/code/')} names every stage's files and their MD5s)")
+        ran = ("No stored batch computed these results: they were computed in this "
+               f"document's workspace ({_path('results/code/')} names every stage's files and "
+               "their MD5s)")
     elif len(commits) == 1:
-        ran = f"These results were computed in batches at commit {listed} ({where})"
+        ran = f"The batches that computed stored results ran at commit {listed} ({where})"
     else:
-        ran = (f"These results were computed in batches at {len(commits)} commits ({listed}; "
-               f"{where})")
+        ran = (f"The batches that computed stored results ran at {len(commits)} commits "
+               f"({listed}; {where})")
     return (rf"{ran}, in the environment locked by \texttt{{constraints.txt}} (MD5 "
             rf"\texttt{{{prov['lock'][:12]}}}). The code that built this document has the "
             rf"fingerprint \texttt{{{prov['built'][:12]}}} (the MD5 of "

@@ -153,10 +153,10 @@ def test_the_code_provenance_names_the_batches_commits_the_lock_and_the_builder(
 
     prov = {"lock": "a" * 32, "built": "b" * 32, "commits": []}
     text = provenance_text(prov, "default")
-    assert "computed in this document's workspace" in text
+    assert "No stored batch computed these results" in text
     assert r"\texttt{aaaaaaaaaaaa}" in text and r"\texttt{bbbbbbbbbbbb}" in text
     one = provenance_text({**prov, "commits": ["c" * 40]}, "paper")
-    assert r"at commit \texttt{cccccccccc} (\texttt{store/" in one
+    assert r"ran at commit \texttt{cccccccccc} (\texttt{store/" in one
     many = provenance_text({**prov, "commits": [f"{k}" * 40 for k in range(5)]}, "paper")
     assert r"at 5 commits (\texttt{0000000000}, \texttt{1111111111}, \texttt{2222222222}, ...;" \
         in many
