@@ -53,17 +53,22 @@ def _key(*parts) -> str:
 def setting_label(params: dict, experiment: str, setting: str, short: bool = False) -> str:
     """How the paper names a setting: "60\\%", "15\\% slip", "exact sampling, NEAT 300
     $\\times$ 150" (the sampling axis), "the non-viable reward" (``short``, for tables:
-    "exact, 300$\\times$150", "non-viable")."""
+    "exact, 300$\\times$150", "non-viable"; a table's rows under the thesis protocol, whose
+    N is the return plateau, add "(thesis' $N$)", as they sit beside ours)."""
     if experiment in ("transfer", "boxman_pool"):
         return percent(float(setting))
     exp = params["experiments"][experiment]
+    wvf = params.get("wvf", {})
+    thesis = short and exp.get("env") in wvf and \
+        wvf[exp["env"]].get("convergence", wvf.get("convergence")) == "policy"
+    mark = r" (thesis' $N$)" if thesis else ""
     if exp["axis"] == "optimality":
-        return percent(float(setting))
+        return percent(float(setting)) + mark
     if exp["axis"] == "sampling":
         neat = exp.get("neat", params["neat"])
         gens, pop = integer(neat["generations"]), integer(neat["population"])
         if short:
-            return rf"{tex_escape(setting)}, {gens}{{$\times$}}{pop}"
+            return rf"{tex_escape(setting)}, {gens}{{$\times$}}{pop}{mark}"
         return rf"{tex_escape(setting)} sampling, NEAT {gens} $\times$ {pop}"
     env = params["envs"][setting]
     if env.get("slip", 0):

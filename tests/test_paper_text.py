@@ -179,3 +179,15 @@ def test_the_verdicts_that_differ_between_scales_are_named_with_both_effects():
            r"\texttt{paper} ($\Delta = 0.400$)" in text and "0.300" not in text
     assert scale_flips(params, [claim("inconclusive", 0.0)], ref) == \
         "No verdict differs between the two scales."
+
+
+def test_a_tables_rows_under_the_thesis_protocol_say_so():
+    from neatcomp.paper import setting_label
+
+    params = compose(["profile=default"])
+    assert setting_label(params, "and_plateau", "0.6", short=True) == \
+        r"\ensuremath{60}\% (thesis' $N$)"
+    assert setting_label(params, "and_optimality", "0.6", short=True) == r"\ensuremath{60}\%"
+    assert setting_label(params, "and_plateau", "0.6") == r"\ensuremath{60}\%"
+    assert setting_label(params, "budget_small_plateau", "exact", short=True).endswith(
+        r"(thesis' $N$)")
