@@ -1,5 +1,6 @@
 # @package _global_
-# Smoke profile: the whole pipeline, every stage and figure, in at most 5 minutes on 2 cores.
+# Smoke profile: the whole pipeline, every stage and figure, at the smallest sizes that take every
+# path (measured in the README: about 15 minutes on 2 cores since the thesis protocol joined it).
 # Only what differs from base.yaml.
 profile_name: smoke
 convergence:
