@@ -213,8 +213,9 @@ def summary_table(params: dict, stats: dict[str, pd.DataFrame], tables: list) ->
                              OUTCOME[r.direction]])
     return table(["Fig.", "Comparison", "Setting", "Alt.", "Fixed", r"$\Delta$",
                   r"95\% CI of $\Delta$", "$p$", "Thesis test", "Outcome"], rows,
-                 "lp{3.2cm}lrrrrrll", "Results summary: the headline comparison of each figure "
-                 "(mean over runs of the per-run mean return, or success rate for F10). "
+                 "lp{3.2cm}p{1.9cm}rrrrrll",
+                 "Results summary: the headline comparison of each figure (mean over runs "
+                 "of the per-run mean return, or success rate for F10). "
                  r"$\Delta$ = alternative $-$ fixed, paired by run (transfer: by Boxman WVF "
                  r"seed), with its t-based 95\% CI; $p$ of the exact one-sided paired "
                  "sign-flip test; the thesis' unpaired test (t: t-test, MW: Mann--Whitney U) "
@@ -284,8 +285,8 @@ def claims_table(params: dict, claims: list[dict], margins: dict) -> str:
     return table(["Claim", "Fig.", "Statement", "Setting", "$n$", r"$\Delta$ [95\% CI]",
                   "Closed", "$p$ (floor)", "Verdict", "Thesis test"], rows,
                  # the statement and the CI wrap, so that no value widens the table past the page
-                 r"ll>{\raggedright\arraybackslash}p{3.3cm}lr>{\raggedright\arraybackslash}p{2.5cm}"
-                 "rlll",
+                 r"ll>{\raggedright\arraybackslash}p{3.3cm}>{\raggedright\arraybackslash}p{1.5cm}"
+                 r"r>{\raggedright\arraybackslash}p{2.5cm}rlll",
                  "Each claim against our measurement: the thesis' chapters 4 and 5, then ours. "
                  r"$n$: independent units (runs; transfer: Boxman WVF seeds); $\Delta$: the "
                  "alternative minus its reference (min, max, the fixed negation, or the "
@@ -353,7 +354,7 @@ def scales_table(params: dict, claims: list[dict], reference: dict | None) -> st
               r"\cmidrule(lr){7-9} ")
     return intro + table([scales + "Claim", "Fig.", "Setting", r"$\Delta$", "$p$", "Verdict",
                           r"$\Delta$", "$p$", "Verdict"], rows,
-                 "lllrrlrrl",
+                 "llp{2.2cm}rrlrrl",
                  f"Each claim at two scales: the \\texttt{{{a}}} profile's stored verdict "
                  f"(store/claims/{a}.json) beside this run's (\\texttt{{{b}}}). "
                  r"$\Delta$ = alternative $-$ reference, the mean paired difference (for the "
@@ -503,6 +504,11 @@ def cost(m: Macros, timings: list[dict], batches: list[dict] = (),
         "repository's store keep the cost of the run that computed them.", "tab:cost")
 
 
+PARAMS_CAPTION = "Every parameter of the profile that produced this paper"
+"""The start of the parameter table's caption: the reader's check of the text stops there
+(a table of keys and values beside each other is no prose)."""
+
+
 def _source_cell(key: str, value) -> str:
     found = param_source(key, value)
     if found is None:
@@ -529,7 +535,7 @@ def params_table(params: dict) -> str:
                          r"\texttt{" + tex_escape(value_text(value)) + "}",
                          _source_cell(section, value)])
     return table(["Parameter", "Value", "Source"], rows, "lp{3.6cm}p{5.0cm}",
-                 "Every parameter of the profile that produced this paper (params.yaml: "
+                 PARAMS_CAPTION + " (params.yaml: "
                  "conf/base.yaml with the profile's changes from conf/profile/), and where its "
                  "value comes from: the thesis (with its passage; where this profile's value "
                  "differs from the thesis', it is ours), our choice (the reason in "

@@ -25,7 +25,7 @@ import pandas as pd
 from neatcomp import readcheck
 from neatcomp.config import learned_envs
 from neatcomp.io import current_umask, die_with_parent, write_atomic
-from neatcomp.paper import render
+from neatcomp.paper import PARAMS_CAPTION, render
 from neatcomp.provenance import versions
 from stages import paths
 from stages.common import main
@@ -192,7 +192,7 @@ def reader_problems(files: dict[str, str], log: str, pdf: Path,
     generated tables with no rows, and the problems of its text."""
     text = subprocess.run(["pdftotext", str(pdf), "-"], capture_output=True, text=True,
                           check=True).stdout
-    words = " ".join(text.replace("\u2212", "-").split())
+    words = " ".join(text.replace("\u2212", "-").split()).split(PARAMS_CAPTION)[0]
     return (readcheck.overfull(log)
             + [f"{name}: table {label} has no rows" for name, tex in sorted(files.items())
                for label in readcheck.empty_tables(tex)]
