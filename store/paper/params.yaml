@@ -8,12 +8,13 @@ envs:
   fr9_slip20: {layout: 9x9, reward: standard, slip: 0.2}
   fr9_slip25: {layout: 9x9, reward: standard, slip: 0.25}
   fr9_nonviable: {layout: 9x9, reward: nonviable, slip: 0.0}
+  fr9_plateau: {layout: 9x9, reward: standard, slip: 0.0}
 convergence:
   seed: 0
   max_episodes: {fr9: 10000, fr13: 10000, fr9_slip05: 10000, fr9_slip10: 10000, fr9_slip15: 10000, fr9_slip20: 10000,
-    fr9_slip25: 10000, fr9_nonviable: 10000}
+    fr9_slip25: 10000, fr9_nonviable: 10000, fr9_plateau: 10000}
   eval_every: {fr9: 50, fr13: 500, fr9_slip05: 100, fr9_slip10: 100, fr9_slip15: 100, fr9_slip20: 100,
-    fr9_slip25: 100, fr9_nonviable: 50}
+    fr9_slip25: 100, fr9_nonviable: 50, fr9_plateau: 50}
 wvf:
   learner: reference
   convergence: composition
@@ -24,6 +25,10 @@ wvf:
   fr13:
     levels: [0.5]
     seeds: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9]
+  fr9_plateau:
+    levels: [0.15, 0.3, 0.45, 0.6, 0.75, 0.9, 1.0]
+    seeds: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9]
+    convergence: policy
   exact: [fr9, fr9_slip05, fr9_slip10, fr9_slip15, fr9_slip20, fr9_slip25, fr9_nonviable]
   optimal_wvfs: learned
   optimal_seeds: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9]
@@ -163,6 +168,69 @@ experiments:
     fitness: return
     approximations: false
     neat: {population: 300, generations: 3000, episodes: 25}
+  and_plateau:
+    axis: optimality
+    env: fr9_plateau
+    compositions: [and]
+    settings: [0.15, 0.3, 0.45, 0.6, 0.75, 0.9, 1.0]
+    runs: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9]
+    fitness: return
+    approximations: true
+  not_plateau:
+    axis: optimality
+    env: fr9_plateau
+    compositions: [not]
+    settings: [0.15, 0.3, 0.45, 0.6, 0.75, 0.9, 1.0]
+    runs: [0, 1, 2, 3, 4]
+    fitness: return
+    approximations: false
+  or_plateau:
+    axis: optimality
+    env: fr9_plateau
+    compositions: [or]
+    settings: [0.15, 0.3, 0.45, 0.6, 0.75, 0.9, 1.0]
+    runs: [0, 1, 2, 3, 4]
+    fitness: return
+    approximations: true
+  and_ceiling_plateau:
+    axis: optimality
+    env: fr9_plateau
+    compositions: [and]
+    settings: [0.45, 0.6, 0.9]
+    runs: [0, 1, 2, 3, 4]
+    fitness: return
+    approximations: false
+    neat: {population: 150, generations: 300, episodes: 25, sampling: exact}
+  budget_small_plateau:
+    axis: sampling
+    env: fr9_plateau
+    level: 0.6
+    compositions: [and]
+    settings: [independent, shared, exact]
+    runs: [0, 1, 2]
+    fitness: return
+    approximations: false
+    neat: {population: 150, generations: 300, episodes: 25}
+  budget_medium_plateau:
+    axis: sampling
+    env: fr9_plateau
+    level: 0.6
+    compositions: [and]
+    settings: [independent, shared, exact]
+    runs: [0, 1, 2]
+    fitness: return
+    approximations: false
+    neat: {population: 150, generations: 1000, episodes: 25}
+  budget_large_plateau:
+    axis: sampling
+    env: fr9_plateau
+    level: 0.6
+    compositions: [and]
+    settings: [independent, shared, exact]
+    runs: [0, 1, 2]
+    fitness: return
+    approximations: false
+    neat: {population: 300, generations: 3000, episodes: 25}
   boxman:
     axis: optimality
     env: boxman
@@ -175,7 +243,7 @@ experiments:
     pool: 10
 fitness_curve: {env: fr9, composition: and, population: 150, generations: 1500, episodes: 15, seed: 0}
 policies:
-  experiment: and_optimality
+  experiments: [and_optimality, and_plateau]
   setting: 0.6
   run: 0
   operands:
