@@ -336,6 +336,8 @@ def draw_F5(params, fig):
     panels, stuck, about = [], [], []
 
     def add(label, q, op, k, comps, model, **what):
+        if label in [p[0] for p in panels]:  # two experiments of one protocol (smoke's)
+            label = f"{label} ({what['experiment']})"
         i, j = comps.operands[k]
         qc = op(q[i], q[j])
         policy = greedy_actions(qc)
