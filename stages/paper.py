@@ -85,7 +85,7 @@ def read_data(params: dict, results: Path = RESULTS, figures: Path = FIGURES) ->
         "symbolic": js(paths.symbolic_json(results)),
         # the locked NEAT library the runs used (constraints.txt)
         "neat_version": versions()["neat-python"],
-        "provenance": code_provenance(stored_batches(params["profile_name"])),
+        "provenance": code_provenance(stored_batches(params["profile_name"]), results),
         "boxman_wvf": {float(level): js(paths.boxman_wvf_metrics(level, results))
                        for level in params["boxman"]["levels"]},
         "figures": {fid: pd.read_csv(paths.figure_base(fid, figures).with_suffix(".csv"))
@@ -103,13 +103,13 @@ def read_data(params: dict, results: Path = RESULTS, figures: Path = FIGURES) ->
     }
 
 
-def code_provenance(batches: Path) -> dict:
+def code_provenance(batches: Path, results: Path = RESULTS) -> dict:
     """What the document's numbers were computed and built with: the commits the stored
     batches ran (none for a run not made in batches), the MD5 of the lock file, and of the
     paper stage's own code fingerprint."""
     commits = list(dict.fromkeys(b["commit"] for b in json.loads(batches.read_text())
                                  if b.get("commit"))) if batches.exists() else []
-    own = paths.code_fingerprint("stages.paper")
+    own = Path(results) / paths.code_fingerprint("stages.paper").relative_to(RESULTS)
     return {"commits": commits, "built": hashlib.md5(own.read_bytes()).hexdigest(),
             "lock": hashlib.md5(Path("constraints.txt").read_bytes()).hexdigest()}
 
