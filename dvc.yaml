@@ -57,6 +57,7 @@ stages:
     - stages/figures.py
     - stages/fitness_curve.py
     - stages/headline.py
+    - stages/labels.py
     - stages/operator.py
     - stages/paper.py
     - stages/paths.py

@@ -39,6 +39,7 @@ from neatcomp.config import learned_envs, neat_hyper_keys
 from stages import paths
 from stages.code import STAGE as CODE_STAGE
 from stages.code import code_deps
+from stages.labels import label_params
 from stages.pipeline import (
     FIGURES,
     POOL,
@@ -223,7 +224,8 @@ def _stages(params: dict) -> dict:
                                                  paths.stats_tests_csv(t.name))]
         deps += each_policy(fig.inputs)
         out[f"figure_{fig.id}"] = _stage(
-            "figures", f"--figure {fig.id}", deps=deps, params=each_policy(fig.params),
+            "figures", f"--figure {fig.id}", deps=deps,
+            params=list(dict.fromkeys(each_policy(fig.params) + label_params(params, fig.id))),
             outs=paths.figure_files(fig.id))
     out["claims"] = _stage(
         "claims", "", deps=[p for t, _ in TABLES if t.name != POOL

@@ -19,8 +19,9 @@ from neatcomp.operators.registry import parse_operator, selected_operator
 from neatcomp.wvf.store import WVFSet, load_with_model
 from stages import paths
 from stages.common import experiment_wvf_path, main, write_text
+from stages.labels import experiment_words, level_name
 from stages.paths import POOL, TRANSFER
-from stages.pipeline import REFERENCE_PROFILE, TABLES, stored_claims
+from stages.pipeline import REFERENCE_PROFILE, stored_claims
 from stages.pipeline import figure as declared
 
 
@@ -90,18 +91,6 @@ N_DEFINITION = {"composition": "every composition optimal (ours)",
                 "policy": "the base tasks' return plateau (the thesis')",
                 "values": "every |Q - Q*| within the tolerance"}
 """How a panel's title names what its N counts (neatcomp.wvf.defaults)."""
-
-N_OWNER = {"composition": "our", "policy": "the thesis'", "values": "the value-tolerance"}
-"""Whose N a level counts from, by what N counts (F5's panels: "60% of the thesis' N")."""
-
-def level_name(params, experiment: str, setting) -> str:
-    """A setting as a reader names it: "60% of the thesis' N" (an optimality level, by whose
-    N it counts from), else the setting itself."""
-    exp = params.experiments[experiment]
-    if exp.axis != "optimality":
-        return str(setting)
-    return f"{round(100 * float(setting))}% of {N_OWNER[params.grid_convergence(exp.env)[0]]} N"
-
 
 GENOME_WORDS = {"final_best": "the last generation's best genome", "best_00": "its best genome"}
 """How F13 names the stored genome a run's validation chose (the others: "its 4th best")."""
@@ -282,24 +271,6 @@ def draw_F13(params, fig):
     return F.network_diagram(c.structure, c.params, f"Evolved AND operator, {_optimal(params)} 9x9 "
                              f"WVFs\n(the run's validation chose {genome_words(chosen)})\n"
                              "each node computes activation(b + r · Σ w · input)")
-
-
-def experiment_words(params, name: str) -> str:
-    """How F16's legend names an experiment: the figure that draws it, and what sets it apart
-    from the others of that figure ("F4 (thesis' N)", "F15 (NEAT 300x150)")."""
-    fid = {t.name: f for t, f in TABLES}.get(name, name)
-    if name not in params.experiments:
-        return fid
-    exp = params.experiments[name]
-    parts = []
-    if exp.axis == "sampling":
-        generations, population, _ = params.sizes_for(name)
-        parts.append(f"NEAT {generations}x{population}")
-    elif params.sampling_for(name) == "exact" != params.neat_sampling:
-        parts.append("exact sampling")
-    if exp.env != "boxman" and params.grid_convergence(exp.env)[0] == "policy":
-        parts.append("thesis' N")
-    return fid + (f" ({', '.join(parts)})" if parts else "")
 
 
 def draw_F16(params, fig):

@@ -11,7 +11,8 @@ from neatcomp.config import validate_params
 from neatcomp.paper import budget_macros, f5_sentences, scale_text, stats_macros
 from neatcomp.report import Macros, counted
 from stages.compose import compose
-from stages.figures import genome_words, level_name
+from stages.figures import genome_words
+from stages.labels import label_params, level_name
 
 
 def test_a_count_agrees_with_its_noun():
@@ -128,6 +129,23 @@ def test_a_level_says_whose_n_it_counts_from_and_a_genome_is_named_in_words():
     assert genome_words("best_00") == "its best genome"
     assert [genome_words(f"best_{k:02d}") for k in (1, 2, 9)] == [
         "its 2nd best genome", "its 3rd best genome", "its 10th best genome"]
+
+
+def test_the_names_declare_the_params_they_read_and_no_more():
+    """stages.dvcgen declares for F5, F12 and F16 what their names read: an optimality
+    level reads its experiment's env and whose N that env's grid counts (with the tolerance)."""
+    raw = yaml.safe_load(open("params.yaml"))
+    source = raw["transfer"]["source"]["experiment"]
+    env = raw["experiments"][source]["env"]
+    n_key = f"wvf.{env}.convergence" if "convergence" in raw["wvf"][env] else "wvf.convergence"
+    assert set(label_params(raw, "F12")) == {
+        "transfer.source.experiment", "transfer.source.setting", f"experiments.{source}.axis",
+        f"experiments.{source}.env", n_key, "wvf.value_tolerance"}
+    f5 = label_params(raw, "F5")
+    assert "wvf.fr9_plateau.convergence" in f5
+    f16 = label_params(raw, "F16")
+    assert {f"experiments.{e}.env" for e in raw["experiments"]} <= set(f16)
+    assert "experiments.slip.settings" not in f16 and label_params(raw, "F2") == []
 
 
 @pytest.mark.parametrize("converged,n_steps,needle", [

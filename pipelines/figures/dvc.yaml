@@ -104,6 +104,9 @@ stages:
     - experiments.and_plateau.axis
     - experiments.and_optimality.env
     - experiments.and_plateau.env
+    - wvf.convergence
+    - wvf.fr9_plateau.convergence
+    - wvf.value_tolerance
     outs:
     - figures/F5.pdf
     - figures/F5.png
@@ -239,6 +242,10 @@ stages:
     - transfer.runs
     - transfer.source.experiment
     - transfer.source.setting
+    - experiments.and_optimality.axis
+    - experiments.and_optimality.env
+    - wvf.convergence
+    - wvf.value_tolerance
     outs:
     - figures/F12.pdf
     - figures/F12.png
@@ -343,6 +350,66 @@ stages:
     - store/claims/default.json
     params:
     - verdict.margin
+    - experiments.and_ceiling.axis
+    - experiments.and_ceiling.env
+    - experiments.and_ceiling.neat.sampling
+    - experiments.and_ceiling_plateau.axis
+    - experiments.and_ceiling_plateau.env
+    - experiments.and_ceiling_plateau.neat.sampling
+    - experiments.and_optimality.axis
+    - experiments.and_optimality.env
+    - experiments.and_plateau.axis
+    - experiments.and_plateau.env
+    - experiments.boxman.axis
+    - experiments.boxman.env
+    - experiments.budget_large.axis
+    - experiments.budget_large.env
+    - experiments.budget_large.neat.episodes
+    - experiments.budget_large.neat.generations
+    - experiments.budget_large.neat.population
+    - experiments.budget_large_plateau.axis
+    - experiments.budget_large_plateau.env
+    - experiments.budget_large_plateau.neat.episodes
+    - experiments.budget_large_plateau.neat.generations
+    - experiments.budget_large_plateau.neat.population
+    - experiments.budget_medium.axis
+    - experiments.budget_medium.env
+    - experiments.budget_medium.neat.episodes
+    - experiments.budget_medium.neat.generations
+    - experiments.budget_medium.neat.population
+    - experiments.budget_medium_plateau.axis
+    - experiments.budget_medium_plateau.env
+    - experiments.budget_medium_plateau.neat.episodes
+    - experiments.budget_medium_plateau.neat.generations
+    - experiments.budget_medium_plateau.neat.population
+    - experiments.budget_small.axis
+    - experiments.budget_small.env
+    - experiments.budget_small.neat.episodes
+    - experiments.budget_small.neat.generations
+    - experiments.budget_small.neat.population
+    - experiments.budget_small_plateau.axis
+    - experiments.budget_small_plateau.env
+    - experiments.budget_small_plateau.neat.episodes
+    - experiments.budget_small_plateau.neat.generations
+    - experiments.budget_small_plateau.neat.population
+    - experiments.large.axis
+    - experiments.large.env
+    - experiments.nonviable.axis
+    - experiments.nonviable.env
+    - experiments.not_optimality.axis
+    - experiments.not_optimality.env
+    - experiments.not_plateau.axis
+    - experiments.not_plateau.env
+    - experiments.or_optimality.axis
+    - experiments.or_optimality.env
+    - experiments.or_plateau.axis
+    - experiments.or_plateau.env
+    - experiments.slip.axis
+    - experiments.slip.env
+    - neat.sampling
+    - wvf.convergence
+    - wvf.fr9_plateau.convergence
+    - wvf.value_tolerance
     outs:
     - figures/F16.pdf
     - figures/F16.png

@@ -246,13 +246,14 @@ def test_rerecord_keeps_results_only_when_a_sample_rerun_gives_the_same_bytes(st
     # and F16 (every experiment); every other figure was proven the same and re-recorded
     assert stale == {"stats@or_plateau", "figure_F7", "figure_F16"}, stale
     assert report.state[next(s for s in report.state if s.endswith("figure_F1"))] == "stored"
-    # the new experiment stored (its records back; the store kept its files): only the
-    # stages that waited are stale
+    # the new experiment stored (its records back; the store kept its files): the figures
+    # that waited are stale for their code; or_plateau's statistics, whose code did not
+    # change, waited only for their inputs and are current again
     or_lock.parent.mkdir(parents=True, exist_ok=True)
     or_lock.write_bytes(or_lock_bytes)
     report = store.check_profile(work, "smoke", folder)
     stale = {s.rsplit(":", 1)[-1] for s, st in report.state.items() if st != "stored"}
-    assert stale == {"stats@or_plateau", "figure_F7", "figure_F16"}, report.why
+    assert stale == {"figure_F7", "figure_F16"}, report.why
     # a change that computes something else: the sample shows it, nothing is re-recorded
     before = {p: p.read_bytes() for p in sorted(records.rglob("*")) if p.is_file()}
     head = work / "stages" / "headline.py"
