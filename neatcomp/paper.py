@@ -10,13 +10,17 @@ from __future__ import annotations
 
 from collections import defaultdict
 
+import numpy as np
 import pandas as pd
 
+from neatcomp.param_sources import THESIS
+from neatcomp.param_sources import source as param_source
 from neatcomp.report import (
     FIXED_NAMES,
     OPERATOR_NAMES,
     Macros,
     comparison,
+    counted,
     direction,
     flatten,
     integer,
@@ -49,17 +53,22 @@ def _key(*parts) -> str:
 def setting_label(params: dict, experiment: str, setting: str, short: bool = False) -> str:
     """How the paper names a setting: "60\\%", "15\\% slip", "exact sampling, NEAT 300
     $\\times$ 150" (the sampling axis), "the non-viable reward" (``short``, for tables:
-    "exact, 300$\\times$150", "non-viable")."""
+    "exact, 300$\\times$150", "non-viable"; a table's rows under the thesis protocol, whose
+    N is the return plateau, add "(thesis' $N$)", as they sit beside ours)."""
     if experiment in ("transfer", "boxman_pool"):
         return percent(float(setting))
     exp = params["experiments"][experiment]
+    wvf = params.get("wvf", {})
+    thesis = short and exp.get("env") in wvf and \
+        wvf[exp["env"]].get("convergence", wvf.get("convergence")) == "policy"
+    mark = r" (thesis' $N$)" if thesis else ""
     if exp["axis"] == "optimality":
-        return percent(float(setting))
+        return percent(float(setting)) + mark
     if exp["axis"] == "sampling":
         neat = exp.get("neat", params["neat"])
         gens, pop = integer(neat["generations"]), integer(neat["population"])
         if short:
-            return rf"{tex_escape(setting)}, {gens}{{$\times$}}{pop}"
+            return rf"{tex_escape(setting)}, {gens}{{$\times$}}{pop}{mark}"
         return rf"{tex_escape(setting)} sampling, NEAT {gens} $\times$ {pop}"
     env = params["envs"][setting]
     if env.get("slip", 0):
@@ -73,10 +82,17 @@ def _operator(op: str) -> str:
     return OPERATOR_NAMES.get(op, tex_escape(op))
 
 
-def _name(experiment: str, composition: str, op: str) -> str:
-    """"learned AND", "pooled learned NOT", "fine-tuned AND"."""
-    pooled = "pooled " if experiment == "boxman_pool" else ""
-    return f"{pooled}{_operator(op)} {composition.upper()}"
+def _name(params: dict, experiment: str, composition: str, op: str) -> str:
+    """"learned AND", "pooled learned NOT", "fine-tuned AND", "exact-sampling learned AND"
+    (an optimality experiment, such as F4's ceiling, that samples exactly where the
+    profile's NEAT does not)."""
+    prefix = "pooled " if experiment == "boxman_pool" else ""
+    exp = params["experiments"].get(experiment)
+    if exp is not None and exp["axis"] == "optimality":
+        sampling = exp.get("neat", {}).get("sampling", params["neat"]["sampling"])
+        if sampling == "exact" != params["neat"]["sampling"]:
+            prefix = "exact-sampling "
+    return f"{prefix}{_operator(op)} {composition.upper()}"
 
 
 def _fixed(composition: str) -> str:
@@ -124,8 +140,8 @@ def stats_macros(m: Macros, params: dict, name: str, stats: pd.DataFrame,
                          for r in group.itertuples()]
                     for op, group in rows.groupby("operator", sort=False)}
         for op, pairs in outcomes.items():
-            m[_key(name, comp, op, "summary")] = summary("The " + _name(name, comp, op),
-                                                         _fixed(comp), pairs, unit, prep)
+            m[_key(name, comp, op, "summary")] = summary(
+                "The " + _name(params, name, comp, op), _fixed(comp), pairs, unit, prep)
         ops = sorted(outcomes, key=lambda op: ORDER.index(op) if op in ORDER else len(ORDER))
         sentences, done = [], set()
         for op in ops:
@@ -149,6 +165,36 @@ def stats_macros(m: Macros, params: dict, name: str, stats: pd.DataFrame,
         m[_key(name, setting, comp, "optimal")] = num(rows.value.mean())
 
 
+def budget_macros(m: Macros, params: dict, stats: dict[str, pd.DataFrame]) -> None:
+    """F15's paragraph, per env (one per WVF protocol): the learned operator against the
+    fixed one at each NEAT budget of the sampling-axis experiments, smallest budget first,
+    budgets with the same outcome for every sampling mode in one sentence ("At NEAT 60
+    $\\times$ 60 and 1,000 $\\times$ 150 alike, the learned AND ...")."""
+    by_env = defaultdict(list)
+    for name, exp in params["experiments"].items():
+        if exp["axis"] == "sampling" and name in stats:
+            neat = exp.get("neat", params["neat"])
+            by_env[exp["env"]].append((neat["generations"] * neat["population"],
+                                       rf"{integer(neat['generations'])} $\times$ "
+                                       f"{integer(neat['population'])}", name))
+    for env, budgets in by_env.items():
+        sentences = []
+        for comp in dict.fromkeys(c for _, _, n in budgets for c in stats[n].composition):
+            same: dict[tuple, list[str]] = {}
+            for _, label, name in sorted(budgets):
+                rows = stats[name][(stats[name].composition == comp)
+                                   & (stats[name].operator == "learned")]
+                outcome = tuple((f"{tex_escape(r.setting)} sampling", r.direction)
+                                for r in rows.itertuples())
+                same.setdefault(outcome, []).append(label)
+            for outcome, labels in same.items():
+                alike = " alike" if len(labels) > 1 else ""
+                sentences.append(summary(f"At NEAT {join_words(labels)}{alike}, the learned "
+                                         f"{comp.upper()}", _fixed(comp), outcome,
+                                         "sampling mode", "with"))
+        m[_key("budget", env, "text")] = " ".join(sentences)
+
+
 def summary_table(params: dict, stats: dict[str, pd.DataFrame], tables: list) -> str:
     """The headline comparisons of every figure: each learned (or transferred) operator
     against the fixed one at every setting (``stats`` with directions)."""
@@ -159,15 +205,17 @@ def summary_table(params: dict, stats: dict[str, pd.DataFrame], tables: list) ->
                else ["learned"])
         for op in ops:
             for r in df[df.operator == op].itertuples():
-                label = f"{_name(name, r.composition, op)} vs {_fixed(r.composition)}"
+                label = (f"{_name(params, name, r.composition, op)} vs "
+                         f"{_fixed(r.composition)}")
                 rows.append([fig, label, setting_label(params, name, r.setting, True), num(r.mean),
                              num(r.mean_fixed), num(r.diff), _ci(r.diff_ci_lo, r.diff_ci_hi),
                              pvalue(r.paired_p), f"{_test(r.test)} {pvalue(r.p)}",
                              OUTCOME[r.direction]])
     return table(["Fig.", "Comparison", "Setting", "Alt.", "Fixed", r"$\Delta$",
                   r"95\% CI of $\Delta$", "$p$", "Thesis test", "Outcome"], rows,
-                 "lllrrrrrll", "Results summary: the headline comparison of each figure "
-                 "(mean over runs of the per-run mean return, or success rate for F10). "
+                 "lp{3.2cm}p{1.9cm}rrrrrll",
+                 "Results summary: the headline comparison of each figure (mean over runs "
+                 "of the per-run mean return, or success rate for F10). "
                  r"$\Delta$ = alternative $-$ fixed, paired by run (transfer: by Boxman WVF "
                  r"seed), with its t-based 95\% CI; $p$ of the exact one-sided paired "
                  "sign-flip test; the thesis' unpaired test (t: t-test, MW: Mann--Whitney U) "
@@ -189,8 +237,14 @@ def _verdict(verdict: str) -> str:
 
 
 def _closed(c: dict) -> str:
+    """The share of the reference's regret that the effect closes; a loss of more than the
+    whole regret (a small regret, a large loss: -639% in the paper profile) reads as such."""
     x = c.get("regret_closed")
-    return "--" if missing(x) else percent(x)
+    if missing(x):
+        return "--"
+    if x < -1:
+        return r"$<{-}100\%$"
+    return r"$>100\%$" if x > 1 else percent(x)
 
 
 def _p_floor(c: dict) -> str:
@@ -214,10 +268,12 @@ def _effect(c: dict) -> str:
 def claims_table(params: dict, claims: list[dict], margins: dict) -> str:
     rows, last = [], None
     for c in sorted(claims, key=lambda c: (bool(c.get("ours")), c["section"])):
-        first = c["claim"] != last  # stable: the registry's order within a section
-        last = c["claim"]
+        # stable: the registry's order within a section; a claim again per WVF protocol
+        first = (c["claim"], under_thesis_protocol(c)) != last
+        last = (c["claim"], under_thesis_protocol(c))
         setting = _setting_cell(params, c)
-        statement = tex_escape(c["statement"]) + (" (ours)" if c.get("ours") else "")
+        statement = tex_escape(c["statement"]) + (" (ours)" if c.get("ours") else "") \
+            + (" [thesis protocol]" if under_thesis_protocol(c) else "")
         if c["verdict"] == "not measured":
             cells = ["--", "--", "--", "--", "not measured", "--"]
         else:
@@ -228,7 +284,9 @@ def claims_table(params: dict, claims: list[dict], margins: dict) -> str:
                      statement if first else "", setting] + cells)
     return table(["Claim", "Fig.", "Statement", "Setting", "$n$", r"$\Delta$ [95\% CI]",
                   "Closed", "$p$ (floor)", "Verdict", "Thesis test"], rows,
-                 r"ll>{\raggedright\arraybackslash}p{3.3cm}lrlrlll",
+                 # the statement and the CI wrap, so that no value widens the table past the page
+                 r"ll>{\raggedright\arraybackslash}p{3.3cm}>{\raggedright\arraybackslash}p{1.5cm}"
+                 r"r>{\raggedright\arraybackslash}p{2.5cm}rlll",
                  "Each claim against our measurement: the thesis' chapters 4 and 5, then ours. "
                  r"$n$: independent units (runs; transfer: Boxman WVF seeds); $\Delta$: the "
                  "alternative minus its reference (min, max, the fixed negation, or the "
@@ -278,8 +336,8 @@ def scales_table(params: dict, claims: list[dict], reference: dict | None) -> st
     ref = {_claim_key(c): c for c in reference["claims"]}
     rows, last = [], None
     for c in sorted(claims, key=lambda c: c["section"]):
-        first = c["claim"] != last
-        last = c["claim"]
+        first = (c["claim"], under_thesis_protocol(c)) != last
+        last = (c["claim"], under_thesis_protocol(c))
         setting = _setting_cell(params, c)
         rows.append([tex_escape(c["claim"]) if first else "", c["figure"] if first else "",
                      setting] + _scale_cells(ref.get(_claim_key(c))) + _scale_cells(c))
@@ -288,14 +346,15 @@ def scales_table(params: dict, claims: list[dict], reference: dict | None) -> st
              rf"\texttt{{{a}}} profile's scale, from its stored claims "
              r"(\texttt{store/claims/}), so that what changes with the NEAT budget and the "
              "run counts shows row by row: the effect (alternative minus fixed), its "
-             "$p$-value and the verdict at each scale.\n\n")
+             "$p$-value and the verdict at each scale. "
+             + scale_flips(params, claims, reference) + "\n\n")
     # two header rows: each scale's three columns under its profile's name
     scales = (rf" & & & \multicolumn{{3}}{{c}}{{\texttt{{{a}}}}} & "
               rf"\multicolumn{{3}}{{c}}{{\texttt{{{b}}}}} \\ \cmidrule(lr){{4-6}}"
               r"\cmidrule(lr){7-9} ")
     return intro + table([scales + "Claim", "Fig.", "Setting", r"$\Delta$", "$p$", "Verdict",
                           r"$\Delta$", "$p$", "Verdict"], rows,
-                 "lllrrlrrl",
+                 "llp{2.2cm}rrlrrl",
                  f"Each claim at two scales: the \\texttt{{{a}}} profile's stored verdict "
                  f"(store/claims/{a}.json) beside this run's (\\texttt{{{b}}}). "
                  r"$\Delta$ = alternative $-$ reference, the mean paired difference (for the "
@@ -303,6 +362,38 @@ def scales_table(params: dict, claims: list[dict], reference: dict | None) -> st
                  "ratio); $p$ of the paired one-sided test. Settings are this run's; a row "
                  "the other profile did not measure reads ``not run''.",
                  "tab:scales", long=True, size=r"\footnotesize", colsep="2pt")
+
+
+def scale_flips(params: dict, claims: list[dict], reference: dict) -> str:
+    """Which verdicts differ between this run and the reference profile's stored claims, per
+    claim, with the effect at each scale (the same WVF sets and runs meet a different NEAT
+    budget, so a moved effect is the budget's), in words."""
+    ref = {_claim_key(c): c for c in reference["claims"]}
+    a, b = tex_escape(reference["profile"]), tex_escape(params["profile_name"])
+    flips = defaultdict(list)
+    for c in sorted(claims, key=lambda c: c["section"]):
+        other = ref.get(_claim_key(c))
+        if other is None or "not measured" in (c["verdict"], other["verdict"]) \
+                or c["verdict"] == other["verdict"]:
+            continue
+        flips[c["claim"]].append(
+            f"{_setting_cell(params, c)}: {tex_escape(other['verdict'])} at \\texttt{{{a}}} "
+            f"($\\Delta = {_plain(other.get('diff'))}$), {tex_escape(c['verdict'])} at "
+            f"\\texttt{{{b}}} ($\\Delta = {_plain(c.get('diff'))}$)")
+    if not flips:
+        return "No verdict differs between the two scales."
+    rows = sum(len(v) for v in flips.values())
+    listed = "; ".join(f"{tex_escape(k)} ({', '.join(v)})" for k, v in flips.items())
+    verb = "differs" if rows == 1 else "differ"
+    return (f"{counted(rows, 'verdict')} of {counted(len(flips), 'claim')} {verb} between the "
+            f"two scales: {listed}. A verdict moves with the effect (a larger NEAT budget "
+            "finds a different operator) or, at the same effect, with the interval's width "
+            "(the run counts) against zero and the margin; the two $\\Delta$s above say "
+            "which.")
+
+
+def _plain(x) -> str:
+    return "--" if missing(x) else f"{float(x):.3f}"
 
 
 def _sample_text(stats: pd.DataFrame) -> str:
@@ -376,12 +467,12 @@ def batches_sentence(m: Macros, batches: list[dict], profile: str) -> str:
     workers = sorted({b["workers"] for b in batches})
     m["cost/batches"] = str(len(batches))
     m["cost/batches/wall"] = seconds(wall)
-    return (f"These results were computed in {len(batches)} batches "
+    return (f"These results were computed in {counted(len(batches), 'batch')} "
             r"(\texttt{scripts/paper\_batch.py}) on "
             f"{' or '.join(map(str, workers))} workers, from {batches[0]['started'][:10]} to "
             f"{batches[-1]['started'][:10]}: {seconds(wall)} of wall-clock time in all, the "
             "cheap stages run by hand between batches not included "
-            rf"(\texttt{{store/{tex_escape(profile)}/batches.json}})." "\n\n")
+            f"({_path(f'store/{profile}/batches.json')})." "\n\n")
 
 
 def cost(m: Macros, timings: list[dict], batches: list[dict] = (),
@@ -413,20 +504,42 @@ def cost(m: Macros, timings: list[dict], batches: list[dict] = (),
         "repository's store keep the cost of the run that computed them.", "tab:cost")
 
 
+PARAMS_CAPTION = "Every parameter of the profile that produced this paper"
+"""The start of the parameter table's caption: the reader's check of the text stops there
+(a table of keys and values beside each other is no prose)."""
+
+
+def _source_cell(key: str, value) -> str:
+    found = param_source(key, value)
+    if found is None:
+        raise ValueError(f"params key {key}: no entry of neatcomp.param_sources.SOURCES says "
+                         "where its value comes from")
+    kind, note = found
+    return rf"\textbf{{{kind}}}: {tex_escape(note)}" if kind == THESIS else \
+        f"{kind}: {tex_escape(note)}"
+
+
 def params_table(params: dict) -> str:
+    """Every param with its value and where the value comes from (neatcomp.param_sources):
+    the thesis (bold, with its passage), ours (with the reason's place), or neat-python."""
     rows = []
     for section, value in params.items():
         if isinstance(value, dict):
-            rows.append([rf"\multicolumn{{2}}{{l}}{{\textbf{{{tex_escape(section)}}}}}"])
+            rows.append([rf"\multicolumn{{3}}{{l}}{{\textbf{{{tex_escape(section)}}}}}"])
             for key, leaf in flatten(value):
                 rows.append([r"\quad\texttt{" + tex_escape(key) + "}",
-                             r"\texttt{" + tex_escape(value_text(leaf)) + "}"])
+                             r"\texttt{" + tex_escape(value_text(leaf)) + "}",
+                             _source_cell(f"{section}.{key}", leaf)])
         else:
             rows.append([r"\texttt{" + tex_escape(section) + "}",
-                         r"\texttt{" + tex_escape(value_text(value)) + "}"])
-    return table(["Parameter", "Value"], rows, "lp{9.5cm}",
-                 "Every parameter of the profile that produced this paper (params.yaml: "
-                 "conf/base.yaml with the profile's changes from conf/profile/).", "tab:params",
+                         r"\texttt{" + tex_escape(value_text(value)) + "}",
+                         _source_cell(section, value)])
+    return table(["Parameter", "Value", "Source"], rows, "lp{3.6cm}p{5.0cm}",
+                 PARAMS_CAPTION + " (params.yaml: "
+                 "conf/base.yaml with the profile's changes from conf/profile/), and where its "
+                 "value comes from: the thesis (with its passage; where this profile's value "
+                 "differs from the thesis', it is ours), our choice (the reason in "
+                 "docs/choices.md), or neat-python's default.", "tab:params",
                  long=True, size=r"\footnotesize")
 
 
@@ -489,20 +602,53 @@ def protocol_macros(m: Macros, params: dict, protocol: list[dict]) -> None:
     most = max(count for count, _ in ranked)
     m["protocol/most"] = _pairs([s for count, s in ranked if count == most])
     m["protocol/most/facts"] = str(most)
+    thesis = protocol_rank(anchored(protocol))
+    m["protocol/thesis"] = (tex_escape(thesis[0][1]["learner"]) if thesis and
+                            _composes(thesis[0][1]) else "none of the learners")
     m["protocol/env"] = tex_escape(params["protocol_study"]["env"])
     m["protocol/seeds"] = str(len(params["protocol_study"]["seeds"]))
     m["protocol/budget"] = integer(params["protocol_study"]["max_episodes"])
+    unreached = [s for s in protocol if s["n"] < 0]
+    many = len(unreached) > 1
+    m["protocol/unreached"] = "" if not unreached else (
+        f"The empty panel{'s' if many else ''}: {_pairs(unreached)} never reached "
+        f"{'their' if many else 'its'} $N$ within {m['protocol/budget']} episodes, so "
+        f"{'they have' if many else 'it has'} no levels.")
+
+
+def anchored(protocol: list[dict]) -> list[dict]:
+    """The thesis protocol of each learner the study ran with both ``policy`` and
+    ``composition``: its levels of the policy N (facts a, c, d) with the sets it calls
+    converged trained to composition N (fact b at that N's 100%); where composition N is not
+    reached, fact b cannot hold (there is no anchor)."""
+    by = {(s["learner"], s["definition"]): s for s in protocol}
+    out = []
+    for learner in dict.fromkeys(s["learner"] for s in protocol):
+        policy, comp = by.get((learner, "policy")), by.get((learner, "composition"))
+        if policy is None or comp is None:
+            continue
+        b = comp["facts"]["b"] if comp["n"] > 0 else {**comp["facts"]["b"], "holds": False,
+                                                      "no_anchor": True}
+        out.append({"learner": learner, "definition": "policy, converged anchor",
+                    "n": policy["n"], "anchor_n": comp["n"],
+                    "facts": {**policy["facts"], "b": b}})
+    return out
 
 
 def protocol_table(protocol: list[dict]) -> str:
-    """F14's facts: per (learner, N definition), its N and whether each fact holds."""
+    """F14's facts: per (learner, N definition), its N and whether each fact holds; then the
+    thesis protocol of each learner (:func:`anchored`)."""
     rows = []
-    for s in protocol:
+    for i, s in enumerate([*protocol, *anchored(protocol)]):
         facts = s["facts"]
         n = integer(s["n"]) if s["n"] > 0 else "not reached"
-        rows.append([tex_escape(s["learner"]), tex_escape(s["definition"]), n,
-                     *(_fact_cell(facts[k], FACT_VALUE[k]) for k in "abcd"),
-                     str(_facts_shown(s))])
+        if "anchor_n" in s:
+            n += " / " + (integer(s["anchor_n"]) if s["anchor_n"] > 0 else "not reached")
+        b = facts["b"]
+        cells = [_fact_cell(facts[k], FACT_VALUE[k]) if not (k == "b" and b.get("no_anchor"))
+                 else "no anchor" for k in "abcd"]
+        rows.append([(r"\midrule " if i == len(protocol) else "") + tex_escape(s["learner"]),
+                     tex_escape(s["definition"]), n, *cells, str(_facts_shown(s))])
     texts = "; ".join(f"({k}) {tex_escape(v['text'])}"
                       for k, v in protocol[0]["facts"].items())
     return table(["Learner", "$N$ counts", "$N$", "(a)", "(b)", "(c)", "(d)", "Facts"], rows,
@@ -515,8 +661,40 @@ def protocol_table(protocol: list[dict]) -> str:
                  "(at most 0.5). (b), (d): the fraction of (composition, start) pairs on which "
                  "the fixed operator is optimal: the smallest of AND, OR and NOT at 100\\% (at "
                  "least 0.95); AND's largest at 45--90\\% (below 0.95). --: $N$ not reached "
-                 "within the budget.", "tab:protocol",
+                 "within the budget. Below the rule, the thesis protocol of each learner: "
+                 "levels of its policy $N$, with (b) on the sets it calls converged, trained "
+                 "to composition $N$ ($N$: policy / composition; no anchor: composition $N$ "
+                 "not reached).", "tab:protocol",
                  size=r"\footnotesize")
+
+
+N_TEXT = {"composition": "the episodes after which the fixed AND, OR and NOT are optimal on "
+                          "every composition and start and stay so",
+          "policy": "the episodes after which every base task's greedy policy is optimal and "
+                     "stays so (the thesis' return plateau)",
+          "values": "the episodes after which every $|Q - Q^*|$ is within "
+                    "\\texttt{wvf.value\\_tolerance} and stays so"}
+"""What N counts under each definition (``wvf.convergence``), for §3."""
+
+
+THESIS_NEAT = {"fr9": (3000, 300), "boxman": (800, 80)}
+"""The thesis' NEAT budgets, (generations, population): Four Rooms and Boxman (its §4)."""
+
+
+def scale_text(params: dict) -> str:
+    """§6's scale item for this document's profile: whether its NEAT budgets are the
+    thesis' (the paper profile's) or, if not, what they are."""
+    own = (params["neat"]["generations"], params["neat"]["population"])
+    box = params["experiments"]["boxman"].get("neat", params["neat"])
+    box = (box["generations"], box.get("population", params["neat"]["population"]))
+    name = tex_escape(params["profile_name"])
+    if (own, box) == (THESIS_NEAT["fr9"], THESIS_NEAT["boxman"]):
+        return (rf"This document's profile, \texttt{{{name}}}, uses the thesis' sizes "
+                r"(Table~\ref{tab:params}).")
+    return (rf"This document's profile, \texttt{{{name}}}, evolves for {integer(own[0])} "
+            f"generations of {integer(own[1])} in Four Rooms and {integer(box[0])} of "
+            rf"{integer(box[1])} in Boxman (Table~\ref{{tab:params}}); the \texttt{{paper}} "
+            "profile uses the thesis' sizes.")
 
 
 def setup_macros(m: Macros, params: dict) -> None:
@@ -526,6 +704,8 @@ def setup_macros(m: Macros, params: dict) -> None:
         m[_key("neat", k)] = integer(neat[k])
     m["neat/sampling"] = tex_escape(neat["sampling"])
     m["testing/episodes"] = integer(testing["episodes"])
+    for k in ("population", "episodes"):
+        m[_key("fitness_curve", k)] = integer(params["fitness_curve"][k])
     m["testing/validation"] = integer(testing["validation_episodes"])
     for name, exp in params["experiments"].items():
         m[_key(name, "runs")] = str(len(exp["runs"]))
@@ -549,6 +729,8 @@ def setup_macros(m: Macros, params: dict) -> None:
         "100\\% of the env's $N$ (under slip, $N$ of policy convergence), one set per run "
         "(\\texttt{wvf.optimal\\_wvfs: learned}); value iteration stays the reference of "
         "the tests and of F5")
+    m["wvf/n/text"] = N_TEXT[params["wvf"]["convergence"]]
+    m["scale/text"] = scale_text(params)
     fr9 = params["wvf"]["fr9"]
     m["wvf/fr9/levels"] = ", ".join(percent(x) for x in fr9["levels"])
     m["wvf/fr9/seeds"] = str(len(fr9["seeds"]))
@@ -574,6 +756,7 @@ def figure_macros(m: Macros, data: dict) -> None:
     breakable = tex_escape(sym["expression"]).replace(",", r",\allowbreak{}").replace(
         "(", r"(\allowbreak{}")
     m["F3/expression"] = r"\texttt{" + breakable + "}"
+    m["F3/length"] = counted(len(sym["expression"]), "character")
     m["F3/linear_r2"] = num(sym["linear_r2"])
     a, b, c = sym["linear_coef"]
     m["F3/linear"] = rf"${a:.3f}\,\mathrm{{X0}} {'+' if b >= 0 else '-'} {abs(b):.3f}\," \
@@ -584,19 +767,60 @@ def figure_macros(m: Macros, data: dict) -> None:
                      "leaves clearly more of the variance unexplained than the expression, so "
                      "the operator's kink matters")
     m["F3/thesis"] = r"\texttt{" + tex_escape(sym["thesis_expression"]) + "}"
-    f5 = data["figures"]["F5"].groupby("panel", sort=False).stuck_states.first()
-    for i, (panel, stuck) in enumerate(f5.items()):
-        m[_key("F5/panel", i)] = tex_escape(panel)
-        m[_key("F5/stuck", i)] = str(int(stuck))
+    m["F5/ours"], m["F5/thesis"] = f5_sentences(data["figures"]["F5"])
     f13 = data["figures"]["F13"]
-    m["F13/nodes"] = str(int(f13["from"].isna().sum()))
-    m["F13/connections"] = str(int(f13["from"].notna().sum()))
+    m["F13/nodes"] = counted(int(f13["from"].isna().sum()), "node")
+    m["F13/connections"] = counted(int(f13["from"].notna().sum()), "enabled connection")
     f12 = data["figures"]["F12"]
     steps = dict(zip(f12.operator, f12.env_steps, strict=True))
     for op, s in steps.items():
         m[_key("F12/samples", op)] = integer(s)
     if steps.get("boxman"):
         m["F12/samples/ratio"] = num(steps["finetune"] / steps["boxman"], 2)
+
+
+THESIS_STUCK = {"learned": 3, "min": 12}
+"""The states from which the greedy policy never ends its episode, in the thesis' Fig 4.6
+(one AND composition at about 60% optimality): its learned operator's and min's."""
+
+
+def _relative(a: int, b: int, less: str, more: str, same: str) -> str:
+    return less if a < b else more if a > b else same
+
+
+def f5_sentences(f5: pd.DataFrame) -> tuple[str, str]:
+    """F5's counts in words, one sentence per experiment: (those under a protocol of ours,
+    those under the thesis' (N at the return plateau), compared with the thesis' counts).
+    Either is empty where F5 draws no such experiment."""
+    ours, thesis = [], []
+    for _exp, rows in f5.groupby("experiment", sort=False):
+        learned = rows[(rows.operator == "learned") & (rows.wvfs == "learned")]
+        fixed = rows[(rows.operator == "min") & (rows.wvfs == "learned")]
+        exact = rows[rows.wvfs == "exact"]
+        n_l, n_m = int(learned.stuck_states.iloc[0]), int(fixed.stuck_states.iloc[0])
+        where = tex_escape(learned.panel.iloc[0].removeprefix("learned, "))
+        where = where[:-1] + "$N$" if where.endswith(" N") else where
+        text = (f"At {where}, the greedy policy of the learned AND never ends its episode from "
+                f"{counted(n_l, 'state')} and min's from {integer(n_m)}")
+        if not exact.empty:
+            text += (f" (min on the exact WVFs: {integer(int(exact.stuck_states.iloc[0]))}, "
+                     "as the Boolean algebra's optimality requires)")
+        same = np.array_equal(learned.sort_values("state").action.to_numpy(),
+                              fixed.sort_values("state").action.to_numpy())
+        text += "; the two policies are identical." if same else "."
+        if rows.convergence.iloc[0] == "policy":
+            t_l, t_m = THESIS_STUCK["learned"], THESIS_STUCK["min"]
+            agree = "as in the thesis" if (n_l < n_m) == (t_l < t_m) else "unlike the thesis"
+            text += (f" The thesis counts {t_l} for its learned AND and {t_m} for min at about "
+                     "60\\% (its Fig.~4.6): min's count here is "
+                     f"{_relative(n_m, t_m, 'lower than', 'higher than', 'the same as')} the "
+                     f"thesis' and, {agree}, the learned AND is stuck in "
+                     + _relative(n_l, n_m, "fewer states than", "more states than",
+                                 "as many states as") + " min.")
+            thesis.append(text)
+        else:
+            ours.append(text)
+    return " ".join(ours), " ".join(thesis)
 
 
 def _ids(rows: list[dict]) -> str:
@@ -613,7 +837,7 @@ def why_claims_fail(params: dict, claims: list[dict], synthesis: list[dict],
     too few runs, the affine learned AND, selection noise (F15), near-optimal Boxman sets, a
     transfer source that loses where it was learned. Each sentence only where its rows are."""
     thesis = [c for c in claims if not c.get("ours") and c["verdict"] != "reproduced"
-              and c["verdict"] != "not measured"]
+              and c["verdict"] != "not measured" and not under_thesis_protocol(c)]
     out = []
     room = [c for c in thesis if c["verdict"] == "untestable"
             and c["kind"] in ("better", "no_better")]
@@ -671,18 +895,143 @@ def margins_text(margins: dict) -> str:
             f"{num(margins['success_rate'], 2)} success rate")
 
 
+def under_thesis_protocol(c: dict) -> bool:
+    """Whether a claim row is judged again under the thesis' WVF protocol (N at the return
+    plateau); rows written before there were two protocols are not."""
+    return c.get("protocol") == "thesis"
+
+
+def _outcomes(rows: list[dict]) -> str:
+    """"untestable at 4 settings" or "reproduced at 2 settings and inconclusive at 2"."""
+    count = defaultdict(int)
+    for c in rows:
+        count[c["verdict"]] += 1
+    parts = [f"{v} at {n} setting{'s' if n > 1 else ''}" for v, n in count.items()]
+    return " and ".join(parts) if len(parts) < 3 else ", ".join(parts[:-1]) + " and " + parts[-1]
+
+
+def headline_dependence(claims: list[dict], convergence: dict) -> str:
+    """One sentence: the headline claim's (C4.6a's) verdicts under each WVF protocol, with
+    the N each counts and how far min is from the optimum there."""
+    def part(protocol: bool, env: str, what: str) -> str | None:
+        rows = [c for c in claims if c["claim"] == "C4.6a" and under_thesis_protocol(c) ==
+                protocol and c["verdict"] != "not measured"]
+        if not rows or env not in convergence:
+            return None
+        regrets = [c["regret"] for c in rows if not missing(c.get("regret"))]
+        room = (f"min {num(min(regrets))} to {num(max(regrets))} below the optimum"
+                if regrets else "min's regret not measured")
+        return (f"with $N$ {what} ($N = {integer(convergence[env]['n'])}$ episodes; {room}) "
+                f"it is {_outcomes(rows)}")
+
+    parts = [p for p in (part(False, "fr9", "the episodes after which every composition is "
+                              "optimal, ours"),
+                         part(True, "fr9_plateau", "the base tasks' return plateau, the "
+                              "thesis'")) if p]
+    if not parts:
+        return ""
+    return (r"The headline claim, that a learned AND beats min at 45--90\% optimality "
+            r"(C4.6a), depends on what 100\% means: " + "; ".join(parts) + ".")
+
+
 def claim_macros(m: Macros, claims: list[dict], margins: dict) -> None:
-    """Counts of the four outcomes over the thesis' claim rows and over ours."""
-    for group, rows in (("thesis", [c for c in claims if not c.get("ours")]),
-                        ("ours", [c for c in claims if c.get("ours")])):
+    """Counts of the four outcomes over the thesis' claim rows, over ours, and over the
+    rows judged again under the thesis' WVF protocol."""
+    today = [c for c in claims if not under_thesis_protocol(c)]
+    for group, rows in (("thesis", [c for c in today if not c.get("ours")]),
+                        ("ours", [c for c in today if c.get("ours")]),
+                        ("plateau", [c for c in claims if under_thesis_protocol(c)])):
         verdicts = [c["verdict"] for c in rows]
         m[_key("claims", group, "rows")] = str(len(verdicts))
         m[_key("claims", group, "ids")] = str(len({c["claim"] for c in rows}))
         for outcome in (*OUTCOMES, "not measured"):
             m[_key("claims", group, outcome.replace(" ", "_"))] = str(verdicts.count(outcome))
+        unmeasured = verdicts.count("not measured")
+        m[_key("claims", group, "not_measured", "text")] = "" if not unmeasured else (
+            f"; {unmeasured} comparison{' is' if unmeasured == 1 else 's are'} not measured "
+            "at this scale")
         m[_key("claims", group, "thesis_test")] = str(
             sum(c.get("thesis_verdict") == "reproduced" for c in rows))
     m["claims/margins"] = margins_text(margins)
+
+
+def _path(path: str) -> str:
+    """A file path in typewriter type that may break after each slash or dot."""
+    return r"\texttt{" + tex_escape(path).replace("/", r"/\allowbreak{}").replace(
+        ".", r".\allowbreak{}") + "}"
+
+
+def provenance_text(prov: dict, profile: str) -> str:
+    """The code behind the document: the commits of the batches that computed a stored
+    profile (or that it was computed in its workspace), the lock file's MD5, and the
+    fingerprint of the code that built it (the MD5 of the code stage's record of the paper
+    stage's files)."""
+    commits = prov["commits"]
+    shown = [rf"\texttt{{{c[:10]}}}" for c in commits[:3]]
+    listed = join_words(shown) if len(commits) <= 3 else ", ".join(shown) + ", ..."
+    where = _path(f"store/{profile}/batches.json")
+    if not commits:
+        ran = ("No stored batch computed these results: they were computed in this "
+               f"document's workspace ({_path('results/code/')} names every stage's files and "
+               "their MD5s)")
+    elif len(commits) == 1:
+        ran = f"The batches that computed stored results ran at commit {listed} ({where})"
+    else:
+        ran = (f"The batches that computed stored results ran at {len(commits)} commits "
+               f"({listed}; {where})")
+    return (rf"{ran}, in the environment locked by \texttt{{constraints.txt}} (MD5 "
+            rf"\texttt{{{prov['lock'][:12]}}}). The code that built this document has the "
+            rf"fingerprint \texttt{{{prov['built'][:12]}}} (the MD5 of "
+            f"{_path('results/code/stages.paper.json')}).")
+
+
+def threats_section(params: dict, data: dict) -> str:
+    """§ Threats to validity: what could make this document's verdicts wrong about the
+    thesis' claims, each with this run's own numbers."""
+    from neatcomp.envs import make_env
+
+    conv = data["convergence"]
+    box = conv["boxman"]
+    world = make_env(box["env"])
+    budget = params["boxman"]["convergence"]["max_steps"]
+    ratio = box["n_steps"] / budget
+    censored = ("did not converge within the budget, so its $N$ is the budget itself"
+                if not box["converged"] else
+                f"converged at {integer(box['n_steps'])} steps, "
+                f"{percent(ratio)} of the {integer(budget)}-step measuring budget"
+                + ("; that close to the budget, a later plateau would not have been seen"
+                   if ratio > 0.8 else ""))
+    t, seeds = params["transfer"], params["boxman"]["seeds"]
+    shared = len(t["runs"]) > len(seeds)
+    items = [
+        r"\textbf{Which $N$, which ``optimal''.} The thesis defines neither the learner of its "
+        r"WVFs nor what its $N$ counts. This document's levels count from "
+        rf"\res{{protocol/default}} ($N = {integer(conv['fr9']['n'])}$ on 9x9), and the "
+        r"thesis protocol's from the base tasks' return plateau ($N = "
+        + integer(conv["fr9_plateau"]["n"]) + r"$), with its converged sets trained to "
+        r"composition convergence. The two readings give the fixed operators different "
+        r"room, so a verdict under one says nothing of the other; both are reported.",
+        rf"\textbf{{neat-python {tex_escape(data['neat_version'])} and our NEAT choices.}} "
+        r"The thesis names neither its NEAT library's version nor the settings §3.3 leaves "
+        r"open; ours (Table~\ref{tab:params}, \texttt{docs/choices.md}) may search "
+        r"differently from its own.",
+        rf"\textbf{{Boxman is small.}} Its grid has {counted(world.world.n_states, 'state')} "
+        rf"({integer(len(world.start_states))} start states): the pixels reach the operators "
+        r"only through the DQN's value estimates, so Boxman tests composition on WVFs that "
+        r"function approximation has degraded, not composition in a large state space.",
+        rf"\textbf{{Censored $N$.}} Boxman's DQN {censored}.",
+        r"\textbf{Seed reuse.} Run $r$ of every Four Rooms experiment uses WVF seed $r$, so "
+        r"experiments at one level share their sets and are not independent of each other"
+        + (rf"; the {integer(len(t['runs']))} transfer runs share "
+           rf"{counted(len(seeds), 'Boxman WVF seed')}, and the paired test counts each "
+           r"shared set once" if shared else "") + ".",
+        r"\textbf{Selection.} A run's operator is chosen on validation episodes and tested on "
+        r"others. The thesis (its §4.4) reports the best-performing network of each run on "
+        r"the configurations it tests on; the best of several candidates on the same episodes "
+        r"is biased upwards by their noise, which may explain part of its stronger results.",
+    ]
+    return ("\\section{Threats to validity}\n\\label{sec:threats}\n\n\\begin{itemize}\n"
+            + "\n".join(rf"\item {item}" for item in items) + "\n\\end{itemize}\n")
 
 
 def render(data: dict) -> dict[str, str]:
@@ -702,7 +1051,10 @@ def render(data: dict) -> dict[str, str]:
     tables = data["tables"]
     for name, _fig, _title in tables:
         stats_macros(m, params, name, stats[name], data["tidy"][name])
+    budget_macros(m, params, stats)
     claim_macros(m, data["claims"], data["margins"])
+    m["claims/headline/dependence"] = headline_dependence(data["claims"], data["convergence"])
+    m["provenance/text"] = provenance_text(data["provenance"], params["profile_name"])
     protocol_macros(m, params, data["protocol"])
     files = {
         "gen-protocol.tex": protocol_table(data["protocol"]),
@@ -716,6 +1068,7 @@ def render(data: dict) -> dict[str, str]:
         "gen-params.tex": params_table(params),
         "gen-boxman.tex": boxman_table(m, data["boxman_wvf"]),
         "gen-cost.tex": cost(m, data["timings"], data.get("batches", []), params["profile_name"]),
+        "gen-threats.tex": threats_section(params, data),
     }
     files["gen-results.tex"] = m.render()
     return files

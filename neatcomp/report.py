@@ -100,6 +100,13 @@ def comparison(direction_: str, fixed: str, plural: bool = False, unit: str = ""
     return (_PLURAL if plural else _PHRASES)[direction_].format(fixed, unit)
 
 
+def counted(n: int, noun: str) -> str:
+    """"1 node", "0 nodes", "2 batches": a count with its noun in the right number."""
+    if n == 1:
+        return f"{integer(n)} {noun}"
+    return f"{integer(n)} {noun}" + ("es" if noun.endswith(("ch", "sh", "s", "x")) else "s")
+
+
 def join_words(items: Sequence[str]) -> str:
     items = list(items)
     if len(items) <= 1:
@@ -162,6 +169,7 @@ def table(columns: Sequence[str], rows: Sequence[Sequence[str]], align: str, cap
     body = "\n".join(" & ".join(r) + r" \\" for r in rows)
     if long:
         return "\n".join([
+            r"\keepspace{8}",  # not the caption and header alone at a page's foot
             "{" + size, rf"\setlength{{\tabcolsep}}{{{colsep}}}",
             rf"\begin{{longtable}}{{{align}}}",
             rf"\caption{{{caption}}}\label{{{label}}}\\", r"\toprule", head, r"\midrule",

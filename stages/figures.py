@@ -19,6 +19,7 @@ from neatcomp.operators.registry import parse_operator, selected_operator
 from neatcomp.wvf.store import WVFSet, load_with_model
 from stages import paths
 from stages.common import experiment_wvf_path, main, write_text
+from stages.labels import experiment_words, level_name
 from stages.paths import POOL, TRANSFER
 from stages.pipeline import REFERENCE_PROFILE, stored_claims
 from stages.pipeline import figure as declared
@@ -40,8 +41,14 @@ def _levels(exp):
 
 
 def draw_F1(params, fig):
-    conv = json.loads(paths.convergence_path("fr9").read_text())
-    return F.convergence_curve(conv, 0, "G1 OR G2")
+    """One base task's Q-learning on 9x9 (ours: the first record's run), with N under each
+    WVF protocol (each from its own convergence run: the same learner and seed)."""
+    records = [json.loads(p.read_text()) for p in fig.inputs]
+    conv = records[0]
+    labels = {}
+    for r in records:
+        labels.setdefault(int(r["n"]), N_SHORT[r["definition"]])
+    return F.convergence_curve(conv, 0, "G1 OR G2", labels)
 
 
 def draw_F2(params, fig):
@@ -57,10 +64,13 @@ def draw_F3(params, fig):
     op = parse_operator(str(paths.fitness_curve_dir()), "and")
     axis = np.linspace(sym["grid_min"], sym["grid_max"], 40)
     X, Y = np.meshgrid(axis, axis, indexing="ij")
-    return F.operator_surface(axis, op(X, Y), np.minimum(X, Y), sym["expression"],
-                              sym["r2"], f"Learned AND vs min ({_optimal(params)} 9x9 "
-                              "WVFs); the best "
-                              f"plane fits it with R² = {sym['linear_r2']:.4f}")
+    a, b, c = sym["linear_coef"]
+    plane = f"{a:.3f} q1 {'+' if b >= 0 else '-'} {abs(b):.3f} q2 {'+' if c >= 0 else '-'} " \
+            f"{abs(c):.3f}"
+    return F.operator_surface(axis, op(X, Y), np.minimum(X, Y),
+                              f"best plane: {plane} (R² = {sym['linear_r2']:.4f}; symbolic "
+                              f"fit R² = {sym['r2']:.4f}, in the text)",
+                              f"Learned AND vs min ({_optimal(params)} 9x9 WVFs)")
 
 
 def draw_F14(params, fig):
@@ -77,42 +87,114 @@ def draw_F14(params, fig):
                            f"optimality, {len(ps.seeds)} seeds, 95% CI")
 
 
+N_DEFINITION = {"composition": "every composition optimal (ours)",
+                "policy": "the base tasks' return plateau (the thesis')",
+                "values": "every |Q - Q*| within the tolerance"}
+"""How a panel's title names what its N counts (neatcomp.wvf.defaults)."""
+
+GENOME_WORDS = {"final_best": "the last generation's best genome", "best_00": "its best genome"}
+"""How F13 names the stored genome a run's validation chose (the others: "its 4th best")."""
+
+
+def genome_words(name: str) -> str:
+    if name in GENOME_WORDS:
+        return GENOME_WORDS[name]
+    k = int(name.removeprefix("best_")) + 1
+    return f"its {k}{'nd' if k == 2 else 'rd' if k == 3 else 'th'} best genome"
+
+
+N_SHORT = {"composition": "every composition optimal, ours",
+           "policy": "return plateau, the thesis'", "values": "values within the tolerance"}
+"""F1's names of what each N counts."""
+
+CONVERGED = "converged"
+"""The setting of a protocol's anchor: the sets trained to composition convergence."""
+
+
+def _with_learned_exact(tidy, stats, levels, title, params, extra: str):
+    """F4's ceiling (an experiment with exact sampling): its learned operator as a series
+    of its own, ``learned_exact``."""
+    more, more_stats = _table(extra)
+    generations, population, _ = params.sizes_for(extra)
+    tidy = pd.concat([tidy, more[more.operator == "learned"].assign(operator="learned_exact")],
+                     ignore_index=True)
+    stats = pd.concat([stats, more_stats[more_stats.operator == "learned"].assign(
+        operator="learned_exact")], ignore_index=True)
+    exp = params.experiments[extra]
+    return tidy, stats, {**levels, **_levels(exp)}, \
+        title + f"; exact sampling (NEAT {generations} x {population}): {len(exp.runs)} runs"
+
+
+def _anchor(env: str, convs: dict) -> str | None:
+    """The env among ``convs`` (env -> its convergence record) whose 100% sets are the
+    converged anchor of ``env``'s protocol: the same Four Rooms and learner, N counted by
+    composition, where ``env``'s N counts something else."""
+    own = convs[env]
+    if own["definition"] == "composition":
+        return None
+    return next((e for e, c in convs.items() if c["definition"] == "composition"
+                 and c["env"] == own["env"] and c["learner"] == own["learner"]), None)
+
+
 def draw_along_optimality(params, fig):
-    name = fig.tables[0].name
-    tidy, stats = _table(name)
-    exp = params.experiments[name]
-    levels, title = _levels(exp), (f"{exp.compositions[0].upper()} in 9x9 Four Rooms, "
-                                   f"{len(exp.runs)} runs, 95% CI")
-    for extra in fig.tables[1:]:  # F4's ceiling: its learned operator as a series of its own
-        more, more_stats = _table(extra.name)
-        ceiling = params.experiments[extra.name]
-        generations, population, _ = params.sizes_for(extra.name)
-        tidy = pd.concat([tidy, more[more.operator == "learned"].assign(
-            operator="learned_exact")], ignore_index=True)
-        stats = pd.concat([stats, more_stats[more_stats.operator == "learned"].assign(
-            operator="learned_exact")], ignore_index=True)
-        levels = {**levels, **_levels(ceiling)}
-        title += (f";\nexact sampling: NEAT {generations} x {population}, "
-                  f"{len(ceiling.runs)} runs")
-    return F.along_axis(tidy, stats, "mean_return", levels,
-                        "WVF optimality (% of convergence episodes N)", title)
+    """F4, F6, F7: the fixed and learned operators against WVF optimality, one panel per
+    WVF protocol (the env configs of the figure's experiments); a protocol whose N is not
+    composition convergence shows its converged anchor (the other protocol's 100% sets and
+    runs) as a last point, "conv."."""
+    groups: dict[str, list[str]] = {}
+    for t in fig.tables:
+        groups.setdefault(params.experiments[t.name].env, []).append(t.name)
+    convs = {env: json.loads(paths.convergence_path(env).read_text()) for env in groups}
+    panels = []
+    for env, (name, *extras) in groups.items():
+        tidy, stats = _table(name)
+        exp = params.experiments[name]
+        levels = _levels(exp)
+        title = f"{exp.compositions[0].upper()}, {len(exp.runs)} runs"
+        for extra in extras:
+            tidy, stats, levels, title = _with_learned_exact(tidy, stats, levels, title,
+                                                             params, extra)
+        ticks = {}
+        anchor = _anchor(env, convs)
+        a_tidy, a_stats = _table(groups[anchor][0]) if anchor is not None else (None, None)
+        if a_tidy is not None and (a_tidy.setting == "1.0").any():
+            at = max(levels.values()) + 15
+            tidy = pd.concat([tidy, a_tidy[a_tidy.setting == "1.0"].assign(setting=CONVERGED)],
+                             ignore_index=True)
+            stats = pd.concat([stats, a_stats[a_stats.setting == "1.0"].assign(
+                setting=CONVERGED)], ignore_index=True)
+            levels, ticks = {**levels, CONVERGED: at}, {at: "conv."}
+            title += f"\nconv.: the sets trained to N = {convs[anchor]['n']} (composition)"
+        c = convs[env]
+        panels.append(F.Panel(tidy, stats, levels, f"N = {c['n']} episodes: "
+                              f"{N_DEFINITION[c['definition']]}\n{title}", ticks))
+    first = params.experiments[fig.tables[0].name]
+    return F.along_axis_panels(panels, "mean_return",
+                               "WVF optimality (% of convergence episodes N)",
+                               f"{first.compositions[0].upper()} in 9x9 Four Rooms against WVF "
+                               "optimality, 95% CI over runs")
 
 
 def draw_F15(params, fig):
-    rows = []
+    rows, envs = [], {}
     for t in fig.tables:
         _, stats = _table(t.name)
         generations, population, _ = params.sizes_for(t.name)
         exp = params.experiments[t.name]
         learned = stats[(stats.operator == "learned") & (stats.composition == "and")]
+        env = envs.setdefault(exp.env, len(envs))
         rows.append(learned.assign(sampling=learned["setting"], generations=generations,
                                    population=population, runs=len(exp.runs),
-                                   level=float(exp.level)))
+                                   level=float(exp.level), panel=env))
     data = pd.concat(rows, ignore_index=True)
+    titles = []
+    for env in envs:
+        c = json.loads(paths.convergence_path(env).read_text())
+        titles.append(f"N = {c['n']} episodes: {N_DEFINITION[c['definition']]}")
     levels = sorted(set(data["level"]))
     return F.budget_curve(data, f"Learned AND minus min at {_percent_list(levels)} WVFs "
-                          "(9x9) by NEAT budget,\n"
-                          f"{_runs(data)} runs per point, paired 95% CI")
+                          "(9x9) by NEAT budget, "
+                          f"{_runs(data)} runs per point, paired 95% CI", titles)
 
 
 def _runs(data) -> str:
@@ -179,15 +261,16 @@ def draw_F12(params, fig):
     src = t.source
     return F.source_bars(tidy, stats, f"AND in Boxman ({round(100 * float(t.level))}% "
                          f"WVFs) by source, {len(t.runs)} runs, 95% CI;\nFour Rooms "
-                         f"operators from {src.experiment} at {src.setting}; markers "
-                         "vs min")
+                         f"operators: the AND runs at "
+                         f"{level_name(params, src.experiment, src.setting)}; markers vs min")
 
 
 def draw_F13(params, fig):
     run_dir = paths.fitness_curve_dir()
     chosen, c = selected_operator(run_dir, "and")
-    return F.network_diagram(c.structure, c.params, f"Evolved AND operator ({_optimal(params)} 9x9 "
-                             f"WVFs, {chosen})")
+    return F.network_diagram(c.structure, c.params, f"Evolved AND operator, {_optimal(params)} 9x9 "
+                             f"WVFs\n(the run's validation chose {genome_words(chosen)})\n"
+                             "each node computes activation(b + r · Σ w · input)")
 
 
 def draw_F16(params, fig):
@@ -198,7 +281,8 @@ def draw_F16(params, fig):
         rows.append(pd.DataFrame(ref["synthesis"]).assign(scale=ref["profile"]))
     points = pd.concat(rows, ignore_index=True)
     scales = " (filled) and ".join(dict.fromkeys(points["scale"]))
-    return F.regret_synthesis(points, params.verdict.margins,
+    names = {e: experiment_words(params, e) for e in points["experiment"].unique()}
+    return F.regret_synthesis(points, params.verdict.margins, names,
                               "Learned minus fixed against the fixed operator's regret, every "
                               f"experiment; {scales}" + (" (hollow)" if len(rows) > 1 else "")
                               + ";\n95% CI over independent runs, margins shaded")
@@ -215,37 +299,56 @@ def draw(params, fid: str):
 
 
 def draw_F5(params, fig):
+    """The greedy policies of one composition at one level, learned and min, for each of
+    F5's experiments (one per WVF protocol), and min on the exact WVFs of the first one's
+    env; a stuck state is one whose episode never ends."""
     pol = params.policies
-    name, setting, run_id = pol.experiment, pol.setting, pol.run
-    wvf, model = load_with_model(experiment_wvf_path(params, name, setting, run_id))
-    exact, _ = load_with_model(paths.exact_wvf_path(params.experiments[name].env))
-    comps = wvf.compositions("and")
-    base = [tuple(np.flatnonzero(wvf.desired[r])) for r in range(len(wvf.desired))]
-    want = tuple(base.index(tuple(o)) for o in pol.operands)
-    k = [tuple(o) for o in comps.operands].index(want)
-    target = int(np.flatnonzero(comps.target[k])[0])
-    learned = parse_operator(str(paths.operator_dir(name, setting, "and", run_id)), "and")
-    level = (f"{round(100 * float(setting))}% WVFs"
-             if params.experiments[name].axis == "optimality" else str(setting))
-    panels, stuck = [], []
-    for label, q, op in ((f"learned, {level}", wvf.q, learned),
-                         (f"min, {level}", wvf.q, fixed_operator("and")),
-                         ("min, exact WVFs", exact.q, fixed_operator("and"))):
+    setting, run_id = pol.setting, pol.run
+    panels, stuck, about = [], [], []
+
+    def add(label, q, op, k, comps, model, **what):
+        if label in [p[0] for p in panels]:  # two experiments of one protocol (smoke's)
+            label = f"{label} ({what['experiment']})"
         i, j = comps.operands[k]
         qc = op(q[i], q[j])
         policy = greedy_actions(qc)
-        value = qc.max(axis=(1, 2))
-        # A state is stuck when its episode never terminates (stays put or loops).
         _, p_end = evaluate_policy(model, policy, np.ones(model.n_goals, bool))
-        panels.append((label, policy, value))
+        panels.append((label, policy, qc.max(axis=(1, 2))))
         stuck.append(int(np.sum(p_end < 0.5)))
+        about.append(what)
+
+    for n, name in enumerate(pol.experiments):
+        wvf, model = load_with_model(experiment_wvf_path(params, name, setting, run_id))
+        comps = wvf.compositions("and")
+        base = [tuple(np.flatnonzero(wvf.desired[r])) for r in range(len(wvf.desired))]
+        want = tuple(base.index(tuple(o)) for o in pol.operands)
+        k = [tuple(o) for o in comps.operands].index(want)
+        if n == 0:
+            first = (wvf, model, comps, k)
+        exp = params.experiments[name]
+        level = level_name(params, name, setting)
+        learned = parse_operator(str(paths.operator_dir(name, setting, "and", run_id)), "and")
+        what = dict(experiment=name, convergence=params.grid_convergence(exp.env)[0],
+                    wvfs="learned")
+        add(f"learned, {level}", wvf.q, learned, k, comps, model, operator="learned", **what)
+        add(f"min, {level}", wvf.q, fixed_operator("and"), k, comps, model, operator="min",
+            **what)
+        if n == 0:
+            exact, _ = load_with_model(paths.exact_wvf_path(exp.env))
+            add("min, exact WVFs", exact.q, fixed_operator("and"), k, comps, model,
+                **dict(what, operator="min", wvfs="exact"))
+    wvf, model, comps, k = first
+    target = int(np.flatnonzero(comps.target[k])[0])
     from neatcomp.envs import make_env
 
     world = make_env(wvf.meta["env"]).world
     ops = " AND ".join("(" + " OR ".join(f"G{g + 1}" for g in o) + ")" for o in pol.operands)
     fig, df = F.policy_panels(world, model.goals, target, panels, stuck,
-                              f"{ops} = G{target + 1}: greedy policies (run {run_id})")
-    df["stuck_states"] = df["panel"].map(dict(zip([p[0] for p in panels], stuck, strict=True)))
+                              f"{ops} = G{target + 1}: greedy policies (run {run_id})", ncols=3)
+    names = [p[0] for p in panels]
+    df["stuck_states"] = df["panel"].map(dict(zip(names, stuck, strict=True)))
+    for key in ("experiment", "convergence", "operator", "wvfs"):
+        df[key] = df["panel"].map({name: a[key] for name, a in zip(names, about, strict=True)})
     return fig, df
 
 

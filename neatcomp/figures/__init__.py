@@ -6,15 +6,20 @@ operators are fixed across figures.
 
 from __future__ import annotations
 
+from dataclasses import dataclass, field
+
 import matplotlib
 
 matplotlib.use("Agg")
 
+import matplotlib.colors  # noqa: E402
+import matplotlib.patches  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
+import matplotlib.ticker  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
-from neatcomp.stats import mean_ci  # noqa: E402
+from neatcomp.stats import METRIC_BOUNDS, mean_ci  # noqa: E402
 
 OPERATOR_ORDER = ["fixed", "learned", "learned_exact", "fixed_pool", "learned_pool", "boltzmann",
                   "logsumexp", "mellowmax"]
@@ -38,7 +43,7 @@ SOURCE_LABEL = {"zero_shot": "Four Rooms,\nzero-shot", "zero_shot_scaled":
 def _summaries(tidy: pd.DataFrame, metric: str, by: list[str]) -> pd.DataFrame:
     rows = []
     for key, g in tidy[tidy.metric == metric].groupby(by, sort=False):
-        m, lo, hi = mean_ci(g["value"].to_numpy())
+        m, lo, hi = mean_ci(g["value"].to_numpy(), bounds=METRIC_BOUNDS.get(metric))
         rows.append(dict(zip(by, key if isinstance(key, tuple) else (key,), strict=True),
                          mean=m, ci_lo=lo, ci_hi=hi, n=len(g)))
     return pd.DataFrame(rows)
@@ -57,7 +62,10 @@ def _markers(stats: pd.DataFrame | None):
 def _legend_entries(ax, stats: pd.DataFrame | None, versus: str):
     """The legend's handles and labels, with the key to the markers last when there are
     statistics."""
-    handles, labels = ax.get_legend_handles_labels()
+    return _with_marker_key(*ax.get_legend_handles_labels(), stats, versus)
+
+
+def _with_marker_key(handles: list, labels: list, stats: pd.DataFrame | None, versus: str):
     if stats is not None and not stats.empty:
         handles.append(plt.Line2D([], [], ls="none"))
         labels.append(f"* to ****: beats {versus}\n(thesis test; unmarked: n.s.)")
@@ -72,50 +80,127 @@ def along_axis(tidy: pd.DataFrame, stats: pd.DataFrame | None, metric: str, x_va
 
     ``x_values`` maps setting strings to positions (e.g. "0.15" -> 15).
     """
-    tidy = tidy.copy()
+    return along_axis_panels([Panel(tidy, stats, x_values, title)], metric, xlabel, ylabel=ylabel)
+
+
+@dataclass(frozen=True)
+class Panel:
+    """One panel of :func:`along_axis_panels`: a statistics table's tidy rows and tests,
+    setting -> x position, its title, and tick labels for positions that are not numbers
+    (e.g. {115: "conv."})."""
+
+    tidy: pd.DataFrame
+    stats: pd.DataFrame | None
+    x_values: dict
+    title: str
+    tick_labels: dict = field(default_factory=dict)
+
+
+def along_axis_panels(panels: list[Panel], metric: str, xlabel: str, suptitle: str = "",
+                      ylabel: str = "mean return per episode"):
+    """:func:`along_axis` side by side, one panel per table (F4 and F6: one per WVF
+    protocol), on one y axis and one legend; the tidy frame gains a ``panel`` column (its
+    index) when there are several."""
+    fig, axes = plt.subplots(1, len(panels), figsize=(6.4 if len(panels) == 1 else 5.2 *
+                                                      len(panels), 4.0 if len(panels) == 1
+                                                      else 4.4), sharey=True, squeeze=False)
+    frames, entries = [], {}
+    for k, (ax, panel) in enumerate(zip(axes[0], panels, strict=True)):
+        summ = _along_axis_on(ax, panel, metric)
+        frames.append(summ.assign(panel=k) if len(panels) > 1 else summ)
+        ax.set_xlabel(xlabel)
+        handles, labels = _legend_entries(ax, panel.stats, "fixed")
+        entries.update({lab: h for h, lab in zip(handles, labels, strict=True)
+                        if lab not in entries})
+    axes[0][0].set_ylabel(ylabel)
+    key = [lab for lab in entries if lab.startswith("* to")]
+    labels = [lab for lab in entries if lab not in key] + key
+    if len(panels) == 1:
+        axes[0][0].legend([entries[lab] for lab in labels], labels, fontsize=7,
+                          loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=3,
+                          frameon=False)
+    else:
+        fig.legend([entries[lab] for lab in labels], labels, fontsize=7, loc="lower center",
+                   ncol=min(len(labels), 5), frameon=False)
+    if suptitle:
+        fig.suptitle(suptitle, fontsize=10)
+    fig.tight_layout(rect=(0, 0.1, 1, 1) if len(panels) > 1 else None)
+    return fig, pd.concat(frames, ignore_index=True)
+
+
+def _along_axis_on(ax, panel: Panel, metric: str) -> pd.DataFrame:
+    tidy = panel.tidy.copy()
     tidy["setting"] = tidy["setting"].astype(str)
     summ = _summaries(tidy, metric, ["setting", "operator"])
-    summ["x"] = summ["setting"].map(x_values)
-    marks = _markers(stats)
+    summ["x"] = summ["setting"].map(panel.x_values)
+    marks = _markers(panel.stats)
     comp = tidy["composition"].iloc[0]
     ops = [o for o in OPERATOR_ORDER if o in set(summ["operator"])]
-    fig, ax = plt.subplots(figsize=(6.4, 4.0))
     xs = sorted(set(summ["x"]))
     span = (xs[-1] - xs[0]) if len(xs) > 1 else 10.0
     width = 0.012 * span  # a small horizontal dodge so the error bars do not overlap
+    # the optimum as a wide pale band under every series, so that a fixed operator on it
+    # leaves it visible; the exact-sampling ceiling dotted and hollow, beneath the others
+    opt = summ[summ.operator == "optimal"].sort_values("x")
+    if len(opt):
+        ax.plot(opt["x"], opt["mean"], color="0.6", lw=6, alpha=0.45, zorder=1,
+                solid_capstyle="round", label="optimal")
     for k, op in enumerate(ops):
         d = summ[summ.operator == op].sort_values("x")
         off = (k - (len(ops) - 1) / 2) * width
+        ceiling = op == "learned_exact"
         ax.errorbar(d["x"] + off, d["mean"], yerr=[d["mean"] - d["ci_lo"], d["ci_hi"] - d["mean"]],
-                    fmt="o-", ms=4, capsize=3, lw=1.2, color=COLOURS[op], label=OPERATOR_LABEL[op])
+                    fmt="o:" if ceiling else "o-", ms=4, capsize=3, lw=1.2, color=COLOURS[op],
+                    mfc="white" if ceiling else COLOURS[op], zorder=2 if ceiling else 3,
+                    label=OPERATOR_LABEL[op])
         if op != "fixed":
             for r in d.itertuples():
                 if mk := marks.get((r.setting, comp, op)):
                     ax.annotate(mk, (r.x + off, r.ci_hi), textcoords="offset points",
                                 xytext=(0, 3), ha="center", fontsize=7, color=COLOURS[op])
-    opt = summ[summ.operator == "optimal"].sort_values("x")
-    if len(opt):
-        ax.plot(opt["x"], opt["mean"], "k--", lw=1, label="optimal")
-    handles, labels = _legend_entries(ax, stats, "fixed")
-    ax.set_xlabel(xlabel)
-    ax.set_ylabel(ylabel)
-    ax.set_title(title, fontsize=10)
+    ax.set_title(panel.title, fontsize=10)
     ax.set_xticks(xs)
-    ax.legend(handles, labels, fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.16),
-              ncol=3, frameon=False)
+    if panel.tick_labels:
+        ax.set_xticklabels([panel.tick_labels.get(x, f"{x:g}") for x in xs])
     ax.grid(alpha=0.3)
-    fig.tight_layout()
-    return fig, summ
+    return summ
 
 
-def budget_curve(stats: pd.DataFrame, title: str):
+def budget_curve(stats: pd.DataFrame, title: str, panel_titles: list[str] | None = None):
     """F15: learned minus fixed (t-based 95% CI of the difference paired by run) against the
     NEAT budget, generations x population on a log axis, one line per sampling mode; zero
     dashed. ``stats`` has the statistics table's ``diff``, ``diff_ci_lo``, ``diff_ci_hi``
-    with ``sampling``, ``generations``, ``population`` and ``runs``."""
+    with ``sampling``, ``generations``, ``population`` and ``runs``; with a ``panel``
+    column (0, 1, ...: one per WVF protocol) each panel is drawn side by side, titled by
+    ``panel_titles``, on one y axis."""
     data = stats.assign(evaluations=stats["generations"] * stats["population"])
     data = data.sort_values("evaluations", kind="stable")
-    fig, ax = plt.subplots(figsize=(6.4, 4.0))
+    if "panel" not in data:
+        data = data.assign(panel=0)
+    n = int(data["panel"].max()) + 1
+    fig, axes = plt.subplots(1, n, figsize=(6.4 if n == 1 else 5.2 * n, 4.0 if n == 1 else 4.4),
+                             sharey=True, squeeze=False)
+    for p, ax in enumerate(axes[0]):
+        _budget_panel(ax, data[data.panel == p])
+        if panel_titles:
+            ax.set_title(panel_titles[p], fontsize=9)
+    axes[0][0].set_ylabel("learned AND minus min (mean return)")
+    if n == 1:
+        axes[0][0].set_title(title, fontsize=10)
+        axes[0][0].legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=4,
+                          frameon=False)
+        fig.tight_layout()
+    else:
+        handles, labels = axes[0][0].get_legend_handles_labels()
+        fig.legend(handles, labels, fontsize=7, loc="lower center", ncol=4, frameon=False)
+        fig.suptitle(title, fontsize=10)
+        fig.tight_layout(rect=(0, 0.08, 1, 1))
+    cols = ["sampling", "generations", "population", "evaluations", "level", "runs", "diff",
+            "diff_ci_lo", "diff_ci_hi", "mean", "mean_fixed", "p", "marker"]
+    return fig, data[(["panel"] if n > 1 else []) + cols].reset_index(drop=True)
+
+
+def _budget_panel(ax, data: pd.DataFrame) -> None:
     modes = [m for m in SAMPLING_COLOURS if m in set(data["sampling"])]
     for k, mode in enumerate(modes):
         d = data[data.sampling == mode]
@@ -131,26 +216,29 @@ def budget_curve(stats: pd.DataFrame, title: str):
                                                      strict=True)])
     ax.minorticks_off()
     ax.set_xlabel("NEAT budget (generations x population)")
-    ax.set_ylabel("learned AND minus min (mean return)")
-    ax.set_title(title, fontsize=10)
-    ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=4,
-              frameon=False)
     ax.grid(alpha=0.3)
-    fig.tight_layout()
-    return fig, data[["sampling", "generations", "population", "evaluations", "level", "runs",
-                      "diff", "diff_ci_lo", "diff_ci_hi", "mean", "mean_fixed", "p",
-                      "marker"]].reset_index(drop=True)
 
 
 SYNTHESIS_MARKERS = {"and": "o", "or": "s", "not": "^"}
 
 
-def regret_synthesis(points: pd.DataFrame, margins: dict, title: str):
+def _symlog_ticks(axis, linthresh: float, low: float, high: float) -> None:
+    """Ticks of a symlog axis at 0 and at the powers of ten beyond its linear part only:
+    inside it the axis is compressed, and ticks there print over the one at 0."""
+    powers = [10.0 ** k for k in range(-6, 7) if linthresh <= 10.0 ** k <= max(abs(low),
+                                                                               abs(high))]
+    ticks = sorted({0.0, *powers, *(-t for t in powers if -t >= low)})
+    axis.set_major_locator(matplotlib.ticker.FixedLocator(ticks))
+    axis.set_minor_locator(matplotlib.ticker.NullLocator())
+
+
+def regret_synthesis(points: pd.DataFrame, margins: dict, names: dict, title: str):
     """F16: per experiment, setting and composition, the learned operator minus the fixed
     one (t-based 95% CI over independent units) against the fixed operator's regret, one
     panel per metric; symlog axes (linear within ten margins), the margins shaded.
     ``points``: the claims' synthesis rows with a ``scale`` column (the profile); the first
-    scale is drawn filled, the others hollow."""
+    scale is drawn filled, the others hollow. ``names``: the legend's name of each
+    experiment."""
     metrics = [m for m in ("mean_return", "success_rate") if m in set(points["metric"])]
     fig, axes = plt.subplots(1, len(metrics), figsize=(4.2 * len(metrics) + 1.6, 4.2),
                              squeeze=False)
@@ -167,7 +255,7 @@ def regret_synthesis(points: pd.DataFrame, margins: dict, title: str):
                         yerr=[g["diff"] - g["diff_ci_lo"], g["diff_ci_hi"] - g["diff"]],
                         fmt=SYNTHESIS_MARKERS.get(comp, "o"), ms=5, capsize=2, lw=0.8,
                         color=colours[exp], mfc=colours[exp] if filled else "white",
-                        label=f"{exp} {comp.upper()}" if filled else None)
+                        label=f"{names.get(exp, exp)}: {comp.upper()}" if filled else None)
         ax.axhspan(-m, m, color="grey", alpha=0.2, lw=0)
         ax.axvspan(0, m, color="grey", alpha=0.2, lw=0)
         ax.axhline(0.0, color="black", lw=0.8)
@@ -176,6 +264,8 @@ def regret_synthesis(points: pd.DataFrame, margins: dict, title: str):
         ax.set_xscale("symlog", linthresh=10 * m)
         ax.set_yscale("symlog", linthresh=10 * m)
         ax.set_xlim(left=0.0, right=max(float(d["regret"].max()) * 1.5, 20 * m))
+        _symlog_ticks(ax.xaxis, 10 * m, 0.0, ax.get_xlim()[1])
+        _symlog_ticks(ax.yaxis, 10 * m, *ax.get_ylim())
         name = metric.replace("_", " ")
         ax.set_xlabel(f"regret of the fixed operator ({name})")
         ax.set_ylabel(f"learned minus fixed ({name})")
@@ -194,52 +284,54 @@ def regret_synthesis(points: pd.DataFrame, margins: dict, title: str):
 
 def grouped_bars(tidy: pd.DataFrame, stats: pd.DataFrame | None, metric: str, title: str,
                  ylabel: str, reference: float | None = None, reference_label: str = ""):
-    """Bars per composition and operator with 95% CIs and markers (F8, F10, F11)."""
+    """Bars per operator with 95% CIs and markers, one panel per composition, each on its
+    own y scale (F8, F10, F11: a fixed NOT far below AND and OR would flatten them), each
+    panel's bars centred on it."""
     summ = _summaries(tidy, metric, ["setting", "composition", "operator"])
     marks = _markers(stats)
     comps = [c for c in ("and", "or", "not") if c in set(summ["composition"])]
-    ops = [o for o in OPERATOR_ORDER if o in set(summ["operator"])]
-    fig, ax = plt.subplots(figsize=(6.4, 4.0))
-    width = 0.8 / max(1, len(ops))
-    for k, op in enumerate(ops):
-        for j, comp in enumerate(comps):
-            d = summ[(summ.operator == op) & (summ.composition == comp)]
-            if d.empty:
-                continue
-            r = d.iloc[0]
-            x = j + (k - (len(ops) - 1) / 2) * width
-            ax.bar(x, r["mean"], width * 0.95, color=COLOURS[op],
-                   label=OPERATOR_LABEL[op] if j == 0 else None)
-            ax.errorbar(x, r["mean"], yerr=[[r["mean"] - r["ci_lo"]], [r["ci_hi"] - r["mean"]]],
+    fig, axes = plt.subplots(1, len(comps), figsize=(2.6 + 1.9 * len(comps), 4.0),
+                             squeeze=False)
+    for ax, comp in zip(axes[0], comps, strict=True):
+        here = summ[summ.composition == comp]
+        ops = [o for o in OPERATOR_ORDER if o in set(here["operator"])]
+        for k, op in enumerate(ops):
+            r = here[here.operator == op].iloc[0]
+            ax.bar(k, r["mean"], 0.8, color=COLOURS[op], label=OPERATOR_LABEL[op])
+            ax.errorbar(k, r["mean"], yerr=[[r["mean"] - r["ci_lo"]], [r["ci_hi"] - r["mean"]]],
                         color="black", capsize=3, lw=1)
             mk = marks.get((str(r["setting"]), comp, op))
             if mk and op != "fixed":
                 top = max(r["ci_hi"], 0) if r["mean"] >= 0 else r["ci_hi"]
-                ax.annotate(mk, (x, top), textcoords="offset points", xytext=(0, 3),
+                ax.annotate(mk, (k, top), textcoords="offset points", xytext=(0, 3),
                             ha="center", va="bottom", fontsize=7)
-    for j, comp in enumerate(comps):
-        d = summ[(summ.operator == "optimal") & (summ.composition == comp)]
-        if len(d):
-            ax.hlines(d["mean"].iloc[0], j - 0.45, j + 0.45, colors="black", linestyles="--",
-                      lw=1, label="optimal" if j == 0 else None)
-    if reference is not None:
-        ax.axhline(reference, color="black", ls=":", lw=1, label=reference_label)
-    if metric == "success_rate":
-        ax.set_ylim(0.0, 1.15)
-    ax.set_xticks(range(len(comps)))
-    ax.set_xticklabels([c.upper() for c in comps])
-    ax.set_ylabel(ylabel)
-    ax.set_title(title, fontsize=10)
-    handles, labels = _legend_entries(ax, stats, "fixed")
-    ax.legend(handles, labels, fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.08),
-              ncol=3, frameon=False)
-    ax.grid(alpha=0.3, axis="y")
-    fig.tight_layout()
+        best = here[here.operator == "optimal"]
+        if len(best):
+            ax.axhline(best["mean"].iloc[0], color="black", ls="--", lw=1, label="optimal")
+        if reference is not None:
+            ax.axhline(reference, color="black", ls=":", lw=1, label=reference_label)
+        if metric == "success_rate":
+            ax.set_ylim(0.0, 1.15)
+        ax.set_xticks([])
+        ax.set_title(comp.upper(), fontsize=10)
+        ax.grid(alpha=0.3, axis="y")
+    axes[0][0].set_ylabel(ylabel)
+    fig.suptitle(title, fontsize=10)
+    entries = {}  # every panel's operators, each once
+    for ax in axes[0]:
+        for h, label in zip(*ax.get_legend_handles_labels(), strict=True):
+            entries.setdefault(label, h)
+    handles, labels = _with_marker_key(list(entries.values()), list(entries), stats, "fixed")
+    fig.legend(handles, labels, fontsize=7, loc="lower center", ncol=4, frameon=False)
+    fig.tight_layout(rect=(0, 0.12, 1, 1))
     return fig, summ
 
 
-def convergence_curve(conv: dict, task: int = 0, task_label: str = "G1 OR G2"):
-    """F1: exact mean return of one base task's greedy policy against training episodes."""
+def convergence_curve(conv: dict, task: int = 0, task_label: str = "G1 OR G2",
+                      n_labels: dict | None = None):
+    """F1: exact mean return of one base task's greedy policy against training episodes,
+    with this task's N and the set's; ``n_labels`` ({N: label}) names the set's N and any
+    other protocol's (default: the record's own N, "all base tasks")."""
     cps = np.asarray(conv["checkpoints"])
     ret = np.asarray(conv["returns"])[:, task]
     opt = float(conv["optimal"][task])
@@ -248,8 +340,12 @@ def convergence_curve(conv: dict, task: int = 0, task_label: str = "G1 OR G2"):
     ax.plot(cps, ret, color=COLOURS["learned"], lw=1.2, label="greedy policy (exact)")
     ax.axhline(opt, color="black", ls="--", lw=1, label=f"optimum {opt:.2f}")
     ax.axvline(n, color="grey", ls=":", lw=1, label=f"N = {n} (this task)")
-    ax.axvline(conv["n"], color=COLOURS["fixed"], ls=":", lw=1,
-               label=f"N = {conv['n']} (all base tasks)")
+    n_labels = n_labels or {conv["n"]: "all base tasks"}
+    for k, (value, label) in enumerate(sorted(n_labels.items())):
+        ax.axvline(value, color=(COLOURS["fixed"], COLOURS["boltzmann"])[k % 2],
+                   ls=(":", "-.")[k % 2], lw=1, label=f"N = {value} ({label})")
+    # the curve and every N drawn, not the measurement's whole budget
+    ax.set_xlim(0, min(float(cps[-1]), 2.5 * max(n, *n_labels)))
     ax.set_xlabel("Q-learning episodes")
     ax.set_ylabel("mean return over start states")
     ax.set_title(f"Q-learning of base task {task_label}, 9x9 Four Rooms", fontsize=10)
@@ -332,21 +428,35 @@ def fitness_curve(history: pd.DataFrame, title: str):
 
 
 def operator_surface(axis: np.ndarray, learned: np.ndarray, reference: np.ndarray,
-                     fit_expr: str, r2: float, title: str):
-    """F3: a learned AND over (q1, q2) against min, with the symbolic fit in the caption."""
-    fig, axes = plt.subplots(1, 2, figsize=(8.4, 3.6), subplot_kw={"projection": "3d"})
+                     fit: str, title: str):
+    """F3: a learned AND over (q1, q2) and min on one set of axes (min as a wireframe), and
+    their difference as a map; ``fit`` (the best plane and its R²) under the title."""
+    fig = plt.figure(figsize=(8.8, 3.8))
     X, Y = np.meshgrid(axis, axis, indexing="ij")
-    for ax, Z, name, c in ((axes[0], learned, "learned AND", COLOURS["learned"]),
-                           (axes[1], reference, "min", COLOURS["fixed"])):
-        ax.plot_surface(X, Y, Z, color=c, alpha=0.7, linewidth=0)
-        ax.set_xlabel("q1", fontsize=8)
-        ax.set_ylabel("q2", fontsize=8)
-        ax.set_title(name, fontsize=9)
-        ax.tick_params(labelsize=6)
-    import textwrap
-
-    wrapped = "\n".join(textwrap.wrap(f"symbolic fit (R² = {r2:.4f}): {fit_expr}", 95))
-    fig.suptitle(f"{title}\n{wrapped}", fontsize=8)
+    ax = fig.add_subplot(1, 2, 1, projection="3d")
+    ax.plot_surface(X, Y, learned, color=COLOURS["learned"], alpha=0.6, linewidth=0)
+    step = max(1, len(axis) // 10)
+    ax.plot_wireframe(X, Y, reference, rstride=step, cstride=step, color=COLOURS["fixed"],
+                      lw=0.7)
+    ax.set_xlabel("q1", fontsize=8)
+    ax.set_ylabel("q2", fontsize=8)
+    ax.tick_params(labelsize=6)
+    ax.legend(handles=[matplotlib.patches.Patch(color=COLOURS["learned"], alpha=0.6,
+                                                label="learned AND"),
+                       plt.Line2D([], [], color=COLOURS["fixed"], lw=0.7, label="min")],
+              fontsize=7, loc="upper left")
+    ax2 = fig.add_subplot(1, 2, 2)
+    diff = learned - reference
+    bound = float(np.nanmax(np.abs(diff))) or 1.0
+    im = ax2.imshow(diff.T, origin="lower", cmap="RdBu", vmin=-bound, vmax=bound,
+                    extent=(axis[0], axis[-1], axis[0], axis[-1]), aspect="auto")
+    ax2.plot([axis[0], axis[-1]], [axis[0], axis[-1]], color="black", lw=0.6, ls=":")
+    ax2.set_xlabel("q1", fontsize=8)
+    ax2.set_ylabel("q2", fontsize=8)
+    ax2.tick_params(labelsize=7)
+    ax2.set_title("learned AND minus min (dotted: q1 = q2)", fontsize=9)
+    fig.colorbar(im, ax=ax2, fraction=0.05, pad=0.03)
+    fig.suptitle(f"{title}\n{fit}", fontsize=9)
     fig.tight_layout()
     df = pd.DataFrame({"q1": X.ravel(), "q2": Y.ravel(), "learned": learned.ravel(),
                        "min": reference.ravel()})
@@ -358,19 +468,29 @@ ARROWS = {0: (0, -1), 1: (1, 0), 2: (0, 1), 3: (-1, 0)}  # action -> (dx, dy) in
 
 def policy_panels(world, goals, target_goal: int, panels: list[tuple[str, np.ndarray,
                                                                        np.ndarray]],
-                  stuck: list[int], title: str):
+                  stuck: list[int], title: str, ncols: int | None = None):
     """F5: greedy policies drawn over their value maps; circles mark stay actions.
 
-    ``panels``: (name, policy (S,), value (S,)); ``stuck`` counts per panel.
+    ``panels``: (name, policy (S,), value (S,)); ``stuck`` counts per panel; ``ncols``
+    panels a row (default: all in one). Every panel's values share one colour scale and
+    one labelled colourbar.
     """
-    fig, axes = plt.subplots(1, len(panels), figsize=(3.4 * len(panels), 3.6))
+    ncols = min(ncols or len(panels), len(panels))
+    nrows = -(-len(panels) // ncols)
+    height = 3.5 * nrows + 1.35  # the panels, the title above, the colourbar below
+    fig, axes = plt.subplots(nrows, ncols, figsize=(3.4 * ncols, height), squeeze=False)
+    for ax in axes.flat[len(panels):]:
+        ax.set_visible(False)
+    finite = np.concatenate([v[np.isfinite(v)] for _, _, v in panels])
+    norm = matplotlib.colors.Normalize(float(finite.min()), float(finite.max()))
     rows = []
     H, W = world.shape
-    for ax, (name, policy, value), n_stuck in zip(axes, panels, stuck, strict=True):
+    for ax, (name, policy, value), n_stuck in zip(axes.flat[:len(panels)], panels, stuck,
+                                                 strict=True):
         grid = np.full((H, W), np.nan)
         for s, (r, c) in enumerate(world.cells):
             grid[r, c] = value[s]
-        im = ax.imshow(grid, cmap="viridis")
+        im = ax.imshow(grid, cmap="viridis", norm=norm)
         ax.imshow(np.where(world.wall, 1.0, np.nan), cmap="Greys", vmin=0, vmax=1.2)
         for s, (r, c) in enumerate(world.cells):
             a = int(policy[s])
@@ -384,12 +504,16 @@ def policy_panels(world, goals, target_goal: int, panels: list[tuple[str, np.nda
                          "value": value[s]})
         gr, gc = world.cells[goals[target_goal]]
         ax.add_patch(plt.Rectangle((gc - 0.5, gr - 0.5), 1, 1, fill=False, color="red", lw=2))
-        ax.set_title(f"{name}: {n_stuck} stuck states", fontsize=9)
+        ax.set_title(f"{name}: {n_stuck} stuck state{'' if n_stuck == 1 else 's'}",
+                     fontsize=9)
         ax.set_xticks([])
         ax.set_yticks([])
-        fig.colorbar(im, ax=ax, fraction=0.046, pad=0.02)
     fig.suptitle(title, fontsize=10)
-    fig.tight_layout()
+    fig.subplots_adjust(left=0.02, right=0.98, top=1 - 0.7 / height, bottom=1.0 / height,
+                        wspace=0.08, hspace=0.18)
+    bar = fig.add_axes((0.25, 0.55 / height, 0.5, 0.15 / height))
+    fig.colorbar(im, cax=bar, orientation="horizontal",
+                 label="greedy value: the composed Q's maximum over goals and actions")
     return fig, pd.DataFrame(rows)
 
 
@@ -433,7 +557,8 @@ def network_diagram(structure: tuple, params: np.ndarray, title: str,
         label = "out" if name == output else f"h{name}"
         ax.scatter([x], [y], s=node_size, color="#eeeeee", edgecolors="black", zorder=3)
         ax.text(x, y, label, fontsize=9, ha="center", va="center", zorder=5)
-        ax.text(x, y - 0.22, f"{act}\nb = {bias:.2f}", fontsize=8, ha="center", va="top")
+        ax.text(x, y - 0.22, f"{act}\nb = {bias:.2f}, r = {resp:.3f}", fontsize=8,
+                ha="center", va="top")
         rows.append({"from": None, "to": name, "activation": act, "aggregation": agg,
                      "bias": float(bias), "response": float(resp)})
     for i, k in enumerate(input_keys):
