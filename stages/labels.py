@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from neatcomp.config import Params
 from stages.common import RecordingMapping
-from stages.pipeline import TABLES
+from stages.pipeline import TABLES, figure_of
 
 N_OWNER = {"composition": "our", "policy": "the thesis'", "values": "the value-tolerance"}
 """Whose N a level counts from, by what N counts (F5's panels: "60% of the thesis' N")."""
@@ -27,7 +27,7 @@ def level_name(params, experiment: str, setting) -> str:
 def experiment_words(params, name: str) -> str:
     """How F16's legend names an experiment: the figure that draws it, and what sets it apart
     from the others of that figure ("F4 (thesis' N)", "F15 (NEAT 300x150)")."""
-    fid = {t.name: f for t, f in TABLES}.get(name, name)
+    fid = figure_of(name) if name in {t.name for t, _ in TABLES} else name
     if name not in params.experiments:
         return fid
     exp = params.experiments[name]
