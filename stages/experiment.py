@@ -64,6 +64,18 @@ def write_params(root: Path, overrides: list[str]) -> None:
         Path(tmp).unlink(missing_ok=True)
 
 
+def untracked_lockfiles(root: Path) -> list[str]:
+    """The ``dvc.lock`` files in ``root`` that git neither tracks nor ignores, relative to it.
+
+    ``dvc exp save`` commits the root dvc.lock and what git tracks; a fresh clone tracks no
+    lockfile, so without these the experiment would hold none of the pipelines' below the
+    root (``dvc exp apply`` would leave their stages as the workspace had them), where
+    ``dvc exp run``'s executor adds the lockfile of each stage it runs."""
+    proc = subprocess.run(["git", "ls-files", "--others", "--exclude-standard", "-z", "--",
+                           ":(glob)**/dvc.lock"], cwd=root, capture_output=True, check=True)
+    return sorted(p for p in proc.stdout.decode().split("\0") if p)
+
+
 def save(root: Path, name: str | None = None, stage: str | None = None
          ) -> tuple[str | None, str]:
     """``dvc exp save [--name NAME] STAGE`` in ``root``: (the experiment's name, or None if
@@ -77,8 +89,9 @@ def save(root: Path, name: str | None = None, stage: str | None = None
     entry unchanged."""
     from stages.parallel import _env
 
+    include = [arg for path in untracked_lockfiles(root) for arg in ("-I", path)]
     cmd = [sys.executable, "-m", "dvc", "exp", "save"] + (["--name", name] if name else []) \
-        + ([stage] if stage else [])
+        + include + ([stage] if stage else [])
     proc = subprocess.run(cmd, cwd=root, env=_env(), capture_output=True, text=True)
     text = (proc.stdout + proc.stderr).strip()
     if proc.returncode != 0:

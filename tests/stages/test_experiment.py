@@ -113,3 +113,59 @@ def test_a_taken_or_invalid_name_is_refused_before_anything_runs(tmp_path):
     with pytest.raises(ValueError, match="not a valid experiment name"):
         check_name(repo, "a b")
     assert (repo / "params.yaml").read_bytes() == before  # refused before params changed
+
+
+def _fresh_clone_toy(tmp_path: Path) -> Path:
+    """A committed Hydra project as a fresh clone of this repository is: a second pipeline in
+    a subfolder (as pipelines/*/dvc.yaml), reached through the root stage that reads its
+    output, and no lockfile or output committed (git tracks none of them here); every output
+    cached, as the project's are."""
+    repo = tmp_path / "clone"
+    (repo / "conf").mkdir(parents=True)
+    (repo / "sub").mkdir()
+    (repo / "conf" / "config.yaml").write_text("x: 1\nz: 2\n")
+    _sh(repo, "git", "init", "-q")
+    _sh(repo, "git", "config", "user.email", "t@localhost")
+    _sh(repo, "git", "config", "user.name", "t")
+    _dvc(repo, "init", "-q")
+    _dvc(repo, "config", "hydra.enabled", "true")
+    sub = {"b": {"cmd": WRITE.format(key="b", param="x", out="b.json").replace(
+        "'params.yaml'", "'../params.yaml'"), "params": [{"../params.yaml": ["x"]}],
+        "outs": ["b.json"]}}
+    (repo / "sub" / "dvc.yaml").write_text(yaml.safe_dump({"stages": sub}))
+    root = {"m": {"cmd": WRITE.format(key="m", param="z", out="m.json"), "params": ["z"],
+                  "deps": ["sub/b.json"], "metrics": ["m.json"]}}  # cached, as ours are
+    (repo / "dvc.yaml").write_text(yaml.safe_dump({"stages": root}))
+    write_params(repo, [])
+    _sh(repo, "git", "add", "-A")
+    _sh(repo, "git", "commit", "-qm", "clone")
+    return repo
+
+
+def _tree(repo, name) -> dict[str, str]:
+    """The experiment's files and their blobs, bar DVC's own argument file for it."""
+    ref = _sh(repo, "git", "for-each-ref", "--format=%(refname)",
+              f"refs/exps/*/*/{name}").stdout.split()
+    assert len(ref) == 1, ref
+    rows = _sh(repo, "git", "ls-tree", "-r", ref[0]).stdout.splitlines()
+    return {row.split("\t")[1]: row.split()[2] for row in rows
+            if row.split("\t")[1] != ".dvc/tmp/repro.dat"}
+
+
+def test_an_experiment_of_a_fresh_clone_holds_every_pipelines_lockfile(tmp_path):
+    repo = _fresh_clone_toy(tmp_path)
+    twin = tmp_path / "twin"
+    shutil.copytree(repo, twin, symlinks=True)
+    _dvc(twin, "exp", "run", "-S", "x=4", "--name", "plain")
+    out = io.StringIO()
+    assert exp_run(repo, ["x=4"], name="fast", workers=1, out=out) == 0, out.getvalue()
+    fast = _tree(repo, "fast")
+    assert "sub/dvc.lock" in fast and "dvc.lock" in fast, sorted(fast)
+    assert fast == _tree(twin, "plain")  # the files dvc exp run records, byte for byte
+    # applied after another experiment, both pipelines are back at its state
+    assert exp_run(repo, ["x=5"], name="other", workers=1, out=io.StringIO()) == 0
+    assert json.loads((repo / "sub" / "b.json").read_text()) == {"b": 50}
+    _dvc(repo, "exp", "apply", "fast")
+    assert json.loads((repo / "sub" / "b.json").read_text()) == {"b": 40}
+    assert (repo / "sub" / "dvc.lock").read_bytes() == (twin / "sub" / "dvc.lock").read_bytes()
+    assert _clean(repo), _dvc(repo, "status").stdout
