@@ -14,7 +14,9 @@
    in parallel can gain on this machine (``--only pair``; benchmarks/pair.py);
 6. ``dvc exp run`` against ``dvc repro`` on generated projects of N trivial stages, with the
    recordings ``dvc exp save`` and ``dvc exp run`` once all is done, and a profile of where
-   ``dvc exp run``'s time goes (``--only exp``; benchmarks/exp_run.py; ``--exp-sizes``).
+   ``dvc exp run``'s time goes (``--only exp``; benchmarks/exp_run.py; ``--exp-sizes``);
+7. the CPU an idle local Dask cluster of ``neatcomp repro`` takes from the stages beside it,
+   ours against Dask's default monitoring (``--only cluster``; benchmarks/cluster.py).
 
 Prints a table and writes ``benchmarks/results.json`` (or ``--out``).
 """
@@ -32,6 +34,7 @@ from pathlib import Path
 import numpy as np
 from neat.reporting import BaseReporter
 
+from benchmarks.cluster import bench_cluster, print_cluster
 from benchmarks.exp_run import HEADER, SIZES, bench_exp_run, print_exp_run
 from benchmarks.pair import bench_pair, print_pair
 
@@ -698,7 +701,8 @@ def main(argv=None):
     parser.add_argument("--out", default=str(Path(__file__).parent / "results.json"))
     parser.add_argument("--generations", type=int, default=100)
     parser.add_argument("--quick", action="store_true", help="10^4 values only, 20 generations")
-    parser.add_argument("--only", choices=["dqn", "boxman", "runs", "pair", "exp"], default=None,
+    parser.add_argument("--only", choices=["dqn", "boxman", "runs", "pair", "exp", "cluster"],
+                        default=None,
                         help="run one benchmark group and update its entry in --out")
     parser.add_argument("--run-generations", type=int, default=None,
                         help="whole runs: this many generations instead of the paper's")
@@ -723,6 +727,13 @@ def main(argv=None):
                         "machine_runs": _machine()})
         out.write_text(json.dumps(results, indent=2))
         _print_runs(results)
+        return None
+    if args.only == "cluster":
+        out = Path(args.out)
+        results = json.loads(out.read_text()) if out.exists() else {}
+        results.update({"cluster": bench_cluster(), "machine_cluster": _machine()})
+        out.write_text(json.dumps(results, indent=2))
+        print_cluster(results["cluster"])
         return None
     if args.only == "pair":
         out = Path(args.out)
@@ -761,6 +772,7 @@ def main(argv=None):
     results["whole_runs"] = bench_whole_runs(20 if args.quick else args.run_generations)
     results["pair"] = bench_pair()
     results["exp_run"] = bench_exp_run(args.exp_sizes)
+    results["cluster"] = bench_cluster()
     Path(args.out).write_text(json.dumps(results, indent=2))
     print(f"machine: {results['machine']}")
     print("\ncompiled genome vs activate")
@@ -785,6 +797,7 @@ def main(argv=None):
     _print_runs(results)
     print_pair(results["pair"])
     print_exp_run(results["exp_run"])
+    print_cluster(results["cluster"])
     print(f"\nwrote {args.out}")
 
 

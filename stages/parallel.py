@@ -515,12 +515,29 @@ def _final_check(root: Path, targets: list[str], remote: str | None) -> str | No
                          ["stages.parallel", "--remote", remote, *targets])
 
 
+#: Dask settings of the local cluster: a worker saturation of 1.0 (no stage queues behind
+#: another while a worker idles), and Dask's own monitoring slowed or off. An idle cluster of
+#: two workers with Dask's defaults took 12-13% of a core on this machine (the workers'
+#: statistical profiler sampling every 10 ms, the event loops' 20 ms tick monitor, the
+#: system and memory monitors), all of it taken from the NEAT runs beside it; with these
+#: 1.5% (``python -m benchmarks --only cluster``). The profiler and the tick monitor feed
+#: only the dashboard and its warnings, which a local cluster here does not start; the
+#: memory monitor still checks each worker, every 2 s.
+CLUSTER_CONFIG = {
+    "distributed.scheduler.worker-saturation": 1.0,
+    "distributed.worker.profile.enabled": False,
+    "distributed.admin.tick.interval": "1s",
+    "distributed.admin.system-monitor.interval": "5s",
+    "distributed.worker.memory.monitor-interval": "2s",
+}
+
+
 def local_cluster(workers: int):
     """A local Dask cluster of ``workers`` single-threaded worker processes, one stage each."""
     import dask
     from distributed import Client, LocalCluster
 
-    dask.config.set({"distributed.scheduler.worker-saturation": 1.0})
+    dask.config.set(CLUSTER_CONFIG)
     # silence_logs: a stage that fails is reported once, by execute's summary, not also by
     # each worker's "Compute Failed" log with the traceback's newlines escaped
     cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,

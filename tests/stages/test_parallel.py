@@ -497,3 +497,28 @@ def test_a_plain_dvc_repro_holding_the_workspace_makes_it_busy(tmp_path):
     finally:
         plain.kill()
         plain.wait()
+
+
+def test_the_local_clusters_workers_run_without_dasks_profiler_and_with_slow_monitors():
+    """CLUSTER_CONFIG reaches the worker processes (a config set in the parent is passed
+    on by their nannies), so their idle monitoring takes no CPU from the stages beside them:
+    no statistical profiler, the tick and memory monitors at their slowed intervals."""
+    import dask
+
+    from stages.parallel import local_cluster
+
+    cluster, client = local_cluster(2)
+    try:
+        callbacks = client.run(lambda dask_worker: sorted(dask_worker.periodic_callbacks))
+        intervals = client.run(lambda dask_worker: {
+            name: dask_worker.periodic_callbacks[name].callback_time
+            for name in ("tick", "memory_monitor")})
+        config = client.run(lambda: dask.config.get("distributed.worker.profile.enabled"))
+    finally:
+        client.close()
+        cluster.close()
+    assert len(callbacks) == 2
+    for worker, names in callbacks.items():
+        assert "profile" not in names and "profile-cycle" not in names, names
+        assert config[worker] is False
+        assert intervals[worker] == {"tick": 1000, "memory_monitor": 2000}, intervals
