@@ -3,9 +3,9 @@
 
 A stage runs as a subprocess of a Dask worker, so everything the cluster does meanwhile (the
 scheduler's and the workers' event loops, their monitors) takes CPU from the NEAT runs
-beside it. This starts a local cluster as ``stages.parallel.local_cluster`` does, two
-single-threaded workers, once with Dask's default monitoring and once with the project's
-``CLUSTER_CONFIG``, each in a fresh process, leaves it idle, and reports the CPU the process
+beside it. This starts ``stages.parallel.local_cluster`` with two single-threaded workers,
+once with Dask's default monitoring and once with the project's ``CLUSTER_CONFIG``, each in
+a fresh process, leaves it idle, and reports the CPU the process
 and its workers used per second of wall:
 
     ratio = (CPU share with CLUSTER_CONFIG) / (CPU share with Dask's defaults)
@@ -23,20 +23,12 @@ IDLE_S = 20.0
 
 def _measure(defaults: bool, seconds: float) -> float:
     """In this process: the share of one core that an idle local cluster takes."""
-    import logging
-
-    import dask
     import psutil
-    from distributed import Client, LocalCluster
 
-    from stages.parallel import CLUSTER_CONFIG
+    from stages.parallel import CLUSTER_CONFIG, local_cluster
 
     key = "distributed.scheduler.worker-saturation"
-    dask.config.set({key: CLUSTER_CONFIG[key]} if defaults else CLUSTER_CONFIG)
-    cluster = LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
-                           resources={"stage": 1}, dashboard_address=None,
-                           silence_logs=logging.CRITICAL)
-    client = Client(cluster)
+    cluster, client = local_cluster(2, {key: CLUSTER_CONFIG[key]} if defaults else None)
 
     def cpu() -> float:
         me = psutil.Process()

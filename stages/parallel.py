@@ -532,12 +532,13 @@ CLUSTER_CONFIG = {
 }
 
 
-def local_cluster(workers: int):
-    """A local Dask cluster of ``workers`` single-threaded worker processes, one stage each."""
+def local_cluster(workers: int, config: dict | None = None):
+    """A local Dask cluster of ``workers`` single-threaded worker processes, one stage each,
+    with Dask ``config`` (default CLUSTER_CONFIG; it stays set in this process)."""
     import dask
     from distributed import Client, LocalCluster
 
-    dask.config.set(CLUSTER_CONFIG)
+    dask.config.set(CLUSTER_CONFIG if config is None else config)
     # silence_logs: a stage that fails is reported once, by execute's summary, not also by
     # each worker's "Compute Failed" log with the traceback's newlines escaped
     cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
