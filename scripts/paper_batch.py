@@ -173,11 +173,21 @@ def finishable(ws: Path, planned: list[str]) -> list[str]:
     return [s for s in left.stages if s in planned and cheap[s]]
 
 
+def interruptible(cmd: list[str], cwd: Path) -> subprocess.Popen:
+    """Start ``cmd`` so that SIGINT reaches it as Ctrl-C even where this process ignores
+    SIGINT: a batch started in the background of a non-interactive shell (``... &``, as a
+    session starts one) inherits an ignored SIGINT, which Python keeps and its children
+    inherit, so ``run``'s stop signal was ignored until the kill 300 s later, and the run
+    started new stages meanwhile."""
+    return subprocess.Popen(cmd, cwd=cwd,
+                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
+
+
 def run(ws: Path, stages: list[str], workers: int, hours: float) -> int:
     """``neatcomp repro`` of ``stages``, stopped as by Ctrl-C after ``hours`` (running stages
     end, none half-recorded); its exit status."""
-    proc = subprocess.Popen([sys.executable, "-m", "neatcomp.cli", "repro", "--workers",
-                             str(workers), *stages], cwd=ws)
+    proc = interruptible([sys.executable, "-m", "neatcomp.cli", "repro", "--workers",
+                          str(workers), *stages], ws)
     try:
         return proc.wait(timeout=hours * 3600)
     except subprocess.TimeoutExpired:
