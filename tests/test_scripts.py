@@ -238,7 +238,7 @@ def test_a_busy_workspace_is_refused_before_anything_in_it_changes(tmp_path, cap
         waiting.wait()
 
 
-def test_a_batch_started_with_sigint_ignored_can_still_stop_its_run(tmp_path):
+def test_a_batch_started_with_sigint_ignored_can_still_stop_its_run():
     """paper_batch started in the background of a non-interactive shell ignores SIGINT, and
     so would the ``neatcomp repro`` it starts: the run it stops with SIGINT must get it."""
     import signal
@@ -247,15 +247,14 @@ def test_a_batch_started_with_sigint_ignored_can_still_stop_its_run(tmp_path):
     import time
     from pathlib import Path
 
-    root = Path(__file__).resolve().parents[1]
-    code = ("import signal, subprocess, sys, time; from pathlib import Path; "
+    code = ("import signal, sys, time; from pathlib import Path; "
             "from scripts.paper_batch import interruptible; "
             "child = interruptible([sys.executable, '-c', 'import time; time.sleep(60)'], "
             "Path.cwd()); time.sleep(1.0); child.send_signal(signal.SIGINT); "
             "sys.exit(0 if child.wait(timeout=20) != 0 else 3)")
     start = time.time()
-    proc = subprocess.run([sys.executable, "-c", code], cwd=root, capture_output=True,
-                          text=True, timeout=60,
+    proc = subprocess.run([sys.executable, "-c", code], cwd=Path(__file__).resolve().parents[1],
+                          capture_output=True, text=True, timeout=60,
                           preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_IGN))
     assert proc.returncode == 0, proc.stdout + proc.stderr
     assert time.time() - start < 15
