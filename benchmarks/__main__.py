@@ -712,36 +712,22 @@ def main(argv=None):
                         help="exp: the stage counts of the generated projects")
     args = parser.parse_args(argv)
     if args.only == "exp":
-        out = Path(args.out)
-        results = json.loads(out.read_text()) if out.exists() else {}
         print(HEADER, flush=True)
-        results.update({"exp_run": bench_exp_run(args.exp_sizes), "machine_exp": _machine()})
-        out.write_text(json.dumps(results, indent=2))
-        print_exp_run(results["exp_run"])
-        return None
+        return _one_group(args.out, "machine_exp",
+                          lambda: {"exp_run": bench_exp_run(args.exp_sizes)},
+                          lambda r: print_exp_run(r["exp_run"]))
     if args.only == "runs":
-        out = Path(args.out)
-        results = json.loads(out.read_text()) if out.exists() else {}
-        results.update({"evaluation_paths": bench_evaluation_paths(),
-                        "whole_runs": bench_whole_runs(args.run_generations, args.beside),
-                        "machine_runs": _machine()})
-        out.write_text(json.dumps(results, indent=2))
-        _print_runs(results)
-        return None
+        return _one_group(args.out, "machine_runs",
+                          lambda: {"evaluation_paths": bench_evaluation_paths(),
+                                   "whole_runs": bench_whole_runs(args.run_generations,
+                                                                  args.beside)},
+                          _print_runs)
     if args.only == "cluster":
-        out = Path(args.out)
-        results = json.loads(out.read_text()) if out.exists() else {}
-        results.update({"cluster": bench_cluster(), "machine_cluster": _machine()})
-        out.write_text(json.dumps(results, indent=2))
-        print_cluster(results["cluster"])
-        return None
+        return _one_group(args.out, "machine_cluster", lambda: {"cluster": bench_cluster()},
+                          lambda r: print_cluster(r["cluster"]))
     if args.only == "pair":
-        out = Path(args.out)
-        results = json.loads(out.read_text()) if out.exists() else {}
-        results.update({"pair": bench_pair(), "machine_pair": _machine()})
-        out.write_text(json.dumps(results, indent=2))
-        print_pair(results["pair"])
-        return None
+        return _one_group(args.out, "machine_pair", lambda: {"pair": bench_pair()},
+                          lambda r: print_pair(r["pair"]))
     if args.only in ("dqn", "boxman"):
         out = Path(args.out)
         results = json.loads(out.read_text()) if out.exists() else {}
@@ -799,6 +785,16 @@ def main(argv=None):
     print_exp_run(results["exp_run"])
     print_cluster(results["cluster"])
     print(f"\nwrote {args.out}")
+
+
+def _one_group(out_path, machine_key: str, compute, show) -> None:
+    """``--only GROUP``: ``compute()``'s entries and the machine (under ``machine_key``)
+    replace theirs in the results file ``out_path``, the rest kept; then ``show`` them."""
+    out = Path(out_path)
+    results = json.loads(out.read_text()) if out.exists() else {}
+    results.update({**compute(), machine_key: _machine()})
+    out.write_text(json.dumps(results, indent=2))
+    show(results)
 
 
 def _machine() -> dict:
