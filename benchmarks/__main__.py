@@ -728,16 +728,13 @@ def main(argv=None):
     if args.only == "pair":
         return _one_group(args.out, "machine_pair", lambda: {"pair": bench_pair()},
                           lambda r: print_pair(r["pair"]))
-    if args.only in ("dqn", "boxman"):
-        out = Path(args.out)
-        results = json.loads(out.read_text()) if out.exists() else {}
-        if args.only == "dqn":
-            results.update({"dqn": bench_dqn(), "machine_dqn": _machine()})
-        else:
+    if args.only == "dqn":
+        return _one_group(args.out, "machine_dqn", lambda: {"dqn": bench_dqn()}, _print_dqn)
+    if args.only == "boxman":
+        def boxman():
             with tempfile.TemporaryDirectory() as tmp:
-                results.update({"boxman_generation": bench_boxman_generation(Path(tmp)),
-                                "machine_boxman": _machine()})
-        return _print_dqn(out, results)
+                return {"boxman_generation": bench_boxman_generation(Path(tmp))}
+        return _one_group(args.out, "machine_boxman", boxman, _print_dqn)
     with tempfile.TemporaryDirectory() as tmp:
         tmp = Path(tmp)
         config = _config(tmp)
@@ -779,7 +776,7 @@ def main(argv=None):
               f"neat-python bookkeeping {r['neat_s_per_gen'] * 1e3:.1f} ms/gen; literal "
               f"evaluation (projected from 10 genomes) "
               f"{r['literal_eval_s_per_gen_projected']:.1f} s/gen, ratio {r['ratio_eval']:.0f}")
-    _print_dqn(None, results)
+    _print_dqn(results)
     _print_runs(results)
     print_pair(results["pair"])
     print_exp_run(results["exp_run"])
@@ -802,9 +799,7 @@ def _machine() -> dict:
             "python": platform.python_version(), "cpus": __import__("os").cpu_count()}
 
 
-def _print_dqn(out, results) -> None:
-    if out is not None:
-        Path(out).write_text(json.dumps(results, indent=2))
+def _print_dqn(results) -> None:
     b = results.get("boxman_generation")
     if b:
         print(f"\nBoxman NEAT generation (population 80, 15 episodes) on tabulated WVFs: "
