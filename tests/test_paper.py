@@ -61,12 +61,15 @@ def _stored_claims(profile):
 def test_the_stored_paper_claims_leave_unwinnable_rows_untestable():
     """Where the fixed operator is already optimal (min at 45-90%, NOT at 100%) nothing can
     beat it, and C5.4f's sample ratio follows from the run sizes: none of them can be
-    reproduced or contradicted."""
+    reproduced or contradicted. Under the thesis' protocol (base tasks trained to their
+    plateau) the same settings leave the fixed operator room, so they are testable."""
     rows = _stored_claims("paper")
-    outcome = {(r["claim"], r["setting"]): r["verdict"] for r in rows}
+    outcome = {(r["claim"], r["setting"], r["protocol"]): r["verdict"] for r in rows}
     for setting in ("0.45", "0.6", "0.75", "0.9"):
-        assert outcome[("C4.6a", setting)] == "untestable", setting
-    assert outcome[("C4.6f", "1.0")] == "untestable"
+        assert outcome[("C4.6a", setting, "ours")] == "untestable", setting
+        assert outcome[("C4.6a", setting, "thesis")] != "untestable", setting
+    assert outcome[("C4.6f", "1.0", "ours")] == "untestable"
+    assert outcome[("C4.6f", "1.0", "thesis")] != "untestable"
     assert {r["verdict"] for r in rows if r["claim"] == "C5.4f"} == {"untestable"}
 
 
