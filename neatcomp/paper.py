@@ -418,17 +418,19 @@ def stats_table(params: dict, name: str, fig: str, title: str, stats: pd.DataFra
         first = group.iloc[0]
         rows.append([setting_label(params, name, setting), comp.upper(),
                      f"fixed ({_fixed(comp)})", num(first.mean_fixed),
-                     _ci(first.fixed_ci_lo, first.fixed_ci_hi), "", "", "", "", ""])
+                     _ci(first.fixed_ci_lo, first.fixed_ci_hi), "", "", "", "", "", ""])
         for r in group.itertuples():
             rows.append(["", "", _operator(r.operator), num(r.mean), _ci(r.ci_lo, r.ci_hi),
                          num(r.diff), _test(r.test), pvalue(r.p),
-                         pvalue(r.p_holm), pvalue(r.wilcoxon_p)])
+                         pvalue(r.p_holm), pvalue(r.wilcoxon_p), num(r.prob_improvement, 2)])
     return table(["Setting", "Comp.", "Operator", "Mean", r"95\% CI", r"$\Delta$", "Test",
-                  "$p$", "$p_\\text{Holm}$", "$p_\\text{W}$"], rows, "lllrrrlrrr",
+                  "$p$", "$p_\\text{Holm}$", "$p_\\text{W}$", "PoI"], rows, "lllrrrlrrrr",
                  f"{fig}: {title}. Mean over {_sample_text(stats)} "
                  r"with its t-based 95\% CI; $p$: thesis test, $p_\text{Holm}$: "
                  r"Holm--Bonferroni over the figure, $p_\text{W}$: Wilcoxon signed-rank paired by "
-                 "run.", f"tab:stats-{name}", long=True, size=r"\footnotesize")
+                 r"run; PoI: probability of improvement \citep{agarwal2021precipice}, the share "
+                 "of (alternative, fixed) pairs of run means in which the alternative is higher, "
+                 "ties counted half.", f"tab:stats-{name}", long=True, size=r"\footnotesize")
 
 
 def stage_group(stage: str) -> str:
@@ -543,18 +545,38 @@ def params_table(params: dict) -> str:
                  long=True, size=r"\footnotesize")
 
 
+BOXMAN_TASKS = ("beige", "blue", "purple", "circle", "square")
+"""Boxman's base tasks in the order of its WVF sets' quality rows (the two bounds follow)."""
+
+
+def _optimal_sets(info: dict) -> list[str]:
+    """The seeds of one Boxman level whose every base task's quality prints as 1.00."""
+    return [seed for seed, s in info["seeds"].items()
+            if all(round(x, 2) == 1.0 for x in s["quality"][:len(BOXMAN_TASKS)])]
+
+
 def boxman_table(m: Macros, boxman_wvf: dict) -> str:
-    rows = []
+    rows, remarks = [], []
     for level, info in sorted(boxman_wvf.items()):
         for seed, s in info["seeds"].items():
             q = s["quality"]
             rows.append([percent(level), seed] + [num(x, 2) for x in q])
         m[_key("boxman_wvf", level, "quality")] = num(info["mean_base_quality"], 2)
-    return table(["Level", "Seed", "beige", "blue", "purple", "circle", "square",
-                  r"$Q_{\min}$", r"$Q_{\max}$"], rows, "llrrrrrrr",
+        optimal, n = _optimal_sets(info), len(info["seeds"])
+        if float(level) < 1 and optimal:
+            k, seeds = len(optimal), ", ".join(optimal)
+            which = ("the only set" if n == 1 else f"all {integer(n)} sets" if k == n else
+                     f"{integer(k)} of the {integer(n)} sets")
+            remarks.append(
+                f" At {percent(level)}, {which} ({'seed' if k == 1 else 'seeds'} {seeds}) "
+                f"{'is' if k == 1 else 'are'} already optimal on every base task: a level is "
+                "a share of $N$'s training steps, and DQN reaches the optimum sooner on some "
+                "seeds, so those runs compose optimal WVFs.")
+    return table(["Level", "Seed", *BOXMAN_TASKS, r"$Q_{\min}$", r"$Q_{\max}$"], rows,
+                 "llrrrrrrr",
                  "Boxman DQN WVFs: normalised quality of each task's greedy policy (1 = the "
-                 "step-limited optimum, 0 = never collects), base tasks then the two bounds.",
-                 "tab:boxman-wvf")
+                 "step-limited optimum, 0 = never collects), base tasks then the two bounds."
+                 + "".join(remarks), "tab:boxman-wvf")
 
 
 FACT_VALUE = {"a": ("rise", "plateau_spread"), "b": ("worst_optimal_fraction",),
@@ -800,15 +822,24 @@ def f5_sentences(f5: pd.DataFrame) -> tuple[str, str]:
         n_l, n_m = int(learned.stuck_states.iloc[0]), int(fixed.stuck_states.iloc[0])
         where = tex_escape(learned.panel.iloc[0].removeprefix("learned, "))
         where = where[:-1] + "$N$" if where.endswith(" N") else where
-        text = (f"At {where}, the greedy policy of the learned AND never ends its episode from "
-                f"{counted(n_l, 'state')} and min's from {integer(n_m)}")
+        thesis_protocol = rows.convergence.iloc[0] == "policy"
+        where = (r"In \figref{F5}'s bottom row, at " if thesis_protocol else "At ") + where
+        if n_l == n_m == 0:
+            text = (f"{where}, the greedy policies of the learned AND and of min end their "
+                    "episode from every state")
+        else:
+            text = (f"{where}, the greedy policy of the learned AND never ends its episode "
+                    f"from {counted(n_l, 'state') if n_l else 'no state'} and min's from "
+                    f"{integer(n_m) if n_m else 'none'}")
         if not exact.empty:
-            text += (f" (min on the exact WVFs: {integer(int(exact.stuck_states.iloc[0]))}, "
-                     "as the Boolean algebra's optimality requires)")
+            n_x = int(exact.stuck_states.iloc[0])
+            text += (" (min on the exact WVFs: " + (integer(n_x) if n_x else "none")
+                     + (", as the Boolean algebra's optimality requires)" if n_x == 0 else
+                        ", although the Boolean algebra is optimal on exact WVFs)"))
         same = np.array_equal(learned.sort_values("state").action.to_numpy(),
                               fixed.sort_values("state").action.to_numpy())
         text += "; the two policies are identical." if same else "."
-        if rows.convergence.iloc[0] == "policy":
+        if thesis_protocol:
             t_l, t_m = THESIS_STUCK["learned"], THESIS_STUCK["min"]
             agree = "as in the thesis" if (n_l < n_m) == (t_l < t_m) else "unlike the thesis"
             text += (f" The thesis counts {t_l} for its learned AND and {t_m} for min at about "
@@ -985,6 +1016,48 @@ def provenance_text(prov: dict, profile: str) -> str:
             f"{_path('results/code/stages.paper.json')}).")
 
 
+THESIS_COMPOSITIONS = {"9x9": 13, "13x13": 1083}
+"""The disjunction counts the thesis reports (both in its §4.7)."""
+
+THESIS_BOXMAN_STEPS = 1_000_000
+"""The training steps of the thesis' 50% Boxman WVFs (its Fig. 5.2): half its N."""
+
+
+def deviation_macros(m: Macros, params: dict, data: dict) -> None:
+    """§6's sentences that depend on the profile and its results: the OR counts beside the
+    thesis', Boxman's N beside the thesis' and the NEAT set-up that the thesis does not
+    name."""
+    from neatcomp.envs.fourrooms import GOAL_CELLS
+    from neatcomp.tasks import compositions, desired_matrix, pairwise_base_tasks
+
+    ours = {}
+    for layout in THESIS_COMPOSITIONS:
+        n_goals = len(GOAL_CELLS[layout])
+        base = desired_matrix(pairwise_base_tasks(n_goals), n_goals, bounds=False)
+        ours[layout] = len(compositions("or", base))
+    m["deviations/or_counts"] = (
+        " and ".join(f"{integer(n)} on {k}" for k, n in ours.items())
+        + ", where the thesis reports "
+        + " and ".join(integer(THESIS_COMPOSITIONS[k]) for k in ours)
+        + " without saying which pairs it left out")
+    box = data["convergence"]["boxman"]
+    m["deviations/boxman_n"] = (
+        f"on this implementation ({integer(box['n_steps'])} steps"
+        + ("" if box["converged"] else ", the budget: not converged")
+        + f"); the thesis trains its 50\\% sets for {integer(THESIS_BOXMAN_STEPS)} steps "
+        f"(its Fig.~5.2), which puts its $N$ near {integer(2 * THESIS_BOXMAN_STEPS)}")
+    neat = params["neat"]
+    hidden = counted(int(neat["num_hidden"]), "hidden node")
+    pruning = ("; after each reproduction, hidden nodes with no enabled path to the output are "
+               r"removed (\texttt{neat.prune\_dead\_nodes}), which leaves what a network "
+               "computes unchanged and keeps long runs from slowing down"
+               if neat.get("prune_dead_nodes") else "")
+    m["deviations/neat"] = (
+        f"neat-python {tex_escape(data['neat_version'])}, released after the thesis, which "
+        f"names no version; each initial genome has {hidden} besides its inputs and output, "
+        "a number the thesis does not give" + pruning)
+
+
 def threats_section(params: dict, data: dict) -> str:
     """§ Threats to validity: what could make this document's verdicts wrong about the
     thesis' claims, each with this run's own numbers."""
@@ -1056,6 +1129,7 @@ def render(data: dict) -> dict[str, str]:
     m["claims/headline/dependence"] = headline_dependence(data["claims"], data["convergence"])
     m["provenance/text"] = provenance_text(data["provenance"], params["profile_name"])
     protocol_macros(m, params, data["protocol"])
+    deviation_macros(m, params, data)
     files = {
         "gen-protocol.tex": protocol_table(data["protocol"]),
         "gen-summary.tex": summary_table(params, stats, tables),

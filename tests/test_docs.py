@@ -1,7 +1,7 @@
 """The numbers docs/choices.md quotes from the default profile's results agree with those
 results, as stored (store/default; read from the store's objects, nothing restored): the N
 of each learner and definition in the protocol study's table, and the measured N of each
-grid (issue 39)."""
+grid; and the composition counts it quotes are those of neatcomp.tasks (issue 39)."""
 
 import json
 import re
@@ -46,3 +46,16 @@ def test_the_measured_ns_of_the_grids_are_the_stored_ones():
     assert _number(plateau.group(1)) == \
         _stored_json("results/convergence/fr9_plateau.json")["n"]
     assert _number(plateau.group(2)) == _stored_json("results/convergence/fr9.json")["n"]
+
+
+def test_the_composition_counts_quoted_are_the_tasks_modules():
+    from neatcomp.envs.fourrooms import GOAL_CELLS
+    from neatcomp.tasks import compositions, desired_matrix, pairwise_base_tasks
+
+    quoted = re.findall(r"\((9x9|13x13): ([\d,]+) AND and ([\d,]+) OR compositions\)", CHOICES)
+    assert quoted, "docs/choices.md: the composition counts moved"
+    for layout, n_and, n_or in quoted:
+        n_goals = len(GOAL_CELLS[layout])
+        base = desired_matrix(pairwise_base_tasks(n_goals), n_goals, bounds=False)
+        assert _number(n_and) == len(compositions("and", base)), layout
+        assert _number(n_or) == len(compositions("or", base)), layout

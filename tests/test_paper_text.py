@@ -45,9 +45,9 @@ def _f5(learned_stuck, min_stuck, same_policy=False, thesis=True):
 def test_f5_counts_are_said_per_protocol_and_compared_with_the_thesis():
     ours, thesis = f5_sentences(_f5(20, 12))
     assert ours.startswith(r"At 60\% of our $N$, the greedy policy")
-    assert r"from \ensuremath{0} states and min's from \ensuremath{1} (min on the exact WVFs: " \
-           r"\ensuremath{0}" in ours
-    assert thesis.startswith(r"At 60\% of the thesis' $N$")
+    assert r"from no state and min's from \ensuremath{1} (min on the exact WVFs: none, as " \
+           "the Boolean algebra's optimality requires)" in ours
+    assert thesis.startswith(r"In \figref{F5}'s bottom row, at 60\% of the thesis' $N$, the")
     assert "The thesis counts 3 for its learned AND and 12 for min" in thesis
     assert "min's count here is the same as the thesis'" in thesis
     assert "unlike the thesis, the learned AND is stuck in more states than min." in thesis
@@ -59,6 +59,9 @@ def test_f5_counts_are_said_per_protocol_and_compared_with_the_thesis():
     assert "the two policies are identical." in thesis and "as many states as min" in thesis
     ours, thesis = f5_sentences(_f5(0, 0, thesis=False))
     assert ours and thesis == ""
+    _, thesis = f5_sentences(_f5(0, 0))
+    assert "the greedy policies of the learned AND and of min end their episode from every " \
+           "state" in thesis and r"\ensuremath{0}" not in thesis
 
 
 def _stats(rows, metric="mean_return"):
@@ -209,3 +212,53 @@ def test_a_tables_rows_under_the_thesis_protocol_say_so():
     assert setting_label(params, "and_plateau", "0.6") == r"\ensuremath{60}\%"
     assert setting_label(params, "budget_small_plateau", "exact", short=True).endswith(
         r"(thesis' $N$)")
+
+
+def test_the_boxman_table_names_the_sets_already_optimal_below_100():
+    from neatcomp.paper import boxman_table
+
+    def level(*qualities):
+        return {"seeds": {str(i): {"quality": list(q) + [1.0, 1.0]}
+                          for i, q in enumerate(qualities)}, "mean_base_quality": 0.9}
+
+    bad, good = (0.98, 0.38, 1.0, 0.63, 0.98), (1.0, 0.999, 1.0, 1.0, 1.0)
+    tex = boxman_table(Macros(), {"0.5": level(bad, good, good), "1.0": level(good, bad)})
+    assert r"At \ensuremath{50}\%, \ensuremath{2} of the \ensuremath{3} sets (seeds 1, 2) " \
+           "are already optimal on every base task" in tex
+    assert r"At \ensuremath{100}" not in tex
+    one = boxman_table(Macros(), {"0.5": level(bad, good)})
+    assert "(seed 1) is already optimal" in one
+    assert "already optimal" not in boxman_table(Macros(), {"0.5": level(bad)})
+
+
+def test_the_deviations_give_the_or_counts_boxmans_n_and_the_neat_setup():
+    from neatcomp.paper import deviation_macros
+
+    params = {"neat": {"num_hidden": 1, "prune_dead_nodes": True}}
+    data = {"convergence": {"boxman": {"n_steps": 59000, "converged": True}},
+            "neat_version": "2.0.0"}
+    m = Macros()
+    deviation_macros(m, params, data)
+    text = m.render()
+    assert r"\ensuremath{15} on 9x9 and \ensuremath{2{,}145} on 13x13, where the thesis reports " \
+           r"\ensuremath{13} and \ensuremath{1{,}083}" in text
+    assert r"(\ensuremath{59{,}000} steps); the thesis trains its 50\% sets for " \
+           r"\ensuremath{1{,}000{,}000} steps" in text
+    assert r"\ensuremath{1} hidden node besides" in text and "prune" in text
+    m = Macros()
+    deviation_macros(m, {"neat": {"num_hidden": 0, "prune_dead_nodes": False}}, data)
+    assert r"\ensuremath{0} hidden nodes" in m.render() and "prune" not in m.render()
+
+
+def test_the_statistics_tables_show_the_probability_of_improvement():
+    from neatcomp.paper import stats_table
+
+    row = {"setting": "0.5", "composition": "and", "operator": "learned", "mean": -2.0,
+           "ci_lo": -2.1, "ci_hi": -1.9, "mean_fixed": -2.5, "fixed_ci_lo": -2.6,
+           "fixed_ci_hi": -2.4, "diff": 0.5, "test": "t", "p": 0.01, "p_holm": 0.02,
+           "wilcoxon_p": 0.03, "prob_improvement": 0.875, "n_runs": 10, "n_units": 10,
+           "n_samples": 10, "unit": "runs"}
+    params = {"experiments": {"large": {"axis": "optimality"}}}
+    tex = stats_table(params, "large", "F8", "13x13", pd.DataFrame([row]))
+    assert "PoI" in tex and "probability of improvement" in tex
+    assert r"\ensuremath{0.88}" in tex
