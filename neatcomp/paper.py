@@ -22,6 +22,7 @@ from neatcomp.report import (
     comparison,
     counted,
     direction,
+    env_words,
     flatten,
     integer,
     join_words,
@@ -43,7 +44,7 @@ from neatcomp.verdicts import OUTCOMES
 ORDER = ["learned", "zero_shot", "zero_shot_scaled", "boxman", "finetune", "boltzmann",
          "logsumexp", "mellowmax"]
 TEST_NAMES = {"t-test": "t", "mann-whitney": "MW"}
-OUTCOME = {"better": r"\textbf{better}", "worse": "worse", "none": "n.s."}
+OUTCOME = {"better": r"\textbf{better}", "worse": "worse", "ahead": "ahead", "none": "n.s."}
 
 
 def _key(*parts) -> str:
@@ -109,8 +110,10 @@ def _ci(lo, hi) -> str:
 
 def with_directions(stats: pd.DataFrame) -> pd.DataFrame:
     """``stats`` with the ``direction`` of each comparison (report.direction)."""
-    return stats.assign(direction=[direction(p, hi) for p, hi in
-                                   zip(stats.paired_p, stats.diff_ci_hi, strict=True)])
+    return stats.assign(direction=[
+        direction(p, hi, diff_ci_lo=lo, p_floor=floor) for p, hi, lo, floor in
+        zip(stats.paired_p, stats.diff_ci_hi, stats.diff_ci_lo, stats.paired_p_floor,
+            strict=True)])
 
 
 def stats_macros(m: Macros, params: dict, name: str, stats: pd.DataFrame,
@@ -214,13 +217,17 @@ def summary_table(params: dict, stats: dict[str, pd.DataFrame], tables: list) ->
     return table(["Fig.", "Comparison", "Setting", "Alt.", "Fixed", r"$\Delta$",
                   r"95\% CI of $\Delta$", "$p$", "Thesis test", "Outcome"], rows,
                  "lp{3.2cm}p{1.9cm}rrrrrll",
-                 "Results summary: the headline comparison of each figure (mean over runs "
+                 "Results summary: the learned (or transferred) operator against the fixed "
+                 "one at every setting of each figure with a statistics table (mean over runs "
                  "of the per-run mean return, or success rate for F10). "
-                 r"$\Delta$ = alternative $-$ fixed, paired by run (transfer: by Boxman WVF "
-                 r"seed), with its t-based 95\% CI; $p$ of the exact one-sided paired "
-                 "sign-flip test; the thesis' unpaired test (t: t-test, MW: Mann--Whitney U) "
-                 r"beside it. Outcome: \emph{better} when $p \le 0.05$, \emph{worse} when the "
-                 "CI lies below 0, n.s. otherwise.", "tab:summary", long=True,
+                 r"$\Delta$ = alternative $-$ fixed, the mean of the paired units' "
+                 "differences (runs; transfer: Boxman WVF seeds; F11 pooled: NEAT runs, so "
+                 "there it need not equal Alt. $-$ Fixed), with its t-based 95\% CI; $p$ of "
+                 "the exact one-sided paired sign-flip test; the thesis' unpaired test (t: "
+                 r"t-test, MW: Mann--Whitney U) beside it. Outcome: \emph{better} when $p \le "
+                 r"0.05$, \emph{worse} when the CI lies below 0, \emph{ahead} when it lies "
+                 "above 0 but the run count cannot bring $p$ to 0.05, n.s. otherwise.",
+                 "tab:summary", long=True,
                  size=r"\footnotesize", colsep="2pt")
 
 
@@ -262,7 +269,14 @@ def _effect(c: dict) -> str:
         return f"{percent(c['mean_alt'])} of runs"
     if kind == "by_design":
         return f"ratio {num(c['diff'], 2)}"
-    return f"{num(c['diff'])} {_ci(c['diff_ci_lo'], c['diff_ci_hi'])}"
+    unit = EFFECT_UNITS.get(c.get("metric"), "")
+    return f"{num(c['diff'])} {_ci(c['diff_ci_lo'], c['diff_ci_hi'])}{unit}"
+
+
+EFFECT_UNITS = {"regret closed": " (share of the regret closed)",
+                "difference in margins": " (in margins)"}
+"""The unit of a claim row's effect where it is no return or success rate (C6.1's
+synthesis over settings)."""
 
 
 def claims_table(params: dict, claims: list[dict], margins: dict) -> str:
@@ -410,27 +424,40 @@ def _sample_text(stats: pd.DataFrame) -> str:
     return f"{int(first.n_runs)} runs"
 
 
+def _fixed_row(composition: str) -> str:
+    """"fixed (min)", "fixed (max)"; the negation's name already says it is fixed."""
+    name = _fixed(composition)
+    return name if name.startswith("the fixed") else f"fixed ({name})"
+
+
 def stats_table(params: dict, name: str, fig: str, title: str, stats: pd.DataFrame) -> str:
     """Every comparison of one experiment, with the extra statistics (Holm, Wilcoxon,
     probability of improvement)."""
-    rows = []
+    rows, joined = [], []  # a comparison's rows stay on one page
     for (setting, comp), group in stats.groupby(["setting", "composition"], sort=False):
         first = group.iloc[0]
+        joined += [True] * len(group) + [False]
         rows.append([setting_label(params, name, setting), comp.upper(),
-                     f"fixed ({_fixed(comp)})", num(first.mean_fixed),
-                     _ci(first.fixed_ci_lo, first.fixed_ci_hi), "", "", "", "", "", ""])
+                     _fixed_row(comp), num(first.mean_fixed),
+                     _ci(first.fixed_ci_lo, first.fixed_ci_hi)] + [""] * 8)
         for r in group.itertuples():
             rows.append(["", "", _operator(r.operator), num(r.mean), _ci(r.ci_lo, r.ci_hi),
-                         num(r.diff), _test(r.test), pvalue(r.p),
-                         pvalue(r.p_holm), pvalue(r.wilcoxon_p), num(r.prob_improvement, 2)])
-    return table(["Setting", "Comp.", "Operator", "Mean", r"95\% CI", r"$\Delta$", "Test",
-                  "$p$", "$p_\\text{Holm}$", "$p_\\text{W}$", "PoI"], rows, "lllrrrlrrrr",
+                         num(r.diff), _ci(r.diff_ci_lo, r.diff_ci_hi), pvalue(r.paired_p),
+                         _test(r.test), pvalue(r.p), pvalue(r.p_holm), pvalue(r.wilcoxon_p),
+                         num(r.prob_improvement, 2)])
+    return table(["Setting", "Comp.", "Operator", "Mean", r"95\% CI", r"$\Delta$",
+                  r"95\% CI of $\Delta$", "$p_\\text{pair}$", "Test", "$p$",
+                  "$p_\\text{Holm}$", "$p_\\text{W}$", "PoI"], rows, "lllrrrrrlrrrr",
                  f"{fig}: {title}. Mean over {_sample_text(stats)} "
-                 r"with its t-based 95\% CI; $p$: thesis test, $p_\text{Holm}$: "
+                 r"with its t-based 95\% CI (cut to the metric's range where it has one); "
+                 r"$\Delta$: the mean paired difference with its t-based 95\% CI and "
+                 r"$p_\text{pair}$, the exact one-sided sign-flip test the verdicts use; $p$: "
+                 r"thesis test, $p_\text{Holm}$: "
                  r"Holm--Bonferroni over the figure, $p_\text{W}$: Wilcoxon signed-rank paired by "
                  r"run; PoI: probability of improvement \citep{agarwal2021precipice}, the share "
                  "of (alternative, fixed) pairs of run means in which the alternative is higher, "
-                 "ties counted half.", f"tab:stats-{name}", long=True, size=r"\footnotesize")
+                 "ties counted half.", f"tab:stats-{name}", long=True, size=r"\footnotesize",
+                 joined=joined)
 
 
 def stage_group(stage: str) -> str:
@@ -627,7 +654,7 @@ def protocol_macros(m: Macros, params: dict, protocol: list[dict]) -> None:
     thesis = protocol_rank(anchored(protocol))
     m["protocol/thesis"] = (tex_escape(thesis[0][1]["learner"]) if thesis and
                             _composes(thesis[0][1]) else "none of the learners")
-    m["protocol/env"] = tex_escape(params["protocol_study"]["env"])
+    m["protocol/env"] = tex_escape(env_words(params["envs"][params["protocol_study"]["env"]]))
     m["protocol/seeds"] = str(len(params["protocol_study"]["seeds"]))
     m["protocol/budget"] = integer(params["protocol_study"]["max_episodes"])
     unreached = [s for s in protocol if s["n"] < 0]
@@ -719,6 +746,21 @@ def scale_text(params: dict) -> str:
             "profile uses the thesis' sizes.")
 
 
+def learners_text() -> str:
+    """What each named WVF learner scheme is, from its deterministic-dynamics settings."""
+    from neatcomp.wvf.defaults import LEARNERS
+
+    def said(name):
+        c = LEARNERS[name][0]
+        behaviour = ("uniformly random actions" if c.epsilon == 1 else
+                     rf"$\epsilon$-greedy actions ($\epsilon = {c.epsilon:g}$)")
+        goals = ", goals known only once reached" if c.discover_goals else ""
+        return (rf"\emph{{{name}}}: {behaviour}, learning rate {c.alpha:g}, "
+                rf"$\bar{{Q}}_0 = {c.q_init:g}${goals}")
+    return ("; ".join(said(n) for n in LEARNERS) + r" (the \emph{reference} scheme is that "
+            r"of the public Boolean-task-algebra code \citep{nangue2020boolean})")
+
+
 def setup_macros(m: Macros, params: dict) -> None:
     m["profile"] = tex_escape(params["profile_name"])
     neat, testing = params["neat"], params["testing"]
@@ -748,10 +790,11 @@ def setup_macros(m: Macros, params: dict) -> None:
         "optimal can keep values far from optimal off those policies, which min and max "
         "then combine" if params["wvf"]["optimal_wvfs"] == "exact" else
         "are Q-learned to convergence as in the thesis: with this document's learner, to "
-        "100\\% of the env's $N$ (under slip, $N$ of policy convergence), one set per run "
+        "100\\% of the environment's $N$ (under slip, $N$ of policy convergence), one set per run "
         "(\\texttt{wvf.optimal\\_wvfs: learned}); value iteration stays the reference of "
         "the tests and of F5")
     m["wvf/n/text"] = N_TEXT[params["wvf"]["convergence"]]
+    m["protocol/learners/text"] = learners_text()
     m["scale/text"] = scale_text(params)
     fr9 = params["wvf"]["fr9"]
     m["wvf/fr9/levels"] = ", ".join(percent(x) for x in fr9["levels"])
@@ -984,6 +1027,17 @@ def claim_macros(m: Macros, claims: list[dict], margins: dict) -> None:
         m[_key("claims", group, "thesis_test")] = str(
             sum(c.get("thesis_verdict") == "reproduced" for c in rows))
     m["claims/margins"] = margins_text(margins)
+    plateau = [c["verdict"] for c in claims if under_thesis_protocol(c)]
+    m["claims/plateau/text"] = "" if not plateau else (
+        f" Judged again on WVF sets made under the thesis' protocol, "
+        f"{counted(len(plateau), 'further comparison')} give "
+        + join_words([f"{integer(plateau.count(o))} {o}" for o in OUTCOMES
+                      if plateau.count(o)]) + ".")
+    own = [c["verdict"] for c in claims if c.get("ours") and not under_thesis_protocol(c)]
+    n_own = own.count("reproduced")
+    m["claims/ours/text"] = "" if not own else (
+        f" Of the rows of our own claims, {integer(n_own)} of {integer(len(own))} "
+        f"{'is' if n_own == 1 else 'are'} reproduced under our protocol.")
 
 
 def _path(path: str) -> str:
@@ -1130,6 +1184,10 @@ def render(data: dict) -> dict[str, str]:
     m["provenance/text"] = provenance_text(data["provenance"], params["profile_name"])
     protocol_macros(m, params, data["protocol"])
     deviation_macros(m, params, data)
+    ref = data.get("reference_claims")
+    m["claims/reference/text"] = "" if not ref or ref["profile"] == params["profile_name"] \
+        else (r", except the verdicts of Table~\ref{tab:scales} and \figref{F16} that the "
+              rf"\texttt{{{tex_escape(ref['profile'])}}} profile's stored run gives")
     files = {
         "gen-protocol.tex": protocol_table(data["protocol"]),
         "gen-summary.tex": summary_table(params, stats, tables),

@@ -58,8 +58,8 @@ SOURCES: list[tuple] = [
     ("experiments.boxman.neat.episodes", THESIS, "§5.3", 15),
     ("experiments.boxman.pool", THESIS, "Fig 5.2: 10 operators pooled"),
     *[(f"experiments.{name}.*", THESIS, fig) for name, fig in _FIGURES.items()],
-    ("experiments.*_plateau.*", OURS, "the thesis protocol's run of the same experiment "
-     "(issue 38)"),
+    ("experiments.*_plateau.*", OURS, "the same experiment on WVF sets made under the "
+     "thesis' protocol (N at the return plateau)"),
     ("experiments.and_ceiling*", OURS, "F4's exact-sampling ceiling"),
     ("experiments.budget_*", OURS, "F15, the NEAT budget curve"),
     ("fitness_curve.population", THESIS, "§4.3", 150),

@@ -77,20 +77,27 @@ def seconds(s) -> str:
     return _math(f"{s / 3600:.1f}") + r"\,h"
 
 
-def direction(p, diff_ci_hi, alpha: float = ALPHA) -> str:
+def direction(p, diff_ci_hi, alpha: float = ALPHA, diff_ci_lo=None, p_floor=None) -> str:
     """``better`` when the paired one-sided test is significant (``p``), ``worse`` when the
-    95% CI of the paired difference (alternative minus fixed) lies below 0, ``none``
-    otherwise."""
+    95% CI of the paired difference (alternative minus fixed) lies below 0; given the CI's
+    low end and the smallest p the run count allows, ``ahead`` when the CI lies above 0 but
+    that floor is above ``alpha`` (too few runs for the test); ``none`` otherwise."""
     if not missing(p) and float(p) <= alpha:
         return "better"
     if not missing(diff_ci_hi) and float(diff_ci_hi) < 0:
         return "worse"
+    if not missing(diff_ci_lo) and not missing(p_floor) and float(diff_ci_lo) > 0 \
+            and float(p_floor) > alpha:
+        return "ahead"
     return "none"
 
 
+_AHEAD = " ({} interval above zero; too few runs for a significant test)"
 _PHRASES = {"better": "beats {}", "worse": "is worse than {}",
+            "ahead": "leads {}" + _AHEAD.format("its"),
             "none": "does not differ significantly from {}", "never": "beats {} at no {}"}
 _PLURAL = {"better": "beat {}", "worse": "are worse than {}",
+           "ahead": "lead {}" + _AHEAD.format("their"),
            "none": "do not differ significantly from {}", "never": "beat {} at no {}"}
 
 
@@ -98,6 +105,17 @@ def comparison(direction_: str, fixed: str, plural: bool = False, unit: str = ""
     """"beats min", "is worse than min" or "does not differ significantly from min"
     (``plural``: "beat min", ...)."""
     return (_PLURAL if plural else _PHRASES)[direction_].format(fixed, unit)
+
+
+def env_words(cfg) -> str:
+    """A Four Rooms env config in words: "9x9 Four Rooms", "9x9 Four Rooms, slip 10%",
+    "9x9 Four Rooms, non-viable reward"."""
+    words = f"{cfg['layout']} Four Rooms"
+    if float(cfg.get("slip", 0)):
+        words += f", slip {round(100 * float(cfg['slip']))}%"
+    if cfg.get("reward", "standard") != "standard":
+        words += f", {str(cfg['reward']).replace('nonviable', 'non-viable')} reward"
+    return words
 
 
 def counted(n: int, noun: str) -> str:
@@ -127,9 +145,9 @@ def summary(subject: str, fixed: str, results: Iterable[tuple[str, str]],
         where = f"at any {unit}" if d == "none" else f"at every {unit}"
         return f"{subject} {comparison(d, fixed, plural)} {where}."
     parts = []
-    if n > 1 and "better" not in kinds:
+    if n > 1 and not kinds & {"better", "ahead"}:
         parts.append(comparison("never", fixed, plural, unit))
-    for d in ("better", "worse", "none"):
+    for d in ("better", "ahead", "worse", "none"):
         labels = [label for label, dd in results if dd == d]
         if labels:
             parts.append(f"{comparison(d, fixed, plural)} {prep} {join_words(labels)}")
@@ -163,10 +181,13 @@ class Macros:
 
 def table(columns: Sequence[str], rows: Sequence[Sequence[str]], align: str, caption: str,
           label: str, long: bool = False, size: str = r"\small",
-          notes: str | None = None, colsep: str = "4pt") -> str:
-    """A booktabs table (``long``: a longtable that breaks across pages). Cells are LaTeX."""
+          notes: str | None = None, colsep: str = "4pt", joined: Sequence[bool] = ()) -> str:
+    """A booktabs table (``long``: a longtable that breaks across pages). Cells are LaTeX;
+    a longtable never breaks after row i where ``joined[i]``."""
     head = " & ".join(columns) + r" \\"
-    body = "\n".join(" & ".join(r) + r" \\" for r in rows)
+    ends = [r" \\*" if long and i < len(joined) and joined[i] else r" \\"
+            for i in range(len(rows))]
+    body = "\n".join(" & ".join(r) + end for r, end in zip(rows, ends, strict=True))
     if long:
         return "\n".join([
             r"\keepspace{8}",  # not the caption and header alone at a page's foot

@@ -83,8 +83,8 @@ def draw_F14(params, fig):
             pairs.append((learner, definition, int(summary["n"]), int(summary["max_episodes"])))
             rows.append(pd.read_csv(folder / "rows.csv"))
     return F.protocol_grid(pd.concat(rows), pairs,
-                           f"The WVF protocol on {ps.env}: fixed operators against WVF "
-                           f"optimality, {len(ps.seeds)} seeds, 95% CI")
+                           "The WVF protocol: fixed operators against WVF optimality, "
+                           f"{len(ps.seeds)} seeds, 95% CI")
 
 
 N_DEFINITION = {"composition": "every composition optimal (ours)",
@@ -249,7 +249,7 @@ def draw_F11(params, fig):
     generations, population, episodes = params.sizes_for("boxman")
     return F.grouped_bars(tidy, stats, "mean_return", "Boxman from pixels, DQN WVFs at "
                           f"{round(100 * float(exp.settings[0]))}%, NEAT "
-                          f"{generations} x {population} x {episodes}, "
+                          f"{generations} generations of {population}, {episodes} episodes, "
                           f"{len(exp.runs)} runs;\npooled (light): the {exp.pool or 10} "
                           "best stored genomes by validation over all runs",
                           "mean return per episode")
@@ -314,7 +314,7 @@ def draw_F5(params, fig):
         policy = greedy_actions(qc)
         _, p_end = evaluate_policy(model, policy, np.ones(model.n_goals, bool))
         panels.append((label, policy, qc.max(axis=(1, 2))))
-        stuck.append(int(np.sum(p_end < 0.5)))
+        stuck.append(p_end < 0.5)
         about.append(what)
 
     for n, name in enumerate(pol.experiments):
@@ -346,7 +346,8 @@ def draw_F5(params, fig):
     fig, df = F.policy_panels(world, model.goals, target, panels, stuck,
                               f"{ops} = G{target + 1}: greedy policies (run {run_id})", ncols=3)
     names = [p[0] for p in panels]
-    df["stuck_states"] = df["panel"].map(dict(zip(names, stuck, strict=True)))
+    df["stuck_states"] = df["panel"].map(
+        {name: int(mask.sum()) for name, mask in zip(names, stuck, strict=True)})
     for key in ("experiment", "convergence", "operator", "wvfs"):
         df[key] = df["panel"].map({name: a[key] for name, a in zip(names, about, strict=True)})
     return fig, df

@@ -147,11 +147,17 @@ def test_policy_panels_wrap_into_rows_and_hide_the_spare_axes():
                       "slip": 0.0}).world
     S = len(world.cells)
     panels = [(f"p{k}", np.zeros(S, int), np.arange(S, dtype=float)) for k in range(5)]
-    fig, df = policy_panels(world, [0, 1, 2, 3], 0, panels, [0, 1, 2, 3, 4], "t", ncols=3)
+    stuck = [np.arange(S) < k for k in range(5)]
+    fig, df = policy_panels(world, [0, 1, 2, 3], 0, panels, stuck, "t", ncols=3)
     shown = [ax for ax in fig.axes if ax.get_visible() and ax.get_title()]
     assert len(shown) == 5 and sum(not ax.get_visible() for ax in fig.axes) == 1
-    assert shown[3].get_title() == "p3: 3 stuck states" and df["panel"].nunique() == 5
-    assert shown[1].get_title() == "p1: 1 stuck state"
+    assert shown[3].get_title() == "p3: 3 stuck states (×)" and df["panel"].nunique() == 5
+    assert shown[1].get_title() == "p1: 1 stuck state (×)"
+    # each stuck state is marked where it is, and the figure's data says which they are
+    crosses = [line for line in shown[3].lines if line.get_marker() == "x"]
+    assert [tuple(line.get_xydata()[0]) for line in crosses] == \
+        [(c, r) for r, c in world.cells[:3]]
+    assert df[df.panel == "p3"].stuck.tolist() == stuck[3].tolist()
     plt.close(fig)
 
 
@@ -165,7 +171,7 @@ def test_policy_panels_share_one_labelled_colour_scale():
     S = len(world.cells)
     panels = [("a", np.zeros(S, int), np.linspace(-8, 0, S)),
               ("b", np.zeros(S, int), np.linspace(0, 7, S))]
-    fig, _ = policy_panels(world, [0, 1, 2, 3], 0, panels, [0, 0], "t")
+    fig, _ = policy_panels(world, [0, 1, 2, 3], 0, panels, [np.zeros(S, bool)] * 2, "t")
     limits = {im.get_clim() for ax in fig.axes for im in ax.images if im.get_array().ndim == 2
               and im.get_cmap().name == "viridis"}
     assert limits == {(-8.0, 7.0)}

@@ -256,9 +256,14 @@ def test_the_statistics_tables_show_the_probability_of_improvement():
     row = {"setting": "0.5", "composition": "and", "operator": "learned", "mean": -2.0,
            "ci_lo": -2.1, "ci_hi": -1.9, "mean_fixed": -2.5, "fixed_ci_lo": -2.6,
            "fixed_ci_hi": -2.4, "diff": 0.5, "test": "t", "p": 0.01, "p_holm": 0.02,
-           "wilcoxon_p": 0.03, "prob_improvement": 0.875, "n_runs": 10, "n_units": 10,
+           "wilcoxon_p": 0.03, "prob_improvement": 0.875, "diff_ci_lo": 0.3,
+           "diff_ci_hi": 0.7, "paired_p": 0.001, "n_runs": 10, "n_units": 10,
            "n_samples": 10, "unit": "runs"}
     params = {"experiments": {"large": {"axis": "optimality"}}}
     tex = stats_table(params, "large", "F8", "13x13", pd.DataFrame([row]))
     assert "PoI" in tex and "probability of improvement" in tex
     assert r"\ensuremath{0.88}" in tex
+    assert r"[\ensuremath{0.300}, \ensuremath{0.700}] & \ensuremath{0.0010}" in tex
+    # a comparison's rows stay together: no page break after the fixed row, one after the last
+    body = tex.split(r"\endlastfoot")[1]
+    assert body.count("\\\\*") == 1 and body.index("fixed (min)") < body.index("\\\\*")

@@ -74,3 +74,18 @@ def test_escape_flatten_and_tables():
     assert r"\toprule" in tex and r"1 & 2 \\" in tex and r"\label{tab:x}" in tex
     long = table(["x"], [["1"]], "l", "cap", "tab:y", long=True)
     assert r"\begin{longtable}{l}" in long and r"\endhead" in long
+
+
+def test_an_interval_above_zero_that_too_few_runs_cannot_test_is_said_to_lead():
+    """F15's 3 runs: the paired test's smallest p is 0.125, so an interval above zero is
+    neither "better" nor "no difference"."""
+    from neatcomp.report import direction, summary
+
+    assert direction(0.125, 1.5, diff_ci_lo=0.02, p_floor=0.125) == "ahead"
+    assert direction(0.125, 1.5, diff_ci_lo=-0.1, p_floor=0.125) == "none"
+    assert direction(0.03, 1.5, diff_ci_lo=0.02, p_floor=0.001) == "better"
+    assert direction(0.2, 1.5, diff_ci_lo=0.02, p_floor=0.001) == "none"
+    assert direction(0.2, 1.5) == "none"  # without the floor, as before
+    text = summary("The learned AND", "min", [("a", "ahead"), ("b", "none")], "mode", "with")
+    assert text == ("The learned AND leads min (its interval above zero; too few runs for a "
+                    "significant test) with a; does not differ significantly from min with b.")

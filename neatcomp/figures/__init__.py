@@ -468,12 +468,13 @@ ARROWS = {0: (0, -1), 1: (1, 0), 2: (0, 1), 3: (-1, 0)}  # action -> (dx, dy) in
 
 def policy_panels(world, goals, target_goal: int, panels: list[tuple[str, np.ndarray,
                                                                        np.ndarray]],
-                  stuck: list[int], title: str, ncols: int | None = None):
-    """F5: greedy policies drawn over their value maps; circles mark stay actions.
+                  stuck: list[np.ndarray], title: str, ncols: int | None = None):
+    """F5: greedy policies drawn over their value maps; circles mark stay actions, red
+    crosses the stuck states (whose episode never ends).
 
-    ``panels``: (name, policy (S,), value (S,)); ``stuck`` counts per panel; ``ncols``
-    panels a row (default: all in one). Every panel's values share one colour scale and
-    one labelled colourbar.
+    ``panels``: (name, policy (S,), value (S,)); ``stuck``: each panel's (S,) mask of stuck
+    states; ``ncols`` panels a row (default: all in one). Every panel's values share one
+    colour scale and one labelled colourbar.
     """
     ncols = min(ncols or len(panels), len(panels))
     nrows = -(-len(panels) // ncols)
@@ -485,8 +486,9 @@ def policy_panels(world, goals, target_goal: int, panels: list[tuple[str, np.nda
     norm = matplotlib.colors.Normalize(float(finite.min()), float(finite.max()))
     rows = []
     H, W = world.shape
-    for ax, (name, policy, value), n_stuck in zip(axes.flat[:len(panels)], panels, stuck,
-                                                 strict=True):
+    for ax, (name, policy, value), stuck_at in zip(axes.flat[:len(panels)], panels, stuck,
+                                                  strict=True):
+        stuck_at = np.asarray(stuck_at, dtype=bool)
         grid = np.full((H, W), np.nan)
         for s, (r, c) in enumerate(world.cells):
             grid[r, c] = value[s]
@@ -500,11 +502,14 @@ def policy_panels(world, goals, target_goal: int, panels: list[tuple[str, np.nda
                 dx, dy = ARROWS[a]
                 ax.arrow(c - 0.3 * dx, r - 0.3 * dy, 0.5 * dx, 0.5 * dy, head_width=0.2,
                          color="white", length_includes_head=True)
+            if stuck_at[s]:
+                ax.plot(c, r, marker="x", color="red", markersize=9, mew=2)
             rows.append({"panel": name, "state": s, "row": r, "col": c, "action": a,
-                         "value": value[s]})
+                         "value": value[s], "stuck": bool(stuck_at[s])})
         gr, gc = world.cells[goals[target_goal]]
         ax.add_patch(plt.Rectangle((gc - 0.5, gr - 0.5), 1, 1, fill=False, color="red", lw=2))
-        ax.set_title(f"{name}: {n_stuck} stuck state{'' if n_stuck == 1 else 's'}",
+        n_stuck = int(stuck_at.sum())
+        ax.set_title(f"{name}: {n_stuck} stuck state{'' if n_stuck == 1 else 's'} (×)",
                      fontsize=9)
         ax.set_xticks([])
         ax.set_yticks([])
