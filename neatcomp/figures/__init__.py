@@ -240,10 +240,14 @@ def regret_synthesis(points: pd.DataFrame, margins: dict, names: dict, title: st
     scale is drawn filled, the others hollow. ``names``: the legend's name of each
     experiment."""
     metrics = [m for m in ("mean_return", "success_rate") if m in set(points["metric"])]
-    fig, axes = plt.subplots(1, len(metrics), figsize=(4.2 * len(metrics) + 1.6, 4.2),
-                             squeeze=False)
     scales = list(dict.fromkeys(points["scale"]))
     experiments = list(dict.fromkeys(points["experiment"]))
+    n_series = points[points["scale"] == scales[0]].groupby(
+        ["experiment", "composition"]).ngroups
+    legend_h = 0.4 + 0.13 * -(-n_series // 4)  # four columns of entries below the panels
+    height = 4.2 + legend_h
+    fig, axes = plt.subplots(1, len(metrics), figsize=(4.6 * len(metrics) + 0.6, height),
+                             squeeze=False)
     colours = {e: plt.get_cmap("tab20")(i % 20) for i, e in enumerate(experiments)}
     for ax, metric in zip(axes[0], metrics, strict=True):
         m = margins[metric]
@@ -264,6 +268,8 @@ def regret_synthesis(points: pd.DataFrame, margins: dict, names: dict, title: st
         ax.set_xscale("symlog", linthresh=10 * m)
         ax.set_yscale("symlog", linthresh=10 * m)
         ax.set_xlim(left=0.0, right=max(float(d["regret"].max()) * 1.5, 20 * m))
+        low, high = ax.get_ylim()  # room for the markers at the extremes, not half of one
+        ax.set_ylim(low * 1.5 if low < -10 * m else low, high * 1.5 if high > 10 * m else high)
         _symlog_ticks(ax.xaxis, 10 * m, 0.0, ax.get_xlim()[1])
         _symlog_ticks(ax.yaxis, 10 * m, *ax.get_ylim())
         name = metric.replace("_", " ")
@@ -275,10 +281,10 @@ def regret_synthesis(points: pd.DataFrame, margins: dict, names: dict, title: st
         more = ax.get_legend_handles_labels()
         handles, labels = handles + more[0], labels + more[1]
     keep = dict(zip(labels, handles, strict=True))
-    fig.legend(list(keep.values()), list(keep.keys()), fontsize=6, loc="center left",
-               bbox_to_anchor=(0.80, 0.5), frameon=False)
+    fig.legend(list(keep.values()), list(keep.keys()), fontsize=7, loc="lower center",
+               ncol=4, frameon=False)
     fig.suptitle(title, fontsize=10)
-    fig.tight_layout(rect=(0, 0, 0.80, 1))
+    fig.tight_layout(rect=(0, legend_h / height, 1, 1))
     return fig, points.reset_index(drop=True)
 
 
@@ -440,6 +446,7 @@ def operator_surface(axis: np.ndarray, learned: np.ndarray, reference: np.ndarra
                       lw=0.7)
     ax.set_xlabel("q1", fontsize=8)
     ax.set_ylabel("q2", fontsize=8)
+    ax.set_zlabel("composed value", fontsize=8)
     ax.tick_params(labelsize=6)
     ax.legend(handles=[matplotlib.patches.Patch(color=COLOURS["learned"], alpha=0.6,
                                                 label="learned AND"),
@@ -455,7 +462,8 @@ def operator_surface(axis: np.ndarray, learned: np.ndarray, reference: np.ndarra
     ax2.set_ylabel("q2", fontsize=8)
     ax2.tick_params(labelsize=7)
     ax2.set_title("learned AND minus min (dotted: q1 = q2)", fontsize=9)
-    fig.colorbar(im, ax=ax2, fraction=0.05, pad=0.03)
+    bar = fig.colorbar(im, ax=ax2, fraction=0.05, pad=0.03)
+    bar.set_label("learned AND minus min", fontsize=8)
     fig.suptitle(f"{title}\n{fit}", fontsize=9)
     fig.tight_layout()
     df = pd.DataFrame({"q1": X.ravel(), "q2": Y.ravel(), "learned": learned.ravel(),
