@@ -232,8 +232,10 @@ SYMBOLIC_RUNS = ("and_optimality", "1.0")
 """C4.5 is judged on every run's learned AND of this experiment at this (100%) setting."""
 
 COINCIDENT = {"mellowmax": "logsumexp"}
-"""Approximations shown once: MellowMax is LogSumExp less log(2)/alpha, a constant, so both
-give the same greedy policy and the same results; its rows are LogSumExp's."""
+"""Approximations judged once: MellowMax is LogSumExp less log(2)/alpha, a constant, so at
+one alpha both give the same greedy policy; the claims judge LogSumExp's rows for both (each
+run chooses its own alpha per approximation, so their means can differ a little: the thesis
+protocol's 15% AND, -11.081 against -11.070 in the paper profile)."""
 
 CLAIMS = (
     Claim("C4.6a", "4.6", "and_optimality", "and", "learned", (0.45, 0.6, 0.75, 0.9),
@@ -243,12 +245,12 @@ CLAIMS = (
     Claim("C4.6c", "4.6", "and_optimality", "and", "boltzmann", (0.15, 0.3), "better",
           "Approximations beat min at 15% and 30% optimality (Boltzmann)"),
     Claim("C4.6d", "4.6", "and_optimality", "and", "logsumexp", (0.15, 0.3), "better",
-          "Approximations beat min at 15% and 30% optimality (LogSumExp = MellowMax)"),
+          "Approximations beat min at 15% and 30% optimality (LogSumExp)"),
     Claim("C4.6j", "4.6", "and_optimality", "and", "boltzmann", (0.15, 0.3), "better",
           "Approximations beat the learned AND too at 15% and 30% (Boltzmann)",
           versus="learned"),
     Claim("C4.6k", "4.6", "and_optimality", "and", "logsumexp", (0.15, 0.3), "better",
-          "Approximations beat the learned AND too at 15% and 30% (LogSumExp = MellowMax)",
+          "Approximations beat the learned AND too at 15% and 30% (LogSumExp)",
           versus="learned"),
     Claim("C4.6f", "4.6", "not_optimality", "not", "learned", None, "better",
           "Learned NOT beats the fixed negation across optimality levels"),
