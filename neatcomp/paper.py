@@ -222,7 +222,7 @@ def summary_table(params: dict, stats: dict[str, pd.DataFrame], tables: list) ->
                  "of the per-run mean return, or success rate for F10). "
                  r"$\Delta$ = alternative $-$ fixed, the mean of the paired units' "
                  "differences (runs; transfer: Boxman WVF seeds; F11 pooled: NEAT runs, so "
-                 "there it need not equal Alt. $-$ Fixed), with its t-based 95\% CI; $p$ of "
+                 r"there it need not equal Alt. $-$ Fixed), with its t-based 95\% CI; $p$ of "
                  "the exact one-sided paired sign-flip test; the thesis' unpaired test (t: "
                  r"t-test, MW: Mann--Whitney U) beside it. Outcome: \emph{better} when $p \le "
                  r"0.05$, \emph{worse} when the CI lies below 0, \emph{ahead} when it lies "
@@ -790,8 +790,8 @@ def setup_macros(m: Macros, params: dict) -> None:
         "optimal can keep values far from optimal off those policies, which min and max "
         "then combine" if params["wvf"]["optimal_wvfs"] == "exact" else
         "are Q-learned to convergence as in the thesis: with this document's learner, to "
-        "100\\% of the environment's $N$ (under slip, $N$ of policy convergence), one set per run "
-        "(\\texttt{wvf.optimal\\_wvfs: learned}); value iteration stays the reference of "
+        "100\\% of the environment's $N$ (under slip, $N$ of policy convergence), one set per "
+        "run (\\texttt{wvf.optimal\\_wvfs: learned}); value iteration stays the reference of "
         "the tests and of F5")
     m["wvf/n/text"] = N_TEXT[params["wvf"]["convergence"]]
     m["protocol/learners/text"] = learners_text()
@@ -1027,7 +1027,7 @@ def claim_macros(m: Macros, claims: list[dict], margins: dict) -> None:
         m[_key("claims", group, "thesis_test")] = str(
             sum(c.get("thesis_verdict") == "reproduced" for c in rows))
     m["claims/margins"] = margins_text(margins)
-    plateau = [c["verdict"] for c in claims if under_thesis_protocol(c)]
+    plateau = [c["verdict"] for c in claims if under_thesis_protocol(c) and not c.get("ours")]
     m["claims/plateau/text"] = "" if not plateau else (
         f" Judged again on WVF sets made under the thesis' protocol, "
         f"{counted(len(plateau), 'further comparison')} give "
