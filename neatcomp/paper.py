@@ -384,12 +384,17 @@ def scale_flips(params: dict, claims: list[dict], reference: dict) -> str:
     budget, so a moved effect is the budget's), in words."""
     ref = {_claim_key(c): c for c in reference["claims"]}
     a, b = tex_escape(reference["profile"]), tex_escape(params["profile_name"])
-    flips = defaultdict(list)
+    flips, turned, kept = defaultdict(list), [], []
     for c in sorted(claims, key=lambda c: c["section"]):
         other = ref.get(_claim_key(c))
         if other is None or "not measured" in (c["verdict"], other["verdict"]) \
                 or c["verdict"] == other["verdict"]:
             continue
+        if not (missing(c.get("diff")) or missing(other.get("diff"))):
+            # the effect changed sign: the other budget found another operator; else the
+            # same effect met a narrower or wider interval (the run counts, the noise)
+            same_sign = np.sign(float(c["diff"])) == np.sign(float(other["diff"]))
+            (kept if same_sign else turned).append(c["claim"])
         flips[c["claim"]].append(
             f"{_setting_cell(params, c)}: {tex_escape(other['verdict'])} at \\texttt{{{a}}} "
             f"($\\Delta = {_plain(other.get('diff'))}$), {tex_escape(c['verdict'])} at "
@@ -399,11 +404,19 @@ def scale_flips(params: dict, claims: list[dict], reference: dict) -> str:
     rows = sum(len(v) for v in flips.values())
     listed = "; ".join(f"{tex_escape(k)} ({', '.join(v)})" for k, v in flips.items())
     verb = "differs" if rows == 1 else "differ"
+    why = []
+    if turned:
+        why.append(f"in {integer(len(turned))} the effect changes sign, so the two NEAT "
+                   "budgets found different operators on the same WVF sets ("
+                   + ", ".join(tex_escape(k) for k in dict.fromkeys(turned)) + ")")
+    if kept:
+        why.append(f"in {integer(len(kept))} it keeps its sign and only its interval, of "
+                   "other run counts and other noise, moves across zero or the margin ("
+                   + ", ".join(tex_escape(k) for k in dict.fromkeys(kept)) + ")")
     return (f"{counted(rows, 'verdict')} of {counted(len(flips), 'claim')} {verb} between the "
-            f"two scales: {listed}. A verdict moves with the effect (a larger NEAT budget "
-            "finds a different operator) or, at the same effect, with the interval's width "
-            "(the run counts) against zero and the margin; the two $\\Delta$s above say "
-            "which.")
+            f"two scales: {listed}. Of these, " + "; ".join(why) + ".") if why else (
+        f"{counted(rows, 'verdict')} of {counted(len(flips), 'claim')} {verb} between the "
+        f"two scales: {listed}.")
 
 
 def _plain(x) -> str:

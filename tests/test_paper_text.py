@@ -198,6 +198,10 @@ def test_the_verdicts_that_differ_between_scales_are_named_with_both_effects():
     assert text.startswith(r"\ensuremath{1} verdict of \ensuremath{1} claim differs between")
     assert r"inconclusive at \texttt{default} ($\Delta = 0.010$), reproduced at " \
            r"\texttt{paper} ($\Delta = 0.400$)" in text and "0.300" not in text
+    assert r"Of these, in \ensuremath{1} it keeps its sign" in text and "changes sign" not in text
+    text = scale_flips(params, [claim("reproduced", 0.4)], {
+        "profile": "default", "claims": [claim("contradicted", -0.3)]})
+    assert r"in \ensuremath{1} the effect changes sign" in text and "keeps its sign" not in text
     assert scale_flips(params, [claim("inconclusive", 0.0)], ref) == \
         "No verdict differs between the two scales."
 
