@@ -452,25 +452,25 @@ def stats_table(params: dict, name: str, fig: str, title: str, stats: pd.DataFra
         joined += [True] * len(group) + [False]
         rows.append([setting_label(params, name, setting), comp.upper(),
                      _fixed_row(comp), num(first.mean_fixed),
-                     _ci(first.fixed_ci_lo, first.fixed_ci_hi)] + [""] * 8)
+                     _ci(first.fixed_ci_lo, first.fixed_ci_hi)] + [""] * 6)
         for r in group.itertuples():
             rows.append(["", "", _operator(r.operator), num(r.mean), _ci(r.ci_lo, r.ci_hi),
-                         num(r.diff), _ci(r.diff_ci_lo, r.diff_ci_hi), pvalue(r.paired_p),
-                         _test(r.test), pvalue(r.p), pvalue(r.p_holm), pvalue(r.wilcoxon_p),
-                         num(r.prob_improvement, 2)])
-    return table(["Setting", "Comp.", "Operator", "Mean", r"95\% CI", r"$\Delta$",
-                  r"95\% CI of $\Delta$", "$p_\\text{pair}$", "Test", "$p$",
-                  "$p_\\text{Holm}$", "$p_\\text{W}$", "PoI"], rows, "lllrrrrrlrrrr",
+                         f"{num(r.diff)} {_ci(r.diff_ci_lo, r.diff_ci_hi)}",
+                         pvalue(r.paired_p), f"{_test(r.test)} {pvalue(r.p)}",
+                         pvalue(r.p_holm), pvalue(r.wilcoxon_p), num(r.prob_improvement, 2)])
+    return table(["Setting", "Comp.", "Operator", "Mean", r"95\% CI", r"$\Delta$ [95\% CI]",
+                  "$p_\\text{pair}$", "Thesis test", "$p_\\text{Holm}$", "$p_\\text{W}$",
+                  "PoI"], rows, "lllrrrrlrrr",
                  f"{fig}: {title}. Mean over {_sample_text(stats)} "
                  r"with its t-based 95\% CI (cut to the metric's range where it has one); "
                  r"$\Delta$: the mean paired difference with its t-based 95\% CI and "
-                 r"$p_\text{pair}$, the exact one-sided sign-flip test the verdicts use; $p$: "
-                 r"thesis test, $p_\text{Holm}$: "
+                 r"$p_\text{pair}$, the exact one-sided sign-flip test the verdicts use; thesis "
+                 r"test: the thesis' unpaired test (t or MW) and its $p$, $p_\text{Holm}$: "
                  r"Holm--Bonferroni over the figure, $p_\text{W}$: Wilcoxon signed-rank paired by "
                  r"run; PoI: probability of improvement \citep{agarwal2021precipice}, the share "
                  "of (alternative, fixed) pairs of run means in which the alternative is higher, "
                  "ties counted half.", f"tab:stats-{name}", long=True, size=r"\footnotesize",
-                 joined=joined)
+                 colsep="2pt", joined=joined)
 
 
 def stage_group(stage: str) -> str:
