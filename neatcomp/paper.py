@@ -443,6 +443,13 @@ def _fixed_row(composition: str) -> str:
     return name if name.startswith("the fixed") else f"fixed ({name})"
 
 
+def _setting_column(rows: list[list[str]]) -> str:
+    """A table's setting column: one line wide, or wrapped where a label is long (F15's
+    "independent sampling, NEAT 60 x 60")."""
+    longest = max((len(r[0]) for r in rows), default=0)
+    return r">{\raggedright\arraybackslash}p{2.3cm}" if longest > 30 else "l"
+
+
 def stats_table(params: dict, name: str, fig: str, title: str, stats: pd.DataFrame) -> str:
     """Every comparison of one experiment, with the extra statistics (Holm, Wilcoxon,
     probability of improvement)."""
@@ -460,7 +467,7 @@ def stats_table(params: dict, name: str, fig: str, title: str, stats: pd.DataFra
                          pvalue(r.p_holm), pvalue(r.wilcoxon_p), num(r.prob_improvement, 2)])
     return table(["Setting", "Comp.", "Operator", "Mean", r"95\% CI", r"$\Delta$ [95\% CI]",
                   "$p_\\text{pair}$", "Thesis test", "$p_\\text{Holm}$", "$p_\\text{W}$",
-                  "PoI"], rows, "lllrrrrlrrr",
+                  "PoI"], rows, _setting_column(rows) + "llrrrrlrrr",
                  f"{fig}: {title}. Mean over {_sample_text(stats)} "
                  r"with its t-based 95\% CI (cut to the metric's range where it has one); "
                  r"$\Delta$: the mean paired difference with its t-based 95\% CI and "
