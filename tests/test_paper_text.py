@@ -267,7 +267,8 @@ def test_the_statistics_tables_show_the_probability_of_improvement():
     tex = stats_table(params, "large", "F8", "13x13", pd.DataFrame([row]))
     assert "PoI" in tex and "probability of improvement" in tex
     assert r"\ensuremath{0.88}" in tex
-    assert r"\ensuremath{0.500} [\ensuremath{0.300}, \ensuremath{0.700}] & \ensuremath{0.0010}" in tex
+    assert r"\ensuremath{0.500} [\ensuremath{0.300}, \ensuremath{0.700}] & " \
+           r"\ensuremath{0.0010}" in tex
     # a comparison's rows stay together: no page break after the fixed row, one after the last
     body = tex.split(r"\endlastfoot")[1]
     assert body.count("\\\\*") == 1 and body.index("fixed (min)") < body.index("\\\\*")
