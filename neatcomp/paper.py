@@ -519,8 +519,9 @@ def batches_sentence(m: Macros, batches: list[dict], profile: str) -> str:
     return (f"These results were computed in {counted(len(batches), 'batch')} "
             r"(\texttt{scripts/paper\_batch.py}) on "
             f"{' or '.join(map(str, workers))} workers, from {batches[0]['started'][:10]} to "
-            f"{batches[-1]['started'][:10]}: {seconds(wall)} of wall-clock time in all, the "
-            "cheap stages run by hand between batches not included "
+            f"{batches[-1]['started'][:10]}: {seconds(wall)} elapsed in all (the batches' "
+            "wall clock; the stages' sum above counts each of the stages that ran side by side "
+            "in full), the cheap stages run by hand between batches not included "
             f"({_path(f'store/{profile}/batches.json')})." "\n\n")
 
 

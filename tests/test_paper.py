@@ -100,7 +100,7 @@ def test_the_cost_section_gives_the_batches_wall_clock_beside_the_stage_sums():
     assert text.startswith(r"These results were computed in \ensuremath{2} batches")
     one = cost(Macros(), timings, batches[:1], "paper")
     assert one.startswith(r"These results were computed in \ensuremath{1} batch ")
-    assert r"\ensuremath{2.5}\,h of wall-clock time" in text  # 3600 s + 5400 s
+    assert r"\ensuremath{2.5}\,h elapsed in all (the batches' wall clock" in text  # 3600 + 5400 s
     assert "on 2 workers, from 2026-12-17 to 2026-12-18" in text
     assert r"\texttt{store/\allowbreak{}paper/\allowbreak{}batches.\allowbreak{}json}" in text
     # a paragraph break before the table, not the two characters "\n" (LaTeX stops there)
