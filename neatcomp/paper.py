@@ -572,15 +572,18 @@ def _source_cell(key: str, value) -> str:
 def params_table(params: dict) -> str:
     """Every param with its value and where the value comes from (neatcomp.param_sources):
     the thesis (bold, with its passage), ours (with the reason's place), or neat-python."""
-    rows = []
+    rows, joined = [], []  # a section's name never ends a page alone
     for section, value in params.items():
         if isinstance(value, dict):
             rows.append([rf"\multicolumn{{3}}{{l}}{{\textbf{{{tex_escape(section)}}}}}"])
+            joined.append(True)
             for key, leaf in flatten(value):
+                joined.append(False)
                 rows.append([r"\quad\texttt{" + tex_escape(key) + "}",
                              r"\texttt{" + tex_escape(value_text(leaf)) + "}",
                              _source_cell(f"{section}.{key}", leaf)])
         else:
+            joined.append(False)
             rows.append([r"\texttt{" + tex_escape(section) + "}",
                          r"\texttt{" + tex_escape(value_text(value)) + "}",
                          _source_cell(section, value)])
@@ -590,7 +593,7 @@ def params_table(params: dict) -> str:
                  "value comes from: the thesis (with its passage; where this profile's value "
                  "differs from the thesis', it is ours), our choice (the reason in "
                  "docs/choices.md), or neat-python's default.", "tab:params",
-                 long=True, size=r"\footnotesize")
+                 long=True, size=r"\footnotesize", joined=joined)
 
 
 BOXMAN_TASKS = ("beige", "blue", "purple", "circle", "square")

@@ -153,6 +153,7 @@ def test_policy_panels_wrap_into_rows_and_hide_the_spare_axes():
     assert len(shown) == 5 and sum(not ax.get_visible() for ax in fig.axes) == 1
     assert shown[3].get_title() == "p3: 3 stuck states (×)" and df["panel"].nunique() == 5
     assert shown[1].get_title() == "p1: 1 stuck state (×)"
+    assert shown[0].get_title() == "p0: 0 stuck states"  # no key to a mark that is not drawn
     # each stuck state is marked where it is, and the figure's data says which they are
     crosses = [line for line in shown[3].lines if line.get_marker() == "x"]
     assert [tuple(line.get_xydata()[0]) for line in crosses] == \

@@ -517,7 +517,8 @@ def policy_panels(world, goals, target_goal: int, panels: list[tuple[str, np.nda
         gr, gc = world.cells[goals[target_goal]]
         ax.add_patch(plt.Rectangle((gc - 0.5, gr - 0.5), 1, 1, fill=False, color="red", lw=2))
         n_stuck = int(stuck_at.sum())
-        ax.set_title(f"{name}: {n_stuck} stuck state{'' if n_stuck == 1 else 's'} (×)",
+        ax.set_title(f"{name}: {n_stuck} stuck state{'' if n_stuck == 1 else 's'}"
+                     + (" (×)" if n_stuck else ""),
                      fontsize=9)
         ax.set_xticks([])
         ax.set_yticks([])
