@@ -158,7 +158,7 @@ FIGURES = (
            inputs=(paths.fitness_curve_dir(),), params=("wvf.optimal_wvfs",)),
     Figure("F14", "ours", "the WVF protocol: fixed operators against optimality for each "
            "(learner, N definition)", "F14", inputs=(paths.protocol_dir(),),
-           params=("protocol_study.env", "protocol_study.learners", "protocol_study.definitions",
+           params=("protocol_study.learners", "protocol_study.definitions",
                    "protocol_study.seeds")),
     Figure("F15", "ours", "learned AND minus min at one WVF level against the NEAT budget, "
            "per sampling mode, under both WVF protocols", "F15",

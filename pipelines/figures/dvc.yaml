@@ -271,7 +271,6 @@ stages:
     - results/code/stages.figures.json
     - results/protocol
     params:
-    - protocol_study.env
     - protocol_study.learners
     - protocol_study.definitions
     - protocol_study.seeds
