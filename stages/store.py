@@ -613,12 +613,28 @@ def corrupt_outputs(corrupt: dict[str, Path], records: Path,
 def _ignore_outputs(root: Path) -> None:
     """The .gitignore entries DVC writes for outputs when it runs a stage (a checkout does
     not), so git sees the restored workspace as a run one; quiet, without DVC's hint to
-    `git add` each of them."""
+    `git add` each of them.
+
+    DVC's ``Output.ignore`` asks git whether the output is tracked first, and its git
+    library reads the whole index for each output it asks about (store/dvc is most of that
+    index: a paper-profile restore spent ~13 of its ~15 minutes here). The same refusal is
+    made here from one listing of the index, then DVC's own ``scm_context.ignore`` writes
+    the entries."""
+    from dvc.output import OutputAlreadyTrackedError
     from dvc.repo import Repo
 
+    listing = subprocess.run(["git", "ls-files", "-z"], cwd=root, capture_output=True,
+                             check=True).stdout.decode()
+    tracked = set(filter(None, listing.split("\0")))
+    tracked |= {str(parent) for p in tracked for parent in PurePosixPath(p).parents}
     with Repo(str(root)) as repo, repo.scm_context(quiet=True):
         for stage in repo.index.stages:
-            stage.ignore_outs()
+            for out in stage.outs:
+                if not out.use_scm_ignore:
+                    continue
+                if Path(os.path.relpath(out.fspath, root)).as_posix() in tracked:
+                    raise OutputAlreadyTrackedError(out)
+                repo.scm_context.ignore(out.fspath)
 
 
 def summary(report: Report, profile: str) -> str:

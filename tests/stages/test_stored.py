@@ -304,3 +304,43 @@ def test_rerecord_reruns_a_sampled_stage_after_those_it_depends_on(stored, monke
     the_plan = seen["plan"]
     assert the_plan.stages == [wvf, op, test] and the_plan.force
     assert the_plan.after == {wvf: [], op: [wvf], test: sorted([op, wvf])}
+
+
+def test_a_restore_ignores_outputs_as_dvc_does_and_refuses_a_tracked_one(tmp_path):
+    """The restore's .gitignore entries (one listing of git's index) are those DVC's own
+    ``Stage.ignore_outs`` writes, and an output git tracks is refused as DVC refuses it."""
+    import subprocess
+
+    from dvc.output import OutputAlreadyTrackedError
+    from dvc.repo import Repo
+
+    from stages import store
+
+    def toy(where: Path) -> Path:
+        where.mkdir()
+        _sh(["git", "init", "-q"], where)
+        _sh(_dvc("init", "-q"), where)
+        (where / "dvc.yaml").write_text(yaml.safe_dump({"stages": {
+            "a": {"cmd": "true", "outs": ["results/a/x.json", "results/a/folder"]},
+            "b": {"cmd": "true", "outs": ["results/b.csv", {"plain.txt": {"cache": False}}]},
+        }}))
+        (where / "results" / "a").mkdir(parents=True)
+        return where
+
+    ours, dvcs = toy(tmp_path / "ours"), toy(tmp_path / "dvc")
+    store._ignore_outputs(ours)
+    with Repo(str(dvcs)) as repo, repo.scm_context(quiet=True):
+        for stage in repo.index.stages:
+            stage.ignore_outs()
+
+    def ignores(repo: Path) -> dict:
+        return {str(p.relative_to(repo)): p.read_text() for p in sorted(repo.rglob(".gitignore"))
+                if ".dvc" not in p.parts}
+
+    assert ignores(ours) == ignores(dvcs)
+    assert set(ignores(ours)) == {"results/.gitignore", "results/a/.gitignore"}
+    assert "plain.txt" not in "".join(ignores(ours).values())  # uncached: git keeps it
+    (ours / "results" / "b.csv").write_text("tracked\n")
+    subprocess.run(["git", "add", "-f", "results/b.csv"], cwd=ours, check=True)
+    with pytest.raises(OutputAlreadyTrackedError):
+        store._ignore_outputs(ours)
