@@ -15,7 +15,7 @@ choice (docs/choices.md), off unless asked for.
 (``DefaultGenome.distance``), about 5000 pairs per generation at population 300: most of
 neat-python's time once genomes are lean. :class:`BatchSpeciesSet` places genomes by the
 same rules and computes the same distances, float for float (the same operations in the
-same order), for one representative against the whole population at once with numpy.
+same order), for all representatives against the whole population in one numpy batch.
 
 **Fast genes.** Once genomes are lean, the rest of neat-python's time goes to the genes
 themselves: each crossover, copy, mutation and distance of a gene is a few method calls and
@@ -350,105 +350,122 @@ class _GeneTables:
     def __init__(self, genomes: list):
         self.n_nodes = np.array([len(g.nodes) for g in genomes])
         self.n_conns = np.array([len(g.connections) for g in genomes])
-        nodes = [(k, i, n.bias, n.response, n.time_constant, n.activation, n.aggregation)
-                 for i, g in enumerate(genomes) for k, n in g.nodes.items()]
-        conns = [(_conn_code(k), i, c.weight, c.enabled)
-                 for i, g in enumerate(genomes) for k, c in g.connections.items()]
-        self.nodes, self.node_slices = self._group(nodes, 7)
-        self.conns, self.conn_slices = self._group(conns, 4)
+        nodes = [n for g in genomes for n in g.nodes.values()]
+        conns = [c for g in genomes for c in g.connections.values()]
+        ends = np.array([k for g in genomes for k in g.connections],
+                        dtype=np.int64).reshape(-1, 2)
+        self.nodes, self.node_slices = self._group(
+            np.array([k for g in genomes for k in g.nodes], dtype=np.int64),
+            np.repeat(np.arange(len(genomes)), self.n_nodes),
+            [[n.bias for n in nodes], [n.response for n in nodes],
+             [n.time_constant for n in nodes], [n.activation for n in nodes],
+             [n.aggregation for n in nodes]])
+        self.conns, self.conn_slices = self._group(
+            ends[:, 0] * (1 << 32) + ends[:, 1],  # _conn_code of each key
+            np.repeat(np.arange(len(genomes)), self.n_conns),
+            [[c.weight for c in conns], [c.enabled for c in conns]])
 
     @staticmethod
-    def _group(rows, width):
+    def _group(keys: np.ndarray, genome: np.ndarray, attributes: list[list]):
         """Columns (genome, attributes...) sorted by gene key (stably: genomes in order
         within a gene), and each key's row range."""
-        if not rows:
-            return (np.zeros(0, dtype=np.int64),) * (width - 1), {}
-        columns = [np.array(col) for col in zip(*rows, strict=True)]
-        order = np.argsort(columns[0], kind="stable")
-        keys = columns[0][order]
+        if not keys.size:
+            return (np.zeros(0, dtype=np.int64),) * (1 + len(attributes)), {}
+        order = np.argsort(keys, kind="stable")
+        keys = keys[order]
         unique, starts = np.unique(keys, return_index=True)
         stops = np.append(starts[1:], len(keys))
         slices = dict(zip(unique.tolist(), zip(starts.tolist(), stops.tolist(), strict=True),
                           strict=True))
-        return tuple(col[order] for col in columns[1:]), slices
+        return (genome[order], *(np.array(column)[order] for column in attributes)), slices
 
-    def _matches(self, keys, slices):
-        """Rows of the population's genes with keys ``keys``, in that order, and for each
-        row the position of its key in ``keys``."""
-        parts, owner = [], []
+    @staticmethod
+    def _matches(keys, slices):
+        """Rows of the population's genes whose keys are ``keys`` (one list per
+        representative, concatenated), in that order, and for each row the position of its
+        key in the concatenation."""
+        starts, lengths, owner = [], [], []
         for j, key in enumerate(keys):
             span = slices.get(key)
             if span is not None:
-                parts.append(np.arange(*span))
-                owner.append(np.full(span[1] - span[0], j))
-        if not parts:
+                starts.append(span[0])
+                lengths.append(span[1] - span[0])
+                owner.append(j)
+        if not starts:
             return np.zeros(0, dtype=np.int64), np.zeros(0, dtype=np.int64)
-        return np.concatenate(parts), np.concatenate(owner)
+        lengths = np.array(lengths)
+        first = np.cumsum(lengths) - lengths  # where each key's rows begin in the result
+        within = np.arange(int(lengths.sum())) - np.repeat(first, lengths)
+        return np.repeat(starts, lengths) + within, np.repeat(owner, lengths)
 
-    def distances(self, rep, rows: np.ndarray, weight: float, disjoint: float) -> np.ndarray:
-        """``rep.distance(g)`` (neat-python's DefaultGenome.distance) for the genomes
-        ``rows``: the homologous genes' distances added, from 0.0, in ``rep``'s gene order
-        (np.add.at adds in index order), then the disjoint genes as it counts them."""
+    def distances(self, reps: list, rows: np.ndarray, weight: float,
+                  disjoint: float) -> np.ndarray:
+        """``rep.distance(g)`` (neat-python's DefaultGenome.distance) for each of ``reps``
+        and each of the genomes ``rows``, a row per representative: the homologous genes'
+        distances added, from 0.0, in the representative's gene order (np.add.at adds in
+        index order, and a representative's genes come in its order), then the disjoint
+        genes as it counts them. A pair's value does not depend on the other pairs."""
         where = np.full(self.n_nodes.size, -1)
         where[rows] = np.arange(len(rows))
-        n = len(rows)
-        # nodes
-        genes = list(rep.nodes.values())
-        match, j = self._matches(list(rep.nodes), self.node_slices)
-        acc = np.zeros(n)
-        shared = np.zeros(n, dtype=np.int64)
-        if len(match):
-            genome, bias, response, tau, act, agg = self.nodes
-            at = where[genome[match]]
+        n, shape = len(rows), (len(reps), len(rows))
+
+        def homologous(genes, keys, slices, columns, gene_distance):
+            """(the homologous genes' distances added, how many are shared) per pair."""
+            owner_rep = np.repeat(np.arange(len(reps)), [len(g) for g in genes])
+            genes = [gene for group in genes for gene in group]
+            match, j = self._matches(keys, slices)
+            if not match.size:
+                return np.zeros(shape), np.zeros(shape, dtype=np.int64)
+            at = where[columns[0][match]]
             keep = at >= 0
             match, j, at = match[keep], j[keep], at[keep]
-            rb = np.array([g.bias for g in genes])[j]
-            rr = np.array([g.response for g in genes])[j]
-            rt = np.array([g.time_constant for g in genes])[j]
-            ra = np.array([g.activation for g in genes])[j]
-            rg = np.array([g.aggregation for g in genes])[j]
-            d = np.abs(rb - bias[match]) + np.abs(rr - response[match])
-            d = d + np.abs(rt - tau[match])
-            d = d + (ra != act[match]) * 1.0
-            d = d + (rg != agg[match]) * 1.0
-            np.add.at(acc, at, d * weight)
-            shared = np.bincount(at, minlength=n)
+            cell = owner_rep[j] * n + at
+            acc = np.zeros(len(reps) * n)
+            np.add.at(acc, cell, gene_distance(genes, j, match) * weight)
+            return acc.reshape(shape), np.bincount(cell, minlength=acc.size).reshape(shape)
+
+        def node_distance(genes, j, match):
+            _, bias, response, tau, act, agg = self.nodes
+            d = np.abs(np.array([g.bias for g in genes])[j] - bias[match])
+            d = d + np.abs(np.array([g.response for g in genes])[j] - response[match])
+            d = d + np.abs(np.array([g.time_constant for g in genes])[j] - tau[match])
+            d = d + (np.array([g.activation for g in genes])[j] != act[match]) * 1.0
+            return d + (np.array([g.aggregation for g in genes])[j] != agg[match]) * 1.0
+
+        def conn_distance(genes, j, match):
+            _, w, enabled = self.conns
+            d = np.abs(np.array([g.weight for g in genes])[j] - w[match])
+            return d + (np.array([g.enabled for g in genes])[j] != enabled[match]) * 1.0
+
+        size = np.array([[len(r.nodes)] for r in reps])
+        acc, shared = homologous([list(r.nodes.values()) for r in reps],
+                                 [k for r in reps for k in r.nodes], self.node_slices,
+                                 self.nodes, node_distance)
         nodes = self.n_nodes[rows]
-        node_distance = (acc + disjoint * (len(genes) + nodes - 2 * shared)) \
-            / np.maximum(len(genes), nodes)
-        # connections
-        genes = list(rep.connections.values())
-        match, j = self._matches([_conn_code(k) for k in rep.connections], self.conn_slices)
-        acc = np.zeros(n)
-        shared = np.zeros(n, dtype=np.int64)
-        if len(match):
-            genome, w, enabled = self.conns
-            at = where[genome[match]]
-            keep = at >= 0
-            match, j, at = match[keep], j[keep], at[keep]
-            rw = np.array([g.weight for g in genes])[j]
-            re = np.array([g.enabled for g in genes])[j]
-            d = np.abs(rw - w[match]) + (re != enabled[match]) * 1.0
-            np.add.at(acc, at, d * weight)
-            shared = np.bincount(at, minlength=n)
+        node_part = (acc + disjoint * (size + nodes - 2 * shared)) / np.maximum(size, nodes)
+        size = np.array([[len(r.connections)] for r in reps])
+        acc, shared = homologous([list(r.connections.values()) for r in reps],
+                                 [_conn_code(k) for r in reps for k in r.connections],
+                                 self.conn_slices, self.conns, conn_distance)
         conns = self.n_conns[rows]
-        most = np.maximum(len(genes), conns)
+        most = np.maximum(size, conns)
         with np.errstate(invalid="ignore", divide="ignore"):
-            conn_distance = np.where(most > 0, (acc + disjoint * (len(genes) + conns
-                                                                  - 2 * shared)) / most, 0.0)
-        return node_distance + conn_distance
+            conn_part = np.where(most > 0, (acc + disjoint * (size + conns - 2 * shared))
+                                 / most, 0.0)
+        return node_part + conn_part
 
 
-# With fewer species than this the stock pairwise loop is used (same result): gene tables
-# cost about as much as 2-3 representatives' distances (at 139 nodes per genome and 2
-# species, stock 115 ms vs batched 327 ms per generation; at 2.4 nodes and ~9 species,
-# 21.9 vs 11.1 ms).
-_BATCH_FROM_SPECIES = 4
+# With fewer species than this the stock pairwise loop is used (same result): the gene
+# tables cost about as much as one representative's pairwise distances. Measured on a
+# production population (9x9 OR, generation 1800, 300 genomes of ~7 nodes and ~11
+# connections): 1 species stock 3.5 ms, batched 3.9; 2 species 6.0 and 4.3; 3 species 9.7
+# and 4.5.
+_BATCH_FROM_SPECIES = 2
 
 
 class BatchSpeciesSet(DefaultSpeciesSet):
-    """``DefaultSpeciesSet.speciate`` with each representative's distances to the
-    population computed in one batch (INI section ``[BatchSpeciesSet]``)."""
+    """``DefaultSpeciesSet.speciate`` with the representatives' distances to the
+    population computed in batches (INI section ``[BatchSpeciesSet]``)."""
 
     @classmethod
     def parse_config(cls, param_dict):
@@ -481,45 +498,60 @@ class BatchSpeciesSet(DefaultSpeciesSet):
             slot.setdefault(s.representative.key, len(slot))
         memo = np.full((len(slot), len(slot)), np.nan)
 
-        def from_rep(rep, rows: np.ndarray) -> np.ndarray:
+        def from_rep(rep, rows: np.ndarray, fresh: np.ndarray | None = None) -> np.ndarray:
+            """``rep``'s distances to the genomes ``rows``, memoised; ``fresh``: the same
+            distances computed already (in a batch), used where the memo has none."""
             r = slot[rep.key]
             out = memo[r, rows]
             todo = np.isnan(out)
             if todo.any():
-                fresh = tables.distances(rep, rows[todo], weight, disjoint)
-                out[todo] = fresh
-                memo[r, rows[todo]] = fresh
-                memo[rows[todo], r] = fresh
+                new = fresh[todo] if fresh is not None else \
+                    tables.distances([rep], rows[todo], weight, disjoint)[0]
+                out[todo] = new
+                memo[r, rows[todo]] = new
+                memo[rows[todo], r] = new
             return out
 
         unplaced = np.ones(len(keys), dtype=bool)
         reps: dict[int, int] = {}  # species id -> row of its new representative
         members: dict[int, list[int]] = {}
-        for sid in sorted(self.species):
+        old = [self.species[sid].representative for sid in sorted(self.species)]
+        everyone = np.arange(len(keys))
+        batch = tables.distances(old, everyone, weight, disjoint)
+        for sid, rep, fresh in zip(sorted(self.species), old, batch, strict=True):
             rows = np.flatnonzero(unplaced)
-            d = from_rep(self.species[sid].representative, rows)
+            d = from_rep(rep, rows, fresh[rows])
             rep_row = int(rows[int(np.argmin(d))])  # the first closest, as min() takes
             reps[sid], members[sid] = rep_row, [keys[rep_row]]
             unplaced[rep_row] = False
-        # each later genome's distance to every representative, a column per species
+        # each later genome's distance to every representative, a row per species
         order = np.flatnonzero(unplaced)
-        columns = [from_rep(genomes[row], order) for row in reps.values()]
+        batch = tables.distances([genomes[row] for row in reps.values()], order, weight,
+                                 disjoint)
+        table = np.array([from_rep(genomes[row], order, fresh)
+                          for row, fresh in zip(reps.values(), batch, strict=True)])
         sids = list(reps)
-        for pos, row in enumerate(order.tolist()):
-            best, best_d = None, None
-            for sid, column in zip(sids, columns, strict=True):
-                d = column[pos]
-                if d < threshold and (best_d is None or d < best_d):
-                    best, best_d = sid, d
-            if best is not None:
-                members[best].append(keys[row])
-            else:
-                sid = next(self.indexer)
-                reps[sid], members[sid] = row, [keys[row]]
-                column = np.full(len(order), np.inf)
-                column[pos:] = from_rep(genomes[row], order[pos:])
-                sids.append(sid)
-                columns.append(column)
+        pos, order_keys = 0, np.array(keys)[order]
+        while pos < len(order):
+            # each genome joins its closest species (the first of equals) within the
+            # threshold, until one fits none and founds a species of its own
+            near = np.where(table[:, pos:] < threshold, table[:, pos:], np.inf)
+            best = near.argmin(axis=0)
+            fits = np.isfinite(near[best, np.arange(best.size)])
+            stop = pos + (int(np.argmin(fits)) if not fits.all() else best.size)
+            for species, key in zip(best[:stop - pos].tolist(), order_keys[pos:stop].tolist(),
+                                    strict=True):
+                members[sids[species]].append(key)
+            if stop == len(order):
+                break
+            row = int(order[stop])
+            sid = next(self.indexer)
+            reps[sid], members[sid] = row, [keys[row]]
+            column = np.full(len(order), np.inf)
+            column[stop:] = from_rep(genomes[row], order[stop:])
+            sids.append(sid)
+            table = np.vstack([table, column])
+            pos = stop + 1
         self.genome_to_species = {}
         for sid in sorted(reps):
             s = self.species.get(sid)
