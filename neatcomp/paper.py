@@ -1106,13 +1106,10 @@ def deviation_macros(m: Macros, params: dict, data: dict) -> None:
     thesis', Boxman's N beside the thesis' and the NEAT set-up that the thesis does not
     name."""
     from neatcomp.envs.fourrooms import GOAL_CELLS
-    from neatcomp.tasks import compositions, desired_matrix, pairwise_base_tasks
+    from neatcomp.tasks import compositions, pairwise_base_desired
 
-    ours = {}
-    for layout in THESIS_COMPOSITIONS:
-        n_goals = len(GOAL_CELLS[layout])
-        base = desired_matrix(pairwise_base_tasks(n_goals), n_goals, bounds=False)
-        ours[layout] = len(compositions("or", base))
+    ours = {layout: len(compositions("or", pairwise_base_desired(len(GOAL_CELLS[layout]))))
+            for layout in THESIS_COMPOSITIONS}
     m["deviations/or_counts"] = (
         " and ".join(f"{integer(n)} on {k}" for k, n in ours.items())
         + ", where the thesis reports "

@@ -34,6 +34,12 @@ def desired_matrix(tasks: list[tuple[int, ...]], n_goals: int, bounds: bool = Tr
     return np.array(rows, dtype=bool)
 
 
+def pairwise_base_desired(n_goals: int) -> np.ndarray:
+    """The desired goals of the pairwise base tasks of ``n_goals`` goals, without the bound
+    rows: the base set whose compositions (:func:`compositions`) the operators learn on."""
+    return desired_matrix(pairwise_base_tasks(n_goals), n_goals, bounds=False)
+
+
 @dataclass(frozen=True)
 class Compositions:
     """All compositions of one type over a set of base tasks.

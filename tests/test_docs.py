@@ -50,12 +50,11 @@ def test_the_measured_ns_of_the_grids_are_the_stored_ones():
 
 def test_the_composition_counts_quoted_are_the_tasks_modules():
     from neatcomp.envs.fourrooms import GOAL_CELLS
-    from neatcomp.tasks import compositions, desired_matrix, pairwise_base_tasks
+    from neatcomp.tasks import compositions, pairwise_base_desired
 
     quoted = re.findall(r"\((9x9|13x13): ([\d,]+) AND and ([\d,]+) OR compositions\)", CHOICES)
     assert quoted, "docs/choices.md: the composition counts moved"
     for layout, n_and, n_or in quoted:
-        n_goals = len(GOAL_CELLS[layout])
-        base = desired_matrix(pairwise_base_tasks(n_goals), n_goals, bounds=False)
+        base = pairwise_base_desired(len(GOAL_CELLS[layout]))
         assert _number(n_and) == len(compositions("and", base)), layout
         assert _number(n_or) == len(compositions("or", base)), layout

@@ -21,7 +21,13 @@ from neatcomp.mdp import (
     tabular_model,
     value_iteration_wvf,
 )
-from neatcomp.tasks import base_rows, bound_rows, compositions, desired_matrix, pairwise_base_tasks
+from neatcomp.tasks import (
+    base_rows,
+    bound_rows,
+    compositions,
+    desired_matrix,
+    pairwise_base_desired,
+)
 from neatcomp.wvf.defaults import (
     CONVERGENCE_DEFINITIONS,
     VALUE_TOLERANCE,
@@ -42,7 +48,7 @@ from neatcomp.wvf.tabular import (
 
 
 def _base(model):
-    return desired_matrix(pairwise_base_tasks(model.n_goals), model.n_goals, bounds=False)
+    return pairwise_base_desired(model.n_goals)
 
 
 def _with_bounds(base):
