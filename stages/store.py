@@ -617,7 +617,7 @@ def _ignore_outputs(root: Path) -> None:
 
     DVC's ``Output.ignore`` asks git whether the output is tracked first, and its git
     library reads the whole index for each output it asks about (store/dvc is most of that
-    index: a paper-profile restore spent ~13 of its ~15 minutes here). The same refusal is
+    index: a paper-profile restore spent ~9 of its ~11 minutes here). The same refusal is
     made here from one listing of the index, then DVC's own ``scm_context.ignore`` writes
     the entries."""
     from dvc.output import OutputAlreadyTrackedError
