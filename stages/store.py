@@ -383,12 +383,17 @@ def check_profile(root: Path, profile: str, store: Path | None = None) -> Report
         return check(scratch, records, remote_odb(root))
 
 
+def tracked_files(root: Path) -> list[str]:
+    """The paths git's index holds in the workspace ``root`` (one `git ls-files`)."""
+    listing = subprocess.run(["git", "ls-files", "-z"], cwd=root, capture_output=True,
+                             check=True).stdout.decode()
+    return [f for f in listing.split("\0") if f]
+
+
 def tracked_copy(root: Path, dst: Path) -> Path:
     """The git-tracked files of the workspace ``root`` (not the stored results, no lockfiles)
     in ``dst``, a new git repository: the code as a fresh clone has it, nothing run."""
-    files = subprocess.run(["git", "ls-files", "-z"], cwd=root, capture_output=True,
-                           check=True).stdout.decode().split("\0")
-    for f in filter(None, files):
+    for f in tracked_files(root):
         if not stored_result(f) and (root / f).is_file():
             (dst / f).parent.mkdir(parents=True, exist_ok=True)
             shutil.copy2(root / f, dst / f)
@@ -623,9 +628,7 @@ def _ignore_outputs(root: Path) -> None:
     from dvc.output import OutputAlreadyTrackedError
     from dvc.repo import Repo
 
-    listing = subprocess.run(["git", "ls-files", "-z"], cwd=root, capture_output=True,
-                             check=True).stdout.decode()
-    tracked = set(filter(None, listing.split("\0")))
+    tracked = set(tracked_files(root))
     tracked |= {str(parent) for p in tracked for parent in PurePosixPath(p).parents}
     with Repo(str(root)) as repo, repo.scm_context(quiet=True):
         for stage in repo.index.stages:
