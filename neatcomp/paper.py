@@ -21,7 +21,6 @@ from neatcomp.report import (
     Macros,
     comparison,
     counted,
-    direction,
     env_words,
     flatten,
     integer,
@@ -30,6 +29,7 @@ from neatcomp.report import (
     num,
     percent,
     pvalue,
+    row_direction,
     seconds,
     summary,
     table,
@@ -109,11 +109,8 @@ def _ci(lo, hi) -> str:
 
 
 def with_directions(stats: pd.DataFrame) -> pd.DataFrame:
-    """``stats`` with the ``direction`` of each comparison (report.direction)."""
-    return stats.assign(direction=[
-        direction(p, hi, diff_ci_lo=lo, p_floor=floor) for p, hi, lo, floor in
-        zip(stats.paired_p, stats.diff_ci_hi, stats.diff_ci_lo, stats.paired_p_floor,
-            strict=True)])
+    """``stats`` with the ``direction`` of each comparison (report.row_direction)."""
+    return stats.assign(direction=[row_direction(row) for row in stats.itertuples()])
 
 
 def stats_macros(m: Macros, params: dict, name: str, stats: pd.DataFrame,

@@ -92,6 +92,13 @@ def direction(p, diff_ci_hi, alpha: float = ALPHA, diff_ci_lo=None, p_floor=None
     return "none"
 
 
+def row_direction(row, alpha: float = ALPHA) -> str:
+    """:func:`direction` of one row of a statistics table: its paired p, the interval of the
+    paired difference and the smallest p its run count allows."""
+    return direction(row.paired_p, row.diff_ci_hi, alpha, diff_ci_lo=row.diff_ci_lo,
+                     p_floor=row.paired_p_floor)
+
+
 _AHEAD = " ({} interval above zero; too few runs for a significant test)"
 _PHRASES = {"better": "beats {}", "worse": "is worse than {}",
             "ahead": "leads {}" + _AHEAD.format("its"),

@@ -15,7 +15,7 @@ import json
 
 import pandas as pd
 
-from neatcomp.report import direction
+from neatcomp.report import row_direction
 from neatcomp.verdicts import OUTCOMES
 from stages import paths
 from stages.common import main, write_json, write_text
@@ -63,7 +63,7 @@ def figure_comparisons(results=paths.RESULTS) -> tuple[dict, dict, list[str]]:
         setting = nearest(h.setting, list(sel.setting))
         row = sel[sel.setting == setting].iloc[0]
         diffs[fig.id] = round(float(row["diff"]), 4)
-        verdicts[fig.id] = direction(row.paired_p, row.diff_ci_hi)
+        verdicts[fig.id] = row_direction(row)  # as the paper says it
         compared.append(f"{fig.id} {h.composition.upper()} {h.operator} at {setting} "
                         f"({row.metric})")
     return diffs, verdicts, compared

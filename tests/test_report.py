@@ -89,3 +89,26 @@ def test_an_interval_above_zero_that_too_few_runs_cannot_test_is_said_to_lead():
     text = summary("The learned AND", "min", [("a", "ahead"), ("b", "none")], "mode", "with")
     assert text == ("The learned AND leads min (its interval above zero; too few runs for a "
                     "significant test) with a; does not differ significantly from min with b.")
+
+
+def test_the_headline_gives_a_comparison_the_verdict_the_paper_gives_it(tmp_path, monkeypatch):
+    """results/headline.json and the paper read a statistics row alike: an interval above
+    zero that too few runs cannot test is "ahead" in both, not "none" in one of them."""
+    import pandas as pd
+
+    from neatcomp.paper import with_directions
+    from stages import headline, paths
+
+    fig = next(f for f in headline.FIGURES if f.headline is not None)
+    monkeypatch.setattr(headline, "FIGURES", [fig])
+    h = fig.headline
+    rows = [dict(setting=h.setting, composition=h.composition, operator=h.operator,
+                 metric="return", diff=0.3, paired_p=p, diff_ci_lo=lo, diff_ci_hi=0.5,
+                 paired_p_floor=0.125) for p, lo in ((0.125, 0.02), (0.125, -0.1))]
+    csv = paths.stats_csv(fig.tables[0].name, tmp_path)
+    csv.parent.mkdir(parents=True)
+    for row, expected in zip(rows, ("ahead", "none"), strict=True):
+        pd.DataFrame([row]).to_csv(csv, index=False)
+        _, verdicts, _ = headline.figure_comparisons(tmp_path)
+        paper = with_directions(pd.read_csv(csv, dtype={"setting": str})).direction.iloc[0]
+        assert verdicts[fig.id] == paper == expected
