@@ -1030,28 +1030,24 @@ def headline_dependence(claims: list[dict], convergence: dict) -> str:
 
 
 def claim_macros(m: Macros, claims: list[dict], margins: dict) -> None:
-    """Counts of the four outcomes over the thesis' claim rows, over ours, and over the
-    rows judged again under the thesis' WVF protocol."""
-    today = [c for c in claims if not under_thesis_protocol(c)]
-    for group, rows in (("thesis", [c for c in today if not c.get("ours")]),
-                        ("ours", [c for c in today if c.get("ours")]),
-                        ("plateau", [c for c in claims if under_thesis_protocol(c)])):
-        verdicts = [c["verdict"] for c in rows]
-        m[_key("claims", group, "rows")] = str(len(verdicts))
-        m[_key("claims", group, "ids")] = str(len({c["claim"] for c in rows}))
-        for outcome in (*OUTCOMES, "not measured"):
-            m[_key("claims", group, outcome.replace(" ", "_"))] = str(verdicts.count(outcome))
-        unmeasured = verdicts.count("not measured")
-        m[_key("claims", group, "not_measured", "text")] = "" if not unmeasured else (
-            f"; {unmeasured} comparison{' is' if unmeasured == 1 else 's are'} not measured "
-            "at this scale")
-        m[_key("claims", group, "thesis_test")] = str(
-            sum(c.get("thesis_verdict") == "reproduced" for c in rows))
+    """Counts of the four outcomes over the thesis' claim rows under our WVF protocol, and a
+    sentence each for the thesis' rows judged again under its own protocol and for ours."""
+    thesis = [c for c in claims if not under_thesis_protocol(c) and not c.get("ours")]
+    verdicts = [c["verdict"] for c in thesis]
+    m["claims/thesis/rows"] = str(len(verdicts))
+    m["claims/thesis/ids"] = str(len({c["claim"] for c in thesis}))
+    for outcome in OUTCOMES:
+        m[_key("claims", "thesis", outcome)] = str(verdicts.count(outcome))
+    unmeasured = verdicts.count("not measured")
+    m["claims/thesis/not_measured/text"] = "" if not unmeasured else (
+        f"; {unmeasured} comparison{' is' if unmeasured == 1 else 's are'} not measured "
+        "at this scale")
     m["claims/margins"] = margins_text(margins)
     plateau = [c["verdict"] for c in claims if under_thesis_protocol(c) and not c.get("ours")]
     m["claims/plateau/text"] = "" if not plateau else (
         f" Judged again on WVF sets made under the thesis' protocol, "
-        f"{counted(len(plateau), 'further comparison')} give "
+        f"{counted(len(plateau), 'further comparison')} "
+        f"{'gives' if len(plateau) == 1 else 'give'} "
         + join_words([f"{integer(plateau.count(o))} {o}" for o in OUTCOMES
                       if plateau.count(o)]) + ".")
     own = [c["verdict"] for c in claims if c.get("ours") and not under_thesis_protocol(c)]

@@ -162,9 +162,12 @@ def test_the_counts_are_of_the_thesis_claims_apart_from_ours():
     text = m.render()
     for key, value in (("thesis/rows", 4), ("thesis/ids", 3), ("thesis/reproduced", 1),
                        ("thesis/contradicted", 1), ("thesis/inconclusive", 1),
-                       ("thesis/untestable", 1), ("thesis/not_measured", 0),
-                       ("ours/rows", 1), ("ours/reproduced", 1)):
+                       ("thesis/untestable", 1)):
         assert rf"\resdef{{claims/{key}}}{{{value}}}" in text, key
+    assert (r"\resdef{claims/ours/text}{ Of the rows of our own claims, \ensuremath{1} of "
+            r"\ensuremath{1} is reproduced under our protocol.}") in text
+    # only what the paper reads: no count of ours or of the thesis-protocol rows on its own
+    assert "claims/ours/rows" not in text and "claims/plateau/rows" not in text
     # no clause for what does not exist; the right number agreement where it does
     assert r"\resdef{claims/thesis/not_measured/text}{}" in text
     for count, clause in ((1, "; 1 comparison is not measured at this scale"),
@@ -215,9 +218,11 @@ def test_the_thesis_protocol_rows_are_counted_apart_and_named_in_the_table():
     m = Macros()
     claim_macros(m, rows, MARGINS)
     text = m.render()
-    for key, value in (("thesis/rows", 1), ("thesis/untestable", 1), ("thesis/reproduced", 0),
-                       ("plateau/rows", 1), ("plateau/reproduced", 1)):
+    for key, value in (("thesis/rows", 1), ("thesis/untestable", 1), ("thesis/reproduced", 0)):
         assert rf"\resdef{{claims/{key}}}{{{value}}}" in text, key
+    assert (r"\resdef{claims/plateau/text}{ Judged again on WVF sets made under the thesis' "
+            r"protocol, \ensuremath{1} further comparison gives \ensuremath{1} reproduced.}"
+            ) in text
     tex = claims_table(params, rows, MARGINS)
     assert tex.count("statement C4.6a [thesis protocol]") == 1
     assert tex.index("statement C4.6a &") < tex.index("[thesis protocol]")
