@@ -86,14 +86,23 @@ def save(root: Path, name: str | None = None, stage: str | None = None
     repro`` and the workspace found current, so that first step has nothing to add, and over
     all stages it costs a git-index lookup per output (minutes for the paper profile): one
     stage is named (``stage``: the root dvc.yaml's last), whose commit rewrites its lock
-    entry unchanged."""
+    entry unchanged.
+
+    DVC's git library (dulwich) writes every tracked file it stages as a loose object, even
+    one a pack holds already (docs/dvc-exp-run.md, "Recording"): 40,000 files here, store/dvc's,
+    and its automatic gc after each of the save's commits repacks all of them (about two
+    thirds of the save). So the save runs with dulwich's gc off (``GIT_AUTO_GC=0``), and git's
+    own ``git prune-packed`` then deletes the loose copies of what the packs hold: the
+    repository's objects are the same, the new ones stay loose as C git leaves them."""
     from stages.parallel import _env
 
     include = [arg for path in untracked_lockfiles(root) for arg in ("-I", path)]
     cmd = [sys.executable, "-m", "dvc", "exp", "save"] + (["--name", name] if name else []) \
         + include + ([stage] if stage else [])
-    proc = subprocess.run(cmd, cwd=root, env=_env(), capture_output=True, text=True)
+    proc = subprocess.run(cmd, cwd=root, env=_env(GIT_AUTO_GC="0"), capture_output=True,
+                          text=True)
     text = (proc.stdout + proc.stderr).strip()
+    subprocess.run(["git", "prune-packed", "--quiet"], cwd=root, check=True)
     if proc.returncode != 0:
         return None, text[-3000:]
     saved = re.search(r"Experiment has been saved as: (\S+)", text)

@@ -6,7 +6,9 @@ depends on one of them, in DVC's own graph. Each becomes one Dask task that runs
 ``dvc --wait-for-lock repro --single-item STAGE`` in the workspace once the tasks of the
 stages it depends on have finished (several ``dvc repro`` processes in one workspace are safe
 only so: without the lock wait they fail to acquire the lock, without ``--single-item`` two
-stages sharing an up-to-date dependency find it busy). Every worker holds one ``stage``
+stages sharing an up-to-date dependency find it busy), through DVC's API with git left out
+(STAGE_DVC_CONFIG); the .gitignore entries of the outputs, which DVC writes only with git,
+are written once at the end. Every worker holds one ``stage``
 resource, and the scheduler's worker saturation is 1.0, so a worker runs one stage at a time
 and no stage queues behind another while a worker is idle. A final ``dvc repro`` must run
 nothing (when the plan was not empty); it records nothing new and proves the workspace is
@@ -347,8 +349,47 @@ def _run(stage: str, cmd: list[str], root, n_jobs: int) -> dict:
 def run_stage(root: str, stage: str, n_jobs: int, *upstream, force: bool = False) -> dict:
     """Run one stage in the workspace ``root`` (a Dask task; ``upstream`` are the results of
     the stages it waits for); with ``force`` even if it is up to date."""
-    return _run(stage, ["dvc", "--wait-for-lock", "repro", "--single-item",
-                        *(["--force"] if force else []), stage], root, n_jobs)
+    return _run(stage, ["stages.parallel", "--stage", stage, *(["--force"] if force else [])],
+                root, n_jobs)
+
+
+def _dvc_errors(step) -> int:
+    """Exit status of ``step()`` (a DVC API call) as the ``dvc`` command gives it: 0, or 1
+    with DVC's error and its causes on one line of stderr, as ``dvc`` prints them."""
+    from dvc.exceptions import DvcException
+    from dvc.logger import setup
+
+    setup()
+    try:
+        step()
+    except DvcException as err:
+        causes, cause = [str(err)], err.__cause__
+        while cause is not None:
+            causes.append(str(cause))
+            cause = cause.__cause__
+        print("ERROR: " + ": ".join(causes), file=sys.stderr)
+        return 1
+    return 0
+
+
+#: DVC's settings for a stage that ``neatcomp repro`` runs: no git. With git, DVC asks it,
+#: output by output, whether the output is tracked before writing its .gitignore entry, and
+#: its git library (dulwich) reads the whole index each time, store/dvc's 40,000 files
+#: included: ~1.2 s of a stage's ~3 s of DVC work. ignore_outputs writes those entries for
+#: every stage of the run at the end, from one listing of the index.
+STAGE_DVC_CONFIG = {"core": {"no_scm": True}}
+
+
+def reproduce_stage(root: Path, stage: str, force: bool = False) -> int:
+    """``dvc --wait-for-lock repro --single-item [--force] STAGE`` in ``root`` with
+    STAGE_DVC_CONFIG; the exit status, and DVC's output as the command prints it."""
+    from dvc.repo import Repo
+
+    def step():
+        with Repo(str(root), config=STAGE_DVC_CONFIG, _wait_for_lock=True) as repo:
+            repo.reproduce(stage, single_item=True, force=force)
+
+    return _dvc_errors(step)
 
 
 #: the environment variable naming a remote-mode worker's own clone (default: its cwd)
@@ -404,24 +445,15 @@ def reproduce_from_remote(root: Path, remote: str, targets: list[str], push: boo
     """``dvc repro`` of ``targets`` (all if none) in ``root`` with the run-cache and outputs
     pulled from the DVC remote ``remote`` (what ``dvc repro --pull`` does with the default
     remote), then, if ``push``, ``dvc push --run-cache`` to it."""
-    from dvc.exceptions import DvcException
-    from dvc.logger import setup
     from dvc.repo import Repo
 
-    setup()
-    try:
+    def step():
         with Repo(str(root), remote=remote, _wait_for_lock=True) as repo:
             repo.reproduce(targets or None, pull=True)
             if push:
                 repo.push(remote=remote, run_cache=True)
-    except DvcException as err:  # as the dvc command says it: the error and its causes
-        causes, cause = [str(err)], err.__cause__
-        while cause is not None:
-            causes.append(str(cause))
-            cause = cause.__cause__
-        print("ERROR: " + ": ".join(causes), file=sys.stderr)
-        return 1
-    return 0
+
+    return _dvc_errors(step)
 
 
 @dataclass
@@ -446,7 +478,8 @@ def execute(root: Path, the_plan: Plan, client, n_jobs: int = 1, out=sys.stdout,
             remote: str | None = None) -> Summary:
     """Submit ``the_plan`` to the Dask ``client`` and report each stage as it finishes. With
     ``remote`` (a DVC remote's name), stages that travel run in the workers' own clones and
-    the others on the worker with the ``main`` resource, in ``root``."""
+    the others on the worker with the ``main`` resource, in ``root``; without, the
+    finished stages' outputs get their .gitignore entries at the end (STAGE_DVC_CONFIG)."""
     from distributed import as_completed
 
     if remote is not None:
@@ -495,6 +528,15 @@ def execute(root: Path, the_plan: Plan, client, n_jobs: int = 1, out=sys.stdout,
     except KeyboardInterrupt:
         client.cancel(list(futures.values()), force=True)
         raise
+    if remote is None:  # what DVC, run without git, left to write (STAGE_DVC_CONFIG)
+        from dvc.exceptions import DvcException
+
+        from stages.store import ignore_outputs
+
+        try:
+            ignore_outputs(root, {r["stage"] for r in summary.finished})
+        except DvcException as err:
+            summary.failed["(.gitignore)"] = str(err)
     summary.wall_s = time.time() - start
     return summary
 
@@ -663,15 +705,24 @@ def repro(root: Path, targets: list[str], workers: int | None = None,
 
 
 def _main(argv=None) -> int:
-    """``python -m stages.parallel --remote NAME [--push] [STAGE ...]``: one remote-mode
-    step in this clone (see :func:`reproduce_from_remote`)."""
+    """``python -m stages.parallel --stage STAGE [--force]``: one stage of a local run, in
+    this workspace (see :func:`reproduce_stage`); ``python -m stages.parallel --remote NAME
+    [--push] [STAGE ...]``: one remote-mode step in this clone (see
+    :func:`reproduce_from_remote`)."""
     import argparse
 
     ap = argparse.ArgumentParser(prog="python -m stages.parallel")
-    ap.add_argument("--remote", required=True)
+    mode = ap.add_mutually_exclusive_group(required=True)
+    mode.add_argument("--stage")
+    mode.add_argument("--remote")
+    ap.add_argument("--force", action="store_true")
     ap.add_argument("--push", action="store_true")
     ap.add_argument("targets", nargs="*")
     args = ap.parse_args(argv)
+    if args.stage is not None:
+        if args.targets or args.push:
+            ap.error("--stage runs one stage: no targets, no --push")
+        return reproduce_stage(Path.cwd(), args.stage, args.force)
     return reproduce_from_remote(Path.cwd(), args.remote, args.targets, args.push)
 
 

@@ -518,7 +518,7 @@ def restore(root: Path, profile: str, store: Path | None = None, out=sys.stdout)
                    for p in filter(None, report.corrupt.values())):
                 report.why[stage] = f"a stored file of {lacking} is corrupt"
     write_costs(root, json.loads((records / "costs.json").read_text()))
-    _ignore_outputs(root)
+    ignore_outputs(root)
     print(summary(report, profile), file=out)
     return report
 
@@ -615,9 +615,11 @@ def corrupt_outputs(corrupt: dict[str, Path], records: Path,
     return {str(f): held.get(oid) for oid, f in sorted(corrupt.items())}
 
 
-def _ignore_outputs(root: Path) -> None:
-    """The .gitignore entries DVC writes for outputs when it runs a stage (a checkout does
-    not), so git sees the restored workspace as a run one; quiet, without DVC's hint to
+def ignore_outputs(root: Path, stages: set[str] | None = None) -> None:
+    """The .gitignore entries DVC writes for outputs when it runs a stage with git (a
+    checkout does not, nor a stage run without git, as ``neatcomp repro`` runs them), for
+    the outputs of ``stages`` (addresses as ``dvc repro`` names them; default: every stage),
+    so git sees the workspace as ``dvc repro`` would leave it; quiet, without DVC's hint to
     `git add` each of them.
 
     DVC's ``Output.ignore`` asks git whether the output is tracked first, and its git
@@ -628,10 +630,14 @@ def _ignore_outputs(root: Path) -> None:
     from dvc.output import OutputAlreadyTrackedError
     from dvc.repo import Repo
 
+    from stages.parallel import address
+
     tracked = set(tracked_files(root))
     tracked |= {str(parent) for p in tracked for parent in PurePosixPath(p).parents}
     with Repo(str(root)) as repo, repo.scm_context(quiet=True):
         for stage in repo.index.stages:
+            if stages is not None and address(stage, root) not in stages:
+                continue
             for out in stage.outs:
                 if not out.use_scm_ignore:
                     continue

@@ -169,3 +169,27 @@ def test_an_experiment_of_a_fresh_clone_holds_every_pipelines_lockfile(tmp_path)
     assert json.loads((repo / "sub" / "b.json").read_text()) == {"b": 40}
     assert (repo / "sub" / "dvc.lock").read_bytes() == (twin / "sub" / "dvc.lock").read_bytes()
     assert _clean(repo), _dvc(repo, "status").stdout
+
+
+def _loose_objects(repo) -> dict:
+    rows = _sh(repo, "git", "count-objects", "-v").stdout.splitlines()
+    return {k: int(v) for k, v in (row.split(": ") for row in rows)}
+
+
+def test_recording_leaves_no_loose_copy_of_a_packed_object(tmp_path):
+    """dulwich writes every tracked file it stages as a loose object, packed or not; the
+    save deletes those copies (git prune-packed), so a repository of many tracked files
+    (store/dvc) is not left with one loose object per file, nor repacked whole."""
+    repo = _toy(tmp_path)
+    (repo / "many").mkdir()
+    for i in range(300):
+        (repo / "many" / f"f{i}").write_text(f"{i}\n")
+    _sh(repo, "git", "add", "many")
+    _sh(repo, "git", "commit", "-qm", "many")
+    _sh(repo, "git", "gc", "-q")
+    assert _loose_objects(repo)["count"] == 0
+    assert exp_run(repo, ["x=3"], name="packed", out=io.StringIO()) == 0
+    after = _loose_objects(repo)
+    assert after["prune-packable"] == 0 and after["count"] < 50, after
+    assert after["packs"] == 1
+    assert _experiments(repo)["packed"]["params"]["params.yaml"]["x"] == 3

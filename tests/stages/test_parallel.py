@@ -111,6 +111,35 @@ def test_a_failing_stage_spares_its_independent_siblings(tmp_path):
     assert set(lock) == {"good", "after_good"}
 
 
+def _gitignores(repo: Path) -> dict:
+    return {str(f.relative_to(repo)): sorted(f.read_text().split())
+            for f in repo.rglob(".gitignore") if ".dvc" not in f.parts}
+
+
+def test_outputs_are_gitignored_as_dvc_repro_leaves_them_though_stages_run_without_git(
+        tmp_path):
+    """Stages run with DVC's no_scm (STAGE_DVC_CONFIG); the .gitignore entries DVC would
+    have written with git are written at the end: the same files as a plain `dvc repro`'s,
+    and git sees no output as untracked. A stage whose output git tracks is refused."""
+    stages = {"a": _sleeper("a", 0), "b": _sleeper("b", 0, deps=["a"]),
+              "sub": {**_sleeper("sub", 0), "outs": ["out/sub"],
+                      "cmd": "mkdir -p out/sub && echo x > out/sub/f"}}
+    ours = _toy(tmp_path / "ours", stages)
+    theirs = _toy(tmp_path / "theirs", stages)
+    status, log = _run(ours)
+    assert status == 0, log
+    assert _dvc(theirs, "repro").returncode == 0
+    assert _gitignores(ours) == _gitignores(theirs) != {}
+    untracked = subprocess.run(["git", "status", "--porcelain", "--untracked-files=all"],
+                               cwd=ours, capture_output=True, text=True).stdout
+    assert "out/a.json" not in untracked and "out/sub" not in untracked, untracked
+    tracked = _toy(tmp_path / "tracked", {"a": _sleeper("a", 0)})
+    (tracked / "out" / "a.json").write_text("{}")
+    subprocess.run(["git", "add", "out/a.json"], cwd=tracked, check=True)
+    status, log = _run(tracked)
+    assert status == 1 and "already tracked by SCM" in log, log
+
+
 def test_sixteen_concurrent_stages_keep_dvc_lock_whole(tmp_path):
     stages = {f"s{i:02d}": _sleeper(f"s{i:02d}", 0.2) for i in range(16)}
     repo = _toy(tmp_path, stages)

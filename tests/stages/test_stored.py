@@ -328,7 +328,7 @@ def test_a_restore_ignores_outputs_as_dvc_does_and_refuses_a_tracked_one(tmp_pat
         return where
 
     ours, dvcs = toy(tmp_path / "ours"), toy(tmp_path / "dvc")
-    store._ignore_outputs(ours)
+    store.ignore_outputs(ours)
     with Repo(str(dvcs)) as repo, repo.scm_context(quiet=True):
         for stage in repo.index.stages:
             stage.ignore_outs()
@@ -343,4 +343,4 @@ def test_a_restore_ignores_outputs_as_dvc_does_and_refuses_a_tracked_one(tmp_pat
     (ours / "results" / "b.csv").write_text("tracked\n")
     subprocess.run(["git", "add", "-f", "results/b.csv"], cwd=ours, check=True)
     with pytest.raises(OutputAlreadyTrackedError):
-        store._ignore_outputs(ours)
+        store.ignore_outputs(ours)
