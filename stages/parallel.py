@@ -10,9 +10,8 @@ stages sharing an up-to-date dependency find it busy), through DVC's API with gi
 (STAGE_DVC_CONFIG); the .gitignore entries of the outputs, which DVC writes only with git,
 are written once at the end. Every worker holds one ``stage``
 resource, and the scheduler's worker saturation is 1.0, so a worker runs one stage at a time
-and no stage queues behind another while a worker is idle. A final ``dvc repro`` must run
-nothing (when the plan was not empty); it records nothing new and proves the workspace is
-complete. With a profile (or from ``neatcomp exp run``) the finished workspace is saved as a
+and no stage queues behind another while a worker is idle. A final ``dvc status`` must find
+nothing stale (when the plan was not empty): it proves the workspace complete. With a profile (or from ``neatcomp exp run``) the finished workspace is saved as a
 DVC experiment (stages.experiment).
 
 With ``--remote NAME`` the workers have clones of their own (one worker, one stage slot, per
@@ -100,7 +99,7 @@ def plan(root: Path, targets: list[str] | None = None, refresh: bool = True) -> 
     with Repo(str(root)) as repo:
         if not targets:  # status first: with nothing stale, no graph is needed (DVC's
             changed = repo.status()  # locked calls drop the index they built)
-            if refresh and _code_changed(changed):
+            if refresh and _code_changed(changed) and _recorded(root):
                 return _refreshed(root, targets)
             if not changed:
                 return Plan([], record_target=_record_target(root))
@@ -158,6 +157,21 @@ def _code_changed(changed: dict) -> bool:
     """Whether DVC's status (stages by their address from the current folder) holds the
     code stage."""
     return any(name.rsplit(":", 1)[-1] == CODE_STAGE for name in changed)
+
+
+def _recorded(root: Path) -> bool:
+    """Whether a lockfile of ``root`` records a stage other than the code stage. Without
+    one (a fresh clone) every stage is stale whatever the code stage writes, so the plan
+    after running it first would be the same."""
+    import yaml
+
+    from stages.store import lockfiles
+
+    for rel in lockfiles(root):
+        entries = (yaml.safe_load((root / rel).read_text()) or {}).get("stages") or {}
+        if set(entries) - {CODE_STAGE}:
+            return True
+    return False
 
 
 def _refreshed(root: Path, targets: list[str] | None) -> Plan:
@@ -541,20 +555,28 @@ def execute(root: Path, the_plan: Plan, client, n_jobs: int = 1, out=sys.stdout,
     return summary
 
 
-def _runs_nothing(root: Path, cmd: list[str]) -> str | None:
-    """Run ``python -m CMD`` in ``root`` after the parallel run: None if it succeeded and
-    ran no stage, else the end of its output."""
+def _final_check(root: Path, targets: list[str], remote: str | None) -> str | None:
+    """After the parallel run: None if DVC finds ``targets`` (all stages if none) and what
+    they need done, else the end of what it said. ``dvc status --with-deps`` in the
+    workspace (what ``dvc repro`` would run, without its second walk of the pipeline: 27 s
+    against 34 s for the default profile); in remote mode a ``dvc repro --pull`` from
+    ``remote``, which restores every stage there and must run none."""
+    if remote is None:
+        cmd = ["dvc", "status", "--json", "--with-deps", *targets]
+    else:
+        cmd = ["stages.parallel", "--remote", remote, *targets]
     proc = subprocess.run([sys.executable, "-m", *cmd], cwd=root, env=_env(),
                           capture_output=True, text=True)
-    if proc.returncode != 0 or "Running stage" in proc.stdout:
+    if remote is None:
+        try:
+            stale = json.loads(proc.stdout or "null") != {}
+        except ValueError:
+            stale = True
+    else:
+        stale = "Running stage" in proc.stdout
+    if proc.returncode != 0 or stale:
         return (proc.stdout + proc.stderr)[-3000:]
     return None
-
-
-def _final_check(root: Path, targets: list[str], remote: str | None) -> str | None:
-    """``dvc repro`` after the parallel run (``--pull`` from ``remote`` in remote mode)."""
-    return _runs_nothing(root, ["dvc", "repro", *targets] if remote is None else
-                         ["stages.parallel", "--remote", remote, *targets])
 
 
 #: Dask settings of the local cluster: a worker saturation of 1.0 (no stage queues behind
@@ -636,7 +658,8 @@ def repro(root: Path, targets: list[str], workers: int | None = None,
           scheduler: str | None = None, out=sys.stdout, remote: str | None = None,
           record: bool = False, name: str | None = None, label: str = "") -> int:
     """Run the workspace's stale stages in parallel; the exit status (0: all done and a
-    final ``dvc repro`` ran nothing; 1: a stage failed or the check ran something). With
+    final ``dvc status`` found nothing stale; 1: a stage failed or the check found
+    something). With
     ``record``, the finished workspace is then saved as an experiment (``dvc exp save``,
     named ``name`` or by DVC; ``label`` says in the message what it was run with)."""
     from stages.experiment import save
@@ -690,7 +713,7 @@ def repro(root: Path, targets: list[str], workers: int | None = None,
     leftover = _final_check(root, the_plan.targets, remote) if the_plan.stages or remote \
         else None
     if leftover is not None:
-        print(f"neatcomp repro: the final `dvc repro` did not find everything done:\n"
+        print(f"neatcomp repro: the final check did not find everything done:\n"
               f"{leftover}", file=out)
         return 1
     if record:

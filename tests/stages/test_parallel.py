@@ -167,7 +167,8 @@ def test_only_stale_stages_and_what_follows_them_are_planned(tmp_path):
 def test_a_code_change_is_planned_by_what_the_code_stage_rewrites(tmp_path):
     """The code stage (stages.code's role): every stage depends on one fingerprint it
     writes. A change to a source file makes only it stale in DVC's status; the plan runs it
-    first and then holds only the stages whose fingerprint changed."""
+    first and then holds only the stages whose fingerprint changed (once any stage has a
+    record)."""
     fingerprint = ("python -c \"import hashlib, sys; [open(f'out/fp_{n}.json', 'w').write("
                    "hashlib.md5(open(f'src/{n}.py', 'rb').read()).hexdigest()) "
                    "for n in sys.argv[1:]]\" x y")
@@ -179,6 +180,11 @@ def test_a_code_change_is_planned_by_what_the_code_stage_rewrites(tmp_path):
     (repo / "src").mkdir()
     for n in ("x", "y"):
         (repo / "src" / f"{n}.py").write_text(f"{n} = 1\n")
+    # a fresh clone (no lockfile): every stage runs whatever the code stage writes, so the
+    # plan does not run it first to find out
+    fresh = plan(repo)
+    assert fresh.stages[0] == "code" and set(fresh.stages) == set(stages), fresh.stages
+    assert not (repo / "out" / "fp_x.json").exists()
     assert _run(repo)[0] == 0 and plan(repo).stages == []
     (repo / "src" / "y.py").write_text("y = 2\n")
     p = plan(repo)
