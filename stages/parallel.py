@@ -8,11 +8,11 @@ stages it depends on have finished (several ``dvc repro`` processes in one works
 only so: without the lock wait they fail to acquire the lock, without ``--single-item`` two
 stages sharing an up-to-date dependency find it busy), through DVC's API with git left out
 (STAGE_DVC_CONFIG); the .gitignore entries of the outputs, which DVC writes only with git,
-are written once at the end. Every worker holds one ``stage``
-resource, and the scheduler's worker saturation is 1.0, so a worker runs one stage at a time
-and no stage queues behind another while a worker is idle. A final ``dvc status`` must find
-nothing stale (when the plan was not empty): it proves the workspace complete. With a profile (or from ``neatcomp exp run``) the finished workspace is saved as a
-DVC experiment (stages.experiment).
+are written once at the end. Every worker holds one ``stage`` resource, and the scheduler's
+worker saturation is 1.0, so a worker runs one stage at a time and no stage queues behind
+another while a worker is idle. A final ``dvc status`` must find nothing stale (when the plan
+was not empty): it proves the workspace complete. With a profile (or from ``neatcomp exp
+run``) the finished workspace is saved as a DVC experiment (stages.experiment).
 
 With ``--remote NAME`` the workers have clones of their own (one worker, one stage slot, per
 clone; the clone is the worker's ``NEATCOMP_WORKSPACE``, else its working directory) and share
