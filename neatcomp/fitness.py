@@ -83,6 +83,9 @@ _FULL_TABLE_VALUES = 1 << 16
 # Up to this many (composition, state, goal, action) values, inputs are deduplicated once.
 _DEDUPE_VALUES = 1 << 20
 EVALUATIONS = ("auto", "table", "on_demand")
+#: exact sampling's remembered policy-row values (OperatorProblem._exact_values): at most this
+#: many rows (~1 KB each in 13x13), all forgotten when full
+_VALUE_CACHE_ROWS = 1 << 17
 _RETRY_EVERY = 100  # "auto": calls between two timed trials of both evaluation paths
 
 
@@ -147,6 +150,7 @@ class OperatorProblem:
             self._unique = [np.ascontiguousarray(uniq[:, k]) for k in range(uniq.shape[1])]
             self._inverse = inverse.reshape(len(every), -1)
         self._policy_cache: dict[tuple, np.ndarray] = {}
+        self._value_cache: dict[bytes, np.ndarray] = {}  # exact sampling's, by policy row
         self._calls, self._seconds, self._faster = 0, {}, "table"  # for evaluation "auto"
         self.last_steps = 0  # environment steps of the last fitness call's sampled episodes
 
@@ -281,10 +285,7 @@ class OperatorProblem:
                         self._remember((structure, specs[i][1].tobytes()), rows[i])
                 start = stop
         if draws is None:
-            policy = np.concatenate(rows)  # (P*C, S)
-            target = np.tile(self.comps.target, (P, 1))
-            v, p = evaluate_policy(self.model, policy, target)
-            vals = (v if self.fitness == "return" else p)[:, self.model.start_states]
+            vals = self._exact_values(np.tile(np.arange(C), P), np.concatenate(rows))
             return E * vals.reshape(P, -1).mean(axis=1)
         # One lockstep rollout of every genome's episodes.
         offsets = np.cumsum([0] + [len(r) for r in rows[:-1]])
@@ -298,6 +299,32 @@ class OperatorProblem:
         res = rollout(self.model, policy, target, Episodes(comp_rows, starts),
                       uniforms=uniforms)
         return self._fitness_from(res, P, E)
+
+    def _exact_values(self, comp: np.ndarray, policy: np.ndarray) -> np.ndarray:
+        """The exact return (or success probability) from every start state of each
+        (composition ``comp[i]``, greedy policy ``policy[i]``) row, (rows, starts).
+
+        Genomes whose policies agree on a composition (most of a population, once it has
+        found min's policy) give the same row, in one generation and across generations,
+        so each distinct row is evaluated once and remembered: a row's value is its own
+        computation, the same floats whatever rows come with it (tests/test_mdp.py). A
+        9x9 AND run at 150 x 300 evaluates a quarter of its rows (2026-12-25)."""
+        narrow = np.int16 if len(self.comps) < 1 << 15 else np.int64  # actions < 2**15
+        key = np.column_stack([comp, policy]).astype(narrow)
+        unique, inverse = np.unique(key, axis=0, return_inverse=True)
+        cache = self._value_cache
+        rows = [r.tobytes() for r in unique]
+        values = [cache.get(r) for r in rows]
+        new = [i for i, v in enumerate(values) if v is None]
+        if new:
+            fresh = unique[new].astype(np.int64)
+            v, p = evaluate_policy(self.model, fresh[:, 1:], self.comps.target[fresh[:, 0]])
+            vals = (v if self.fitness == "return" else p)[:, self.model.start_states]
+            if len(cache) + len(new) > _VALUE_CACHE_ROWS:
+                cache.clear()
+            for i, row in zip(new, vals, strict=True):
+                values[i] = cache[rows[i]] = row
+        return np.stack(values)[inverse.reshape(-1)]
 
     def _fitness_on_demand(self, specs, draws) -> np.ndarray:
         """Fitness from one rollout of every genome's episodes, each genome's network

@@ -88,6 +88,8 @@ def problems():
         "fr9_and": (make(lambda: FourRoomsEnv(layout="9x9"), 400, "and"), 40, 25),
         "fr9_not_shared": (make(lambda: FourRoomsEnv(layout="9x9"), 400, "not",
                                 sampling="shared"), 30, 15),
+        "fr9_and_exact": (make(lambda: FourRoomsEnv(layout="9x9"), 400, "and",
+                               sampling="exact"), 40, 15),
         "fr9_slip05_or": (make(lambda: FourRoomsEnv(layout="9x9", slip=0.05), 400, "or"),
                           30, 15),
         "fr13_and": (make(lambda: FourRoomsEnv(layout="13x13"), 1500, "and"), 30, 12),

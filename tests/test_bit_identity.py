@@ -33,3 +33,13 @@ def test_a_run_reproduces_its_recorded_trace(name):
 def test_a_run_with_workers_reproduces_its_recorded_trace():
     want = RECORDED["fr13_and"]
     _check(trace("fr13_and", n_jobs=2, params=want["params"]), want)
+
+
+def test_exact_sampling_reproduces_its_trace_when_it_forgets_policy_values(monkeypatch):
+    """Exact sampling remembers each policy row's value (OperatorProblem._exact_values); a
+    cache small enough to be emptied every generation gives the same run."""
+    from neatcomp import fitness
+
+    monkeypatch.setattr(fitness, "_VALUE_CACHE_ROWS", 64)
+    want = RECORDED["fr9_and_exact"]
+    _check(trace("fr9_and_exact", params=want["params"]), want)

@@ -118,3 +118,23 @@ def test_greedy_ties_break_to_lowest_action():
     q[0, 1, [2, 3]] = 1.0
     q[1, 0, 4] = 2.0
     assert greedy_actions(q).tolist() == [2, 4, 0]
+
+
+@pytest.mark.parametrize("layout,slip", [("9x9", 0.0), ("9x9", 0.1), ("13x13", 0.0)])
+def test_a_policys_exact_value_is_the_same_floats_whatever_policies_come_with_it(layout, slip):
+    """Exact-sampling fitness evaluates each distinct (composition, policy) row once
+    (OperatorProblem._exact_values): that is exact only if a row's value does not depend on
+    the batch it is computed in."""
+    model = tabular_model(FourRoomsEnv(layout=layout, slip=slip))
+    G = model.n_goals
+    desired = desired_matrix(pairwise_base_tasks(G), G, bounds=False)
+    rng = np.random.default_rng(5)
+    policy = rng.integers(0, 4, size=(37, model.n_states))
+    which = rng.integers(0, len(desired), size=37)
+    v, p = evaluate_policy(model, policy, desired[which])
+    for rows in (np.arange(5), np.array([36, 2, 2, 17]), np.arange(1, 37, 3)):
+        v_part, p_part = evaluate_policy(model, policy[rows], desired[which[rows]])
+        assert np.array_equal(v_part, v[rows]) and np.array_equal(p_part, p[rows])
+    for i in (0, 11, 36):
+        v_one, p_one = evaluate_policy(model, policy[i], desired[which[i]])
+        assert np.array_equal(v_one, v[i]) and np.array_equal(p_one, p[i])
