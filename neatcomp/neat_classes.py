@@ -208,7 +208,8 @@ class FastGenome(DefaultGenome):
         """``DefaultGenome.configure_crossover``: connections lined up by innovation number
         (in the same set order), homologous ones crossed, the fitter parent's others copied,
         a feed-forward cycle skipped; then the nodes. A connection can close a cycle only
-        if one already ends where it starts, so ``creates_cycle`` runs only then."""
+        if one already ends where it starts and one already starts where it ends (else
+        nothing is reachable from its end), so ``creates_cycle`` runs only then."""
         if genome1.fitness > genome2.fitness:
             parent1, parent2 = genome1, genome2
         else:
@@ -216,7 +217,7 @@ class FastGenome(DefaultGenome):
         by_innovation1 = {cg.innovation: cg for cg in parent1.connections.values()}
         by_innovation2 = {cg.innovation: cg for cg in parent2.connections.values()}
         feed_forward = config.feed_forward
-        connections, ends = self.connections, set()
+        connections, starts, ends = self.connections, set(), set()
         for innovation in set(by_innovation1.keys()) | set(by_innovation2.keys()):
             cg1 = by_innovation1.get(innovation)
             if cg1 is None:
@@ -231,10 +232,11 @@ class FastGenome(DefaultGenome):
             else:
                 gene = _cross_connections(cg1, cg2)
             start, end = gene.key
-            if feed_forward and (start == end or start in ends
+            if feed_forward and (start == end or start in ends and end in starts
                                  and creates_cycle(list(connections), gene.key)):
                 continue
             connections[gene.key] = gene
+            starts.add(start)
             ends.add(end)
         nodes2 = parent2.nodes
         for key, ng1 in parent1.nodes.items():
@@ -338,9 +340,10 @@ class FastGenome(DefaultGenome):
         return node_distance + connection_distance
 
 
-def _conn_code(key: tuple[int, int]) -> int:
+def _conn_codes(keys: list[tuple[int, int]]) -> np.ndarray:
     """One integer per connection key (node ids stay far below 2**31)."""
-    return key[0] * (1 << 32) + key[1]
+    ends = np.array(keys, dtype=np.int64).reshape(-1, 2)
+    return ends[:, 0] * (1 << 32) + ends[:, 1]
 
 
 class _GeneTables:
@@ -352,8 +355,6 @@ class _GeneTables:
         self.n_conns = np.array([len(g.connections) for g in genomes])
         nodes = [n for g in genomes for n in g.nodes.values()]
         conns = [c for g in genomes for c in g.connections.values()]
-        ends = np.array([k for g in genomes for k in g.connections],
-                        dtype=np.int64).reshape(-1, 2)
         self.nodes, self.node_slices = self._group(
             np.array([k for g in genomes for k in g.nodes], dtype=np.int64),
             np.repeat(np.arange(len(genomes)), self.n_nodes),
@@ -361,7 +362,7 @@ class _GeneTables:
              [n.time_constant for n in nodes], [n.activation for n in nodes],
              [n.aggregation for n in nodes]])
         self.conns, self.conn_slices = self._group(
-            ends[:, 0] * (1 << 32) + ends[:, 1],  # _conn_code of each key
+            _conn_codes([k for g in genomes for k in g.connections]),
             np.repeat(np.arange(len(genomes)), self.n_conns),
             [[c.weight for c in conns], [c.enabled for c in conns]])
 
@@ -445,7 +446,7 @@ class _GeneTables:
         node_part = (acc + disjoint * (size + nodes - 2 * shared)) / np.maximum(size, nodes)
         size = np.array([[len(r.connections)] for r in reps])
         acc, shared = homologous([list(r.connections.values()) for r in reps],
-                                 [_conn_code(k) for r in reps for k in r.connections],
+                                 _conn_codes([k for r in reps for k in r.connections]).tolist(),
                                  self.conn_slices, self.conns, conn_distance)
         conns = self.n_conns[rows]
         most = np.maximum(size, conns)
@@ -516,8 +517,7 @@ class BatchSpeciesSet(DefaultSpeciesSet):
         reps: dict[int, int] = {}  # species id -> row of its new representative
         members: dict[int, list[int]] = {}
         old = [self.species[sid].representative for sid in sorted(self.species)]
-        everyone = np.arange(len(keys))
-        batch = tables.distances(old, everyone, weight, disjoint)
+        batch = tables.distances(old, np.arange(len(keys)), weight, disjoint)
         for sid, rep, fresh in zip(sorted(self.species), old, batch, strict=True):
             rows = np.flatnonzero(unplaced)
             d = from_rep(rep, rows, fresh[rows])
@@ -537,7 +537,7 @@ class BatchSpeciesSet(DefaultSpeciesSet):
             # threshold, until one fits none and founds a species of its own
             near = np.where(table[:, pos:] < threshold, table[:, pos:], np.inf)
             best = near.argmin(axis=0)
-            fits = np.isfinite(near[best, np.arange(best.size)])
+            fits = np.isfinite(near.min(axis=0))
             stop = pos + (int(np.argmin(fits)) if not fits.all() else best.size)
             for species, key in zip(best[:stop - pos].tolist(), order_keys[pos:stop].tolist(),
                                     strict=True):
