@@ -389,8 +389,9 @@ def _dvc_errors(step) -> int:
 #: DVC's settings for a stage that ``neatcomp repro`` runs: no git. With git, DVC asks it,
 #: output by output, whether the output is tracked before writing its .gitignore entry, and
 #: its git library (dulwich) reads the whole index each time, store/dvc's 40,000 files
-#: included: ~1.2 s of a stage's ~3 s of DVC work. ignore_outputs writes those entries for
-#: every stage of the run at the end, from one listing of the index.
+#: included (a default-profile slip test stage: 5.6-6.2 s with git, 5.0-5.6 s without, 3.2 s
+#: of it the command). ignore_outputs writes those entries for every stage of the run at
+#: the end, from one listing of the index.
 STAGE_DVC_CONFIG = {"core": {"no_scm": True}}
 
 
@@ -659,9 +660,9 @@ def repro(root: Path, targets: list[str], workers: int | None = None,
           record: bool = False, name: str | None = None, label: str = "") -> int:
     """Run the workspace's stale stages in parallel; the exit status (0: all done and a
     final ``dvc status`` found nothing stale; 1: a stage failed or the check found
-    something). With
-    ``record``, the finished workspace is then saved as an experiment (``dvc exp save``,
-    named ``name`` or by DVC; ``label`` says in the message what it was run with)."""
+    something). With ``record``, the finished workspace is then saved as an experiment
+    (``dvc exp save``, named ``name`` or by DVC; ``label`` says in the message what it was
+    run with)."""
     from stages.experiment import save
 
     if remote is not None and scheduler is None:
