@@ -562,20 +562,19 @@ def _final_check(root: Path, targets: list[str], remote: str | None) -> str | No
     workspace (what ``dvc repro`` would run, without its second walk of the pipeline: 27 s
     against 34 s for the default profile); in remote mode a ``dvc repro --pull`` from
     ``remote``, which restores every stage there and must run none."""
-    if remote is None:
-        cmd = ["dvc", "status", "--json", "--with-deps", *targets]
-    else:
-        cmd = ["stages.parallel", "--remote", remote, *targets]
+    def done(stdout: str) -> bool:
+        if remote is not None:
+            return "Running stage" not in stdout
+        try:
+            return json.loads(stdout or "null") == {}
+        except ValueError:
+            return False
+
+    cmd = ["dvc", "status", "--json", "--with-deps", *targets] if remote is None else \
+        ["stages.parallel", "--remote", remote, *targets]
     proc = subprocess.run([sys.executable, "-m", *cmd], cwd=root, env=_env(),
                           capture_output=True, text=True)
-    if remote is None:
-        try:
-            stale = json.loads(proc.stdout or "null") != {}
-        except ValueError:
-            stale = True
-    else:
-        stale = "Running stage" in proc.stdout
-    if proc.returncode != 0 or stale:
+    if proc.returncode != 0 or not done(proc.stdout):
         return (proc.stdout + proc.stderr)[-3000:]
     return None
 
