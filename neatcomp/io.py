@@ -108,6 +108,12 @@ def dvclive_logger(path):
     return _OfflineLive(dir=str(path), save_dvc_exp=False, dvcyaml=None, report=None)
 
 
+class RunFolderError(ValueError):
+    """A run folder, or a file in it, is missing, incomplete or corrupt. Defined here, not
+    in neatcomp.runfolder, so that the stage wrapper can catch it without runfolder's
+    NEAT imports entering every stage's code fingerprint."""
+
+
 class WorkerLost(RuntimeError):
     """A worker process died before returning its share of the work (killed, or out of
     memory): what it owed will never come, so the work stops with this error."""

@@ -12,7 +12,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from neatcomp.hyper import NEATParams
-from neatcomp.io import write_atomic
+from neatcomp.io import RunFolderError, write_atomic
 
 
 @dataclass
@@ -188,10 +188,6 @@ def save_run(run_dir: Path, result: RunResult, meta: dict) -> dict:
     })
     write_atomic(run_dir / "summary.json", json.dumps(summary, indent=2).encode())
     return summary
-
-
-class RunFolderError(ValueError):
-    """A run folder, or a file in it, is missing, incomplete or corrupt."""
 
 
 _UNPICKLING = (OSError, EOFError, pickle.UnpicklingError, ValueError, TypeError, IndexError,

@@ -17,8 +17,7 @@ import yaml
 
 from neatcomp.config import Params, ParamsError, validate_params
 from neatcomp.hyper import SAMPLING_MODES
-from neatcomp.io import WorkerLost, write_atomic
-from neatcomp.runfolder import RunFolderError
+from neatcomp.io import RunFolderError, WorkerLost, write_atomic
 from neatcomp.wvf.store import WVFFormatError
 from stages import paths
 from stages.shape import shape_changes
