@@ -17,7 +17,8 @@ What makes this fast on a CPU without changing the algorithm:
   indices and the images come from a table rendered once. One forward pass over the
   rendered states per gradient step serves the whole minibatch (the same outputs as a
   batch of images, at a cost that does not grow with the batch size), and the target
-  network is read over all states once per target copy.
+  network is read over all states once per target copy. The layers' input of every
+  rendered state (pixels scaled, mean picture subtracted) is computed once per training.
 * ``n_envs`` environments step in lockstep (vectorised numpy on the exact model, whose
   dynamics the tests check against the environment's ``step``).
 * The first convolution (kernel 10, stride 8) lines up with the 8-pixel cells of the
@@ -72,9 +73,16 @@ def make_network(n_goals: int, n_actions: int, config: DQNConfig, n_heads: int =
             self.register_buffer("mean", torch.tensor(
                 np.asarray(mean, np.float32).transpose(2, 0, 1) / 255.0))
 
-        def forward(self, images):  # uint8 (B, 84, 84, 3)
-            x = images.permute(0, 3, 1, 2).float().div_(255.0) - self.mean
+        def inputs(self, images):
+            """The layers' input of uint8 pictures (B, 84, 84, 3): elementwise, so a
+            row of it is the same floats whatever batch it was computed in."""
+            return images.permute(0, 3, 1, 2).float().div_(255.0) - self.mean
+
+        def values(self, x):  # x from inputs()
             return self.head(self.features(x)).view(-1, *self.shape)
+
+        def forward(self, images):  # uint8 (B, 84, 84, 3)
+            return self.values(self.inputs(images))
 
     return GoalQNet()
 
@@ -181,7 +189,9 @@ def _train(torch, model, images, desired, steps, seed, config, eval_every, callb
     target = make_network(G, A, config, T, mean)
     target.load_state_dict(net.state_dict())
     opt = torch.optim.Adam(net.parameters(), lr=config.lr)
-    imgs = torch.from_numpy(images)
+    # The pictures never change and the mean is a constant buffer (the same in both
+    # networks), so the layers' input is computed once: half of a forward pass's work.
+    x_all = net.inputs(torch.from_numpy(images))
     task_r = torch.from_numpy(model.rewards(desired).astype(np.float32))  # (T, S, A)
     nxt, term_goal = model.next_state, model.terminal_goal
     cap, E, B = config.buffer_size, config.n_envs, config.batch_size
@@ -198,7 +208,7 @@ def _train(torch, model, images, desired, steps, seed, config, eval_every, callb
         bar = tqdm(total=steps, desc=f"DQN x{T}", unit="step", leave=False,
                    mininterval=0.5 if sys.stderr.isatty() else 30.0)
     with torch.no_grad():
-        t_next = target(imgs)  # (S, T, G, A), refreshed at every target copy
+        t_next = target.values(x_all)  # (S, T, G, A), refreshed at every target copy
     s = rng.choice(model.start_states, E)
     head = np.arange(E) % T
     t_ep = np.zeros(E, np.int64)
@@ -212,7 +222,7 @@ def _train(torch, model, images, desired, steps, seed, config, eval_every, callb
         n = min(E, steps - step)  # the last vector step may use fewer environments
         eps = _epsilon(config, step)
         with torch.no_grad():
-            q = net(imgs[torch.from_numpy(s[:n])])  # (n, T, G, A)
+            q = net.values(x_all[torch.from_numpy(s[:n])])  # (n, T, G, A)
         greedy = q[torch.arange(n), torch.from_numpy(head[:n])].max(dim=1).values.argmax(1)
         explore = rng.random(n) < eps
         a = np.where(explore, rng.integers(A, size=n), greedy.numpy())
@@ -239,13 +249,13 @@ def _train(torch, model, images, desired, steps, seed, config, eval_every, callb
             owed += n * config.updates_per_step
             while owed >= 1.0:
                 owed -= 1.0
-                loss_val = _update(torch, net, opt, imgs, t_next, buf, size, B, rng, task_r,
-                                   G, rbar_min, r_cap, config)
+                loss_val = _update(torch, net, opt, x_all, t_next, buf, size, B, rng,
+                                   task_r, G, rbar_min, r_cap, config)
                 updates += 1
                 if updates % config.target_update == 0:
                     target.load_state_dict(net.state_dict())
                     with torch.no_grad():
-                        t_next = target(imgs)
+                        t_next = target.values(x_all)
         if callback is not None and eval_every and step // eval_every != prev // eval_every:
             callback(step, tabulate(net, images), {"epsilon": eps, "loss": loss_val,
                                                    "updates": updates})
@@ -256,12 +266,12 @@ def _train(torch, model, images, desired, steps, seed, config, eval_every, callb
     return net, history
 
 
-def _update(torch, net, opt, imgs, t_next, buf, size, B, rng, task_r, G, rbar_min, r_cap,
+def _update(torch, net, opt, x_all, t_next, buf, size, B, rng, task_r, G, rbar_min, r_cap,
             config) -> float:
     """One gradient step on a minibatch of the replay buffer."""
     i = rng.integers(size, size=B)
     bs, ba, bs2, btg = (torch.from_numpy(buf[k][i]) for k in ("s", "a", "s2", "tg"))
-    q_all = net(imgs)  # (S, T, G, A): every rendered state once serves the whole batch
+    q_all = net.values(x_all)  # (S, T, G, A): every rendered state once serves the batch
     with torch.no_grad():
         if config.double:
             pick = q_all.detach()[bs2].argmax(dim=3, keepdim=True)

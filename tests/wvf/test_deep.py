@@ -82,6 +82,22 @@ def test_tabulated_values_equal_the_network(boxman):
     assert table.shape == (58, 3, 6, 5)
 
 
+def test_inputs_computed_once_give_the_networks_values_bit_for_bit(boxman):
+    """Training computes the layers' input of every rendered state once and indexes it (for
+    acting and for each gradient step): the values, and so the training, must be the bits
+    a forward pass over the pictures gives, for any batch of states."""
+    _, model, images = boxman
+    net = make_network(6, 5, DQNConfig(), n_heads=3, mean_image=images.mean(axis=0))
+    pictures = torch.from_numpy(images)
+    x_all = net.inputs(pictures)
+    rng = np.random.default_rng(0)
+    with torch.no_grad():
+        assert torch.equal(net.values(x_all), net(pictures))
+        for n in (1, 8, 1024):
+            s = torch.from_numpy(rng.integers(len(images), size=n))
+            assert torch.equal(net.values(x_all[s]), net(pictures[s]))
+
+
 def test_tabulated_values_do_not_depend_on_the_callers_thread_count(boxman):
     """Dask workers run stages with OMP_NUM_THREADS=1, a plain `dvc repro` with every core:
     the tabulated WVFs must be the same bits either way."""
