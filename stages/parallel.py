@@ -2,17 +2,18 @@
 
 DVC owns what is cached and what is stale; Dask owns where and when a stage runs. The plan
 comes from DVC itself: the stages ``dvc status`` reports changed, with every stage that
-depends on one of them, in DVC's own graph. Each becomes one Dask task that runs
-``dvc --wait-for-lock repro --single-item STAGE`` in the workspace once the tasks of the
-stages it depends on have finished (several ``dvc repro`` processes in one workspace are safe
-only so: without the lock wait they fail to acquire the lock, without ``--single-item`` two
-stages sharing an up-to-date dependency find it busy), through DVC's API with git left out
-(STAGE_DVC_CONFIG); the .gitignore entries of the outputs, which DVC writes only with git,
-are written once at the end. Every worker holds one ``stage`` resource, and the scheduler's
-worker saturation is 1.0, so a worker runs one stage at a time and no stage queues behind
-another while a worker is idle. A final ``dvc status`` must find nothing stale (when the plan
-was not empty): it proves the workspace complete. With a profile (or from ``neatcomp exp
-run``) the finished workspace is saved as a DVC experiment (stages.experiment).
+depends on one of them, in DVC's own graph. Each becomes one Dask task that runs ``dvc
+--wait-for-lock repro --single-item STAGE`` in the workspace once the tasks of the stages
+it depends on have finished (several ``dvc repro`` processes in one workspace are safe only
+so: without the lock wait they fail to acquire the lock, without ``--single-item`` two
+stages sharing an up-to-date dependency find it busy), through DVC's API with git left out,
+in a process that imports DVC alone (stages.dvc_step); the .gitignore entries of the
+outputs, which DVC writes only with git, are written once at the end. Every worker holds
+one ``stage`` resource, and the scheduler's worker saturation is 1.0, so a worker runs one
+stage at a time and no stage queues behind another while a worker is idle. A final ``dvc
+status`` must find nothing stale (when the plan was not empty): it proves the workspace
+complete. With a profile (or from ``neatcomp exp run``) the finished workspace is saved as
+a DVC experiment (stages.experiment).
 
 With ``--remote NAME`` the workers have clones of their own (one worker, one stage slot, per
 clone; the clone is the worker's ``NEATCOMP_WORKSPACE``, else its working directory) and share
@@ -363,48 +364,8 @@ def _run(stage: str, cmd: list[str], root, n_jobs: int) -> dict:
 def run_stage(root: str, stage: str, n_jobs: int, *upstream, force: bool = False) -> dict:
     """Run one stage in the workspace ``root`` (a Dask task; ``upstream`` are the results of
     the stages it waits for); with ``force`` even if it is up to date."""
-    return _run(stage, ["stages.parallel", "--stage", stage, *(["--force"] if force else [])],
+    return _run(stage, ["stages.dvc_step", "--stage", stage, *(["--force"] if force else [])],
                 root, n_jobs)
-
-
-def _dvc_errors(step) -> int:
-    """Exit status of ``step()`` (a DVC API call) as the ``dvc`` command gives it: 0, or 1
-    with DVC's error and its causes on one line of stderr, as ``dvc`` prints them."""
-    from dvc.exceptions import DvcException
-    from dvc.logger import setup
-
-    setup()
-    try:
-        step()
-    except DvcException as err:
-        causes, cause = [str(err)], err.__cause__
-        while cause is not None:
-            causes.append(str(cause))
-            cause = cause.__cause__
-        print("ERROR: " + ": ".join(causes), file=sys.stderr)
-        return 1
-    return 0
-
-
-#: DVC's settings for a stage that ``neatcomp repro`` runs: no git. With git, DVC asks it,
-#: output by output, whether the output is tracked before writing its .gitignore entry, and
-#: its git library (dulwich) reads the whole index each time, store/dvc's 40,000 files
-#: included (a default-profile slip test stage: 5.6-6.2 s with git, 5.0-5.6 s without, 3.2 s
-#: of it the command). ignore_outputs writes those entries for every stage of the run at
-#: the end, from one listing of the index.
-STAGE_DVC_CONFIG = {"core": {"no_scm": True}}
-
-
-def reproduce_stage(root: Path, stage: str, force: bool = False) -> int:
-    """``dvc --wait-for-lock repro --single-item [--force] STAGE`` in ``root`` with
-    STAGE_DVC_CONFIG; the exit status, and DVC's output as the command prints it."""
-    from dvc.repo import Repo
-
-    def step():
-        with Repo(str(root), config=STAGE_DVC_CONFIG, _wait_for_lock=True) as repo:
-            repo.reproduce(stage, single_item=True, force=force)
-
-    return _dvc_errors(step)
 
 
 #: the environment variable naming a remote-mode worker's own clone (default: its cwd)
@@ -453,22 +414,7 @@ def run_stage_remote(stage: str, n_jobs: int, remote: str, commit: str,
         if not path.exists() or path.read_text() != text:
             path.parent.mkdir(parents=True, exist_ok=True)
             path.write_text(text)
-    return _run(stage, ["stages.parallel", "--remote", remote, "--push", stage], root, n_jobs)
-
-
-def reproduce_from_remote(root: Path, remote: str, targets: list[str], push: bool) -> int:
-    """``dvc repro`` of ``targets`` (all if none) in ``root`` with the run-cache and outputs
-    pulled from the DVC remote ``remote`` (what ``dvc repro --pull`` does with the default
-    remote), then, if ``push``, ``dvc push --run-cache`` to it."""
-    from dvc.repo import Repo
-
-    def step():
-        with Repo(str(root), remote=remote, _wait_for_lock=True) as repo:
-            repo.reproduce(targets or None, pull=True)
-            if push:
-                repo.push(remote=remote, run_cache=True)
-
-    return _dvc_errors(step)
+    return _run(stage, ["stages.dvc_step", "--remote", remote, "--push", stage], root, n_jobs)
 
 
 @dataclass
@@ -494,7 +440,8 @@ def execute(root: Path, the_plan: Plan, client, n_jobs: int = 1, out=sys.stdout,
     """Submit ``the_plan`` to the Dask ``client`` and report each stage as it finishes. With
     ``remote`` (a DVC remote's name), stages that travel run in the workers' own clones and
     the others on the worker with the ``main`` resource, in ``root``; without, the
-    finished stages' outputs get their .gitignore entries at the end (STAGE_DVC_CONFIG)."""
+    finished stages' outputs get their .gitignore entries at the end
+    (stages.dvc_step.STAGE_DVC_CONFIG)."""
     from distributed import as_completed
 
     if remote is not None:
@@ -543,7 +490,7 @@ def execute(root: Path, the_plan: Plan, client, n_jobs: int = 1, out=sys.stdout,
     except KeyboardInterrupt:
         client.cancel(list(futures.values()), force=True)
         raise
-    if remote is None:  # what DVC, run without git, left to write (STAGE_DVC_CONFIG)
+    if remote is None:  # what DVC, run without git, left to write (dvc_step.STAGE_DVC_CONFIG)
         from dvc.exceptions import DvcException
 
         from stages.store import ignore_outputs
@@ -725,29 +672,3 @@ def repro(root: Path, targets: list[str], workers: int | None = None,
               + (f" ({label})" if label else "") + " by `dvc exp save` (see `dvc exp show`)",
               file=out)
     return 0
-
-
-def _main(argv=None) -> int:
-    """``python -m stages.parallel --stage STAGE [--force]``: one stage of a local run, in
-    this workspace (see :func:`reproduce_stage`); ``python -m stages.parallel --remote NAME
-    [--push] [STAGE ...]``: one remote-mode step in this clone (see
-    :func:`reproduce_from_remote`)."""
-    import argparse
-
-    ap = argparse.ArgumentParser(prog="python -m stages.parallel")
-    mode = ap.add_mutually_exclusive_group(required=True)
-    mode.add_argument("--stage")
-    mode.add_argument("--remote")
-    ap.add_argument("--force", action="store_true")
-    ap.add_argument("--push", action="store_true")
-    ap.add_argument("targets", nargs="*")
-    args = ap.parse_args(argv)
-    if args.stage is not None:
-        if args.targets or args.push:
-            ap.error("--stage runs one stage: no targets, no --push")
-        return reproduce_stage(Path.cwd(), args.stage, args.force)
-    return reproduce_from_remote(Path.cwd(), args.remote, args.targets, args.push)
-
-
-if __name__ == "__main__":
-    sys.exit(_main())

@@ -140,6 +140,17 @@ def test_outputs_are_gitignored_as_dvc_repro_leaves_them_though_stages_run_witho
     assert status == 1 and "already tracked by SCM" in log, log
 
 
+def test_the_per_stage_process_loads_dvc_and_nothing_of_neatcomp():
+    """A run starts one process per stage (stages.dvc_step); what it imports it pays for at
+    every stage, and neatcomp (numpy, gymnasium) is none of its business."""
+    code = ("import sys, stages.dvc_step; from dvc.repo import Repo; "
+            "print(sorted(m for m in sys.modules if m.split('.')[0] in "
+            "('neatcomp', 'numpy', 'gymnasium', 'distributed')))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         check=True, cwd=Path(__file__).resolve().parents[2])
+    assert out.stdout.strip() == "[]"
+
+
 def test_sixteen_concurrent_stages_keep_dvc_lock_whole(tmp_path):
     stages = {f"s{i:02d}": _sleeper(f"s{i:02d}", 0.2) for i in range(16)}
     repo = _toy(tmp_path, stages)
