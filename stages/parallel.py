@@ -518,7 +518,7 @@ def _final_check(root: Path, targets: list[str], remote: str | None) -> str | No
             return False
 
     cmd = ["dvc", "status", "--json", "--with-deps", *targets] if remote is None else \
-        ["stages.parallel", "--remote", remote, *targets]
+        ["stages.dvc_step", "--remote", remote, *targets]
     proc = subprocess.run([sys.executable, "-m", *cmd], cwd=root, env=_env(),
                           capture_output=True, text=True)
     if proc.returncode != 0 or not done(proc.stdout):
